@@ -1,0 +1,127 @@
+cmake_minimum_required(VERSION 3.20)
+project(swarmmap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SWARMMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWARMMAP_BENCH "Build the benchmarks in bench/" ON)
+option(SWARMMAP_TESTS "Build the tests" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SWARMMAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(box2d REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+if(SWARMMAP_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
+
+# The repository root; tests and benchmarks find ../shared relative to it.
+set(SWARMMAP_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+# swarmmap_module(NAME [DEPS ...]): a static library from src/NAME/*.cpp (tests excluded), and,
+# when tests are on, an executable NAME_tests from src/NAME/*_test.cpp, labelled "unit".
+function(swarmmap_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB all_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  set(lib_sources "")
+  set(test_sources "")
+  foreach(f ${all_sources})
+    if(f MATCHES "_test\\.cpp$")
+      list(APPEND test_sources ${f})
+    else()
+      list(APPEND lib_sources ${f})
+    endif()
+  endforeach()
+  if(lib_sources)
+    add_library(swarmmap_${name} STATIC ${lib_sources})
+  else()
+    add_library(swarmmap_${name} INTERFACE)
+  endif()
+  if(lib_sources)
+    target_include_directories(swarmmap_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_link_libraries(swarmmap_${name} PUBLIC ${M_DEPS})
+  else()
+    target_include_directories(swarmmap_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_link_libraries(swarmmap_${name} INTERFACE ${M_DEPS})
+  endif()
+  if(SWARMMAP_TESTS AND test_sources)
+    add_executable(${name}_tests ${test_sources})
+    target_link_libraries(${name}_tests PRIVATE swarmmap_${name} GTest::gtest GTest::gtest_main GTest::gmock)
+    target_compile_definitions(${name}_tests PRIVATE SWARMMAP_ROOT="${SWARMMAP_ROOT}")
+    gtest_discover_tests(${name}_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit
+                         WORKING_DIRECTORY ${SWARMMAP_ROOT})
+  endif()
+endfunction()
+
+swarmmap_module(core DEPS yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
+swarmmap_module(world DEPS swarmmap_core PNG::PNG)
+swarmmap_module(sim DEPS swarmmap_core swarmmap_world box2d::box2d)
+swarmmap_module(estimation DEPS swarmmap_core Eigen3::Eigen)
+swarmmap_module(mapping DEPS swarmmap_core)
+swarmmap_module(planning DEPS swarmmap_core)
+swarmmap_module(control DEPS swarmmap_core Eigen3::Eigen)
+swarmmap_module(explore DEPS swarmmap_core swarmmap_mapping swarmmap_planning)
+swarmmap_module(team DEPS swarmmap_core swarmmap_mapping)
+swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping swarmmap_planning
+                swarmmap_control swarmmap_explore swarmmap_team)
+swarmmap_module(eval DEPS swarmmap_core swarmmap_world)
+swarmmap_module(report DEPS swarmmap_eval swarmmap_mapping swarmmap_world swarmmap_planning PkgConfig::CAIRO)
+
+# The CLI: every apps/swarmmap/*.cpp; each command file registers itself (command_registry.hpp).
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/swarmmap/*.cpp)
+add_executable(swarmmap ${cli_sources})
+target_link_libraries(swarmmap PRIVATE swarmmap_core swarmmap_world swarmmap_sim swarmmap_estimation
+  swarmmap_mapping swarmmap_planning swarmmap_control swarmmap_explore swarmmap_team swarmmap_agent
+  swarmmap_eval swarmmap_report CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(swarmmap PRIVATE SWARMMAP_VERSION="${PROJECT_VERSION}")
+set_target_properties(swarmmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Whole-program tests: tests/*_test.cpp drive the built CLI as a user would (label "cli").
+if(SWARMMAP_TESTS)
+  file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+  if(cli_tests)
+    add_executable(cli_tests ${cli_tests} ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_harness.cpp)
+    target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    target_link_libraries(cli_tests PRIVATE swarmmap_core GTest::gtest GTest::gtest_main
+                          nlohmann_json::nlohmann_json)
+    target_compile_definitions(cli_tests PRIVATE SWARMMAP_ROOT="${SWARMMAP_ROOT}"
+                               SWARMMAP_CLI="$<TARGET_FILE:swarmmap>")
+    add_dependencies(cli_tests swarmmap)
+    gtest_discover_tests(cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli
+                         WORKING_DIRECTORY ${SWARMMAP_ROOT})
+  endif()
+endif()
+
+if(SWARMMAP_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+  foreach(b ${bench_sources})
+    get_filename_component(bname ${b} NAME_WE)
+    add_executable(${bname} ${b})
+    target_link_libraries(${bname} PRIVATE swarmmap_core swarmmap_world swarmmap_sim
+      swarmmap_estimation swarmmap_mapping swarmmap_planning swarmmap_control swarmmap_explore
+      swarmmap_team swarmmap_agent swarmmap_eval swarmmap_report benchmark::benchmark)
+    target_compile_definitions(${bname} PRIVATE SWARMMAP_ROOT="${SWARMMAP_ROOT}")
+    set_target_properties(${bname} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  endforeach()
+endif()
