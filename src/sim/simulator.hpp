@@ -3,6 +3,7 @@
 // Time is an integer step count times dt (never wall-clock).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "core/pose2.hpp"
 #include "core/robot_description.hpp"
 #include "core/sensor_frame.hpp"
+#include "sim/distance_sensor.hpp"
 #include "world/world.hpp"
 
 namespace swarmmap::sim {
@@ -18,8 +20,10 @@ namespace swarmmap::sim {
 struct SimulatorConfig {
   double dt_s = 0.003;        ///< fixed step (s); the thesis profile uses 3 ms
   std::uint64_t seed = 0;     ///< run seed; every robot and device derives its own stream
+  double ray_grid_cell_m = 0.25;  ///< cell of the ray-casting grid (m); a speed setting only
 };
 
+/// Wall: a wall or the arena boundary; Box: a box; Obstacle: a polygon or disc; Robot.
 enum class ContactKind { Wall, Box, Obstacle, Robot };
 
 /// A contact that began this step (Box2D BeginContact), with where it happened.
@@ -28,16 +32,10 @@ struct CollisionEvent {
   double time_s = 0.0;
   int robot = 0;            ///< index of the robot
   ContactKind kind = ContactKind::Wall;
-  int other = -1;           ///< the other robot's index, or the obstacle's index in its list
+  bool arena = false;       ///< the arena boundary (kind Wall)
+  int other = -1;           ///< the other robot's index, or the obstacle's index in its World
+                            ///< list (walls, boxes, polygons or discs); arena sides 0..3 (S, E, N, W)
   Vec2 point;               ///< world contact point (m)
-};
-
-/// What a robot's devices measured about the world, with ground truth attached (for probe and
-/// tests): the hit point of each distance sensor's chosen ray, or none.
-struct DistanceReading {
-  double value = 0.0;                ///< the Webots value (sensor units)
-  std::optional<double> distance_m;  ///< distance of the chosen/weighted hit (m), none = nothing
-  std::optional<Vec2> hit_point;     ///< world point of the nearest ray hit
 };
 
 class Simulator {
@@ -66,6 +64,15 @@ class Simulator {
   const std::vector<DistanceReading>& distance_readings(int robot) const;
   /// Contacts that began during the last step.
   const std::vector<CollisionEvent>& collisions_this_step() const;
+  /// Wheel angles (rad, [left, right]) as the wheels really turned (the encoders' truth).
+  std::array<double, 2> wheel_angles(int robot) const;
+  /// Current wheel speeds (rad/s, [left, right]) after the acceleration limit.
+  std::array<double, 2> wheel_speeds(int robot) const;
+  const RobotDescription& description(int robot) const;
+
+  /// Samples every device of every robot again at the current state, without stepping (for
+  /// probe statistics: each call draws fresh noise).
+  void resample_sensors();
 
   std::int64_t step_index() const;
   double time_s() const;

@@ -1,0 +1,210 @@
+#include "sim/ray_caster.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace swarmmap::sim {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMargin = 1.0;  // m of empty grid around the geometry, for robots at the edge
+
+// Ray against a circle; the entry distance when the origin is outside it.
+bool ray_circle(Vec2 o, Vec2 d, Vec2 c, double r, double& t) {
+  const Vec2 oc = o - c;
+  const double b = oc.dot(d);
+  const double cc = oc.squared_norm() - r * r;
+  if (cc <= 0.0) return false;  // origin inside: the sensor sees out of it (as in Webots)
+  const double disc = b * b - cc;
+  if (disc < 0.0) return false;
+  t = -b - std::sqrt(disc);
+  return t >= 0.0;
+}
+}  // namespace
+
+int RayCaster::cell_x(double x) const {
+  return std::clamp(static_cast<int>(std::floor((x - origin_.x) / cell_)), 0, nx_ - 1);
+}
+int RayCaster::cell_y(double y) const {
+  return std::clamp(static_cast<int>(std::floor((y - origin_.y) / cell_)), 0, ny_ - 1);
+}
+
+RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cell_(cell_m) {
+  world::Bounds b = g.bounds();
+  if (b.width() <= 0 || b.height() <= 0) b = {{-1, -1}, {1, 1}};
+  origin_ = b.min - Vec2{kMargin, kMargin};
+  // Cap the grid at 4096 x 4096 cells by growing the cell when the world is huge.
+  const double w = b.width() + 2 * kMargin, h = b.height() + 2 * kMargin;
+  cell_ = std::max(cell_, std::max(w, h) / 4096.0);
+  nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
+  const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
+
+  // Two passes (count, fill) over the cells each item crosses. A segment is put in the cells of
+  // its bounding box whose square it really crosses (separating-axis test on its normal).
+  std::vector<std::int32_t> count(ncell + 1, 0);
+  auto for_segment_cells = [&](const Segment& s, auto&& f) {
+    const int x0 = cell_x(std::min(s.a.x, s.b.x)), x1 = cell_x(std::max(s.a.x, s.b.x));
+    const int y0 = cell_y(std::min(s.a.y, s.b.y)), y1 = cell_y(std::max(s.a.y, s.b.y));
+    const Vec2 e = (s.b - s.a).normalized();
+    const double reach = cell_ / 2 * (std::abs(e.x) + std::abs(e.y));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Vec2 c = origin_ + Vec2{(x + 0.5) * cell_, (y + 0.5) * cell_};
+        if (std::abs(e.cross(c - s.a)) <= reach + 1e-12) f(static_cast<std::size_t>(y) * nx_ + x);
+      }
+  };
+  auto for_circle_cells = [&](const Circle& k, auto&& f) {
+    const int x0 = cell_x(k.center.x - k.radius), x1 = cell_x(k.center.x + k.radius);
+    const int y0 = cell_y(k.center.y - k.radius), y1 = cell_y(k.center.y + k.radius);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) f(static_cast<std::size_t>(y) * nx_ + x);
+  };
+  for (const auto& s : g.segments()) for_segment_cells(s, [&](std::size_t c) { ++count[c + 1]; });
+  for (const auto& k : g.circles()) for_circle_cells(k, [&](std::size_t c) { ++count[c + 1]; });
+  for (std::size_t c = 0; c < ncell; ++c) count[c + 1] += count[c];
+  static_start_ = count;
+  static_items_.assign(static_cast<std::size_t>(count[ncell]), 0);
+  std::vector<std::int32_t> cursor(count.begin(), count.end() - 1);
+  for (std::size_t i = 0; i < g.segments().size(); ++i)
+    for_segment_cells(g.segments()[i],
+                      [&](std::size_t c) { static_items_[cursor[c]++] = static_cast<int>(i); });
+  for (std::size_t i = 0; i < g.circles().size(); ++i)
+    for_circle_cells(g.circles()[i],
+                     [&](std::size_t c) { static_items_[cursor[c]++] = -1 - static_cast<int>(i); });
+  robot_start_.assign(ncell + 1, 0);
+  robot_cursor_.assign(ncell, 0);
+}
+
+void RayCaster::set_robots(std::span<const Vec2> centers, std::span<const double> radii) {
+  robot_center_.assign(centers.begin(), centers.end());
+  robot_radius_.assign(radii.begin(), radii.end());
+  const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
+  std::fill(robot_start_.begin(), robot_start_.end(), 0);
+  auto each_cell = [&](std::size_t i, auto&& f) {
+    const Vec2 c = robot_center_[i];
+    const double r = robot_radius_[i];
+    const int x0 = cell_x(c.x - r), x1 = cell_x(c.x + r);
+    const int y0 = cell_y(c.y - r), y1 = cell_y(c.y + r);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) f(static_cast<std::size_t>(y) * nx_ + x);
+  };
+  for (std::size_t i = 0; i < robot_center_.size(); ++i)
+    each_cell(i, [&](std::size_t c) { ++robot_start_[c + 1]; });
+  for (std::size_t c = 0; c < ncell; ++c) robot_start_[c + 1] += robot_start_[c];
+  robot_items_.resize(static_cast<std::size_t>(robot_start_[ncell]));
+  std::copy(robot_start_.begin(), robot_start_.end() - 1, robot_cursor_.begin());
+  for (std::size_t i = 0; i < robot_center_.size(); ++i)
+    each_cell(i, [&](std::size_t c) { robot_items_[robot_cursor_[c]++] = static_cast<int>(i); });
+}
+
+bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int skip_robot,
+                     RayHit& hit) const {
+  // Clip the ray to the grid (slab test).
+  double t0 = 0.0, t1 = max_range;
+  const Vec2 lo = origin_, hi = origin_ + Vec2{nx_ * cell_, ny_ * cell_};
+  for (int axis = 0; axis < 2; ++axis) {
+    const double oa = axis ? o.y : o.x, da = axis ? d.y : d.x;
+    const double la = axis ? lo.y : lo.x, ha = axis ? hi.y : hi.x;
+    if (da == 0.0) {
+      if (oa < la || oa > ha) return false;
+    } else {
+      double ta = (la - oa) / da, tb = (ha - oa) / da;
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+  }
+  if (t0 > t1) return false;
+
+  const Vec2 p = o + d * t0;
+  int ix = cell_x(p.x), iy = cell_y(p.y);
+  const int sx = d.x > 0 ? 1 : -1, sy = d.y > 0 ? 1 : -1;
+  double tmx = d.x != 0.0 ? (origin_.x + (ix + (sx > 0)) * cell_ - o.x) / d.x : kInf;
+  double tmy = d.y != 0.0 ? (origin_.y + (iy + (sy > 0)) * cell_ - o.y) / d.y : kInf;
+  const double tdx = d.x != 0.0 ? cell_ / std::abs(d.x) : kInf;
+  const double tdy = d.y != 0.0 ? cell_ / std::abs(d.y) : kInf;
+
+  double best = max_range;
+  bool found = false;
+  int best_seg = -1, best_circle = -1, best_robot = -1;
+  const auto& segs = geometry_.segments();
+  const auto& circles = geometry_.circles();
+  for (;;) {
+    const std::size_t c = static_cast<std::size_t>(iy) * nx_ + ix;
+    for (std::int32_t k = static_start_[c]; k < static_start_[c + 1]; ++k) {
+      const std::int32_t item = static_items_[k];
+      if (item >= 0) {
+        const Segment& s = segs[item];
+        if (s.height_m < min_height) continue;
+        const Vec2 e = s.b - s.a;
+        const double denom = d.cross(e);
+        if (denom == 0.0) continue;
+        const Vec2 ao = s.a - o;
+        const double t = ao.cross(e) / denom;
+        if (t < 0.0 || t > best) continue;
+        const double u = ao.cross(d) / denom;
+        if (u < 0.0 || u > 1.0) continue;
+        best = t;
+        found = true;
+        best_seg = item, best_circle = -1, best_robot = -1;
+      } else {
+        const Circle& k2 = circles[-1 - item];
+        if (k2.height_m < min_height) continue;
+        double t;
+        if (ray_circle(o, d, k2.center, k2.radius, t) && t <= best) {
+          best = t;
+          found = true;
+          best_seg = -1, best_circle = -1 - item, best_robot = -1;
+        }
+      }
+    }
+    for (std::int32_t k = robot_start_[c]; k < robot_start_[c + 1]; ++k) {
+      const int r = robot_items_[k];
+      if (r == skip_robot) continue;
+      double t;
+      if (ray_circle(o, d, robot_center_[r], robot_radius_[r], t) && t <= best) {
+        best = t;
+        found = true;
+        best_seg = -1, best_circle = -1, best_robot = r;
+      }
+    }
+    const double t_exit = std::min(tmx, tmy);
+    if ((found && best <= t_exit) || t_exit > t1) break;
+    if (tmx < tmy) {
+      ix += sx;
+      tmx += tdx;
+      if (ix < 0 || ix >= nx_) break;
+    } else {
+      iy += sy;
+      tmy += tdy;
+      if (iy < 0 || iy >= ny_) break;
+    }
+  }
+  if (!found) return false;
+  hit.distance_m = best;
+  hit.point = o + d * best;
+  if (best_seg >= 0) {
+    const Segment& s = segs[best_seg];
+    Vec2 n = (s.b - s.a).perp().normalized();
+    if (n.dot(d) > 0) n = -n;
+    hit.normal = n;
+    hit.reflectance = s.reflectance;
+    hit.obstacle = s.obstacle;
+    hit.robot = -1;
+  } else if (best_circle >= 0) {
+    const Circle& k = circles[best_circle];
+    hit.normal = (hit.point - k.center).normalized();
+    hit.reflectance = k.reflectance;
+    hit.obstacle = k.obstacle;
+    hit.robot = -1;
+  } else {
+    hit.normal = (hit.point - robot_center_[best_robot]).normalized();
+    hit.reflectance = 1.0;
+    hit.obstacle = -1;
+    hit.robot = best_robot;
+  }
+  return true;
+}
+
+}  // namespace swarmmap::sim

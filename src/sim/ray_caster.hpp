@@ -1,0 +1,59 @@
+// Ray casting against the static geometry and the robots, through a uniform grid
+// (Amanatides & Woo 1987, "A fast voxel traversal algorithm for ray tracing"). Each cell lists
+// the segments and circles that cross it (compressed rows, built once) and the robot discs
+// over it (rebuilt each step by set_robots). A ray visits cells in order and stops as soon as
+// its best hit lies before the exit of the current cell. No allocation per ray.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sim/static_geometry.hpp"
+
+namespace swarmmap::sim {
+
+struct RayHit {
+  double distance_m = 0.0;  ///< along the ray from its origin
+  Vec2 point;               ///< world point (m)
+  Vec2 normal;              ///< unit surface normal facing the ray
+  double reflectance = 1.0;
+  int obstacle = -1;        ///< StaticGeometry obstacle index, or -1 for a robot
+  int robot = -1;           ///< robot index, or -1 for an obstacle
+};
+
+class RayCaster {
+ public:
+  /// Builds the grid over the geometry's bounds (plus a margin) with square cells of cell_m.
+  RayCaster(const StaticGeometry& geometry, double cell_m);
+
+  /// Robots as discs (centre m, radius m), indexed as given. Call again when they move.
+  void set_robots(std::span<const Vec2> centers, std::span<const double> radii);
+
+  /// Nearest hit of the ray origin + t * dir (dir a unit vector), 0 <= t <= max_range_m,
+  /// against obstacles at least min_height_m tall and every robot except skip_robot.
+  bool cast(Vec2 origin, Vec2 dir, double max_range_m, double min_height_m, int skip_robot,
+            RayHit& hit) const;
+
+  double cell_m() const { return cell_; }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+
+ private:
+  int cell_x(double x) const;
+  int cell_y(double y) const;
+  const StaticGeometry& geometry_;
+  double cell_ = 0.25;
+  Vec2 origin_;
+  int nx_ = 1, ny_ = 1;
+  // Static items per cell: a segment index s >= 0, or a circle index c as -1 - c.
+  std::vector<std::int32_t> static_start_;
+  std::vector<std::int32_t> static_items_;
+  std::vector<std::int32_t> robot_start_;
+  std::vector<std::int32_t> robot_items_;
+  std::vector<std::int32_t> robot_cursor_;
+  std::vector<Vec2> robot_center_;
+  std::vector<double> robot_radius_;
+};
+
+}  // namespace swarmmap::sim

@@ -1,0 +1,283 @@
+#include "sim/simulator.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "sim/box2d_world.hpp"
+#include "sim/compass.hpp"
+#include "sim/diff_drive.hpp"
+#include "sim/gps.hpp"
+#include "sim/lidar.hpp"
+#include "sim/position_sensor.hpp"
+#include "sim/ray_caster.hpp"
+#include "sim/static_geometry.hpp"
+
+namespace swarmmap::sim {
+namespace {
+// Steps between samples of a device with the given period (0 = every step).
+std::int64_t period_steps(double period_s, double dt_s) {
+  if (period_s <= 0) return 1;
+  return std::max<std::int64_t>(1, std::llround(period_s / dt_s));
+}
+}  // namespace
+
+struct SimRobot {
+  RobotDescription desc;
+  DiffDrive drive;
+  WheelCommand command;
+  Pose2 pose;
+  std::vector<DistanceSensor> sensors;
+  std::vector<Rng> sensor_rng;
+  std::vector<std::int64_t> sensor_period;
+  std::vector<DistanceReading> readings;
+  std::vector<Lidar> lidars;
+  std::vector<Rng> lidar_rng;
+  Rng encoder_rng[2];
+  Rng compass_rng, gps_rng;
+  std::int64_t encoder_period = 1, compass_period = 1, gps_period = 1;
+  std::optional<Vec2> gps;
+  SensorFrame frame;
+};
+
+struct Simulator::Impl {
+  SimulatorConfig config;
+  StaticGeometry geometry;
+  RayCaster caster;
+  Box2dWorld physics;
+  std::vector<SimRobot> robots;
+  std::vector<Vec2> centers;
+  std::vector<double> radii;
+  std::vector<CollisionEvent> collisions;
+  std::vector<Vec2> touch_scratch;
+  std::int64_t step = 0;
+
+  Impl(const world::World& w, SimulatorConfig c)
+      : config(c), geometry(w), caster(geometry, c.ray_grid_cell_m), physics(geometry) {}
+
+  double time() const { return static_cast<double>(step) * config.dt_s; }
+
+  void update_caster() {
+    for (std::size_t i = 0; i < robots.size(); ++i) centers[i] = robots[i].pose.position;
+    caster.set_robots(centers, radii);
+  }
+
+  void sample(int index, bool all) {
+    SimRobot& r = robots[index];
+    SensorFrame& f = r.frame;
+    f.step = step;
+    f.time_s = time();
+    for (std::size_t k = 0; k < r.sensors.size(); ++k) {
+      if (!all && step % r.sensor_period[k] != 0) continue;
+      r.readings[k] = r.sensors[k].measure(r.pose, caster, index, r.sensor_rng[k]);
+      f.distance_values[k] = r.readings[k].value;
+    }
+    if (all || step % r.encoder_period == 0)
+      for (int w = 0; w < 2; ++w)
+        f.wheel_angle_rad[w] =
+            read_position_sensor(r.drive.angle_rad[w], r.desc.encoders, r.encoder_rng[w]);
+    if (r.desc.compass.present && (all || step % r.compass_period == 0))
+      f.compass = read_compass(r.pose.yaw, r.desc.compass, r.compass_rng);
+    if (r.desc.gps.present && (all || step % r.gps_period == 0))
+      r.gps = read_gps(r.pose.position, r.desc.gps, r.gps_rng);
+    for (std::size_t k = 0; k < r.lidars.size(); ++k) {
+      const bool done = r.lidars[k].advance(time(), r.pose, caster, index, r.lidar_rng[k]);
+      f.lidar_fresh[k] = done;
+      if (done) f.lidar_scans[k] = r.lidars[k].latest();
+    }
+    if (r.desc.bumper.present) {
+      f.bumper = {false, false};
+      physics.touching_points(index, touch_scratch);
+      for (const Vec2& p : touch_scratch) {
+        const double a = r.pose.inverse_transform(p).angle();
+        if (std::abs(a) <= r.desc.bumper.arc_rad / 2) f.bumper[a > 0 ? 0 : 1] = true;
+      }
+    }
+  }
+
+  CollisionEvent to_event(const BeganContact& c) const {
+    CollisionEvent e;
+    e.step = step;
+    e.time_s = time();
+    e.robot = c.robot;
+    e.point = c.point;
+    if (c.other_robot >= 0) {
+      e.kind = ContactKind::Robot;
+      e.other = c.other_robot;
+      return e;
+    }
+    const ObstacleInfo& o = geometry.obstacles()[c.obstacle];
+    e.other = o.index;
+    switch (o.kind) {
+      case ObstacleKind::Arena: e.kind = ContactKind::Wall; e.arena = true; break;
+      case ObstacleKind::Wall: e.kind = ContactKind::Wall; break;
+      case ObstacleKind::Box: e.kind = ContactKind::Box; break;
+      case ObstacleKind::Polygon:
+      case ObstacleKind::Disc: e.kind = ContactKind::Obstacle; break;
+    }
+    return e;
+  }
+};
+
+Simulator::Simulator(const world::World& world, SimulatorConfig config) {
+  if (!(config.dt_s > 0) || !std::isfinite(config.dt_s))
+    throw Error(fmt::format("simulation step must be > 0 s, got {}", config.dt_s));
+  if (!(config.ray_grid_cell_m > 0))
+    throw Error(fmt::format("ray grid cell must be > 0 m, got {}", config.ray_grid_cell_m));
+  impl_ = std::make_unique<Impl>(world, config);
+}
+
+Simulator::~Simulator() = default;
+
+int Simulator::add_robot(const RobotDescription& d, const Pose2& start) {
+  Impl& m = *impl_;
+  if (!(d.body_radius_m > 0) || !(d.wheel_radius_m > 0) || !(d.axle_length_m > 0))
+    throw Error(fmt::format("robot '{}': body radius, wheel radius and axle must be > 0", d.name));
+  if (!std::isfinite(start.x()) || !std::isfinite(start.y()) || !std::isfinite(start.yaw))
+    throw Error("robot pose is not a finite number");
+  const Vec2 p = start.position;
+  if (m.geometry.arena()) {
+    const world::Bounds in = m.geometry.arena()->inner();
+    if (!in.contains(p))
+      throw Error(fmt::format("robot pose ({}, {}) is outside the arena [{}, {}] x [{}, {}]", p.x,
+                              p.y, in.min.x, in.max.x, in.min.y, in.max.y));
+  } else if (!m.geometry.bounds().contains(p)) {
+    const auto& b = m.geometry.bounds();
+    throw Error(fmt::format("robot pose ({}, {}) is outside the world [{}, {}] x [{}, {}]", p.x,
+                            p.y, b.min.x, b.max.x, b.min.y, b.max.y));
+  }
+  if (auto o = m.geometry.overlapping_obstacle(p, d.body_radius_m))
+    throw Error(fmt::format("robot pose ({}, {}) with body radius {} m overlaps obstacle '{}'",
+                            p.x, p.y, d.body_radius_m, m.geometry.obstacles()[*o].name));
+  for (std::size_t i = 0; i < m.robots.size(); ++i)
+    if (distance(p, m.robots[i].pose.position) < d.body_radius_m + m.radii[i])
+      throw Error(fmt::format("robot pose ({}, {}) overlaps robot {}", p.x, p.y, i));
+
+  const int index = static_cast<int>(m.robots.size());
+  const Rng base = Rng::stream(m.config.seed, fmt::format("robot/{}", index));
+  SimRobot r;
+  r.desc = d;
+  r.drive = DiffDrive::from(d);
+  r.pose = {start.position, wrap_angle(start.yaw)};
+  for (const auto& s : d.distance_sensors) {
+    r.sensors.emplace_back(s);
+    r.sensor_rng.push_back(base.derive("distance/" + s.name));
+    r.sensor_period.push_back(period_steps(s.sampling_period_s, m.config.dt_s));
+  }
+  r.readings.resize(d.distance_sensors.size());
+  for (const auto& l : d.lidars) {
+    r.lidars.emplace_back(l);
+    r.lidar_rng.push_back(base.derive("lidar/" + l.name));
+  }
+  r.encoder_rng[0] = base.derive("encoder/left");
+  r.encoder_rng[1] = base.derive("encoder/right");
+  r.compass_rng = base.derive("compass");
+  r.gps_rng = base.derive("gps");
+  r.encoder_period = period_steps(d.encoders.sampling_period_s, m.config.dt_s);
+  r.compass_period = period_steps(d.compass.sampling_period_s, m.config.dt_s);
+  r.gps_period = period_steps(d.gps.sampling_period_s, m.config.dt_s);
+  r.frame.distance_values.assign(d.distance_sensors.size(), 0.0);
+  r.frame.has_compass = d.compass.present;
+  r.frame.compass = {std::sin(r.pose.yaw), std::cos(r.pose.yaw), 0.0};
+  r.frame.lidar_scans.resize(d.lidars.size());
+  r.frame.lidar_fresh.assign(d.lidars.size(), false);
+  for (std::size_t k = 0; k < r.lidars.size(); ++k) r.frame.lidar_scans[k] = r.lidars[k].latest();
+
+  m.physics.add_robot(r.pose, d.body_radius_m, d.mass_kg);
+  m.robots.push_back(std::move(r));
+  m.centers.push_back(p);
+  m.radii.push_back(d.body_radius_m);
+  m.update_caster();
+  m.sample(index, true);
+  return index;
+}
+
+int Simulator::robot_count() const { return static_cast<int>(impl_->robots.size()); }
+
+void Simulator::set_command(int robot, const WheelCommand& c) {
+  SimRobot& r = impl_->robots.at(robot);
+  const double lim = r.desc.max_wheel_speed_rad_s;
+  r.command = {std::clamp(c.left_rad_s, -lim, lim), std::clamp(c.right_rad_s, -lim, lim)};
+}
+
+void Simulator::step() {
+  Impl& m = *impl_;
+  const double dt = m.config.dt_s;
+  for (std::size_t i = 0; i < m.robots.size(); ++i) {
+    SimRobot& r = m.robots[i];
+    r.drive.advance(r.command, dt);
+    m.physics.drive(static_cast<int>(i), r.drive.linear_m_s(), r.drive.angular_rad_s());
+  }
+  m.physics.step(dt);
+  ++m.step;
+  for (std::size_t i = 0; i < m.robots.size(); ++i)
+    m.robots[i].pose = m.physics.pose(static_cast<int>(i));
+  m.collisions.clear();
+  for (const BeganContact& c : m.physics.began()) m.collisions.push_back(m.to_event(c));
+  m.update_caster();
+  for (std::size_t i = 0; i < m.robots.size(); ++i) m.sample(static_cast<int>(i), false);
+}
+
+void Simulator::resample_sensors() {
+  for (std::size_t i = 0; i < impl_->robots.size(); ++i) impl_->sample(static_cast<int>(i), true);
+}
+
+const SensorFrame& Simulator::frame(int robot) const { return impl_->robots.at(robot).frame; }
+Pose2 Simulator::true_pose(int robot) const { return impl_->robots.at(robot).pose; }
+std::optional<Vec2> Simulator::gps(int robot) const { return impl_->robots.at(robot).gps; }
+const std::vector<DistanceReading>& Simulator::distance_readings(int robot) const {
+  return impl_->robots.at(robot).readings;
+}
+const std::vector<CollisionEvent>& Simulator::collisions_this_step() const {
+  return impl_->collisions;
+}
+std::array<double, 2> Simulator::wheel_angles(int robot) const {
+  return impl_->robots.at(robot).drive.angle_rad;
+}
+std::array<double, 2> Simulator::wheel_speeds(int robot) const {
+  return impl_->robots.at(robot).drive.speed_rad_s;
+}
+const RobotDescription& Simulator::description(int robot) const {
+  return impl_->robots.at(robot).desc;
+}
+std::int64_t Simulator::step_index() const { return impl_->step; }
+double Simulator::time_s() const { return impl_->time(); }
+double Simulator::dt_s() const { return impl_->config.dt_s; }
+
+std::uint64_t Simulator::state_hash() const {
+  std::uint64_t h = fnv1a64(&impl_->step, sizeof impl_->step);
+  auto mix = [&h](double v) { h = fnv1a64(&v, sizeof v, h); };
+  for (std::size_t i = 0; i < impl_->robots.size(); ++i) {
+    const SimRobot& r = impl_->robots[i];
+    mix(r.pose.x());
+    mix(r.pose.y());
+    mix(r.pose.yaw);
+    const Vec2 v = impl_->physics.linear_velocity(static_cast<int>(i));
+    mix(v.x);
+    mix(v.y);
+    mix(impl_->physics.angular_velocity(static_cast<int>(i)));
+    for (int w = 0; w < 2; ++w) {
+      mix(r.drive.angle_rad[w]);
+      mix(r.drive.speed_rad_s[w]);
+      mix(r.frame.wheel_angle_rad[w]);
+    }
+    for (double x : r.frame.distance_values) mix(x);
+    // RNG states: a copy's next draw differs when the states differ.
+    auto mix_rng = [&](Rng g) {
+      const std::uint64_t x = g.next_u64();
+      h = fnv1a64(&x, sizeof x, h);
+    };
+    for (const Rng& g : r.sensor_rng) mix_rng(g);
+    for (const Rng& g : r.lidar_rng) mix_rng(g);
+    mix_rng(r.encoder_rng[0]);
+    mix_rng(r.encoder_rng[1]);
+    mix_rng(r.compass_rng);
+    mix_rng(r.gps_rng);
+  }
+  return h;
+}
+
+}  // namespace swarmmap::sim
