@@ -18,6 +18,7 @@
 
 namespace swarmmap::sim {
 namespace {
+constexpr double kBumperOverlapRad = 0.0872664626;  // 5 deg either side of straight ahead
 // Steps between samples of a device with the given period (0 = every step).
 std::int64_t period_steps(double period_s, double dt_s) {
   if (period_s <= 0) return 1;
@@ -93,7 +94,10 @@ struct Simulator::Impl {
       physics.touching_points(index, touch_scratch);
       for (const Vec2& p : touch_scratch) {
         const double a = r.pose.inverse_transform(p).angle();
-        if (std::abs(a) <= r.desc.bumper.arc_rad / 2) f.bumper[a > 0 ? 0 : 1] = true;
+        if (std::abs(a) > r.desc.bumper.arc_rad / 2) continue;
+        // A contact near the middle presses both bumpers, as a head-on bump does on a 3pi+.
+        if (a >= -kBumperOverlapRad) f.bumper[0] = true;
+        if (a <= kBumperOverlapRad) f.bumper[1] = true;
       }
     }
   }

@@ -1,0 +1,213 @@
+#include "sim/robot_profile.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "core/angle.hpp"
+#include "core/error.hpp"
+
+namespace swarmmap::sim {
+namespace {
+namespace fs = std::filesystem;
+constexpr double kBig = 1e9;
+
+std::vector<LookupRow> read_table(ConfigNode n) {
+  n.require_sequence(2);
+  std::vector<LookupRow> rows;
+  for (const ConfigNode& r : n.items()) {
+    r.require_sequence(2, 3);
+    const auto v = r.as_vector<double>();
+    LookupRow row{v[0], v[1], v.size() > 2 ? v[2] : 0.0};
+    if (row.distance_m < 0) throw r.error("distance (first column) must be >= 0 m");
+    if (row.noise < 0) throw r.error("noise (third column) must be >= 0");
+    if (!rows.empty() && row.distance_m <= rows.back().distance_m)
+      throw r.error("distances (first column) must increase strictly from row to row");
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+DistanceSensorType read_type(ConfigNode& n, DistanceSensorType fallback) {
+  const char* names[] = {"generic", "infra-red", "sonar", "laser"};
+  const std::string t = n.get_choice("type", names[static_cast<int>(fallback)],
+                                     {"generic", "infra-red", "sonar", "laser"});
+  for (int i = 0; i < 4; ++i)
+    if (t == names[i]) return static_cast<DistanceSensorType>(i);
+  return fallback;
+}
+
+// The fields a sensor entry and the defaults block share.
+void read_sensor_fields(ConfigNode& n, DistanceSensorSpec& s, double& ring_radius_m) {
+  ring_radius_m = n.get_in_range("ring_radius_m", ring_radius_m, 0.0, 10.0);
+  s.height_m = n.get_in_range("height_m", s.height_m, 0.0, 10.0);
+  if (auto t = n.find("lookup_table")) s.lookup_table = read_table(*t);
+  s.type = read_type(n, s.type);
+  s.number_of_rays = n.get_int_in_range("number_of_rays", s.number_of_rays, 1, 1000);
+  s.aperture_rad = n.get_in_range("aperture", s.aperture_rad, 0.0, kTwoPi);
+  s.gaussian_width = n.get_in_range("gaussian_width", s.gaussian_width, 1e-6, kBig);
+  s.resolution = n.get_in_range("resolution", s.resolution, -1.0, kBig);
+  s.sampling_period_s = n.get_in_range("sampling_period_s", s.sampling_period_s, 0.0, 3600.0);
+}
+
+Pose2 read_pose(ConfigNode n) {
+  n.require_sequence(3, 3);
+  const auto v = n.as_vector<double>();
+  return {v[0], v[1], deg2rad(v[2])};
+}
+
+DistanceSensorSpec read_sensor(ConfigNode n, const DistanceSensorSpec& base, double ring) {
+  n.require_map();
+  DistanceSensorSpec s = base;
+  s.name = n.get<std::string>("name");
+  read_sensor_fields(n, s, ring);
+  auto angle = n.find("angle_deg");
+  auto pose = n.find("pose");
+  if (angle && pose) throw n.error("give either 'angle_deg' (on the ring) or 'pose', not both");
+  if (!angle && !pose) throw n.error("missing 'angle_deg' (on the ring) or 'pose' [x, y, yaw_deg]");
+  if (angle) {
+    const double a = deg2rad(angle->as<double>());
+    s.mount = {Vec2::from_angle(a) * ring, wrap_angle(a)};
+  } else {
+    s.mount = read_pose(*pose);
+  }
+  if (s.type == DistanceSensorType::Laser && s.number_of_rays != 1)
+    throw n.error("a laser sensor has exactly one ray (Webots); number_of_rays must be 1");
+  n.finish();
+  return s;
+}
+
+LidarSpec read_lidar(ConfigNode n) {
+  n.require_map();
+  LidarSpec l;
+  l.name = n.get<std::string>("name", l.name);
+  if (auto p = n.find("pose")) l.mount = read_pose(*p);
+  l.height_m = n.get_in_range("height_m", l.height_m, 0.0, 10.0);
+  l.min_range_m = n.get_in_range("min_range_m", l.min_range_m, 0.0, 1000.0);
+  l.max_range_m = n.get_in_range("max_range_m", l.max_range_m, 0.001, 1000.0);
+  if (l.min_range_m >= l.max_range_m) throw n.error("min_range_m must be below max_range_m");
+  l.rate_hz = n.get_in_range("rate_hz", l.rate_hz, 0.01, 1000.0);
+  l.points_per_scan = n.get_int_in_range("points_per_scan", l.points_per_scan, 1, 100000);
+  l.range_noise_m = n.get_in_range("range_noise_m", l.range_noise_m, 0.0, 10.0);
+  l.range_noise_rel = n.get_in_range("range_noise_rel", l.range_noise_rel, 0.0, 1.0);
+  n.finish();
+  return l;
+}
+}  // namespace
+
+RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name) {
+  root.require_map();
+  RobotProfile p;
+  p.path = root.file();
+  RobotDescription& d = p.description;
+  d.name = root.get<std::string>("name", default_name);
+  (void)root.find("description");  // free text for people
+  p.control_step_s = root.get_in_range("control_step_s", 0.0, 1e-5, 1.0);
+
+  ConfigNode body = root.at("body");
+  body.require_map();
+  d.body_radius_m = body.get_in_range("radius_m", 0.001, 10.0);
+  d.mass_kg = body.get_in_range("mass_kg", d.mass_kg, 1e-4, 1e4);
+  body.finish();
+
+  ConfigNode wheels = root.at("wheels");
+  wheels.require_map();
+  d.wheel_radius_m = wheels.get_in_range("radius_m", 1e-4, 10.0);
+  d.axle_length_m = wheels.get_in_range("axle_m", 1e-3, 10.0);
+  d.odometry_axle_m = wheels.get_in_range("odometry_axle_m", d.axle_length_m, 1e-3, 10.0);
+  d.max_wheel_speed_rad_s = wheels.get_in_range("max_speed_rad_s", 1e-3, 1e5);
+  d.max_wheel_accel_rad_s2 = wheels.get_in_range("max_accel_rad_s2", 1e-3, 1e7);
+  wheels.finish();
+
+  if (auto e = root.find("encoders")) {
+    e->require_map();
+    d.encoders.noise_rad = e->get_in_range("noise_rad", 0.0, 0.0, 10.0);
+    d.encoders.resolution_rad = e->get_in_range("resolution_rad", 0.0, 0.0, kTwoPi);
+    d.encoders.counts_per_wheel_turn = e->get_in_range("counts_per_wheel_turn", 0.0, 0.0, 1e7);
+    d.encoders.sampling_period_s = e->get_in_range("sampling_period_s", 0.0, 0.0, 3600.0);
+    if (d.encoders.resolution_rad > 0 && d.encoders.counts_per_wheel_turn > 0)
+      throw e->error("give resolution_rad or counts_per_wheel_turn, not both");
+    e->finish();
+  }
+  if (auto c = root.find("compass")) {
+    c->require_map();
+    d.compass.present = c->get<bool>("present", true);
+    d.compass.noise = c->get_in_range("noise", 0.0, 0.0, 10.0);
+    d.compass.sampling_period_s = c->get_in_range("sampling_period_s", 0.0, 0.0, 3600.0);
+    c->finish();
+  }
+  if (auto g = root.find("gps")) {
+    g->require_map();
+    d.gps.present = g->get<bool>("present", true);
+    d.gps.accuracy_m = g->get_in_range("accuracy_m", 0.0, 0.0, 1e4);
+    d.gps.sampling_period_s = g->get_in_range("sampling_period_s", 0.0, 0.0, 3600.0);
+    g->finish();
+  }
+  if (auto b = root.find("bumper")) {
+    b->require_map();
+    d.bumper.present = b->get<bool>("present", true);
+    d.bumper.arc_rad = deg2rad(b->get_in_range("arc_deg", 90.0, 1.0, 360.0));
+    b->finish();
+  }
+
+  DistanceSensorSpec base;
+  double ring = 0.0;
+  if (auto def = root.find("distance_sensor_defaults")) {
+    def->require_map();
+    read_sensor_fields(*def, base, ring);
+    def->finish();
+  }
+  if (auto list = root.find("distance_sensors")) {
+    std::set<std::string> names;
+    for (const ConfigNode& n : list->items()) {
+      DistanceSensorSpec s = read_sensor(n, base, ring);
+      if (!names.insert(s.name).second) throw n.error(fmt::format("duplicate sensor name '{}'", s.name));
+      d.distance_sensors.push_back(std::move(s));
+    }
+  }
+  if (auto list = root.find("lidars"))
+    for (const ConfigNode& n : list->items()) d.lidars.push_back(read_lidar(n));
+  root.finish();
+  return p;
+}
+
+RobotProfile parse_robot_profile(const std::string& text, const std::string& name) {
+  return read_robot_profile(ConfigNode::parse(text, name), fs::path(name).stem().string());
+}
+
+RobotProfile load_robot_profile(const std::string& path) {
+  return read_robot_profile(ConfigNode::load_file(path), fs::path(path).stem().string());
+}
+
+std::string find_profile(const std::string& name) {
+  if (name.empty()) throw Error("robot profile name is empty");
+  std::error_code ec;
+  if (fs::is_regular_file(name, ec)) return name;
+  if (name.find('/') != std::string::npos || fs::path(name).extension() == ".yaml")
+    throw Error(name, 0, "robot profile file not found");
+  const std::string file = "profiles/" + name + ".yaml";
+  std::vector<fs::path> roots;
+  for (fs::path p = fs::current_path(ec); !ec && !p.empty(); p = p.parent_path()) {
+    roots.push_back(p);
+    if (p == p.root_path()) break;
+  }
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (fs::path p = exe.parent_path(); !p.empty(); p = p.parent_path()) {
+      roots.push_back(p);
+      if (p == p.root_path()) break;
+    }
+  for (const fs::path& r : roots)
+    if (fs::is_regular_file(r / file, ec)) return (r / file).string();
+  throw Error(fmt::format("robot profile '{}' not found: no {} in the current directory, beside "
+                          "the executable or in their parents",
+                          name, file));
+}
+
+RobotProfile load_robot_profile_named(const std::string& name) {
+  return load_robot_profile(find_profile(name));
+}
+
+}  // namespace swarmmap::sim
