@@ -21,7 +21,8 @@ void DiffDrive::advance(const WheelCommand& command, double dt_s) {
     const double before = speed_rad_s[i];
     speed_rad_s[i] = before + std::clamp(want - before, -dv, dv);
     // Trapezoidal integration: exact for a linear speed ramp within the step.
-    angle_rad[i] += 0.5 * (before + speed_rad_s[i]) * dt_s;
+    step_mean_rad_s[i] = 0.5 * (before + speed_rad_s[i]);
+    angle_rad[i] += step_mean_rad_s[i] * dt_s;
   }
 }
 

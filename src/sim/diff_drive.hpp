@@ -19,16 +19,21 @@ struct DiffDrive {
 
   std::array<double, 2> speed_rad_s{0.0, 0.0};  ///< current [left, right]
   std::array<double, 2> angle_rad{0.0, 0.0};    ///< integrated [left, right]
+  /// Mean wheel speeds over the last step (rad/s): the body moves by these, so that its travel
+  /// equals r times the wheel angle exactly (also during a speed ramp).
+  std::array<double, 2> step_mean_rad_s{0.0, 0.0};
 
   static DiffDrive from(const RobotDescription& d);
 
   /// Moves the wheel speeds toward the command (clamped to max speed) by at most
   /// max_accel * dt, then integrates the wheel angles over dt.
   void advance(const WheelCommand& command, double dt_s);
-  /// Forward speed (m/s) and yaw rate (rad/s) of the body the wheels ask for.
-  double linear_m_s() const { return wheel_radius_m * (speed_rad_s[0] + speed_rad_s[1]) / 2; }
+  /// Forward speed (m/s) and yaw rate (rad/s) of the body over the last step.
+  double linear_m_s() const {
+    return wheel_radius_m * (step_mean_rad_s[0] + step_mean_rad_s[1]) / 2;
+  }
   double angular_rad_s() const {
-    return wheel_radius_m * (speed_rad_s[1] - speed_rad_s[0]) / axle_m;
+    return wheel_radius_m * (step_mean_rad_s[1] - step_mean_rad_s[0]) / axle_m;
   }
 };
 

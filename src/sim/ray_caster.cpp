@@ -9,12 +9,15 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMargin = 1.0;  // m of empty grid around the geometry, for robots at the edge
 
-// Ray against a circle; the entry distance when the origin is outside it.
+// Ray against a circle: the entry distance, or 0 when the origin is inside it.
 bool ray_circle(Vec2 o, Vec2 d, Vec2 c, double r, double& t) {
   const Vec2 oc = o - c;
   const double b = oc.dot(d);
   const double cc = oc.squared_norm() - r * r;
-  if (cc <= 0.0) return false;  // origin inside: the sensor sees out of it (as in Webots)
+  if (cc <= 0.0) {
+    t = 0.0;
+    return true;
+  }
   const double disc = b * b - cc;
   if (disc < 0.0) return false;
   t = -b - std::sqrt(disc);
@@ -186,9 +189,15 @@ bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int sk
   hit.point = o + d * best;
   if (best_seg >= 0) {
     const Segment& s = segs[best_seg];
-    Vec2 n = (s.b - s.a).perp().normalized();
-    if (n.dot(d) > 0) n = -n;
-    hit.normal = n;
+    // Outlines are counter-clockwise, so (e.y, -e.x) points out of the solid. When the nearest
+    // crossing leaves a solid, the origin is inside it: the sensor is covered, distance 0.
+    const Vec2 e = s.b - s.a;
+    const Vec2 out = Vec2{e.y, -e.x}.normalized();
+    if (out.dot(d) > 0) {
+      hit.distance_m = 0.0;
+      hit.point = o;
+    }
+    hit.normal = out.dot(d) > 0 ? out : -out;
     hit.reflectance = s.reflectance;
     hit.obstacle = s.obstacle;
     hit.robot = -1;

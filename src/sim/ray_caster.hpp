@@ -31,7 +31,8 @@ class RayCaster {
   void set_robots(std::span<const Vec2> centers, std::span<const double> radii);
 
   /// Nearest hit of the ray origin + t * dir (dir a unit vector), 0 <= t <= max_range_m,
-  /// against obstacles at least min_height_m tall and every robot except skip_robot.
+  /// against obstacles at least min_height_m tall and every robot except skip_robot. An origin
+  /// inside a solid (obstacle or robot) hits it at distance 0.
   bool cast(Vec2 origin, Vec2 dir, double max_range_m, double min_height_m, int skip_robot,
             RayHit& hit) const;
 

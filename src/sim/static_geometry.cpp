@@ -29,6 +29,11 @@ double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
 void StaticGeometry::add_outline(ObstacleKind kind, int index, std::string name,
                                  std::vector<Vec2> outline, const world::Surface& surface) {
   const int id = static_cast<int>(obstacles_.size());
+  // Counter-clockwise, so every segment's outward side is known (sensing from inside a solid).
+  double area2 = 0;
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    area2 += outline[i].cross(outline[(i + 1) % outline.size()]);
+  if (area2 < 0) std::reverse(outline.begin(), outline.end());
   const std::size_t n = outline.size();
   for (std::size_t i = 0; i < n; ++i)
     segments_.push_back({outline[i], outline[(i + 1) % n], surface.reflectance, surface.height_m, id});

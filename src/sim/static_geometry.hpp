@@ -19,7 +19,8 @@ struct ObstacleInfo {
   ObstacleKind kind = ObstacleKind::Wall;
   int index = -1;            ///< index in its World list (arena sides: 0..3)
   std::string name;          ///< "wall(3)", the file's name when it has one
-  std::vector<Vec2> outline; ///< counter-clockwise polygon; empty for discs
+  std::vector<Vec2> outline; ///< counter-clockwise polygon (reordered if given clockwise);
+                             ///< empty for discs
   Vec2 center;               ///< disc centre (discs only)
   double radius = 0.0;       ///< disc radius (m, discs only)
 };
