@@ -1,0 +1,40 @@
+#include "planning/costmap.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "planning/distance_transform.hpp"
+
+namespace swarmmap::planning {
+
+Grid<std::uint8_t> inflate(const Grid<std::uint8_t>& occupancy, const InflationParams& p) {
+  if (!(p.cell_size_m > 0)) throw Error("costmap: cell_size_m must be positive");
+  if (!(p.inscribed_radius_m >= 0)) throw Error("costmap: inscribed_radius_m must be >= 0");
+  if (!(p.inflation_radius_m >= p.inscribed_radius_m))
+    throw Error("costmap: inflation_radius_m must be >= inscribed_radius_m");
+  if (!(p.cost_scaling_factor >= 0)) throw Error("costmap: cost_scaling_factor must be >= 0");
+  const Grid<double> d2 = squared_distance_to_occupied(occupancy);
+  Grid<std::uint8_t> cost(occupancy.width(), occupancy.height(), 0);
+  for (std::size_t i = 0; i < cost.size(); ++i) {
+    if (d2[i] == 0) {
+      cost[i] = kLethalCost;
+      continue;
+    }
+    const double d = std::sqrt(d2[i]) * p.cell_size_m;
+    if (d <= p.inscribed_radius_m) {
+      cost[i] = kInscribedCost;
+    } else if (d <= p.inflation_radius_m) {
+      const double c = kMaxNonLethalCost * std::exp(-p.cost_scaling_factor * (d - p.inscribed_radius_m));
+      cost[i] = static_cast<std::uint8_t>(std::lround(c));
+    }
+  }
+  return cost;
+}
+
+Grid<std::uint8_t> inflated_occupancy(const Grid<std::uint8_t>& costmap) {
+  Grid<std::uint8_t> occ(costmap.width(), costmap.height(), 0);
+  for (std::size_t i = 0; i < occ.size(); ++i) occ[i] = costmap[i] >= kInscribedCost ? 1 : 0;
+  return occ;
+}
+
+}  // namespace swarmmap::planning

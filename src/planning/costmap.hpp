@@ -1,0 +1,33 @@
+// A costmap from any occupancy grid, as Nav2's inflation layer (costmap_2d) builds it:
+// obstacles are lethal (254), cells whose centre lies within the robot's inscribed radius of an
+// obstacle centre are "inscribed" (253, the robot would collide), and beyond that the cost decays
+//   cost(d) = 252 * exp(-k * (d - r_inscribed))      for r_inscribed < d <= r_inflation
+// (d, r in metres, k = cost_scaling_factor in 1/m), 0 farther out. Planners treat cost >= 253
+// as blocked and may weigh the rest (grid_map.hpp).
+#pragma once
+
+#include <cstdint>
+
+#include "core/grid.hpp"
+
+namespace swarmmap::planning {
+
+inline constexpr std::uint8_t kLethalCost = 254;
+inline constexpr std::uint8_t kInscribedCost = 253;
+inline constexpr std::uint8_t kMaxNonLethalCost = 252;
+
+struct InflationParams {
+  double cell_size_m = 0.1;          ///< edge of one cell (m)
+  double inscribed_radius_m = 0.05;  ///< robot radius (m); 3pi+: 0.0485
+  double inflation_radius_m = 0.3;   ///< no cost beyond this distance (m), >= inscribed radius
+  double cost_scaling_factor = 10.0; ///< k (1/m), Nav2's default is 3.0 for 0.05 m cells
+};
+
+/// The inflated costmap of `occupancy` (nonzero = obstacle). Error on invalid parameters.
+Grid<std::uint8_t> inflate(const Grid<std::uint8_t>& occupancy, const InflationParams& params);
+
+/// Occupancy with every cell of cost >= kInscribedCost marked 1 (the grid a point robot of that
+/// radius may plan on).
+Grid<std::uint8_t> inflated_occupancy(const Grid<std::uint8_t>& costmap);
+
+}  // namespace swarmmap::planning

@@ -1,0 +1,38 @@
+// Dijkstra and A* on a grid: one templated best-first search (Hart, Nilsson & Raphael 1968)
+// where Dijkstra is A* with h = 0. The heuristic matches the moves so it stays consistent:
+// Manhattan for 4-connected, octile (max - min + sqrt2 * min of |dx|, |dy|) for 8-connected.
+// Costs: 1 per axis move, sqrt 2 per diagonal, times the entered cell's cost factor when the map
+// carries a costmap. Flat arrays and generation stamps (search_buffers.hpp): no allocation or
+// clearing per query once warm.
+#pragma once
+
+#include "planning/grid_map.hpp"
+#include "planning/plan_types.hpp"
+#include "planning/search_buffers.hpp"
+#include "planning/termination.hpp"
+
+namespace swarmmap::planning {
+
+enum class Heuristic { Zero, Matching };
+
+class GraphSearch {
+ public:
+  /// The map must outlive the search object.
+  explicit GraphSearch(const GridMap& map) : map_(&map) {}
+  /// Dijkstra with Heuristic::Zero, A* with Heuristic::Matching (Manhattan or octile).
+  /// Approximate when the goal is blocked or unreachable (the search then exhausts the start's
+  /// component and returns the path to the closed cell closest to the goal).
+  PlanResult solve(const PlanQuery& query, Heuristic heuristic, Termination termination = {});
+
+  /// Buffers of the last query (for planners that reuse a finished search).
+  const SearchBuffers& buffers() const { return buffers_; }
+
+ private:
+  template <bool kEight, bool kHeuristic, bool kWeighted>
+  PlanResult run(const PlanQuery& query, Cell start, Termination& termination);
+
+  const GridMap* map_;
+  SearchBuffers buffers_;
+};
+
+}  // namespace swarmmap::planning

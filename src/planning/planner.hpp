@@ -1,0 +1,51 @@
+// The one entry point: solve(problem, termination) -> {status, path, stats} for every grid
+// planner. A Planner keeps each algorithm's buffers, so repeated queries on one map (a Moving AI
+// scenario file, a robot replanning) allocate nothing once warm.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "planning/ant_colony_path.hpp"
+#include "planning/graph_search.hpp"
+#include "planning/grid_map.hpp"
+#include "planning/jump_point_search.hpp"
+#include "planning/particle_swarm_path.hpp"
+#include "planning/plan_types.hpp"
+#include "planning/termination.hpp"
+#include "planning/theta_star.hpp"
+
+namespace swarmmap::planning {
+
+enum class Algorithm { Dijkstra, AStar, Jps, ThetaStar, Aco, Pso };
+
+/// "dijkstra", "astar", "jps", "thetastar", "aco", "pso".
+const char* to_string(Algorithm a);
+/// Parses one of the names above; nullopt otherwise.
+std::optional<Algorithm> parse_algorithm(const std::string& name);
+
+struct PlanProblem {
+  PlanQuery query;
+  Algorithm algorithm = Algorithm::AStar;
+  AntColonyParams aco;   ///< used by Algorithm::Aco
+  ParticleSwarmParams pso;  ///< used by Algorithm::Pso
+};
+
+class Planner {
+ public:
+  /// The map must outlive the planner.
+  explicit Planner(const GridMap& map) : map_(&map), search_(map), jps_(map), theta_(map) {}
+  PlanResult solve(const PlanProblem& problem, const Termination& termination = {});
+  const GridMap& map() const { return *map_; }
+
+ private:
+  const GridMap* map_;
+  GraphSearch search_;
+  JumpPointSearch jps_;
+  ThetaStar theta_;
+};
+
+/// One-shot form of Planner::solve.
+PlanResult solve(const GridMap& map, const PlanProblem& problem, const Termination& termination = {});
+
+}  // namespace swarmmap::planning

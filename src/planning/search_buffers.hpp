@@ -1,0 +1,88 @@
+// Flat per-cell state shared by the graph searches: g-values, parents and a generation stamp
+// per cell, so a new query costs nothing to reset (a cell whose stamp is older than the query's
+// is unseen). Plus the open list: a binary min-heap of (f, g, cell) ordered by f, then larger g
+// (deeper nodes first on ties, which saves many expansions on octile grids).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace swarmmap::planning {
+
+struct OpenEntry {
+  double f;
+  double g;
+  std::uint32_t cell;
+};
+
+class OpenList {
+ public:
+  void clear() { heap_.clear(); }
+  bool empty() const { return heap_.empty(); }
+  std::size_t size() const { return heap_.size(); }
+  void push(OpenEntry e) {
+    heap_.push_back(e);
+    std::size_t i = heap_.size() - 1;
+    while (i > 0) {
+      const std::size_t p = (i - 1) / 2;
+      if (!before(e, heap_[p])) break;
+      heap_[i] = heap_[p];
+      i = p;
+    }
+    heap_[i] = e;
+  }
+  OpenEntry pop() {
+    const OpenEntry top = heap_.front();
+    const OpenEntry last = heap_.back();
+    heap_.pop_back();
+    const std::size_t n = heap_.size();
+    if (n > 0) {
+      std::size_t i = 0;
+      for (;;) {
+        std::size_t c = 2 * i + 1;
+        if (c >= n) break;
+        if (c + 1 < n && before(heap_[c + 1], heap_[c])) ++c;
+        if (!before(heap_[c], last)) break;
+        heap_[i] = heap_[c];
+        i = c;
+      }
+      heap_[i] = last;
+    }
+    return top;
+  }
+
+ private:
+  static bool before(const OpenEntry& a, const OpenEntry& b) {
+    return a.f < b.f || (a.f == b.f && a.g > b.g);
+  }
+  std::vector<OpenEntry> heap_;
+};
+
+class SearchBuffers {
+ public:
+  /// Prepares for a new query on a padded grid of `size` cells.
+  void begin(std::size_t size) {
+    if (g.size() != size || stamp_ >= 0xFFFFFFF0u) {
+      g.assign(size, 0.0);
+      parent.assign(size, 0);
+      stamp.assign(size, 0);
+      stamp_ = 0;
+    }
+    stamp_ += 2;
+    open.clear();
+  }
+  bool seen(std::uint32_t i) const { return stamp[i] >= stamp_; }
+  bool closed(std::uint32_t i) const { return stamp[i] == stamp_ + 1; }
+  void mark_seen(std::uint32_t i) { stamp[i] = stamp_; }
+  void mark_closed(std::uint32_t i) { stamp[i] = stamp_ + 1; }
+
+  std::vector<double> g;
+  std::vector<std::uint32_t> parent;
+  std::vector<std::uint32_t> stamp;
+  OpenList open;
+
+ private:
+  std::uint32_t stamp_ = 0;
+};
+
+}  // namespace swarmmap::planning
