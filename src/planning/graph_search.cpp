@@ -44,29 +44,37 @@ PlanResult GraphSearch::run(const PlanQuery& q, Cell start, Termination& term) {
   const int gx = q.goal.x + 1, gy = q.goal.y + 1;
   const bool cut = q.corner_cutting;
 
-  auto h = [&](int x, int y) -> double {
+  // h as exact (straight, diagonal) counts, so f = g + h compares exactly (search_buffers.hpp).
+  auto h_counts = [&](int x, int y, std::uint32_t* hs, std::uint32_t* hd) {
     if constexpr (!kHeuristic) {
       (void)x, (void)y;
-      return 0.0;
+      *hs = 0, *hd = 0;
     } else {
       const int dx = std::abs(x - gx), dy = std::abs(y - gy);
       if constexpr (kEight) {
         const int mn = dx < dy ? dx : dy, mx = dx < dy ? dy : dx;
-        return (mx - mn) + std::numbers::sqrt2 * mn;
+        *hs = static_cast<std::uint32_t>(mx - mn), *hd = static_cast<std::uint32_t>(mn);
       } else {
-        return dx + dy;
+        *hs = static_cast<std::uint32_t>(dx + dy), *hd = 0;
       }
     }
+  };
+  auto value = [](std::uint32_t straight, std::uint32_t diagonal) {
+    return double(straight) + std::numbers::sqrt2 * double(diagonal);
   };
 
   SearchBuffers& b = buffers_;
   b.begin(m.padded_size());
-  double* g = b.g.data();
-  std::uint32_t* parent = b.parent.data();
-  g[s] = 0;
-  parent[s] = s;
+  CellState* st = b.state.data();
+  st[s].g = 0;
+  st[s].parent = s;
+  st[s].straight = st[s].diagonal = 0;
   b.mark_seen(s);
-  b.open.push({h(start.x + 1, start.y + 1), 0.0, s});
+  {
+    std::uint32_t hs, hd;
+    h_counts(start.x + 1, start.y + 1, &hs, &hd);
+    b.open.push({value(hs, hd), 0.0f, s});
+  }
 
   PlanResult r;
   r.start_used = start;
@@ -89,30 +97,46 @@ PlanResult GraphSearch::run(const PlanQuery& q, Cell start, Termination& term) {
     }
     ++expansions;
     const int cy = static_cast<int>(c) / W, cx = static_cast<int>(c) - cy * W;
-    const double gc = e.g;
-    auto relax = [&](std::uint32_t n, int nx, int ny, double step) {
+    const double gc = st[c].g;
+    const std::uint32_t cs = st[c].straight, cd = st[c].diagonal;
+    auto relax = [&](std::uint32_t n, int nx, int ny, bool diag) {
       if (b.closed(n)) return;
-      double ng;
-      if constexpr (kWeighted) ng = gc + step * F[n];
-      else ng = gc + step;
-      if (!b.seen(n) || ng < g[n]) {
-        g[n] = ng;
-        parent[n] = c;
-        b.mark_seen(n);
-        b.open.push({ng + h(nx, ny), ng, n});
+      CellState& sn = st[n];
+      if constexpr (kWeighted) {
+        const double ng = gc + (diag ? std::numbers::sqrt2 : 1.0) * F[n];
+        if (!b.seen(n) || ng < sn.g) {
+          sn.g = ng;
+          sn.parent = c;
+          b.mark_seen(n);
+          std::uint32_t hs, hd;
+          h_counts(nx, ny, &hs, &hd);
+          b.open.push({ng + value(hs, hd), static_cast<float>(ng), n});
+        }
+      } else {
+        const std::uint32_t ns = cs + (diag ? 0 : 1), nd = cd + (diag ? 1 : 0);
+        const double ng = value(ns, nd);
+        if (!b.seen(n) || ng < sn.g) {
+          sn.g = ng;
+          sn.parent = c;
+          sn.straight = ns;
+          sn.diagonal = nd;
+          b.mark_seen(n);
+          std::uint32_t hs, hd;
+          h_counts(nx, ny, &hs, &hd);
+          b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), n});
+        }
       }
     };
     const bool e_ = P[c + 1], w_ = P[c - 1], n_ = P[c + W], s_ = P[c - W];
-    if (e_) relax(c + 1, cx + 1, cy, 1.0);
-    if (w_) relax(c - 1, cx - 1, cy, 1.0);
-    if (n_) relax(c + W, cx, cy + 1, 1.0);
-    if (s_) relax(c - W, cx, cy - 1, 1.0);
+    if (e_) relax(c + 1, cx + 1, cy, false);
+    if (w_) relax(c - 1, cx - 1, cy, false);
+    if (n_) relax(c + W, cx, cy + 1, false);
+    if (s_) relax(c - W, cx, cy - 1, false);
     if constexpr (kEight) {
-      constexpr double d = std::numbers::sqrt2;
-      if (P[c + 1 + W] && (cut || (e_ && n_))) relax(c + 1 + W, cx + 1, cy + 1, d);
-      if (P[c - 1 + W] && (cut || (w_ && n_))) relax(c - 1 + W, cx - 1, cy + 1, d);
-      if (P[c + 1 - W] && (cut || (e_ && s_))) relax(c + 1 - W, cx + 1, cy - 1, d);
-      if (P[c - 1 - W] && (cut || (w_ && s_))) relax(c - 1 - W, cx - 1, cy - 1, d);
+      if (P[c + 1 + W] && (cut || (e_ && n_))) relax(c + 1 + W, cx + 1, cy + 1, true);
+      if (P[c - 1 + W] && (cut || (w_ && n_))) relax(c - 1 + W, cx - 1, cy + 1, true);
+      if (P[c + 1 - W] && (cut || (e_ && s_))) relax(c + 1 - W, cx + 1, cy - 1, true);
+      if (P[c - 1 - W] && (cut || (w_ && s_))) relax(c - 1 - W, cx - 1, cy - 1, true);
     }
   }
   // Goal blocked or in another component: the thesis returns the route that got closest.

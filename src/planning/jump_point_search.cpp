@@ -58,18 +58,26 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   const std::uint32_t s = m.index(start);
   goal_ = m.index(q.goal);
   const int gx = q.goal.x + 1, gy = q.goal.y + 1;
-  auto octile = [](int dx, int dy) {
+  // Octile distances as exact (straight, diagonal) counts (search_buffers.hpp).
+  auto counts = [](int dx, int dy, std::uint32_t* cs, std::uint32_t* cd) {
     dx = std::abs(dx), dy = std::abs(dy);
     const int mn = dx < dy ? dx : dy, mx = dx < dy ? dy : dx;
-    return (mx - mn) + std::numbers::sqrt2 * mn;
+    *cs = static_cast<std::uint32_t>(mx - mn), *cd = static_cast<std::uint32_t>(mn);
+  };
+  auto value = [](std::uint32_t cs, std::uint32_t cd) {
+    return double(cs) + std::numbers::sqrt2 * double(cd);
   };
 
   SearchBuffers& b = buffers_;
   b.begin(m.padded_size());
-  b.g[s] = 0;
-  b.parent[s] = s;
+  CellState* st = b.state.data();
+  st[s] = CellState{0.0, s, st[s].stamp, 0, 0};
   b.mark_seen(s);
-  b.open.push({octile(start.x + 1 - gx, start.y + 1 - gy), 0.0, s});
+  {
+    std::uint32_t hs, hd;
+    counts(start.x + 1 - gx, start.y + 1 - gy, &hs, &hd);
+    b.open.push({value(hs, hd), 0.0f, s});
+  }
   r.start_used = start;
   std::uint64_t expansions = 0;
 
@@ -90,15 +98,22 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     }
     ++expansions;
     const int cy = static_cast<int>(c) / W, cx = static_cast<int>(c) - cy * W;
+    const std::uint32_t c_s = st[c].straight, c_d = st[c].diagonal;
     auto add = [&](std::uint32_t j) {
       if (j == kNone || b.closed(j)) return;
       const int jy = static_cast<int>(j) / W, jx = static_cast<int>(j) - jy * W;
-      const double ng = e.g + octile(jx - cx, jy - cy);
-      if (!b.seen(j) || ng < b.g[j]) {
-        b.g[j] = ng;
-        b.parent[j] = c;
+      std::uint32_t ds, dd, hs, hd;
+      counts(jx - cx, jy - cy, &ds, &dd);
+      const std::uint32_t ns = c_s + ds, nd = c_d + dd;
+      const double ng = value(ns, nd);
+      if (!b.seen(j) || ng < st[j].g) {
+        st[j].g = ng;
+        st[j].parent = c;
+        st[j].straight = ns;
+        st[j].diagonal = nd;
         b.mark_seen(j);
-        b.open.push({ng + octile(jx - gx, jy - gy), ng, j});
+        counts(jx - gx, jy - gy, &hs, &hd);
+        b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), j});
       }
     };
     auto straight = [&](int d, int side) { add(jump_straight(c, d, side)); };
@@ -108,7 +123,7 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
       diagonal(1, 1), diagonal(-1, 1), diagonal(1, -1), diagonal(-1, -1);
       continue;
     }
-    const std::uint32_t p = b.parent[c];
+    const std::uint32_t p = st[c].parent;
     const int py = static_cast<int>(p) / W, px = static_cast<int>(p) - py * W;
     const int dx = sign(cx - px), dy = sign(cy - py);
     if (dx != 0 && dy != 0) {

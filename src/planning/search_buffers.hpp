@@ -1,7 +1,10 @@
-// Flat per-cell state shared by the graph searches: g-values, parents and a generation stamp
-// per cell, so a new query costs nothing to reset (a cell whose stamp is older than the query's
-// is unseen). Plus the open list: a binary min-heap of (f, g, cell) ordered by f, then larger g
-// (deeper nodes first on ties, which saves many expansions on octile grids).
+// Flat per-cell state shared by the graph searches: g-value, parent and a generation stamp per
+// cell in one 24-byte record (one cache line touch per relaxation), so a new query costs nothing
+// to reset (a cell whose stamp is older than the query's is unseen). Unweighted searches also
+// keep g exactly as (straight, diagonal) move counts, g = straight + sqrt2 * diagonal computed
+// afresh each time: equal path costs then give bit-equal doubles, so ties on f are real ties and
+// the tie-break below works. Open list: a binary min-heap of (f, g, cell) ordered by f, then
+// larger g (deeper nodes first on ties, which saves many expansions on octile grids).
 #pragma once
 
 #include <cstdint>
@@ -11,8 +14,16 @@ namespace swarmmap::planning {
 
 struct OpenEntry {
   double f;
-  double g;
+  float g;  ///< only breaks ties
   std::uint32_t cell;
+};
+
+struct CellState {
+  double g;
+  std::uint32_t parent;
+  std::uint32_t stamp;
+  std::uint32_t straight;  ///< axis moves on the best path so far (unweighted searches)
+  std::uint32_t diagonal;  ///< diagonal moves on it
 };
 
 class OpenList {
@@ -62,23 +73,20 @@ class SearchBuffers {
  public:
   /// Prepares for a new query on a padded grid of `size` cells.
   void begin(std::size_t size) {
-    if (g.size() != size || stamp_ >= 0xFFFFFFF0u) {
-      g.assign(size, 0.0);
-      parent.assign(size, 0);
-      stamp.assign(size, 0);
+    if (state.size() != size || stamp_ >= 0xFFFFFFF0u) {
+      state.assign(size, CellState{0.0, 0, 0, 0, 0});
       stamp_ = 0;
     }
     stamp_ += 2;
     open.clear();
   }
-  bool seen(std::uint32_t i) const { return stamp[i] >= stamp_; }
-  bool closed(std::uint32_t i) const { return stamp[i] == stamp_ + 1; }
-  void mark_seen(std::uint32_t i) { stamp[i] = stamp_; }
-  void mark_closed(std::uint32_t i) { stamp[i] = stamp_ + 1; }
+  bool seen(std::uint32_t i) const { return state[i].stamp >= stamp_; }
+  bool closed(std::uint32_t i) const { return state[i].stamp == stamp_ + 1; }
+  void mark_seen(std::uint32_t i) { state[i].stamp = stamp_; }
+  void mark_closed(std::uint32_t i) { state[i].stamp = stamp_ + 1; }
+  std::uint32_t current_stamp() const { return stamp_; }
 
-  std::vector<double> g;
-  std::vector<std::uint32_t> parent;
-  std::vector<std::uint32_t> stamp;
+  std::vector<CellState> state;
   OpenList open;
 
  private:

@@ -65,7 +65,7 @@ std::vector<Cell> trace_path(const GridMap& map, const SearchBuffers& b, std::ui
   std::uint32_t i = target;
   for (;;) {
     path.push_back(map.cell(i));
-    const std::uint32_t p = b.parent[i];
+    const std::uint32_t p = b.state[i].parent;
     if (p == i) break;
     i = p;
   }
@@ -83,10 +83,10 @@ std::uint32_t closest_closed_cell(const GridMap& map, const SearchBuffers& b, Ce
       if (!b.closed(i)) continue;
       const long long dx = x - goal.x, dy = y - goal.y;
       const long long d2 = dx * dx + dy * dy;
-      if (d2 < best_d2 || (d2 == best_d2 && b.g[i] < best_g)) {
+      if (d2 < best_d2 || (d2 == best_d2 && b.state[i].g < best_g)) {
         best = i;
         best_d2 = d2;
-        best_g = b.g[i];
+        best_g = b.state[i].g;
       }
     }
   return best;

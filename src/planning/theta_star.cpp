@@ -34,8 +34,8 @@ PlanResult ThetaStar::solve(const PlanQuery& query, Termination term) {
 
   SearchBuffers& b = buffers_;
   b.begin(m.padded_size());
-  b.g[s] = 0;
-  b.parent[s] = s;
+  b.state[s].g = 0;
+  b.state[s].parent = s;
   b.mark_seen(s);
   b.open.push({h(start), 0.0, s});
   r.start_used = start;
@@ -60,7 +60,7 @@ PlanResult ThetaStar::solve(const PlanQuery& query, Termination term) {
     }
     ++expansions;
     const Cell cc = m.cell(c);
-    const std::uint32_t pc = b.parent[c];
+    const std::uint32_t pc = b.state[c].parent;
     const Cell pcell = m.cell(pc);
     for (int k = 0; k < 8; ++k) {
       const std::uint32_t n = c + kDx[k] + kDy[k] * W;
@@ -71,13 +71,13 @@ PlanResult ThetaStar::solve(const PlanQuery& query, Termination term) {
       double ng = e.g + ((kDx[k] != 0 && kDy[k] != 0) ? std::numbers::sqrt2 : 1.0);
       if (pc != c && line_of_sight(m, pcell, nc)) {
         par = pc;
-        ng = b.g[pc] + dist(pcell, nc);
+        ng = b.state[pc].g + dist(pcell, nc);
       }
-      if (!b.seen(n) || ng < b.g[n]) {
-        b.g[n] = ng;
-        b.parent[n] = par;
+      if (!b.seen(n) || ng < b.state[n].g) {
+        b.state[n].g = ng;
+        b.state[n].parent = par;
         b.mark_seen(n);
-        b.open.push({ng + h(nc), ng, n});
+        b.open.push({ng + h(nc), static_cast<float>(ng), n});
       }
     }
   }

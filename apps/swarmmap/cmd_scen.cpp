@@ -1,0 +1,111 @@
+// `swarmmap scen FILE.map.scen [--algo A] [--json FILE]`: every problem of a Moving AI scenario
+// file against its map, scored against the optimal lengths (planning/scenario_run.hpp).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "command_registry.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "planning/scenario_run.hpp"
+#include "world/movingai_map.hpp"
+
+namespace swarmmap::cli {
+namespace {
+
+struct ScenOptions {
+  std::string file;
+  std::string algo = "astar";
+  std::string json;
+  std::uint64_t seed = 1;
+};
+
+int run_scen(const ScenOptions& o) {
+  const auto algorithm = planning::parse_algorithm(o.algo);
+  if (!algorithm) throw Error("--algo: unknown algorithm '" + o.algo + "'");
+  const auto problems = world::read_movingai_scen(o.file);
+  const auto dir = std::filesystem::path(o.file).parent_path();
+  // Problems grouped by map, in file order of first appearance.
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const world::MovingAiProblem*>> by_map;
+  for (const auto& p : problems) {
+    if (!by_map.count(p.map)) order.push_back(p.map);
+    by_map[p.map].push_back(&p);
+  }
+  planning::ScenarioSummary total;
+  std::vector<double> medians;
+  for (const auto& name : order) {
+    auto path = dir / name;
+    if (!std::filesystem::exists(path)) path = dir / std::filesystem::path(name).filename();
+    const auto& list = by_map[name];
+    if (!std::filesystem::exists(path))
+      throw Error(o.file, list.front()->line, "map file '" + name + "' not found beside the .scen");
+    const Grid<std::uint8_t> grid = world::read_movingai_grid(path.string());
+    std::vector<planning::ScenarioProblem> sp;
+    for (const auto* p : list) {
+      if (p->map_width != grid.width() || p->map_height != grid.height())
+        throw Error(o.file, p->line,
+                    fmt::format("map size {}x{} differs from {}'s {}x{}", p->map_width,
+                                p->map_height, name, grid.width(), grid.height()));
+      sp.push_back({{p->start_x, p->start_y}, {p->goal_x, p->goal_y}, p->optimal_length, p->line});
+    }
+    const planning::GridMap map(grid, 1.0);
+    const auto s = planning::run_scenarios(map, sp, *algorithm, o.file, o.seed);
+    total.problems += s.problems;
+    total.mismatches += s.mismatches;
+    total.max_abs_error = std::max(total.max_abs_error, s.max_abs_error);
+    total.total_s += s.total_s;
+    total.expansions += s.expansions;
+    for (int l : s.mismatch_lines)
+      if (total.mismatch_lines.size() < 20) total.mismatch_lines.push_back(l);
+    // One map per file in practice; with several, report the problem-weighted median of medians.
+    medians.insert(medians.end(), s.problems, s.median_query_us);
+  }
+  if (!medians.empty()) {
+    std::nth_element(medians.begin(), medians.begin() + medians.size() / 2, medians.end());
+    total.median_query_us = medians[medians.size() / 2];
+  }
+  const double rate = total.total_s > 0 ? total.expansions / total.total_s : 0.0;
+  fmt::print("scen {} algo {}\n", o.file, o.algo);
+  fmt::print("problems {}\nmismatches {}\nmax_abs_error {:.6g}\nmedian_query_us {:.2f}\n"
+             "total_s {:.4f}\nexpansions {}\nexpansions_per_s {:.4g}\n",
+             total.problems, total.mismatches, total.max_abs_error, total.median_query_us,
+             total.total_s, total.expansions, rate);
+  if (!total.mismatch_lines.empty()) {
+    std::string lines;
+    for (int l : total.mismatch_lines) lines += fmt::format(" {}", l);
+    fmt::print("mismatch_lines{}\n", lines);
+  }
+  if (!o.json.empty()) {
+    nlohmann::json j;
+    j["scen"] = o.file;
+    j["algo"] = o.algo;
+    j["problems"] = total.problems;
+    j["mismatches"] = total.mismatches;
+    j["max_abs_error"] = total.max_abs_error;
+    j["median_query_us"] = total.median_query_us;
+    j["total_s"] = total.total_s;
+    j["expansions"] = total.expansions;
+    j["expansions_per_s"] = rate;
+    j["mismatch_lines"] = total.mismatch_lines;
+    write_file_atomic(o.json, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
+const CommandRegistration reg{
+    {"scen", "Run a Moving AI scenario file (.map.scen) and score it against the optimal lengths",
+     310, [](CLI::App& app) -> CommandRunner {
+       auto o = std::make_shared<ScenOptions>();
+       app.add_option("FILE", o->file, "Moving AI .scen file (its map beside it)")->required();
+       app.add_option("--algo", o->algo, "dijkstra|astar|jps|thetastar|aco|pso")
+           ->capture_default_str();
+       app.add_option("--json", o->json, "write the summary as JSON to this file");
+       app.add_option("--seed", o->seed, "seed for aco and pso")->capture_default_str();
+       return [o] { return run_scen(*o); };
+     }}};
+
+}  // namespace
+}  // namespace swarmmap::cli
