@@ -1,0 +1,205 @@
+// `swarmmap plan MAP --from X,Y --to X,Y [...]`: one query on a grid (planning/planner.hpp).
+// MAP: a Moving AI .map (cells: x = column, y = file row, row 0 = first line, as in .scen), a
+// thesis workspace .csv (cells: x = column, y = row counted from the SOUTH, the file's last line
+// being y = 0), or random:WxH:DENSITY:SEED (cells, y = 0 south). No path is a result (exit 0).
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "command_registry.hpp"
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "mapping/workspace_csv.hpp"
+#include "planning/costmap.hpp"
+#include "planning/path_smoothing.hpp"
+#include "planning/planner.hpp"
+#include "planning/random_map.hpp"
+#include "world/movingai_map.hpp"
+
+namespace swarmmap::cli {
+namespace {
+
+struct PlanOptions {
+  std::string map;
+  std::string from, to;
+  std::string algo = "astar";
+  int connectivity = 8;
+  bool corner_cutting = false;
+  bool thesis_start_shift = false;
+  double inflate_m = 0;
+  double cell_size_m = 0;  // 0: the map kind's default
+  double cost_weight = 1.0;
+  bool smooth = false;
+  std::string json;
+  std::uint64_t seed = 1;
+  double timeout_s = 0;
+};
+
+struct LoadedGrid {
+  Grid<std::uint8_t> grid;
+  double cell_size_m = 1;
+  std::string kind;
+  planning::GridFrame frame;
+};
+
+double parse_number(const std::string& s, const std::string& what) {
+  double v = 0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v))
+    throw Error(what + ": '" + s + "' is not a number");
+  return v;
+}
+
+planning::Cell parse_cell(const std::string& s, const char* flag) {
+  const auto comma = s.find(',');
+  if (comma == std::string::npos) throw Error(std::string(flag) + ": expected X,Y, got '" + s + "'");
+  const double x = parse_number(s.substr(0, comma), flag);
+  const double y = parse_number(s.substr(comma + 1), flag);
+  if (x != std::floor(x) || y != std::floor(y) || std::abs(x) > 1e9 || std::abs(y) > 1e9)
+    throw Error(std::string(flag) + ": grid coordinates are integer cells, got '" + s + "'");
+  return {static_cast<int>(x), static_cast<int>(y)};
+}
+
+LoadedGrid load_grid(const PlanOptions& o) {
+  LoadedGrid g;
+  if (o.map.rfind("random:", 0) == 0) {
+    // random:WxH:DENSITY:SEED
+    const std::string spec = o.map.substr(7);
+    const auto c1 = spec.find(':'), c2 = spec.find(':', c1 == std::string::npos ? 0 : c1 + 1);
+    const auto xpos = spec.find('x');
+    if (c1 == std::string::npos || c2 == std::string::npos || xpos == std::string::npos || xpos > c1)
+      throw Error("MAP: expected random:WxH:DENSITY:SEED, got '" + o.map + "'");
+    const double w = parse_number(spec.substr(0, xpos), "random map width");
+    const double h = parse_number(spec.substr(xpos + 1, c1 - xpos - 1), "random map height");
+    const double density = parse_number(spec.substr(c1 + 1, c2 - c1 - 1), "random map density");
+    const double seed = parse_number(spec.substr(c2 + 1), "random map seed");
+    if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 65536 || h > 65536)
+      throw Error("MAP: random map width and height must be integers in 1..65536");
+    if (seed < 0 || seed != std::floor(seed)) throw Error("MAP: random map seed must be an integer >= 0");
+    g.grid = planning::random_map(int(w), int(h), density, static_cast<std::uint64_t>(seed));
+    g.cell_size_m = o.cell_size_m > 0 ? o.cell_size_m : 1.0;
+    g.kind = "random";
+    g.frame = {{0, 0}, g.cell_size_m, g.grid.height(), false};
+    return g;
+  }
+  const std::string ext = std::filesystem::path(o.map).extension().string();
+  if (ext == ".map") {
+    g.grid = world::read_movingai_grid(o.map);
+    g.cell_size_m = o.cell_size_m > 0 ? o.cell_size_m : 1.0;
+    g.kind = "movingai";
+    g.frame = {{0, 0}, g.cell_size_m, g.grid.height(), true};
+  } else if (ext == ".csv") {
+    g.grid = mapping::read_workspace_csv(o.map);
+    g.cell_size_m = o.cell_size_m > 0 ? o.cell_size_m : mapping::kWorkspaceCellSize_m;
+    g.kind = "workspace_csv";
+    g.frame = {{0, 0}, g.cell_size_m, g.grid.height(), false};
+  } else {
+    throw Error("MAP: '" + o.map +
+                "' is not a Moving AI .map, a workspace .csv or random:WxH:DENSITY:SEED "
+                "(world files and ROS maps are not supported by plan yet)");
+  }
+  return g;
+}
+
+int run_plan(const PlanOptions& o) {
+  const auto algorithm = planning::parse_algorithm(o.algo);
+  if (!algorithm) throw Error("--algo: unknown algorithm '" + o.algo + "'");
+  if (o.connectivity != 4 && o.connectivity != 8) throw Error("--connectivity: must be 4 or 8");
+  if (!(o.inflate_m >= 0)) throw Error("--inflate: must be >= 0 (m)");
+  if (!(o.cost_weight >= 0)) throw Error("--cost-weight: must be >= 0");
+  if (!(o.timeout_s >= 0)) throw Error("--timeout: must be >= 0 (s)");
+  const LoadedGrid lg = load_grid(o);
+
+  std::optional<planning::GridMap> map;
+  if (o.inflate_m > 0) {
+    planning::InflationParams ip;
+    ip.cell_size_m = lg.cell_size_m;
+    ip.inscribed_radius_m = o.inflate_m;
+    ip.inflation_radius_m = o.inflate_m + 3 * lg.cell_size_m;
+    ip.cost_scaling_factor = 3.0 / lg.cell_size_m;  // cost falls to 252/e^3 = 13 three cells out
+    const auto costmap = planning::inflate(lg.grid, ip);
+    map.emplace(lg.grid, costmap, o.cost_weight, lg.cell_size_m);
+  } else {
+    map.emplace(lg.grid, lg.cell_size_m);
+  }
+
+  planning::PlanProblem pr;
+  pr.query.start = parse_cell(o.from, "--from");
+  pr.query.goal = parse_cell(o.to, "--to");
+  pr.query.connectivity =
+      o.connectivity == 4 ? planning::Connectivity::Four : planning::Connectivity::Eight;
+  pr.query.corner_cutting = o.corner_cutting;
+  pr.query.thesis_start_shift = o.thesis_start_shift;
+  pr.algorithm = *algorithm;
+  pr.aco.seed = o.seed;
+  pr.pso.seed = o.seed;
+  planning::Termination term;
+  if (o.timeout_s > 0)
+    term = planning::Termination::after(std::chrono::microseconds(std::llround(o.timeout_s * 1e6)));
+  planning::PlanResult r = planning::solve(*map, pr, term);
+  std::vector<planning::Cell> path = r.path;
+  if (o.smooth) {
+    path = planning::shortcut_path(*map, path);
+    r.stats.length_cells = planning::polyline_length(path);
+    r.stats.length_m = r.stats.length_cells * lg.cell_size_m;
+  }
+
+  std::string path_text;
+  for (const auto& c : path) path_text += fmt::format(" {},{}", c.x, c.y);
+  fmt::print("status {}\nlength_cells {:.6f}\nlength_m {:.6f}\nexpansions {}\ntime_us {:.1f}\n"
+             "start_used {},{}\npath{}\n",
+             planning::to_string(r.status), r.stats.length_cells, r.stats.length_m,
+             r.stats.expansions, r.stats.time_us, r.start_used.x, r.start_used.y, path_text);
+  if (!o.json.empty()) {
+    nlohmann::json j;
+    j["map"] = o.map;
+    j["map_kind"] = lg.kind;
+    j["algo"] = o.algo;
+    j["status"] = planning::to_string(r.status);
+    j["length_cells"] = r.stats.length_cells;
+    j["length_m"] = r.stats.length_m;
+    j["expansions"] = r.stats.expansions;
+    j["time_us"] = r.stats.time_us;
+    j["start_used"] = {r.start_used.x, r.start_used.y};
+    j["path"] = nlohmann::json::array();
+    for (const auto& c : path) j["path"].push_back({c.x, c.y});
+    j["waypoints_m"] = nlohmann::json::array();
+    for (const auto& w : planning::to_waypoints(path, lg.frame)) j["waypoints_m"].push_back({w.x, w.y});
+    write_file_atomic(o.json, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
+const CommandRegistration reg{
+    {"plan", "Plan a path on a grid map (Dijkstra, A*, JPS, Theta*, ACO, PSO)", 300,
+     [](CLI::App& app) -> CommandRunner {
+       auto o = std::make_shared<PlanOptions>();
+       app.add_option("MAP", o->map, "Moving AI .map, workspace .csv, or random:WxH:DENSITY:SEED")
+           ->required();
+       app.add_option("--from", o->from, "start cell X,Y")->required();
+       app.add_option("--to", o->to, "goal cell X,Y")->required();
+       app.add_option("--algo", o->algo, "dijkstra|astar|jps|thetastar|aco|pso")->capture_default_str();
+       app.add_option("--connectivity", o->connectivity, "4 or 8 (dijkstra, astar, aco)")
+           ->capture_default_str();
+       app.add_flag("--corner-cutting", o->corner_cutting,
+                    "allow diagonal moves past a blocked side cell (dijkstra, astar, aco)");
+       app.add_flag("--thesis-start-shift", o->thesis_start_shift,
+                    "move a blocked start by (+1,+1) until free, as the thesis does");
+       app.add_option("--inflate", o->inflate_m, "robot radius (m): inflate obstacles by it")
+           ->capture_default_str();
+       app.add_option("--cost-weight", o->cost_weight, "weight of the inflation cost (with --inflate)")
+           ->capture_default_str();
+       app.add_option("--cell-size", o->cell_size_m,
+                      "cell edge (m); default 1 for .map and random, 0.1 for .csv");
+       app.add_flag("--smooth", o->smooth, "line-of-sight shortcutting of the path");
+       app.add_option("--timeout", o->timeout_s, "give up after this many seconds (0: never)");
+       app.add_option("--json", o->json, "write the result as JSON to this file");
+       app.add_option("--seed", o->seed, "seed for aco and pso")->capture_default_str();
+       return [o] { return run_plan(*o); };
+     }}};
+
+}  // namespace
+}  // namespace swarmmap::cli
