@@ -1,0 +1,53 @@
+// Obstacle points from distance readings, the thesis's only map (FACTS.md 1.4): a reading d of
+// sensor k at the estimated pose (x, y, phi) puts a point at
+//   (x + d cos(phi + a_k), y + d sin(phi + a_k)),
+// a_k being the sensor's mount yaw (0, -45, -90, 180, +90, +45 deg for ds_0..ds_5 on prototype 2).
+// d is measured from the robot centre: the sensor's own distance plus the ring radius (the
+// controllers add 8 cm), minus the thesis's 4 cm correction. Readings at the far end of the table
+// (199 cm and more on the 2 m table) mean "nothing seen" and give no point.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/pose2.hpp"
+#include "core/robot_description.hpp"
+#include "mapping/distance_sensor_model.hpp"
+
+namespace swarmmap::mapping {
+
+struct ObstaclePointConfig {
+  double ring_radius_m = 0.08;        ///< added to each sensor distance (sensor ring radius, m)
+  double correction_m = 0.04;         ///< subtracted from each distance (thesis: 4 cm); 0 = off
+  bool skip_nothing_seen = true;      ///< the 199 cm rule
+  double nothing_seen_margin_m = 0.01;///< "nothing seen" = distance >= table max - margin (m)
+  /// Indices of the sensors that make points (empty = every sensor).
+  std::vector<int> sensors;
+};
+
+/// The thesis's sensor subsets by name: "ds0" -> {0}, "ds024" -> {0,2,4}, "ds015" -> {0,1,5},
+/// "front5" -> {0,1,2,4,5}, "all" -> {} (every sensor). An Error for any other name.
+std::vector<int> sensor_subset(const std::string& name);
+
+class ObstaclePointExtractor {
+ public:
+  /// Errors when a selected sensor index does not exist or a lookup table cannot be inverted.
+  ObstaclePointExtractor(const RobotDescription& description, ObstaclePointConfig config);
+
+  /// Appends the points (m, in the frame of `pose`) of one set of readings (Webots values in the
+  /// description's sensor order). Returns how many were appended.
+  int append(const Pose2& pose, const std::vector<double>& values, std::vector<Vec2>& out) const;
+
+  /// The distance (m) from the robot centre used for sensor k's value (before the skip rule).
+  double centre_distance_m(int k, double value) const;
+
+  const ObstaclePointConfig& config() const { return config_; }
+
+ private:
+  ObstaclePointConfig config_;
+  std::vector<int> selected_;
+  std::vector<DistanceSensorModel> models_;
+  std::vector<double> angles_rad_;
+};
+
+}  // namespace swarmmap::mapping
