@@ -24,8 +24,7 @@ TEST(ThesisDeadReckoning, ExactOnAKnownStraightSegment) {
   // A 45 deg segment: both wheels turn 20 rad -> D = 20 * 0.035 = 0.7 m.
   ThesisDeadReckoning dr(kR, DeadReckoningMode::Segment);
   dr.reset({0, 0}, {3.0, -1.0}, kPi / 4);
-  for (int i = 1; i <= 100; ++i)
-    dr.observe({3.0 + 0.2 * i, -1.0 + 0.2 * i}, kPi / 4, true);
+  for (int i = 1; i <= 100; ++i) dr.observe({3.0 + 0.2 * i, -1.0 + 0.2 * i}, kPi / 4, true);
   EXPECT_NEAR(dr.end_segment(), 0.7, 1e-12);
   EXPECT_NEAR(dr.pose().x(), 0.7 * std::sqrt(0.5), 1e-12);
   EXPECT_NEAR(dr.pose().y(), 0.7 * std::sqrt(0.5), 1e-12);

@@ -20,8 +20,8 @@ void ThesisDeadReckoning::reset(Vec2 position, const std::array<double, 2>& whee
   since_node_m_ = distance_m_ = 0.0;
 }
 
-void ThesisDeadReckoning::observe(const std::array<double, 2>& wheel_angle_rad,
-                                  double heading_rad, bool driving) {
+void ThesisDeadReckoning::observe(const std::array<double, 2>& wheel_angle_rad, double heading_rad,
+                                  bool driving) {
   heading_ = heading_rad;
   if (mode_ == DeadReckoningMode::Continuous) {
     // Equation (13) with both wheels averaged, then (15)-(16) with this step's heading.
@@ -41,8 +41,7 @@ double ThesisDeadReckoning::end_segment() {
     since_node_m_ = 0.0;
     return d;
   }
-  const double d =
-      r_ * 0.5 * ((last_[0] - segment_start_[0]) + (last_[1] - segment_start_[1]));
+  const double d = r_ * 0.5 * ((last_[0] - segment_start_[0]) + (last_[1] - segment_start_[1]));
   // Direction of the segment: the compass while driving (circular mean); a segment with no
   // driving sample (a stop right after a turn) uses the current heading.
   const double phi = heading_sum_.squared_norm() > 0 ? heading_sum_.angle() : heading_;

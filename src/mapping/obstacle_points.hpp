@@ -17,10 +17,10 @@
 namespace swarmmap::mapping {
 
 struct ObstaclePointConfig {
-  double ring_radius_m = 0.08;        ///< added to each sensor distance (sensor ring radius, m)
-  double correction_m = 0.04;         ///< subtracted from each distance (thesis: 4 cm); 0 = off
-  bool skip_nothing_seen = true;      ///< the 199 cm rule
-  double nothing_seen_margin_m = 0.01;///< "nothing seen" = distance >= table max - margin (m)
+  double ring_radius_m = 0.08;          ///< added to each sensor distance (sensor ring radius, m)
+  double correction_m = 0.04;           ///< subtracted from each distance (thesis: 4 cm); 0 = off
+  bool skip_nothing_seen = true;        ///< the 199 cm rule
+  double nothing_seen_margin_m = 0.01;  ///< "nothing seen" = distance >= table max - margin (m)
   /// Indices of the sensors that make points (empty = every sensor).
   std::vector<int> sensors;
 };

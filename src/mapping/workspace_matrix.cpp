@@ -10,7 +10,8 @@ namespace swarmmap::mapping {
 
 WorkspaceMatrix build_workspace(const std::vector<Vec2>& points, const WorkspaceSpec& spec) {
   if (!(spec.cell_m > 0)) throw Error("workspace: cell size must be > 0 m");
-  if ((spec.width_cells && *spec.width_cells <= 0) || (spec.height_cells && *spec.height_cells <= 0))
+  if ((spec.width_cells && *spec.width_cells <= 0) ||
+      (spec.height_cells && *spec.height_cells <= 0))
     throw Error("workspace: width and height must be > 0 cells");
   WorkspaceMatrix m;
   m.cell_m = spec.cell_m;

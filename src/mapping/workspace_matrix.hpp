@@ -22,7 +22,7 @@ struct WorkspaceMatrix {
 };
 
 struct WorkspaceSpec {
-  double cell_m = 0.1;             ///< cell side (m), > 0
+  double cell_m = 0.1;  ///< cell side (m), > 0
   /// Lower-left corner (m). None: the lower-left of the points' bounding box, snapped down to a
   /// whole cell (the thesis's shift to the origin).
   std::optional<Vec2> origin;

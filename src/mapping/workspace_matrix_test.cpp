@@ -22,7 +22,7 @@ TEST(WorkspaceMatrix, KnownPointsLandInTheirCells) {
   expected(0, 0) = 1;    // (-2.41, -2.45): 0.09 m, 0.05 m from the corner
   expected(25, 25) = 1;  // the centre
   expected(49, 49) = 1;
-  EXPECT_EQ(m.cells, expected);  // cell by cell
+  EXPECT_EQ(m.cells, expected);    // cell by cell
   EXPECT_EQ(m.dropped_points, 1);  // x = 2.5 is the first cell outside
 }
 

@@ -1,0 +1,124 @@
+#include "explore/turn_rules.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swarmmap::explore {
+namespace {
+
+// Readings in cm from the centre: {ds0, ds1, ds2, ds3, ds4, ds5}.
+const ThesisExplorerConfig kP2{};
+ThesisExplorerConfig p1() {
+  ThesisExplorerConfig c;
+  c.prototype = ThesisPrototype::One;
+  return c;
+}
+
+TEST(TurnRules, Ds0MinIs30InACorridorElse100) {
+  EXPECT_EQ(ds0_min_cm({150, 50, 40, 50, 60, 50}, kP2), 30.0);    // both sides < 100
+  EXPECT_EQ(ds0_min_cm({150, 50, 40, 50, 100, 50}, kP2), 100.0);  // left exactly 100: open
+  EXPECT_EQ(ds0_min_cm({150, 50, 120, 50, 60, 50}, kP2), 100.0);
+}
+
+TEST(TurnRules, KeepDrivingWhileTheFrontIsTheMostOpenOrFar) {
+  // Figure 49: front larger than both sides -> keep going, however close.
+  EXPECT_TRUE(keep_driving({25, 20, 20, 50, 24, 20}, kP2));
+  // Figure 50: a side more open than the front, front within ds0_min (open: 100) -> stop.
+  EXPECT_FALSE(keep_driving({90, 60, 150, 50, 40, 60}, kP2));
+  EXPECT_FALSE(keep_driving({100, 60, 150, 50, 40, 60}, kP2));  // ds0 > ds0_min is strict
+  EXPECT_TRUE(keep_driving({101, 60, 150, 50, 40, 60}, kP2));
+  // In a corridor (both sides < 100) the front may come to 30 cm before stopping.
+  EXPECT_TRUE(keep_driving({31, 20, 40, 50, 30, 20}, kP2));
+  EXPECT_FALSE(keep_driving({30, 20, 40, 50, 30, 20}, kP2));
+}
+
+TEST(TurnRules, EmergencyBrakeAt15_5cmOnFrontSensorsPrototype2Only) {
+  EXPECT_TRUE(emergency_brake({15.5, 50, 50, 50, 50, 50}, kP2));
+  EXPECT_TRUE(emergency_brake({80, 15.0, 50, 50, 50, 50}, kP2));
+  EXPECT_TRUE(emergency_brake({80, 50, 50, 50, 50, 12}, kP2));
+  EXPECT_FALSE(emergency_brake({15.6, 15.6, 9, 9, 9, 15.6}, kP2));  // ds2/ds3/ds4 do not brake
+  EXPECT_FALSE(emergency_brake({10, 10, 10, 10, 10, 10}, p1()));    // prototype 1 has none
+}
+
+TEST(TurnRules, Prototype2AfterBrakeTurnsAwayFromTheNearDiagonal) {
+  Rng rng(1);
+  auto t = decide_turn_prototype2({40, 14, 50, 30, 50, 90}, true, kP2, rng);
+  EXPECT_EQ(t.steps_45, +1);
+  EXPECT_EQ(t.reason, TurnReason::BrakeFrontRight);
+  t = decide_turn_prototype2({40, 90, 50, 30, 50, 15.5}, true, kP2, rng);
+  EXPECT_EQ(t.steps_45, -1);
+  EXPECT_EQ(t.reason, TurnReason::BrakeFrontLeft);
+  // Both diagonals near: the ds1 test comes first.
+  EXPECT_EQ(decide_turn_prototype2({40, 10, 50, 30, 50, 10}, true, kP2, rng).steps_45, +1);
+  // Braked on ds0 alone: the ordinary comparison decides (ds1 90 >= ds5 60 -> right).
+  t = decide_turn_prototype2({15, 90, 50, 30, 50, 60}, true, kP2, rng);
+  EXPECT_EQ(t.steps_45, -1);
+  EXPECT_EQ(t.reason, TurnReason::RightMoreOpen);
+  // Not braked: a near ds1 does not trigger the brake rule.
+  EXPECT_EQ(decide_turn_prototype2({40, 14, 50, 30, 50, 90}, false, kP2, rng).steps_45, +1);
+}
+
+TEST(TurnRules, Prototype2RearTurnNeedsAClosedFront) {
+  Rng rng(1);
+  auto t = decide_turn_prototype2({60, 30, 40, 200, 40, 30}, false, kP2, rng);
+  EXPECT_EQ(t.steps_45, 4);
+  EXPECT_EQ(t.reason, TurnReason::RearOpen);
+  // Front at 70 cm (not < 70): no 180, the diagonals decide.
+  EXPECT_EQ(decide_turn_prototype2({70, 30, 40, 200, 40, 35}, false, kP2, rng).steps_45, +1);
+  // The rear must beat every sensor, strictly.
+  EXPECT_EQ(decide_turn_prototype2({60, 30, 200, 200, 40, 30}, false, kP2, rng).steps_45, -1);
+}
+
+TEST(TurnRules, Prototype2DiagonalsAndTies) {
+  Rng rng(1);
+  EXPECT_EQ(decide_turn_prototype2({60, 120, 40, 50, 40, 119}, false, kP2, rng).steps_45, -1);
+  EXPECT_EQ(decide_turn_prototype2({60, 119, 40, 50, 40, 120}, false, kP2, rng).steps_45, +1);
+  // A tie goes right under the literal rule ...
+  auto t = decide_turn_prototype2({60, 208, 40, 50, 40, 208}, false, kP2, rng);
+  EXPECT_EQ(t.steps_45, -1);
+  EXPECT_EQ(t.reason, TurnReason::RightMoreOpen);
+  // ... and to a seeded coin with tie_break: random; both sides occur, the same seed repeats.
+  ThesisExplorerConfig c = kP2;
+  c.tie_break = TieBreak::Random;
+  Rng a(42), b(42);
+  int left = 0;
+  for (int i = 0; i < 200; ++i) {
+    const auto ta = decide_turn_prototype2({60, 208, 40, 50, 40, 208}, false, c, a);
+    const auto tb = decide_turn_prototype2({60, 208, 40, 50, 40, 208}, false, c, b);
+    EXPECT_EQ(ta.steps_45, tb.steps_45);
+    EXPECT_EQ(ta.reason, TurnReason::RandomTie);
+    left += ta.steps_45 == +1;
+  }
+  EXPECT_GT(left, 70);
+  EXPECT_LT(left, 130);
+}
+
+TEST(TurnRules, Prototype1TurnsTowardTheMoreOpenSideOr180) {
+  Rng rng(3);
+  EXPECT_EQ(decide_turn_prototype1({50, 10, 120, 60, 80, 10}, rng).steps_45, -1);  // ds2 > ds4
+  EXPECT_EQ(decide_turn_prototype1({50, 10, 80, 60, 120, 10}, rng).steps_45, +1);  // ds4 > ds2
+  // Figure 51: the rear more open than every other sensor -> 180, whatever the front reads.
+  auto t = decide_turn_prototype1({150, 10, 80, 160, 120, 10}, rng);
+  EXPECT_EQ(t.steps_45, 4);
+  EXPECT_EQ(t.reason, TurnReason::RearOpen);
+  int left = 0;
+  for (int i = 0; i < 100; ++i) {
+    t = decide_turn_prototype1({50, 10, 80, 60, 80, 10}, rng);
+    EXPECT_EQ(t.reason, TurnReason::RandomTie);
+    left += t.steps_45 == +1;
+  }
+  EXPECT_GT(left, 25);
+  EXPECT_LT(left, 75);
+}
+
+TEST(TurnRules, ConfigValidation) {
+  ThesisExplorerConfig c;
+  EXPECT_NO_THROW(validate(c));
+  c.ramp_step = 0;
+  EXPECT_ANY_THROW(validate(c));
+  c = {};
+  c.turn_clamp_rad_s = -1;
+  EXPECT_ANY_THROW(validate(c));
+}
+
+}  // namespace
+}  // namespace swarmmap::explore
