@@ -16,8 +16,8 @@
 namespace swarmmap::sim {
 
 struct SimulatorConfig {
-  double dt_s = 0.003;     ///< fixed step (s); the thesis profile uses 3 ms
-  std::uint64_t seed = 0;  ///< run seed; every robot and device derives its own stream
+  double dt_s = 0.003;        ///< fixed step (s); the thesis profile uses 3 ms
+  std::uint64_t seed = 0;     ///< run seed; every robot and device derives its own stream
 };
 
 enum class ContactKind { Wall, Box, Obstacle, Robot };
@@ -26,10 +26,10 @@ enum class ContactKind { Wall, Box, Obstacle, Robot };
 struct CollisionEvent {
   std::int64_t step = 0;
   double time_s = 0.0;
-  int robot = 0;  ///< index of the robot
+  int robot = 0;            ///< index of the robot
   ContactKind kind = ContactKind::Wall;
-  int other = -1;  ///< the other robot's index, or the obstacle's index in its list
-  Vec2 point;      ///< world contact point (m)
+  int other = -1;           ///< the other robot's index, or the obstacle's index in its list
+  Vec2 point;               ///< world contact point (m)
 };
 
 /// What a robot's devices measured about the world, with ground truth attached (for probe and
