@@ -25,7 +25,11 @@ TEST(ThesisDeadReckoning, ExactOnAKnownStraightSegment) {
   ThesisDeadReckoning dr(kR, DeadReckoningMode::Segment);
   dr.reset({0, 0}, {3.0, -1.0}, kPi / 4);
   for (int i = 1; i <= 100; ++i) dr.observe({3.0 + 0.2 * i, -1.0 + 0.2 * i}, kPi / 4, true);
+  // Before the node the pose already includes the segment in progress; the node has not moved.
+  EXPECT_NEAR(dr.committed_position().x, 0.0, 1e-12);
+  EXPECT_NEAR(dr.pose().y(), 0.7 * std::sqrt(0.5), 1e-12);
   EXPECT_NEAR(dr.end_segment(), 0.7, 1e-12);
+  EXPECT_NEAR(dr.committed_position().x, 0.7 * std::sqrt(0.5), 1e-12);
   EXPECT_NEAR(dr.pose().x(), 0.7 * std::sqrt(0.5), 1e-12);
   EXPECT_NEAR(dr.pose().y(), 0.7 * std::sqrt(0.5), 1e-12);
   // A turn in place (wheels opposite) adds nothing; then 0.35 m due west.

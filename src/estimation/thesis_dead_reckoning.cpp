@@ -35,6 +35,13 @@ void ThesisDeadReckoning::observe(const std::array<double, 2>& wheel_angle_rad, 
   last_ = wheel_angle_rad;
 }
 
+Pose2 ThesisDeadReckoning::pose() const {
+  if (mode_ == DeadReckoningMode::Continuous) return {position_, heading_};
+  const double d = r_ * 0.5 * ((last_[0] - segment_start_[0]) + (last_[1] - segment_start_[1]));
+  const double phi = heading_sum_.squared_norm() > 0 ? heading_sum_.angle() : heading_;
+  return {position_ + Vec2::from_angle(phi) * d, heading_};
+}
+
 double ThesisDeadReckoning::end_segment() {
   if (mode_ == DeadReckoningMode::Continuous) {
     const double d = since_node_m_;

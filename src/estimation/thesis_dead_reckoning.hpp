@@ -32,8 +32,12 @@ class ThesisDeadReckoning {
   /// length D (m) in Segment mode, the distance since the previous node in Continuous mode.
   double end_segment();
 
-  /// The estimate: position from the segments, yaw from the newest compass reading.
-  Pose2 pose() const { return {position_, heading_}; }
+  /// The estimate: yaw from the newest compass reading; position from the closed segments plus,
+  /// in Segment mode, the segment in progress (its D and mean heading so far), so that obstacle
+  /// points taken while driving sit where the robot is.
+  Pose2 pose() const;
+  /// Position at the last node (Segment mode) or now (Continuous), m.
+  Vec2 committed_position() const { return position_; }
   DeadReckoningMode mode() const { return mode_; }
   /// Sum of |D| over all segments / steps (m).
   double distance_m() const { return distance_m_; }
