@@ -1,0 +1,119 @@
+#include "eval/recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "eval/thesis_error.hpp"
+
+namespace swarmmap::eval {
+
+Recorder::Recorder(const world::World& world, std::vector<std::string> robot_names,
+                   RecorderConfig config)
+    : world_(world), names_(std::move(robot_names)), config_(config) {
+  if (config_.trajectory_every_steps < 1) throw Error("recorder: trajectory_every_steps >= 1");
+  if (!(config_.collision_episode_gap_s >= 0)) throw Error("recorder: episode gap must be >= 0");
+  // The thesis measures from the arena's lower-left corner; a world without an arena uses the
+  // lower-left of its bounds.
+  corner_ = world_.arena ? world_.arena->inner().min : world_.bounds().min;
+  robots_.resize(names_.size());
+  for (PerRobot& r : robots_) r.entered.assign(world_.sections.size(), false);
+}
+
+void Recorder::set_start_offset(int robot, Vec2 offset_m) {
+  robots_.at(robot).offset = offset_m;
+}
+
+Vec2 Recorder::to_world(int robot, const Pose2& e) const {
+  // The estimate frame is the world frame shifted: the compass gives world headings.
+  return robots_[robot].offset + e.position;
+}
+
+void Recorder::record_step(int robot, std::int64_t step, double time_s, const Pose2& truth,
+                           const Pose2& estimate_robot_frame, std::optional<Vec2> gps) {
+  PerRobot& r = robots_.at(robot);
+  if (r.last_truth) r.travelled_m += distance(*r.last_truth, truth.position);
+  r.last_truth = truth.position;
+  const Vec2 est = to_world(robot, estimate_robot_frame);
+  const double err = distance(est, truth.position);
+  r.sq_error_sum += err * err;
+  ++r.samples;
+  r.error_max = std::max(r.error_max, err);
+  r.error_last = err;
+  for (std::size_t s = 0; s < world_.sections.size(); ++s) {
+    if (!r.entered[s] && world_.sections[s].contains(truth.position)) {
+      r.entered[s] = true;
+      r.sections.push_back({world_.sections[s].name, time_s});
+      events_.push_back(
+          {time_s, robot, "section_entered", world_.sections[s].name, truth.position});
+    }
+  }
+  if (step % config_.trajectory_every_steps == 0)
+    trajectory_.push_back({time_s, robot, truth, Pose2(est, estimate_robot_frame.yaw), gps});
+}
+
+void Recorder::record_node(int robot, double time_s, std::int64_t node, const Pose2& truth,
+                           const Pose2& estimate_robot_frame, std::optional<Vec2> gps,
+                           const std::string& detail) {
+  PerRobot& r = robots_.at(robot);
+  NodeMetrics n;
+  n.node = node;
+  n.time_s = time_s;
+  const Vec2 est = to_world(robot, estimate_robot_frame);
+  n.estimate_arena = est - corner_;
+  n.reference_arena = (gps ? *gps : truth.position) - corner_;
+  n.thesis_error_pct = thesis_error_pct(n.estimate_arena, n.reference_arena);
+  n.position_error_m = distance(est, truth.position);
+  n.travelled_m = r.travelled_m;
+  n.drift_pct = r.travelled_m > 0 ? n.position_error_m / r.travelled_m * 100.0 : 0.0;
+  r.nodes.push_back(n);
+  events_.push_back({time_s, robot, "node", detail, truth.position});
+}
+
+void Recorder::record_collision(int robot, double time_s, const std::string& with, Vec2 point) {
+  PerRobot& r = robots_.at(robot);
+  ++r.contacts;
+  if (!r.last_contact_s || time_s - *r.last_contact_s >= config_.collision_episode_gap_s)
+    ++r.collisions;
+  r.last_contact_s = time_s;
+  events_.push_back({time_s, robot, "collision", with, point});
+}
+
+void Recorder::record_event(int robot, double time_s, const std::string& kind,
+                            const std::string& detail, Vec2 where) {
+  events_.push_back({time_s, robot, kind, detail, where});
+}
+
+std::vector<RecordedEvent> Recorder::take_new_events() {
+  std::vector<RecordedEvent> out(events_.begin() + static_cast<std::ptrdiff_t>(events_taken_),
+                                 events_.end());
+  events_taken_ = events_.size();
+  return out;
+}
+
+RunMetrics Recorder::metrics(double sim_time_s) const {
+  RunMetrics m;
+  m.sim_time_s = sim_time_s;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    const PerRobot& r = robots_[i];
+    RobotMetrics rm;
+    rm.name = names_[i];
+    rm.distance_m = r.travelled_m;
+    rm.nodes = static_cast<std::int64_t>(r.nodes.size());
+    rm.collisions = r.collisions;
+    rm.collision_contacts = r.contacts;
+    rm.sections_entered = r.sections;
+    for (const NodeMetrics& n : r.nodes)
+      if (n.thesis_error_pct)
+        rm.thesis_error_pct_max = std::max(rm.thesis_error_pct_max, *n.thesis_error_pct);
+    rm.position_error_m_max = r.error_max;
+    rm.position_error_m_final = r.error_last;
+    rm.drift_pct = r.travelled_m > 0 ? r.error_last / r.travelled_m * 100.0 : 0.0;
+    rm.ate_rmse_m = r.samples ? std::sqrt(r.sq_error_sum / r.samples) : 0.0;
+    rm.node_series = r.nodes;
+    m.robots.push_back(std::move(rm));
+  }
+  return m;
+}
+
+}  // namespace swarmmap::eval

@@ -1,0 +1,99 @@
+#include "eval/recorder.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "eval/thesis_error.hpp"
+
+namespace swarmmap::eval {
+namespace {
+
+TEST(ThesisError, MatchesAHandComputation) {
+  // Arena 5 m centred on 0: corner (-2.5, -2.5). GPS (0.5, -1.5) -> (3.0, 1.0) from the corner,
+  // norm sqrt(10) = 3.162278. Estimate (0.6, -1.4) -> (3.1, 1.1), norm sqrt(10.82) = 3.289377.
+  // Error = |3.289377 - 3.162278| / 3.162278 * 100 = 4.01923 %.
+  const auto e = thesis_error_pct({3.1, 1.1}, {3.0, 1.0});
+  ASSERT_TRUE(e);
+  EXPECT_NEAR(*e, (std::sqrt(10.82) - std::sqrt(10.0)) / std::sqrt(10.0) * 100.0, 1e-12);
+  EXPECT_NEAR(*e, 4.01923, 1e-5);
+  // It is a ratio of distances from the corner: a different point on the same circle scores 0.
+  EXPECT_NEAR(*thesis_error_pct({1.0, 3.0}, {3.0, 1.0}), 0.0, 1e-12);
+  EXPECT_FALSE(thesis_error_pct({1, 1}, {0, 0}));
+}
+
+world::World square_world() {
+  world::World w;
+  w.arena = world::Arena{{0, 0}, 5.0, 5.0};
+  w.sections.push_back({"1", {{-2.5, -2.5}, {0, -2.5}, {0, 0}, {-2.5, 0}}});
+  w.sections.push_back({"2", {{0, -2.5}, {2.5, -2.5}, {2.5, 0}, {0, 0}}});
+  w.sections.push_back({"3", {{0, 0}, {2.5, 0}, {2.5, 2.5}, {0, 2.5}}});
+  return w;
+}
+
+TEST(Recorder, NodeAndRunMetricsOnAKnownPath) {
+  const world::World w = square_world();
+  Recorder rec(w, {"r0"}, {});
+  // Start at (-1, -1) with the estimate frame there (offset = first GPS); drive east 2 m in
+  // 200 steps while the estimate overshoots by 1 % in x.
+  rec.set_start_offset(0, {-1.0, -1.0});
+  for (int k = 0; k <= 200; ++k) {
+    const double x = 0.01 * k;
+    rec.record_step(0, k, k * 0.01, Pose2(-1.0 + x, -1.0, 0), Pose2(1.01 * x, 0, 0),
+                    Vec2{-1.0 + x, -1.0});
+  }
+  rec.record_node(0, 2.0, 1, Pose2(1.0, -1.0, 0), Pose2(2.02, 0, 0), Vec2{1.0, -1.0}, "turn");
+  rec.record_collision(0, 2.0, "wall", {1.1, -1.0});
+  rec.record_collision(0, 2.5, "wall", {1.1, -1.0});  // same episode (< 1 s)
+  rec.record_collision(0, 4.0, "wall", {1.1, -1.0});
+  const RunMetrics m = rec.metrics(2.0);
+  ASSERT_EQ(m.robots.size(), 1u);
+  const RobotMetrics& r = m.robots[0];
+  EXPECT_NEAR(r.distance_m, 2.0, 1e-9);
+  EXPECT_EQ(r.nodes, 1);
+  EXPECT_EQ(r.collisions, 2);
+  EXPECT_EQ(r.collision_contacts, 3);
+  ASSERT_EQ(r.sections_entered.size(), 2u);
+  EXPECT_EQ(r.sections_entered[0].section, "1");
+  EXPECT_EQ(r.sections_entered[0].first_entry_s, 0.0);
+  EXPECT_EQ(r.sections_entered[1].section, "2");
+  // Step 100 puts the robot on x = 0, the shared edge, which counts as inside section 2.
+  EXPECT_NEAR(r.sections_entered[1].first_entry_s, 1.0, 1e-12);
+  // Node: estimate (1.02, -1) vs GPS (1, -1): from the corner (3.52, 1.5) vs (3.5, 1.5).
+  const NodeMetrics& n = r.node_series[0];
+  const double expect_pct =
+      (std::hypot(3.52, 1.5) - std::hypot(3.5, 1.5)) / std::hypot(3.5, 1.5) * 100.0;
+  EXPECT_NEAR(*n.thesis_error_pct, expect_pct, 1e-9);
+  EXPECT_NEAR(r.thesis_error_pct_max, expect_pct, 1e-9);
+  EXPECT_NEAR(n.position_error_m, 0.02, 1e-12);
+  EXPECT_NEAR(n.drift_pct, 1.0, 1e-9);  // 0.02 m after 2 m
+  EXPECT_NEAR(r.position_error_m_max, 0.02, 1e-12);
+  EXPECT_NEAR(r.position_error_m_final, 0.02, 1e-12);
+  EXPECT_NEAR(r.drift_pct, 1.0, 1e-9);
+  // ATE: errors 0.0001 k for k = 0..200: RMSE = 0.0001 sqrt(sum k^2 / 201).
+  double s = 0;
+  for (int k = 0; k <= 200; ++k) s += 1e-8 * k * k;
+  EXPECT_NEAR(r.ate_rmse_m, std::sqrt(s / 201), 1e-12);
+  // One trajectory sample every 10 steps: steps 0, 10, ..., 200.
+  EXPECT_EQ(rec.trajectory().size(), 21u);
+  EXPECT_NEAR(rec.trajectory().back().estimate.x(), 1.02, 1e-12);
+  // Events: two section entries, one node, three contacts; taken once.
+  EXPECT_EQ(rec.take_new_events().size(), 6u);
+  EXPECT_TRUE(rec.take_new_events().empty());
+  // JSON keys of docs/metrics.md.
+  const auto j = to_json(m);
+  for (const char* key : {"sim_time_s", "wall_time_s", "real_time_factor"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* key :
+       {"distance_m", "nodes", "collisions", "sections_entered", "thesis_error_pct_max",
+        "position_error_m_max", "position_error_m_final", "drift_pct", "ate_rmse_m"})
+    EXPECT_TRUE(j["robots"][0].contains(key)) << key;
+  EXPECT_EQ(j["robots"][0]["sections_entered"][1]["section"], "2");
+}
+
+TEST(Recorder, RejectsBadConfig) {
+  const world::World w = square_world();
+  EXPECT_THROW(Recorder(w, {"r0"}, {0, 1.0}), Error);
+}
+
+}  // namespace
+}  // namespace swarmmap::eval

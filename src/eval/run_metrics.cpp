@@ -1,0 +1,47 @@
+#include "eval/run_metrics.hpp"
+
+namespace swarmmap::eval {
+
+nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
+  nlohmann::json j;
+  j["sim_time_s"] = m.sim_time_s;
+  j["wall_time_s"] = m.wall_time_s;
+  j["real_time_factor"] = m.real_time_factor;
+  j["robots"] = nlohmann::json::array();
+  for (const RobotMetrics& r : m.robots) {
+    nlohmann::json jr;
+    jr["name"] = r.name;
+    jr["distance_m"] = r.distance_m;
+    jr["nodes"] = r.nodes;
+    jr["collisions"] = r.collisions;
+    jr["collision_contacts"] = r.collision_contacts;
+    jr["sections_entered"] = nlohmann::json::array();
+    for (const SectionEntry& s : r.sections_entered)
+      jr["sections_entered"].push_back(
+          {{"section", s.section}, {"first_entry_s", s.first_entry_s}});
+    jr["thesis_error_pct_max"] = r.thesis_error_pct_max;
+    jr["position_error_m_max"] = r.position_error_m_max;
+    jr["position_error_m_final"] = r.position_error_m_final;
+    jr["drift_pct"] = r.drift_pct;
+    jr["ate_rmse_m"] = r.ate_rmse_m;
+    if (with_nodes) {
+      jr["node_series"] = nlohmann::json::array();
+      for (const NodeMetrics& n : r.node_series) {
+        nlohmann::json jn{{"node", n.node},
+                          {"time_s", n.time_s},
+                          {"estimate_arena", {n.estimate_arena.x, n.estimate_arena.y}},
+                          {"reference_arena", {n.reference_arena.x, n.reference_arena.y}},
+                          {"position_error_m", n.position_error_m},
+                          {"travelled_m", n.travelled_m},
+                          {"drift_pct", n.drift_pct}};
+        jn["thesis_error_pct"] =
+            n.thesis_error_pct ? nlohmann::json(*n.thesis_error_pct) : nlohmann::json(nullptr);
+        jr["node_series"].push_back(jn);
+      }
+    }
+    j["robots"].push_back(jr);
+  }
+  return j;
+}
+
+}  // namespace swarmmap::eval
