@@ -4,68 +4,17 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 
+#include "agent/square_room_fixture.hpp"
 #include "core/angle.hpp"
 #include "core/error.hpp"
 
 namespace swarmmap::agent {
 namespace {
 
-RobotDescription thesis_robot() {
-  RobotDescription d;
-  d.name = "thesis-test";
-  d.wheel_radius_m = 0.035;
-  d.axle_length_m = 0.14;
-  d.odometry_axle_m = 0.1497;
-  const double deg[6] = {0, -45, -90, 180, 90, 45};
-  for (int k = 0; k < 6; ++k) {
-    DistanceSensorSpec s;
-    s.name = "ds_" + std::to_string(k);
-    s.mount = Pose2(Vec2::from_angle(deg2rad(deg[k])) * 0.08, deg2rad(deg[k]));
-    s.lookup_table = {{0.0, 0.0, 0.0}, {2.0, 200.0, 0.0}};
-    d.distance_sensors.push_back(s);
-  }
-  return d;
-}
-
-// A synthetic square room [0, L]^2 and an ideal differential drive (true axle 0.14 m, no slip):
-// laser readings from exact ray casts to the walls. Ground truth stays in this test harness.
-struct Room {
-  double L = 3.0;
-  Pose2 pose{1.5, 1.5, kPi / 2};
-  std::array<double, 2> wheels{0, 0};
-  SensorFrame frame;
-  const RobotDescription desc = thesis_robot();
-
-  double ray(Vec2 o, double a) const {
-    const Vec2 u = Vec2::from_angle(a);
-    double t = std::numeric_limits<double>::infinity();
-    if (u.x > 1e-12) t = std::min(t, (L - o.x) / u.x);
-    if (u.x < -1e-12) t = std::min(t, -o.x / u.x);
-    if (u.y > 1e-12) t = std::min(t, (L - o.y) / u.y);
-    if (u.y < -1e-12) t = std::min(t, -o.y / u.y);
-    return t;
-  }
-  void sense(double t) {
-    frame.time_s = t;
-    frame.distance_values.clear();
-    for (const auto& s : desc.distance_sensors) {
-      const Vec2 o = pose.transform(s.mount.position);
-      frame.distance_values.push_back(100.0 * std::min(2.0, ray(o, pose.yaw + s.mount.yaw)));
-    }
-    frame.wheel_angle_rad = wheels;
-    frame.compass = {std::sin(pose.yaw), std::cos(pose.yaw), 0.0};
-    frame.has_compass = true;
-  }
-  void move(const WheelCommand& c, double dt) {
-    wheels[0] += c.left_rad_s * dt;
-    wheels[1] += c.right_rad_s * dt;
-    const double v = 0.035 * (c.left_rad_s + c.right_rad_s) / 2;
-    const double w = 0.035 * (c.right_rad_s - c.left_rad_s) / 0.14;
-    pose.position += Vec2::from_angle(pose.yaw + w * dt / 2) * (v * dt);
-    pose.yaw = wrap_angle(pose.yaw + w * dt);
-  }
-};
+using testing::Room;
+using testing::thesis_robot;
 
 TEST(Agent, ExploresARoomWithAnExactEstimateAndPointsOnTheWalls) {
   AgentConfig cfg;
@@ -136,6 +85,90 @@ TEST(Agent, StopsWhenTheMissionEnds) {
     room.move(c, 0.003);
   }
   EXPECT_TRUE(saw_done);
+}
+
+// Runs an agent in the room for `steps` control steps; returns a hash of every wheel command
+// and the number of nodes.
+std::pair<std::uint64_t, std::int64_t> run_room(const RobotDescription& d, AgentConfig cfg,
+                                                std::uint64_t seed, int steps, Room& room) {
+  room.desc = d;
+  Agent agent(d, cfg, Rng::stream(seed, "robot/0"));
+  Inbox in;
+  Outbox out;
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (int k = 0; k < steps; ++k) {
+    room.sense(k * 0.003);
+    const WheelCommand c = agent.step(room.frame, in, out);
+    h = fnv1a64(&c, sizeof c, h);
+    room.move(c, 0.003);
+  }
+  return {h, agent.nodes()};
+}
+
+TEST(Agent, Prototype1OnTheSixtyDegreeRingStaysInsideTheRoom) {
+  AgentConfig cfg;
+  cfg.explorer.prototype = explore::ThesisPrototype::One;
+  cfg.mission = {{MissionPhase::Explore, 1e9}};
+  Room room;
+  room.L = 2.0;
+  room.pose = Pose2(1.0, 0.6, 0.3);
+  double min_wall = 1e9;
+  Agent agent(testing::thesis_robot_ring({0, -60, -120, 180, 120, 60}), cfg,
+              Rng::stream(5, "robot/0"));
+  room.desc = testing::thesis_robot_ring({0, -60, -120, 180, 120, 60});
+  Inbox in;
+  Outbox out;
+  for (int k = 0; k < 60000; ++k) {
+    room.sense(k * 0.003);
+    room.move(agent.step(room.frame, in, out), 0.003);
+    const Vec2 p = room.pose.position;
+    min_wall = std::min({min_wall, p.x, p.y, room.L - p.x, room.L - p.y});
+  }
+  EXPECT_GT(agent.nodes(), 3);
+  // Without the brake prototype 1 may come close, but the 30 cm front rule keeps it off the wall.
+  EXPECT_GT(min_wall, 0.075);
+  EXPECT_TRUE(std::isfinite(agent.estimate().x()) && std::isfinite(agent.estimate().y()));
+}
+
+TEST(Agent, SameSeedSameRunOtherSeedOtherRun) {
+  AgentConfig cfg;
+  // Prototype 2 with random ties and 1 m sensors in a 5 m room: the robot stops about 0.9 m
+  // from a wall, where both diagonals see nothing (108 cm each) and a coin decides.
+  cfg.explorer.tie_break = explore::TieBreak::Random;
+  cfg.mission = {{MissionPhase::Explore, 1e9}};
+  RobotDescription d = thesis_robot();
+  for (auto& s : d.distance_sensors) s.lookup_table = {{0.0, 0.0, 0.0}, {1.0, 100.0, 0.0}};
+  auto go = [&](std::uint64_t seed) {
+    Room room;
+    room.L = 5.0;
+    room.pose = Pose2(2.5, 2.5, 0.0);
+    return run_room(d, cfg, seed, 40000, room);
+  };
+  const auto a = go(11), b = go(11);
+  EXPECT_EQ(a, b);
+  EXPECT_GT(a.second, 3);
+  // The first node is a tie; over eight seeds both turns occur, so the runs differ.
+  std::set<std::uint64_t> hashes;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) hashes.insert(go(seed).first);
+  EXPECT_GE(hashes.size(), 2u);
+}
+
+TEST(Agent, WithoutACompassTheHeadingComesFromTheWheels) {
+  AgentConfig cfg;
+  Agent agent(thesis_robot(), cfg, Rng(1));
+  SensorFrame f;
+  f.distance_values.assign(6, 200.0);
+  f.has_compass = false;
+  Inbox in;
+  Outbox out;
+  agent.step(f, in, out);
+  // Right wheel +a, left -a: a quarter turn for the believed axle 0.1497 m.
+  const double a = (kPi / 2) * 0.1497 / (2 * 0.035);
+  f.wheel_angle_rad = {-a, a};
+  f.time_s = 0.003;
+  agent.step(f, in, out);
+  EXPECT_NEAR(agent.odometry().yaw, kPi / 2, 1e-12);
+  EXPECT_NEAR(agent.estimate().yaw, kPi / 2, 1e-12);
 }
 
 TEST(Mission, PhasesEndAtTheirTimes) {
