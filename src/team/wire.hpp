@@ -1,0 +1,109 @@
+// A small little-endian binary encoding for message payloads (agent::Message::payload), so that
+// the same bytes can later travel over DDS or a serial radio. Readers check every length and
+// report truncated or malformed payloads as errors, never read past the end.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/vec2.hpp"
+
+namespace swarmmap::team {
+
+class WireWriter {
+ public:
+  void u8(std::uint8_t v) { bytes_.push_back(v); }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
+  void f64(double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, 8);
+    for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<std::uint8_t>(b >> (8 * i)));
+  }
+  /// Points as float32 pairs (0.1 mm resolution over tens of metres is far below sensor noise).
+  void points(const std::vector<Vec2>& pts) {
+    u32(static_cast<std::uint32_t>(pts.size()));
+    for (const auto& p : pts) {
+      f32(static_cast<float>(p.x));
+      f32(static_cast<float>(p.y));
+    }
+  }
+  void vec2(Vec2 v) {
+    f64(v.x);
+    f64(v.y);
+  }
+  std::vector<std::uint8_t> take() { return std::move(bytes_); }
+
+ private:
+  void f32(float v) {
+    std::uint32_t b;
+    std::memcpy(&b, &v, 4);
+    u32(b);
+  }
+  std::vector<std::uint8_t> bytes_;
+};
+
+/// Thrown for a payload that does not decode (a bug or a corrupted message, not user input).
+struct WireError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class WireReader {
+ public:
+  explicit WireReader(const std::vector<std::uint8_t>& b) : b_(b) {}
+  std::uint8_t u8() {
+    need(1);
+    return b_[pos_++];
+  }
+  std::uint32_t u32() {
+    need(4);
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(b_[pos_++]) << (8 * i);
+    return v;
+  }
+  std::int32_t i32() { return static_cast<std::int32_t>(u32()); }
+  double f64() {
+    need(8);
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(b_[pos_++]) << (8 * i);
+    double d;
+    std::memcpy(&d, &v, 8);
+    return d;
+  }
+  Vec2 vec2() {
+    const double x = f64();
+    return {x, f64()};
+  }
+  std::vector<Vec2> points() {
+    const std::uint32_t n = u32();
+    if (static_cast<std::size_t>(n) * 8 > b_.size() - pos_) throw WireError("point list longer than its payload");
+    std::vector<Vec2> out;
+    out.reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const float x = f32();
+      out.push_back({x, f32()});
+    }
+    return out;
+  }
+  bool at_end() const { return pos_ == b_.size(); }
+
+ private:
+  float f32() {
+    const std::uint32_t v = u32();
+    float f;
+    std::memcpy(&f, &v, 4);
+    return f;
+  }
+  void need(std::size_t n) const {
+    if (b_.size() - pos_ < n) throw WireError("payload truncated");
+  }
+  const std::vector<std::uint8_t>& b_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace swarmmap::team
