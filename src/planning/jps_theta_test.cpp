@@ -1,0 +1,121 @@
+// JPS must give exactly 8-connected A*'s lengths with fewer expansions; Theta* any-angle paths
+// are straight where the grid is open and never longer than A*'s (checked on random maps).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "planning/line_of_sight.hpp"
+#include "planning/planner.hpp"
+#include "planning/random_map.hpp"
+
+namespace swarmmap::planning {
+namespace {
+
+PlanResult plan(const GridMap& map, Algorithm a, Cell s, Cell t) {
+  PlanProblem pr;
+  pr.query.start = s;
+  pr.query.goal = t;
+  pr.algorithm = a;
+  return solve(map, pr);
+}
+
+TEST(JumpPointSearch, SameLengthsAsAStarOnRandomMaps) {
+  int exact = 0;
+  std::uint64_t jps_expansions = 0, astar_expansions = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const GridMap map(random_map(48, 40, 0.1 + 0.005 * seed, seed));
+    Planner planner(map);
+    for (int k = 0; k < 5; ++k) {
+      const Cell s{int(seed * 7 + k * 3) % 48, int(seed * 3 + k) % 40};
+      const Cell t{int(seed * 11 + k * 17) % 48, int(seed * 5 + k * 13) % 40};
+      PlanProblem pr;
+      pr.query.start = s;
+      pr.query.goal = t;
+      pr.algorithm = Algorithm::AStar;
+      const auto a = planner.solve(pr);
+      pr.algorithm = Algorithm::Jps;
+      const auto j = planner.solve(pr);
+      ASSERT_EQ(a.status, j.status) << seed << " " << k;
+      EXPECT_NEAR(a.stats.length_cells, j.stats.length_cells, 1e-9) << seed << " " << k;
+      if (a.status != PlanStatus::Exact) continue;
+      ++exact;
+      jps_expansions += j.stats.expansions;
+      astar_expansions += a.stats.expansions;
+      // The interpolated JPS path is a valid cell-by-cell path.
+      for (std::size_t i = 1; i < j.path.size(); ++i) {
+        const int dx = j.path[i].x - j.path[i - 1].x, dy = j.path[i].y - j.path[i - 1].y;
+        ASSERT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && (dx || dy));
+        ASSERT_TRUE(map.passable(j.path[i]));
+        if (dx && dy) {
+          ASSERT_TRUE(map.passable({j.path[i - 1].x + dx, j.path[i - 1].y}));
+          ASSERT_TRUE(map.passable({j.path[i - 1].x, j.path[i - 1].y + dy}));
+        }
+      }
+    }
+  }
+  EXPECT_GT(exact, 150);  // most problems are solvable at these densities
+  EXPECT_LT(jps_expansions, astar_expansions);
+}
+
+TEST(ThetaStar, OpenGridGivesTheStraightLine) {
+  const GridMap map(Grid<std::uint8_t>(30, 30, 0));
+  const auto r = plan(map, Algorithm::ThetaStar, {0, 0}, {29, 11});
+  EXPECT_EQ(r.status, PlanStatus::Exact);
+  EXPECT_EQ(r.path, (std::vector<Cell>{{0, 0}, {29, 11}}));
+  EXPECT_DOUBLE_EQ(r.stats.length_cells, std::hypot(29.0, 11.0));
+}
+
+TEST(ThetaStar, AroundAWallTurnsAtItsEnd) {
+  // A wall x = 5, y = 0..8 on an 11 x 11 grid, from (0,0) to (10,0). In cell-centre
+  // coordinates the wall covers [4.5, 5.5] x [-0.5, 8.5]; the shortest Euclidean route goes over
+  // its corners (4.5, 8.5) and (5.5, 8.5): 2 hypot(4.5, 8.5) + 1. Theta*'s vertices are cell
+  // centres, so it can only be longer than that, and shorter than A*'s grid path.
+  Grid<std::uint8_t> g(11, 11, 0);
+  for (int y = 0; y <= 8; ++y) g(5, y) = 1;
+  const GridMap map(g);
+  const auto r = plan(map, Algorithm::ThetaStar, {0, 0}, {10, 0});
+  ASSERT_EQ(r.status, PlanStatus::Exact);
+  for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(line_of_sight(map, r.path[i - 1], r.path[i]));
+  const auto a = plan(map, Algorithm::AStar, {0, 0}, {10, 0});
+  EXPECT_LT(r.stats.length_cells, a.stats.length_cells);
+  EXPECT_GT(r.stats.length_cells, 2 * std::hypot(4.5, 8.5) + 1);
+  // The best route through cell centres: (0,0) -> (4,9) -> (6,9) -> (10,0) (a line to (5,9)
+  // would cross the wall cell (5,8) at x = 4.5, y = 8.1).
+  EXPECT_NEAR(r.stats.length_cells, 2 * std::hypot(4.0, 9.0) + 2, 1e-9);
+}
+
+TEST(ThetaStar, NeverLongerThanAStarOnRandomMaps) {
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const GridMap map(random_map(40, 40, 0.2, seed));
+    const auto a = plan(map, Algorithm::AStar, {1, 1}, {38, 37});
+    const auto t = plan(map, Algorithm::ThetaStar, {1, 1}, {38, 37});
+    ASSERT_EQ(a.status == PlanStatus::Exact, t.status == PlanStatus::Exact);
+    if (a.status != PlanStatus::Exact) continue;
+    EXPECT_LE(t.stats.length_cells, a.stats.length_cells + 1e-9) << seed;
+    for (std::size_t i = 1; i < t.path.size(); ++i)
+      EXPECT_TRUE(line_of_sight(map, t.path[i - 1], t.path[i]));
+  }
+}
+
+TEST(LineOfSight, CornerSqueezeIsBlockedAndGrazingIsNot) {
+  Grid<std::uint8_t> g(4, 4, 0);
+  g(1, 0) = g(0, 1) = 1;
+  const GridMap map(g);
+  EXPECT_FALSE(line_of_sight(map, {0, 0}, {1, 1}));  // between two diagonal obstacles
+  EXPECT_FALSE(line_of_sight(map, {0, 0}, {3, 3}));
+  EXPECT_TRUE(line_of_sight(map, {1, 1}, {3, 3}));
+  // A line of slope 1/2 from (0,2) to (2,3) crosses cells (0,2), (1,2), (1,3), (2,3): blocking
+  // (1,3) blocks it, blocking (0,3) does not.
+  Grid<std::uint8_t> h(4, 4, 0);
+  h(0, 3) = 1;
+  EXPECT_TRUE(line_of_sight(GridMap(h), {0, 2}, {2, 3}));
+  h(1, 3) = 1;
+  EXPECT_FALSE(line_of_sight(GridMap(h), {0, 2}, {2, 3}));
+  int n = 0;
+  traverse_segment({0, 2}, {2, 3}, [&](int, int) { return ++n, true; });
+  EXPECT_EQ(n, 4);
+}
+
+}  // namespace
+}  // namespace swarmmap::planning
