@@ -20,12 +20,16 @@ struct ScenOptions {
   std::string algo = "astar";
   std::string json;
   std::uint64_t seed = 1;
+  int every = 1;
 };
 
 int run_scen(const ScenOptions& o) {
   const auto algorithm = planning::parse_algorithm(o.algo);
   if (!algorithm) throw Error("--algo: unknown algorithm '" + o.algo + "'");
-  const auto problems = world::read_movingai_scen(o.file);
+  if (o.every < 1) throw Error("--every: must be >= 1");
+  const auto all = world::read_movingai_scen(o.file);
+  std::vector<world::MovingAiProblem> problems;
+  for (std::size_t i = 0; i < all.size(); i += static_cast<std::size_t>(o.every)) problems.push_back(all[i]);
   const auto dir = std::filesystem::path(o.file).parent_path();
   // Problems grouped by map, in file order of first appearance.
   std::vector<std::string> order;
@@ -104,6 +108,8 @@ const CommandRegistration reg{
            ->capture_default_str();
        app.add_option("--json", o->json, "write the summary as JSON to this file");
        app.add_option("--seed", o->seed, "seed for aco and pso")->capture_default_str();
+       app.add_option("--every", o->every, "run only every N-th problem (a sample)")
+           ->capture_default_str();
        return [o] { return run_scen(*o); };
      }}};
 

@@ -1,0 +1,106 @@
+// `swarmmap scen` on the Moving AI benchmarks: every arena problem exact for Dijkstra, A* and
+// JPS; samples of maze512-1-0 and random512-10-0; Theta* never above the optimum; malformed
+// files and problems outside the map exit 2 naming the line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_harness.hpp"
+
+namespace swarmmap::test {
+namespace {
+
+std::string dataset(const std::string& name) {
+  return repo_root() + "/../shared/datasets/movingai/" + name;
+}
+
+#define REQUIRE_DATASET(name)                                                              \
+  if (!std::filesystem::exists(dataset(name)))                                             \
+  GTEST_SKIP() << "missing " << dataset(name) << " (../shared/datasets/movingai absent)"
+
+nlohmann::json run_scen(const std::string& scen, const std::string& algo, int every = 1) {
+  const std::string dir = make_temp_dir("scen");
+  const auto r = run_cli({"scen", dataset(scen), "--algo", algo, "--every", std::to_string(every),
+                          "--json", dir + "/s.json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir + "/s.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  std::filesystem::remove_all(dir);
+  return j;
+}
+
+TEST(ScenCli, ArenaEveryProblemExactForDijkstraAStarJps) {
+  REQUIRE_DATASET("arena.map.scen");
+  for (const char* algo : {"dijkstra", "astar", "jps"}) {
+    const auto j = run_scen("arena.map.scen", algo);
+    EXPECT_EQ(j["problems"], 130) << algo;
+    EXPECT_EQ(j["mismatches"], 0) << algo;
+    EXPECT_LT(j["max_abs_error"].get<double>(), 1e-4) << algo;
+    EXPECT_GT(j["median_query_us"].get<double>(), 0) << algo;
+  }
+}
+
+TEST(ScenCli, Maze512SampleExact) {
+  REQUIRE_DATASET("maze512-1-0.map.scen");
+  for (const char* algo : {"astar", "jps"}) {
+    const auto j = run_scen("maze512-1-0.map.scen", algo, 40);
+    EXPECT_EQ(j["problems"], 303) << algo;
+    EXPECT_EQ(j["mismatches"], 0) << algo;
+  }
+  const auto d = run_scen("maze512-1-0.map.scen", "dijkstra", 400);
+  EXPECT_EQ(d["problems"], 31);
+  EXPECT_EQ(d["mismatches"], 0);
+}
+
+TEST(ScenCli, Random512SampleExact) {
+  REQUIRE_DATASET("random512-10-0.map.scen");
+  for (const char* algo : {"dijkstra", "astar", "jps"}) {
+    const auto j = run_scen("random512-10-0.map.scen", algo, std::string(algo) == "dijkstra" ? 30 : 6);
+    EXPECT_EQ(j["mismatches"], 0) << algo;
+    EXPECT_GT(j["problems"].get<int>(), 50) << algo;
+  }
+}
+
+TEST(ScenCli, ThetaStarNeverAboveTheOptimumOnArena) {
+  REQUIRE_DATASET("arena.map.scen");
+  const auto j = run_scen("arena.map.scen", "thetastar");
+  EXPECT_EQ(j["mismatches"], 0);
+  // Any-angle paths are shorter on open maps: the error is real (not zero) here.
+  EXPECT_GT(j["max_abs_error"].get<double>(), 0.1);
+}
+
+TEST(ScenCli, MalformedFileAndOutsideProblemExitTwoWithTheLine) {
+  REQUIRE_DATASET("arena.map");
+  const std::string dir = make_temp_dir("scenbad");
+  std::filesystem::copy_file(dataset("arena.map"), dir + "/arena.map");
+  {
+    std::ofstream(dir + "/bad.map.scen") << "version 1\n0\tarena.map\t49\t49\t19\t26\t19\t29\t3\n"
+                                         << "0\tarena.map\t49\t49\t19\t26\t19\n";
+    std::ofstream(dir + "/out.map.scen") << "version 1\n0\tarena.map\t49\t49\t19\t26\t19\t29\t3\n"
+                                         << "0\tarena.map\t49\t49\t19\t26\t60\t29\t3\n";
+    std::ofstream(dir + "/size.map.scen") << "version 1\n0\tarena.map\t50\t49\t19\t26\t19\t29\t3\n";
+    std::ofstream(dir + "/nomap.map.scen") << "version 1\n0\tnone.map\t49\t49\t19\t26\t19\t29\t3\n";
+  }
+  auto r = run_cli({"scen", dir + "/bad.map.scen"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.map.scen:3"), std::string::npos) << r.err;
+  r = run_cli({"scen", dir + "/out.map.scen"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("out.map.scen:3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("outside"), std::string::npos) << r.err;
+  r = run_cli({"scen", dir + "/size.map.scen"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("size.map.scen:2"), std::string::npos) << r.err;
+  r = run_cli({"scen", dir + "/nomap.map.scen"});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli({"scen", dir + "/arena.map", "--algo", "astar"});  // a .map is not a .scen
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli({"scen", dir + "/out.map.scen", "--algo", "bfs"});
+  EXPECT_EQ(r.exit_code, 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace swarmmap::test
