@@ -24,12 +24,59 @@ PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term)
       else r = w ? run<true, false, true>(q, start, term) : run<true, false, false>(q, start, term);
     } else {
       if (heur) r = w ? run<false, true, true>(q, start, term) : run<false, true, false>(q, start, term);
-      else r = w ? run<false, false, true>(q, start, term) : run<false, false, false>(q, start, term);
+      else r = w ? run<false, false, true>(q, start, term) : run_unit_cost_dijkstra(q, start, term);
     }
   }
   set_lengths(*map_, &r);
   r.stats.time_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+PlanResult GraphSearch::run_unit_cost_dijkstra(const PlanQuery& q, Cell start, Termination& term) {
+  const GridMap& m = *map_;
+  const std::uint8_t* P = m.free_cells();
+  const int W = m.stride();
+  const std::uint32_t s = m.index(start), t = m.index(q.goal);
+  SearchBuffers& b = buffers_;
+  b.begin(m.padded_size());
+  CellState* st = b.state.data();
+  fifo_.resize(m.padded_size());
+  std::size_t head = 0, tail = 0;
+  st[s].g = 0;
+  st[s].parent = s;
+  b.mark_closed(s);  // with unit costs a cell's distance is final when it is first reached
+  fifo_[tail++] = s;
+  PlanResult r;
+  r.start_used = start;
+  std::uint64_t expansions = 0;
+  while (head < tail) {
+    const std::uint32_t c = fifo_[head++];
+    if (c == t) {
+      r.status = PlanStatus::Exact;
+      r.path = trace_path(m, b, t);
+      r.stats.expansions = expansions;
+      return r;
+    }
+    if (term.should_stop(expansions)) {
+      r.status = PlanStatus::Timeout;
+      r.stats.expansions = expansions;
+      return r;
+    }
+    ++expansions;
+    const double ng = st[c].g + 1.0;
+    for (const int d : {1, -1, W, -W}) {
+      const std::uint32_t n = c + d;
+      if (!P[n] || b.closed(n)) continue;
+      b.mark_closed(n);
+      st[n].g = ng;
+      st[n].parent = c;
+      fifo_[tail++] = n;
+    }
+  }
+  r.status = PlanStatus::Approximate;
+  r.path = trace_path(m, b, closest_closed_cell(m, b, q.goal));
+  r.stats.expansions = expansions;
   return r;
 }
 

@@ -30,9 +30,14 @@ class GraphSearch {
  private:
   template <bool kEight, bool kHeuristic, bool kWeighted>
   PlanResult run(const PlanQuery& query, Cell start, Termination& termination);
+  /// Dijkstra when every step costs 1 (4-connected, no costmap): a bucket queue with one
+  /// bucket per distance (Dial 1969) degenerates to a FIFO, so this is breadth-first order,
+  /// O(1) per operation instead of a heap's O(log n), with the same closed set and result.
+  PlanResult run_unit_cost_dijkstra(const PlanQuery& query, Cell start, Termination& termination);
 
   const GridMap* map_;
   SearchBuffers buffers_;
+  std::vector<std::uint32_t> fifo_;
 };
 
 }  // namespace swarmmap::planning

@@ -12,25 +12,72 @@ constexpr std::uint32_t kNone = 0;  // padded index 0 is a border cell, never a 
 int sign(int v) { return (v > 0) - (v < 0); }
 }  // namespace
 
-// Straight jump from c in direction d (+-1 or +-stride); `side` is the perpendicular offset.
-std::uint32_t JumpPointSearch::jump_straight(std::uint32_t c, int d, int side) const {
-  const std::uint8_t* P = map_->free_cells();
-  for (;;) {
-    c += d;
-    if (!P[c]) return kNone;
-    if (c == goal_) return c;
-    if ((P[c + side] && !P[c - d + side]) || (P[c - side] && !P[c - d - side])) return c;
+JumpPointSearch::JumpPointSearch(const GridMap& map)
+    : map_(&map), fallback_(map), stride_(map.stride()), rows_(map.height() + 2) {
+  frames_[kEast] = RowBitset(rows_, stride_);
+  frames_[kWest] = RowBitset(rows_, stride_);
+  frames_[kNorth] = RowBitset(stride_, rows_);
+  frames_[kSouth] = RowBitset(stride_, rows_);
+  const std::uint8_t* P = map.free_cells();
+  for (int y = 0; y < rows_; ++y)
+    for (int x = 0; x < stride_; ++x) {
+      if (!P[static_cast<std::size_t>(y) * stride_ + x]) continue;
+      frames_[kEast].set(y, x);
+      frames_[kWest].set(y, stride_ - 1 - x);
+      frames_[kNorth].set(x, y);
+      frames_[kSouth].set(x, rows_ - 1 - y);
+    }
+}
+
+// Cell x' of row y is a jump point when free and a side neighbour (row y +- 1) is free at x'
+// but blocked at x' - 1; the scan ends without one at the first blocked cell.
+int JumpPointSearch::scan_east(const RowBitset& b, int x, int y, int gx, int gy) {
+  for (int x0 = x + 1;; x0 += 64) {
+    const std::uint64_t blocked = ~b.window(y, x0);
+    const std::uint64_t up = b.window(y + 1, x0), up_behind = b.window(y + 1, x0 - 1);
+    const std::uint64_t dn = b.window(y - 1, x0), dn_behind = b.window(y - 1, x0 - 1);
+    const std::uint64_t forced = (up & ~up_behind) | (dn & ~dn_behind);
+    const int kb = blocked ? __builtin_ctzll(blocked) : 64;
+    const int kf = forced ? __builtin_ctzll(forced) : 64;
+    if (y == gy && gx >= x0 && gx - x0 < kb && gx - x0 <= kf) return gx;
+    if (kf < kb) return x0 + kf;
+    if (kb < 64) return -1;
   }
 }
 
-std::uint32_t JumpPointSearch::jump_diagonal(std::uint32_t c, int dx, int dy_w) const {
+std::uint32_t JumpPointSearch::jump_straight(int x, int y, Direction dir) const {
+  const auto idx = [&](int px, int py) {
+    return static_cast<std::uint32_t>(py * stride_ + px);
+  };
+  int j;
+  switch (dir) {
+    case kEast:
+      j = scan_east(frames_[kEast], x, y, goal_x_, goal_y_);
+      return j < 0 ? kNone : idx(j, y);
+    case kWest:
+      j = scan_east(frames_[kWest], stride_ - 1 - x, y, stride_ - 1 - goal_x_, goal_y_);
+      return j < 0 ? kNone : idx(stride_ - 1 - j, y);
+    case kNorth:
+      j = scan_east(frames_[kNorth], y, x, goal_y_, goal_x_);
+      return j < 0 ? kNone : idx(x, j);
+    case kSouth:
+      j = scan_east(frames_[kSouth], rows_ - 1 - y, x, rows_ - 1 - goal_y_, goal_x_);
+      return j < 0 ? kNone : idx(x, rows_ - 1 - j);
+  }
+  return kNone;
+}
+
+std::uint32_t JumpPointSearch::jump_diagonal(int x, int y, int dx, int dy) const {
   const std::uint8_t* P = map_->free_cells();
-  const int W = map_->stride();
+  const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
+  std::uint32_t c = static_cast<std::uint32_t>(y * stride_ + x);
+  const int step = dx + dy * stride_;
   for (;;) {
-    if (!(P[c + dx] && P[c + dy_w] && P[c + dx + dy_w])) return kNone;
-    c += dx + dy_w;
+    if (!(P[c + dx] && P[c + dy * stride_] && P[c + step])) return kNone;
+    c += step;
+    x += dx, y += dy;
     if (c == goal_) return c;
-    if (jump_straight(c, dx, W) != kNone || jump_straight(c, dy_w, 1) != kNone) return c;
+    if (jump_straight(x, y, hx) != kNone || jump_straight(x, y, vy) != kNone) return c;
   }
 }
 
@@ -58,6 +105,7 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   const std::uint32_t s = m.index(start);
   goal_ = m.index(q.goal);
   const int gx = q.goal.x + 1, gy = q.goal.y + 1;
+  goal_x_ = gx, goal_y_ = gy;
   // Octile distances as exact (straight, diagonal) counts (search_buffers.hpp).
   auto counts = [](int dx, int dy, std::uint32_t* cs, std::uint32_t* cd) {
     dx = std::abs(dx), dy = std::abs(dy);
@@ -116,28 +164,29 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
         b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), j});
       }
     };
-    auto straight = [&](int d, int side) { add(jump_straight(c, d, side)); };
-    auto diagonal = [&](int dx, int dy) { add(jump_diagonal(c, dx, dy * W)); };
+    auto straight = [&](Direction d) { add(jump_straight(cx, cy, d)); };
+    auto diagonal = [&](int dx, int dy) { add(jump_diagonal(cx, cy, dx, dy)); };
     if (c == s) {
-      straight(1, W), straight(-1, W), straight(W, 1), straight(-W, 1);
+      straight(kEast), straight(kWest), straight(kNorth), straight(kSouth);
       diagonal(1, 1), diagonal(-1, 1), diagonal(1, -1), diagonal(-1, -1);
       continue;
     }
     const std::uint32_t p = st[c].parent;
     const int py = static_cast<int>(p) / W, px = static_cast<int>(p) - py * W;
     const int dx = sign(cx - px), dy = sign(cy - py);
+    const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
     if (dx != 0 && dy != 0) {
-      straight(dx, W);
-      straight(dy * W, 1);
+      straight(hx);
+      straight(vy);
       diagonal(dx, dy);
     } else if (dx != 0) {
-      straight(dx, W);
-      if (P[c + W] && !P[c - dx + W]) straight(W, 1), diagonal(dx, 1);
-      if (P[c - W] && !P[c - dx - W]) straight(-W, 1), diagonal(dx, -1);
+      straight(hx);
+      if (P[c + W] && !P[c - dx + W]) straight(kNorth), diagonal(dx, 1);
+      if (P[c - W] && !P[c - dx - W]) straight(kSouth), diagonal(dx, -1);
     } else {
-      straight(dy * W, 1);
-      if (P[c + 1] && !P[c + 1 - dy * W]) straight(1, W), diagonal(1, dy);
-      if (P[c - 1] && !P[c - 1 - dy * W]) straight(-1, W), diagonal(-1, dy);
+      straight(vy);
+      if (P[c + 1] && !P[c + 1 - dy * W]) straight(kEast), diagonal(1, dy);
+      if (P[c - 1] && !P[c - 1 - dy * W]) straight(kWest), diagonal(-1, dy);
     }
   }
 

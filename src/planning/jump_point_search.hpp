@@ -4,12 +4,16 @@
 // variant: diagonal moves have no forced neighbours; a straight move in direction d stops at a
 // cell n when a perpendicular neighbour n + p is free and the cell behind it, n - d + p, is
 // blocked (n + p cannot be reached from the parent any cheaper than through n). A diagonal jump
-// stops where either of its two straight sub-jumps finds a jump point.
+// stops where either of its two straight sub-jumps finds a jump point. Straight jumps scan 64
+// cells at a time on bit rows (row_bitset.hpp; Harabor & Grastien, ICAPS 2014): the map is kept
+// as bits four times (as is, mirrored, transposed, transposed and mirrored) so that each of the
+// four straight directions is an eastward scan on one of them.
 #pragma once
 
 #include "planning/graph_search.hpp"
 #include "planning/grid_map.hpp"
 #include "planning/plan_types.hpp"
+#include "planning/row_bitset.hpp"
 #include "planning/search_buffers.hpp"
 #include "planning/termination.hpp"
 
@@ -17,19 +21,27 @@ namespace swarmmap::planning {
 
 class JumpPointSearch {
  public:
-  explicit JumpPointSearch(const GridMap& map) : map_(&map), fallback_(map) {}
+  explicit JumpPointSearch(const GridMap& map);
   /// Always 8-connected without corner cutting (query.connectivity and corner_cutting are
   /// ignored). When the goal is not reached the closest-reachable path comes from an A* run on
   /// the same map (JPS closes only jump points); its expansions are added to the stats.
   PlanResult solve(const PlanQuery& query, Termination termination = {});
 
  private:
-  std::uint32_t jump_straight(std::uint32_t c, int d, int side) const;
-  std::uint32_t jump_diagonal(std::uint32_t c, int dx, int dy_w) const;
+  enum Direction { kEast, kWest, kNorth, kSouth };  // +x, -x, +y, -y
+  /// From padded cell (x, y) along dir: the padded index of the jump point, or 0 for none.
+  std::uint32_t jump_straight(int x, int y, Direction dir) const;
+  std::uint32_t jump_diagonal(int x, int y, int dx, int dy) const;
+  /// Eastward scan in one frame: the frame x of the jump point, or -1.
+  static int scan_east(const RowBitset& bits, int x, int y, int goal_x, int goal_y);
 
   const GridMap* map_;
   GraphSearch fallback_;
   SearchBuffers buffers_;
+  RowBitset frames_[4];  // indexed by Direction
+  int stride_ = 0;       // padded width
+  int rows_ = 0;         // padded height
+  int goal_x_ = 0, goal_y_ = 0;  // padded coordinates
   std::uint32_t goal_ = 0;
 };
 
