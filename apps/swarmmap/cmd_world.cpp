@@ -1,6 +1,7 @@
-// `swarmmap world FILE [--png OUT] [--info] [--size WxH] [--cell M]`: loads any world (swarmmap
-// YAML, Webots .wbt, ROS map YAML, PNG/PGM bitmap), prints what was skipped on stderr, renders
-// it to PNG and/or prints a JSON summary (docs/world-format.md lists the keys).
+// `swarmmap world FILE [--png OUT] [--info] [--yaml OUT] [--size WxH] [--cell M]`: loads any
+// world (swarmmap YAML, Webots .wbt, ROS map YAML, PNG/PGM bitmap), prints what was skipped on
+// stderr, renders it to PNG, prints a JSON summary (docs/world-format.md lists the keys) and/or
+// converts it to the swarmmap YAML format.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -8,10 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "command_registry.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "report/world_view.hpp"
 #include "world/load_world.hpp"
 #include "world/rasterize.hpp"
+#include "world/world_yaml.hpp"
 
 namespace swarmmap::cli {
 namespace {
@@ -111,6 +114,7 @@ json info_json(const world::World& w) {
 struct WorldArgs {
   std::string file;
   std::string png;
+  std::string yaml;
   bool info = false;
   std::string size;
   double cell = 1.0;
@@ -122,6 +126,7 @@ const CommandRegistration reg{
        auto a = std::make_shared<WorldArgs>();
        app.add_option("FILE", a->file, "world file")->required();
        app.add_option("--png", a->png, "render the world to this PNG file");
+       app.add_option("--yaml", a->yaml, "write the world in the swarmmap YAML format to this file");
        app.add_flag("--info", a->info, "print a JSON summary of the world on stdout");
        app.add_option("--size", a->size, "bitmap worlds: size in metres, WIDTHxHEIGHT (e.g. 16x16)");
        app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres")
@@ -133,10 +138,11 @@ const CommandRegistration reg{
          const world::LoadedWorld lw = world::load_world(a->file, opt);
          for (const auto& w : lw.warnings) std::fprintf(stderr, "swarmmap: warning: %s\n", w.c_str());
          if (!a->png.empty()) report::render_world_png(lw.world, a->png);
+         if (!a->yaml.empty()) write_file_atomic(a->yaml, world::world_to_yaml(lw.world));
          if (a->info) std::fputs((info_json(lw.world).dump(2) + "\n").c_str(), stdout);
-         if (a->png.empty() && !a->info)
+         if (a->png.empty() && a->yaml.empty() && !a->info)
            std::fprintf(stderr, "swarmmap: world '%s' loaded (%zu walls, %zu boxes, %zu robots); "
-                                "use --info or --png OUT\n",
+                                "use --info, --png OUT or --yaml OUT\n",
                         lw.world.name.c_str(), lw.world.walls.size(), lw.world.boxes.size(),
                         lw.world.robots.size());
          return 0;

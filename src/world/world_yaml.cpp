@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -51,8 +52,24 @@ void check_name(const ConfigNode& where, std::set<std::string>& seen, const std:
   if (!seen.insert(name).second) throw where.error(fmt::format("duplicate {} name '{}'", what, name));
 }
 
-Arena read_arena(ConfigNode n) {
+// A misspelt key is reported as such before any "missing key" it causes.
+void known_keys(const ConfigNode& n, std::initializer_list<const char*> allowed) {
   n.require_map();
+  for (const auto& kv : n.yaml()) {
+    const auto key = kv.first.as<std::string>();
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      const YAML::Mark m = kv.first.Mark();
+      throw Error(n.file(), m.is_null() ? 0 : m.line + 1,
+                  fmt::format("unknown key '{}' in {} (known: {})", key,
+                              n.key_path().empty() ? "the world" : n.key_path(), list));
+    }
+  }
+}
+
+Arena read_arena(ConfigNode n) {
+  known_keys(n, {"center", "size", "wall_thickness", "wall_height"});
   Arena a;
   if (auto c = n.find("center")) a.center = read_vec2(*c);
   auto size = n.at("size");
@@ -67,7 +84,7 @@ Arena read_arena(ConfigNode n) {
 }
 
 OrientedBox read_wall(ConfigNode n, int index) {
-  n.require_map();
+  known_keys(n, {"name", "center", "yaw", "length", "from", "to", "thickness", "height", "reflectance"});
   OrientedBox w;
   w.source_line = n.line();
   w.name = n.get<std::string>("name", fmt::format("wall{}", index));
@@ -92,7 +109,7 @@ OrientedBox read_wall(ConfigNode n, int index) {
 }
 
 OrientedBox read_box(ConfigNode n, int index) {
-  n.require_map();
+  known_keys(n, {"name", "center", "yaw", "size", "height", "reflectance"});
   OrientedBox b;
   b.source_line = n.line();
   b.name = n.get<std::string>("name", fmt::format("box{}", index));
@@ -113,7 +130,7 @@ OrientedBox read_box(ConfigNode n, int index) {
 }
 
 Polygon read_polygon(ConfigNode n, int index) {
-  n.require_map();
+  known_keys(n, {"name", "vertices", "height", "reflectance"});
   Polygon p;
   p.source_line = n.line();
   p.name = n.get<std::string>("name", fmt::format("polygon{}", index));
@@ -128,7 +145,7 @@ Polygon read_polygon(ConfigNode n, int index) {
 }
 
 Disc read_disc(ConfigNode n, int index) {
-  n.require_map();
+  known_keys(n, {"name", "center", "radius", "height", "reflectance"});
   Disc d;
   d.source_line = n.line();
   d.name = n.get<std::string>("name", fmt::format("disc{}", index));
@@ -140,7 +157,7 @@ Disc read_disc(ConfigNode n, int index) {
 }
 
 Region read_section(ConfigNode n) {
-  n.require_map();
+  known_keys(n, {"name", "rect", "polygon"});
   Region r;
   r.name = n.get<std::string>("name");
   const bool has_rect = n.has("rect"), has_poly = n.has("polygon");
@@ -176,7 +193,7 @@ StartSet read_start(const std::string& name, const ConfigNode& n) {
 }
 
 Goal read_goal(const std::string& name, ConfigNode n) {
-  n.require_map();
+  known_keys(n, {"center", "radius"});
   Goal g;
   g.name = name;
   g.center = read_vec2(n.at("center"));
@@ -197,7 +214,7 @@ void for_each_item(ConfigNode& root, const char* key, F f) {
 }  // namespace
 
 World read_world_yaml(ConfigNode root) {
-  root.require_map();
+  known_keys(root, {"name", "arena", "walls", "boxes", "polygons", "discs", "sections", "starts", "goals"});
   World w;
   w.source_path = root.file();
   w.name = root.get<std::string>("name",
