@@ -1,0 +1,149 @@
+#include "planning/graph_search.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <numbers>
+
+#include "planning/search_common.hpp"
+
+namespace swarmmap::planning {
+
+PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term) {
+  const auto t0 = std::chrono::steady_clock::now();
+  term.start();
+  Cell start;
+  PlanResult r;
+  if (auto early = check_query(*map_, q, &start)) {
+    r = *early;
+  } else {
+    const bool eight = q.connectivity == Connectivity::Eight;
+    const bool heur = h == Heuristic::Matching;
+    const bool w = map_->weighted();
+    if (eight) {
+      if (heur) r = w ? run<true, true, true>(q, start, term) : run<true, true, false>(q, start, term);
+      else r = w ? run<true, false, true>(q, start, term) : run<true, false, false>(q, start, term);
+    } else {
+      if (heur) r = w ? run<false, true, true>(q, start, term) : run<false, true, false>(q, start, term);
+      else r = w ? run<false, false, true>(q, start, term) : run<false, false, false>(q, start, term);
+    }
+  }
+  set_lengths(*map_, &r);
+  r.stats.time_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+template <bool kEight, bool kHeuristic, bool kWeighted>
+PlanResult GraphSearch::run(const PlanQuery& q, Cell start, Termination& term) {
+  const GridMap& m = *map_;
+  const std::uint8_t* P = m.free_cells();
+  const float* F = kWeighted ? m.cost_factors().data() : nullptr;
+  const int W = m.stride();
+  const std::uint32_t s = m.index(start), t = m.index(q.goal);
+  // Goal in padded coordinates, so neighbour coordinates need no conversion.
+  const int gx = q.goal.x + 1, gy = q.goal.y + 1;
+  const bool cut = q.corner_cutting;
+
+  // h as exact (straight, diagonal) counts, so f = g + h compares exactly (search_buffers.hpp).
+  auto h_counts = [&](int x, int y, std::uint32_t* hs, std::uint32_t* hd) {
+    if constexpr (!kHeuristic) {
+      (void)x, (void)y;
+      *hs = 0, *hd = 0;
+    } else {
+      const int dx = std::abs(x - gx), dy = std::abs(y - gy);
+      if constexpr (kEight) {
+        const int mn = dx < dy ? dx : dy, mx = dx < dy ? dy : dx;
+        *hs = static_cast<std::uint32_t>(mx - mn), *hd = static_cast<std::uint32_t>(mn);
+      } else {
+        *hs = static_cast<std::uint32_t>(dx + dy), *hd = 0;
+      }
+    }
+  };
+  auto value = [](std::uint32_t straight, std::uint32_t diagonal) {
+    return double(straight) + std::numbers::sqrt2 * double(diagonal);
+  };
+
+  SearchBuffers& b = buffers_;
+  b.begin(m.padded_size());
+  CellState* st = b.state.data();
+  st[s].g = 0;
+  st[s].parent = s;
+  st[s].straight = st[s].diagonal = 0;
+  b.mark_seen(s);
+  {
+    std::uint32_t hs, hd;
+    h_counts(start.x + 1, start.y + 1, &hs, &hd);
+    b.open.push({value(hs, hd), 0.0f, s});
+  }
+
+  PlanResult r;
+  r.start_used = start;
+  std::uint64_t expansions = 0;
+  while (!b.open.empty()) {
+    const OpenEntry e = b.open.pop();
+    const std::uint32_t c = e.cell;
+    if (b.closed(c)) continue;
+    b.mark_closed(c);
+    if (c == t) {
+      r.status = PlanStatus::Exact;
+      r.path = trace_path(m, b, t);
+      r.stats.expansions = expansions;
+      return r;
+    }
+    if (term.should_stop(expansions)) {
+      r.status = PlanStatus::Timeout;
+      r.stats.expansions = expansions;
+      return r;
+    }
+    ++expansions;
+    const int cy = static_cast<int>(c) / W, cx = static_cast<int>(c) - cy * W;
+    const double gc = st[c].g;
+    const std::uint32_t cs = st[c].straight, cd = st[c].diagonal;
+    auto relax = [&](std::uint32_t n, int nx, int ny, bool diag) {
+      if (b.closed(n)) return;
+      CellState& sn = st[n];
+      if constexpr (kWeighted) {
+        const double ng = gc + (diag ? std::numbers::sqrt2 : 1.0) * F[n];
+        if (!b.seen(n) || ng < sn.g) {
+          sn.g = ng;
+          sn.parent = c;
+          b.mark_seen(n);
+          std::uint32_t hs, hd;
+          h_counts(nx, ny, &hs, &hd);
+          b.open.push({ng + value(hs, hd), static_cast<float>(ng), n});
+        }
+      } else {
+        const std::uint32_t ns = cs + (diag ? 0 : 1), nd = cd + (diag ? 1 : 0);
+        const double ng = value(ns, nd);
+        if (!b.seen(n) || ng < sn.g) {
+          sn.g = ng;
+          sn.parent = c;
+          sn.straight = ns;
+          sn.diagonal = nd;
+          b.mark_seen(n);
+          std::uint32_t hs, hd;
+          h_counts(nx, ny, &hs, &hd);
+          b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), n});
+        }
+      }
+    };
+    const bool e_ = P[c + 1], w_ = P[c - 1], n_ = P[c + W], s_ = P[c - W];
+    if (e_) relax(c + 1, cx + 1, cy, false);
+    if (w_) relax(c - 1, cx - 1, cy, false);
+    if (n_) relax(c + W, cx, cy + 1, false);
+    if (s_) relax(c - W, cx, cy - 1, false);
+    if constexpr (kEight) {
+      if (P[c + 1 + W] && (cut || (e_ && n_))) relax(c + 1 + W, cx + 1, cy + 1, true);
+      if (P[c - 1 + W] && (cut || (w_ && n_))) relax(c - 1 + W, cx - 1, cy + 1, true);
+      if (P[c + 1 - W] && (cut || (e_ && s_))) relax(c + 1 - W, cx + 1, cy - 1, true);
+      if (P[c - 1 - W] && (cut || (w_ && s_))) relax(c - 1 - W, cx - 1, cy - 1, true);
+    }
+  }
+  // Goal blocked or in another component: the thesis returns the route that got closest.
+  r.status = PlanStatus::Approximate;
+  r.path = trace_path(m, b, closest_closed_cell(m, b, q.goal));
+  r.stats.expansions = expansions;
+  return r;
+}
+
+}  // namespace swarmmap::planning
