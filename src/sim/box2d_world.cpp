@@ -57,6 +57,9 @@ struct Box2dWorld::Impl : public b2ContactListener {
 Box2dWorld::Box2dWorld(const StaticGeometry& g) : impl_(std::make_unique<Impl>()) {
   impl_->world.SetContactListener(impl_.get());
   impl_->world.SetAllowSleeping(false);
+  // Robots move millimetres per step against walls centimetres thick: no tunnelling, so the
+  // continuous (time-of-impact) pass, the costliest part of a step here, is not needed.
+  impl_->world.SetContinuousPhysics(false);
   b2BodyDef def;
   def.type = b2_staticBody;
   b2Body* ground = impl_->world.CreateBody(&def);
@@ -127,6 +130,16 @@ void Box2dWorld::drive(int robot, double linear_m_s, double angular_rad_s) {
 void Box2dWorld::step(double dt_s) {
   impl_->began.clear();
   impl_->world.Step(static_cast<float>(dt_s), 8, 3);
+}
+
+void Box2dWorld::advance_free(double dt_s) {
+  impl_->began.clear();
+  const float h = static_cast<float>(dt_s);
+  for (b2Body* b : impl_->robots) {
+    b2Vec2 c = b->GetWorldCenter();
+    c += h * b->GetLinearVelocity();
+    b->SetTransform(c, b->GetAngle() + h * b->GetAngularVelocity());
+  }
 }
 
 const std::vector<BeganContact>& Box2dWorld::began() const { return impl_->began; }

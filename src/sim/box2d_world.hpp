@@ -38,6 +38,10 @@ class Box2dWorld {
   /// One Box2D step of dt; contacts that began are in began().
   void step(double dt_s);
   const std::vector<BeganContact>& began() const;
+  /// Moves every robot by its velocity over dt without a Box2D step, with the same float
+  /// arithmetic as Box2D's integrator (x += h v, angle += h w), so the result is identical to
+  /// step() whenever no contact can occur. The caller guarantees that: see Simulator::step.
+  void advance_free(double dt_s);
 
   Pose2 pose(int robot) const;
   /// Linear (m/s, world) and angular (rad/s) velocity after the last step.

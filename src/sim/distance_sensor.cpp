@@ -39,24 +39,35 @@ DistanceSensor::DistanceSensor(const DistanceSensorSpec& spec)
     : spec_(spec),
       pattern_(make_ray_pattern(spec.type == DistanceSensorType::Laser ? 1 : spec.number_of_rays,
                                 spec.aperture_rad, spec.gaussian_width)),
-      max_range_m_(spec.max_range_m()) {}
+      max_range_m_(spec.max_range_m()) {
+  for (double a : pattern_.angle_rad) body_dirs_.push_back(Vec2::from_angle(spec.mount.yaw + a));
+  for (const LookupRow& r : spec.lookup_table) noisy_ = noisy_ || r.noise > 0;
+}
 
 DistanceReading DistanceSensor::measure(const Pose2& robot_pose, const RayCaster& caster, int self,
                                         Rng& rng) const {
-  const Pose2 sensor = robot_pose.compose(spec_.mount);
+  return measure(robot_pose.position, std::cos(robot_pose.yaw), std::sin(robot_pose.yaw), caster,
+                 self, rng);
+}
+
+DistanceReading DistanceSensor::measure(Vec2 p, double c, double s, const RayCaster& caster,
+                                        int self, Rng& rng) const {
+  auto rotate = [c, s](Vec2 v) { return Vec2{c * v.x - s * v.y, s * v.x + c * v.y}; };
+  const Vec2 origin = p + rotate(spec_.mount.position);
   Accumulator acc;
   RayHit hit;
-  for (std::size_t i = 0; i < pattern_.angle_rad.size(); ++i) {
-    const Vec2 dir = Vec2::from_angle(sensor.yaw + pattern_.angle_rad[i]);
-    RaySample s;
-    if (caster.cast(sensor.position, dir, max_range_m_, spec_.height_m, self, hit)) {
-      s.hit = true;
-      s.distance_m = hit.distance_m;
-      s.incidence_rad = std::acos(std::min(1.0, std::abs(dir.dot(hit.normal))));
-      s.reflectance = hit.reflectance;
-      s.point = hit.point;
+  for (std::size_t i = 0; i < body_dirs_.size(); ++i) {
+    const Vec2 dir = rotate(body_dirs_[i]);
+    RaySample r;
+    if (caster.cast(origin, dir, max_range_m_, spec_.height_m, self, hit)) {
+      r.hit = true;
+      r.distance_m = hit.distance_m;
+      if (spec_.type == DistanceSensorType::Sonar)  // only the sonar rule needs it
+        r.incidence_rad = std::acos(std::min(1.0, std::abs(dir.dot(hit.normal))));
+      r.reflectance = hit.reflectance;
+      r.point = hit.point;
     }
-    acc.add(s, pattern_.weight[i], max_range_m_);
+    acc.add(r, pattern_.weight[i], max_range_m_);
   }
   return finish(acc, rng);
 }
@@ -105,8 +116,10 @@ DistanceReading DistanceSensor::finish(const Accumulator& acc, Rng& rng) const {
       out.value = lookup_value(table, d);
       break;
   }
-  const double sigma = lookup_noise(table, d);
-  if (sigma > 0.0) out.value *= 1.0 + sigma * rng.normal();
+  if (noisy_) {
+    const double sigma = lookup_noise(table, d);
+    if (sigma > 0.0) out.value *= 1.0 + sigma * rng.normal();
+  }
   if (spec_.resolution > 0.0) out.value = std::round(out.value / spec_.resolution) * spec_.resolution;
   return out;
 }

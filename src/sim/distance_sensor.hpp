@@ -15,6 +15,7 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "core/pose2.hpp"
 #include "core/rng.hpp"
@@ -54,6 +55,9 @@ class DistanceSensor {
   /// self: the robot's own index (its disc is not seen). Draws noise from rng.
   DistanceReading measure(const Pose2& robot_pose, const RayCaster& caster, int self,
                           Rng& rng) const;
+  /// The same with the robot's heading given as its cosine and sine (one sincos per robot).
+  DistanceReading measure(Vec2 robot_position, double cos_yaw, double sin_yaw,
+                          const RayCaster& caster, int self, Rng& rng) const;
   /// The reading for given ray results (one per ray of pattern(), in order).
   DistanceReading evaluate(std::span<const RaySample> rays, Rng& rng) const;
 
@@ -62,7 +66,9 @@ class DistanceSensor {
   DistanceReading finish(const Accumulator& acc, Rng& rng) const;
   DistanceSensorSpec spec_;
   RayPattern pattern_;
+  std::vector<Vec2> body_dirs_;  ///< each ray's unit direction in the body frame
   double max_range_m_ = 0.0;
+  bool noisy_ = false;  ///< some table row has noise > 0
 };
 
 }  // namespace swarmmap::sim

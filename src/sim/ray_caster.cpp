@@ -75,30 +75,60 @@ RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cel
   for (std::size_t i = 0; i < g.circles().size(); ++i)
     for_circle_cells(g.circles()[i],
                      [&](std::size_t c) { static_items_[cursor[c]++] = -1 - static_cast<int>(i); });
-  robot_start_.assign(ncell + 1, 0);
-  robot_cursor_.assign(ncell, 0);
+  robot_head_.assign(ncell, -1);
 }
 
 void RayCaster::set_robots(std::span<const Vec2> centers, std::span<const double> radii) {
   robot_center_.assign(centers.begin(), centers.end());
   robot_radius_.assign(radii.begin(), radii.end());
-  const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
-  std::fill(robot_start_.begin(), robot_start_.end(), 0);
-  auto each_cell = [&](std::size_t i, auto&& f) {
+  for (std::int32_t c : robot_cells_) robot_head_[c] = -1;
+  robot_cells_.clear();
+  robot_entries_.clear();
+  for (std::size_t i = 0; i < robot_center_.size(); ++i) {
     const Vec2 c = robot_center_[i];
     const double r = robot_radius_[i];
     const int x0 = cell_x(c.x - r), x1 = cell_x(c.x + r);
     const int y0 = cell_y(c.y - r), y1 = cell_y(c.y + r);
     for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) f(static_cast<std::size_t>(y) * nx_ + x);
-  };
-  for (std::size_t i = 0; i < robot_center_.size(); ++i)
-    each_cell(i, [&](std::size_t c) { ++robot_start_[c + 1]; });
-  for (std::size_t c = 0; c < ncell; ++c) robot_start_[c + 1] += robot_start_[c];
-  robot_items_.resize(static_cast<std::size_t>(robot_start_[ncell]));
-  std::copy(robot_start_.begin(), robot_start_.end() - 1, robot_cursor_.begin());
-  for (std::size_t i = 0; i < robot_center_.size(); ++i)
-    each_cell(i, [&](std::size_t c) { robot_items_[robot_cursor_[c]++] = static_cast<int>(i); });
+      for (int x = x0; x <= x1; ++x) {
+        const std::int32_t cell = y * nx_ + x;
+        if (robot_head_[cell] < 0) robot_cells_.push_back(cell);
+        robot_entries_.push_back({static_cast<std::int32_t>(i), robot_head_[cell]});
+        robot_head_[cell] = static_cast<std::int32_t>(robot_entries_.size() - 1);
+      }
+  }
+}
+
+bool RayCaster::disc_is_clear(Vec2 c, double r, int skip_robot) const {
+  const int x0 = cell_x(c.x - r), x1 = cell_x(c.x + r);
+  const int y0 = cell_y(c.y - r), y1 = cell_y(c.y + r);
+  const auto& segs = geometry_.segments();
+  const auto& circles = geometry_.circles();
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t cell = static_cast<std::size_t>(y) * nx_ + x;
+      for (std::int32_t k = static_start_[cell]; k < static_start_[cell + 1]; ++k) {
+        const std::int32_t item = static_items_[k];
+        if (item >= 0) {
+          // Squared distance from c to the segment (no square root on the common path).
+          const Segment& sg = segs[item];
+          const Vec2 ac = c - sg.a;
+          const double len2 = sg.e.squared_norm();
+          const double u = len2 > 0 ? std::clamp(ac.dot(sg.e) / len2, 0.0, 1.0) : 0.0;
+          if ((ac - sg.e * u).squared_norm() < r * r) return false;
+        } else {
+          const Circle& k2 = circles[-1 - item];
+          if (distance(c, k2.center) < r + k2.radius) return false;
+        }
+      }
+      for (std::int32_t k = robot_head_[cell]; k >= 0; k = robot_entries_[k].next) {
+        const int o = robot_entries_[k].robot;
+        if (o != skip_robot && distance(c, robot_center_[o]) < r + robot_radius_[o]) return false;
+      }
+    }
+  // A disc wholly inside a solid would touch no segment, but placement and contacts keep robots
+  // out of solids, so the outlines suffice.
+  return true;
 }
 
 bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int skip_robot,
@@ -140,7 +170,7 @@ bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int sk
       if (item >= 0) {
         const Segment& s = segs[item];
         if (s.height_m < min_height) continue;
-        const Vec2 e = s.b - s.a;
+        const Vec2 e = s.e;
         const double denom = d.cross(e);
         if (denom == 0.0) continue;
         const Vec2 ao = s.a - o;
@@ -162,8 +192,8 @@ bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int sk
         }
       }
     }
-    for (std::int32_t k = robot_start_[c]; k < robot_start_[c + 1]; ++k) {
-      const int r = robot_items_[k];
+    for (std::int32_t k = robot_head_[c]; k >= 0; k = robot_entries_[k].next) {
+      const int r = robot_entries_[k].robot;
       if (r == skip_robot) continue;
       double t;
       if (ray_circle(o, d, robot_center_[r], robot_radius_[r], t) && t <= best) {
@@ -191,8 +221,7 @@ bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int sk
     const Segment& s = segs[best_seg];
     // Outlines are counter-clockwise, so (e.y, -e.x) points out of the solid. When the nearest
     // crossing leaves a solid, the origin is inside it: the sensor is covered, distance 0.
-    const Vec2 e = s.b - s.a;
-    const Vec2 out = Vec2{e.y, -e.x}.normalized();
+    const Vec2 out = s.outward;
     if (out.dot(d) > 0) {
       hit.distance_m = 0.0;
       hit.point = o;

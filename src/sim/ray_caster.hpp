@@ -2,7 +2,9 @@
 // (Amanatides & Woo 1987, "A fast voxel traversal algorithm for ray tracing"). Each cell lists
 // the segments and circles that cross it (compressed rows, built once) and the robot discs
 // over it (rebuilt each step by set_robots). A ray visits cells in order and stops as soon as
-// its best hit lies before the exit of the current cell. No allocation per ray.
+// its best hit lies before the exit of the current cell. No allocation per ray. The robots'
+// lists are linked lists through a flat array, and only the cells used last time are cleared,
+// so moving few robots over a large grid costs nothing per empty cell.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +38,10 @@ class RayCaster {
   bool cast(Vec2 origin, Vec2 dir, double max_range_m, double min_height_m, int skip_robot,
             RayHit& hit) const;
 
+  /// True when no obstacle (of any height) and no robot other than skip_robot comes within
+  /// `radius_m` of `center` (robots as given to the last set_robots).
+  bool disc_is_clear(Vec2 center, double radius_m, int skip_robot) const;
+
   double cell_m() const { return cell_; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
@@ -50,9 +56,13 @@ class RayCaster {
   // Static items per cell: a segment index s >= 0, or a circle index c as -1 - c.
   std::vector<std::int32_t> static_start_;
   std::vector<std::int32_t> static_items_;
-  std::vector<std::int32_t> robot_start_;
-  std::vector<std::int32_t> robot_items_;
-  std::vector<std::int32_t> robot_cursor_;
+  struct RobotEntry {
+    std::int32_t robot;
+    std::int32_t next;  ///< next entry of the same cell, -1 at the end
+  };
+  std::vector<std::int32_t> robot_head_;  ///< per cell, first entry or -1
+  std::vector<RobotEntry> robot_entries_;
+  std::vector<std::int32_t> robot_cells_;  ///< cells with a robot (cleared on the next call)
   std::vector<Vec2> robot_center_;
   std::vector<double> robot_radius_;
 };

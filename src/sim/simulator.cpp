@@ -18,6 +18,7 @@
 
 namespace swarmmap::sim {
 namespace {
+constexpr double kContactClearance_m = 0.01;  // Box2D skin 1 mm + slop 0.5 mm, times ~7
 constexpr double kBumperOverlapRad = 0.0872664626;  // 5 deg either side of straight ahead
 // Steps between samples of a device with the given period (0 = every step).
 std::int64_t period_steps(double period_s, double dt_s) {
@@ -71,9 +72,10 @@ struct Simulator::Impl {
     SensorFrame& f = r.frame;
     f.step = step;
     f.time_s = time();
+    const double c = std::cos(r.pose.yaw), s = std::sin(r.pose.yaw);
     for (std::size_t k = 0; k < r.sensors.size(); ++k) {
       if (!all && step % r.sensor_period[k] != 0) continue;
-      r.readings[k] = r.sensors[k].measure(r.pose, caster, index, r.sensor_rng[k]);
+      r.readings[k] = r.sensors[k].measure(r.pose.position, c, s, caster, index, r.sensor_rng[k]);
       f.distance_values[k] = r.readings[k].value;
     }
     if (all || step % r.encoder_period == 0)
@@ -210,12 +212,23 @@ void Simulator::set_command(int robot, const WheelCommand& c) {
 void Simulator::step() {
   Impl& m = *impl_;
   const double dt = m.config.dt_s;
+  double travel = 0.0;  // the largest distance a robot moves this step (m)
   for (std::size_t i = 0; i < m.robots.size(); ++i) {
     SimRobot& r = m.robots[i];
     r.drive.advance(r.command, dt);
     m.physics.drive(static_cast<int>(i), r.drive.linear_m_s(), r.drive.angular_rad_s());
+    travel = std::max(travel, std::abs(r.drive.linear_m_s()) * dt);
   }
-  m.physics.step(dt);
+  // When no robot can touch anything this step, Box2D has nothing to resolve and the step is
+  // pure integration: do it directly (same arithmetic, same result, a third of the cost).
+  // Clearance: own travel + the other's travel + Box2D's contact skin, with room to spare.
+  bool clear = m.config.skip_contact_free_steps;
+  for (std::size_t i = 0; clear && i < m.robots.size(); ++i)
+    clear = m.caster.disc_is_clear(m.robots[i].pose.position,
+                                   m.radii[i] + 2 * travel + kContactClearance_m,
+                                   static_cast<int>(i));
+  if (clear) m.physics.advance_free(dt);
+  else m.physics.step(dt);
   ++m.step;
   for (std::size_t i = 0; i < m.robots.size(); ++i)
     m.robots[i].pose = m.physics.pose(static_cast<int>(i));

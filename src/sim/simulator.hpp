@@ -21,6 +21,9 @@ struct SimulatorConfig {
   double dt_s = 0.003;        ///< fixed step (s); the thesis profile uses 3 ms
   std::uint64_t seed = 0;     ///< run seed; every robot and device derives its own stream
   double ray_grid_cell_m = 0.25;  ///< cell of the ray-casting grid (m); a speed setting only
+  /// Integrate directly instead of stepping Box2D when no robot is within reach of anything
+  /// (identical results; a speed setting, off only to compare).
+  bool skip_contact_free_steps = true;
 };
 
 /// Wall: a wall or the arena boundary; Box: a box; Obstacle: a polygon or disc; Robot.

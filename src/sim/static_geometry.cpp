@@ -35,8 +35,11 @@ void StaticGeometry::add_outline(ObstacleKind kind, int index, std::string name,
     area2 += outline[i].cross(outline[(i + 1) % outline.size()]);
   if (area2 < 0) std::reverse(outline.begin(), outline.end());
   const std::size_t n = outline.size();
-  for (std::size_t i = 0; i < n; ++i)
-    segments_.push_back({outline[i], outline[(i + 1) % n], surface.reflectance, surface.height_m, id});
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = outline[i], b = outline[(i + 1) % n], e = b - a;
+    segments_.push_back(
+        {a, b, e, Vec2{e.y, -e.x}.normalized(), surface.reflectance, surface.height_m, id});
+  }
   obstacles_.push_back({kind, index, std::move(name), std::move(outline), {}, 0.0});
 }
 

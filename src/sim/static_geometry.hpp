@@ -27,6 +27,8 @@ struct ObstacleInfo {
 
 struct Segment {
   Vec2 a, b;                 ///< end points (m)
+  Vec2 e;                    ///< b - a (m)
+  Vec2 outward;              ///< unit normal pointing out of the solid (outlines are CCW)
   double reflectance = 1.0;
   double height_m = 0.1;
   int obstacle = -1;         ///< index into StaticGeometry::obstacles
