@@ -229,6 +229,34 @@ TEST(Simulator, SameScriptTwiceGivesTheSameStateHash) {
   EXPECT_NE(a.first, c.first);
 }
 
+TEST(Simulator, SkippingContactFreeBox2dStepsChangesNothing) {
+  const world::World w = thesis_map1_world();
+  auto run = [&](bool skip) {
+    SimulatorConfig c{0.003, 5};
+    c.skip_contact_free_steps = skip;
+    Simulator sim(w, c);
+    const RobotDescription d = profile("thesis-webots");
+    sim.add_robot(d, {-1.40, -1.90, kPi / 2});
+    sim.add_robot(d, {1.25592, 0.73700, kPi / 2});
+    int contacts = 0;
+    for (int i = 0; i < 6000; ++i) {
+      for (int r = 0; r < 2; ++r) {
+        const bool turn = (i / 400 + r) % 3 == 0;
+        sim.set_command(r, turn ? WheelCommand{-3, 3} : WheelCommand{8, 8});
+      }
+      sim.step();
+      contacts += static_cast<int>(sim.collisions_this_step().size());
+    }
+    return std::make_tuple(sim.state_hash(), sim.true_pose(0), sim.true_pose(1), contacts);
+  };
+  const auto a = run(true), b = run(false);
+  EXPECT_EQ(std::get<1>(a), std::get<1>(b));
+  EXPECT_EQ(std::get<2>(a), std::get<2>(b));
+  EXPECT_EQ(std::get<3>(a), std::get<3>(b));
+  EXPECT_GT(std::get<3>(a), 0);  // the run does hit walls, so both paths are exercised
+  EXPECT_EQ(std::get<0>(a), std::get<0>(b));
+}
+
 TEST(Simulator, SamplingPeriodHoldsReadingsBetweenSamples) {
   const world::World w = square_arena(1);
   Simulator sim(w, {0.01, 3});
