@@ -1,0 +1,77 @@
+// Goes to a goal on the robot's own map: plans a route from the obstacle points (route_planning),
+// follows it with a PathFollower on the estimated pose, and when the follower reports it cannot
+// progress (bumper, stall) or something stands close ahead for too long, backs off, adds what it
+// has sensed since, and replans from the current estimate, up to a bound. It always says why it
+// ended (end_reason), never pushes on silently.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent/route_planning.hpp"
+#include "control/path_follower.hpp"
+
+namespace swarmmap::agent {
+
+struct NavigatorConfig {
+  RoutePlanningConfig planning;
+  std::string controller = "lqr";       ///< thesis_pid, lqr, pure_pursuit (control/)
+  bool final_pose_approach = false;     ///< hand over to the pose controller for the last 0.15 m
+  int max_replans = 5;
+  /// The goal counts as reached when the estimate is within this of the goal point (m); for a
+  /// goal disc the mission passes max(radius - disc_margin, this).
+  double goal_tolerance_m = 0.03;
+  double disc_margin_m = 0.2;
+  /// Something sensed closer than this ahead (m, from the robot centre) stops the robot; if it
+  /// stays longer than wait_s the way counts as blocked (another robot may just pass).
+  double stop_distance_m = 0.14;
+  double wait_s = 3.0;
+  double backoff_s = 0.6;               ///< reverse this long before replanning
+  double backoff_speed_rad_s = 2.0;
+};
+
+enum class NavigationState { Idle, Following, Waiting, BackingOff, Reached, Failed };
+const char* to_string(NavigationState s);
+
+class Navigator {
+ public:
+  Navigator(control::DriveLimits drive, NavigatorConfig config);
+
+  /// Plans from the estimate to the goal (disc radius 0 = a point) and starts following.
+  void start(const std::vector<Vec2>& obstacle_points, const Pose2& estimate, Vec2 goal,
+             double goal_radius_m = 0.0);
+  /// One control step. obstacle_points: the map now (points keep being added while driving);
+  /// front_clearance_m: nearest obstacle sensed ahead (from the robot centre), if any.
+  WheelCommand step(const std::vector<Vec2>& obstacle_points, const Pose2& estimate, double dt_s,
+                    bool bumper, std::optional<double> front_clearance_m);
+
+  NavigationState state() const { return state_; }
+  bool done() const { return state_ == NavigationState::Reached || state_ == NavigationState::Failed; }
+  const std::string& end_reason() const { return end_reason_; }
+  int replans() const { return replans_; }
+  /// The route being followed (m) and the first one planned.
+  const std::vector<Vec2>& route() const { return route_.waypoints; }
+  const PlannedRoute& first_route() const { return first_route_; }
+  const PlannedRoute& current_plan() const { return route_; }
+
+ private:
+  bool plan(const std::vector<Vec2>& points, const Pose2& estimate);
+  bool at_goal(const Pose2& estimate) const;
+
+  control::DriveLimits drive_;
+  NavigatorConfig cfg_;
+  std::unique_ptr<control::PathFollower> follower_;
+  std::unique_ptr<control::PathFollower> approach_;
+  bool approaching_ = false;
+  NavigationState state_ = NavigationState::Idle;
+  Vec2 goal_;
+  double goal_radius_ = 0.0;
+  PlannedRoute route_, first_route_;
+  int replans_ = 0;
+  double timer_s_ = 0.0;
+  std::string end_reason_;
+};
+
+}  // namespace swarmmap::agent

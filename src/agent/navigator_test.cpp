@@ -1,0 +1,81 @@
+#include "agent/navigator.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swarmmap::agent {
+namespace {
+
+constexpr control::DriveLimits kDrive{0.035, 0.1497, 8.0};
+
+// Drives an ideal unicycle with the navigator's commands; returns the final pose.
+Pose2 run(Navigator& nav, const std::vector<Vec2>& pts, Pose2 pose, double max_s,
+          const std::function<std::optional<double>(const Pose2&)>& clearance = nullptr) {
+  const double dt = 0.003;
+  for (int k = 0; k * dt < max_s && !nav.done(); ++k) {
+    const WheelCommand c = nav.step(pts, pose, dt, false, clearance ? clearance(pose) : std::nullopt);
+    const double v = kDrive.wheel_radius_m * (c.left_rad_s + c.right_rad_s) / 2;
+    const double w = kDrive.wheel_radius_m * (c.right_rad_s - c.left_rad_s) / kDrive.axle_m;
+    pose.position += pose.heading() * (v * dt);
+    pose.yaw = wrap_angle(pose.yaw + w * dt);
+  }
+  return pose;
+}
+
+std::vector<Vec2> wall() {
+  std::vector<Vec2> pts;
+  for (int i = -100; i <= 100; ++i) pts.push_back({1.0, 0.01 * i});
+  return pts;
+}
+
+TEST(Navigator, ReachesAPointGoalAroundAWall) {
+  for (const std::string c : {"thesis_pid", "lqr", "pure_pursuit"}) {
+    NavigatorConfig cfg;
+    cfg.controller = c;
+    Navigator nav(kDrive, cfg);
+    nav.start(wall(), Pose2(0, 0, 0), {2.0, 0.0});
+    ASSERT_EQ(nav.state(), NavigationState::Following) << c;
+    const Pose2 end = run(nav, wall(), Pose2(0, 0, 0), 600.0);
+    EXPECT_EQ(nav.state(), NavigationState::Reached) << c << ": " << nav.end_reason();
+    EXPECT_LT(distance(end.position, {2.0, 0.0}), 0.031) << c;
+    EXPECT_EQ(nav.replans(), 0) << c;
+  }
+}
+
+TEST(Navigator, StopsInsideAGoalDisc) {
+  NavigatorConfig cfg;
+  Navigator nav(kDrive, cfg);
+  nav.start({}, Pose2(0, 0, 0), {2.0, 0.0}, 0.6);
+  const Pose2 end = run(nav, {}, Pose2(0, 0, 0), 120.0);
+  EXPECT_EQ(nav.state(), NavigationState::Reached);
+  EXPECT_LE(distance(end.position, {2.0, 0.0}), 0.4 + 1e-9);
+  EXPECT_GT(distance(end.position, {2.0, 0.0}), 0.3);
+}
+
+TEST(Navigator, SomethingAheadThatStaysMeansBackOffReplanAndFinallyGiveUp) {
+  NavigatorConfig cfg;
+  cfg.max_replans = 2;
+  Navigator nav(kDrive, cfg);
+  nav.start({}, Pose2(0, 0, 0), {2.0, 0.0});
+  // An invisible obstacle the map does not hold: always 0.1 m ahead.
+  run(nav, {}, Pose2(0, 0, 0), 300.0, [](const Pose2&) { return std::optional<double>(0.1); });
+  EXPECT_EQ(nav.state(), NavigationState::Failed);
+  EXPECT_EQ(nav.replans(), 2);
+  EXPECT_NE(nav.end_reason().find("gave up after 2 replans"), std::string::npos) << nav.end_reason();
+}
+
+TEST(Navigator, NoRouteIsReported) {
+  NavigatorConfig cfg;
+  Navigator nav(kDrive, cfg);
+  // Goal outside every grid the planner could build is impossible; an enclosed start is not:
+  std::vector<Vec2> box;
+  for (int i = 0; i < 400; ++i) box.push_back(Vec2::from_angle(i * 2 * 3.14159265 / 400) * 0.3);
+  nav.start(box, Pose2(0, 0, 0), {2.0, 0.0});
+  // Enclosed: the closest reachable cell is inside; the route is approximate and ends short,
+  // so the navigator replans until it gives up, and says so.
+  run(nav, box, Pose2(0, 0, 0), 600.0);
+  EXPECT_EQ(nav.state(), NavigationState::Failed);
+  EXPECT_FALSE(nav.end_reason().empty());
+}
+
+}  // namespace
+}  // namespace swarmmap::agent
