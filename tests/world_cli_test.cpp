@@ -117,6 +117,18 @@ TEST(WorldCli, BitmapNeedsItsSize) {
   EXPECT_EQ(j["arena"], nullptr);
 }
 
+TEST(WorldCli, MovingAiMapWithCellSize) {
+  if (!shared_present()) GTEST_SKIP();
+  const auto r = run_cli({"world", "../shared/datasets/movingai/arena.map", "--cell", "0.5", "--info"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["source_grid"]["width"], 49);
+  EXPECT_DOUBLE_EQ(j["source_grid"]["resolution_m"].get<double>(), 0.5);
+  EXPECT_EQ(j["boxes"].size(), 44u);  // 347 blocked cells merged
+  EXPECT_DOUBLE_EQ(j["free_area_m2"].get<double>(), (49 * 49 - 347) * 0.25);
+  EXPECT_EQ(j["bounds"]["max"], json::array({24.5, 24.5}));
+}
+
 TEST(WorldCli, BadFilesExitTwoWithFileAndLine) {
   const std::string dir = make_temp_dir("worldbad");
   struct Case {
@@ -130,6 +142,7 @@ TEST(WorldCli, BadFilesExitTwoWithFileAndLine) {
       {"e.yaml", "image: none.pgm\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.6\nfree_thresh: 0.2\n",
        "e.yaml:1: image: image file"},
       {"f.pgm", "P5\n2 2\n255\nab", "f.pgm:4: pixel data ends"},
+      {"g.map", "type octile\nheight 2\nwidth 3\nmap\n...\n..\n", "g.map:6:"},
   };
   for (const auto& c : cases) {
     const std::string p = write(dir, c.name, c.text);

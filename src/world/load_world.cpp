@@ -10,6 +10,8 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "world/bitmap_world.hpp"
+#include "world/movingai_map.hpp"
+#include "world/rectangle_merge.hpp"
 #include "world/ros_map.hpp"
 #include "world/wbt_world.hpp"
 #include "world/world_yaml.hpp"
@@ -42,10 +44,14 @@ LoadedWorld load_world(const std::string& path, const LoadOptions& opt) {
     bo.obstacle_height_m = opt.obstacle_height_m;
     out.world = load_bitmap_world(path, bo);
   } else if (ext == ".map") {
-    throw Error(path, 0, "Moving AI .map worlds are not supported by this build yet");
+    if (!(opt.cell_size_m > 0) || !std::isfinite(opt.cell_size_m))
+      throw Error(path, 0, fmt::format("cell size {} m must be positive", opt.cell_size_m));
+    out.world = load_movingai_map(path, opt.cell_size_m);
+    // The reader keeps only the cells; the simulator needs bodies: merged rectangles.
+    out.world.boxes = grid_boxes(*out.world.source_grid, opt.obstacle_height_m);
   } else {
     throw Error(path, 0,
-                fmt::format("unknown world type '{}' (expected .yaml, .wbt, .png, .pgm)", ext));
+                fmt::format("unknown world type '{}' (expected .yaml, .wbt, .map, .png, .pgm)", ext));
   }
   return out;
 }

@@ -3,8 +3,8 @@
 //               `image` key (ros_map.hpp)
 //   .wbt        a Webots world (wbt_world.hpp)
 //   .png/.pgm   a Stage-style bitmap (bitmap_world.hpp); needs its size in metres
-// Moving AI .map files are not dispatched yet: their reader (movingai_map.hpp) is on the
-// planning branch.
+//   .map        a Moving AI map (movingai_map.hpp) with cells of cell_size_m; its blocked cells
+//               also become merged boxes (rectangle_merge.hpp)
 #pragma once
 
 #include <string>

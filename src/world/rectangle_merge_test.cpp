@@ -4,6 +4,7 @@
 
 #include "core/rng.hpp"
 #include "world/bitmap_world.hpp"
+#include "world/load_world.hpp"
 #include "world/scratch_dir.hpp"
 
 namespace swarmmap::world {
@@ -83,6 +84,34 @@ TEST(RectangleMerge, StageCaveGivesUnderFiveHundredBoxes) {
   EXPECT_EQ(w.boxes.size(), rects.size());
   EXPECT_GT(occupied, 10 * rects.size());  // 5270 cells in 486 rectangles
   EXPECT_LT(rects.size(), 500u);
+}
+
+TEST(RectangleMerge, MovingAiMapsGiveFewThousandBoxesAtMost) {
+  if (!shared_present()) GTEST_SKIP() << "../shared missing";
+  for (const char* name : {"maze512-1-0.map", "arena.map", "random512-10-0.map"}) {
+    SCOPED_TRACE(name);
+    LoadOptions opt;
+    opt.cell_size_m = 0.1;
+    const World w = load_world(repo_path(std::string("../shared/datasets/movingai/") + name), opt).world;
+    ASSERT_TRUE(w.source_grid);
+    const auto& g = w.source_grid->occupied;
+    std::size_t occupied = 0;
+    for (auto c : g.cells()) occupied += c;
+    const auto rects = merge_rectangles(g);
+    expect_exact_cover(g, rects);
+    EXPECT_EQ(w.boxes.size(), rects.size());
+    if (std::string(name) == "maze512-1-0.map") {
+      // 512 x 512 with one-cell corridors: 131,073 wall cells in about 37,800 straight wall
+      // pieces; the greedy cover is that (trying up-then-right as well gives the same count).
+      EXPECT_EQ(occupied, 131073u);
+      EXPECT_LT(rects.size(), 38000u);
+      EXPECT_GT(rects.size(), 30000u);
+    }
+    if (std::string(name) == "random512-10-0.map") {
+      // 10 % isolated random cells: merging cannot do much; it still never exceeds the cells.
+      EXPECT_LT(rects.size(), occupied);
+    }
+  }
 }
 
 TEST(RectangleMerge, GridBoxesSitOnTheirCells) {
