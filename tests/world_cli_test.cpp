@@ -23,7 +23,8 @@ TEST(WorldCli, InfoOfThesisMap1) {
   const auto r = run_cli({"world", "worlds/thesis-map1.yaml", "--info"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
-  for (const char* key : {"bounds", "arena", "walls", "boxes", "robots", "free_area_m2", "sections", "starts", "goals"})
+  for (const char* key : {"bounds", "arena", "walls", "boxes", "robots", "free_area_m2", "sections",
+                          "starts", "goals"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["name"], "thesis-map1");
   EXPECT_EQ(j["arena"]["size"], json::array({5.0, 5.0}));
@@ -119,7 +120,8 @@ TEST(WorldCli, BitmapNeedsItsSize) {
 
 TEST(WorldCli, MovingAiMapWithCellSize) {
   if (!shared_present()) GTEST_SKIP();
-  const auto r = run_cli({"world", "../shared/datasets/movingai/arena.map", "--cell", "0.5", "--info"});
+  const auto r =
+      run_cli({"world", "../shared/datasets/movingai/arena.map", "--cell", "0.5", "--info"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["source_grid"]["width"], 49);
@@ -135,18 +137,22 @@ TEST(WorldCli, BadFilesExitTwoWithFileAndLine) {
     std::string name, text, where;
   };
   const std::vector<Case> cases = {
-      {"a.yaml", "name: a\nwalls:\n  - {center: [0, 0], lenght: 1}\n", "a.yaml:3: unknown key 'lenght'"},
+      {"a.yaml", "name: a\nwalls:\n  - {center: [0, 0], lenght: 1}\n",
+       "a.yaml:3: unknown key 'lenght'"},
       {"b.yaml", "name: b\nboxes:\n  - {center: [0, 0], size: -1}\n", "b.yaml:3:"},
       {"c.wbt", "#VRML_SIM R2023a utf8\nSolid {\n  translation 0 0\n}\n", "c.wbt:3:"},
       {"d.wbt", "#VRML_SIM R2023a utf8\nSolid {\n", "d.wbt:3:"},
-      {"e.yaml", "image: none.pgm\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.6\nfree_thresh: 0.2\n",
+      {"e.yaml",
+       "image: none.pgm\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.6\nfree_thresh: "
+       "0.2\n",
        "e.yaml:1: image: image file"},
       {"f.pgm", "P5\n2 2\n255\nab", "f.pgm:4: pixel data ends"},
       {"g.map", "type octile\nheight 2\nwidth 3\nmap\n...\n..\n", "g.map:6:"},
   };
   for (const auto& c : cases) {
     const std::string p = write(dir, c.name, c.text);
-    const auto r = c.name == "f.pgm" ? run_cli({"world", p, "--size", "1x1", "--info"}) : run_cli({"world", p, "--info"});
+    const auto r = c.name == "f.pgm" ? run_cli({"world", p, "--size", "1x1", "--info"})
+                                     : run_cli({"world", p, "--info"});
     EXPECT_EQ(r.exit_code, 2) << c.name;
     EXPECT_NE(r.err.find(c.where), std::string::npos) << c.name << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << c.name;

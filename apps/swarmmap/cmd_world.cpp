@@ -21,23 +21,36 @@ namespace {
 
 using nlohmann::json;
 
-json xy(Vec2 v) { return json::array({v.x, v.y}); }
-json pose(const Pose2& p) { return {{"x", p.x()}, {"y", p.y()}, {"yaw", p.yaw}}; }
+json xy(Vec2 v) {
+  return json::array({v.x, v.y});
+}
+json pose(const Pose2& p) {
+  return {{"x", p.x()}, {"y", p.y()}, {"yaw", p.yaw}};
+}
 
 const char* type_name(DistanceSensorType t) {
   switch (t) {
-    case DistanceSensorType::Generic: return "generic";
-    case DistanceSensorType::InfraRed: return "infra-red";
-    case DistanceSensorType::Sonar: return "sonar";
-    case DistanceSensorType::Laser: return "laser";
+    case DistanceSensorType::Generic:
+      return "generic";
+    case DistanceSensorType::InfraRed:
+      return "infra-red";
+    case DistanceSensorType::Sonar:
+      return "sonar";
+    case DistanceSensorType::Laser:
+      return "laser";
   }
   return "generic";
 }
 
 json box_json(const world::OrientedBox& b) {
-  return {{"name", b.name}, {"center", xy(b.center)}, {"yaw", b.yaw}, {"length", b.length},
-          {"thickness", b.thickness}, {"height", b.surface.height_m},
-          {"reflectance", b.surface.reflectance}, {"line", b.source_line}};
+  return {{"name", b.name},
+          {"center", xy(b.center)},
+          {"yaw", b.yaw},
+          {"length", b.length},
+          {"thickness", b.thickness},
+          {"height", b.surface.height_m},
+          {"reflectance", b.surface.reflectance},
+          {"line", b.source_line}};
 }
 
 json robot_json(const world::PlacedRobot& r) {
@@ -46,17 +59,27 @@ json robot_json(const world::PlacedRobot& r) {
   for (const auto& s : d.distance_sensors) {
     json table = json::array();
     for (const auto& row : s.lookup_table) table.push_back({row.distance_m, row.value, row.noise});
-    sensors.push_back({{"name", s.name}, {"type", type_name(s.type)},
-                       {"mount", pose(s.mount)}, {"angle_deg", rad2deg(s.mount.yaw)},
-                       {"height_m", s.height_m}, {"lookup_table", table},
-                       {"max_range_m", s.max_range_m()}, {"number_of_rays", s.number_of_rays},
-                       {"aperture_rad", s.aperture_rad}, {"gaussian_width", s.gaussian_width},
+    sensors.push_back({{"name", s.name},
+                       {"type", type_name(s.type)},
+                       {"mount", pose(s.mount)},
+                       {"angle_deg", rad2deg(s.mount.yaw)},
+                       {"height_m", s.height_m},
+                       {"lookup_table", table},
+                       {"max_range_m", s.max_range_m()},
+                       {"number_of_rays", s.number_of_rays},
+                       {"aperture_rad", s.aperture_rad},
+                       {"gaussian_width", s.gaussian_width},
                        {"resolution", s.resolution}});
   }
-  return {{"name", r.name}, {"pose", pose(r.pose)}, {"body_radius_m", d.body_radius_m},
-          {"wheel_radius_m", d.wheel_radius_m}, {"axle_length_m", d.axle_length_m},
-          {"max_wheel_speed_rad_s", d.max_wheel_speed_rad_s}, {"compass", d.compass.present},
-          {"gps", d.gps.present}, {"sensors", sensors}};
+  return {{"name", r.name},
+          {"pose", pose(r.pose)},
+          {"body_radius_m", d.body_radius_m},
+          {"wheel_radius_m", d.wheel_radius_m},
+          {"axle_length_m", d.axle_length_m},
+          {"max_wheel_speed_rad_s", d.max_wheel_speed_rad_s},
+          {"compass", d.compass.present},
+          {"gps", d.gps.present},
+          {"sensors", sensors}};
 }
 
 json info_json(const world::World& w) {
@@ -65,8 +88,10 @@ json info_json(const world::World& w) {
   const auto b = w.bounds();
   j["bounds"] = {{"min", xy(b.min)}, {"max", xy(b.max)}};
   if (w.arena)
-    j["arena"] = {{"center", xy(w.arena->center)}, {"size", {w.arena->size_x, w.arena->size_y}},
-                  {"wall_thickness", w.arena->wall_thickness}, {"wall_height", w.arena->wall_height}};
+    j["arena"] = {{"center", xy(w.arena->center)},
+                  {"size", {w.arena->size_x, w.arena->size_y}},
+                  {"wall_thickness", w.arena->wall_thickness},
+                  {"wall_height", w.arena->wall_height}};
   else
     j["arena"] = nullptr;
   j["walls"] = json::array();
@@ -81,7 +106,9 @@ json info_json(const world::World& w) {
   }
   j["discs"] = json::array();
   for (const auto& d : w.discs)
-    j["discs"].push_back({{"name", d.name}, {"center", xy(d.center)}, {"radius", d.radius},
+    j["discs"].push_back({{"name", d.name},
+                          {"center", xy(d.center)},
+                          {"radius", d.radius},
                           {"height", d.surface.height_m}});
   j["sections"] = json::array();
   for (const auto& s : w.sections) {
@@ -126,9 +153,11 @@ const CommandRegistration reg{
        auto a = std::make_shared<WorldArgs>();
        app.add_option("FILE", a->file, "world file")->required();
        app.add_option("--png", a->png, "render the world to this PNG file");
-       app.add_option("--yaml", a->yaml, "write the world in the swarmmap YAML format to this file");
+       app.add_option("--yaml", a->yaml,
+                      "write the world in the swarmmap YAML format to this file");
        app.add_flag("--info", a->info, "print a JSON summary of the world on stdout");
-       app.add_option("--size", a->size, "bitmap worlds: size in metres, WIDTHxHEIGHT (e.g. 16x16)");
+       app.add_option("--size", a->size,
+                      "bitmap worlds: size in metres, WIDTHxHEIGHT (e.g. 16x16)");
        app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres")
            ->check(CLI::PositiveNumber);
        return [a] {
@@ -136,13 +165,15 @@ const CommandRegistration reg{
          if (!a->size.empty()) world::parse_size(a->size, opt.bitmap_width_m, opt.bitmap_height_m);
          opt.cell_size_m = a->cell;
          const world::LoadedWorld lw = world::load_world(a->file, opt);
-         for (const auto& w : lw.warnings) std::fprintf(stderr, "swarmmap: warning: %s\n", w.c_str());
+         for (const auto& w : lw.warnings)
+           std::fprintf(stderr, "swarmmap: warning: %s\n", w.c_str());
          if (!a->png.empty()) report::render_world_png(lw.world, a->png);
          if (!a->yaml.empty()) write_file_atomic(a->yaml, world::world_to_yaml(lw.world));
          if (a->info) std::fputs((info_json(lw.world).dump(2) + "\n").c_str(), stdout);
          if (a->png.empty() && a->yaml.empty() && !a->info)
-           std::fprintf(stderr, "swarmmap: world '%s' loaded (%zu walls, %zu boxes, %zu robots); "
-                                "use --info, --png OUT or --yaml OUT\n",
+           std::fprintf(stderr,
+                        "swarmmap: world '%s' loaded (%zu walls, %zu boxes, %zu robots); "
+                        "use --info, --png OUT or --yaml OUT\n",
                         lw.world.name.c_str(), lw.world.walls.size(), lw.world.boxes.size(),
                         lw.world.robots.size());
          return 0;

@@ -30,7 +30,8 @@ void draw_world(Figure& fig, const world::World& w, const WorldViewOptions& opt)
     }
   const bool grid_only = w.source_grid && w.walls.empty();
   if (grid_only) {
-    fig.cells(w.source_grid->occupied, w.source_grid->origin, w.source_grid->resolution_m, colors::wall);
+    fig.cells(w.source_grid->occupied, w.source_grid->origin, w.source_grid->resolution_m,
+              colors::wall);
   } else {
     for (const auto& o : w.boxes) {
       const auto c = o.corners();
@@ -56,11 +57,13 @@ void draw_world(Figure& fig, const world::World& w, const WorldViewOptions& opt)
     fig.legend("start " + w.starts[i].name, c, LegendKind::Marker);
   }
   for (const auto& r : w.robots) {
-    fig.circle(r.pose.position, r.description.body_radius_m, colors::blue.with_alpha(0.25), colors::blue, 1.2);
+    fig.circle(r.pose.position, r.description.body_radius_m, colors::blue.with_alpha(0.25),
+               colors::blue, 1.2);
     if (!opt.sensor_rays) continue;
     for (const auto& s : r.description.distance_sensors) {
       const Pose2 m = r.pose.compose(s.mount);
-      fig.polyline({m.position, m.transform({s.max_range_m(), 0.0})}, colors::red.with_alpha(0.5), 1.0, true);
+      fig.polyline({m.position, m.transform({s.max_range_m(), 0.0})}, colors::red.with_alpha(0.5),
+                   1.0, true);
     }
   }
   if (!w.walls.empty() || w.arena) fig.legend("walls", colors::wall, LegendKind::Patch);

@@ -24,7 +24,8 @@ struct Affine3 {
 
   Vec3 apply(Vec3 p) const { return linear(p) + t; }
   Vec3 linear(Vec3 v) const {
-    return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z, m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
+    return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
+            m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
             m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
   }
   /// Column i: the image of local axis i.
@@ -32,7 +33,8 @@ struct Affine3 {
   Affine3 operator*(const Affine3& o) const {
     Affine3 r;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) r.m[i][j] = m[i][0] * o.m[0][j] + m[i][1] * o.m[1][j] + m[i][2] * o.m[2][j];
+      for (int j = 0; j < 3; ++j)
+        r.m[i][j] = m[i][0] * o.m[0][j] + m[i][1] * o.m[1][j] + m[i][2] * o.m[2][j];
     r.t = apply(o.t);
     return r;
   }

@@ -49,7 +49,8 @@ double clearance(const World& world, Vec2 p) {
   const Footprints f = footprints(world);
   double d = std::numeric_limits<double>::infinity();
   for (const auto& poly : f.polygons) d = std::min(d, distance_to_polygon(poly, p));
-  for (const auto& disc : f.discs) d = std::min(d, std::max(0.0, distance(p, disc.center) - disc.radius));
+  for (const auto& disc : f.discs)
+    d = std::min(d, std::max(0.0, distance(p, disc.center) - disc.radius));
   return d;
 }
 

@@ -44,11 +44,12 @@ struct PgmCursor {
     const std::size_t start = pos;
     while (pos < text.size() && std::isdigit(static_cast<unsigned char>(text[pos]))) {
       v = v * 10 + (text[pos] - '0');
-      if (v > std::numeric_limits<int>::max()) throw Error(path, line, fmt::format("{} is too large", what));
+      if (v > std::numeric_limits<int>::max())
+        throw Error(path, line, fmt::format("{} is too large", what));
       ++pos;
     }
-    if (pos == start || (pos < text.size() && !std::isspace(static_cast<unsigned char>(text[pos])) &&
-                         text[pos] != '#'))
+    if (pos == start || (pos < text.size() &&
+                         !std::isspace(static_cast<unsigned char>(text[pos])) && text[pos] != '#'))
       throw Error(path, line, fmt::format("expected a non-negative integer for the {}", what));
     return v;
   }
@@ -75,11 +76,14 @@ GrayImage read_pgm(const std::string& path) {
   const int header_line = cur.line;
   img.max_value = static_cast<int>(cur.number("maximum grey value"));
   if (img.width <= 0 || img.height <= 0)
-    throw Error(path, header_line, fmt::format("image size {} x {} is empty", img.width, img.height));
+    throw Error(path, header_line,
+                fmt::format("image size {} x {} is empty", img.width, img.height));
   if (static_cast<long long>(img.width) * img.height > kMaxPixels)
-    throw Error(path, header_line, fmt::format("image size {} x {} is too large", img.width, img.height));
+    throw Error(path, header_line,
+                fmt::format("image size {} x {} is too large", img.width, img.height));
   if (img.max_value < 1 || img.max_value > 65535)
-    throw Error(path, cur.line, fmt::format("maximum grey value {} is not in 1..65535", img.max_value));
+    throw Error(path, cur.line,
+                fmt::format("maximum grey value {} is not in 1..65535", img.max_value));
   const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
   img.gray.resize(n);
   if (binary) {
@@ -97,7 +101,8 @@ GrayImage read_pgm(const std::string& path) {
     for (std::size_t i = 0; i < n; ++i) {
       const unsigned v = bpp == 2 ? (p[2 * i] << 8 | p[2 * i + 1]) : p[i];
       if (static_cast<int>(v) > img.max_value)
-        throw Error(path, data_line, fmt::format("pixel {} has value {} above the maximum {}", i, v, img.max_value));
+        throw Error(path, data_line,
+                    fmt::format("pixel {} has value {} above the maximum {}", i, v, img.max_value));
       img.gray[i] = static_cast<std::uint16_t>(v);
     }
   } else {
@@ -107,7 +112,8 @@ GrayImage read_pgm(const std::string& path) {
         throw Error(path, cur.line, fmt::format("pixel data ends after {} of {} pixels", i, n));
       const long long v = cur.number("pixel value");
       if (v > img.max_value)
-        throw Error(path, cur.line, fmt::format("pixel value {} is above the maximum {}", v, img.max_value));
+        throw Error(path, cur.line,
+                    fmt::format("pixel value {} is above the maximum {}", v, img.max_value));
       img.gray[i] = static_cast<std::uint16_t>(v);
     }
   }

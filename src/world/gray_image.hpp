@@ -12,9 +12,9 @@ namespace swarmmap::world {
 struct GrayImage {
   int width = 0;
   int height = 0;
-  int max_value = 255;                ///< white
-  std::vector<std::uint16_t> gray;    ///< width * height, row-major, row 0 at the top
-  std::vector<std::uint8_t> alpha;    ///< empty, or width * height (255 = opaque)
+  int max_value = 255;              ///< white
+  std::vector<std::uint16_t> gray;  ///< width * height, row-major, row 0 at the top
+  std::vector<std::uint8_t> alpha;  ///< empty, or width * height (255 = opaque)
   std::uint16_t at(int x, int row) const { return gray[static_cast<std::size_t>(row) * width + x]; }
   /// 0 = black ... 1 = white.
   double value(int x, int row) const { return static_cast<double>(at(x, row)) / max_value; }

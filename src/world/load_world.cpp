@@ -23,7 +23,8 @@ LoadedWorld load_world(const std::string& path, const LoadOptions& opt) {
   if (!fs::exists(path)) throw Error(path, 0, "file does not exist");
   if (fs::is_directory(path)) throw Error(path, 0, "is a directory, not a world file");
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   LoadedWorld out;
   if (ext == ".yaml" || ext == ".yml") {
     ConfigNode root = ConfigNode::load_file(path);
@@ -50,8 +51,9 @@ LoadedWorld load_world(const std::string& path, const LoadOptions& opt) {
     // The reader keeps only the cells; the simulator needs bodies: merged rectangles.
     out.world.boxes = grid_boxes(*out.world.source_grid, opt.obstacle_height_m);
   } else {
-    throw Error(path, 0,
-                fmt::format("unknown world type '{}' (expected .yaml, .wbt, .map, .png, .pgm)", ext));
+    throw Error(
+        path, 0,
+        fmt::format("unknown world type '{}' (expected .yaml, .wbt, .map, .png, .pgm)", ext));
   }
   return out;
 }

@@ -61,7 +61,8 @@ TEST(GrayImage, ReadsP5AndP2) {
   EXPECT_EQ(b.gray, (std::vector<std::uint16_t>{0, 15, 7, 1, 2, 3}));
   EXPECT_DOUBLE_EQ(b.value(1, 0), 1.0);
   // 16-bit binary, big-endian.
-  const GrayImage c = read_pgm(dir.write("c.pgm", std::string("P5 2 1 1000\n") + '\x03' + '\xe8' + '\x00' + '\x01'));
+  const GrayImage c = read_pgm(
+      dir.write("c.pgm", std::string("P5 2 1 1000\n") + '\x03' + '\xe8' + '\x00' + '\x01'));
   EXPECT_EQ(c.gray, (std::vector<std::uint16_t>{1000, 1}));
 }
 
@@ -135,9 +136,10 @@ TEST(RosMap, CellsFollowMapServerSemantics) {
 TEST(RosMap, OriginYawRotatesTheBoxesAndSaysSo) {
   ScratchDir dir("rosyaw");
   dir.write("m.pgm", p5_4x3());
-  const std::string y = dir.write("m.yaml",
-                                  "image: m.pgm\nresolution: 1\norigin: [0, 0, 1.5707963267948966]\n"
-                                  "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const std::string y =
+      dir.write("m.yaml",
+                "image: m.pgm\nresolution: 1\norigin: [0, 0, 1.5707963267948966]\n"
+                "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   std::vector<std::string> warnings;
   const World w = load_ros_map(y, {}, warnings);
   ASSERT_EQ(warnings.size(), 1u);
@@ -152,22 +154,33 @@ TEST(RosMap, OriginYawRotatesTheBoxesAndSaysSo) {
 TEST(RosMap, BadYamlNamesFileAndLine) {
   ScratchDir dir("rosbad");
   dir.write("m.pgm", p5_4x3());
-  const std::string good = "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
-                           "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  const std::string good =
+      "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+      "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
   struct Case {
     std::string text;
     int line;
     std::string part;
   };
   const std::vector<Case> cases = {
-      {"image: m.pgm\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.1\n", 1, "resolution"},
+      {"image: m.pgm\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.1\n", 1,
+       "resolution"},
       {good + "colour: 1\n", 7, "colour"},
-      {"image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.1\n", 2, "out of range"},
-      {"image: m.pgm\nresolution: 1\norigin: [0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.1\n", 3, "3 values"},
-      {"image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 2\noccupied_thresh: 0.65\nfree_thresh: 0.1\n", 4, "negate"},
-      {"image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.2\nfree_thresh: 0.5\n", 1, "free_thresh"},
-      {"image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.6\nfree_thresh: 0.1\nmode: fancy\n", 6, "fancy"},
-      {"image: none.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.6\nfree_thresh: 0.1\n", 1, "does not exist"},
+      {"image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.1\n",
+       2, "out of range"},
+      {"image: m.pgm\nresolution: 1\norigin: [0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.1\n", 3,
+       "3 values"},
+      {"image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 2\noccupied_thresh: "
+       "0.65\nfree_thresh: 0.1\n",
+       4, "negate"},
+      {"image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.2\nfree_thresh: 0.5\n",
+       1, "free_thresh"},
+      {"image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.6\nfree_thresh: "
+       "0.1\nmode: fancy\n",
+       6, "fancy"},
+      {"image: none.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.6\nfree_thresh: "
+       "0.1\n",
+       1, "does not exist"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     SCOPED_TRACE(cases[i].text);
@@ -201,8 +214,9 @@ TEST(BitmapWorld, DarkPixelsAreWallsCentredOnTheOrigin) {
 TEST(LoadWorld, DispatchesOnExtensionAndKeys) {
   ScratchDir dir("dispatch");
   dir.write("m.pgm", p5_4x3());
-  const std::string ros = dir.write("ros.yaml", "image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n"
-                                                "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const std::string ros = dir.write("ros.yaml",
+                                    "image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n"
+                                    "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
   EXPECT_TRUE(load_world(ros).world.source_grid);
   const std::string yw = dir.write("w.yml", "name: w\ndiscs: [{center: [0, 0], radius: 1}]\n");
   EXPECT_EQ(load_world(yw).world.discs.size(), 1u);
@@ -214,7 +228,8 @@ TEST(LoadWorld, DispatchesOnExtensionAndKeys) {
   EXPECT_EQ(load_world(dir.path("m.pgm"), opt).world.source_grid->occupied.width(), 4);
   const std::string txt = dir.write("w.txt", "x");
   expect_error([&] { load_world(txt); }, txt, 0, "unknown world type");
-  expect_error([&] { load_world(dir.path("none.wbt")); }, dir.path("none.wbt"), 0, "does not exist");
+  expect_error([&] { load_world(dir.path("none.wbt")); }, dir.path("none.wbt"), 0,
+               "does not exist");
   const std::string list = dir.write("l.yaml", "- 1\n- 2\n");
   expect_error([&] { load_world(list); }, list, 1, "expected a world");
   if (shared_present()) {

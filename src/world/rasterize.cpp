@@ -13,7 +13,8 @@ namespace {
 bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double d1 = (b - a).cross(c - a), d2 = (b - a).cross(d - a);
   const double d3 = (d - c).cross(a - c), d4 = (d - c).cross(b - c);
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0;
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0 && d2 != 0 && d3 != 0 &&
+         d4 != 0;
 }
 
 // Positive-area overlap of an axis-aligned square [lo, hi] with a simple polygon.

@@ -51,18 +51,23 @@ TEST(Rasterize, RotatedBoxAndDisc) {
   b.yaw = kPi / 4;
   b.length = b.thickness = 0.2;
   w.boxes.push_back(b);
-  Disc d;  // radius 0.15 about (0.75, 0.75): the 4 x 4 cells x, y in 6..9 minus none (corners at 0.1414)
+  Disc d;  // radius 0.15 about (0.75, 0.75): the 4 x 4 cells x, y in 6..9 minus none (corners at
+           // 0.1414)
   d.center = {0.75, 0.75};
   d.radius = 0.15;
   w.discs.push_back(d);
   const SourceGrid g = rasterize(w, 0.1);
   // Diamond |x - 0.25| + |y - 0.25| < 0.1414: overlaps cells 1..3 on its axes, the 2 x 2 core.
-  std::vector<std::pair<int, int>> want = {{1, 1}, {2, 1}, {3, 1}, {1, 2}, {2, 2}, {3, 2}, {1, 3}, {2, 3}, {3, 3}};
-  // Corner cells (1,1), (3,1), (1,3), (3,3): nearest corner at L1 distance 0.1 < 0.1414, overlapped.
-  // Disc: cells 5..9? cell 5 spans [0.5, 0.6], nearest point 0.6 -> 0.15 away: touching only.
+  std::vector<std::pair<int, int>> want = {{1, 1}, {2, 1}, {3, 1}, {1, 2}, {2, 2},
+                                           {3, 2}, {1, 3}, {2, 3}, {3, 3}};
+  // Corner cells (1,1), (3,1), (1,3), (3,3): nearest corner at L1 distance 0.1 < 0.1414,
+  // overlapped. Disc: cells 5..9? cell 5 spans [0.5, 0.6], nearest point 0.6 -> 0.15 away: touching
+  // only.
   for (int y = 6; y <= 8; ++y)
     for (int x = 6; x <= 8; ++x) want.emplace_back(x, y);
-  std::sort(want.begin(), want.end(), [](auto a, auto b) { return a.second != b.second ? a.second < b.second : a.first < b.first; });
+  std::sort(want.begin(), want.end(), [](auto a, auto b) {
+    return a.second != b.second ? a.second < b.second : a.first < b.first;
+  });
   EXPECT_EQ(occupied_cells(g), want);
 }
 

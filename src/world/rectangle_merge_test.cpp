@@ -92,7 +92,8 @@ TEST(RectangleMerge, MovingAiMapsGiveFewThousandBoxesAtMost) {
     SCOPED_TRACE(name);
     LoadOptions opt;
     opt.cell_size_m = 0.1;
-    const World w = load_world(repo_path(std::string("../shared/datasets/movingai/") + name), opt).world;
+    const World w =
+        load_world(repo_path(std::string("../shared/datasets/movingai/") + name), opt).world;
     ASSERT_TRUE(w.source_grid);
     const auto& g = w.source_grid->occupied;
     std::size_t occupied = 0;

@@ -40,7 +40,11 @@ class ScratchDir {
 };
 
 /// The repository root (tests run with SWARMMAP_ROOT defined by CMake).
-inline std::string repo_path(const std::string& rel) { return std::string(SWARMMAP_ROOT) + "/" + rel; }
-inline bool shared_present() { return std::filesystem::exists(repo_path("../shared/thesis/maps.yaml")); }
+inline std::string repo_path(const std::string& rel) {
+  return std::string(SWARMMAP_ROOT) + "/" + rel;
+}
+inline bool shared_present() {
+  return std::filesystem::exists(repo_path("../shared/thesis/maps.yaml"));
+}
 
 }  // namespace swarmmap::world

@@ -84,8 +84,8 @@ Affine3 local_transform(const Node& n, const std::string& path) {
   Affine3 a = Affine3::translation(t);
   if (const Value* v = find(n, "rotation")) {
     if (v->numbers.size() != 4 || !v->strings.empty())
-      throw bad(n, "rotation", *v, path, fmt::format("expected 4 numbers (axis x y z, angle), got {}",
-                                                     v->numbers.size()));
+      throw bad(n, "rotation", *v, path,
+                fmt::format("expected 4 numbers (axis x y z, angle), got {}", v->numbers.size()));
     Vec3 axis{v->numbers[0], v->numbers[1], v->numbers[2]};
     const double len = axis.norm();
     if (!(len > 0) || !std::isfinite(len) || !std::isfinite(v->numbers[3]))
@@ -94,7 +94,8 @@ Affine3 local_transform(const Node& n, const std::string& path) {
   }
   if (find(n, "scale")) {
     const Vec3 s = vec3(n, "scale", {1, 1, 1}, path);
-    if (s.x == 0 || s.y == 0 || s.z == 0) throw bad(n, "scale", *find(n, "scale"), path, "scale must be non-zero");
+    if (s.x == 0 || s.y == 0 || s.z == 0)
+      throw bad(n, "scale", *find(n, "scale"), path, "scale must be non-zero");
     a = a * Affine3::scale(s);
   }
   return a;

@@ -15,7 +15,7 @@ namespace swarmmap::world::wbt {
 /// Capsule and the floor of RectangleArena lay along the local y axis; since then z is up.
 struct Conventions {
   std::string path;
-  bool nue = false;          ///< coordinateSystem "NUE": x north, y up, z east
+  bool nue = false;            ///< coordinateSystem "NUE": x north, y up, z east
   bool y_up_geometry = false;  ///< file older than R2022a: cylinder axes along local y
   /// Local "up" axis index of geometry (1 = y, 2 = z).
   int up_axis() const { return y_up_geometry ? 1 : 2; }

@@ -12,8 +12,12 @@ namespace {
 
 constexpr double kVerticalTol = 1e-6;  // |xy| of a unit up axis below this is vertical
 
-bool vertical(Vec3 axis) { return std::hypot(axis.x, axis.y) <= kVerticalTol * axis.norm(); }
-Vec2 xy(Vec3 v) { return {v.x, v.y}; }
+bool vertical(Vec3 axis) {
+  return std::hypot(axis.x, axis.y) <= kVerticalTol * axis.norm();
+}
+Vec2 xy(Vec3 v) {
+  return {v.x, v.y};
+}
 
 Footprint hull_footprint(const std::vector<Vec3>& pts, int line) {
   Footprint f;
@@ -41,14 +45,16 @@ void box_footprint(const Node& g, const Affine3& A, const Conventions& conv,
   }
   std::vector<Vec3> corners;
   for (int i = 0; i < 8; ++i)
-    corners.push_back(A.apply({(i & 1 ? 0.5 : -0.5) * s.x, (i & 2 ? 0.5 : -0.5) * s.y, (i & 4 ? 0.5 : -0.5) * s.z}));
+    corners.push_back(A.apply(
+        {(i & 1 ? 0.5 : -0.5) * s.x, (i & 2 ? 0.5 : -0.5) * s.y, (i & 4 ? 0.5 : -0.5) * s.z}));
   // The local axis that stays vertical decides which two sides lie on the floor.
   int up = -1;
   for (int k = 0; k < 3; ++k)
     if (vertical(A.column(k))) up = k;
   if (up < 0) {
-    warnings.push_back(warning_at(conv, g.line, "Box is tilted (no vertical axis): footprint is "
-                                                "the convex hull of its projection"));
+    warnings.push_back(warning_at(conv, g.line,
+                                  "Box is tilted (no vertical axis): footprint is "
+                                  "the convex hull of its projection"));
     out.push_back(hull_footprint(corners, g.line));
     return;
   }
@@ -73,17 +79,18 @@ void box_footprint(const Node& g, const Affine3& A, const Conventions& conv,
 void round_footprint(const Node& g, const Affine3& A, const Conventions& conv,
                      std::vector<Footprint>& out, std::vector<std::string>& warnings) {
   const bool sphere = g.type == "Sphere";
-  const double r = number(g, "radius", sphere ? 1.0 : 1.0, conv.path);
-  const double h = sphere ? 0.0 : number(g, "height", 2.0, conv.path);
+  const double r = number(g, "radius", 1.0, conv.path)  // Webots default radius 1 m;
+      const double h = sphere ? 0.0 : number(g, "height", 2.0, conv.path);
   if (r <= 0 || h < 0) {
     warnings.push_back(warning_at(conv, g.line, g.type + " with a non-positive size skipped"));
     return;
   }
   const int up = conv.up_axis();
-  const int a = up == 1 ? 0 : 0, b = up == 1 ? 2 : 1;
+  const int a = 0, b = up == 1 ? 2 : 1;  // the two horizontal local axes
   const Vec3 axis = A.column(up);
   const bool upright = vertical(axis);
-  const double ra = std::hypot(A.column(a).x, A.column(a).y), rb = std::hypot(A.column(b).x, A.column(b).y);
+  const double ra = std::hypot(A.column(a).x, A.column(a).y),
+               rb = std::hypot(A.column(b).x, A.column(b).y);
   if (sphere || (upright && std::abs(ra - rb) <= 1e-9 * std::max(ra, rb))) {
     // A sphere under non-uniform scale is an ellipsoid: accept only uniform horizontal scale.
     const double rs = sphere ? std::max(ra, rb) : ra;
@@ -94,17 +101,20 @@ void round_footprint(const Node& g, const Affine3& A, const Conventions& conv,
     f.disc.radius = r * rs;
     f.disc.source_line = g.line;
     const double cap = g.type == "Capsule" ? r : 0.0;
-    const double half_h = sphere ? r * std::abs(A.column(up).norm()) : (std::abs(axis.z) * (h / 2 + cap));
+    const double half_h =
+        sphere ? r * std::abs(A.column(up).norm()) : (std::abs(axis.z) * (h / 2 + cap));
     f.top_z = A.t.z + half_h;
     f.bottom_z = A.t.z - half_h;
     if (sphere && std::abs(ra - rb) > 1e-9 * std::max(ra, rb))
-      warnings.push_back(warning_at(conv, g.line, "Sphere under non-uniform scale: footprint is "
-                                                  "the disc of its largest radius"));
+      warnings.push_back(warning_at(conv, g.line,
+                                    "Sphere under non-uniform scale: footprint is "
+                                    "the disc of its largest radius"));
     out.push_back(f);
     return;
   }
-  warnings.push_back(warning_at(conv, g.line, g.type + " axis is not vertical: footprint is the "
-                                                       "convex hull of its projection"));
+  warnings.push_back(warning_at(conv, g.line,
+                                g.type + " axis is not vertical: footprint is the "
+                                         "convex hull of its projection"));
   std::vector<Vec3> rim;
   const double ext = h / 2 + (g.type == "Capsule" ? r : 0.0);
   for (int i = 0; i < 32; ++i) {
@@ -130,7 +140,8 @@ void collect_bounding(const Node& n, const Affine3& A, const Conventions& conv,
                       std::vector<Footprint>& out, std::vector<std::string>& warnings) {
   const std::string& t = n.type;
   if (t == "Box") return box_footprint(n, A, conv, out, warnings);
-  if (t == "Cylinder" || t == "Capsule" || t == "Sphere") return round_footprint(n, A, conv, out, warnings);
+  if (t == "Cylinder" || t == "Capsule" || t == "Sphere")
+    return round_footprint(n, A, conv, out, warnings);
   if (t == "Shape") {
     if (const Node* g = child(n, "geometry")) collect_bounding(*g, A, conv, out, warnings);
     return;
@@ -145,9 +156,10 @@ void collect_bounding(const Node& n, const Affine3& A, const Conventions& conv,
     return;
   }
   if (t == "Plane") return;  // no thickness: a floor or a marker, never an obstacle
-  warnings.push_back(warning_at(conv, n.line, fmt::format("bounding geometry {} is not supported "
-                                                          "(only Box, Cylinder, Sphere, Capsule): skipped",
-                                                          describe(n))));
+  warnings.push_back(warning_at(conv, n.line,
+                                fmt::format("bounding geometry {} is not supported "
+                                            "(only Box, Cylinder, Sphere, Capsule): skipped",
+                                            describe(n))));
 }
 
 }  // namespace swarmmap::world::wbt

@@ -33,7 +33,15 @@ bool id_char(char c) {
   const auto u = static_cast<unsigned char>(c);
   if (u <= 0x20 || u == 0x7f) return false;
   switch (c) {
-    case '"': case '#': case '\'': case ',': case '[': case '\\': case ']': case '{': case '}':
+    case '"':
+    case '#':
+    case '\'':
+    case ',':
+    case '[':
+    case '\\':
+    case ']':
+    case '{':
+    case '}':
       return false;
     default:
       return true;
@@ -51,12 +59,26 @@ class Lexer {
     if (pos_ >= s_.size()) return t;
     const char c = s_[pos_];
     switch (c) {
-      case '{': ++pos_; t.kind = Tok::LBrace; return t;
-      case '}': ++pos_; t.kind = Tok::RBrace; return t;
-      case '[': ++pos_; t.kind = Tok::LBracket; return t;
-      case ']': ++pos_; t.kind = Tok::RBracket; return t;
-      case '"': return string_token(t);
-      default: break;
+      case '{':
+        ++pos_;
+        t.kind = Tok::LBrace;
+        return t;
+      case '}':
+        ++pos_;
+        t.kind = Tok::RBrace;
+        return t;
+      case '[':
+        ++pos_;
+        t.kind = Tok::LBracket;
+        return t;
+      case ']':
+        ++pos_;
+        t.kind = Tok::RBracket;
+        return t;
+      case '"':
+        return string_token(t);
+      default:
+        break;
     }
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.') {
       const char* begin = s_.c_str() + pos_;
@@ -137,7 +159,8 @@ class Parser {
             throw fail("expected EXTERNPROTO after IMPORTABLE");
         }
         advance();
-        if (cur_.kind != Tok::String) throw fail("expected the PROTO's URL string after EXTERNPROTO");
+        if (cur_.kind != Tok::String)
+          throw fail("expected the PROTO's URL string after EXTERNPROTO");
         doc.externprotos.push_back(cur_.text);
         advance();
         continue;
@@ -152,13 +175,20 @@ class Parser {
   Error fail(const std::string& what) const { return Error(path_, cur_.line, what); }
   std::string describe() const {
     switch (cur_.kind) {
-      case Tok::End: return "the end of the file";
-      case Tok::LBrace: return "'{'";
-      case Tok::RBrace: return "'}'";
-      case Tok::LBracket: return "'['";
-      case Tok::RBracket: return "']'";
-      case Tok::String: return fmt::format("the string \"{}\"", cur_.text);
-      default: return fmt::format("'{}'", cur_.text);
+      case Tok::End:
+        return "the end of the file";
+      case Tok::LBrace:
+        return "'{'";
+      case Tok::RBrace:
+        return "'}'";
+      case Tok::LBracket:
+        return "'['";
+      case Tok::RBracket:
+        return "']'";
+      case Tok::String:
+        return fmt::format("the string \"{}\"", cur_.text);
+      default:
+        return fmt::format("'{}'", cur_.text);
     }
   }
 
@@ -173,7 +203,8 @@ class Parser {
       advance();
       if (cur_.kind != Tok::Id) throw fail("expected a DEF name after USE");
       const auto it = defs_.find(cur_.text);
-      if (it == defs_.end()) throw fail(fmt::format("USE '{}' before any DEF of that name", cur_.text));
+      if (it == defs_.end())
+        throw fail(fmt::format("USE '{}' before any DEF of that name", cur_.text));
       advance();
       return it->second;
     }
@@ -215,15 +246,19 @@ class Parser {
   }
   // Identifier followed by '{' starts a node; DEF/USE too. Without a lookahead token we decide
   // by the identifier: field names never start a value, node types always do.
-  bool starts_node() const {
-    return cur_.kind == Tok::Id && !scalar_id() && cur_.text != "NULL";
-  }
+  bool starts_node() const { return cur_.kind == Tok::Id && !scalar_id() && cur_.text != "NULL"; }
 
   void add_scalar(Value& v) {
     switch (cur_.kind) {
-      case Tok::Number: v.numbers.push_back(cur_.number); break;
-      case Tok::String: v.strings.push_back(cur_.text); break;
-      default: v.bools.push_back(cur_.text == "TRUE"); break;
+      case Tok::Number:
+        v.numbers.push_back(cur_.number);
+        break;
+      case Tok::String:
+        v.strings.push_back(cur_.text);
+        break;
+      default:
+        v.bools.push_back(cur_.text == "TRUE");
+        break;
     }
     advance();
   }
@@ -235,10 +270,15 @@ class Parser {
       v.is_list = true;
       advance();
       while (cur_.kind != Tok::RBracket) {
-        if (cur_.kind == Tok::End) throw Error(path_, v.line, fmt::format("list of field '{}' is not closed (missing ']')", field));
-        if (cur_.kind == Tok::Number || cur_.kind == Tok::String || scalar_id()) add_scalar(v);
-        else if (starts_node()) v.nodes.push_back(node());
-        else throw fail(fmt::format("unexpected {} in the list of field '{}'", describe(), field));
+        if (cur_.kind == Tok::End)
+          throw Error(path_, v.line,
+                      fmt::format("list of field '{}' is not closed (missing ']')", field));
+        if (cur_.kind == Tok::Number || cur_.kind == Tok::String || scalar_id())
+          add_scalar(v);
+        else if (starts_node())
+          v.nodes.push_back(node());
+        else
+          throw fail(fmt::format("unexpected {} in the list of field '{}'", describe(), field));
       }
       advance();
       return v;
@@ -278,6 +318,8 @@ Document parse_wbt(const std::string& text, const std::string& path) {
   return doc;
 }
 
-Document load_wbt(const std::string& path) { return parse_wbt(read_file(path), path); }
+Document load_wbt(const std::string& path) {
+  return parse_wbt(read_file(path), path);
+}
 
 }  // namespace swarmmap::world::wbt

@@ -44,9 +44,9 @@ struct Node {
 
 struct Document {
   std::string path;
-  std::string header;                  ///< first line, "#VRML_SIM R2023a utf8"
+  std::string header;  ///< first line, "#VRML_SIM R2023a utf8"
   std::vector<std::string> externprotos;
-  std::vector<NodePtr> nodes;          ///< top-level nodes in file order
+  std::vector<NodePtr> nodes;  ///< top-level nodes in file order
 };
 
 /// Parses .wbt text; `path` names the file in Errors, which carry the line of the fault.

@@ -29,7 +29,8 @@ Solid {
   ]
   boundingObject USE wall(1)
 }
-)", "t.wbt");
+)",
+                               "t.wbt");
   EXPECT_EQ(d.header, "#VRML_SIM R2023a utf8");
   ASSERT_EQ(d.externprotos.size(), 2u);
   ASSERT_EQ(d.nodes.size(), 2u);
@@ -55,7 +56,8 @@ Solid {
 
 TEST(WbtParser, LaterDefReplacesEarlierForUse) {
   const Document d = parse_wbt(
-      "#VRML_SIM R2023a utf8\nDEF A Box { size 1 1 1 }\nDEF A Box { size 2 2 2 }\nSolid { boundingObject USE A }\n",
+      "#VRML_SIM R2023a utf8\nDEF A Box { size 1 1 1 }\nDEF A Box { size 2 2 2 }\nSolid { "
+      "boundingObject USE A }\n",
       "t.wbt");
   EXPECT_EQ(d.nodes[2]->field("boundingObject")->value.nodes[0]->line, 3);
 }
@@ -75,11 +77,14 @@ TEST(WbtParser, MalformedFilesNameTheLine) {
   const std::string h = "#VRML_SIM R2023a utf8\n";
   expect_parse_error("Solid {}\n", 1, "not a Webots world");
   expect_parse_error(h + "Solid {\n  translation 0 0 0\n", 4, "end of the file");
-  expect_parse_error(h + "Solid {\n  children [ USE nothing ]\n}\n", 3, "USE 'nothing' before any DEF");
+  expect_parse_error(h + "Solid {\n  children [ USE nothing ]\n}\n", 3,
+                     "USE 'nothing' before any DEF");
   expect_parse_error(h + "Solid {\n  translation 1.2.3 0 0\n}\n", 3, "malformed number");
   expect_parse_error(h + "Solid {\n  name \"open\n}\n", 3, "not closed");
-  expect_parse_error(h + "Solid\n{ children [ Box { } \n", 3, "not closed");  // where the list opens
-  expect_parse_error(h + "Solid {\n  translation\n}\n", 4, "expected a value for field 'translation'");
+  expect_parse_error(h + "Solid\n{ children [ Box { } \n", 3,
+                     "not closed");  // where the list opens
+  expect_parse_error(h + "Solid {\n  translation\n}\n", 4,
+                     "expected a value for field 'translation'");
   expect_parse_error(h + "EXTERNPROTO Wall\n", 2, "URL");
   expect_parse_error(h + "[ ]\n", 2, "expected a node");
   std::string deep = h;

@@ -14,9 +14,9 @@ namespace {
 using wbt::Node;
 
 // Parts of a robot that do not change its 2D description: skipped silently.
-const std::set<std::string> kIgnored{"Shape",  "CadShape", "Receiver", "Emitter", "Speaker",
-                                     "LED",    "Display",  "Pen",      "Physics", "Connector",
-                                     "Charger"};
+const std::set<std::string> kIgnored{"Shape",   "CadShape",  "Receiver", "Emitter",
+                                     "Speaker", "LED",       "Display",  "Pen",
+                                     "Physics", "Connector", "Charger"};
 
 struct Wheel {
   Vec3 anchor;  // world
@@ -41,7 +41,9 @@ struct Collector {
   std::vector<Wheel> wheels;
   std::vector<wbt::Footprint> body;
 
-  void warn(int line, const std::string& what) { warnings.push_back(wbt::warning_at(conv, line, what)); }
+  void warn(int line, const std::string& what) {
+    warnings.push_back(wbt::warning_at(conv, line, what));
+  }
 
   void bounding(const Node& n, const Affine3& A) {
     if (const Node* bo = wbt::child(n, "boundingObject")) {
@@ -57,18 +59,13 @@ struct Collector {
       const Node* g = wbt::child(n, "geometry");
       return g ? cylinder_radius(*g, path) : 0.0;
     }
-    for (const char* f : {"boundingObject", "children"}) {
-      if (std::string(f) == "boundingObject") {
-        if (const Node* b = wbt::child(n, f)) {
-          const double r = cylinder_radius(*b, path);
-          if (r > 0) return r;
-        }
-      } else {
-        for (const Node* c : wbt::children(n, f)) {
-          const double r = cylinder_radius(*c, path);
-          if (r > 0) return r;
-        }
-      }
+    if (const Node* b = wbt::child(n, "boundingObject")) {
+      const double r = cylinder_radius(*b, path);
+      if (r > 0) return r;
+    }
+    for (const Node* c : wbt::children(n, "children")) {
+      const double r = cylinder_radius(*c, path);
+      if (r > 0) return r;
     }
     return 0.0;
   }
@@ -95,7 +92,8 @@ struct Collector {
         w.sensor_noise = wbt::number(*d, "noise", 0.0, conv.path);
         w.sensor_resolution = wbt::number(*d, "resolution", -1.0, conv.path);
       } else if (d->type != "Brake") {
-        warn(d->line, fmt::format("{} on a HingeJoint is not understood: skipped", wbt::describe(*d)));
+        warn(d->line,
+             fmt::format("{} on a HingeJoint is not understood: skipped", wbt::describe(*d)));
       }
     }
     const Node* end = wbt::child(n, "endPoint");
@@ -141,8 +139,9 @@ DistanceSensorType sensor_type(const Node& n, const std::string& path) {
   if (s == "infra-red") return DistanceSensorType::InfraRed;
   if (s == "sonar") return DistanceSensorType::Sonar;
   if (s == "laser") return DistanceSensorType::Laser;
-  throw Error(path, n.field("type")->line,
-              fmt::format("DistanceSensor type '{}' is not one of generic, infra-red, sonar, laser", s));
+  throw Error(
+      path, n.field("type")->line,
+      fmt::format("DistanceSensor type '{}' is not one of generic, infra-red, sonar, laser", s));
 }
 
 }  // namespace
@@ -159,7 +158,8 @@ PlacedRobot read_wbt_robot(const Node& robot, const Affine3& A, const wbt::Conve
 
   const Vec3 up = A.column(conv.nue ? 1 : 2);
   if (std::hypot(up.x, up.y) > 1e-3 * up.norm())
-    col.warn(robot.line, fmt::format("{} is tilted: its 2D pose is the projection", wbt::describe(robot)));
+    col.warn(robot.line,
+             fmt::format("{} is tilted: its 2D pose is the projection", wbt::describe(robot)));
 
   // Forward: the rolling direction of the first drive wheel at positive speed, axis x up.
   double forward = std::atan2(A.column(0).y, A.column(0).x);
@@ -169,8 +169,9 @@ PlacedRobot read_wbt_robot(const Node& robot, const Affine3& A, const wbt::Conve
     for (const auto& w : col.wheels) {
       const Vec3 g = w.axis.cross({0, 0, 1});
       if (std::abs(angle_diff(std::atan2(g.y, g.x), forward)) > 1e-3)
-        col.warn(w.line, "drive wheels roll in different directions at positive speed: forward "
-                         "taken from the first wheel");
+        col.warn(w.line,
+                 "drive wheels roll in different directions at positive speed: forward "
+                 "taken from the first wheel");
     }
   }
   r.pose = Pose2(A.t.x, A.t.y, wrap_angle(forward));
@@ -190,19 +191,23 @@ PlacedRobot read_wbt_robot(const Node& robot, const Affine3& A, const wbt::Conve
     d.encoders.resolution_rad = std::max(0.0, col.wheels[0].sensor_resolution);
     const Vec2 mid = (a + b) * 0.5;
     if (mid.norm() > 1e-3)
-      col.warn(robot.line, fmt::format("{}: the wheel axle's midpoint is ({:.4g}, {:.4g}) m from the "
-                                       "robot origin; the description assumes it is at the origin",
-                                       wbt::describe(robot), mid.x, mid.y));
+      col.warn(robot.line,
+               fmt::format("{}: the wheel axle's midpoint is ({:.4g}, {:.4g}) m from the "
+                           "robot origin; the description assumes it is at the origin",
+                           wbt::describe(robot), mid.x, mid.y));
   } else {
     col.warn(robot.line, fmt::format("{} has {} drive wheel(s): wheel radius and axle keep their "
-                                     "defaults", wbt::describe(robot), col.wheels.size()));
+                                     "defaults",
+                                     wbt::describe(robot), col.wheels.size()));
   }
 
   double radius = 0.0;
   const Vec2 c = r.pose.position;
   for (const auto& f : col.body) {
     switch (f.kind) {
-      case wbt::Footprint::Kind::Disc: radius = std::max(radius, distance(f.disc.center, c) + f.disc.radius); break;
+      case wbt::Footprint::Kind::Disc:
+        radius = std::max(radius, distance(f.disc.center, c) + f.disc.radius);
+        break;
       case wbt::Footprint::Kind::Box:
         for (const auto& p : f.box.corners()) radius = std::max(radius, distance(p, c));
         break;
@@ -211,9 +216,12 @@ PlacedRobot read_wbt_robot(const Node& robot, const Affine3& A, const wbt::Conve
         break;
     }
   }
-  if (radius > 0) d.body_radius_m = radius;
-  else col.warn(robot.line, fmt::format("{} has no bounding object: body radius keeps its default {} m",
-                                        wbt::describe(robot), d.body_radius_m));
+  if (radius > 0)
+    d.body_radius_m = radius;
+  else
+    col.warn(robot.line,
+             fmt::format("{} has no bounding object: body radius keeps its default {} m",
+                         wbt::describe(robot), d.body_radius_m));
 
   for (const auto& ds : col.distance_sensors) {
     const Node& n = *ds.node;
@@ -224,20 +232,25 @@ PlacedRobot read_wbt_robot(const Node& robot, const Affine3& A, const wbt::Conve
                     wrap_angle(std::atan2(ray.y, ray.x) - r.pose.yaw));
     s.height_m = ds.world.t.z - A.t.z;
     if (std::abs(ray.z) > 1e-3 * ray.norm())
-      col.warn(n.line, fmt::format("{} does not point horizontally: its ray is projected on the floor",
-                                   wbt::describe(n)));
+      col.warn(n.line,
+               fmt::format("{} does not point horizontally: its ray is projected on the floor",
+                           wbt::describe(n)));
     if (n.field("lookupTable")) {
       const auto t = wbt::numbers(n, "lookupTable", path);
       if (t.empty() || t.size() % 3 != 0)
-        throw Error(path, n.field("lookupTable")->line,
-                    fmt::format("DistanceSensor lookupTable: expected rows of 3 numbers, got {} numbers", t.size()));
+        throw Error(
+            path, n.field("lookupTable")->line,
+            fmt::format("DistanceSensor lookupTable: expected rows of 3 numbers, got {} numbers",
+                        t.size()));
       s.lookup_table.clear();
-      for (std::size_t i = 0; i < t.size(); i += 3) s.lookup_table.push_back({t[i], t[i + 1], t[i + 2]});
+      for (std::size_t i = 0; i < t.size(); i += 3)
+        s.lookup_table.push_back({t[i], t[i + 1], t[i + 2]});
     }
     s.type = sensor_type(n, path);
     s.number_of_rays = wbt::integer(n, "numberOfRays", 1, path);
     if (s.number_of_rays < 1)
-      throw Error(path, n.field("numberOfRays")->line, "DistanceSensor numberOfRays must be at least 1");
+      throw Error(path, n.field("numberOfRays")->line,
+                  "DistanceSensor numberOfRays must be at least 1");
     s.aperture_rad = wbt::number(n, "aperture", 1.5708, path);
     s.gaussian_width = wbt::number(n, "gaussianWidth", 1.0, path);
     s.resolution = wbt::number(n, "resolution", -1.0, path);

@@ -20,9 +20,16 @@ using wbt::Conventions;
 using wbt::Node;
 
 // Nodes that only affect the picture: skipped without a word.
-const std::set<std::string> kVisualOnly{
-    "Viewpoint", "Background", "TexturedBackground", "TexturedBackgroundLight", "DirectionalLight",
-    "PointLight", "SpotLight", "Fog", "Shape", "CadShape"};
+const std::set<std::string> kVisualOnly{"Viewpoint",
+                                        "Background",
+                                        "TexturedBackground",
+                                        "TexturedBackgroundLight",
+                                        "DirectionalLight",
+                                        "PointLight",
+                                        "SpotLight",
+                                        "Fog",
+                                        "Shape",
+                                        "CadShape"};
 constexpr double kFloorLevel = 1e-3;  // m: an obstacle whose top is this low lies on the floor
 
 // Webots version from "#VRML_SIM R2023a utf8": year * 10 + letter index (R2022a -> 20220).
@@ -40,7 +47,9 @@ struct Reader {
   World world;
   Affine3 root;  // file frame -> ENU
 
-  void warn(int line, const std::string& what) { warnings.push_back(wbt::warning_at(conv, line, what)); }
+  void warn(int line, const std::string& what) {
+    warnings.push_back(wbt::warning_at(conv, line, what));
+  }
 
   static std::string name_of(const Node& n, const std::string& fallback, const std::string& path) {
     if (!n.def_name.empty()) return n.def_name;
@@ -54,8 +63,9 @@ struct Reader {
     for (const auto& f0 : fps) {
       auto f = f0;
       if (f.top_z <= kFloorLevel) {
-        warn(f.line, fmt::format("{}: geometry lies on the floor (top at z = {:.4g} m): not an obstacle",
-                                 wbt::describe(owner), f.top_z));
+        warn(f.line,
+             fmt::format("{}: geometry lies on the floor (top at z = {:.4g} m): not an obstacle",
+                         wbt::describe(owner), f.top_z));
         continue;
       }
       const std::string nm = fps.size() > 1 ? fmt::format("{}/{}", name, k++) : name;
@@ -102,12 +112,14 @@ struct Reader {
     const Affine3 A = parent * wbt::local_transform(n, conv.path);
     const auto fs = wbt::numbers(n, "floorSize", conv.path);
     if (!fs.empty() && fs.size() != 2)
-      throw Error(conv.path, n.field("floorSize")->line, "RectangleArena field 'floorSize': expected 2 numbers");
+      throw Error(conv.path, n.field("floorSize")->line,
+                  "RectangleArena field 'floorSize': expected 2 numbers");
     const double sx = fs.empty() ? 1.0 : fs[0], sy = fs.empty() ? 1.0 : fs[1];
     const double t = wbt::number(n, "wallThickness", 0.01, conv.path);
     const double h = wbt::number(n, "wallHeight", 0.1, conv.path);
     if (!(sx > 0 && sy > 0 && t > 0 && h > 0))
-      throw Error(conv.path, n.line, "RectangleArena: floorSize, wallThickness and wallHeight must be positive");
+      throw Error(conv.path, n.line,
+                  "RectangleArena: floorSize, wallThickness and wallHeight must be positive");
     // The floor spans local x and y (z up), or x and z in y-up files.
     const Vec3 ax = A.column(0), ay = A.column(conv.up_axis() == 1 ? 2 : 1);
     const double yaw = std::atan2(ax.y, ax.x);
@@ -124,7 +136,8 @@ struct Reader {
       world.arena = a;
       return;
     }
-    warn(n.line, fmt::format("{}: a second or rotated arena is kept as four walls", wbt::describe(n)));
+    warn(n.line,
+         fmt::format("{}: a second or rotated arena is kept as four walls", wbt::describe(n)));
     for (int side = 0; side < 4; ++side) {
       OrientedBox b;
       b.name = fmt::format("arena{}_{}", world.walls.size(), side);
@@ -148,7 +161,8 @@ struct Reader {
     auto box = std::make_shared<Node>();
     box->type = "Box";
     box->line = n.line;
-    box->fields.push_back({"size", wbt::Value{{s.x, s.y, s.z}, {}, {}, {}, false, false, n.line}, n.line});
+    box->fields.push_back(
+        {"size", wbt::Value{{s.x, s.y, s.z}, {}, {}, {}, false, false, n.line}, n.line});
     const Vec3 lift = conv.up_axis() == 1 ? Vec3{0, s.y / 2, 0} : Vec3{0, 0, s.z / 2};
     std::vector<wbt::Footprint> fps;
     wbt::collect_bounding(*box, A * Affine3::translation(lift), conv, fps, warnings);
@@ -162,7 +176,8 @@ struct Reader {
     auto box = std::make_shared<Node>();
     box->type = "Box";
     box->line = n.line;
-    box->fields.push_back({"size", wbt::Value{{s.x, s.y, s.z}, {}, {}, {}, false, false, n.line}, n.line});
+    box->fields.push_back(
+        {"size", wbt::Value{{s.x, s.y, s.z}, {}, {}, {}, false, false, n.line}, n.line});
     std::vector<wbt::Footprint> fps;
     wbt::collect_bounding(*box, A, conv, fps, warnings);
     add_footprints(n, fps, false, 1.0);
@@ -226,9 +241,12 @@ World read_wbt_world(const wbt::Document& doc, std::vector<std::string>& warning
   r.conv.nue = r.conv.y_up_geometry;
   for (const auto& n : doc.nodes) {
     if (n->type != "WorldInfo") continue;
-    const std::string cs = wbt::string(*n, "coordinateSystem", r.conv.nue ? "NUE" : "ENU", doc.path);
-    if (cs == "ENU") r.conv.nue = false;
-    else if (cs == "NUE") r.conv.nue = true;
+    const std::string cs =
+        wbt::string(*n, "coordinateSystem", r.conv.nue ? "NUE" : "ENU", doc.path);
+    if (cs == "ENU")
+      r.conv.nue = false;
+    else if (cs == "NUE")
+      r.conv.nue = true;
     else
       throw Error(doc.path, n->field("coordinateSystem")->line,
                   fmt::format("WorldInfo coordinateSystem '{}' is not supported (ENU or NUE)", cs));

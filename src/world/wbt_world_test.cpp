@@ -84,10 +84,12 @@ TEST(WbtWorld, ThesisWorldLoads) {
       const auto& s = d.distance_sensors[k];
       EXPECT_EQ(s.name, "ds_" + std::to_string(k));
       EXPECT_EQ(s.type, DistanceSensorType::Laser);
-      EXPECT_NEAR(std::abs(angle_diff(s.mount.yaw, deg2rad(expected_deg[k]))), 0.0, deg2rad(0.2)) << s.name;
+      EXPECT_NEAR(std::abs(angle_diff(s.mount.yaw, deg2rad(expected_deg[k]))), 0.0, deg2rad(0.2))
+          << s.name;
       // On the ring of radius 0.08 m, at the angle it points to, 0.085 m above the floor.
       EXPECT_NEAR(s.mount.position.norm(), 0.08, 2e-4);
-      EXPECT_NEAR(std::abs(angle_diff(s.mount.position.angle(), deg2rad(expected_deg[k]))), 0.0, deg2rad(0.2));
+      EXPECT_NEAR(std::abs(angle_diff(s.mount.position.angle(), deg2rad(expected_deg[k]))), 0.0,
+                  deg2rad(0.2));
       EXPECT_NEAR(s.height_m, 0.085, 1e-12);
       ASSERT_EQ(s.lookup_table.size(), 2u);
       EXPECT_EQ(s.lookup_table[1], (LookupRow{2.0, 200.0, 0.0}));
@@ -117,7 +119,8 @@ Transform {
     Solid { translation 0 2 0 name "reused" boundingObject USE BB }
   ]
 }
-)", warnings);
+)",
+                        warnings);
   EXPECT_TRUE(warnings.empty());
   ASSERT_EQ(w.boxes.size(), 2u);
   EXPECT_EQ(w.boxes[0].name, "B");
@@ -143,7 +146,8 @@ WorldInfo { }
 RectangleArena { floorSize 4 2 }
 Solid { translation 1 0.2 2 boundingObject Cylinder { radius 0.1 height 0.4 } }
 Solid { translation -1 0.05 0 rotation 0 1 0 0.3 boundingObject Box { size 0.5 0.1 0.2 } }
-)", warnings);
+)",
+                        warnings);
   EXPECT_TRUE(warnings.empty()) << (warnings.empty() ? "" : warnings[0]);
   ASSERT_TRUE(w.arena);
   // Floor x (north) 4 m, z (east) 2 m: east-west 2 m, north-south 4 m.
@@ -177,7 +181,8 @@ Solid {
 Solid { boundingObject Mesh { url ["a.stl"] } }
 WoodenBox { translation 2 0 0.3 }
 Wall { translation 0 3 0 }
-)", warnings);
+)",
+                        warnings);
   ASSERT_EQ(warnings.size(), 4u);
   EXPECT_THAT(warnings[0], HasSubstr("t.wbt:2: Floor at line 2 is not understood"));
   EXPECT_THAT(warnings[1], HasSubstr("t.wbt:5:"));
@@ -210,7 +215,8 @@ Robot {
                      numberOfRays 3 lookupTable [0 0 0.1, 1 1000 0.1] aperture 0.5 }
   ]
 }
-)", warnings);
+)",
+                        warnings);
   ASSERT_EQ(w.robots.size(), 1u);
   const auto& r = w.robots[0];
   EXPECT_EQ(r.name, "robot");
@@ -235,10 +241,13 @@ TEST(WbtWorld, BadFieldsAreErrorsAtTheirLine) {
   expect_error_line("#VRML_SIM R2023a utf8\nWall {\n  size 1 2\n}\n", 3, "3 numbers");
   expect_error_line("#VRML_SIM R2023a utf8\nRectangleArena {\n  floorSize 0 5\n}\n", 2, "positive");
   expect_error_line("#VRML_SIM R2023a utf8\nWorldInfo { coordinateSystem \"XYZ\" }\n", 2, "XYZ");
-  expect_error_line("#VRML_SIM R2023a utf8\nRobot { children [\n DistanceSensor {\n lookupTable [0 0 0 1 1]\n } ] }\n",
-                    4, "rows of 3");
-  expect_error_line("#VRML_SIM R2023a utf8\nRobot { children [\n DistanceSensor {\n type \"radar\"\n } ] }\n",
-                    4, "radar");
+  expect_error_line(
+      "#VRML_SIM R2023a utf8\nRobot { children [\n DistanceSensor {\n lookupTable [0 0 0 1 1]\n } "
+      "] }\n",
+      4, "rows of 3");
+  expect_error_line(
+      "#VRML_SIM R2023a utf8\nRobot { children [\n DistanceSensor {\n type \"radar\"\n } ] }\n", 4,
+      "radar");
 }
 
 }  // namespace

@@ -21,7 +21,9 @@ struct Bounds {
   Vec2 max{0, 0};
   double width() const { return max.x - min.x; }
   double height() const { return max.y - min.y; }
-  bool contains(Vec2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+  bool contains(Vec2 p) const {
+    return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y;
+  }
 };
 
 /// Surface properties shared by every obstacle.
@@ -38,7 +40,7 @@ struct OrientedBox {
   double length = 0.0;     ///< m, along the box's own x (its yaw direction)
   double thickness = 0.0;  ///< m, along the box's own y
   Surface surface;
-  int source_line = 0;     ///< line in the file it came from (0 = generated)
+  int source_line = 0;  ///< line in the file it came from (0 = generated)
   /// The four corners, counter-clockwise.
   std::array<Vec2, 4> corners() const;
 };
@@ -66,13 +68,14 @@ struct Arena {
   double wall_thickness = 0.01;
   double wall_height = 0.1;
   Bounds inner() const {
-    return {{center.x - size_x / 2, center.y - size_y / 2}, {center.x + size_x / 2, center.y + size_y / 2}};
+    return {{center.x - size_x / 2, center.y - size_y / 2},
+            {center.x + size_x / 2, center.y + size_y / 2}};
   }
 };
 
 /// A named region (thesis map-1 sections): a polygon, counter-clockwise.
 struct Region {
-  std::string name;           ///< "1" ... "9" for the thesis sections
+  std::string name;  ///< "1" ... "9" for the thesis sections
   std::vector<Vec2> polygon;
   bool contains(Vec2 p) const;
   Vec2 centroid() const;
@@ -105,7 +108,7 @@ struct PlacedRobot {
 struct SourceGrid {
   Grid<std::uint8_t> occupied;  ///< 1 = obstacle, 0 = free
   double resolution_m = 1.0;
-  Vec2 origin;                  ///< world position of the lower-left corner of cell (0, 0)
+  Vec2 origin;  ///< world position of the lower-left corner of cell (0, 0)
   /// For Moving AI maps: row 0 of the file is the NORTH row; file_row(y) = height - 1 - y.
   bool file_rows_top_down = false;
 };

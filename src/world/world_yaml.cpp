@@ -27,7 +27,8 @@ Pose2 read_pose(const ConfigNode& n) {
   n.require_sequence(3, 3);
   const auto v = n.as_vector<double>();
   for (int i = 0; i < 2; ++i)
-    if (std::abs(v[i]) > kMaxCoord) throw n.error(fmt::format("coordinate {} is out of range", v[i]));
+    if (std::abs(v[i]) > kMaxCoord)
+      throw n.error(fmt::format("coordinate {} is out of range", v[i]));
   if (std::abs(v[2]) > 4 * kPi) throw n.error(fmt::format("yaw {} rad is out of range", v[2]));
   return {v[0], v[1], wrap_angle(v[2])};
 }
@@ -49,7 +50,8 @@ Surface read_surface(ConfigNode& n, double default_height) {
 void check_name(const ConfigNode& where, std::set<std::string>& seen, const std::string& name,
                 const char* what) {
   if (name.empty()) throw where.error(fmt::format("{} name must not be empty", what));
-  if (!seen.insert(name).second) throw where.error(fmt::format("duplicate {} name '{}'", what, name));
+  if (!seen.insert(name).second)
+    throw where.error(fmt::format("duplicate {} name '{}'", what, name));
 }
 
 // A misspelt key is reported as such before any "missing key" it causes.
@@ -84,7 +86,8 @@ Arena read_arena(ConfigNode n) {
 }
 
 OrientedBox read_wall(ConfigNode n, int index) {
-  known_keys(n, {"name", "center", "yaw", "length", "from", "to", "thickness", "height", "reflectance"});
+  known_keys(
+      n, {"name", "center", "yaw", "length", "from", "to", "thickness", "height", "reflectance"});
   OrientedBox w;
   w.source_line = n.line();
   w.name = n.get<std::string>("name", fmt::format("wall{}", index));
@@ -214,11 +217,11 @@ void for_each_item(ConfigNode& root, const char* key, F f) {
 }  // namespace
 
 World read_world_yaml(ConfigNode root) {
-  known_keys(root, {"name", "arena", "walls", "boxes", "polygons", "discs", "sections", "starts", "goals"});
+  known_keys(root, {"name", "arena", "walls", "boxes", "polygons", "discs", "sections", "starts",
+                    "goals"});
   World w;
   w.source_path = root.file();
-  w.name = root.get<std::string>("name",
-                                  std::filesystem::path(root.file()).stem().string());
+  w.name = root.get<std::string>("name", std::filesystem::path(root.file()).stem().string());
   if (auto a = root.find("arena"); a && !a->is_null()) w.arena = read_arena(*a);
   std::set<std::string> obstacle_names;
   for_each_item(root, "walls", [&](ConfigNode& n, int i) {
@@ -254,7 +257,9 @@ World read_world_yaml(ConfigNode root) {
   return w;
 }
 
-World load_world_yaml(const std::string& path) { return read_world_yaml(ConfigNode::load_file(path)); }
+World load_world_yaml(const std::string& path) {
+  return read_world_yaml(ConfigNode::load_file(path));
+}
 
 namespace {
 YAML::Node flow_vec(std::initializer_list<double> v) {

@@ -62,7 +62,8 @@ TEST(WorldYaml, ThesisMap1MatchesMapsYaml) {
   }
   // Section 4's centre (0.52, -0.01) is in 4 and in no other section.
   int hits = 0;
-  for (const auto& s : w.sections) hits += s.contains({0.52, -0.01}) ? (s.name == "4" ? 1 : 100) : 0;
+  for (const auto& s : w.sections)
+    hits += s.contains({0.52, -0.01}) ? (s.name == "4" ? 1 : 100) : 0;
   EXPECT_EQ(hits, 1);
   const StartSet* s1 = w.find_start("section1");
   ASSERT_TRUE(s1);
@@ -95,7 +96,8 @@ TEST(WorldYaml, EveryThesisMapHasItsGeometryAndFreeStarts) {
     EXPECT_EQ(w.walls.size(), 10u);
     EXPECT_EQ(w.boxes.size(), 3u);
     const auto walls = src["maps"]["map" + std::to_string(m)]["walls"];
-    for (std::size_t i = 0; i < 10; ++i) EXPECT_DOUBLE_EQ(w.walls[i].center.x, walls[i][0].as<double>());
+    for (std::size_t i = 0; i < 10; ++i)
+      EXPECT_DOUBLE_EQ(w.walls[i].center.x, walls[i][0].as<double>());
     ASSERT_TRUE(w.find_start("section1"));
     for (const auto& s : w.starts)
       for (const auto& p : s.poses) {
@@ -171,9 +173,11 @@ TEST(WorldYaml, BadFilesNameFileAndLine) {
       {"boxes:\n  - {center: [0, 0], size: x}\n", 4, "number"},
       {"polygons:\n  - {vertices: [[0, 0], [1, 1], [2, 2]]}\n", 4, "zero area"},
       {"discs:\n  - {center: [0, 0], radius: 0.1, reflectance: 2}\n", 4, "out of range"},
-      {"boxes:\n  - {name: a, center: [0, 0], size: 1}\n  - {name: a, center: [1, 0], size: 1}\n", 5, "duplicate"},
+      {"boxes:\n  - {name: a, center: [0, 0], size: 1}\n  - {name: a, center: [1, 0], size: 1}\n",
+       5, "duplicate"},
       {"sections:\n  - {name: s, rect: [0, 0, -1, 1]}\n", 4, "max > min"},
-      {"sections:\n  - {name: s, rect: [0, 0, 1, 1], polygon: [[0, 0], [1, 0], [0, 1]]}\n", 4, "exactly one"},
+      {"sections:\n  - {name: s, rect: [0, 0, 1, 1], polygon: [[0, 0], [1, 0], [0, 1]]}\n", 4,
+       "exactly one"},
       {"starts:\n  s: [1, 2]\n", 4, "3 values"},
       {"starts:\n  s: [[1, 2, 0], [1, 2]]\n", 4, "3 values"},
       {"goals:\n  g: {center: [0, 0]}\n", 4, "radius"},
@@ -185,7 +189,8 @@ TEST(WorldYaml, BadFilesNameFileAndLine) {
     const std::string p = dir.write("bad" + std::to_string(i) + ".yaml", head + cases[i].body);
     expect_error([&] { load_world_yaml(p); }, p, cases[i].line, cases[i].part);
   }
-  expect_error([&] { load_world_yaml(dir.path("missing.yaml")); }, dir.path("missing.yaml"), 0, "cannot open");
+  expect_error([&] { load_world_yaml(dir.path("missing.yaml")); }, dir.path("missing.yaml"), 0,
+               "cannot open");
 }
 
 }  // namespace
