@@ -79,8 +79,8 @@ void box_footprint(const Node& g, const Affine3& A, const Conventions& conv,
 void round_footprint(const Node& g, const Affine3& A, const Conventions& conv,
                      std::vector<Footprint>& out, std::vector<std::string>& warnings) {
   const bool sphere = g.type == "Sphere";
-  const double r = number(g, "radius", 1.0, conv.path)  // Webots default radius 1 m;
-      const double h = sphere ? 0.0 : number(g, "height", 2.0, conv.path);
+  const double r = number(g, "radius", 1.0, conv.path);  // Webots default radius 1 m
+  const double h = sphere ? 0.0 : number(g, "height", 2.0, conv.path);
   if (r <= 0 || h < 0) {
     warnings.push_back(warning_at(conv, g.line, g.type + " with a non-positive size skipped"));
     return;
