@@ -1,17 +1,18 @@
 // One thesis robot (six lasers, every step) on thesis map 1 with a 3 ms step, scripted
-// driving. Counter rtf = simulated seconds per wall-clock second (target >= 2000).
+// driving, map from worlds/thesis-map1.yaml. Counter rtf = simulated seconds per wall-clock second (target >= 2000).
 #include <benchmark/benchmark.h>
 
 #include "sim/robot_profile.hpp"
 #include "sim/simulator.hpp"
-#include "sim/thesis_map1_fixture.hpp"
+#include "world/load_world.hpp"
 #include "sim_scripted_driver.hpp"
 
 namespace swarmmap::bench {
 namespace {
 
 void BM_ThesisRobotMap1(benchmark::State& state) {
-  const world::World w = sim::thesis_map1_world();
+  const world::World w =
+      world::load_world(std::string(SWARMMAP_ROOT) + "/worlds/thesis-map1.yaml").world;
   const RobotDescription d =
       sim::load_robot_profile(std::string(SWARMMAP_ROOT) + "/profiles/thesis-webots.yaml")
           .description;
@@ -29,7 +30,8 @@ BENCHMARK(BM_ThesisRobotMap1)->Arg(25)->Arg(50)->Arg(100)->Unit(benchmark::kMicr
 
 // The same without the sensors' share: the Box2D step and the drive alone.
 void BM_ThesisRobotMap1NoSensors(benchmark::State& state) {
-  const world::World w = sim::thesis_map1_world();
+  const world::World w =
+      world::load_world(std::string(SWARMMAP_ROOT) + "/worlds/thesis-map1.yaml").world;
   RobotDescription d =
       sim::load_robot_profile(std::string(SWARMMAP_ROOT) + "/profiles/thesis-webots.yaml")
           .description;

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/angle.hpp"
+#include "core/data_path.hpp"
 #include "core/error.hpp"
 
 namespace swarmmap::sim {
@@ -188,19 +189,7 @@ std::string find_profile(const std::string& name) {
   if (name.find('/') != std::string::npos || fs::path(name).extension() == ".yaml")
     throw Error(name, 0, "robot profile file not found");
   const std::string file = "profiles/" + name + ".yaml";
-  std::vector<fs::path> roots;
-  for (fs::path p = fs::current_path(ec); !ec && !p.empty(); p = p.parent_path()) {
-    roots.push_back(p);
-    if (p == p.root_path()) break;
-  }
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec)
-    for (fs::path p = exe.parent_path(); !p.empty(); p = p.parent_path()) {
-      roots.push_back(p);
-      if (p == p.root_path()) break;
-    }
-  for (const fs::path& r : roots)
-    if (fs::is_regular_file(r / file, ec)) return (r / file).string();
+  if (auto p = find_data_path(file); p && fs::is_regular_file(*p, ec)) return *p;
   throw Error(fmt::format("robot profile '{}' not found: no {} in the current directory, beside "
                           "the executable or in their parents",
                           name, file));
