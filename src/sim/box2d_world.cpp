@@ -157,6 +157,25 @@ double Box2dWorld::angular_velocity(int robot) const {
   return impl_->robots[robot]->GetAngularVelocity();
 }
 
+namespace {
+// Keeps the nearest static hit: returning the fraction clips the ray to it (Box2D manual, ray
+// casts).
+struct NearestStatic : public b2RayCastCallback {
+  float fraction = -1.0f;
+  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float frac) override {
+    if (tag_kind(f->GetUserData().pointer) != kObstacleTag) return -1.0f;  // skip robots
+    fraction = frac;
+    return frac;
+  }
+};
+}  // namespace
+
+double Box2dWorld::ray_cast_static(Vec2 origin, Vec2 dir, double max_range_m) const {
+  NearestStatic cb;
+  impl_->world.RayCast(&cb, to_b2(origin), to_b2(origin + dir * max_range_m));
+  return cb.fraction < 0 ? -1.0 : cb.fraction * max_range_m;
+}
+
 void Box2dWorld::touching_points(int robot, std::vector<Vec2>& out) const {
   out.clear();
   for (b2ContactEdge* e = impl_->robots[robot]->GetContactList(); e; e = e->next) {

@@ -47,6 +47,10 @@ class Box2dWorld {
   /// Linear (m/s, world) and angular (rad/s) velocity after the last step.
   Vec2 linear_velocity(int robot) const;
   double angular_velocity(int robot) const;
+  /// Nearest hit (m) of a ray against the static obstacles through b2World::RayCast, or a
+  /// negative value for none. Not used for sensing (RayCaster is faster and height-aware);
+  /// kept to cross-check RayCaster and to measure Box2D's ray cast in the benchmarks.
+  double ray_cast_static(Vec2 origin, Vec2 dir, double max_range_m) const;
   /// World points (m) where the robot currently touches something.
   void touching_points(int robot, std::vector<Vec2>& out) const;
 
