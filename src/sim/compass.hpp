@@ -12,8 +12,10 @@
 
 namespace swarmmap::sim {
 
-inline std::array<double, 3> read_compass(double yaw_rad, const CompassSpec& c, Rng& rng) {
-  std::array<double, 3> v{std::sin(yaw_rad), std::cos(yaw_rad), 0.0};
+/// One compass sample for a robot whose yaw has the given sine and cosine.
+inline std::array<double, 3> read_compass(double sin_yaw, double cos_yaw, const CompassSpec& c,
+                                          Rng& rng) {
+  std::array<double, 3> v{sin_yaw, cos_yaw, 0.0};
   if (c.noise > 0)
     for (double& x : v) x += c.noise * rng.normal();
   return v;

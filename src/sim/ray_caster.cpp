@@ -76,6 +76,9 @@ RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cel
     for_circle_cells(g.circles()[i],
                      [&](std::size_t c) { static_items_[cursor[c]++] = -1 - static_cast<int>(i); });
   robot_head_.assign(ncell, -1);
+  hot_.reserve(g.segments().size());
+  for (const Segment& sg : g.segments())
+    hot_.push_back({sg.a.x, sg.a.y, sg.e.x, sg.e.y, sg.height_m});
 }
 
 void RayCaster::set_robots(std::span<const Vec2> centers, std::span<const double> radii) {
@@ -168,17 +171,22 @@ bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int sk
     for (std::int32_t k = static_start_[c]; k < static_start_[c + 1]; ++k) {
       const std::int32_t item = static_items_[k];
       if (item >= 0) {
-        const Segment& s = segs[item];
+        // o + t d = a + u e: t = (a - o) x e / (d x e), u = (a - o) x d / (d x e); the range
+        // tests are done on the numerators so only an accepted hit pays for a division.
+        const HotSegment& s = hot_[item];
         if (s.height_m < min_height) continue;
-        const Vec2 e = s.e;
-        const double denom = d.cross(e);
+        double denom = d.x * s.ey - d.y * s.ex;
         if (denom == 0.0) continue;
-        const Vec2 ao = s.a - o;
-        const double t = ao.cross(e) / denom;
-        if (t < 0.0 || t > best) continue;
-        const double u = ao.cross(d) / denom;
-        if (u < 0.0 || u > 1.0) continue;
-        best = t;
+        const double aox = s.ax - o.x, aoy = s.ay - o.y;
+        double tn = aox * s.ey - aoy * s.ex;
+        double un = aox * d.y - aoy * d.x;
+        if (denom < 0.0) {
+          denom = -denom;
+          tn = -tn;
+          un = -un;
+        }
+        if (tn < 0.0 || tn > best * denom || un < 0.0 || un > denom) continue;
+        best = tn / denom;
         found = true;
         best_seg = item, best_circle = -1, best_robot = -1;
       } else {

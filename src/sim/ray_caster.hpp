@@ -63,6 +63,10 @@ class RayCaster {
   std::vector<std::int32_t> robot_head_;  ///< per cell, first entry or -1
   std::vector<RobotEntry> robot_entries_;
   std::vector<std::int32_t> robot_cells_;  ///< cells with a robot (cleared on the next call)
+  struct HotSegment {  ///< what the ray test reads, packed (40 bytes)
+    double ax, ay, ex, ey, height_m;
+  };
+  std::vector<HotSegment> hot_;
   std::vector<Vec2> robot_center_;
   std::vector<double> robot_radius_;
 };

@@ -83,7 +83,7 @@ struct Simulator::Impl {
         f.wheel_angle_rad[w] =
             read_position_sensor(r.drive.angle_rad[w], r.desc.encoders, r.encoder_rng[w]);
     if (r.desc.compass.present && (all || step % r.compass_period == 0))
-      f.compass = read_compass(r.pose.yaw, r.desc.compass, r.compass_rng);
+      f.compass = read_compass(s, c, r.desc.compass, r.compass_rng);
     if (r.desc.gps.present && (all || step % r.gps_period == 0))
       r.gps = read_gps(r.pose.position, r.desc.gps, r.gps_rng);
     for (std::size_t k = 0; k < r.lidars.size(); ++k) {
