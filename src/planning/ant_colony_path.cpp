@@ -31,11 +31,11 @@ PlanResult ant_colony_path(const GridMap& m, const PlanQuery& q, const AntColony
     set_lengths(m, &r);
     r.stats.time_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    return r;
   };
   if (auto early = check_query(m, q, &start)) {
     r = *early;
-    return finish();
+    finish();
+    return r;
   }
   r.start_used = start;
   const bool eight = q.connectivity == Connectivity::Eight;
@@ -74,7 +74,8 @@ PlanResult ant_colony_path(const GridMap& m, const PlanQuery& q, const AntColony
       if (best.empty()) {
         r.status = PlanStatus::Timeout;
         r.stats.expansions = steps;
-        return finish();
+        finish();
+        return r;
       }
       break;
     }
@@ -148,7 +149,8 @@ PlanResult ant_colony_path(const GridMap& m, const PlanQuery& q, const AntColony
     r.status = PlanStatus::Exact;
     r.path = best;
   }
-  return finish();
+  finish();
+  return r;
 }
 
 }  // namespace swarmmap::planning

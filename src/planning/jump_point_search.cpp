@@ -93,11 +93,11 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     set_lengths(*map_, &r);
     r.stats.time_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    return r;
   };
   if (auto early = check_query(*map_, q, &start)) {
     r = *early;
-    return finish();
+    finish();
+    return r;
   }
   const GridMap& m = *map_;
   const std::uint8_t* P = m.free_cells();
@@ -142,7 +142,8 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     if (term.should_stop(expansions)) {
       r.status = PlanStatus::Timeout;
       r.stats.expansions = expansions;
-      return finish();
+      finish();
+      return r;
     }
     ++expansions;
     const int cy = static_cast<int>(c) / W, cx = static_cast<int>(c) - cy * W;
@@ -194,11 +195,13 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     // JPS closes only jump points, so the closest reachable cell comes from a full A* run.
     r = fallback_.solve(q, Heuristic::Matching, term);
     r.stats.expansions += expansions;
-    return finish();
+    finish();
+    return r;
   }
   // Jump points to cells: every segment between jump points is straight or diagonal.
   const std::vector<Cell> jumps = trace_path(m, b, goal_);
   r.status = PlanStatus::Exact;
+  r.path.reserve(static_cast<std::size_t>(b.state[goal_].straight + b.state[goal_].diagonal) + 1);
   r.path.push_back(jumps.front());
   for (std::size_t i = 1; i < jumps.size(); ++i) {
     Cell c = jumps[i - 1];
@@ -210,7 +213,8 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     }
   }
   r.stats.expansions = expansions;
-  return finish();
+  finish();
+  return r;
 }
 
 }  // namespace swarmmap::planning

@@ -36,11 +36,11 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
     set_lengths(m, &r);
     r.stats.time_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    return r;
   };
   if (auto early = check_query(m, q, &start)) {
     r = *early;
-    return finish();
+    finish();
+    return r;
   }
   r.start_used = start;
   const int K = p.waypoints, D = 2 * K, N = p.particles;
@@ -116,7 +116,8 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
   r.stats.expansions = evaluations;
   if (best_overall.empty() || best_overall_eval.collisions > 0) {
     r.status = stopped && best_overall.empty() ? PlanStatus::Timeout : PlanStatus::NoPath;
-    return finish();
+    finish();
+    return r;
   }
   // Drop waypoints that the previous kept point sees past (shortcutting never lengthens).
   const auto pts = polyline(best_overall.data());
@@ -126,7 +127,8 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
     r.path.push_back(pts[i]);
   }
   r.status = PlanStatus::Exact;
-  return finish();
+  finish();
+  return r;
 }
 
 }  // namespace swarmmap::planning

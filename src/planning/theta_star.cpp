@@ -18,11 +18,11 @@ PlanResult ThetaStar::solve(const PlanQuery& query, Termination term) {
     set_lengths(*map_, &r);
     r.stats.time_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    return r;
   };
   if (auto early = check_query(*map_, query, &start)) {
     r = *early;
-    return finish();
+    finish();
+    return r;
   }
   const GridMap& m = *map_;
   const std::uint8_t* P = m.free_cells();
@@ -51,12 +51,14 @@ PlanResult ThetaStar::solve(const PlanQuery& query, Termination term) {
       r.status = PlanStatus::Exact;
       r.path = trace_path(m, b, t);
       r.stats.expansions = expansions;
-      return finish();
+      finish();
+      return r;
     }
     if (term.should_stop(expansions)) {
       r.status = PlanStatus::Timeout;
       r.stats.expansions = expansions;
-      return finish();
+      finish();
+      return r;
     }
     ++expansions;
     const Cell cc = m.cell(c);
@@ -84,7 +86,8 @@ PlanResult ThetaStar::solve(const PlanQuery& query, Termination term) {
   r.status = PlanStatus::Approximate;
   r.path = trace_path(m, b, closest_closed_cell(m, b, goal));
   r.stats.expansions = expansions;
-  return finish();
+  finish();
+  return r;
 }
 
 }  // namespace swarmmap::planning
