@@ -1,0 +1,127 @@
+#include "sim/distance_sensor.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "sim/lookup_table.hpp"
+
+namespace swarmmap::sim {
+
+// Running sums over the rays, so measuring allocates nothing.
+struct DistanceSensor::Accumulator {
+  double weighted_distance = 0.0;
+  double weighted_reflectance = 0.0;
+  bool any_hit = false;
+  double nearest = std::numeric_limits<double>::infinity();
+  Vec2 nearest_point;
+  bool echo = false;  // sonar: some ray qualified
+  double echo_distance = std::numeric_limits<double>::infinity();
+  Vec2 echo_point;
+
+  void add(const RaySample& r, double weight, double max_range) {
+    weighted_distance += weight * (r.hit ? r.distance_m : max_range);
+    weighted_reflectance += weight * (r.hit ? r.reflectance : 1.0);
+    if (!r.hit) return;
+    any_hit = true;
+    if (r.distance_m < nearest) {
+      nearest = r.distance_m;
+      nearest_point = r.point;
+    }
+    if (r.incidence_rad < kSonarMaxIncidenceRad && r.distance_m < echo_distance) {
+      echo = true;
+      echo_distance = r.distance_m;
+      echo_point = r.point;
+    }
+  }
+};
+
+DistanceSensor::DistanceSensor(const DistanceSensorSpec& spec)
+    : spec_(spec),
+      pattern_(make_ray_pattern(spec.type == DistanceSensorType::Laser ? 1 : spec.number_of_rays,
+                                spec.aperture_rad, spec.gaussian_width)),
+      max_range_m_(spec.max_range_m()) {
+  for (double a : pattern_.angle_rad) body_dirs_.push_back(Vec2::from_angle(spec.mount.yaw + a));
+  for (const LookupRow& r : spec.lookup_table) noisy_ = noisy_ || r.noise > 0;
+}
+
+DistanceReading DistanceSensor::measure(const Pose2& robot_pose, const RayCaster& caster, int self,
+                                        Rng& rng) const {
+  return measure(robot_pose.position, std::cos(robot_pose.yaw), std::sin(robot_pose.yaw), caster,
+                 self, rng);
+}
+
+DistanceReading DistanceSensor::measure(Vec2 p, double c, double s, const RayCaster& caster,
+                                        int self, Rng& rng) const {
+  auto rotate = [c, s](Vec2 v) { return Vec2{c * v.x - s * v.y, s * v.x + c * v.y}; };
+  const Vec2 origin = p + rotate(spec_.mount.position);
+  Accumulator acc;
+  RayHit hit;
+  for (std::size_t i = 0; i < body_dirs_.size(); ++i) {
+    const Vec2 dir = rotate(body_dirs_[i]);
+    RaySample r;
+    if (caster.cast(origin, dir, max_range_m_, spec_.height_m, self, hit)) {
+      r.hit = true;
+      r.distance_m = hit.distance_m;
+      if (spec_.type == DistanceSensorType::Sonar)  // only the sonar rule needs it
+        r.incidence_rad = std::acos(std::min(1.0, std::abs(dir.dot(hit.normal))));
+      r.reflectance = hit.reflectance;
+      r.point = hit.point;
+    }
+    acc.add(r, pattern_.weight[i], max_range_m_);
+  }
+  return finish(acc, rng);
+}
+
+DistanceReading DistanceSensor::evaluate(std::span<const RaySample> rays, Rng& rng) const {
+  Accumulator acc;
+  for (std::size_t i = 0; i < rays.size() && i < pattern_.weight.size(); ++i)
+    acc.add(rays[i], pattern_.weight[i], max_range_m_);
+  return finish(acc, rng);
+}
+
+DistanceReading DistanceSensor::finish(const Accumulator& acc, Rng& rng) const {
+  const auto& table = spec_.lookup_table;
+  DistanceReading out;
+  double d = max_range_m_;
+  switch (spec_.type) {
+    case DistanceSensorType::Generic:
+    case DistanceSensorType::InfraRed:
+      d = acc.weighted_distance;
+      out.value = lookup_value(table, d);
+      if (spec_.type == DistanceSensorType::InfraRed) {
+        const double far = table.empty() ? 0.0 : table.back().value;
+        out.value = far + (out.value - far) * acc.weighted_reflectance;
+      }
+      if (acc.any_hit) {
+        out.distance_m = d;
+        out.hit_point = acc.nearest_point;
+      }
+      break;
+    case DistanceSensorType::Sonar:
+      if (acc.echo) {
+        d = acc.echo_distance;
+        out.value = lookup_value(table, d);
+        out.distance_m = d;
+        out.hit_point = acc.echo_point;
+      } else {
+        out.value = table.empty() ? 0.0 : table.back().value;
+      }
+      break;
+    case DistanceSensorType::Laser:
+      if (acc.any_hit) {
+        d = acc.nearest;
+        out.distance_m = d;
+        out.hit_point = acc.nearest_point;
+      }
+      out.value = lookup_value(table, d);
+      break;
+  }
+  if (noisy_) {
+    const double sigma = lookup_noise(table, d);
+    if (sigma > 0.0) out.value *= 1.0 + sigma * rng.normal();
+  }
+  if (spec_.resolution > 0.0) out.value = std::round(out.value / spec_.resolution) * spec_.resolution;
+  return out;
+}
+
+}  // namespace swarmmap::sim
