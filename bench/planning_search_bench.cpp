@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
     sets.push_back(std::move(s));
   }
   for (const auto& s : sets)
-    for (Algorithm a : {Algorithm::Dijkstra, Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar}) {
+    for (Algorithm a :
+         {Algorithm::Dijkstra, Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar}) {
       // Dijkstra and Theta* on the 512 maps: a smaller sample keeps the run short.
       std::size_t n = s->problems.size();
       if ((a == Algorithm::Dijkstra || a == Algorithm::ThetaStar) && s->name != "arena") n = n / 4;

@@ -27,7 +27,8 @@ nlohmann::json plan_json(std::vector<std::string> args) {
 
 TEST(PlanCli, EmptyRandomMapLengthsFromGeometry) {
   for (const char* algo : {"dijkstra", "astar", "jps"}) {
-    const auto j = plan_json({"random:20x20:0:1", "--from", "0,0", "--to", "19,19", "--algo", algo});
+    const auto j =
+        plan_json({"random:20x20:0:1", "--from", "0,0", "--to", "19,19", "--algo", algo});
     EXPECT_EQ(j["status"], "exact") << algo;
     EXPECT_NEAR(j["length_cells"].get<double>(), 19 * std::sqrt(2.0), 1e-9) << algo;
     EXPECT_NEAR(j["length_m"].get<double>(), 19 * std::sqrt(2.0), 1e-9) << algo;
@@ -39,7 +40,8 @@ TEST(PlanCli, EmptyRandomMapLengthsFromGeometry) {
   const auto d4 = plan_json({"random:20x20:0:1", "--from", "0,0", "--to", "19,19", "--algo",
                              "dijkstra", "--connectivity", "4"});
   EXPECT_NEAR(d4["length_cells"].get<double>(), 38.0, 1e-12);
-  const auto t = plan_json({"random:20x20:0:1", "--from", "0,0", "--to", "19,7", "--algo", "thetastar"});
+  const auto t =
+      plan_json({"random:20x20:0:1", "--from", "0,0", "--to", "19,7", "--algo", "thetastar"});
   EXPECT_NEAR(t["length_cells"].get<double>(), std::hypot(19.0, 7.0), 1e-9);
   EXPECT_EQ(t["path"].size(), 2u);
 }
@@ -75,18 +77,18 @@ TEST(PlanCli, MovingAiMapInFileCoordinates) {
 
 TEST(PlanCli, StochasticPlannersAreSeededAndDeterministic) {
   for (const char* algo : {"aco", "pso"}) {
-    const auto a = plan_json({"random:20x20:0.1:2", "--from", "1,1", "--to", "18,18", "--algo", algo,
-                              "--seed", "9", "--thesis-start-shift"});
-    const auto b = plan_json({"random:20x20:0.1:2", "--from", "1,1", "--to", "18,18", "--algo", algo,
-                              "--seed", "9", "--thesis-start-shift"});
+    const auto a = plan_json({"random:20x20:0.1:2", "--from", "1,1", "--to", "18,18", "--algo",
+                              algo, "--seed", "9", "--thesis-start-shift"});
+    const auto b = plan_json({"random:20x20:0.1:2", "--from", "1,1", "--to", "18,18", "--algo",
+                              algo, "--seed", "9", "--thesis-start-shift"});
     EXPECT_EQ(a["path"], b["path"]) << algo;
     EXPECT_EQ(a["status"], "exact") << algo;
   }
 }
 
 TEST(PlanCli, InflationKeepsTheRouteOffTheWalls) {
-  const auto plain = plan_json({"random:30x30:0.15:4", "--from", "0,0", "--to", "29,29",
-                                "--thesis-start-shift"});
+  const auto plain =
+      plan_json({"random:30x30:0.15:4", "--from", "0,0", "--to", "29,29", "--thesis-start-shift"});
   const auto infl = plan_json({"random:30x30:0.15:4", "--from", "0,0", "--to", "29,29",
                                "--thesis-start-shift", "--inflate", "0.4", "--cell-size", "1"});
   ASSERT_EQ(plain["status"], "exact");
@@ -112,8 +114,10 @@ TEST(PlanCli, BadInputExitsTwo) {
       {{"plan", "random:20x20:0.1:1", "--from", "0;0", "--to", "1,1"}, "--from"},
       {{"plan", "random:20x20:0.1:1", "--from", "0.5,0", "--to", "1,1"}, "--from"},
       {{"plan", "random:20x20:0.1:1", "--from", "0,0", "--to", "1,1", "--algo", "bfs"}, "--algo"},
-      {{"plan", "random:20x20:0.1:1", "--from", "0,0", "--to", "1,1", "--connectivity", "6"}, "4 or 8"},
-      {{"plan", "random:20x20:0.1:1", "--from", "0,0", "--to", "1,1", "--inflate", "-1"}, "--inflate"},
+      {{"plan", "random:20x20:0.1:1", "--from", "0,0", "--to", "1,1", "--connectivity", "6"},
+       "4 or 8"},
+      {{"plan", "random:20x20:0.1:1", "--from", "0,0", "--to", "1,1", "--inflate", "-1"},
+       "--inflate"},
       {{"plan", dir + "/missing.map", "--from", "0,0", "--to", "1,1"}, "missing.map"},
       {{"plan", dir + "/x.txt", "--from", "0,0", "--to", "1,1"}, "x.txt"},
   };
@@ -121,6 +125,33 @@ TEST(PlanCli, BadInputExitsTwo) {
     const auto r = run_cli(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.needle << ": " << r.err;
     EXPECT_NE(r.err.find(c.needle), std::string::npos) << r.err;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PlanCli, ThesisWorldInMetresWithBothViews) {
+  // Thesis map 1 (5 m x 5 m arena): from section 6 (lower left) to the checkpoint (-0.57, 1.14).
+  const std::string dir = make_temp_dir("planworld");
+  const auto j = plan_json({repo_root() + "/worlds/thesis-map1.yaml", "--from", "-1.5,-2.0", "--to",
+                            "-0.57,1.14", "--algo", "astar", "--inflate", "0.05", "--png",
+                            dir + "/route.png", "--png3d", dir + "/route3d.png"});
+  EXPECT_EQ(j["map_kind"], "world");
+  ASSERT_EQ(j["status"], "exact");
+  // The route cannot be shorter than the straight line between the two points (minus the
+  // half-cell rounding of each end to a cell centre), and walls force a detour.
+  const double straight = std::hypot(-0.57 + 1.5, 1.14 + 2.0);
+  EXPECT_GT(j["length_m"].get<double>(), straight - 0.1);
+  const auto& w = j["waypoints_m"];
+  EXPECT_NEAR(w[0][0].get<double>(), -1.5, 0.05 + 1e-9);
+  EXPECT_NEAR(w[0][1].get<double>(), -2.0, 0.05 + 1e-9);
+  EXPECT_NEAR(w[w.size() - 1][0].get<double>(), -0.57, 0.05 + 1e-9);
+  EXPECT_NEAR(w[w.size() - 1][1].get<double>(), 1.14, 0.05 + 1e-9);
+  for (const char* f : {"/route.png", "/route3d.png"}) {
+    std::ifstream in(dir + f, std::ios::binary);
+    char magic[8] = {};
+    in.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << f;
+    EXPECT_GT(std::filesystem::file_size(dir + f), 2000u) << f;
   }
   std::filesystem::remove_all(dir);
 }

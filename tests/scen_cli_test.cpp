@@ -16,8 +16,8 @@ std::string dataset(const std::string& name) {
   return repo_root() + "/../shared/datasets/movingai/" + name;
 }
 
-#define REQUIRE_DATASET(name)                                                              \
-  if (!std::filesystem::exists(dataset(name)))                                             \
+#define REQUIRE_DATASET(name)                  \
+  if (!std::filesystem::exists(dataset(name))) \
   GTEST_SKIP() << "missing " << dataset(name) << " (../shared/datasets/movingai absent)"
 
 nlohmann::json run_scen(const std::string& scen, const std::string& algo, int every = 1) {
@@ -57,7 +57,8 @@ TEST(ScenCli, Maze512SampleExact) {
 TEST(ScenCli, Random512SampleExact) {
   REQUIRE_DATASET("random512-10-0.map.scen");
   for (const char* algo : {"dijkstra", "astar", "jps"}) {
-    const auto j = run_scen("random512-10-0.map.scen", algo, std::string(algo) == "dijkstra" ? 30 : 6);
+    const auto j =
+        run_scen("random512-10-0.map.scen", algo, std::string(algo) == "dijkstra" ? 30 : 6);
     EXPECT_EQ(j["mismatches"], 0) << algo;
     EXPECT_GT(j["problems"].get<int>(), 50) << algo;
   }

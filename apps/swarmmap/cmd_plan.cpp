@@ -1,7 +1,10 @@
 // `swarmmap plan MAP --from X,Y --to X,Y [...]`: one query on a grid (planning/planner.hpp).
 // MAP: a Moving AI .map (cells: x = column, y = file row, row 0 = first line, as in .scen), a
 // thesis workspace .csv (cells: x = column, y = row counted from the SOUTH, the file's last line
-// being y = 0), or random:WxH:DENSITY:SEED (cells, y = 0 south). No path is a result (exit 0).
+// being y = 0), random:WxH:DENSITY:SEED (cells, y = 0 south), or any world file load_world
+// reads (swarmmap YAML, ROS map YAML, Webots .wbt, .png/.pgm bitmap with --size): then --from and
+// --to are metres, and the world is rasterised at --cell-size (default 0.1 m, or the ROS map's
+// own resolution). No path is a result (exit 0).
 #include <fmt/format.h>
 
 #include <charconv>
@@ -17,7 +20,10 @@
 #include "planning/path_smoothing.hpp"
 #include "planning/planner.hpp"
 #include "planning/random_map.hpp"
+#include "report/route_view.hpp"
+#include "world/load_world.hpp"
 #include "world/movingai_map.hpp"
+#include "world/rasterize.hpp"
 
 namespace swarmmap::cli {
 namespace {
@@ -34,6 +40,8 @@ struct PlanOptions {
   double cost_weight = 1.0;
   bool smooth = false;
   std::string json;
+  std::string png, png3d;
+  std::string size;  // bitmap worlds: "WxH" metres
   std::uint64_t seed = 1;
   double timeout_s = 0;
 };
@@ -43,6 +51,7 @@ struct LoadedGrid {
   double cell_size_m = 1;
   std::string kind;
   planning::GridFrame frame;
+  bool metres = false;  // --from/--to are world coordinates (m)
 };
 
 double parse_number(const std::string& s, const std::string& what) {
@@ -53,11 +62,13 @@ double parse_number(const std::string& s, const std::string& what) {
   return v;
 }
 
-planning::Cell parse_cell(const std::string& s, const char* flag) {
+planning::Cell parse_cell(const std::string& s, const char* flag, const LoadedGrid& g) {
   const auto comma = s.find(',');
-  if (comma == std::string::npos) throw Error(std::string(flag) + ": expected X,Y, got '" + s + "'");
+  if (comma == std::string::npos)
+    throw Error(std::string(flag) + ": expected X,Y, got '" + s + "'");
   const double x = parse_number(s.substr(0, comma), flag);
   const double y = parse_number(s.substr(comma + 1), flag);
+  if (g.metres) return planning::world_to_cell({x, y}, g.frame);
   if (x != std::floor(x) || y != std::floor(y) || std::abs(x) > 1e9 || std::abs(y) > 1e9)
     throw Error(std::string(flag) + ": grid coordinates are integer cells, got '" + s + "'");
   return {static_cast<int>(x), static_cast<int>(y)};
@@ -70,7 +81,8 @@ LoadedGrid load_grid(const PlanOptions& o) {
     const std::string spec = o.map.substr(7);
     const auto c1 = spec.find(':'), c2 = spec.find(':', c1 == std::string::npos ? 0 : c1 + 1);
     const auto xpos = spec.find('x');
-    if (c1 == std::string::npos || c2 == std::string::npos || xpos == std::string::npos || xpos > c1)
+    if (c1 == std::string::npos || c2 == std::string::npos || xpos == std::string::npos ||
+        xpos > c1)
       throw Error("MAP: expected random:WxH:DENSITY:SEED, got '" + o.map + "'");
     const double w = parse_number(spec.substr(0, xpos), "random map width");
     const double h = parse_number(spec.substr(xpos + 1, c1 - xpos - 1), "random map height");
@@ -78,7 +90,8 @@ LoadedGrid load_grid(const PlanOptions& o) {
     const double seed = parse_number(spec.substr(c2 + 1), "random map seed");
     if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 65536 || h > 65536)
       throw Error("MAP: random map width and height must be integers in 1..65536");
-    if (seed < 0 || seed != std::floor(seed)) throw Error("MAP: random map seed must be an integer >= 0");
+    if (seed < 0 || seed != std::floor(seed))
+      throw Error("MAP: random map seed must be an integer >= 0");
     g.grid = planning::random_map(int(w), int(h), density, static_cast<std::uint64_t>(seed));
     g.cell_size_m = o.cell_size_m > 0 ? o.cell_size_m : 1.0;
     g.kind = "random";
@@ -97,9 +110,24 @@ LoadedGrid load_grid(const PlanOptions& o) {
     g.kind = "workspace_csv";
     g.frame = {{0, 0}, g.cell_size_m, g.grid.height(), false};
   } else {
-    throw Error("MAP: '" + o.map +
-                "' is not a Moving AI .map, a workspace .csv or random:WxH:DENSITY:SEED "
-                "(world files and ROS maps are not supported by plan yet)");
+    world::LoadOptions lo;
+    if (!o.size.empty()) world::parse_size(o.size, lo.bitmap_width_m, lo.bitmap_height_m);
+    const world::LoadedWorld lw = world::load_world(o.map, lo);
+    double res = o.cell_size_m > 0 ? o.cell_size_m : 0.1;
+    if (o.cell_size_m <= 0 && lw.world.source_grid) res = lw.world.source_grid->resolution_m;
+    world::SourceGrid sg = world::rasterize(lw.world, res);
+    if (sg.file_rows_top_down) {  // keep row 0 south for the planner
+      Grid<std::uint8_t> flipped(sg.occupied.width(), sg.occupied.height(), 0);
+      for (int y = 0; y < flipped.height(); ++y)
+        for (int x = 0; x < flipped.width(); ++x)
+          flipped(x, y) = sg.occupied(x, flipped.height() - 1 - y);
+      sg.occupied = std::move(flipped);
+    }
+    g.grid = std::move(sg.occupied);
+    g.cell_size_m = sg.resolution_m;
+    g.kind = "world";
+    g.frame = {sg.origin, sg.resolution_m, g.grid.height(), false};
+    g.metres = true;
   }
   return g;
 }
@@ -127,8 +155,8 @@ int run_plan(const PlanOptions& o) {
   }
 
   planning::PlanProblem pr;
-  pr.query.start = parse_cell(o.from, "--from");
-  pr.query.goal = parse_cell(o.to, "--to");
+  pr.query.start = parse_cell(o.from, "--from", lg);
+  pr.query.goal = parse_cell(o.to, "--to", lg);
   pr.query.connectivity =
       o.connectivity == 4 ? planning::Connectivity::Four : planning::Connectivity::Eight;
   pr.query.corner_cutting = o.corner_cutting;
@@ -149,10 +177,11 @@ int run_plan(const PlanOptions& o) {
 
   std::string path_text;
   for (const auto& c : path) path_text += fmt::format(" {},{}", c.x, c.y);
-  fmt::print("status {}\nlength_cells {:.6f}\nlength_m {:.6f}\nexpansions {}\ntime_us {:.1f}\n"
-             "start_used {},{}\npath{}\n",
-             planning::to_string(r.status), r.stats.length_cells, r.stats.length_m,
-             r.stats.expansions, r.stats.time_us, r.start_used.x, r.start_used.y, path_text);
+  fmt::print(
+      "status {}\nlength_cells {:.6f}\nlength_m {:.6f}\nexpansions {}\ntime_us {:.1f}\n"
+      "start_used {},{}\npath{}\n",
+      planning::to_string(r.status), r.stats.length_cells, r.stats.length_m, r.stats.expansions,
+      r.stats.time_us, r.start_used.x, r.start_used.y, path_text);
   if (!o.json.empty()) {
     nlohmann::json j;
     j["map"] = o.map;
@@ -167,8 +196,23 @@ int run_plan(const PlanOptions& o) {
     j["path"] = nlohmann::json::array();
     for (const auto& c : path) j["path"].push_back({c.x, c.y});
     j["waypoints_m"] = nlohmann::json::array();
-    for (const auto& w : planning::to_waypoints(path, lg.frame)) j["waypoints_m"].push_back({w.x, w.y});
+    for (const auto& w : planning::to_waypoints(path, lg.frame))
+      j["waypoints_m"].push_back({w.x, w.y});
     write_file_atomic(o.json, j.dump(2) + "\n");
+  }
+  if (!o.png.empty() || !o.png3d.empty()) {
+    report::RouteView v;
+    v.occupancy = &lg.grid;
+    v.frame = lg.frame;
+    v.path = path;
+    v.start = r.start_used;
+    v.goal = pr.query.goal;
+    v.reached = r.status == planning::PlanStatus::Exact;
+    v.title = fmt::format("{}: {}", o.algo, std::filesystem::path(o.map).filename().string());
+    v.subtitle = fmt::format("{}  length {:.2f} m  {} expansions", planning::to_string(r.status),
+                             r.stats.length_m, r.stats.expansions);
+    if (!o.png.empty()) report::render_route_png(v, o.png);
+    if (!o.png3d.empty()) report::render_route_3d_png(v, o.png3d);
   }
   return 0;
 }
@@ -177,11 +221,13 @@ const CommandRegistration reg{
     {"plan", "Plan a path on a grid map (Dijkstra, A*, JPS, Theta*, ACO, PSO)", 300,
      [](CLI::App& app) -> CommandRunner {
        auto o = std::make_shared<PlanOptions>();
-       app.add_option("MAP", o->map, "Moving AI .map, workspace .csv, or random:WxH:DENSITY:SEED")
+       app.add_option("MAP", o->map,
+                      "Moving AI .map, workspace .csv, random:WxH:DENSITY:SEED, or a world file")
            ->required();
        app.add_option("--from", o->from, "start cell X,Y")->required();
        app.add_option("--to", o->to, "goal cell X,Y")->required();
-       app.add_option("--algo", o->algo, "dijkstra|astar|jps|thetastar|aco|pso")->capture_default_str();
+       app.add_option("--algo", o->algo, "dijkstra|astar|jps|thetastar|aco|pso")
+           ->capture_default_str();
        app.add_option("--connectivity", o->connectivity, "4 or 8 (dijkstra, astar, aco)")
            ->capture_default_str();
        app.add_flag("--corner-cutting", o->corner_cutting,
@@ -190,13 +236,17 @@ const CommandRegistration reg{
                     "move a blocked start by (+1,+1) until free, as the thesis does");
        app.add_option("--inflate", o->inflate_m, "robot radius (m): inflate obstacles by it")
            ->capture_default_str();
-       app.add_option("--cost-weight", o->cost_weight, "weight of the inflation cost (with --inflate)")
+       app.add_option("--cost-weight", o->cost_weight,
+                      "weight of the inflation cost (with --inflate)")
            ->capture_default_str();
        app.add_option("--cell-size", o->cell_size_m,
-                      "cell edge (m); default 1 for .map and random, 0.1 for .csv");
+                      "cell edge (m); default 1 for .map and random, 0.1 for .csv and worlds");
        app.add_flag("--smooth", o->smooth, "line-of-sight shortcutting of the path");
        app.add_option("--timeout", o->timeout_s, "give up after this many seconds (0: never)");
        app.add_option("--json", o->json, "write the result as JSON to this file");
+       app.add_option("--png", o->png, "write the 2D view (route green, red when partial)");
+       app.add_option("--png3d", o->png3d, "write the isometric 3D view (obstacles as boxes)");
+       app.add_option("--size", o->size, "bitmap worlds (.png/.pgm): their size WxH in metres");
        app.add_option("--seed", o->seed, "seed for aco and pso")->capture_default_str();
        return [o] { return run_plan(*o); };
      }}};

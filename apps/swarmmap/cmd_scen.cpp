@@ -29,7 +29,8 @@ int run_scen(const ScenOptions& o) {
   if (o.every < 1) throw Error("--every: must be >= 1");
   const auto all = world::read_movingai_scen(o.file);
   std::vector<world::MovingAiProblem> problems;
-  for (std::size_t i = 0; i < all.size(); i += static_cast<std::size_t>(o.every)) problems.push_back(all[i]);
+  for (std::size_t i = 0; i < all.size(); i += static_cast<std::size_t>(o.every))
+    problems.push_back(all[i]);
   const auto dir = std::filesystem::path(o.file).parent_path();
   // Problems grouped by map, in file order of first appearance.
   std::vector<std::string> order;
@@ -73,10 +74,11 @@ int run_scen(const ScenOptions& o) {
   }
   const double rate = total.total_s > 0 ? total.expansions / total.total_s : 0.0;
   fmt::print("scen {} algo {}\n", o.file, o.algo);
-  fmt::print("problems {}\nmismatches {}\nmax_abs_error {:.6g}\nmedian_query_us {:.2f}\n"
-             "total_s {:.4f}\nexpansions {}\nexpansions_per_s {:.4g}\n",
-             total.problems, total.mismatches, total.max_abs_error, total.median_query_us,
-             total.total_s, total.expansions, rate);
+  fmt::print(
+      "problems {}\nmismatches {}\nmax_abs_error {:.6g}\nmedian_query_us {:.2f}\n"
+      "total_s {:.4f}\nexpansions {}\nexpansions_per_s {:.4g}\n",
+      total.problems, total.mismatches, total.max_abs_error, total.median_query_us, total.total_s,
+      total.expansions, rate);
   if (!total.mismatch_lines.empty()) {
     std::string lines;
     for (int l : total.mismatch_lines) lines += fmt::format(" {}", l);

@@ -28,17 +28,20 @@ Grid<std::uint8_t> parse_workspace_csv(const std::string& text, const std::strin
       std::string f = l.substr(i, j == std::string::npos ? std::string::npos : j - i);
       const auto a = f.find_first_not_of(" \t"), b = f.find_last_not_of(" \t");
       f = a == std::string::npos ? "" : f.substr(a, b - a + 1);
-      if (f == "0" || f == "0.0") row.push_back(0);
-      else if (f == "1" || f == "1.0") row.push_back(1);
+      if (f == "0" || f == "0.0")
+        row.push_back(0);
+      else if (f == "1" || f == "1.0")
+        row.push_back(1);
       else
-        throw Error(name, line, "cell " + std::to_string(row.size() + 1) + " is '" + f +
-                                    "', expected 0 or 1");
+        throw Error(name, line,
+                    "cell " + std::to_string(row.size() + 1) + " is '" + f + "', expected 0 or 1");
       if (j == std::string::npos) break;
       i = j + 1;
     }
     if (!rows.empty() && row.size() != rows.front().size())
-      throw Error(name, line, "row has " + std::to_string(row.size()) + " cells, the first has " +
-                                  std::to_string(rows.front().size()));
+      throw Error(name, line,
+                  "row has " + std::to_string(row.size()) + " cells, the first has " +
+                      std::to_string(rows.front().size()));
     rows.push_back(std::move(row));
     row_lines.push_back(line);
   }

@@ -18,20 +18,20 @@
 namespace swarmmap::planning {
 
 struct AntColonyParams {
-  int ants = 20;          ///< colony size per iteration
-  int iterations = 60;    ///< iterations (Termination may stop earlier)
-  double alpha = 1.0;     ///< pheromone exponent
-  double beta = 3.0;      ///< heuristic exponent
-  double rho = 0.1;       ///< evaporation rate per iteration, in (0, 1]
-  double deposit = 1.0;   ///< Q: an edge of a path of length L gains Q / L
+  int ants = 20;         ///< colony size per iteration
+  int iterations = 60;   ///< iterations (Termination may stop earlier)
+  double alpha = 1.0;    ///< pheromone exponent
+  double beta = 3.0;     ///< heuristic exponent
+  double rho = 0.1;      ///< evaporation rate per iteration, in (0, 1]
+  double deposit = 1.0;  ///< Q: an edge of a path of length L gains Q / L
   double tau_min = 0.01;
-  double tau_max = 1.0;   ///< also the initial pheromone
+  double tau_max = 1.0;  ///< also the initial pheromone
   std::uint64_t seed = 1;
 };
 
 /// Exact with the best path found; NoPath when no ant reached the goal; Approximate never (a
 /// blocked goal gives NoPath). Stats: expansions = ant steps taken.
-PlanResult ant_colony_path(const GridMap& map, const PlanQuery& query, const AntColonyParams& params,
-                           Termination termination = {});
+PlanResult ant_colony_path(const GridMap& map, const PlanQuery& query,
+                           const AntColonyParams& params, Termination termination = {});
 
 }  // namespace swarmmap::planning

@@ -21,7 +21,9 @@ void check(const TourProblem& p) {
   }
 }
 
-double heuristic(double d) { return 1.0 / std::max(d, 1e-12); }  // (6), guarded against d = 0
+double heuristic(double d) {
+  return 1.0 / std::max(d, 1e-12);
+}  // (6), guarded against d = 0
 
 }  // namespace
 
@@ -65,7 +67,8 @@ Tour ant_colony_system_tour(const TourProblem& p, const AntColonySystemParams& a
   for (int k = 1; k < n; ++k) {
     int best = -1;
     for (int j = 0; j < n; ++j)
-      if (!used[j] && (best < 0 || p.distance[nn.back()][j] < p.distance[nn.back()][best])) best = j;
+      if (!used[j] && (best < 0 || p.distance[nn.back()][j] < p.distance[nn.back()][best]))
+        best = j;
     used[best] = 1;
     nn.push_back(best);
   }
@@ -96,7 +99,8 @@ Tour ant_colony_system_tour(const TourProblem& p, const AntColonySystemParams& a
           double total = 0;
           for (int l = 0; l < n; ++l) {
             w[l] = used[l] ? 0.0
-                           : std::pow(tau[i][l], a.alpha) * std::pow(heuristic(p.distance[i][l]), a.beta);
+                           : std::pow(tau[i][l], a.alpha) *
+                                 std::pow(heuristic(p.distance[i][l]), a.beta);
             total += w[l];
           }
           double pick = rng.uniform() * total;

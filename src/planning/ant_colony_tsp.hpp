@@ -2,10 +2,10 @@
 // the thesis states it (chapter 6, equations (3)-(9)), to order a set of goals (checkpoints,
 // frontiers) for one robot that starts at node 0:
 //  (3),(4) with q ~ U[0, 1): if q <= q0 the ant exploits, j = argmax_{l in N} tau_il eta_il^beta;
-//  (5)     otherwise it samples j with p_ij = tau_ij^alpha eta_ij^beta / sum_l tau_il^alpha eta_il^beta;
-//  (6)     eta_ij = 1 / d_ij;
-//  (7)     local update as an ant crosses (i, j): tau_ij <- (1 - rho) tau_ij + rho tau0;
-//  (8),(9) after all ants, on the best-so-far tour only: tau_ij <- (1 - xi) tau_ij + xi / C_bs.
+//  (5)     otherwise it samples j with p_ij = tau_ij^alpha eta_ij^beta / sum_l tau_il^alpha
+//  eta_il^beta; (6)     eta_ij = 1 / d_ij; (7)     local update as an ant crosses (i, j): tau_ij <-
+//  (1 - rho) tau_ij + rho tau0; (8),(9) after all ants, on the best-so-far tour only: tau_ij <- (1
+//  - xi) tau_ij + xi / C_bs.
 // tau0 = 1 / (n C_nn) with C_nn the nearest-neighbour tour length (Dorigo & Gambardella's choice).
 // Plus the brute-force exact solver the tests compare it with.
 #pragma once
@@ -23,16 +23,16 @@ struct TourProblem {
 };
 
 struct AntColonySystemParams {
-  int ants = 10;          ///< m
+  int ants = 10;  ///< m
   int iterations = 1000;
-  double alpha = 1.0;     ///< pheromone exponent in (5)
-  double beta = 2.0;      ///< heuristic exponent in (3), (5)
+  double alpha = 1.0;  ///< pheromone exponent in (5)
+  double beta = 2.0;   ///< heuristic exponent in (3), (5)
   /// Exploitation probability (4). Dorigo & Gambardella used 0.9 with 2-opt local search; the
   /// thesis's ACS has none, and 0.5 explores enough to find every optimum of our tests (0.9
   /// misses 2 of 84 within 1000 iterations).
   double q0 = 0.5;
-  double rho = 0.1;       ///< local evaporation (7)
-  double xi = 0.1;        ///< global evaporation (8)
+  double rho = 0.1;  ///< local evaporation (7)
+  double xi = 0.1;   ///< global evaporation (8)
   std::uint64_t seed = 1;
 };
 

@@ -24,7 +24,8 @@ Grid<std::uint8_t> inflate(const Grid<std::uint8_t>& occupancy, const InflationP
     if (d <= p.inscribed_radius_m) {
       cost[i] = kInscribedCost;
     } else if (d <= p.inflation_radius_m) {
-      const double c = kMaxNonLethalCost * std::exp(-p.cost_scaling_factor * (d - p.inscribed_radius_m));
+      const double c =
+          kMaxNonLethalCost * std::exp(-p.cost_scaling_factor * (d - p.inscribed_radius_m));
       cost[i] = static_cast<std::uint8_t>(std::lround(c));
     }
   }

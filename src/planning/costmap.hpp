@@ -17,10 +17,10 @@ inline constexpr std::uint8_t kInscribedCost = 253;
 inline constexpr std::uint8_t kMaxNonLethalCost = 252;
 
 struct InflationParams {
-  double cell_size_m = 0.1;          ///< edge of one cell (m)
-  double inscribed_radius_m = 0.05;  ///< robot radius (m); 3pi+: 0.0485
-  double inflation_radius_m = 0.3;   ///< no cost beyond this distance (m), >= inscribed radius
-  double cost_scaling_factor = 10.0; ///< k (1/m), Nav2's default is 3.0 for 0.05 m cells
+  double cell_size_m = 0.1;           ///< edge of one cell (m)
+  double inscribed_radius_m = 0.05;   ///< robot radius (m); 3pi+: 0.0485
+  double inflation_radius_m = 0.3;    ///< no cost beyond this distance (m), >= inscribed radius
+  double cost_scaling_factor = 10.0;  ///< k (1/m), Nav2's default is 3.0 for 0.05 m cells
 };
 
 /// The inflated costmap of `occupancy` (nonzero = obstacle). Error on invalid parameters.

@@ -20,11 +20,15 @@ PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term)
     const bool heur = h == Heuristic::Matching;
     const bool w = map_->weighted();
     if (eight) {
-      if (heur) r = w ? run<true, true, true>(q, start, term) : run<true, true, false>(q, start, term);
-      else r = w ? run<true, false, true>(q, start, term) : run<true, false, false>(q, start, term);
+      if (heur)
+        r = w ? run<true, true, true>(q, start, term) : run<true, true, false>(q, start, term);
+      else
+        r = w ? run<true, false, true>(q, start, term) : run<true, false, false>(q, start, term);
     } else {
-      if (heur) r = w ? run<false, true, true>(q, start, term) : run<false, true, false>(q, start, term);
-      else r = w ? run<false, false, true>(q, start, term) : run_unit_cost_dijkstra(q, start, term);
+      if (heur)
+        r = w ? run<false, true, true>(q, start, term) : run<false, true, false>(q, start, term);
+      else
+        r = w ? run<false, false, true>(q, start, term) : run_unit_cost_dijkstra(q, start, term);
     }
   }
   set_lengths(*map_, &r);

@@ -24,8 +24,8 @@ Grid<std::uint8_t> from_rows(const std::vector<std::string>& rows) {
   return g;
 }
 
-PlanResult plan(const GridMap& map, Algorithm a, Cell s, Cell t, Connectivity c = Connectivity::Eight,
-                bool cut = false, bool shift = false) {
+PlanResult plan(const GridMap& map, Algorithm a, Cell s, Cell t,
+                Connectivity c = Connectivity::Eight, bool cut = false, bool shift = false) {
   PlanProblem pr;
   pr.query = {s, t, c, cut, shift};
   pr.algorithm = a;
@@ -139,8 +139,9 @@ TEST(GraphSearch, InvalidStartGoalAndTrivialQuery) {
   EXPECT_EQ(r.stats.length_cells, 0.0);
   // The shift walks off the grid: invalid start.
   Grid<std::uint8_t> g(3, 3, 1);
-  EXPECT_EQ(plan(GridMap(g), Algorithm::AStar, {0, 0}, {2, 2}, Connectivity::Eight, false, true).status,
-            PlanStatus::InvalidStart);
+  EXPECT_EQ(
+      plan(GridMap(g), Algorithm::AStar, {0, 0}, {2, 2}, Connectivity::Eight, false, true).status,
+      PlanStatus::InvalidStart);
 }
 
 TEST(GraphSearch, IterationBudgetAndCancelFlagGiveTimeout) {
@@ -155,12 +156,14 @@ TEST(GraphSearch, IterationBudgetAndCancelFlagGiveTimeout) {
   std::atomic<bool> cancel{true};
   EXPECT_EQ(solve(map, pr, Termination::cancelled_by(&cancel)).status, PlanStatus::Timeout);
   cancel = false;
-  const auto ok = solve(map, pr, Termination::cancelled_by(&cancel) || Termination::iterations(1u << 30));
+  const auto ok =
+      solve(map, pr, Termination::cancelled_by(&cancel) || Termination::iterations(1u << 30));
   EXPECT_EQ(ok.status, PlanStatus::Exact);
   EXPECT_NEAR(ok.stats.length_cells, 199 * kSqrt2, 1e-9);
   // The composition keeps the smaller budget.
-  EXPECT_EQ(solve(map, pr, Termination::iterations(1000) || Termination::iterations(10)).stats.expansions,
-            10u);
+  EXPECT_EQ(
+      solve(map, pr, Termination::iterations(1000) || Termination::iterations(10)).stats.expansions,
+      10u);
 }
 
 TEST(GraphSearch, ReusedPlannerGivesSameAnswersAsFreshOnes) {

@@ -76,7 +76,8 @@ TEST(ThetaStar, AroundAWallTurnsAtItsEnd) {
   const GridMap map(g);
   const auto r = plan(map, Algorithm::ThetaStar, {0, 0}, {10, 0});
   ASSERT_EQ(r.status, PlanStatus::Exact);
-  for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(line_of_sight(map, r.path[i - 1], r.path[i]));
+  for (std::size_t i = 1; i < r.path.size(); ++i)
+    EXPECT_TRUE(line_of_sight(map, r.path[i - 1], r.path[i]));
   const auto a = plan(map, Algorithm::AStar, {0, 0}, {10, 0});
   EXPECT_LT(r.stats.length_cells, a.stats.length_cells);
   EXPECT_GT(r.stats.length_cells, 2 * std::hypot(4.5, 8.5) + 1);

@@ -9,7 +9,9 @@
 namespace swarmmap::planning {
 namespace {
 constexpr std::uint32_t kNone = 0;  // padded index 0 is a border cell, never a jump point
-int sign(int v) { return (v > 0) - (v < 0); }
+int sign(int v) {
+  return (v > 0) - (v < 0);
+}
 }  // namespace
 
 JumpPointSearch::JumpPointSearch(const GridMap& map)
@@ -46,9 +48,7 @@ int JumpPointSearch::scan_east(const RowBitset& b, int x, int y, int gx, int gy)
 }
 
 std::uint32_t JumpPointSearch::jump_straight(int x, int y, Direction dir) const {
-  const auto idx = [&](int px, int py) {
-    return static_cast<std::uint32_t>(py * stride_ + px);
-  };
+  const auto idx = [&](int px, int py) { return static_cast<std::uint32_t>(py * stride_ + px); };
   int j;
   switch (dir) {
     case kEast:

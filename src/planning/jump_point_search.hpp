@@ -38,9 +38,9 @@ class JumpPointSearch {
   const GridMap* map_;
   GraphSearch fallback_;
   SearchBuffers buffers_;
-  RowBitset frames_[4];  // indexed by Direction
-  int stride_ = 0;       // padded width
-  int rows_ = 0;         // padded height
+  RowBitset frames_[4];          // indexed by Direction
+  int stride_ = 0;               // padded width
+  int rows_ = 0;                 // padded height
   int goal_x_ = 0, goal_y_ = 0;  // padded coordinates
   std::uint32_t goal_ = 0;
 };

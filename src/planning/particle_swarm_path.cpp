@@ -46,7 +46,8 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
   const int K = p.waypoints, D = 2 * K, N = p.particles;
   const double hi[2] = {double(m.width() - 1), double(m.height() - 1)};
   const double v_max = p.v_max_fraction * std::max(m.width(), m.height());
-  const double penalty = p.collision_penalty < 0 ? double(m.width() + m.height()) : p.collision_penalty;
+  const double penalty =
+      p.collision_penalty < 0 ? double(m.width() + m.height()) : p.collision_penalty;
   std::uint64_t evaluations = 0;
 
   auto polyline = [&](const double* x) {
@@ -62,7 +63,8 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
     ++evaluations;
     const auto pts = polyline(x);
     int hits = 0;
-    for (std::size_t i = 1; i < pts.size(); ++i) hits += blocked_cells_on_segment(m, pts[i - 1], pts[i]);
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      hits += blocked_cells_on_segment(m, pts[i - 1], pts[i]);
     return Evaluation{polyline_length(pts) + penalty * hits, hits};
   };
 

@@ -20,13 +20,13 @@ namespace swarmmap::planning {
 struct ParticleSwarmParams {
   int particles = 60;
   int iterations = 200;
-  int waypoints = 3;               ///< K
-  double inertia = 0.7;            ///< w
-  double c1 = 1.5;                 ///< cognitive coefficient
-  double c2 = 1.5;                 ///< social coefficient
-  double v_max_fraction = 0.2;     ///< v_max = this x max(width, height) cells per iteration
-  double collision_penalty = -1;   ///< per blocked cell; < 0 means width + height
-  int restarts = 3;                ///< independent swarms (own streams); the best wins
+  int waypoints = 3;              ///< K
+  double inertia = 0.7;           ///< w
+  double c1 = 1.5;                ///< cognitive coefficient
+  double c2 = 1.5;                ///< social coefficient
+  double v_max_fraction = 0.2;    ///< v_max = this x max(width, height) cells per iteration
+  double collision_penalty = -1;  ///< per blocked cell; < 0 means width + height
+  int restarts = 3;               ///< independent swarms (own streams); the best wins
   std::uint64_t seed = 1;
 };
 

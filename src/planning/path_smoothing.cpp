@@ -26,7 +26,8 @@ std::vector<Vec2> to_waypoints(const std::vector<Cell>& path, const GridFrame& f
   out.reserve(path.size());
   for (const Cell& c : path) {
     const double row = f.rows_top_down ? (f.height - 1 - c.y) : c.y;
-    out.push_back({f.origin.x + (c.x + 0.5) * f.resolution_m, f.origin.y + (row + 0.5) * f.resolution_m});
+    out.push_back(
+        {f.origin.x + (c.x + 0.5) * f.resolution_m, f.origin.y + (row + 0.5) * f.resolution_m});
   }
   return out;
 }

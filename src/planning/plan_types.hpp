@@ -22,12 +22,12 @@ enum class Connectivity { Four = 4, Eight = 8 };
 
 /// Outcomes, after OMPL's PlannerStatus. Expected outcomes, never exceptions.
 enum class PlanStatus {
-  Exact,        ///< a path to the goal
-  Approximate,  ///< goal blocked or unreachable: the path to the reachable cell closest to it
-  Timeout,      ///< the termination condition fired first; path empty
-  InvalidStart, ///< start outside the grid, or blocked (after the thesis shift, if enabled)
-  InvalidGoal,  ///< goal outside the grid
-  NoPath,       ///< a stochastic planner (ACO, PSO) found no collision-free path
+  Exact,         ///< a path to the goal
+  Approximate,   ///< goal blocked or unreachable: the path to the reachable cell closest to it
+  Timeout,       ///< the termination condition fired first; path empty
+  InvalidStart,  ///< start outside the grid, or blocked (after the thesis shift, if enabled)
+  InvalidGoal,   ///< goal outside the grid
+  NoPath,        ///< a stochastic planner (ACO, PSO) found no collision-free path
 };
 
 /// "exact", "approximate", "timeout", "invalid_start", "invalid_goal", "no_path".

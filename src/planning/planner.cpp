@@ -4,12 +4,18 @@ namespace swarmmap::planning {
 
 const char* to_string(Algorithm a) {
   switch (a) {
-    case Algorithm::Dijkstra: return "dijkstra";
-    case Algorithm::AStar: return "astar";
-    case Algorithm::Jps: return "jps";
-    case Algorithm::ThetaStar: return "thetastar";
-    case Algorithm::Aco: return "aco";
-    case Algorithm::Pso: return "pso";
+    case Algorithm::Dijkstra:
+      return "dijkstra";
+    case Algorithm::AStar:
+      return "astar";
+    case Algorithm::Jps:
+      return "jps";
+    case Algorithm::ThetaStar:
+      return "thetastar";
+    case Algorithm::Aco:
+      return "aco";
+    case Algorithm::Pso:
+      return "pso";
   }
   return "unknown";
 }
@@ -23,12 +29,18 @@ std::optional<Algorithm> parse_algorithm(const std::string& name) {
 
 PlanResult Planner::solve(const PlanProblem& pr, const Termination& term) {
   switch (pr.algorithm) {
-    case Algorithm::Dijkstra: return search_.solve(pr.query, Heuristic::Zero, term);
-    case Algorithm::AStar: return search_.solve(pr.query, Heuristic::Matching, term);
-    case Algorithm::Jps: return jps_.solve(pr.query, term);
-    case Algorithm::ThetaStar: return theta_.solve(pr.query, term);
-    case Algorithm::Aco: return ant_colony_path(*map_, pr.query, pr.aco, term);
-    case Algorithm::Pso: return particle_swarm_path(*map_, pr.query, pr.pso, term);
+    case Algorithm::Dijkstra:
+      return search_.solve(pr.query, Heuristic::Zero, term);
+    case Algorithm::AStar:
+      return search_.solve(pr.query, Heuristic::Matching, term);
+    case Algorithm::Jps:
+      return jps_.solve(pr.query, term);
+    case Algorithm::ThetaStar:
+      return theta_.solve(pr.query, term);
+    case Algorithm::Aco:
+      return ant_colony_path(*map_, pr.query, pr.aco, term);
+    case Algorithm::Pso:
+      return particle_swarm_path(*map_, pr.query, pr.pso, term);
   }
   return {};
 }

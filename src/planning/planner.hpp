@@ -27,7 +27,7 @@ std::optional<Algorithm> parse_algorithm(const std::string& name);
 struct PlanProblem {
   PlanQuery query;
   Algorithm algorithm = Algorithm::AStar;
-  AntColonyParams aco;   ///< used by Algorithm::Aco
+  AntColonyParams aco;      ///< used by Algorithm::Aco
   ParticleSwarmParams pso;  ///< used by Algorithm::Pso
 };
 
@@ -46,6 +46,7 @@ class Planner {
 };
 
 /// One-shot form of Planner::solve.
-PlanResult solve(const GridMap& map, const PlanProblem& problem, const Termination& termination = {});
+PlanResult solve(const GridMap& map, const PlanProblem& problem,
+                 const Termination& termination = {});
 
 }  // namespace swarmmap::planning

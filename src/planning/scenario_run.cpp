@@ -11,11 +11,13 @@ ScenarioSummary run_scenarios(const GridMap& map, const std::vector<ScenarioProb
                               Algorithm algorithm, const std::string& source, std::uint64_t seed) {
   for (const auto& p : problems) {
     if (!map.in_bounds(p.start))
-      throw Error(source, p.line, "start (" + std::to_string(p.start.x) + ", " +
-                                      std::to_string(p.start.y) + ") is outside the map");
+      throw Error(source, p.line,
+                  "start (" + std::to_string(p.start.x) + ", " + std::to_string(p.start.y) +
+                      ") is outside the map");
     if (!map.in_bounds(p.goal))
-      throw Error(source, p.line, "goal (" + std::to_string(p.goal.x) + ", " +
-                                      std::to_string(p.goal.y) + ") is outside the map");
+      throw Error(source, p.line,
+                  "goal (" + std::to_string(p.goal.x) + ", " + std::to_string(p.goal.y) +
+                      ") is outside the map");
   }
   const bool upper_only = algorithm == Algorithm::ThetaStar || algorithm == Algorithm::Aco ||
                           algorithm == Algorithm::Pso;

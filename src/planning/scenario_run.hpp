@@ -22,10 +22,10 @@ struct ScenarioProblem {
 struct ScenarioSummary {
   std::size_t problems = 0;
   std::size_t mismatches = 0;
-  double max_abs_error = 0;     ///< max |length - optimal| over Exact results (cells)
-  double median_query_us = 0;   ///< median of PlanStats::time_us
-  double total_s = 0;           ///< sum of query times (s)
-  std::uint64_t expansions = 0; ///< total
+  double max_abs_error = 0;         ///< max |length - optimal| over Exact results (cells)
+  double median_query_us = 0;       ///< median of PlanStats::time_us
+  double total_s = 0;               ///< sum of query times (s)
+  std::uint64_t expansions = 0;     ///< total
   std::vector<int> mismatch_lines;  ///< source lines of the first 20 mismatches
 };
 

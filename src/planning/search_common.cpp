@@ -9,12 +9,18 @@ namespace swarmmap::planning {
 
 const char* to_string(PlanStatus s) {
   switch (s) {
-    case PlanStatus::Exact: return "exact";
-    case PlanStatus::Approximate: return "approximate";
-    case PlanStatus::Timeout: return "timeout";
-    case PlanStatus::InvalidStart: return "invalid_start";
-    case PlanStatus::InvalidGoal: return "invalid_goal";
-    case PlanStatus::NoPath: return "no_path";
+    case PlanStatus::Exact:
+      return "exact";
+    case PlanStatus::Approximate:
+      return "approximate";
+    case PlanStatus::Timeout:
+      return "timeout";
+    case PlanStatus::InvalidStart:
+      return "invalid_start";
+    case PlanStatus::InvalidGoal:
+      return "invalid_goal";
+    case PlanStatus::NoPath:
+      return "no_path";
   }
   return "unknown";
 }
@@ -24,9 +30,12 @@ double polyline_length(const std::vector<Cell>& path) {
   for (std::size_t i = 1; i < path.size(); ++i) {
     const int dx = std::abs(path[i].x - path[i - 1].x), dy = std::abs(path[i].y - path[i - 1].y);
     // Exact constants for unit and diagonal steps so sums match the Moving AI optima bit for bit.
-    if (dx + dy == 1) len += 1.0;
-    else if (dx == 1 && dy == 1) len += std::numbers::sqrt2;
-    else len += std::hypot(double(dx), double(dy));
+    if (dx + dy == 1)
+      len += 1.0;
+    else if (dx == 1 && dy == 1)
+      len += std::numbers::sqrt2;
+    else
+      len += std::hypot(double(dx), double(dy));
   }
   return len;
 }

@@ -17,7 +17,8 @@ std::optional<PlanResult> check_query(const GridMap& map, const PlanQuery& query
 
 /// The path from the search start to `target` following buffers.parent (start's parent is
 /// itself), as cells, start first.
-std::vector<Cell> trace_path(const GridMap& map, const SearchBuffers& buffers, std::uint32_t target);
+std::vector<Cell> trace_path(const GridMap& map, const SearchBuffers& buffers,
+                             std::uint32_t target);
 
 /// Among the cells closed in this query, the one closest (Euclidean) to `goal`; ties go to the
 /// smaller g. Linear in the grid size; called only when the goal was not reached.

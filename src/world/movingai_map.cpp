@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "world/ros_map.hpp"
 
 namespace swarmmap::world {
 namespace {
@@ -71,12 +72,14 @@ Grid<std::uint8_t> parse_movingai_grid(const std::string& text, const std::strin
     const std::size_t li = 4 + static_cast<std::size_t>(y);
     const int line = static_cast<int>(li) + 1;
     if (li >= lines.size())
-      throw Error(name, line, "map ends after " + std::to_string(y) + " of " +
-                                  std::to_string(height) + " rows");
+      throw Error(
+          name, line,
+          "map ends after " + std::to_string(y) + " of " + std::to_string(height) + " rows");
     const std::string& row = lines[li];
     if (static_cast<int>(row.size()) != width)
-      throw Error(name, line, "row has " + std::to_string(row.size()) + " characters, width is " +
-                                  std::to_string(width));
+      throw Error(name, line,
+                  "row has " + std::to_string(row.size()) + " characters, width is " +
+                      std::to_string(width));
     for (int x = 0; x < width; ++x) {
       const char c = row[x];
       g(x, y) = (c == '.' || c == 'G' || c == 'S') ? 0 : 1;
@@ -84,8 +87,8 @@ Grid<std::uint8_t> parse_movingai_grid(const std::string& text, const std::strin
   }
   for (std::size_t li = 4 + height; li < lines.size(); ++li)
     if (!lines[li].empty())
-      throw Error(name, static_cast<int>(li) + 1, "text after the last of the " +
-                                                     std::to_string(height) + " map rows");
+      throw Error(name, static_cast<int>(li) + 1,
+                  "text after the last of the " + std::to_string(height) + " map rows");
   return g;
 }
 
@@ -93,7 +96,7 @@ Grid<std::uint8_t> read_movingai_grid(const std::string& path) {
   return parse_movingai_grid(read_file(path), path);
 }
 
-World load_movingai_map(const std::string& path, double cell_size_m) {
+World load_movingai_map(const std::string& path, double cell_size_m, double obstacle_height_m) {
   if (!(cell_size_m > 0)) throw Error(path, 0, "cell size must be positive");
   const Grid<std::uint8_t> file = read_movingai_grid(path);
   SourceGrid sg;
@@ -103,10 +106,11 @@ World load_movingai_map(const std::string& path, double cell_size_m) {
   sg.resolution_m = cell_size_m;
   sg.origin = {0, 0};
   sg.file_rows_top_down = true;
-  World w;
+  // Boxes merged from the occupied cells (world/rectangle_merge.hpp) for the simulator; the
+  // exact cells stay in source_grid.
+  World w = world_from_grid(std::move(sg), 0.0, obstacle_height_m);
   w.name = std::filesystem::path(path).stem().string();
   w.source_path = path;
-  w.source_grid = std::move(sg);
   return w;
 }
 

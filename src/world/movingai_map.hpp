@@ -7,7 +7,8 @@
 //    the north-most), exactly as .scen problems address cells;
 //  - load_movingai_map: a World, metres, REP-103 (y north): source_grid cell (x, y) is file
 //    cell (x, H - 1 - y), so source_grid row 0 is the SOUTH row, origin (0, 0) at the lower-left
-//    corner, file_rows_top_down = true records the flip.
+//    corner, file_rows_top_down = true records the flip; World::boxes holds the occupied cells
+//    merged into rectangles (rectangle_merge.hpp), obstacle_height_m tall.
 // Malformed files throw Error(file, line, what).
 #pragma once
 
@@ -26,18 +27,19 @@ Grid<std::uint8_t> read_movingai_grid(const std::string& path);
 Grid<std::uint8_t> parse_movingai_grid(const std::string& text, const std::string& name);
 
 /// The map as a World with cells of cell_size_m metres (Error unless > 0).
-World load_movingai_map(const std::string& path, double cell_size_m);
+World load_movingai_map(const std::string& path, double cell_size_m,
+                        double obstacle_height_m = 0.5);
 
 /// One .scen problem (file coordinates).
 struct MovingAiProblem {
   int bucket = 0;
-  std::string map;           ///< map file name as written (relative to the .scen's folder)
+  std::string map;  ///< map file name as written (relative to the .scen's folder)
   int map_width = 0;
   int map_height = 0;
   int start_x = 0, start_y = 0;
   int goal_x = 0, goal_y = 0;
-  double optimal_length = 0; ///< 8-connected, no corner cutting, sqrt 2 diagonals
-  int line = 0;              ///< 1-based line in the .scen file
+  double optimal_length = 0;  ///< 8-connected, no corner cutting, sqrt 2 diagonals
+  int line = 0;               ///< 1-based line in the .scen file
 };
 
 std::vector<MovingAiProblem> read_movingai_scen(const std::string& path);

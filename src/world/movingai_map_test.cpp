@@ -20,8 +20,10 @@ const char* kSmall =
 
 int error_line(const std::string& text, bool scen = false) {
   try {
-    if (scen) parse_movingai_scen(text, "x.scen");
-    else parse_movingai_grid(text, "x.map");
+    if (scen)
+      parse_movingai_scen(text, "x.scen");
+    else
+      parse_movingai_grid(text, "x.map");
   } catch (const Error& e) {
     EXPECT_EQ(e.file(), scen ? "x.scen" : "x.map");
     return e.line();
@@ -52,6 +54,10 @@ TEST(MovingAiMap, WorldViewIsNorthUpWithFlipRecorded) {
   EXPECT_EQ(sg.occupied(0, 0), 1);  // file row 2 starts with 'W'
   EXPECT_EQ(sg.occupied(3, 0), 1);  // ... and ends with 'O'
   EXPECT_EQ(sg.occupied(1, 0), 0);
+  // Boxes cover exactly the 5 blocked cells (0.25 m^2 each).
+  double area = 0;
+  for (const auto& b : w.boxes) area += b.length * b.thickness;
+  EXPECT_NEAR(area, 5 * 0.25, 1e-12);
   EXPECT_NEAR(w.bounds().max.x, 2.0, 1e-12);
   EXPECT_NEAR(w.bounds().max.y, 1.5, 1e-12);
   EXPECT_THROW(load_movingai_map(dir + "/small.map", 0.0), Error);
@@ -63,9 +69,9 @@ TEST(MovingAiMap, MalformedMapsNameTheLine) {
   EXPECT_EQ(error_line("type octile\nheigth 1\nwidth 1\nmap\n.\n"), 2);
   EXPECT_EQ(error_line("type octile\nheight 1\nwidth x\nmap\n.\n"), 3);
   EXPECT_EQ(error_line("type octile\nheight 1\nwidth 1\nmop\n.\n"), 4);
-  EXPECT_EQ(error_line("type octile\nheight 2\nwidth 3\nmap\n...\n..\n"), 6);  // short row
-  EXPECT_EQ(error_line("type octile\nheight 2\nwidth 3\nmap\n...\n"), 6);      // missing row
-  EXPECT_EQ(error_line("type octile\nheight 1\nwidth 3\nmap\n...\n...\n"), 6); // extra row
+  EXPECT_EQ(error_line("type octile\nheight 2\nwidth 3\nmap\n...\n..\n"), 6);   // short row
+  EXPECT_EQ(error_line("type octile\nheight 2\nwidth 3\nmap\n...\n"), 6);       // missing row
+  EXPECT_EQ(error_line("type octile\nheight 1\nwidth 3\nmap\n...\n...\n"), 6);  // extra row
   EXPECT_EQ(error_line("type octile\nheight 0\nwidth 3\nmap\n"), 2);
   EXPECT_THROW(read_movingai_grid("/no/such/file.map"), Error);
 }
@@ -73,7 +79,8 @@ TEST(MovingAiMap, MalformedMapsNameTheLine) {
 TEST(MovingAiScen, ParsesAndRejectsMalformedRows) {
   const auto p = parse_movingai_scen(
       "version 1\n0\tarena.map\t49\t49\t19\t26\t19\t29\t3.00000000\n"
-      "3\tarena.map\t49\t49\t1\t2\t3\t4\t2.41421356\r\n", "x.scen");
+      "3\tarena.map\t49\t49\t1\t2\t3\t4\t2.41421356\r\n",
+      "x.scen");
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[1].bucket, 3);
   EXPECT_EQ(p[1].start_x, 1);
@@ -82,7 +89,10 @@ TEST(MovingAiScen, ParsesAndRejectsMalformedRows) {
   EXPECT_EQ(p[1].line, 3);
   EXPECT_EQ(error_line("version 2\n", true), 1);
   EXPECT_EQ(error_line("version 1\n0\tarena.map\t49\t49\t19\t26\t19\t29\n", true), 2);
-  EXPECT_EQ(error_line("version 1\n0\ta.map\t49\t49\t1\t1\t1\t1\t1\n0\ta.map\t49\t49\tx\t1\t1\t1\t1\n", true), 3);
+  EXPECT_EQ(
+      error_line("version 1\n0\ta.map\t49\t49\t1\t1\t1\t1\t1\n0\ta.map\t49\t49\tx\t1\t1\t1\t1\n",
+                 true),
+      3);
   EXPECT_EQ(error_line("version 1\n0\ta.map\t49\t49\t1\t1\t1\t1\tnan\n", true), 2);
   EXPECT_EQ(error_line("version 1\n0\ta.map\t49\t49\t1\t1\t1\t1\t-1\n", true), 2);
 }
