@@ -54,10 +54,10 @@ TEST(MovingAiMap, WorldViewIsNorthUpWithFlipRecorded) {
   EXPECT_EQ(sg.occupied(0, 0), 1);  // file row 2 starts with 'W'
   EXPECT_EQ(sg.occupied(3, 0), 1);  // ... and ends with 'O'
   EXPECT_EQ(sg.occupied(1, 0), 0);
-  // Boxes cover exactly the 5 blocked cells (0.25 m^2 each).
+  // Boxes cover exactly the 4 blocked cells (@, T, W, O; 0.25 m^2 each).
   double area = 0;
   for (const auto& b : w.boxes) area += b.length * b.thickness;
-  EXPECT_NEAR(area, 5 * 0.25, 1e-12);
+  EXPECT_NEAR(area, 4 * 0.25, 1e-12);
   EXPECT_NEAR(w.bounds().max.x, 2.0, 1e-12);
   EXPECT_NEAR(w.bounds().max.y, 1.5, 1e-12);
   EXPECT_THROW(load_movingai_map(dir + "/small.map", 0.0), Error);
