@@ -9,7 +9,9 @@
 namespace swarmmap::planning {
 namespace {
 constexpr std::uint32_t kNone = 0;  // padded index 0 is a border cell, never a jump point
-int sign(int v) { return (v > 0) - (v < 0); }
+int sign(int v) {
+  return (v > 0) - (v < 0);
+}
 }  // namespace
 
 JumpPointSearch::JumpPointSearch(const GridMap& map)
@@ -46,9 +48,7 @@ int JumpPointSearch::scan_east(const RowBitset& b, int x, int y, int gx, int gy)
 }
 
 std::uint32_t JumpPointSearch::jump_straight(int x, int y, Direction dir) const {
-  const auto idx = [&](int px, int py) {
-    return static_cast<std::uint32_t>(py * stride_ + px);
-  };
+  const auto idx = [&](int px, int py) { return static_cast<std::uint32_t>(py * stride_ + px); };
   int j;
   switch (dir) {
     case kEast:
@@ -93,11 +93,11 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     set_lengths(*map_, &r);
     r.stats.time_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    return r;
   };
   if (auto early = check_query(*map_, q, &start)) {
     r = *early;
-    return finish();
+    finish();
+    return r;
   }
   const GridMap& m = *map_;
   const std::uint8_t* P = m.free_cells();
@@ -142,7 +142,8 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     if (term.should_stop(expansions)) {
       r.status = PlanStatus::Timeout;
       r.stats.expansions = expansions;
-      return finish();
+      finish();
+      return r;
     }
     ++expansions;
     const int cy = static_cast<int>(c) / W, cx = static_cast<int>(c) - cy * W;
@@ -194,11 +195,13 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     // JPS closes only jump points, so the closest reachable cell comes from a full A* run.
     r = fallback_.solve(q, Heuristic::Matching, term);
     r.stats.expansions += expansions;
-    return finish();
+    finish();
+    return r;
   }
   // Jump points to cells: every segment between jump points is straight or diagonal.
   const std::vector<Cell> jumps = trace_path(m, b, goal_);
   r.status = PlanStatus::Exact;
+  r.path.reserve(static_cast<std::size_t>(b.state[goal_].straight + b.state[goal_].diagonal) + 1);
   r.path.push_back(jumps.front());
   for (std::size_t i = 1; i < jumps.size(); ++i) {
     Cell c = jumps[i - 1];
@@ -210,7 +213,8 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     }
   }
   r.stats.expansions = expansions;
-  return finish();
+  finish();
+  return r;
 }
 
 }  // namespace swarmmap::planning
