@@ -1,0 +1,49 @@
+// `swarmmap study thesis|controllers`: experiment matrices run in parallel with a progress bar,
+// written as study.md and study.csv.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "command_registry.hpp"
+#include "runner/controller_study.hpp"
+
+namespace swarmmap::cli {
+namespace {
+
+struct StudyArgs {
+  std::string out;
+  int jobs = 0;
+  bool quiet = false;
+  std::string profile = "thesis-webots";
+};
+
+int study_controllers(const StudyArgs& a) {
+  runner::ControllerStudyOptions opt;
+  if (!a.out.empty()) opt.out_dir = a.out;
+  opt.jobs = a.jobs;
+  opt.progress = !a.quiet;
+  opt.profile = a.profile;
+  const auto r = runner::run_controller_study(opt);
+  fmt::print("study controllers: {} trials in {:.1f} s\n{}\n{}\n", r.trials.size(), r.wall_time_s,
+             r.markdown_path, r.csv_path);
+  return 0;
+}
+
+const CommandRegistration reg{
+    {"study", "Run an experiment matrix in parallel (thesis, controllers)", 20,
+     [](CLI::App& app) -> CommandRunner {
+       app.require_subcommand(1);
+       auto args = std::make_shared<StudyArgs>();
+       CLI::App* ctl = app.add_subcommand("controllers", "Every controller on the same planned routes of maps 1 and 3");
+       ctl->add_option("--out", args->out, "Output directory (default runs/study-controllers)");
+       ctl->add_option("--jobs", args->jobs, "Parallel runs (default: the core count)")->check(CLI::Range(1, 256));
+       ctl->add_option("--robot", args->profile, "Robot profile (default thesis-webots)");
+       ctl->add_flag("--quiet", args->quiet, "No progress bar");
+       return [args, ctl]() -> int {
+         if (ctl->parsed()) return study_controllers(*args);
+         return 2;
+       };
+     }}};
+
+}  // namespace
+}  // namespace swarmmap::cli

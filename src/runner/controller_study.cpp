@@ -1,0 +1,215 @@
+#include "runner/controller_study.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include "agent/route_planning.hpp"
+#include "control/follower_factory.hpp"
+#include "control/route_geometry.hpp"
+#include "core/atomic_file.hpp"
+#include "core/data_path.hpp"
+#include "core/error.hpp"
+#include "eval/parallel_jobs.hpp"
+#include "sim/robot_profile.hpp"
+#include "sim/simulator.hpp"
+#include "world/footprint.hpp"
+#include "world/load_world.hpp"
+#include "world/rasterize.hpp"
+
+namespace swarmmap::runner {
+
+namespace {
+
+struct RouteCase {
+  std::string map;
+  std::string name;
+  Pose2 start;
+  std::vector<Vec2> waypoints;
+  double length_m = 0.0;
+};
+
+world::World load_named_world(const std::string& stem) {
+  const auto p = find_data_path("worlds/" + stem + ".yaml");
+  if (!p) throw Error(fmt::format("worlds/{}.yaml not found", stem));
+  return world::load_world(*p, {}).world;
+}
+
+// Occupied cell centres of the ground truth at 2.5 cm: the planner's points.
+std::vector<Vec2> truth_points(const world::World& w) {
+  const world::SourceGrid g = world::rasterize(w, 0.025);
+  std::vector<Vec2> pts;
+  for (int y = 0; y < g.occupied.height(); ++y)
+    for (int x = 0; x < g.occupied.width(); ++x)
+      if (g.occupied(x, y)) pts.push_back(g.origin + Vec2{(x + 0.5) * g.resolution_m, (y + 0.5) * g.resolution_m});
+  return pts;
+}
+
+// The free point (clearance >= 0.2 m, on a 0.25 m lattice) whose route from `from` is longest:
+// a deterministic, demanding goal for a map without a named one.
+Vec2 farthest_free(const world::World& w, const std::vector<Vec2>& pts, Vec2 from,
+                   const agent::RoutePlanningConfig& cfg) {
+  const world::Bounds b = w.bounds();
+  Vec2 best = from;
+  double best_len = -1;
+  for (double x = b.min.x + 0.25; x < b.max.x; x += 0.5)
+    for (double y = b.min.y + 0.25; y < b.max.y; y += 0.5) {
+      if (world::clearance(w, {x, y}) < 0.2) continue;
+      const auto r = agent::plan_route(pts, from, {x, y}, cfg);
+      if (r.status == planning::PlanStatus::Exact && r.length_m > best_len) {
+        best_len = r.length_m;
+        best = {x, y};
+      }
+    }
+  return best;
+}
+
+std::vector<RouteCase> route_cases() {
+  std::vector<RouteCase> cases;
+  agent::RoutePlanningConfig cfg;
+  cfg.cell_m = 0.05;
+  for (const std::string stem : {"thesis-map1", "thesis-map3"}) {
+    const world::World w = load_named_world(stem);
+    const auto pts = truth_points(w);
+    std::vector<std::pair<std::string, std::pair<Pose2, Vec2>>> wanted;
+    const auto* s1 = w.find_start("section1");
+    if (!s1) throw Error(fmt::format("{}: no start 'section1'", stem));
+    if (const auto* cp = w.find_goal("checkpoint"))
+      wanted.push_back({"section1 -> checkpoint", {s1->poses[0], cp->center}});
+    const Vec2 far = farthest_free(w, pts, s1->poses[0].position, cfg);
+    wanted.push_back({fmt::format("section1 -> farthest ({:.2f}, {:.2f})", far.x, far.y), {s1->poses[0], far}});
+    if (const auto* s6 = w.find_start("section6")) {
+      const Vec2 f6 = farthest_free(w, pts, s6->poses[0].position, cfg);
+      wanted.push_back({fmt::format("section6 -> farthest ({:.2f}, {:.2f})", f6.x, f6.y), {s6->poses[0], f6}});
+    }
+    for (const auto& [name, se] : wanted) {
+      const auto r = agent::plan_route(pts, se.first.position, se.second, cfg);
+      if (r.status != planning::PlanStatus::Exact)
+        throw Error(fmt::format("{}: no exact route for {}", stem, name));
+      cases.push_back({stem, name, se.first, r.waypoints, r.length_m});
+    }
+  }
+  return cases;
+}
+
+ControllerTrial run_trial(const RouteCase& rc, const std::string& controller, const RobotDescription& robot,
+                          double timeout_s) {
+  ControllerTrial t;
+  t.map = rc.map;
+  t.route = rc.name;
+  t.controller = controller;
+  t.route_length_m = rc.length_m;
+  const world::World w = load_named_world(rc.map);
+  sim::SimulatorConfig sc;
+  sc.dt_s = 0.003;
+  sc.seed = 1;
+  sim::Simulator sim(w, sc);
+  const int id = sim.add_robot(robot, rc.start);
+  control::DriveLimits drive{robot.wheel_radius_m, robot.axle_length_m, std::min(robot.max_wheel_speed_rad_s, 8.0)};
+  auto f = control::make_follower(controller, drive);
+  f->set_route(rc.waypoints);
+  const control::RouteGeometry geo(rc.waypoints);
+  double sq = 0;
+  long n = 0;
+  t.end_reason = "timeout";
+  const auto steps = static_cast<long>(timeout_s / sc.dt_s);
+  for (long k = 0; k < steps; ++k) {
+    const Pose2 truth = sim.true_pose(id);
+    const auto& fr = sim.frame(id);
+    const auto out = f->update({truth, sc.dt_s, fr.bumper[0] || fr.bumper[1], {}});
+    if (out.status == control::FollowStatus::Reached) {
+      t.reached = distance(truth.position, rc.waypoints.back()) < 0.05;
+      t.end_reason = t.reached ? "reached" : "reached (estimate only)";
+      t.time_to_goal_s = sim.time_s();
+      break;
+    }
+    if (out.status == control::FollowStatus::Blocked) {
+      t.end_reason = "blocked";
+      break;
+    }
+    sim.set_command(id, out.command);
+    sim.step();
+    t.collisions += static_cast<int>(sim.collisions_this_step().size());
+    if (k % 10 == 0) {
+      const double e = geo.distance_to(sim.true_pose(id).position);
+      sq += e * e;
+      ++n;
+      t.tracking_max_m = std::max(t.tracking_max_m, e);
+    }
+  }
+  t.tracking_rmse_m = n ? std::sqrt(sq / n) : 0.0;
+  t.final_error_m = distance(sim.true_pose(id).position, rc.waypoints.back());
+  return t;
+}
+
+}  // namespace
+
+ControllerStudyResult run_controller_study(const ControllerStudyOptions& opt) {
+  const RobotDescription robot = sim::load_robot_profile_named(opt.profile).description;
+  const auto cases = route_cases();
+  std::vector<std::string> controllers{"thesis_pid", "lqr", "pure_pursuit"};
+  ControllerStudyResult res;
+  res.trials.resize(cases.size() * controllers.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
+  eval::run_parallel(
+      static_cast<int>(res.trials.size()), jobs,
+      [&](int i) { res.trials[i] = run_trial(cases[i / controllers.size()], controllers[i % controllers.size()], robot, opt.timeout_s); },
+      [&](int i) { return cases[i / controllers.size()].map + ": " + controllers[i % controllers.size()]; },
+      opt.progress ? std::function<void(const eval::JobProgress&)>(eval::print_progress_bar) : nullptr);
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::filesystem::create_directories(opt.out_dir);
+  res.markdown_path = (std::filesystem::path(opt.out_dir) / "study.md").string();
+  res.csv_path = (std::filesystem::path(opt.out_dir) / "study.csv").string();
+  write_file_atomic(res.csv_path, controller_study_csv(res));
+  write_file_atomic(res.markdown_path, controller_study_markdown(res));
+  return res;
+}
+
+std::string controller_study_markdown(const ControllerStudyResult& r) {
+  std::string m = "# Controller study: the same routes, every follower\n\n";
+  m += "Routes planned on the true map (A*, 8-connected, 5 cm cells, inflated by the robot radius, "
+       "smoothed); the thesis robot (profile thesis-webots) follows each in the simulator, fed its "
+       "true pose so that only the controller is measured. Tracking error: distance of the true "
+       "axle centre to the planned route, sampled every 30 ms.\n\n";
+  m += "| map | route | route m | controller | reached | time to goal s | tracking RMSE m | tracking max m | final error m | collisions |\n";
+  m += "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& t : r.trials)
+    m += fmt::format("| {} | {} | {:.2f} | {} | {} | {} | {:.4f} | {:.4f} | {:.4f} | {} |\n", t.map, t.route,
+                     t.route_length_m, t.controller, t.reached ? "yes" : t.end_reason,
+                     t.reached ? fmt::format("{:.1f}", t.time_to_goal_s) : "-", t.tracking_rmse_m,
+                     t.tracking_max_m, t.final_error_m, t.collisions);
+  // Per controller means over the trials.
+  std::map<std::string, std::vector<const ControllerTrial*>> by;
+  for (const auto& t : r.trials) by[t.controller].push_back(&t);
+  m += "\n## Per controller\n\n| controller | reached | mean tracking RMSE m | mean time to goal s | collisions |\n|---|---|---|---|---|\n";
+  for (const auto& [c, v] : by) {
+    int reached = 0, col = 0;
+    double rmse = 0, time = 0;
+    for (const auto* t : v) {
+      reached += t->reached;
+      col += t->collisions;
+      rmse += t->tracking_rmse_m;
+      time += t->reached ? t->time_to_goal_s : 0.0;
+    }
+    m += fmt::format("| {} | {} of {} | {:.4f} | {} | {} |\n", c, reached, v.size(), rmse / v.size(),
+                     reached ? fmt::format("{:.1f}", time / reached) : "-", col);
+  }
+  return m;
+}
+
+std::string controller_study_csv(const ControllerStudyResult& r) {
+  std::string c = "map,route,route_length_m,controller,reached,end_reason,time_to_goal_s,tracking_rmse_m,tracking_max_m,final_error_m,collisions\n";
+  for (const auto& t : r.trials)
+    c += fmt::format("{},\"{}\",{:.4f},{},{},{},{:.3f},{:.5f},{:.5f},{:.5f},{}\n", t.map, t.route, t.route_length_m,
+                     t.controller, t.reached ? "true" : "false", t.end_reason, t.time_to_goal_s, t.tracking_rmse_m,
+                     t.tracking_max_m, t.final_error_m, t.collisions);
+  return c;
+}
+
+}  // namespace swarmmap::runner
