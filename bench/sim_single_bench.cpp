@@ -1,11 +1,12 @@
 // One thesis robot (six lasers, every step) on thesis map 1 with a 3 ms step, scripted
-// driving, map from worlds/thesis-map1.yaml. Counter rtf = simulated seconds per wall-clock second (target >= 2000).
+// driving, map from worlds/thesis-map1.yaml. Counter rtf = simulated seconds per wall-clock second
+// (target >= 2000).
 #include <benchmark/benchmark.h>
 
 #include "sim/robot_profile.hpp"
 #include "sim/simulator.hpp"
-#include "world/load_world.hpp"
 #include "sim_scripted_driver.hpp"
+#include "world/load_world.hpp"
 
 namespace swarmmap::bench {
 namespace {

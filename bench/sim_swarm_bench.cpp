@@ -64,11 +64,15 @@ void run_swarm(benchmark::State& state, const char* profile) {
 }
 
 // Six single-ray lasers per robot (thesis-webots).
-void BM_Swarm1000Lasers(benchmark::State& state) { run_swarm(state, "thesis-webots"); }
+void BM_Swarm1000Lasers(benchmark::State& state) {
+  run_swarm(state, "thesis-webots");
+}
 BENCHMARK(BM_Swarm1000Lasers)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // Six five-ray ToF sensors per robot (pololu-3pi-plus: 30 rays per robot).
-void BM_Swarm1000Tof(benchmark::State& state) { run_swarm(state, "pololu-3pi-plus"); }
+void BM_Swarm1000Tof(benchmark::State& state) {
+  run_swarm(state, "pololu-3pi-plus");
+}
 BENCHMARK(BM_Swarm1000Tof)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace

@@ -14,8 +14,8 @@ using nlohmann::json;
 const std::string kStart = "-2.31867,-2.11749,1.5707963267948966";  // map 1, section 1
 
 TEST(ProbeCli, ThesisRobotAtTheSection1Start) {
-  const auto r = run_cli({"probe", "worlds/thesis-map1.yaml", "--robot", "thesis-webots",
-                          "--pose", kStart});
+  const auto r =
+      run_cli({"probe", "worlds/thesis-map1.yaml", "--robot", "thesis-webots", "--pose", kStart});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["robot"], "thesis-webots");
@@ -104,7 +104,8 @@ TEST(ProbeCli, BadPosesExitTwoWithOneLine) {
 }
 
 TEST(ProbeCli, BadRobotWorldOrSamplesExitTwo) {
-  auto r = run_cli({"probe", "worlds/thesis-map1.yaml", "--robot", "no-such-robot", "--pose", kStart});
+  auto r =
+      run_cli({"probe", "worlds/thesis-map1.yaml", "--robot", "no-such-robot", "--pose", kStart});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no-such-robot"), std::string::npos) << r.err;
   r = run_cli({"probe", "worlds/no-such-world.yaml", "--pose", kStart});
@@ -118,8 +119,10 @@ TEST(ProbeCli, BadRobotWorldOrSamplesExitTwo) {
   const std::string dir = make_temp_dir("probe");
   const std::string bad = dir + "/bad.yaml";
   std::FILE* f = std::fopen(bad.c_str(), "w");
-  std::fputs("body: {radius_m: 0.05}\nwheels: {radius_m: 0.02, axle_m: 0.1, max_speed_rad_s: 5,\n"
-             "  max_accel_rad_s2: 10, colour: 1}\n", f);
+  std::fputs(
+      "body: {radius_m: 0.05}\nwheels: {radius_m: 0.02, axle_m: 0.1, max_speed_rad_s: 5,\n"
+      "  max_accel_rad_s2: 10, colour: 1}\n",
+      f);
   std::fclose(f);
   r = run_cli({"probe", "worlds/thesis-map1.yaml", "--robot", bad, "--pose", kStart});
   EXPECT_EQ(r.exit_code, 2);

@@ -25,10 +25,14 @@ using nlohmann::json;
 
 const char* type_name(DistanceSensorType t) {
   switch (t) {
-    case DistanceSensorType::Generic: return "generic";
-    case DistanceSensorType::InfraRed: return "infra-red";
-    case DistanceSensorType::Sonar: return "sonar";
-    case DistanceSensorType::Laser: return "laser";
+    case DistanceSensorType::Generic:
+      return "generic";
+    case DistanceSensorType::InfraRed:
+      return "infra-red";
+    case DistanceSensorType::Sonar:
+      return "sonar";
+    case DistanceSensorType::Laser:
+      return "laser";
   }
   return "generic";
 }
@@ -60,7 +64,9 @@ json point(const std::optional<Vec2>& p) {
   return json::array({p->x, p->y});
 }
 
-json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json finite_or_null(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
 int run_probe(const std::string& world_path, const std::string& robot, const std::string& pose_text,
               int samples, std::uint64_t seed) {
@@ -84,11 +90,12 @@ int run_probe(const std::string& world_path, const std::string& robot, const std
   const auto& first = sim.distance_readings(0);
   for (std::size_t k = 0; k < n; ++k) {
     const auto& s = d.distance_sensors[k];
-    sensors.push_back({{"name", s.name},
-                       {"type", type_name(s.type)},
-                       {"value", first[k].value},
-                       {"distance_m", first[k].distance_m ? json(*first[k].distance_m) : json(nullptr)},
-                       {"hit", point(first[k].hit_point)}});
+    sensors.push_back(
+        {{"name", s.name},
+         {"type", type_name(s.type)},
+         {"value", first[k].value},
+         {"distance_m", first[k].distance_m ? json(*first[k].distance_m) : json(nullptr)},
+         {"hit", point(first[k].hit_point)}});
   }
   if (samples > 0) {
     // Welford's running mean and sum of squared deviations (exact 0 for constant values).

@@ -12,10 +12,18 @@ constexpr std::uintptr_t kObstacleTag = 1, kRobotTag = 2;
 std::uintptr_t tag(std::uintptr_t kind, int index) {
   return (kind << 32) | static_cast<std::uint32_t>(index);
 }
-std::uintptr_t tag_kind(std::uintptr_t t) { return t >> 32; }
-int tag_index(std::uintptr_t t) { return static_cast<int>(static_cast<std::uint32_t>(t)); }
-b2Vec2 to_b2(Vec2 p) { return {static_cast<float>(p.x * S), static_cast<float>(p.y * S)}; }
-Vec2 from_b2(b2Vec2 p) { return {p.x / S, p.y / S}; }
+std::uintptr_t tag_kind(std::uintptr_t t) {
+  return t >> 32;
+}
+int tag_index(std::uintptr_t t) {
+  return static_cast<int>(static_cast<std::uint32_t>(t));
+}
+b2Vec2 to_b2(Vec2 p) {
+  return {static_cast<float>(p.x * S), static_cast<float>(p.y * S)};
+}
+Vec2 from_b2(b2Vec2 p) {
+  return {p.x / S, p.y / S};
+}
 
 bool convex_ccw(const std::vector<Vec2>& v) {
   const std::size_t n = v.size();
@@ -44,8 +52,10 @@ struct Box2dWorld::Impl : public b2ContactListener {
       if (tag_kind(self) != kRobotTag) return;
       BeganContact c;
       c.robot = tag_index(self);
-      if (tag_kind(other) == kRobotTag) c.other_robot = tag_index(other);
-      else c.obstacle = tag_index(other);
+      if (tag_kind(other) == kRobotTag)
+        c.other_robot = tag_index(other);
+      else
+        c.obstacle = tag_index(other);
       c.point = p;
       began.push_back(c);
     };
@@ -142,7 +152,9 @@ void Box2dWorld::advance_free(double dt_s) {
   }
 }
 
-const std::vector<BeganContact>& Box2dWorld::began() const { return impl_->began; }
+const std::vector<BeganContact>& Box2dWorld::began() const {
+  return impl_->began;
+}
 
 Pose2 Box2dWorld::pose(int robot) const {
   const b2Body* b = impl_->robots[robot];

@@ -120,7 +120,8 @@ DistanceReading DistanceSensor::finish(const Accumulator& acc, Rng& rng) const {
     const double sigma = lookup_noise(table, d);
     if (sigma > 0.0) out.value *= 1.0 + sigma * rng.normal();
   }
-  if (spec_.resolution > 0.0) out.value = std::round(out.value / spec_.resolution) * spec_.resolution;
+  if (spec_.resolution > 0.0)
+    out.value = std::round(out.value / spec_.resolution) * spec_.resolution;
   return out;
 }
 

@@ -41,7 +41,7 @@ struct RaySample {
   double distance_m = 0.0;     ///< from the sensor (m), when hit
   double incidence_rad = 0.0;  ///< angle between the ray and the surface normal, when hit
   double reflectance = 1.0;
-  Vec2 point;                  ///< world hit point
+  Vec2 point;  ///< world hit point
 };
 
 class DistanceSensor {

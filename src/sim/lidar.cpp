@@ -21,7 +21,8 @@ bool Lidar::advance(double t_s, const Pose2& robot_pose, const RayCaster& caster
   bool completed = false;
   RayHit hit;
   while (scan_start_s_ + next_point_ * point_period_s_ <= t_s + 1e-12) {
-    const double a = sensor.yaw + building_.angle_min_rad + next_point_ * building_.angle_increment_rad;
+    const double a =
+        sensor.yaw + building_.angle_min_rad + next_point_ * building_.angle_increment_rad;
     float r = std::numeric_limits<float>::infinity();
     if (caster.cast(sensor.position, Vec2::from_angle(a), spec_.max_range_m, spec_.height_m, self,
                     hit) &&

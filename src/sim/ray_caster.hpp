@@ -20,8 +20,8 @@ struct RayHit {
   Vec2 point;               ///< world point (m)
   Vec2 normal;              ///< unit surface normal facing the ray
   double reflectance = 1.0;
-  int obstacle = -1;        ///< StaticGeometry obstacle index, or -1 for a robot
-  int robot = -1;           ///< robot index, or -1 for an obstacle
+  int obstacle = -1;  ///< StaticGeometry obstacle index, or -1 for a robot
+  int robot = -1;     ///< robot index, or -1 for an obstacle
 };
 
 class RayCaster {
@@ -63,7 +63,7 @@ class RayCaster {
   std::vector<std::int32_t> robot_head_;  ///< per cell, first entry or -1
   std::vector<RobotEntry> robot_entries_;
   std::vector<std::int32_t> robot_cells_;  ///< cells with a robot (cleared on the next call)
-  struct HotSegment {  ///< what the ray test reads, packed (40 bytes)
+  struct HotSegment {                      ///< what the ray test reads, packed (40 bytes)
     double ax, ay, ex, ey, height_m;
   };
   std::vector<HotSegment> hot_;

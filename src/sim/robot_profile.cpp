@@ -164,7 +164,8 @@ RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name
     std::set<std::string> names;
     for (const ConfigNode& n : list->items()) {
       DistanceSensorSpec s = read_sensor(n, base, ring);
-      if (!names.insert(s.name).second) throw n.error(fmt::format("duplicate sensor name '{}'", s.name));
+      if (!names.insert(s.name).second)
+        throw n.error(fmt::format("duplicate sensor name '{}'", s.name));
       d.distance_sensors.push_back(std::move(s));
     }
   }
@@ -190,9 +191,10 @@ std::string find_profile(const std::string& name) {
     throw Error(name, 0, "robot profile file not found");
   const std::string file = "profiles/" + name + ".yaml";
   if (auto p = find_data_path(file); p && fs::is_regular_file(*p, ec)) return *p;
-  throw Error(fmt::format("robot profile '{}' not found: no {} in the current directory, beside "
-                          "the executable or in their parents",
-                          name, file));
+  throw Error(
+      fmt::format("robot profile '{}' not found: no {} in the current directory, beside "
+                  "the executable or in their parents",
+                  name, file));
 }
 
 RobotProfile load_robot_profile_named(const std::string& name) {

@@ -132,7 +132,8 @@ TEST(RobotProfile, BrokenValuesAreErrorsWithLines) {
   // Out of range.
   EXPECT_NE(error_of(R"(body: {radius_m: -1}
 wheels: {radius_m: 0.02, axle_m: 0.1, max_speed_rad_s: 20, max_accel_rad_s2: 100}
-)").find("bad.yaml:1"),
+)")
+                .find("bad.yaml:1"),
             std::string::npos);
   // A laser with several rays.
   const std::string laser = error_of(std::string(kMinimal) + R"(distance_sensors:
@@ -158,8 +159,9 @@ wheels: {radius_m: 0.02, axle_m: 0.1, max_speed_rad_s: 20, max_accel_rad_s2: 100
                                              "  - {name: a, angle_deg: 10}\n")
                 .find("duplicate"),
             std::string::npos);
-  EXPECT_NE(error_of(std::string(kMinimal) + "distance_sensors:\n  - {name: a}\n").find("angle_deg"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(std::string(kMinimal) + "distance_sensors:\n  - {name: a}\n").find("angle_deg"),
+      std::string::npos);
   // Not YAML at all.
   EXPECT_NE(error_of("body: [1, 2\n").find("bad.yaml"), std::string::npos);
 }

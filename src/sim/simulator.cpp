@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -18,7 +18,7 @@
 
 namespace swarmmap::sim {
 namespace {
-constexpr double kContactClearance_m = 0.01;  // Box2D skin 1 mm + slop 0.5 mm, times ~7
+constexpr double kContactClearance_m = 0.01;        // Box2D skin 1 mm + slop 0.5 mm, times ~7
 constexpr double kBumperOverlapRad = 0.0872664626;  // 5 deg either side of straight ahead
 // Steps between samples of a device with the given period (0 = every step).
 std::int64_t period_steps(double period_s, double dt_s) {
@@ -118,11 +118,20 @@ struct Simulator::Impl {
     const ObstacleInfo& o = geometry.obstacles()[c.obstacle];
     e.other = o.index;
     switch (o.kind) {
-      case ObstacleKind::Arena: e.kind = ContactKind::Wall; e.arena = true; break;
-      case ObstacleKind::Wall: e.kind = ContactKind::Wall; break;
-      case ObstacleKind::Box: e.kind = ContactKind::Box; break;
+      case ObstacleKind::Arena:
+        e.kind = ContactKind::Wall;
+        e.arena = true;
+        break;
+      case ObstacleKind::Wall:
+        e.kind = ContactKind::Wall;
+        break;
+      case ObstacleKind::Box:
+        e.kind = ContactKind::Box;
+        break;
       case ObstacleKind::Polygon:
-      case ObstacleKind::Disc: e.kind = ContactKind::Obstacle; break;
+      case ObstacleKind::Disc:
+        e.kind = ContactKind::Obstacle;
+        break;
     }
     return e;
   }
@@ -156,8 +165,8 @@ int Simulator::add_robot(const RobotDescription& d, const Pose2& start) {
                             p.y, b.min.x, b.max.x, b.min.y, b.max.y));
   }
   if (auto o = m.geometry.overlapping_obstacle(p, d.body_radius_m))
-    throw Error(fmt::format("robot pose ({}, {}) with body radius {} m overlaps obstacle '{}'",
-                            p.x, p.y, d.body_radius_m, m.geometry.obstacles()[*o].name));
+    throw Error(fmt::format("robot pose ({}, {}) with body radius {} m overlaps obstacle '{}'", p.x,
+                            p.y, d.body_radius_m, m.geometry.obstacles()[*o].name));
   for (std::size_t i = 0; i < m.robots.size(); ++i)
     if (distance(p, m.robots[i].pose.position) < d.body_radius_m + m.radii[i])
       throw Error(fmt::format("robot pose ({}, {}) overlaps robot {}", p.x, p.y, i));
@@ -201,7 +210,9 @@ int Simulator::add_robot(const RobotDescription& d, const Pose2& start) {
   return index;
 }
 
-int Simulator::robot_count() const { return static_cast<int>(impl_->robots.size()); }
+int Simulator::robot_count() const {
+  return static_cast<int>(impl_->robots.size());
+}
 
 void Simulator::set_command(int robot, const WheelCommand& c) {
   SimRobot& r = impl_->robots.at(robot);
@@ -224,11 +235,13 @@ void Simulator::step() {
   // Clearance: own travel + the other's travel + Box2D's contact skin, with room to spare.
   bool clear = m.config.skip_contact_free_steps;
   for (std::size_t i = 0; clear && i < m.robots.size(); ++i)
-    clear = m.caster.disc_is_clear(m.robots[i].pose.position,
-                                   m.radii[i] + 2 * travel + kContactClearance_m,
-                                   static_cast<int>(i));
-  if (clear) m.physics.advance_free(dt);
-  else m.physics.step(dt);
+    clear =
+        m.caster.disc_is_clear(m.robots[i].pose.position,
+                               m.radii[i] + 2 * travel + kContactClearance_m, static_cast<int>(i));
+  if (clear)
+    m.physics.advance_free(dt);
+  else
+    m.physics.step(dt);
   ++m.step;
   for (std::size_t i = 0; i < m.robots.size(); ++i)
     m.robots[i].pose = m.physics.pose(static_cast<int>(i));
@@ -242,9 +255,15 @@ void Simulator::resample_sensors() {
   for (std::size_t i = 0; i < impl_->robots.size(); ++i) impl_->sample(static_cast<int>(i), true);
 }
 
-const SensorFrame& Simulator::frame(int robot) const { return impl_->robots.at(robot).frame; }
-Pose2 Simulator::true_pose(int robot) const { return impl_->robots.at(robot).pose; }
-std::optional<Vec2> Simulator::gps(int robot) const { return impl_->robots.at(robot).gps; }
+const SensorFrame& Simulator::frame(int robot) const {
+  return impl_->robots.at(robot).frame;
+}
+Pose2 Simulator::true_pose(int robot) const {
+  return impl_->robots.at(robot).pose;
+}
+std::optional<Vec2> Simulator::gps(int robot) const {
+  return impl_->robots.at(robot).gps;
+}
 const std::vector<DistanceReading>& Simulator::distance_readings(int robot) const {
   return impl_->robots.at(robot).readings;
 }
@@ -260,9 +279,15 @@ std::array<double, 2> Simulator::wheel_speeds(int robot) const {
 const RobotDescription& Simulator::description(int robot) const {
   return impl_->robots.at(robot).desc;
 }
-std::int64_t Simulator::step_index() const { return impl_->step; }
-double Simulator::time_s() const { return impl_->time(); }
-double Simulator::dt_s() const { return impl_->config.dt_s; }
+std::int64_t Simulator::step_index() const {
+  return impl_->step;
+}
+double Simulator::time_s() const {
+  return impl_->time();
+}
+double Simulator::dt_s() const {
+  return impl_->config.dt_s;
+}
 
 std::uint64_t Simulator::state_hash() const {
   std::uint64_t h = fnv1a64(&impl_->step, sizeof impl_->step);

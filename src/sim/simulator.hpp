@@ -18,8 +18,8 @@
 namespace swarmmap::sim {
 
 struct SimulatorConfig {
-  double dt_s = 0.003;        ///< fixed step (s); the thesis profile uses 3 ms
-  std::uint64_t seed = 0;     ///< run seed; every robot and device derives its own stream
+  double dt_s = 0.003;            ///< fixed step (s); the thesis profile uses 3 ms
+  std::uint64_t seed = 0;         ///< run seed; every robot and device derives its own stream
   double ray_grid_cell_m = 0.25;  ///< cell of the ray-casting grid (m); a speed setting only
   /// Integrate directly instead of stepping Box2D when no robot is within reach of anything
   /// (identical results; a speed setting, off only to compare).
@@ -33,12 +33,12 @@ enum class ContactKind { Wall, Box, Obstacle, Robot };
 struct CollisionEvent {
   std::int64_t step = 0;
   double time_s = 0.0;
-  int robot = 0;            ///< index of the robot
+  int robot = 0;  ///< index of the robot
   ContactKind kind = ContactKind::Wall;
-  bool arena = false;       ///< the arena boundary (kind Wall)
-  int other = -1;           ///< the other robot's index, or the obstacle's index in its World
-                            ///< list (walls, boxes, polygons or discs); arena sides 0..3 (S, E, N, W)
-  Vec2 point;               ///< world contact point (m)
+  bool arena = false;  ///< the arena boundary (kind Wall)
+  int other = -1;      ///< the other robot's index, or the obstacle's index in its World
+                       ///< list (walls, boxes, polygons or discs); arena sides 0..3 (S, E, N, W)
+  Vec2 point;          ///< world contact point (m)
 };
 
 class Simulator {

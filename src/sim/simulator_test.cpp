@@ -13,8 +13,7 @@ namespace swarmmap::sim {
 namespace {
 
 RobotDescription profile(const std::string& name) {
-  return load_robot_profile(std::string(SWARMMAP_ROOT) + "/profiles/" + name + ".yaml")
-      .description;
+  return load_robot_profile(std::string(SWARMMAP_ROOT) + "/profiles/" + name + ".yaml").description;
 }
 
 world::World square_arena(double half) {
@@ -160,8 +159,8 @@ TEST(Simulator, BumpersPressOnTheSideOfTheContact) {
   const world::World w = square_arena(1);
   Simulator sim(w, {0.01, 1});
   const RobotDescription d = profile("pololu-3pi-plus");
-  sim.add_robot(d, {0, 0, 0});                  // head-on into the east wall
-  sim.add_robot(d, {-0.6, 0.5, deg2rad(60)});   // the north wall comes on its left
+  sim.add_robot(d, {0, 0, 0});                 // head-on into the east wall
+  sim.add_robot(d, {-0.6, 0.5, deg2rad(60)});  // the north wall comes on its left
   sim.set_command(0, {20, 20});
   sim.set_command(1, {20, 20});
   // At its first touch the wall is 30 deg to the left of robot 1's heading: left bumper only.
@@ -293,7 +292,7 @@ TEST(Simulator, PlacementErrors) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("outside the arena"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(sim.add_robot(d, {-2.45, -2.0, 0}), Error);  // 5 cm from the west face
+  EXPECT_THROW(sim.add_robot(d, {-2.45, -2.0, 0}), Error);        // 5 cm from the west face
   EXPECT_THROW(sim.add_robot(d, {-0.632595, -1.325, 0}), Error);  // inside box(0)
   sim.add_robot(d, {-1.0, -2.0, 0});
   EXPECT_THROW(sim.add_robot(d, {-0.9, -2.0, 0}), Error);  // overlaps robot 0

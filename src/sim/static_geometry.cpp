@@ -1,7 +1,7 @@
 #include "sim/static_geometry.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 
 namespace swarmmap::sim {
 
@@ -82,8 +82,11 @@ StaticGeometry::StaticGeometry(const world::World& world) : arena_(world.arena) 
     const auto& d = world.discs[i];
     const int id = static_cast<int>(obstacles_.size());
     circles_.push_back({d.center, d.radius, d.surface.reflectance, d.surface.height_m, id});
-    obstacles_.push_back({ObstacleKind::Disc, static_cast<int>(i),
-                          d.name.empty() ? fmt::format("disc({})", i) : d.name, {}, d.center,
+    obstacles_.push_back({ObstacleKind::Disc,
+                          static_cast<int>(i),
+                          d.name.empty() ? fmt::format("disc({})", i) : d.name,
+                          {},
+                          d.center,
                           d.radius});
   }
   bounds_ = world.bounds();

@@ -17,26 +17,26 @@ enum class ObstacleKind { Arena, Wall, Box, Polygon, Disc };
 
 struct ObstacleInfo {
   ObstacleKind kind = ObstacleKind::Wall;
-  int index = -1;            ///< index in its World list (arena sides: 0..3)
-  std::string name;          ///< "wall(3)", the file's name when it has one
-  std::vector<Vec2> outline; ///< counter-clockwise polygon (reordered if given clockwise);
-                             ///< empty for discs
-  Vec2 center;               ///< disc centre (discs only)
-  double radius = 0.0;       ///< disc radius (m, discs only)
+  int index = -1;             ///< index in its World list (arena sides: 0..3)
+  std::string name;           ///< "wall(3)", the file's name when it has one
+  std::vector<Vec2> outline;  ///< counter-clockwise polygon (reordered if given clockwise);
+                              ///< empty for discs
+  Vec2 center;                ///< disc centre (discs only)
+  double radius = 0.0;        ///< disc radius (m, discs only)
 };
 
 struct Segment {
-  Vec2 a, b;                 ///< end points (m)
-  Vec2 e;                    ///< b - a (m)
-  Vec2 outward;              ///< unit normal pointing out of the solid (outlines are CCW)
+  Vec2 a, b;     ///< end points (m)
+  Vec2 e;        ///< b - a (m)
+  Vec2 outward;  ///< unit normal pointing out of the solid (outlines are CCW)
   double reflectance = 1.0;
   double height_m = 0.1;
-  int obstacle = -1;         ///< index into StaticGeometry::obstacles
+  int obstacle = -1;  ///< index into StaticGeometry::obstacles
 };
 
 struct Circle {
   Vec2 center;
-  double radius = 0.0;       ///< m
+  double radius = 0.0;  ///< m
   double reflectance = 1.0;
   double height_m = 0.1;
   int obstacle = -1;
