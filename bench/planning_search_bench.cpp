@@ -1,10 +1,13 @@
 // Grid search speed on the Moving AI benchmarks: for each scenario set and algorithm, every
 // benchmark iteration solves the next problem of a fixed sample (arena: all 130; random512-10-0:
-// every 4th; maze512-1-0: every 20th); counters report the median time per query (from the
-// planners' own stats), expansions per second, and mismatches against the optimal lengths (must
-// be 0). Run: build/bench/planning_search_bench [--benchmark_filter=arena]
+// every 4th; maze512-1-0: every 20th; Dijkstra and Theta* on the 512 maps every 4th of that);
+// counters report the median time per query, as wall-clock (the planners' own stats) and as
+// this thread's CPU time (robust when other processes share the cores), expansions per CPU
+// second, and mismatches against the optimal lengths (must be 0).
+// Run: build/bench/planning_search_bench [--benchmark_filter=arena]
 #include <benchmark/benchmark.h>
 
+#include <time.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +23,12 @@ namespace {
 using namespace swarmmap;
 using namespace swarmmap::planning;
 
+double thread_cpu_us() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
+}
+
 struct Set {
   std::string name;
   int every;
@@ -27,22 +36,26 @@ struct Set {
   std::vector<world::MovingAiProblem> problems;
 };
 
-void run(benchmark::State& state, const Set* set, Algorithm algo) {
+void run(benchmark::State& state, const Set* set, Algorithm algo, std::size_t stride) {
   const GridMap map(set->grid);
   Planner planner(map);
-  std::vector<double> times;
+  std::vector<double> times, cpu_times;
   std::uint64_t expansions = 0;
-  double total_us = 0;
+  double total_us = 0, total_cpu_us = 0;
   int mismatches = 0;
   std::size_t i = 0;
   for (auto _ : state) {
-    const auto& p = set->problems[i++ % set->problems.size()];
+    const auto& p = set->problems[(i++ * stride) % set->problems.size()];
     PlanProblem pr;
     pr.query.start = {p.start_x, p.start_y};
     pr.query.goal = {p.goal_x, p.goal_y};
     pr.algorithm = algo;
+    const double c0 = thread_cpu_us();
     const PlanResult r = planner.solve(pr);
+    const double cpu = thread_cpu_us() - c0;
     benchmark::DoNotOptimize(r.path.data());
+    cpu_times.push_back(cpu);
+    total_cpu_us += cpu;
     times.push_back(r.stats.time_us);
     total_us += r.stats.time_us;
     expansions += r.stats.expansions;
@@ -52,9 +65,12 @@ void run(benchmark::State& state, const Set* set, Algorithm algo) {
       ++mismatches;
   }
   std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+  std::nth_element(cpu_times.begin(), cpu_times.begin() + cpu_times.size() / 2, cpu_times.end());
   state.counters["median_query_us"] = times[times.size() / 2];
-  state.counters["mean_query_us"] = total_us / static_cast<double>(times.size());
-  state.counters["expansions_per_s"] = total_us > 0 ? expansions / (total_us * 1e-6) : 0;
+  state.counters["median_query_cpu_us"] = cpu_times[cpu_times.size() / 2];
+  state.counters["mean_query_cpu_us"] = total_cpu_us / static_cast<double>(times.size());
+  state.counters["expansions_per_cpu_s"] =
+      total_cpu_us > 0 ? expansions / (total_cpu_us * 1e-6) : 0;
   state.counters["mismatches"] = mismatches;
 }
 
@@ -81,9 +97,10 @@ int main(int argc, char** argv) {
     for (Algorithm a :
          {Algorithm::Dijkstra, Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar}) {
       // Dijkstra and Theta* on the 512 maps: a smaller sample keeps the run short.
-      std::size_t n = s->problems.size();
-      if ((a == Algorithm::Dijkstra || a == Algorithm::ThetaStar) && s->name != "arena") n = n / 4;
-      benchmark::RegisterBenchmark((s->name + "/" + to_string(a)).c_str(), run, s.get(), a)
+      std::size_t n = s->problems.size(), stride = 1;
+      if ((a == Algorithm::Dijkstra || a == Algorithm::ThetaStar) && s->name != "arena")
+        n /= 4, stride = 4;
+      benchmark::RegisterBenchmark((s->name + "/" + to_string(a)).c_str(), run, s.get(), a, stride)
           ->Iterations(static_cast<benchmark::IterationCount>(n))
           ->Unit(benchmark::kMicrosecond);
     }

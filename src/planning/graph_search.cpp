@@ -1,5 +1,6 @@
 #include "planning/graph_search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <numbers>
@@ -42,23 +43,38 @@ PlanResult GraphSearch::run_unit_cost_dijkstra(const PlanQuery& q, Cell start, T
   const std::uint8_t* P = m.free_cells();
   const int W = m.stride();
   const std::uint32_t s = m.index(start), t = m.index(q.goal);
-  SearchBuffers& b = buffers_;
-  b.begin(m.padded_size());
-  CellState* st = b.state.data();
-  fifo_.resize(m.padded_size());
+  if (fifo_stamp_.size() != m.padded_size() || fifo_generation_ == 0xFFFFFFFFu) {
+    fifo_stamp_.assign(m.padded_size(), 0);
+    fifo_parent_.resize(m.padded_size());
+    fifo_.resize(m.padded_size());
+    fifo_generation_ = 0;
+  }
+  const std::uint32_t gen = ++fifo_generation_;
+  std::uint32_t* reached = fifo_stamp_.data();
+  std::uint32_t* parent = fifo_parent_.data();
+  std::uint32_t* fifo = fifo_.data();
   std::size_t head = 0, tail = 0;
-  st[s].g = 0;
-  st[s].parent = s;
-  b.mark_closed(s);  // with unit costs a cell's distance is final when it is first reached
-  fifo_[tail++] = s;
+  // With unit costs a cell's distance is final when it is first reached.
+  reached[s] = gen;
+  parent[s] = s;
+  fifo[tail++] = s;
+  auto trace = [&](std::uint32_t target) {
+    std::vector<Cell> path;
+    for (std::uint32_t i = target;; i = parent[i]) {
+      path.push_back(m.cell(i));
+      if (parent[i] == i) break;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  };
   PlanResult r;
   r.start_used = start;
   std::uint64_t expansions = 0;
   while (head < tail) {
-    const std::uint32_t c = fifo_[head++];
+    const std::uint32_t c = fifo[head++];
     if (c == t) {
       r.status = PlanStatus::Exact;
-      r.path = trace_path(m, b, t);
+      r.path = trace(t);
       r.stats.expansions = expansions;
       return r;
     }
@@ -68,18 +84,25 @@ PlanResult GraphSearch::run_unit_cost_dijkstra(const PlanQuery& q, Cell start, T
       return r;
     }
     ++expansions;
-    const double ng = st[c].g + 1.0;
     for (const int d : {1, -1, W, -W}) {
       const std::uint32_t n = c + d;
-      if (!P[n] || b.closed(n)) continue;
-      b.mark_closed(n);
-      st[n].g = ng;
-      st[n].parent = c;
-      fifo_[tail++] = n;
+      if (!P[n] || reached[n] == gen) continue;
+      reached[n] = gen;
+      parent[n] = c;
+      fifo[tail++] = n;
     }
   }
+  // The FIFO lists reached cells by nondecreasing distance, so the first closest one found
+  // is also the nearest to the start among the closest (the tie rule of closest_closed_cell).
+  std::uint32_t best = s;
+  long long best_d2 = -1;
+  for (std::size_t i = 0; i < tail; ++i) {
+    const Cell c = m.cell(fifo[i]);
+    const long long dx = c.x - q.goal.x, dy = c.y - q.goal.y, d2 = dx * dx + dy * dy;
+    if (best_d2 < 0 || d2 < best_d2) best = fifo[i], best_d2 = d2;
+  }
   r.status = PlanStatus::Approximate;
-  r.path = trace_path(m, b, closest_closed_cell(m, b, q.goal));
+  r.path = trace(best);
   r.stats.expansions = expansions;
   return r;
 }

@@ -37,7 +37,9 @@ class GraphSearch {
 
   const GridMap* map_;
   SearchBuffers buffers_;
-  std::vector<std::uint32_t> fifo_;
+  // Compact state of the unit-cost search (4 bytes per cell each, so more of it stays in cache).
+  std::vector<std::uint32_t> fifo_, fifo_stamp_, fifo_parent_;
+  std::uint32_t fifo_generation_ = 0;
 };
 
 }  // namespace swarmmap::planning
