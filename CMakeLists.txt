@@ -85,6 +85,8 @@ swarmmap_module(team DEPS swarmmap_core swarmmap_mapping)
 swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping swarmmap_planning
                 swarmmap_control swarmmap_explore swarmmap_team)
 swarmmap_module(eval DEPS swarmmap_core swarmmap_world)
+swarmmap_module(runner DEPS swarmmap_core swarmmap_world swarmmap_sim swarmmap_agent swarmmap_eval
+                swarmmap_mapping)
 swarmmap_module(report DEPS swarmmap_eval swarmmap_mapping swarmmap_world swarmmap_planning PkgConfig::CAIRO)
 
 # The CLI: every apps/swarmmap/*.cpp; each command file registers itself (command_registry.hpp).
@@ -92,7 +94,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/swarmma
 add_executable(swarmmap ${cli_sources})
 target_link_libraries(swarmmap PRIVATE swarmmap_core swarmmap_world swarmmap_sim swarmmap_estimation
   swarmmap_mapping swarmmap_planning swarmmap_control swarmmap_explore swarmmap_team swarmmap_agent
-  swarmmap_eval swarmmap_report CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  swarmmap_eval swarmmap_report swarmmap_runner CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(swarmmap PRIVATE SWARMMAP_VERSION="${PROJECT_VERSION}")
 set_target_properties(swarmmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

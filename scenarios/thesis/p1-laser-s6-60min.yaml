@@ -1,0 +1,11 @@
+# Thesis chapter 9, FACTS.md section 5: prototype 1, laser sensors, start in section 6, 60 min.
+# The thesis reports: sections entered 9 (then stuck looping 4-5); max accumulated error < 7 %.
+name: p1-laser-s6-60min
+world: ../../worlds/thesis-map1.yaml
+seed: 1
+duration_s: 3600
+robots:
+  - {name: r0, profile: thesis-webots-p1, start: section6}
+behaviour:
+  explorer: {prototype: 1}
+  mapping: {sensors: front5, every_steps: 10}

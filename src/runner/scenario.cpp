@@ -1,0 +1,144 @@
+#include "runner/scenario.hpp"
+
+#include <filesystem>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace swarmmap::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string resolve_path(const std::string& base_dir, const std::string& p) {
+  const fs::path path(p);
+  if (path.is_absolute() || base_dir.empty()) return path.lexically_normal().string();
+  return (fs::path(base_dir) / path).lexically_normal().string();
+}
+
+// A profile is a path when it looks like one (a '/' or a .yaml ending), else a profile name.
+std::string resolve_profile(const std::string& base_dir, const std::string& p) {
+  const bool looks_like_path =
+      p.find('/') != std::string::npos || (p.size() > 5 && p.substr(p.size() - 5) == ".yaml");
+  return looks_like_path ? resolve_path(base_dir, p) : sim::find_profile(p);
+}
+
+ScenarioRobot read_robot(ConfigNode n, std::size_t index, const std::string& base_dir) {
+  n.require_map();
+  ScenarioRobot r;
+  r.name = n.get<std::string>("name", "r" + std::to_string(index));
+  r.profile = n.get<std::string>("profile", "thesis-webots");
+  try {
+    r.loaded = sim::load_robot_profile(resolve_profile(base_dir, r.profile));
+  } catch (const Error& e) {
+    auto at = n.find("profile");
+    throw Error(n.file(), at ? at->line() : n.line(),
+                "robot '" + r.name + "': profile '" + r.profile + "': " + e.what());
+  }
+  ConfigNode start = n.at("start");
+  if (start.is_scalar()) {
+    r.start = start.as<std::string>();
+  } else {
+    const auto v = start.as_vector<double>();
+    if (v.size() != 3) throw start.error("start must be a start name or [x_m, y_m, yaw_rad]");
+    r.start_pose = Pose2(v[0], v[1], v[2]);
+  }
+  r.start_index = n.get_int_in_range("start_index", 0, 0, 1000000);
+  n.finish();
+  return r;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& name,
+                        const std::string& base_dir, const std::vector<std::string>& overrides) {
+  ConfigNode parsed = ConfigNode::parse(text, name);
+  YAML::Node tree = parsed.yaml();
+  for (const std::string& o : overrides) {
+    try {
+      apply_override(tree, o);
+    } catch (const Error& e) {
+      throw Error("--set " + o + ": " + e.message());
+    }
+  }
+  ConfigNode root(tree, name, "");
+  root.require_map();
+  Scenario s;
+  s.path = name;
+  s.source = tree;
+  s.name = root.get<std::string>("name", fs::path(name).stem().string());
+  s.world = resolve_path(base_dir, root.get<std::string>("world"));
+  const auto seed = root.get<long long>("seed", 1);
+  if (seed < 0) throw root.at("seed").error("seed must be >= 0");
+  s.seed = static_cast<std::uint64_t>(seed);
+  s.duration_s = root.get_in_range("duration_s", 300.0, 0.0, 1e7);
+  s.dt_s = root.get_in_range("dt_s", 0.0, 0.0, 1.0);
+  ConfigNode robots = root.at("robots");
+  robots.require_sequence(1, 10000);
+  const auto items = robots.items();
+  for (std::size_t i = 0; i < items.size(); ++i)
+    s.robots.push_back(read_robot(items[i], i, base_dir));
+  for (std::size_t i = 0; i < s.robots.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (s.robots[i].name == s.robots[j].name)
+        throw items[i].error("robot name '" + s.robots[i].name + "' used twice");
+  if (auto b = root.find("behaviour")) {
+    s.behaviour = agent::read_agent_config(*b, s.duration_s);
+  } else {
+    s.behaviour.mission = {{agent::MissionPhase::Explore, s.duration_s}};
+  }
+  if (auto o = root.find("outputs")) {
+    o->require_map();
+    s.outputs.trajectory_every_steps =
+        o->get_int_in_range("trajectory_every_steps", s.outputs.trajectory_every_steps, 1, 1000000);
+    s.outputs.collision_episode_gap_s =
+        o->get_in_range("collision_episode_gap_s", s.outputs.collision_episode_gap_s, 0.0, 1e6);
+    s.outputs.workspace = o->get<bool>("workspace", s.outputs.workspace);
+    s.outputs.node_series = o->get<bool>("node_series", s.outputs.node_series);
+    o->finish();
+  }
+  root.finish();
+  if (s.dt_s == 0.0)
+    s.dt_s = s.robots[0].loaded.control_step_s > 0 ? s.robots[0].loaded.control_step_s : 0.003;
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  const std::string text = read_file(path);
+  return parse_scenario(text, path, fs::path(path).parent_path().string(), overrides);
+}
+
+YAML::Node resolved_yaml(const Scenario& s) {
+  YAML::Node n;
+  n["name"] = s.name;
+  n["world"] = s.world;
+  n["seed"] = s.seed;
+  n["duration_s"] = s.duration_s;
+  n["dt_s"] = s.dt_s;
+  for (const ScenarioRobot& r : s.robots) {
+    YAML::Node y;
+    y["name"] = r.name;
+    y["profile"] = r.loaded.path.empty() ? r.profile : r.loaded.path;
+    if (r.start_pose) {
+      YAML::Node p;
+      p.SetStyle(YAML::EmitterStyle::Flow);
+      p.push_back(r.start_pose->x());
+      p.push_back(r.start_pose->y());
+      p.push_back(r.start_pose->yaw);
+      y["start"] = p;
+    } else {
+      y["start"] = r.start;
+    }
+    y["start_index"] = r.start_index;
+    n["robots"].push_back(y);
+  }
+  n["behaviour"] = agent::to_yaml(s.behaviour);
+  n["outputs"]["trajectory_every_steps"] = s.outputs.trajectory_every_steps;
+  n["outputs"]["collision_episode_gap_s"] = s.outputs.collision_episode_gap_s;
+  n["outputs"]["workspace"] = s.outputs.workspace;
+  n["outputs"]["node_series"] = s.outputs.node_series;
+  return n;
+}
+
+}  // namespace swarmmap::runner
