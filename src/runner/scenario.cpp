@@ -1,5 +1,7 @@
 #include "runner/scenario.hpp"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 
 #include "core/atomic_file.hpp"
@@ -27,14 +29,14 @@ std::string resolve_profile(const std::string& base_dir, const std::string& p) {
 ScenarioRobot read_robot(ConfigNode n, std::size_t index, const std::string& base_dir) {
   n.require_map();
   ScenarioRobot r;
-  r.name = n.get<std::string>("name", "r" + std::to_string(index));
+  r.name = n.get<std::string>("name", fmt::format("r{}", index));
   r.profile = n.get<std::string>("profile", "thesis-webots");
   try {
     r.loaded = sim::load_robot_profile(resolve_profile(base_dir, r.profile));
   } catch (const Error& e) {
     auto at = n.find("profile");
     throw Error(n.file(), at ? at->line() : n.line(),
-                "robot '" + r.name + "': profile '" + r.profile + "': " + e.what());
+                fmt::format("robot '{}': profile '{}': {}", r.name, r.profile, e.what()));
   }
   ConfigNode start = n.at("start");
   if (start.is_scalar()) {
@@ -59,7 +61,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     try {
       apply_override(tree, o);
     } catch (const Error& e) {
-      throw Error("--set " + o + ": " + e.message());
+      throw Error(fmt::format("--set {}: {}", o, e.message()));
     }
   }
   ConfigNode root(tree, name, "");
@@ -82,7 +84,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   for (std::size_t i = 0; i < s.robots.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (s.robots[i].name == s.robots[j].name)
-        throw items[i].error("robot name '" + s.robots[i].name + "' used twice");
+        throw items[i].error(fmt::format("robot name '{}' used twice", s.robots[i].name));
   if (auto b = root.find("behaviour")) {
     s.behaviour = agent::read_agent_config(*b, s.duration_s);
   } else {
