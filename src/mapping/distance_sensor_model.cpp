@@ -8,18 +8,22 @@ DistanceSensorModel::DistanceSensorModel(const DistanceSensorSpec& spec)
     : rows_(spec.lookup_table) {
   if (rows_.size() < 2)
     throw Error("distance sensor '" + spec.name + "': lookup table needs at least two rows");
-  const bool increasing = rows_[1].value > rows_[0].value;
+  // Monotonic in value (plateaus allowed, e.g. a sonar's flat first rows), strictly increasing
+  // in distance, and not constant: a value on a plateau maps to its nearest distance.
+  const bool increasing = rows_.back().value > rows_.front().value;
+  bool ok = rows_.back().value != rows_.front().value;
   for (std::size_t i = 1; i < rows_.size(); ++i) {
-    const bool up = rows_[i].value > rows_[i - 1].value;
-    const bool down = rows_[i].value < rows_[i - 1].value;
-    if (!(increasing ? up : down) || rows_[i].distance_m <= rows_[i - 1].distance_m)
-      throw Error("distance sensor '" + spec.name +
-                  "': lookup table must be strictly monotonic to be inverted");
+    const double dv = rows_[i].value - rows_[i - 1].value;
+    ok = ok && (increasing ? dv >= 0 : dv <= 0) && rows_[i].distance_m > rows_[i - 1].distance_m;
   }
+  if (!ok)
+    throw Error("distance sensor '" + spec.name +
+                "': lookup table must be monotonic in value and increasing in distance to be "
+                "inverted");
 }
 
 double DistanceSensorModel::distance_m(double value) const {
-  const bool increasing = rows_[1].value > rows_[0].value;
+  const bool increasing = rows_.back().value > rows_.front().value;
   auto before = [&](double a, double b) { return increasing ? a <= b : a >= b; };
   if (before(value, rows_.front().value)) return rows_.front().distance_m;
   if (before(rows_.back().value, value)) return rows_.back().distance_m;

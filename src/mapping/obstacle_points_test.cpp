@@ -27,7 +27,20 @@ TEST(DistanceSensorModel, InvertsADecreasingTable) {
   EXPECT_DOUBLE_EQ(m.distance_m(300.0), 0.2);
   EXPECT_DOUBLE_EQ(m.distance_m(50.0), 0.3);
   s.lookup_table = {{0.0, 0.0, 0.0}, {0.1, 10.0, 0.0}, {0.2, 5.0, 0.0}};
-  EXPECT_THROW(DistanceSensorModel{s}, Error);
+  EXPECT_THROW(DistanceSensorModel{s}, Error);  // up then down
+  s.lookup_table = {{0.0, 5.0, 0.0}, {0.1, 5.0, 0.0}};
+  EXPECT_THROW(DistanceSensorModel{s}, Error);  // constant
+}
+
+TEST(DistanceSensorModel, APlateauMapsToItsNearestDistance) {
+  // The thesis sonar profile: 2 cm below 0.02 m, then linear to 200 cm at 2 m.
+  DistanceSensorSpec s;
+  s.name = "sonar";
+  s.lookup_table = {{0.0, 2.0, 0.0}, {0.02, 2.0, 0.005}, {2.0, 200.0, 0.005}};
+  const DistanceSensorModel m(s);
+  EXPECT_DOUBLE_EQ(m.distance_m(2.0), 0.0);
+  EXPECT_NEAR(m.distance_m(101.0), 1.01, 1e-12);
+  EXPECT_DOUBLE_EQ(m.distance_m(200.0), 2.0);
 }
 
 TEST(ObstaclePoints, ThesisFormulaWithRingAndCorrection) {
