@@ -56,9 +56,11 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& /*inbox: unused 
       events_.push_back({AgentEventKind::EmergencyBrake, 0, estimate(), 0.0, 0, "emergency_brake"});
     if (s.node) {
       const double d = dead_reckoning_.end_segment();
-      events_.push_back({AgentEventKind::Node, explorer_.nodes(), estimate(), d,
-                         s.decision ? s.decision->steps_45 : 0,
-                         s.decision ? explore::to_string(s.decision->reason) : ""});
+      AgentEvent e{AgentEventKind::Node, explorer_.nodes(), estimate(), d,
+                   s.decision ? s.decision->steps_45 : 0,
+                   s.decision ? explore::to_string(s.decision->reason) : ""};
+      e.readings_cm = explorer_.readings_cm(frame);
+      events_.push_back(e);
     }
     // Straight motion: commanded driving, or coasting to a stop after it.
     straight_ = s.driving || s.phase == explore::ExplorerPhase::Stopping;

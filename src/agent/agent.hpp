@@ -5,6 +5,7 @@
 // in the robot's own frame, starting at (0, 0) with the compass heading (the thesis's frame).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct AgentEvent {
   double segment_m = 0.0;  ///< Node: length of the segment just closed (m)
   int turn_steps_45 = 0;   ///< Node: the turn decided (45 deg steps)
   std::string detail;      ///< turn reason, or the new mission phase
+  /// Node: the readings the decision was made on (cm from the centre, ds_0..ds_5).
+  std::array<double, 6> readings_cm{};
 };
 
 class Agent {

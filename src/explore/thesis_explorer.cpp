@@ -51,7 +51,7 @@ void ThesisExplorer::begin_turn(int steps_45) {
 
 WheelCommand ThesisExplorer::drive(const RingReadingsCm& d, const SensorFrame& frame) {
   const bool brake = emergency_brake(d, config_);
-  if (brake || !keep_driving(d, config_)) {
+  if (brake || !keep_driving(d, config_) || dead_end_stop(d, config_)) {
     braked_ = brake;
     last_.emergency_brake = brake;
     phase_ = ExplorerPhase::Stopping;
@@ -115,7 +115,7 @@ WheelCommand ThesisExplorer::step(const SensorFrame& frame, double heading_rad) 
         last_.node = true;
         const TurnDecision t = config_.prototype == ThesisPrototype::Two
                                    ? decide_turn_prototype2(d, braked_, config_, rng_)
-                                   : decide_turn_prototype1(d, rng_);
+                                   : decide_turn_prototype1(d, config_, rng_);
         last_.decision = t;
         begin_turn(t.steps_45);
         cmd = turn_.step(heading_rad);

@@ -42,6 +42,10 @@ bool rear_most_open(const RingReadingsCm& d) {
   return true;
 }
 
+bool dead_end_stop(const RingReadingsCm& d, const ThesisExplorerConfig& c) {
+  return c.prototype == ThesisPrototype::One && rear_most_open(d) && d[0] < c.rear_turn_front_cm;
+}
+
 namespace {
 TurnDecision random_turn(Rng& rng) {
   return {rng.below(2) == 0 ? -1 : +1, TurnReason::RandomTie};
@@ -61,8 +65,9 @@ TurnDecision decide_turn_prototype2(const RingReadingsCm& d, bool braked,
   return random_turn(rng);  // unordered readings (NaN): the thesis's last resort
 }
 
-TurnDecision decide_turn_prototype1(const RingReadingsCm& d, Rng& rng) {
-  if (rear_most_open(d)) return {4, TurnReason::RearOpen};
+TurnDecision decide_turn_prototype1(const RingReadingsCm& d, const ThesisExplorerConfig& c,
+                                    Rng& rng) {
+  if (rear_most_open(d) && d[0] < c.rear_turn_front_cm) return {4, TurnReason::RearOpen};
   if (d[2] > d[4]) return {-1, TurnReason::RightMoreOpen};
   if (d[4] > d[2]) return {+1, TurnReason::LeftMoreOpen};
   return random_turn(rng);

@@ -94,20 +94,35 @@ TEST(TurnRules, Prototype2DiagonalsAndTies) {
 
 TEST(TurnRules, Prototype1TurnsTowardTheMoreOpenSideOr180) {
   Rng rng(3);
-  EXPECT_EQ(decide_turn_prototype1({50, 10, 120, 60, 80, 10}, rng).steps_45, -1);  // ds2 > ds4
-  EXPECT_EQ(decide_turn_prototype1({50, 10, 80, 60, 120, 10}, rng).steps_45, +1);  // ds4 > ds2
-  // Figure 51: the rear more open than every other sensor -> 180, whatever the front reads.
-  auto t = decide_turn_prototype1({150, 10, 80, 160, 120, 10}, rng);
+  const ThesisExplorerConfig c = p1();
+  EXPECT_EQ(decide_turn_prototype1({50, 10, 120, 60, 80, 10}, c, rng).steps_45, -1);  // ds2 > ds4
+  EXPECT_EQ(decide_turn_prototype1({50, 10, 80, 60, 120, 10}, c, rng).steps_45, +1);  // ds4 > ds2
+  // Figure 51: the rear more open than every other sensor and the front below 70 cm -> 180.
+  auto t = decide_turn_prototype1({69, 10, 20, 160, 22, 10}, c, rng);
   EXPECT_EQ(t.steps_45, 4);
   EXPECT_EQ(t.reason, TurnReason::RearOpen);
+  // The rear most open but the front at 70 cm or more: the sides decide.
+  EXPECT_EQ(decide_turn_prototype1({70, 10, 150, 160, 120, 10}, c, rng).steps_45, -1);
+  EXPECT_EQ(decide_turn_prototype1({92, 10, 120, 160, 150, 10}, c, rng).steps_45, +1);
   int left = 0;
   for (int i = 0; i < 100; ++i) {
-    t = decide_turn_prototype1({50, 10, 80, 60, 80, 10}, rng);
+    t = decide_turn_prototype1({50, 10, 80, 60, 80, 10}, c, rng);
     EXPECT_EQ(t.reason, TurnReason::RandomTie);
     left += t.steps_45 == +1;
   }
   EXPECT_GT(left, 25);
   EXPECT_LT(left, 75);
+}
+
+TEST(TurnRules, Prototype1StopsAtADeadEnd) {
+  // Dead end of a corridor: the front (25) beats the sides (20, 22), so the driving rule alone
+  // would go on; the rear is the most open and ds0 < 70: stop (prototype 1 only).
+  const RingReadingsCm dead_end{25, 15, 20, 160, 22, 15};
+  EXPECT_TRUE(keep_driving(dead_end, p1()));
+  EXPECT_TRUE(dead_end_stop(dead_end, p1()));
+  EXPECT_FALSE(dead_end_stop(dead_end, kP2));
+  EXPECT_FALSE(dead_end_stop({70, 15, 20, 160, 22, 15}, p1()));  // not yet below 70
+  EXPECT_FALSE(dead_end_stop({25, 15, 20, 24, 22, 15}, p1()));   // the rear is not the most open
 }
 
 TEST(TurnRules, ConfigValidation) {

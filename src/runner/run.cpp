@@ -169,7 +169,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
         switch (e.kind) {
           case agent::AgentEventKind::Node:
             rec.record_node(i, t, e.node, truth, e.estimate, gps,
-                            fmt::format("turn {} deg ({})", 45 * e.turn_steps_45, e.detail));
+                            fmt::format("turn {} deg ({}) ds_cm [{:.1f}]", 45 * e.turn_steps_45,
+                                        e.detail, fmt::join(e.readings_cm, ", ")));
             break;
           case agent::AgentEventKind::EmergencyBrake:
             rec.record_event(i, t, "emergency_brake", e.detail, truth.position);
