@@ -85,9 +85,9 @@ swarmmap_module(team DEPS swarmmap_core swarmmap_mapping)
 swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping swarmmap_planning
                 swarmmap_control swarmmap_explore swarmmap_team)
 swarmmap_module(eval DEPS swarmmap_core swarmmap_world)
-swarmmap_module(runner DEPS swarmmap_core swarmmap_world swarmmap_sim swarmmap_agent swarmmap_eval
-                swarmmap_mapping)
 swarmmap_module(report DEPS swarmmap_eval swarmmap_mapping swarmmap_world swarmmap_planning PkgConfig::CAIRO)
+swarmmap_module(runner DEPS swarmmap_core swarmmap_world swarmmap_sim swarmmap_agent swarmmap_eval
+                swarmmap_mapping swarmmap_report)
 
 # The CLI: every apps/swarmmap/*.cpp; each command file registers itself (command_registry.hpp).
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/swarmmap/*.cpp)

@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "eval/recorder.hpp"
 #include "mapping/workspace_csv.hpp"
+#include "runner/run_report.hpp"
 #include "sim/simulator.hpp"
 #include "world/load_world.hpp"
 
@@ -232,6 +233,17 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       }
     }
     write_file_atomic(out("metrics.json"), to_json(result.metrics).dump(2) + "\n");
+    if (s.outputs.plots || s.outputs.report) {
+      std::vector<RobotRunArtifacts> art;
+      for (int i = 0; i < n; ++i) {
+        RobotRunArtifacts a;
+        a.name = names[i];
+        for (const Vec2& p : agents[i]->obstacle_points()) a.points_world.push_back(p + offsets[i]);
+        a.workspace = agents[i]->workspace();
+        art.push_back(std::move(a));
+      }
+      write_run_report(opt.out_dir, s, w, rec, result.metrics, art);
+    }
   }
   return result;
 }

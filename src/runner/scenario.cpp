@@ -98,6 +98,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
         o->get_in_range("collision_episode_gap_s", s.outputs.collision_episode_gap_s, 0.0, 1e6);
     s.outputs.workspace = o->get<bool>("workspace", s.outputs.workspace);
     s.outputs.node_series = o->get<bool>("node_series", s.outputs.node_series);
+    s.outputs.plots = o->get<bool>("plots", s.outputs.plots);
+    s.outputs.report = o->get<bool>("report", s.outputs.report);
     o->finish();
   }
   root.finish();
@@ -140,6 +142,8 @@ YAML::Node resolved_yaml(const Scenario& s) {
   n["outputs"]["collision_episode_gap_s"] = s.outputs.collision_episode_gap_s;
   n["outputs"]["workspace"] = s.outputs.workspace;
   n["outputs"]["node_series"] = s.outputs.node_series;
+  n["outputs"]["plots"] = s.outputs.plots;
+  n["outputs"]["report"] = s.outputs.report;
   return n;
 }
 

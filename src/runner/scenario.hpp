@@ -32,6 +32,8 @@ struct ScenarioOutputs {
   double collision_episode_gap_s = 1.0;  ///< see docs/metrics.md
   bool workspace = true;                 ///< workspace_<robot>.csv and points_<robot>.csv
   bool node_series = true;               ///< nodes_<robot>.csv
+  bool plots = true;                     ///< plots/*.png
+  bool report = true;                    ///< report.html (with the plots when they are on)
 };
 
 struct Scenario {

@@ -1,0 +1,53 @@
+#include "runner/run_report.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "core/config.hpp"
+#include "report/html_report.hpp"
+#include "report/run_plots.hpp"
+
+namespace swarmmap::runner {
+
+namespace fs = std::filesystem;
+
+void write_run_report(const std::string& out_dir, const Scenario& s, const world::World& w,
+                      const eval::Recorder& rec, const eval::RunMetrics& metrics,
+                      const std::vector<RobotRunArtifacts>& robots) {
+  report::HtmlReport page;
+  page.title = fmt::format("swarmmap run: {}", s.name);
+  page.subtitle = fmt::format("world {}, seed {}, {} robot(s)", fs::path(s.world).filename().string(), s.seed,
+                              robots.size());
+  page.summary = {{"simulated time", fmt::format("{:.1f} s", metrics.sim_time_s)},
+                  {"wall time", fmt::format("{:.2f} s", metrics.wall_time_s)},
+                  {"real-time factor", fmt::format("{:.0f}x", metrics.real_time_factor)},
+                  {"time step", fmt::format("{:g} ms", s.dt_s * 1000)}};
+  page.metrics = eval::to_json(metrics);
+  if (s.outputs.plots) {
+    fs::create_directories(fs::path(out_dir) / "plots");
+    const Vec2 corner = rec.arena_corner();
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const auto& r = robots[i];
+      const auto file = [&](const std::string& kind) { return fmt::format("plots/{}_{}.png", kind, r.name); };
+      report::plot_trajectory(w, corner, rec.trajectory(), static_cast<int>(i), r.name,
+                              (fs::path(out_dir) / file("trajectory")).string());
+      page.images.push_back({file("trajectory"), fmt::format("{}: estimated and GPS trajectory (arena coordinates)", r.name)});
+      if (i < metrics.robots.size()) {
+        report::plot_node_errors(metrics.robots[i], (fs::path(out_dir) / file("node_errors")).string());
+        page.images.push_back({file("node_errors"), fmt::format("{}: accumulated error at each node", r.name)});
+      }
+      report::plot_obstacle_points(w, corner, r.points_world, r.name, (fs::path(out_dir) / file("obstacle_points")).string());
+      page.images.push_back({file("obstacle_points"), fmt::format("{}: obstacle points", r.name)});
+      if (!r.workspace.cells.empty()) {
+        report::plot_workspace(r.workspace, fmt::format("Workspace matrix of {}", r.name),
+                               (fs::path(out_dir) / file("workspace")).string());
+        page.images.push_back({file("workspace"), fmt::format("{}: thesis workspace matrix (1 = obstacle)", r.name)});
+      }
+    }
+  }
+  page.text_sections.push_back({"Scenario (resolved)", to_yaml_text(resolved_yaml(s))});
+  if (s.outputs.report) report::write_html_report((fs::path(out_dir) / "report.html").string(), page);
+}
+
+}  // namespace swarmmap::runner

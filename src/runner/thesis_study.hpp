@@ -1,0 +1,63 @@
+// `swarmmap study thesis`: the twelve single-robot experiments of the thesis's chapter 9 (the
+// results table of FACTS.md section 5), run in parallel, each row's figures beside the
+// thesis's, and a generated summary of where they agree and where they differ.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "eval/run_metrics.hpp"
+
+namespace swarmmap::runner {
+
+/// One row of the thesis's results table.
+struct ThesisExperiment {
+  std::string scenario;          ///< file stem under scenarios/thesis/
+  int prototype = 2;
+  std::string sensor;            ///< "laser" or "sonar"
+  int start_section = 1;         ///< 1 or 6
+  int minutes = 60;
+  int thesis_sections = 0;       ///< sections entered
+  std::string thesis_sections_text;  ///< as the thesis states them
+  double thesis_error_bound_pct = 0;  ///< the bound of the max accumulated error
+  bool thesis_error_above = false;    ///< true: "> bound" (collisions); false: "< bound"
+  bool thesis_collisions = false;     ///< collisions the thesis reports (seen in Webots)
+  std::string thesis_note;
+};
+
+/// The table of FACTS.md section 5, in its order.
+const std::vector<ThesisExperiment>& thesis_experiments();
+
+struct StudyRow {
+  ThesisExperiment experiment;
+  eval::RobotMetrics ours;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  std::string run_dir;
+};
+
+struct StudyOptions {
+  std::string out_dir = "runs/study-thesis";
+  int jobs = 0;                       ///< 0 = the core count
+  std::vector<std::string> overrides; ///< --set applied to every scenario (e.g. seed=3)
+  bool progress = true;
+  /// Only these experiments (scenario stems); empty = all twelve.
+  std::vector<std::string> only;
+};
+
+struct StudyResult {
+  std::vector<StudyRow> rows;
+  double wall_time_s = 0.0;
+  std::string markdown_path, csv_path;
+};
+
+/// Runs the study and writes study.md and study.csv into out_dir (each run's directory under
+/// out_dir/<scenario>/). Errors (a scenario missing or broken) are swarmmap::Error.
+StudyResult run_thesis_study(const StudyOptions& options);
+
+/// The summary paragraph, generated from the rows (laser vs sonar, collisions, differences).
+std::string thesis_study_summary(const std::vector<StudyRow>& rows);
+std::string thesis_study_markdown(const StudyResult& result);
+std::string thesis_study_csv(const StudyResult& result);
+
+}  // namespace swarmmap::runner
