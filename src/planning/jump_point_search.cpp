@@ -14,8 +14,13 @@ int sign(int v) {
 }
 }  // namespace
 
-JumpPointSearch::JumpPointSearch(const GridMap& map)
-    : map_(&map), fallback_(map), stride_(map.stride()), rows_(map.height() + 2) {
+JumpPointSearch::JumpPointSearch(const GridMap& map, JumpMode mode)
+    : map_(&map),
+      fallback_(map),
+      want_table_(mode == JumpMode::Precomputed && map.stride() <= JumpDistances::kMaxSide &&
+                  map.height() + 2 <= JumpDistances::kMaxSide),
+      stride_(map.stride()),
+      rows_(map.height() + 2) {
   frames_[kEast] = RowBitset(rows_, stride_);
   frames_[kWest] = RowBitset(rows_, stride_);
   frames_[kNorth] = RowBitset(stride_, rows_);
@@ -47,7 +52,65 @@ int JumpPointSearch::scan_east(const RowBitset& b, int x, int y, int gx, int gy)
   }
 }
 
+void JumpPointSearch::ensure_table() {
+  // Built on first use: a Planner made for A* queries only never pays for it.
+  if (want_table_ && table_.empty()) table_ = JumpDistances(*map_);
+}
+
+void JumpPointSearch::set_goal(Cell goal) {
+  goal_ = map_->index(goal);
+  goal_x_ = goal.x + 1, goal_y_ = goal.y + 1;
+}
+
+std::optional<Cell> JumpPointSearch::jump(Cell from, int dx, int dy, Cell goal) {
+  ensure_table();
+  set_goal(goal);
+  const int x = from.x + 1, y = from.y + 1;
+  std::uint32_t j;
+  if (dx != 0 && dy != 0)
+    j = jump_diagonal(x, y, dx, dy);
+  else
+    j = jump_straight(x, y, dx > 0 ? kEast : dx < 0 ? kWest : dy > 0 ? kNorth : kSouth);
+  if (j == kNone) return std::nullopt;
+  return map_->cell(j);
+}
+
+// A straight jump from the table: the goal ends it when on the ray within reach (the free
+// cells up to the jump point, or up to the obstacle).
+std::uint32_t JumpPointSearch::table_straight(std::uint32_t c, int x, int y, Direction dir) const {
+  const int k = table_.at(c)[dir];
+  const int reach = k > 0 ? k : -k;
+  const int dx = JumpDistances::kSteps[dir][0], dy = JumpDistances::kSteps[dir][1];
+  const int along =
+      dx != 0 ? (y == goal_y_ ? (goal_x_ - x) * dx : 0) : (x == goal_x_ ? (goal_y_ - y) * dy : 0);
+  if (along > 0 && along <= reach) return goal_;
+  return k > 0 ? c + static_cast<std::uint32_t>(k * (dx + dy * stride_)) : kNone;
+}
+
+// A diagonal jump from the table. Its straight sub-jumps can reach the goal only from the
+// diagonal cell on the goal's row or column (m steps on); it stops there when they do.
+std::uint32_t JumpPointSearch::table_diagonal(std::uint32_t c, int x, int y, int dx, int dy) const {
+  const int dir = JumpDistances::direction(dx, dy);
+  const int k = table_.at(c)[dir];
+  const int reach = k > 0 ? k : -k;
+  const int step = dx + dy * stride_;
+  const int ex = (goal_x_ - x) * dx, ey = (goal_y_ - y) * dy;
+  if (ex > 0 && ey > 0) {
+    const int m = ex < ey ? ex : ey;
+    if (m <= reach) {
+      const std::uint32_t n = c + static_cast<std::uint32_t>(m * step);
+      if (ex == ey) return n;  // the goal itself
+      const int rest = ex < ey ? ey - m : ex - m;
+      const int sub = table_.at(n)[ex < ey ? (dy > 0 ? kNorth : kSouth) : (dx > 0 ? kEast : kWest)];
+      if (rest <= (sub > 0 ? sub : -sub)) return n;
+    }
+  }
+  return k > 0 ? c + static_cast<std::uint32_t>(k * step) : kNone;
+}
+
 std::uint32_t JumpPointSearch::jump_straight(int x, int y, Direction dir) const {
+  if (!table_.empty())
+    return table_straight(static_cast<std::uint32_t>(y * stride_ + x), x, y, dir);
   const auto idx = [&](int px, int py) { return static_cast<std::uint32_t>(py * stride_ + px); };
   int j;
   switch (dir) {
@@ -68,6 +131,8 @@ std::uint32_t JumpPointSearch::jump_straight(int x, int y, Direction dir) const 
 }
 
 std::uint32_t JumpPointSearch::jump_diagonal(int x, int y, int dx, int dy) const {
+  if (!table_.empty())
+    return table_diagonal(static_cast<std::uint32_t>(y * stride_ + x), x, y, dx, dy);
   const std::uint8_t* P = map_->free_cells();
   const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
   std::uint32_t c = static_cast<std::uint32_t>(y * stride_ + x);
@@ -99,13 +164,13 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     finish();
     return r;
   }
+  ensure_table();
   const GridMap& m = *map_;
   const std::uint8_t* P = m.free_cells();
   const int W = m.stride();
   const std::uint32_t s = m.index(start);
-  goal_ = m.index(q.goal);
-  const int gx = q.goal.x + 1, gy = q.goal.y + 1;
-  goal_x_ = gx, goal_y_ = gy;
+  set_goal(q.goal);
+  const int gx = goal_x_, gy = goal_y_;
   // Octile distances as exact (straight, diagonal) counts (search_buffers.hpp).
   auto counts = [](int dx, int dy, std::uint32_t* cs, std::uint32_t* cd) {
     dx = std::abs(dx), dy = std::abs(dy);
@@ -198,18 +263,20 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     finish();
     return r;
   }
-  // Jump points to cells: every segment between jump points is straight or diagonal.
-  const std::vector<Cell> jumps = trace_path(m, b, goal_);
+  // Jump points to cells, written back to front into a path of known size (the goal's move
+  // counts): every segment between jump points is straight or diagonal.
   r.status = PlanStatus::Exact;
-  r.path.reserve(static_cast<std::size_t>(b.state[goal_].straight + b.state[goal_].diagonal) + 1);
-  r.path.push_back(jumps.front());
-  for (std::size_t i = 1; i < jumps.size(); ++i) {
-    Cell c = jumps[i - 1];
-    const int sx = sign(jumps[i].x - c.x), sy = sign(jumps[i].y - c.y);
-    while (!(c == jumps[i])) {
-      if (c.x != jumps[i].x) c.x += sx;
-      if (c.y != jumps[i].y) c.y += sy;
-      r.path.push_back(c);
+  r.path.resize(static_cast<std::size_t>(st[goal_].straight + st[goal_].diagonal) + 1);
+  std::size_t at = r.path.size() - 1;
+  r.path[at] = m.cell(goal_);
+  for (std::uint32_t j = goal_; st[j].parent != j; j = st[j].parent) {
+    const Cell to = m.cell(st[j].parent);
+    Cell c = r.path[at];
+    const int sx = sign(to.x - c.x), sy = sign(to.y - c.y);
+    while (!(c == to)) {
+      if (c.x != to.x) c.x += sx;
+      if (c.y != to.y) c.y += sy;
+      r.path[--at] = c;
     }
   }
   r.stats.expansions = expansions;

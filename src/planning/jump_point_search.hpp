@@ -7,11 +7,17 @@
 // stops where either of its two straight sub-jumps finds a jump point. Straight jumps scan 64
 // cells at a time on bit rows (row_bitset.hpp; Harabor & Grastien, ICAPS 2014): the map is kept
 // as bits four times (as is, mirrored, transposed, transposed and mirrored) so that each of the
-// four straight directions is an eastward scan on one of them.
+// four straight directions is an eastward scan on one of them. JumpMode::Precomputed (the
+// default) replaces both scans with JPS+ table lookups (jump_distances.hpp), built once per map on
+// the first query and reused by every later one; the jump points, hence paths and expansions,
+// are the same as the online scans'.
 #pragma once
+
+#include <optional>
 
 #include "planning/graph_search.hpp"
 #include "planning/grid_map.hpp"
+#include "planning/jump_distances.hpp"
 #include "planning/plan_types.hpp"
 #include "planning/row_bitset.hpp"
 #include "planning/search_buffers.hpp"
@@ -19,13 +25,24 @@
 
 namespace swarmmap::planning {
 
+enum class JumpMode {
+  Online,       ///< bit-row scans on every jump
+  Precomputed,  ///< JPS+ distance table (falls back to Online on maps wider or taller than
+                ///< JumpDistances::kMaxSide)
+};
+
 class JumpPointSearch {
  public:
-  explicit JumpPointSearch(const GridMap& map);
+  explicit JumpPointSearch(const GridMap& map, JumpMode mode = JumpMode::Precomputed);
   /// Always 8-connected without corner cutting (query.connectivity and corner_cutting are
   /// ignored). When the goal is not reached the closest-reachable path comes from an A* run on
   /// the same map (JPS closes only jump points); its expansions are added to the stats.
   PlanResult solve(const PlanQuery& query, Termination termination = {});
+  /// One jump from free cell `from` in direction (dx, dy) toward `goal` (both in the map): the
+  /// jump point it stops at (possibly the goal), or nullopt when it runs into an obstacle.
+  std::optional<Cell> jump(Cell from, int dx, int dy, Cell goal);
+  /// Online, or Precomputed once the table is in use.
+  JumpMode mode() const { return table_.empty() ? JumpMode::Online : JumpMode::Precomputed; }
 
  private:
   enum Direction { kEast, kWest, kNorth, kSouth };  // +x, -x, +y, -y
@@ -34,10 +51,17 @@ class JumpPointSearch {
   std::uint32_t jump_diagonal(int x, int y, int dx, int dy) const;
   /// Eastward scan in one frame: the frame x of the jump point, or -1.
   static int scan_east(const RowBitset& bits, int x, int y, int goal_x, int goal_y);
+  /// The same jumps from the JPS+ table.
+  std::uint32_t table_straight(std::uint32_t c, int x, int y, Direction dir) const;
+  std::uint32_t table_diagonal(std::uint32_t c, int x, int y, int dx, int dy) const;
+  void set_goal(Cell goal);
+  void ensure_table();
 
   const GridMap* map_;
   GraphSearch fallback_;
   SearchBuffers buffers_;
+  bool want_table_ = false;
+  JumpDistances table_;
   RowBitset frames_[4];          // indexed by Direction
   int stride_ = 0;               // padded width
   int rows_ = 0;                 // padded height
