@@ -197,7 +197,7 @@ PlanResult GraphSearch::run(const PlanQuery& q, Cell start, Termination& term) {
           b.mark_seen(n);
           std::uint32_t hs, hd;
           h_counts(nx, ny, &hs, &hd);
-          b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), n});
+          b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), n}, e.f);
         }
       }
     };

@@ -227,7 +227,7 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
         st[j].diagonal = nd;
         b.mark_seen(j);
         counts(jx - gx, jy - gy, &hs, &hd);
-        b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), j});
+        b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), j}, e.f);
       }
     };
     auto straight = [&](Direction d) { add(jump_straight(cx, cy, d)); };

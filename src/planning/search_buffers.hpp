@@ -4,7 +4,11 @@
 // keep g exactly as (straight, diagonal) move counts, g = straight + sqrt2 * diagonal computed
 // afresh each time: equal path costs then give bit-equal doubles, so ties on f are real ties and
 // the tie-break below works. Open list: a binary min-heap of (f, g, cell) ordered by f, then
-// larger g (deeper nodes first on ties, which saves many expansions on octile grids).
+// larger g (deeper nodes first on ties, which saves many expansions on octile grids), in front
+// of which sits a LIFO stack for entries whose f equals the f just popped: with a consistent
+// heuristic no open entry has a smaller f, so they may be expanded next in any order without
+// touching the heap (O(1) instead of O(log n); on octile grids most successors tie on f). The
+// stack is last-in first-out, so the deepest tied node comes first, as the tie-break wants.
 #pragma once
 
 #include <cstdint>
@@ -28,9 +32,18 @@ struct CellState {
 
 class OpenList {
  public:
-  void clear() { heap_.clear(); }
-  bool empty() const { return heap_.empty(); }
-  std::size_t size() const { return heap_.size(); }
+  void clear() { heap_.clear(), tied_.clear(); }
+  bool empty() const { return heap_.empty() && tied_.empty(); }
+  std::size_t size() const { return heap_.size() + tied_.size(); }
+  /// An entry whose f equals the f of the entry last popped (the current minimum).
+  void push_tied(OpenEntry e) { tied_.push_back(e); }
+  /// push_tied when e.f == current_f (exact: the callers' f values are exact sums), else push.
+  void push(OpenEntry e, double current_f) {
+    if (e.f == current_f)
+      tied_.push_back(e);
+    else
+      push(e);
+  }
   void push(OpenEntry e) {
     heap_.push_back(e);
     std::size_t i = heap_.size() - 1;
@@ -43,6 +56,11 @@ class OpenList {
     heap_[i] = e;
   }
   OpenEntry pop() {
+    if (!tied_.empty()) {
+      const OpenEntry e = tied_.back();
+      tied_.pop_back();
+      return e;
+    }
     const OpenEntry top = heap_.front();
     const OpenEntry last = heap_.back();
     heap_.pop_back();
@@ -67,6 +85,7 @@ class OpenList {
     return a.f < b.f || (a.f == b.f && a.g > b.g);
   }
   std::vector<OpenEntry> heap_;
+  std::vector<OpenEntry> tied_;
 };
 
 class SearchBuffers {
