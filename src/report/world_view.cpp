@@ -60,10 +60,13 @@ void draw_world(Figure& fig, const world::World& w, const WorldViewOptions& opt)
     fig.circle(r.pose.position, r.description.body_radius_m, colors::blue.with_alpha(0.25),
                colors::blue, 1.2);
     if (!opt.sensor_rays) continue;
+    // Directions only (to 4 body radii): the true rays stop at obstacles, which only the
+    // simulator's ray caster knows.
+    const double len = 4 * r.description.body_radius_m;
     for (const auto& s : r.description.distance_sensors) {
       const Pose2 m = r.pose.compose(s.mount);
-      fig.polyline({m.position, m.transform({s.max_range_m(), 0.0})}, colors::red.with_alpha(0.5),
-                   1.0, true);
+      fig.polyline({m.position, m.transform({std::min(s.max_range_m(), len), 0.0})}, colors::red,
+                   1.2);
     }
   }
   if (!w.walls.empty() || w.arena) fig.legend("walls", colors::wall, LegendKind::Patch);

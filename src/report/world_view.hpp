@@ -1,6 +1,6 @@
 // A top view of a world as a Figure: arena, walls, boxes, polygons, discs (grid worlds: their
 // exact cells), sections with their names at their centroids, starts as pose arrows, goals as
-// discs, robots with their sensor rays.
+// discs, robots with their sensor directions.
 #pragma once
 
 #include <string>
@@ -13,7 +13,7 @@ namespace swarmmap::report {
 struct WorldViewOptions {
   int width_px = 900;
   int height_px = 900;
-  bool sensor_rays = true;  ///< draw each placed robot's distance sensors to their range
+  bool sensor_rays = true;  ///< draw each placed robot's sensor directions
 };
 
 /// Draws the world into a fresh figure (axes = the world bounds plus a margin).
