@@ -1,5 +1,6 @@
 #include "planning/graph_search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <numbers>
@@ -20,16 +21,89 @@ PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term)
     const bool heur = h == Heuristic::Matching;
     const bool w = map_->weighted();
     if (eight) {
-      if (heur) r = w ? run<true, true, true>(q, start, term) : run<true, true, false>(q, start, term);
-      else r = w ? run<true, false, true>(q, start, term) : run<true, false, false>(q, start, term);
+      if (heur)
+        r = w ? run<true, true, true>(q, start, term) : run<true, true, false>(q, start, term);
+      else
+        r = w ? run<true, false, true>(q, start, term) : run<true, false, false>(q, start, term);
     } else {
-      if (heur) r = w ? run<false, true, true>(q, start, term) : run<false, true, false>(q, start, term);
-      else r = w ? run<false, false, true>(q, start, term) : run<false, false, false>(q, start, term);
+      if (heur)
+        r = w ? run<false, true, true>(q, start, term) : run<false, true, false>(q, start, term);
+      else
+        r = w ? run<false, false, true>(q, start, term) : run_unit_cost_dijkstra(q, start, term);
     }
   }
   set_lengths(*map_, &r);
   r.stats.time_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+PlanResult GraphSearch::run_unit_cost_dijkstra(const PlanQuery& q, Cell start, Termination& term) {
+  const GridMap& m = *map_;
+  const std::uint8_t* P = m.free_cells();
+  const int W = m.stride();
+  const std::uint32_t s = m.index(start), t = m.index(q.goal);
+  if (fifo_stamp_.size() != m.padded_size() || fifo_generation_ == 0xFFFFFFFFu) {
+    fifo_stamp_.assign(m.padded_size(), 0);
+    fifo_parent_.resize(m.padded_size());
+    fifo_.resize(m.padded_size());
+    fifo_generation_ = 0;
+  }
+  const std::uint32_t gen = ++fifo_generation_;
+  std::uint32_t* reached = fifo_stamp_.data();
+  std::uint32_t* parent = fifo_parent_.data();
+  std::uint32_t* fifo = fifo_.data();
+  std::size_t head = 0, tail = 0;
+  // With unit costs a cell's distance is final when it is first reached.
+  reached[s] = gen;
+  parent[s] = s;
+  fifo[tail++] = s;
+  auto trace = [&](std::uint32_t target) {
+    std::vector<Cell> path;
+    for (std::uint32_t i = target;; i = parent[i]) {
+      path.push_back(m.cell(i));
+      if (parent[i] == i) break;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  };
+  PlanResult r;
+  r.start_used = start;
+  std::uint64_t expansions = 0;
+  while (head < tail) {
+    const std::uint32_t c = fifo[head++];
+    if (c == t) {
+      r.status = PlanStatus::Exact;
+      r.path = trace(t);
+      r.stats.expansions = expansions;
+      return r;
+    }
+    if (term.should_stop(expansions)) {
+      r.status = PlanStatus::Timeout;
+      r.stats.expansions = expansions;
+      return r;
+    }
+    ++expansions;
+    for (const int d : {1, -1, W, -W}) {
+      const std::uint32_t n = c + d;
+      if (!P[n] || reached[n] == gen) continue;
+      reached[n] = gen;
+      parent[n] = c;
+      fifo[tail++] = n;
+    }
+  }
+  // The FIFO lists reached cells by nondecreasing distance, so the first closest one found
+  // is also the nearest to the start among the closest (the tie rule of closest_closed_cell).
+  std::uint32_t best = s;
+  long long best_d2 = -1;
+  for (std::size_t i = 0; i < tail; ++i) {
+    const Cell c = m.cell(fifo[i]);
+    const long long dx = c.x - q.goal.x, dy = c.y - q.goal.y, d2 = dx * dx + dy * dy;
+    if (best_d2 < 0 || d2 < best_d2) best = fifo[i], best_d2 = d2;
+  }
+  r.status = PlanStatus::Approximate;
+  r.path = trace(best);
+  r.stats.expansions = expansions;
   return r;
 }
 

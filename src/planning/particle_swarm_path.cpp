@@ -36,17 +36,18 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
     set_lengths(m, &r);
     r.stats.time_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    return r;
   };
   if (auto early = check_query(m, q, &start)) {
     r = *early;
-    return finish();
+    finish();
+    return r;
   }
   r.start_used = start;
   const int K = p.waypoints, D = 2 * K, N = p.particles;
   const double hi[2] = {double(m.width() - 1), double(m.height() - 1)};
   const double v_max = p.v_max_fraction * std::max(m.width(), m.height());
-  const double penalty = p.collision_penalty < 0 ? double(m.width() + m.height()) : p.collision_penalty;
+  const double penalty =
+      p.collision_penalty < 0 ? double(m.width() + m.height()) : p.collision_penalty;
   std::uint64_t evaluations = 0;
 
   auto polyline = [&](const double* x) {
@@ -62,7 +63,8 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
     ++evaluations;
     const auto pts = polyline(x);
     int hits = 0;
-    for (std::size_t i = 1; i < pts.size(); ++i) hits += blocked_cells_on_segment(m, pts[i - 1], pts[i]);
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      hits += blocked_cells_on_segment(m, pts[i - 1], pts[i]);
     return Evaluation{polyline_length(pts) + penalty * hits, hits};
   };
 
@@ -116,7 +118,8 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
   r.stats.expansions = evaluations;
   if (best_overall.empty() || best_overall_eval.collisions > 0) {
     r.status = stopped && best_overall.empty() ? PlanStatus::Timeout : PlanStatus::NoPath;
-    return finish();
+    finish();
+    return r;
   }
   // Drop waypoints that the previous kept point sees past (shortcutting never lengthens).
   const auto pts = polyline(best_overall.data());
@@ -126,7 +129,8 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
     r.path.push_back(pts[i]);
   }
   r.status = PlanStatus::Exact;
-  return finish();
+  finish();
+  return r;
 }
 
 }  // namespace swarmmap::planning

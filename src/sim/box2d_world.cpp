@@ -12,10 +12,18 @@ constexpr std::uintptr_t kObstacleTag = 1, kRobotTag = 2;
 std::uintptr_t tag(std::uintptr_t kind, int index) {
   return (kind << 32) | static_cast<std::uint32_t>(index);
 }
-std::uintptr_t tag_kind(std::uintptr_t t) { return t >> 32; }
-int tag_index(std::uintptr_t t) { return static_cast<int>(static_cast<std::uint32_t>(t)); }
-b2Vec2 to_b2(Vec2 p) { return {static_cast<float>(p.x * S), static_cast<float>(p.y * S)}; }
-Vec2 from_b2(b2Vec2 p) { return {p.x / S, p.y / S}; }
+std::uintptr_t tag_kind(std::uintptr_t t) {
+  return t >> 32;
+}
+int tag_index(std::uintptr_t t) {
+  return static_cast<int>(static_cast<std::uint32_t>(t));
+}
+b2Vec2 to_b2(Vec2 p) {
+  return {static_cast<float>(p.x * S), static_cast<float>(p.y * S)};
+}
+Vec2 from_b2(b2Vec2 p) {
+  return {p.x / S, p.y / S};
+}
 
 bool convex_ccw(const std::vector<Vec2>& v) {
   const std::size_t n = v.size();
@@ -44,8 +52,10 @@ struct Box2dWorld::Impl : public b2ContactListener {
       if (tag_kind(self) != kRobotTag) return;
       BeganContact c;
       c.robot = tag_index(self);
-      if (tag_kind(other) == kRobotTag) c.other_robot = tag_index(other);
-      else c.obstacle = tag_index(other);
+      if (tag_kind(other) == kRobotTag)
+        c.other_robot = tag_index(other);
+      else
+        c.obstacle = tag_index(other);
       c.point = p;
       began.push_back(c);
     };
@@ -57,6 +67,9 @@ struct Box2dWorld::Impl : public b2ContactListener {
 Box2dWorld::Box2dWorld(const StaticGeometry& g) : impl_(std::make_unique<Impl>()) {
   impl_->world.SetContactListener(impl_.get());
   impl_->world.SetAllowSleeping(false);
+  // Robots move millimetres per step against walls centimetres thick: no tunnelling, so the
+  // continuous (time-of-impact) pass, the costliest part of a step here, is not needed.
+  impl_->world.SetContinuousPhysics(false);
   b2BodyDef def;
   def.type = b2_staticBody;
   b2Body* ground = impl_->world.CreateBody(&def);
@@ -129,7 +142,19 @@ void Box2dWorld::step(double dt_s) {
   impl_->world.Step(static_cast<float>(dt_s), 8, 3);
 }
 
-const std::vector<BeganContact>& Box2dWorld::began() const { return impl_->began; }
+void Box2dWorld::advance_free(double dt_s) {
+  impl_->began.clear();
+  const float h = static_cast<float>(dt_s);
+  for (b2Body* b : impl_->robots) {
+    b2Vec2 c = b->GetWorldCenter();
+    c += h * b->GetLinearVelocity();
+    b->SetTransform(c, b->GetAngle() + h * b->GetAngularVelocity());
+  }
+}
+
+const std::vector<BeganContact>& Box2dWorld::began() const {
+  return impl_->began;
+}
 
 Pose2 Box2dWorld::pose(int robot) const {
   const b2Body* b = impl_->robots[robot];
@@ -142,6 +167,25 @@ Vec2 Box2dWorld::linear_velocity(int robot) const {
 
 double Box2dWorld::angular_velocity(int robot) const {
   return impl_->robots[robot]->GetAngularVelocity();
+}
+
+namespace {
+// Keeps the nearest static hit: returning the fraction clips the ray to it (Box2D manual, ray
+// casts).
+struct NearestStatic : public b2RayCastCallback {
+  float fraction = -1.0f;
+  float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float frac) override {
+    if (tag_kind(f->GetUserData().pointer) != kObstacleTag) return -1.0f;  // skip robots
+    fraction = frac;
+    return frac;
+  }
+};
+}  // namespace
+
+double Box2dWorld::ray_cast_static(Vec2 origin, Vec2 dir, double max_range_m) const {
+  NearestStatic cb;
+  impl_->world.RayCast(&cb, to_b2(origin), to_b2(origin + dir * max_range_m));
+  return cb.fraction < 0 ? -1.0 : cb.fraction * max_range_m;
 }
 
 void Box2dWorld::touching_points(int robot, std::vector<Vec2>& out) const {

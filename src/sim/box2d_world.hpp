@@ -38,11 +38,19 @@ class Box2dWorld {
   /// One Box2D step of dt; contacts that began are in began().
   void step(double dt_s);
   const std::vector<BeganContact>& began() const;
+  /// Moves every robot by its velocity over dt without a Box2D step, with the same float
+  /// arithmetic as Box2D's integrator (x += h v, angle += h w), so the result is identical to
+  /// step() whenever no contact can occur. The caller guarantees that: see Simulator::step.
+  void advance_free(double dt_s);
 
   Pose2 pose(int robot) const;
   /// Linear (m/s, world) and angular (rad/s) velocity after the last step.
   Vec2 linear_velocity(int robot) const;
   double angular_velocity(int robot) const;
+  /// Nearest hit (m) of a ray against the static obstacles through b2World::RayCast, or a
+  /// negative value for none. Not used for sensing (RayCaster is faster and height-aware);
+  /// kept to cross-check RayCaster and to measure Box2D's ray cast in the benchmarks.
+  double ray_cast_static(Vec2 origin, Vec2 dir, double max_range_m) const;
   /// World points (m) where the robot currently touches something.
   void touching_points(int robot, std::vector<Vec2>& out) const;
 

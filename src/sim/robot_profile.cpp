@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/angle.hpp"
+#include "core/data_path.hpp"
 #include "core/error.hpp"
 
 namespace swarmmap::sim {
@@ -163,7 +164,8 @@ RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name
     std::set<std::string> names;
     for (const ConfigNode& n : list->items()) {
       DistanceSensorSpec s = read_sensor(n, base, ring);
-      if (!names.insert(s.name).second) throw n.error(fmt::format("duplicate sensor name '{}'", s.name));
+      if (!names.insert(s.name).second)
+        throw n.error(fmt::format("duplicate sensor name '{}'", s.name));
       d.distance_sensors.push_back(std::move(s));
     }
   }
@@ -188,22 +190,11 @@ std::string find_profile(const std::string& name) {
   if (name.find('/') != std::string::npos || fs::path(name).extension() == ".yaml")
     throw Error(name, 0, "robot profile file not found");
   const std::string file = "profiles/" + name + ".yaml";
-  std::vector<fs::path> roots;
-  for (fs::path p = fs::current_path(ec); !ec && !p.empty(); p = p.parent_path()) {
-    roots.push_back(p);
-    if (p == p.root_path()) break;
-  }
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec)
-    for (fs::path p = exe.parent_path(); !p.empty(); p = p.parent_path()) {
-      roots.push_back(p);
-      if (p == p.root_path()) break;
-    }
-  for (const fs::path& r : roots)
-    if (fs::is_regular_file(r / file, ec)) return (r / file).string();
-  throw Error(fmt::format("robot profile '{}' not found: no {} in the current directory, beside "
-                          "the executable or in their parents",
-                          name, file));
+  if (auto p = find_data_path(file); p && fs::is_regular_file(*p, ec)) return *p;
+  throw Error(
+      fmt::format("robot profile '{}' not found: no {} in the current directory, beside "
+                  "the executable or in their parents",
+                  name, file));
 }
 
 RobotProfile load_robot_profile_named(const std::string& name) {

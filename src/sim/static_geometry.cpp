@@ -1,7 +1,7 @@
 #include "sim/static_geometry.hpp"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 
 namespace swarmmap::sim {
 
@@ -35,8 +35,11 @@ void StaticGeometry::add_outline(ObstacleKind kind, int index, std::string name,
     area2 += outline[i].cross(outline[(i + 1) % outline.size()]);
   if (area2 < 0) std::reverse(outline.begin(), outline.end());
   const std::size_t n = outline.size();
-  for (std::size_t i = 0; i < n; ++i)
-    segments_.push_back({outline[i], outline[(i + 1) % n], surface.reflectance, surface.height_m, id});
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = outline[i], b = outline[(i + 1) % n], e = b - a;
+    segments_.push_back(
+        {a, b, e, Vec2{e.y, -e.x}.normalized(), surface.reflectance, surface.height_m, id});
+  }
   obstacles_.push_back({kind, index, std::move(name), std::move(outline), {}, 0.0});
 }
 
@@ -79,8 +82,11 @@ StaticGeometry::StaticGeometry(const world::World& world) : arena_(world.arena) 
     const auto& d = world.discs[i];
     const int id = static_cast<int>(obstacles_.size());
     circles_.push_back({d.center, d.radius, d.surface.reflectance, d.surface.height_m, id});
-    obstacles_.push_back({ObstacleKind::Disc, static_cast<int>(i),
-                          d.name.empty() ? fmt::format("disc({})", i) : d.name, {}, d.center,
+    obstacles_.push_back({ObstacleKind::Disc,
+                          static_cast<int>(i),
+                          d.name.empty() ? fmt::format("disc({})", i) : d.name,
+                          {},
+                          d.center,
                           d.radius});
   }
   bounds_ = world.bounds();
