@@ -1,0 +1,129 @@
+// `swarmmap run` end to end: the run directory, invariants of a thesis run, determinism, and
+// bad scenario files rejected with one line naming file and line (exit 2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_harness.hpp"
+
+namespace swarmmap::test {
+namespace {
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+nlohmann::json metrics(const std::string& dir) {
+  return nlohmann::json::parse(slurp(dir + "/metrics.json"));
+}
+
+TEST(Run, ThesisLaserRunWritesItsDirectoryAndHoldsItsInvariants) {
+  const std::string out = make_temp_dir("run");
+  const auto r = run_cli({"run", "scenarios/thesis/p2-laser-s1-60min.yaml", "--duration", "150",
+                          "--out", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"scenario.resolved.yaml", "metrics.json", "trajectory.csv", "events.jsonl",
+                        "nodes_r0.csv", "points_r0.csv", "workspace_r0.csv"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  const auto m = metrics(out);
+  EXPECT_DOUBLE_EQ(m["sim_time_s"].get<double>(), 150.0);
+  const auto& r0 = m["robots"][0];
+  for (const char* k :
+       {"distance_m", "nodes", "collisions", "sections_entered", "thesis_error_pct_max",
+        "position_error_m_max", "position_error_m_final", "drift_pct", "ate_rmse_m"})
+    EXPECT_TRUE(r0.contains(k)) << k;
+  // It starts in section 1, at its first step.
+  ASSERT_FALSE(r0["sections_entered"].empty());
+  EXPECT_EQ(r0["sections_entered"][0]["section"], "1");
+  EXPECT_EQ(r0["sections_entered"][0]["first_entry_s"].get<double>(), 0.0);
+  EXPECT_GT(r0["distance_m"].get<double>(), 3.0);  // up the 4 m corridor at least
+  EXPECT_GT(r0["nodes"].get<int>(), 0);
+  // Every trajectory value is finite; before the first collision the noiseless laser robot's
+  // estimate stays within 2 cm of the truth (exact encoders and compass: only wheel slip and
+  // the segment-heading mean remain).
+  double first_collision = 1e9;
+  std::istringstream ev(slurp(out + "/events.jsonl"));
+  for (std::string line; std::getline(ev, line);) {
+    const auto j = nlohmann::json::parse(line);
+    if (j["kind"] == "collision")
+      first_collision = std::min(first_collision, j["t_s"].get<double>());
+  }
+  std::istringstream tr(slurp(out + "/trajectory.csv"));
+  std::string line;
+  std::getline(tr, line);
+  int rows = 0;
+  while (std::getline(tr, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    std::string cell;
+    int col = 0;
+    while (std::getline(ls, cell, ',')) {
+      if (col++ != 1) v.push_back(std::stod(cell));
+    }
+    ASSERT_EQ(v.size(), 9u) << line;
+    for (double x : v) ASSERT_TRUE(std::isfinite(x)) << line;
+    if (v[0] < first_collision) {
+      EXPECT_LT(std::hypot(v[4] - v[1], v[5] - v[2]), 0.02) << line;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5000);  // 150 s / 3 ms / every 10 steps
+}
+
+TEST(Run, SameSeedGivesIdenticalResults) {
+  const std::string a = make_temp_dir("run-a"), b = make_temp_dir("run-b");
+  for (const auto& out : {a, b})
+    ASSERT_EQ(run_cli({"run", "scenarios/thesis/p1-sonar-s6-5min.yaml", "--duration", "90",
+                       "--seed", "3", "--out", out, "--quiet"})
+                  .exit_code,
+              0);
+  auto ma = metrics(a), mb = metrics(b);
+  for (auto* m : {&ma, &mb}) {
+    m->erase("wall_time_s");
+    m->erase("real_time_factor");
+  }
+  EXPECT_EQ(ma, mb);
+  EXPECT_EQ(slurp(a + "/trajectory.csv"), slurp(b + "/trajectory.csv"));
+  EXPECT_EQ(slurp(a + "/events.jsonl"), slurp(b + "/events.jsonl"));
+}
+
+void expect_bad(const std::string& yaml, const std::string& needle,
+                const std::vector<std::string>& extra = {}) {
+  const std::string dir = make_temp_dir("bad");
+  const std::string path = dir + "/bad.yaml";
+  std::ofstream(path) << yaml;
+  std::vector<std::string> args{"run", path, "--out", dir + "/out", "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 2) << yaml;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
+}
+
+TEST(Run, BadScenariosAreRejectedWithFileAndLine) {
+  const std::string world = repo_root() + "/worlds/thesis-map1.yaml";
+  const std::string robot = "robots:\n  - {name: r0, profile: thesis-webots, start: section1}\n";
+  expect_bad("world: " + world + "\n" + robot + "duraton_s: 5\n",
+             "bad.yaml:4: unknown key 'duraton_s'");
+  expect_bad("world: " + world + "\n" + robot + "duration_s: -5\n", "bad.yaml:4");
+  expect_bad(
+      "world: " + world + "\nrobots:\n  - {name: r0, profile: thesis-webots, start: nowhere}\n",
+      "no start 'nowhere'");
+  expect_bad("world: /no/such/world.yaml\n" + robot, "/no/such/world.yaml");
+  expect_bad("world: " + world + "\n" + robot + "behaviour:\n  explorer: {prototype: 7}\n",
+             "bad.yaml:5: behaviour.explorer.prototype");
+  expect_bad("world: " + world + "\n" + robot + "behaviour:\n  mission: [{phase: plan}]\n",
+             "not available yet");
+  expect_bad("world: " + world + "\n" + robot, "unknown key 'bogus'", {"--set", "bogus=1"});
+  expect_bad("robots: [}\n", "bad.yaml:1");
+}
+
+}  // namespace
+}  // namespace swarmmap::test
