@@ -13,8 +13,7 @@ namespace swarmmap::sim {
 namespace {
 
 RobotDescription profile(const std::string& name) {
-  return load_robot_profile(std::string(SWARMMAP_ROOT) + "/profiles/" + name + ".yaml")
-      .description;
+  return load_robot_profile(std::string(SWARMMAP_ROOT) + "/profiles/" + name + ".yaml").description;
 }
 
 world::World square_arena(double half) {
@@ -160,8 +159,8 @@ TEST(Simulator, BumpersPressOnTheSideOfTheContact) {
   const world::World w = square_arena(1);
   Simulator sim(w, {0.01, 1});
   const RobotDescription d = profile("pololu-3pi-plus");
-  sim.add_robot(d, {0, 0, 0});                  // head-on into the east wall
-  sim.add_robot(d, {-0.6, 0.5, deg2rad(60)});   // the north wall comes on its left
+  sim.add_robot(d, {0, 0, 0});                 // head-on into the east wall
+  sim.add_robot(d, {-0.6, 0.5, deg2rad(60)});  // the north wall comes on its left
   sim.set_command(0, {20, 20});
   sim.set_command(1, {20, 20});
   // At its first touch the wall is 30 deg to the left of robot 1's heading: left bumper only.
@@ -229,6 +228,34 @@ TEST(Simulator, SameScriptTwiceGivesTheSameStateHash) {
   EXPECT_NE(a.first, c.first);
 }
 
+TEST(Simulator, SkippingContactFreeBox2dStepsChangesNothing) {
+  const world::World w = thesis_map1_world();
+  auto run = [&](bool skip) {
+    SimulatorConfig c{0.003, 5};
+    c.skip_contact_free_steps = skip;
+    Simulator sim(w, c);
+    const RobotDescription d = profile("thesis-webots");
+    sim.add_robot(d, {-1.40, -1.90, kPi / 2});
+    sim.add_robot(d, {1.25592, 0.73700, kPi / 2});
+    int contacts = 0;
+    for (int i = 0; i < 6000; ++i) {
+      for (int r = 0; r < 2; ++r) {
+        const bool turn = (i / 400 + r) % 3 == 0;
+        sim.set_command(r, turn ? WheelCommand{-3, 3} : WheelCommand{8, 8});
+      }
+      sim.step();
+      contacts += static_cast<int>(sim.collisions_this_step().size());
+    }
+    return std::make_tuple(sim.state_hash(), sim.true_pose(0), sim.true_pose(1), contacts);
+  };
+  const auto a = run(true), b = run(false);
+  EXPECT_EQ(std::get<1>(a), std::get<1>(b));
+  EXPECT_EQ(std::get<2>(a), std::get<2>(b));
+  EXPECT_EQ(std::get<3>(a), std::get<3>(b));
+  EXPECT_GT(std::get<3>(a), 0);  // the run does hit walls, so both paths are exercised
+  EXPECT_EQ(std::get<0>(a), std::get<0>(b));
+}
+
 TEST(Simulator, SamplingPeriodHoldsReadingsBetweenSamples) {
   const world::World w = square_arena(1);
   Simulator sim(w, {0.01, 3});
@@ -265,7 +292,7 @@ TEST(Simulator, PlacementErrors) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("outside the arena"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(sim.add_robot(d, {-2.45, -2.0, 0}), Error);  // 5 cm from the west face
+  EXPECT_THROW(sim.add_robot(d, {-2.45, -2.0, 0}), Error);        // 5 cm from the west face
   EXPECT_THROW(sim.add_robot(d, {-0.632595, -1.325, 0}), Error);  // inside box(0)
   sim.add_robot(d, {-1.0, -2.0, 0});
   EXPECT_THROW(sim.add_robot(d, {-0.9, -2.0, 0}), Error);  // overlaps robot 0

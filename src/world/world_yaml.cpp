@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -26,7 +27,8 @@ Pose2 read_pose(const ConfigNode& n) {
   n.require_sequence(3, 3);
   const auto v = n.as_vector<double>();
   for (int i = 0; i < 2; ++i)
-    if (std::abs(v[i]) > kMaxCoord) throw n.error(fmt::format("coordinate {} is out of range", v[i]));
+    if (std::abs(v[i]) > kMaxCoord)
+      throw n.error(fmt::format("coordinate {} is out of range", v[i]));
   if (std::abs(v[2]) > 4 * kPi) throw n.error(fmt::format("yaw {} rad is out of range", v[2]));
   return {v[0], v[1], wrap_angle(v[2])};
 }
@@ -48,11 +50,28 @@ Surface read_surface(ConfigNode& n, double default_height) {
 void check_name(const ConfigNode& where, std::set<std::string>& seen, const std::string& name,
                 const char* what) {
   if (name.empty()) throw where.error(fmt::format("{} name must not be empty", what));
-  if (!seen.insert(name).second) throw where.error(fmt::format("duplicate {} name '{}'", what, name));
+  if (!seen.insert(name).second)
+    throw where.error(fmt::format("duplicate {} name '{}'", what, name));
+}
+
+// A misspelt key is reported as such before any "missing key" it causes.
+void known_keys(const ConfigNode& n, std::initializer_list<const char*> allowed) {
+  n.require_map();
+  for (const auto& kv : n.yaml()) {
+    const auto key = kv.first.as<std::string>();
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      const YAML::Mark m = kv.first.Mark();
+      throw Error(n.file(), m.is_null() ? 0 : m.line + 1,
+                  fmt::format("unknown key '{}' in {} (known: {})", key,
+                              n.key_path().empty() ? "the world" : n.key_path(), list));
+    }
+  }
 }
 
 Arena read_arena(ConfigNode n) {
-  n.require_map();
+  known_keys(n, {"center", "size", "wall_thickness", "wall_height"});
   Arena a;
   if (auto c = n.find("center")) a.center = read_vec2(*c);
   auto size = n.at("size");
@@ -67,7 +86,8 @@ Arena read_arena(ConfigNode n) {
 }
 
 OrientedBox read_wall(ConfigNode n, int index) {
-  n.require_map();
+  known_keys(
+      n, {"name", "center", "yaw", "length", "from", "to", "thickness", "height", "reflectance"});
   OrientedBox w;
   w.source_line = n.line();
   w.name = n.get<std::string>("name", fmt::format("wall{}", index));
@@ -92,7 +112,7 @@ OrientedBox read_wall(ConfigNode n, int index) {
 }
 
 OrientedBox read_box(ConfigNode n, int index) {
-  n.require_map();
+  known_keys(n, {"name", "center", "yaw", "size", "height", "reflectance"});
   OrientedBox b;
   b.source_line = n.line();
   b.name = n.get<std::string>("name", fmt::format("box{}", index));
@@ -113,7 +133,7 @@ OrientedBox read_box(ConfigNode n, int index) {
 }
 
 Polygon read_polygon(ConfigNode n, int index) {
-  n.require_map();
+  known_keys(n, {"name", "vertices", "height", "reflectance"});
   Polygon p;
   p.source_line = n.line();
   p.name = n.get<std::string>("name", fmt::format("polygon{}", index));
@@ -128,7 +148,7 @@ Polygon read_polygon(ConfigNode n, int index) {
 }
 
 Disc read_disc(ConfigNode n, int index) {
-  n.require_map();
+  known_keys(n, {"name", "center", "radius", "height", "reflectance"});
   Disc d;
   d.source_line = n.line();
   d.name = n.get<std::string>("name", fmt::format("disc{}", index));
@@ -140,7 +160,7 @@ Disc read_disc(ConfigNode n, int index) {
 }
 
 Region read_section(ConfigNode n) {
-  n.require_map();
+  known_keys(n, {"name", "rect", "polygon"});
   Region r;
   r.name = n.get<std::string>("name");
   const bool has_rect = n.has("rect"), has_poly = n.has("polygon");
@@ -176,7 +196,7 @@ StartSet read_start(const std::string& name, const ConfigNode& n) {
 }
 
 Goal read_goal(const std::string& name, ConfigNode n) {
-  n.require_map();
+  known_keys(n, {"center", "radius"});
   Goal g;
   g.name = name;
   g.center = read_vec2(n.at("center"));
@@ -197,11 +217,11 @@ void for_each_item(ConfigNode& root, const char* key, F f) {
 }  // namespace
 
 World read_world_yaml(ConfigNode root) {
-  root.require_map();
+  known_keys(root, {"name", "arena", "walls", "boxes", "polygons", "discs", "sections", "starts",
+                    "goals"});
   World w;
   w.source_path = root.file();
-  w.name = root.get<std::string>("name",
-                                  std::filesystem::path(root.file()).stem().string());
+  w.name = root.get<std::string>("name", std::filesystem::path(root.file()).stem().string());
   if (auto a = root.find("arena"); a && !a->is_null()) w.arena = read_arena(*a);
   std::set<std::string> obstacle_names;
   for_each_item(root, "walls", [&](ConfigNode& n, int i) {
@@ -237,7 +257,9 @@ World read_world_yaml(ConfigNode root) {
   return w;
 }
 
-World load_world_yaml(const std::string& path) { return read_world_yaml(ConfigNode::load_file(path)); }
+World load_world_yaml(const std::string& path) {
+  return read_world_yaml(ConfigNode::load_file(path));
+}
 
 namespace {
 YAML::Node flow_vec(std::initializer_list<double> v) {
