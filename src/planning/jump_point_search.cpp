@@ -77,19 +77,19 @@ std::optional<Cell> JumpPointSearch::jump(Cell from, int dx, int dy, Cell goal) 
 
 // A straight jump from the table: the goal ends it when on the ray within reach (the free
 // cells up to the jump point, or up to the obstacle).
-std::uint32_t JumpPointSearch::table_straight(std::uint32_t c, int x, int y, Direction dir) const {
+int JumpPointSearch::table_straight(std::uint32_t c, int x, int y, Direction dir) const {
   const int k = table_.at(c)[dir];
   const int reach = k > 0 ? k : -k;
   const int dx = JumpDistances::kSteps[dir][0], dy = JumpDistances::kSteps[dir][1];
   const int along =
       dx != 0 ? (y == goal_y_ ? (goal_x_ - x) * dx : 0) : (x == goal_x_ ? (goal_y_ - y) * dy : 0);
-  if (along > 0 && along <= reach) return goal_;
-  return k > 0 ? c + static_cast<std::uint32_t>(k * (dx + dy * stride_)) : kNone;
+  if (along > 0 && along <= reach) return along;
+  return k > 0 ? k : 0;
 }
 
 // A diagonal jump from the table. Its straight sub-jumps can reach the goal only from the
 // diagonal cell on the goal's row or column (m steps on); it stops there when they do.
-std::uint32_t JumpPointSearch::table_diagonal(std::uint32_t c, int x, int y, int dx, int dy) const {
+int JumpPointSearch::table_diagonal(std::uint32_t c, int x, int y, int dx, int dy) const {
   const int dir = JumpDistances::direction(dx, dy);
   const int k = table_.at(c)[dir];
   const int reach = k > 0 ? k : -k;
@@ -99,18 +99,22 @@ std::uint32_t JumpPointSearch::table_diagonal(std::uint32_t c, int x, int y, int
     const int m = ex < ey ? ex : ey;
     if (m <= reach) {
       const std::uint32_t n = c + static_cast<std::uint32_t>(m * step);
-      if (ex == ey) return n;  // the goal itself
+      if (ex == ey) return m;  // the goal itself
       const int rest = ex < ey ? ey - m : ex - m;
       const int sub = table_.at(n)[ex < ey ? (dy > 0 ? kNorth : kSouth) : (dx > 0 ? kEast : kWest)];
-      if (rest <= (sub > 0 ? sub : -sub)) return n;
+      if (rest <= (sub > 0 ? sub : -sub)) return m;
     }
   }
-  return k > 0 ? c + static_cast<std::uint32_t>(k * step) : kNone;
+  return k > 0 ? k : 0;
 }
 
 std::uint32_t JumpPointSearch::jump_straight(int x, int y, Direction dir) const {
-  if (!table_.empty())
-    return table_straight(static_cast<std::uint32_t>(y * stride_ + x), x, y, dir);
+  if (!table_.empty()) {
+    const std::uint32_t c = static_cast<std::uint32_t>(y * stride_ + x);
+    const int k = table_straight(c, x, y, dir);
+    const int step = JumpDistances::kSteps[dir][0] + JumpDistances::kSteps[dir][1] * stride_;
+    return k > 0 ? c + static_cast<std::uint32_t>(k * step) : kNone;
+  }
   const auto idx = [&](int px, int py) { return static_cast<std::uint32_t>(py * stride_ + px); };
   int j;
   switch (dir) {
@@ -131,8 +135,11 @@ std::uint32_t JumpPointSearch::jump_straight(int x, int y, Direction dir) const 
 }
 
 std::uint32_t JumpPointSearch::jump_diagonal(int x, int y, int dx, int dy) const {
-  if (!table_.empty())
-    return table_diagonal(static_cast<std::uint32_t>(y * stride_ + x), x, y, dx, dy);
+  if (!table_.empty()) {
+    const std::uint32_t c = static_cast<std::uint32_t>(y * stride_ + x);
+    const int k = table_diagonal(c, x, y, dx, dy);
+    return k > 0 ? c + static_cast<std::uint32_t>(k * (dx + dy * stride_)) : kNone;
+  }
   const std::uint8_t* P = map_->free_cells();
   const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
   std::uint32_t c = static_cast<std::uint32_t>(y * stride_ + x);
@@ -171,6 +178,7 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   const std::uint32_t s = m.index(start);
   set_goal(q.goal);
   const int gx = goal_x_, gy = goal_y_;
+  const bool table = !table_.empty();
   // Octile distances as exact (straight, diagonal) counts (search_buffers.hpp).
   auto counts = [](int dx, int dy, std::uint32_t* cs, std::uint32_t* cd) {
     dx = std::abs(dx), dy = std::abs(dy);
@@ -213,9 +221,8 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     ++expansions;
     const int cy = static_cast<int>(c) / W, cx = static_cast<int>(c) - cy * W;
     const std::uint32_t c_s = st[c].straight, c_d = st[c].diagonal;
-    auto add = [&](std::uint32_t j) {
-      if (j == kNone || b.closed(j)) return;
-      const int jy = static_cast<int>(j) / W, jx = static_cast<int>(j) - jy * W;
+    auto add = [&](std::uint32_t j, int jx, int jy) {
+      if (b.closed(j)) return;
       std::uint32_t ds, dd, hs, hd;
       counts(jx - cx, jy - cy, &ds, &dd);
       const std::uint32_t ns = c_s + ds, nd = c_d + dd;
@@ -230,8 +237,29 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
         b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), j}, e.f);
       }
     };
-    auto straight = [&](Direction d) { add(jump_straight(cx, cy, d)); };
-    auto diagonal = [&](int dx, int dy) { add(jump_diagonal(cx, cy, dx, dy)); };
+    // From the table the jump comes as a step count, so the jump point's coordinates need no
+    // division; the online scans give an index.
+    auto add_index = [&](std::uint32_t j) {
+      if (j == kNone) return;
+      const int jy = static_cast<int>(j) / W;
+      add(j, static_cast<int>(j) - jy * W, jy);
+    };
+    auto add_steps = [&](int k, int dx, int dy) {
+      if (k > 0) add(c + static_cast<std::uint32_t>(k * (dx + dy * W)), cx + k * dx, cy + k * dy);
+    };
+    auto straight = [&](Direction d) {
+      if (table)
+        add_steps(table_straight(c, cx, cy, d), JumpDistances::kSteps[d][0],
+                  JumpDistances::kSteps[d][1]);
+      else
+        add_index(jump_straight(cx, cy, d));
+    };
+    auto diagonal = [&](int dx, int dy) {
+      if (table)
+        add_steps(table_diagonal(c, cx, cy, dx, dy), dx, dy);
+      else
+        add_index(jump_diagonal(cx, cy, dx, dy));
+    };
     if (c == s) {
       straight(kEast), straight(kWest), straight(kNorth), straight(kSouth);
       diagonal(1, 1), diagonal(-1, 1), diagonal(1, -1), diagonal(-1, -1);

@@ -51,9 +51,10 @@ class JumpPointSearch {
   std::uint32_t jump_diagonal(int x, int y, int dx, int dy) const;
   /// Eastward scan in one frame: the frame x of the jump point, or -1.
   static int scan_east(const RowBitset& bits, int x, int y, int goal_x, int goal_y);
-  /// The same jumps from the JPS+ table.
-  std::uint32_t table_straight(std::uint32_t c, int x, int y, Direction dir) const;
-  std::uint32_t table_diagonal(std::uint32_t c, int x, int y, int dx, int dy) const;
+  /// The same jumps from the JPS+ table, from padded cell c = (x, y): the number of steps to
+  /// the jump point, 0 for none.
+  int table_straight(std::uint32_t c, int x, int y, Direction dir) const;
+  int table_diagonal(std::uint32_t c, int x, int y, int dx, int dy) const;
   void set_goal(Cell goal);
   void ensure_table();
 
