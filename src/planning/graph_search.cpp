@@ -32,7 +32,7 @@ PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term)
         r = w ? run<false, false, true>(q, start, term) : run_unit_cost_dijkstra(q, start, term);
     }
   }
-  set_lengths(*map_, &r);
+  if (r.stats.length_cells == 0) set_lengths(*map_, &r);  // else set from the move counts
   r.stats.time_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   return r;
@@ -161,6 +161,11 @@ PlanResult GraphSearch::run(const PlanQuery& q, Cell start, Termination& term) {
     if (c == t) {
       r.status = PlanStatus::Exact;
       r.path = trace_path(m, b, t);
+      if constexpr (!kWeighted) {
+        // The length from the exact move counts, without a pass over the path.
+        r.stats.length_cells = value(st[t].straight, st[t].diagonal);
+        r.stats.length_m = r.stats.length_cells * m.cell_size_m();
+      }
       r.stats.expansions = expansions;
       return r;
     }

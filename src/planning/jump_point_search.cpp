@@ -162,7 +162,7 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   Cell start;
   PlanResult r;
   auto finish = [&]() {
-    set_lengths(*map_, &r);
+    if (r.stats.length_cells == 0) set_lengths(*map_, &r);  // else set from the move counts
     r.stats.time_us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -307,6 +307,9 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
       r.path[--at] = c;
     }
   }
+  // The length from the exact move counts, without a pass over the path.
+  r.stats.length_cells = value(st[goal_].straight, st[goal_].diagonal);
+  r.stats.length_m = r.stats.length_cells * m.cell_size_m();
   r.stats.expansions = expansions;
   finish();
   return r;
