@@ -54,7 +54,10 @@ int JumpPointSearch::scan_east(const RowBitset& b, int x, int y, int gx, int gy)
 
 void JumpPointSearch::ensure_table() {
   // Built on first use: a Planner made for A* queries only never pays for it.
-  if (want_table_ && table_.empty()) table_ = JumpDistances(*map_);
+  if (want_table_ && table_.empty()) {
+    table_ = JumpDistances(*map_);
+    xy_.assign(map_->padded_size(), 0);
+  }
 }
 
 void JumpPointSearch::set_goal(Cell goal) {
@@ -194,6 +197,18 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   CellState* st = b.state.data();
   st[s] = CellState{0.0, s, st[s].stamp, 0, 0};
   b.mark_seen(s);
+  // With the table (sides <= 32767) each pushed cell's coordinates are kept packed, since
+  // dividing its index by the stride costs more than a load on the tiny searches of open maps.
+  std::uint32_t* xy = xy_.data();
+  if (table)
+    xy[s] = static_cast<std::uint32_t>(start.x + 1) | static_cast<std::uint32_t>(start.y + 1) << 16;
+  auto coords = [&](std::uint32_t i, int* x, int* y) {
+    if (table) {
+      *x = static_cast<int>(xy[i] & 0xFFFFu), *y = static_cast<int>(xy[i] >> 16);
+    } else {
+      *y = static_cast<int>(i) / W, *x = static_cast<int>(i) - *y * W;
+    }
+  };
   {
     std::uint32_t hs, hd;
     counts(start.x + 1 - gx, start.y + 1 - gy, &hs, &hd);
@@ -219,7 +234,8 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
       return r;
     }
     ++expansions;
-    const int cy = static_cast<int>(c) / W, cx = static_cast<int>(c) - cy * W;
+    int cx, cy;
+    coords(c, &cx, &cy);
     const std::uint32_t c_s = st[c].straight, c_d = st[c].diagonal;
     auto add = [&](std::uint32_t j, int jx, int jy) {
       if (b.closed(j)) return;
@@ -232,6 +248,7 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
         st[j].parent = c;
         st[j].straight = ns;
         st[j].diagonal = nd;
+        if (table) xy[j] = static_cast<std::uint32_t>(jx) | static_cast<std::uint32_t>(jy) << 16;
         b.mark_seen(j);
         counts(jx - gx, jy - gy, &hs, &hd);
         b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), j}, e.f);
@@ -266,7 +283,8 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
       continue;
     }
     const std::uint32_t p = st[c].parent;
-    const int py = static_cast<int>(p) / W, px = static_cast<int>(p) - py * W;
+    int px, py;
+    coords(p, &px, &py);
     const int dx = sign(cx - px), dy = sign(cy - py);
     const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
     if (dx != 0 && dy != 0) {

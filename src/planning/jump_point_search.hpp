@@ -63,10 +63,11 @@ class JumpPointSearch {
   SearchBuffers buffers_;
   bool want_table_ = false;
   JumpDistances table_;
-  RowBitset frames_[4];          // indexed by Direction
-  int stride_ = 0;               // padded width
-  int rows_ = 0;                 // padded height
-  int goal_x_ = 0, goal_y_ = 0;  // padded coordinates
+  std::vector<std::uint32_t> xy_;  // with the table: x | y << 16 of each pushed cell (padded)
+  RowBitset frames_[4];            // indexed by Direction
+  int stride_ = 0;                 // padded width
+  int rows_ = 0;                   // padded height
+  int goal_x_ = 0, goal_y_ = 0;    // padded coordinates
   std::uint32_t goal_ = 0;
 };
 
