@@ -81,10 +81,17 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
   StudyResult result;
   result.rows.resize(todo.size());
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
+  // Longest runs first (sonar casts five rays per sensor), so two cores finish together; the rows
+  // keep the table's order whatever order they run in.
+  std::vector<int> order(todo.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  const auto cost = [&](int i) { return todo[i].minutes * (todo[i].sensor == "sonar" ? 3 : 1); };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) > cost(b); });
   const auto t0 = std::chrono::steady_clock::now();
   eval::run_parallel(
       static_cast<int>(todo.size()), jobs,
-      [&](int i) {
+      [&](int k) {
+        const int i = order[k];
         StudyRow& row = result.rows[i];
         row.experiment = todo[i];
         row.run_dir = (std::filesystem::path(opt.out_dir) / todo[i].scenario).string();
@@ -96,7 +103,7 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
         row.sim_time_s = r.metrics.sim_time_s;
         row.wall_time_s = r.metrics.wall_time_s;
       },
-      [&](int i) { return todo[i].scenario; },
+      [&](int k) { return todo[order[k]].scenario; },
       opt.progress ? std::function<void(const eval::JobProgress&)>(eval::print_progress_bar) : nullptr);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.markdown_path = (std::filesystem::path(opt.out_dir) / "study.md").string();
