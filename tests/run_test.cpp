@@ -75,6 +75,42 @@ TEST(Run, ThesisLaserRunWritesItsDirectoryAndHoldsItsInvariants) {
     ++rows;
   }
   EXPECT_EQ(rows, 5000);  // 150 s / 3 ms / every 10 steps
+
+  // Every section listed was really entered: some true position at or after its first-entry
+  // time lies inside that section's polygon (sections from `swarmmap world --info`).
+  const auto info = run_cli({"world", "worlds/thesis-map1.yaml", "--info"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto world = nlohmann::json::parse(info.out);
+  auto inside = [](const nlohmann::json& poly, double x, double y) {
+    bool in = false;
+    const std::size_t n = poly.size();
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+      const double xi = poly[i][0], yi = poly[i][1], xj = poly[j][0], yj = poly[j][1];
+      if ((yi > y) != (yj > y) && x < xi + (y - yi) * (xj - xi) / (yj - yi)) in = !in;
+    }
+    return in;
+  };
+  for (const auto& entry : r0["sections_entered"]) {
+    const std::string name = entry["section"];
+    const double t0 = entry["first_entry_s"];
+    const nlohmann::json* poly = nullptr;
+    for (const auto& sec : world["sections"])
+      if (sec["name"] == name) poly = &sec["polygon"];
+    ASSERT_NE(poly, nullptr) << name;
+    bool seen = false;
+    std::istringstream t2(slurp(out + "/trajectory.csv"));
+    std::getline(t2, line);
+    while (!seen && std::getline(t2, line)) {
+      std::vector<std::string> c;
+      std::stringstream ls(line);
+      for (std::string cell; std::getline(ls, cell, ',');) c.push_back(cell);
+      if (std::stod(c[0]) + 1e-9 >= t0) seen = inside(*poly, std::stod(c[2]), std::stod(c[3]));
+    }
+    EXPECT_TRUE(seen) << "section " << name << " listed but never entered";
+  }
+  EXPECT_GE(r0["sections_entered"].size(), 2u);  // 150 s reach section 2 at the top of the corridor
+  EXPECT_TRUE(std::filesystem::exists(out + "/report.html"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/plots/trajectory_r0.png"));
 }
 
 TEST(Run, SameSeedGivesIdenticalResults) {
