@@ -23,20 +23,6 @@ namespace {
 
 using nlohmann::json;
 
-const char* type_name(DistanceSensorType t) {
-  switch (t) {
-    case DistanceSensorType::Generic:
-      return "generic";
-    case DistanceSensorType::InfraRed:
-      return "infra-red";
-    case DistanceSensorType::Sonar:
-      return "sonar";
-    case DistanceSensorType::Laser:
-      return "laser";
-  }
-  return "generic";
-}
-
 Pose2 parse_pose(const std::string& text) {
   std::vector<double> v;
   std::stringstream ss(text);
@@ -92,7 +78,7 @@ int run_probe(const std::string& world_path, const std::string& robot, const std
     const auto& s = d.distance_sensors[k];
     sensors.push_back(
         {{"name", s.name},
-         {"type", type_name(s.type)},
+         {"type", swarmmap::to_string(s.type)},
          {"value", first[k].value},
          {"distance_m", first[k].distance_m ? json(*first[k].distance_m) : json(nullptr)},
          {"hit", point(first[k].hit_point)}});

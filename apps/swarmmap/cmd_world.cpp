@@ -28,20 +28,6 @@ json pose(const Pose2& p) {
   return {{"x", p.x()}, {"y", p.y()}, {"yaw", p.yaw}};
 }
 
-const char* type_name(DistanceSensorType t) {
-  switch (t) {
-    case DistanceSensorType::Generic:
-      return "generic";
-    case DistanceSensorType::InfraRed:
-      return "infra-red";
-    case DistanceSensorType::Sonar:
-      return "sonar";
-    case DistanceSensorType::Laser:
-      return "laser";
-  }
-  return "generic";
-}
-
 json box_json(const world::OrientedBox& b) {
   return {{"name", b.name},
           {"center", xy(b.center)},
@@ -60,7 +46,7 @@ json robot_json(const world::PlacedRobot& r) {
     json table = json::array();
     for (const auto& row : s.lookup_table) table.push_back({row.distance_m, row.value, row.noise});
     sensors.push_back({{"name", s.name},
-                       {"type", type_name(s.type)},
+                       {"type", swarmmap::to_string(s.type)},
                        {"mount", pose(s.mount)},
                        {"angle_deg", rad2deg(s.mount.yaw)},
                        {"height_m", s.height_m},

@@ -21,6 +21,17 @@ struct LookupRow {
 
 enum class DistanceSensorType { Generic, InfraRed, Sonar, Laser };
 
+/// The Webots name of a sensor type ("generic", "infra-red", "sonar", "laser").
+constexpr const char* to_string(DistanceSensorType t) {
+  switch (t) {
+    case DistanceSensorType::Generic: return "generic";
+    case DistanceSensorType::InfraRed: return "infra-red";
+    case DistanceSensorType::Sonar: return "sonar";
+    case DistanceSensorType::Laser: return "laser";
+  }
+  return "generic";
+}
+
 struct DistanceSensorSpec {
   std::string name;                 ///< "ds_0"
   Pose2 mount;                      ///< pose in the body frame (m, rad); yaw = ray axis
