@@ -1,9 +1,13 @@
 // Grid search speed on the Moving AI benchmarks: for each scenario set and algorithm, every
 // benchmark iteration solves the next problem of a fixed sample (arena: all 130; random512-10-0:
 // every 4th; maze512-1-0: every 20th; Dijkstra and Theta* on the 512 maps every 4th of that);
-// counters report the median time per query, as wall-clock (the planners' own stats) and as
-// this thread's CPU time (robust when other processes share the cores), expansions per CPU
-// second, and mismatches against the optimal lengths (must be 0).
+// counters report the median time per query (the planners' own wall-clock stats), the mean CPU
+// time per query of this thread over the whole sample (robust when other processes share the
+// cores), expansions per CPU second, and mismatches against the optimal lengths (must be 0).
+// The thread CPU clock is read once before and once after the sample, never around each query:
+// it is a system call, and on this machine (page-table isolation without PCID) every system call
+// flushes the TLB, so a read before each query made that query start cold and added about
+// 0.3 us (JPS) to 0.6 us (A*) to each arena median, more than JPS's whole warm query.
 // Run: build/bench/planning_search_bench [--benchmark_filter=arena]
 #include <benchmark/benchmark.h>
 
@@ -39,35 +43,41 @@ struct Set {
 void run(benchmark::State& state, const Set* set, Algorithm algo, std::size_t stride) {
   const GridMap map(set->grid);
   Planner planner(map);
-  std::vector<double> times, cpu_times;
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(state.max_iterations));
   std::uint64_t expansions = 0;
-  double total_us = 0, total_cpu_us = 0;
   int mismatches = 0;
   std::size_t i = 0;
+  {
+    // One untimed query first: JPS builds its JPS+ table once per map on its first query, a
+    // one-off cost the per-query figures leave out (docs/planning.md gives it separately).
+    const auto& p = set->problems.front();
+    PlanProblem pr;
+    pr.query.start = {p.start_x, p.start_y};
+    pr.query.goal = {p.goal_x, p.goal_y};
+    pr.algorithm = algo;
+    benchmark::DoNotOptimize(planner.solve(pr).path.data());
+  }
+  const double c0 = thread_cpu_us();
   for (auto _ : state) {
     const auto& p = set->problems[(i++ * stride) % set->problems.size()];
     PlanProblem pr;
     pr.query.start = {p.start_x, p.start_y};
     pr.query.goal = {p.goal_x, p.goal_y};
     pr.algorithm = algo;
-    const double c0 = thread_cpu_us();
     const PlanResult r = planner.solve(pr);
-    const double cpu = thread_cpu_us() - c0;
     benchmark::DoNotOptimize(r.path.data());
-    cpu_times.push_back(cpu);
-    total_cpu_us += cpu;
     times.push_back(r.stats.time_us);
-    total_us += r.stats.time_us;
     expansions += r.stats.expansions;
     const double err = r.stats.length_cells - p.optimal_length;
     if (r.status != PlanStatus::Exact ||
         (algo == Algorithm::ThetaStar ? err > 1e-4 : std::abs(err) > 1e-4))
       ++mismatches;
   }
+  // The sample's CPU time includes the bookkeeping above (a push and a comparison per query).
+  const double total_cpu_us = thread_cpu_us() - c0;
   std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
-  std::nth_element(cpu_times.begin(), cpu_times.begin() + cpu_times.size() / 2, cpu_times.end());
   state.counters["median_query_us"] = times[times.size() / 2];
-  state.counters["median_query_cpu_us"] = cpu_times[cpu_times.size() / 2];
   state.counters["mean_query_cpu_us"] = total_cpu_us / static_cast<double>(times.size());
   state.counters["expansions_per_cpu_s"] =
       total_cpu_us > 0 ? expansions / (total_cpu_us * 1e-6) : 0;
