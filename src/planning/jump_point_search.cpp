@@ -1,5 +1,6 @@
 #include "planning/jump_point_search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <numbers>
@@ -56,7 +57,6 @@ void JumpPointSearch::ensure_table() {
   // Built on first use: a Planner made for A* queries only never pays for it.
   if (want_table_ && table_.empty()) {
     table_ = JumpDistances(*map_);
-    xy_.assign(map_->padded_size(), 0);
   }
 }
 
@@ -84,9 +84,12 @@ int JumpPointSearch::table_straight(std::uint32_t c, int x, int y, Direction dir
   const int k = table_.at(c)[dir];
   const int reach = k > 0 ? k : -k;
   const int dx = JumpDistances::kSteps[dir][0], dy = JumpDistances::kSteps[dir][1];
+  // Steps along the ray to the goal (<= 0 when the goal is off the ray or behind), written
+  // without branches: on open maps the goal test fails for almost every jump but unpredictably.
   const int along =
-      dx != 0 ? (y == goal_y_ ? (goal_x_ - x) * dx : 0) : (x == goal_x_ ? (goal_y_ - y) * dy : 0);
-  if (along > 0 && along <= reach) return along;
+      dx != 0 ? int(y == goal_y_) * (goal_x_ - x) * dx : int(x == goal_x_) * (goal_y_ - y) * dy;
+  // 1 <= along <= reach in one unsigned comparison.
+  if (static_cast<unsigned>(along - 1) < static_cast<unsigned>(reach)) return along;
   return k > 0 ? k : 0;
 }
 
@@ -98,15 +101,14 @@ int JumpPointSearch::table_diagonal(std::uint32_t c, int x, int y, int dx, int d
   const int reach = k > 0 ? k : -k;
   const int step = dx + dy * stride_;
   const int ex = (goal_x_ - x) * dx, ey = (goal_y_ - y) * dy;
-  if (ex > 0 && ey > 0) {
-    const int m = ex < ey ? ex : ey;
-    if (m <= reach) {
-      const std::uint32_t n = c + static_cast<std::uint32_t>(m * step);
-      if (ex == ey) return m;  // the goal itself
-      const int rest = ex < ey ? ey - m : ex - m;
-      const int sub = table_.at(n)[ex < ey ? (dy > 0 ? kNorth : kSouth) : (dx > 0 ? kEast : kWest)];
-      if (rest <= (sub > 0 ? sub : -sub)) return m;
-    }
+  const int m = ex < ey ? ex : ey;
+  // Goal ahead on both axes and its row or column crossed within reach: 1 <= m <= reach.
+  if (static_cast<unsigned>(m - 1) < static_cast<unsigned>(reach)) {
+    const std::uint32_t n = c + static_cast<std::uint32_t>(m * step);
+    if (ex == ey) return m;  // the goal itself
+    const int rest = ex < ey ? ey - m : ex - m;
+    const int sub = table_.at(n)[ex < ey ? (dy > 0 ? kNorth : kSouth) : (dx > 0 ? kEast : kWest)];
+    if (rest <= (sub > 0 ? sub : -sub)) return m;
   }
   return k > 0 ? k : 0;
 }
@@ -192,39 +194,38 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     return double(cs) + std::numbers::sqrt2 * double(cd);
   };
 
-  SearchBuffers& b = buffers_;
-  b.begin(m.padded_size());
-  CellState* st = b.state.data();
-  st[s] = CellState{0.0, s, st[s].stamp, 0, 0};
-  b.mark_seen(s);
-  // With the table (sides <= 32767) each pushed cell's coordinates are kept packed, since
-  // dividing its index by the stride costs more than a load on the tiny searches of open maps.
-  std::uint32_t* xy = xy_.data();
-  if (table)
-    xy[s] = static_cast<std::uint32_t>(start.x + 1) | static_cast<std::uint32_t>(start.y + 1) << 16;
-  auto coords = [&](std::uint32_t i, int* x, int* y) {
-    if (table) {
-      *x = static_cast<int>(xy[i] & 0xFFFFu), *y = static_cast<int>(xy[i] >> 16);
-    } else {
-      *y = static_cast<int>(i) / W, *x = static_cast<int>(i) - *y * W;
-    }
+  if (slot_.size() != m.padded_size()) slot_.assign(m.padded_size(), 0);
+  std::uint32_t* slot = slot_.data();
+  // The pool is used as a buffer of nodes_.size() slots of which `count` hold this query's
+  // nodes, so the pointer and count stay in registers; it doubles when full.
+  if (nodes_.size() < 64) nodes_.resize(64);
+  Node* nodes = nodes_.data();
+  std::uint32_t count = 0;
+  open_.clear();
+  // The node of `cell` in this query, or kNoNode.
+  constexpr std::uint32_t kNoNode = 0xFFFFFFFFu;
+  auto node_of = [&](std::uint32_t cell) {
+    const std::uint32_t k = slot[cell];
+    return k < count && nodes[k].cell == cell ? k : kNoNode;
   };
+  nodes[count++] = Node{s, start.x + 1, start.y + 1, 0, 0, 0, false};
+  slot[s] = 0;
   {
     std::uint32_t hs, hd;
     counts(start.x + 1 - gx, start.y + 1 - gy, &hs, &hd);
-    b.open.push({value(hs, hd), 0.0f, s});
+    open_.push({value(hs, hd), 0.0f, 0});
   }
   r.start_used = start;
   std::uint64_t expansions = 0;
 
-  bool found = false;
-  while (!b.open.empty()) {
-    const OpenEntry e = b.open.pop();
-    const std::uint32_t c = e.cell;
-    if (b.closed(c)) continue;
-    b.mark_closed(c);
-    if (c == goal_) {
-      found = true;
+  std::uint32_t goal_node = kNoNode;
+  while (!open_.empty()) {
+    const OpenEntry e = open_.pop();
+    const std::uint32_t ni = e.cell;
+    if (nodes[ni].closed) continue;
+    nodes[ni].closed = true;
+    if (nodes[ni].cell == goal_) {
+      goal_node = ni;
       break;
     }
     if (term.should_stop(expansions)) {
@@ -234,25 +235,32 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
       return r;
     }
     ++expansions;
-    int cx, cy;
-    coords(c, &cx, &cy);
-    const std::uint32_t c_s = st[c].straight, c_d = st[c].diagonal;
+    const std::uint32_t c = nodes[ni].cell;
+    const int cx = nodes[ni].x, cy = nodes[ni].y;
+    const std::uint32_t c_s = nodes[ni].straight, c_d = nodes[ni].diagonal;
     auto add = [&](std::uint32_t j, int jx, int jy) {
-      if (b.closed(j)) return;
+      std::uint32_t k = node_of(j);
+      if (k != kNoNode && nodes[k].closed) return;
       std::uint32_t ds, dd, hs, hd;
       counts(jx - cx, jy - cy, &ds, &dd);
       const std::uint32_t ns = c_s + ds, nd = c_d + dd;
       const double ng = value(ns, nd);
-      if (!b.seen(j) || ng < st[j].g) {
-        st[j].g = ng;
-        st[j].parent = c;
-        st[j].straight = ns;
-        st[j].diagonal = nd;
-        if (table) xy[j] = static_cast<std::uint32_t>(jx) | static_cast<std::uint32_t>(jy) << 16;
-        b.mark_seen(j);
-        counts(jx - gx, jy - gy, &hs, &hd);
-        b.open.push({value(ns + hs, nd + hd), static_cast<float>(ng), j}, e.f);
+      if (k == kNoNode) {
+        if (count == nodes_.size()) {
+          nodes_.resize(2 * nodes_.size());
+          nodes = nodes_.data();
+        }
+        k = count++;
+        nodes[k] = Node{j, jx, jy, ns, nd, ni, false};
+        slot[j] = k;
+      } else if (ng < value(nodes[k].straight, nodes[k].diagonal)) {
+        Node& o = nodes[k];
+        o.straight = ns, o.diagonal = nd, o.parent = ni;
+      } else {
+        return;
       }
+      counts(jx - gx, jy - gy, &hs, &hd);
+      open_.push({value(ns + hs, nd + hd), static_cast<float>(ng), k}, e.f);
     };
     // From the table the jump comes as a step count, so the jump point's coordinates need no
     // division; the online scans give an index.
@@ -277,15 +285,13 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
       else
         add_index(jump_diagonal(cx, cy, dx, dy));
     };
-    if (c == s) {
+    if (ni == 0) {
       straight(kEast), straight(kWest), straight(kNorth), straight(kSouth);
       diagonal(1, 1), diagonal(-1, 1), diagonal(1, -1), diagonal(-1, -1);
       continue;
     }
-    const std::uint32_t p = st[c].parent;
-    int px, py;
-    coords(p, &px, &py);
-    const int dx = sign(cx - px), dy = sign(cy - py);
+    const Node& par = nodes[nodes[ni].parent];
+    const int dx = sign(cx - par.x), dy = sign(cy - par.y);
     const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
     if (dx != 0 && dy != 0) {
       straight(hx);
@@ -302,7 +308,7 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     }
   }
 
-  if (!found) {
+  if (goal_node == kNoNode) {
     // JPS closes only jump points, so the closest reachable cell comes from a full A* run.
     r = fallback_.solve(q, Heuristic::Matching, term);
     r.stats.expansions += expansions;
@@ -311,22 +317,24 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   }
   // Jump points to cells, written back to front into a path of known size (the goal's move
   // counts): every segment between jump points is straight or diagonal.
+  const Node& goal = nodes[goal_node];
   r.status = PlanStatus::Exact;
-  r.path.resize(static_cast<std::size_t>(st[goal_].straight + st[goal_].diagonal) + 1);
-  std::size_t at = r.path.size() - 1;
-  r.path[at] = m.cell(goal_);
-  for (std::uint32_t j = goal_; st[j].parent != j; j = st[j].parent) {
-    const Cell to = m.cell(st[j].parent);
-    Cell c = r.path[at];
-    const int sx = sign(to.x - c.x), sy = sign(to.y - c.y);
-    while (!(c == to)) {
-      if (c.x != to.x) c.x += sx;
-      if (c.y != to.y) c.y += sy;
-      r.path[--at] = c;
+  r.path.resize(static_cast<std::size_t>(goal.straight + goal.diagonal) + 1);
+  Cell* out = r.path.data() + r.path.size() - 1;
+  *out = Cell{goal.x - 1, goal.y - 1};
+  for (std::uint32_t k = goal_node; k != 0;) {
+    const Node& to = nodes[nodes[k].parent];
+    const int tx = to.x - 1, ty = to.y - 1;
+    Cell at = *out;
+    const int sx = sign(tx - at.x), sy = sign(ty - at.y);
+    while (!(at == Cell{tx, ty})) {
+      at.x += sx, at.y += sy;
+      *--out = at;
     }
+    k = nodes[k].parent;
   }
   // The length from the exact move counts, without a pass over the path.
-  r.stats.length_cells = value(st[goal_].straight, st[goal_].diagonal);
+  r.stats.length_cells = value(goal.straight, goal.diagonal);
   r.stats.length_m = r.stats.length_cells * m.cell_size_m();
   r.stats.expansions = expansions;
   finish();

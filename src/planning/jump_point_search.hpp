@@ -13,7 +13,9 @@
 // are the same as the online scans'.
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "planning/graph_search.hpp"
 #include "planning/grid_map.hpp"
@@ -58,16 +60,32 @@ class JumpPointSearch {
   void set_goal(Cell goal);
   void ensure_table();
 
+  /// One generated jump point of the current query. JPS generates a handful of nodes per query
+  /// on open maps, so they live in a small pool in creation order (one or two cache lines and
+  /// pages touched, instead of a record per map cell), with their coordinates kept so that
+  /// expansions and the path need no index division.
+  struct Node {
+    std::uint32_t cell;      ///< padded index
+    std::int32_t x, y;       ///< padded coordinates
+    std::uint32_t straight;  ///< axis moves on the best path so far
+    std::uint32_t diagonal;  ///< diagonal moves on it
+    std::uint32_t parent;    ///< node index; the start is its own parent
+    bool closed;
+  };
+
   const GridMap* map_;
   GraphSearch fallback_;
-  SearchBuffers buffers_;
   bool want_table_ = false;
   JumpDistances table_;
-  std::vector<std::uint32_t> xy_;  // with the table: x | y << 16 of each pushed cell (padded)
-  RowBitset frames_[4];            // indexed by Direction
-  int stride_ = 0;                 // padded width
-  int rows_ = 0;                   // padded height
-  int goal_x_ = 0, goal_y_ = 0;    // padded coordinates
+  // Sparse-set lookup from cell to node (Briggs & Torczon 1993): slot_[cell] is trusted only when
+  // it points at a node of this query holding that cell, so a query never clears slot_.
+  std::vector<std::uint32_t> slot_;
+  std::vector<Node> nodes_;      // a buffer: solve() tracks how many slots are in use
+  OpenList open_;                // entries name node indices
+  RowBitset frames_[4];          // indexed by Direction
+  int stride_ = 0;               // padded width
+  int rows_ = 0;                 // padded height
+  int goal_x_ = 0, goal_y_ = 0;  // padded coordinates
   std::uint32_t goal_ = 0;
 };
 
