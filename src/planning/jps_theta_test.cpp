@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "planning/jump_point_search.hpp"
 #include "planning/line_of_sight.hpp"
 #include "planning/planner.hpp"
 #include "planning/random_map.hpp"
@@ -56,6 +57,69 @@ TEST(JumpPointSearch, SameLengthsAsAStarOnRandomMaps) {
   }
   EXPECT_GT(exact, 150);  // most problems are solvable at these densities
   EXPECT_LT(jps_expansions, astar_expansions);
+}
+
+// A serpentine: walls at x = 3, 7, 11, ... each with one gap, alternately at the top and the
+// bottom row, so the route from (0, 0) to the far corner zigzags through every gap.
+Grid<std::uint8_t> serpentine(int w, int h) {
+  Grid<std::uint8_t> g(w, h, 0);
+  for (int x = 3, k = 0; x < w; x += 4, ++k)
+    for (int y = 0; y < h; ++y)
+      if (y != (k % 2 == 0 ? h - 1 : 0)) g(x, y) = 1;
+  return g;
+}
+
+TEST(JumpPointSearch, IterationBudgetGivesTimeoutInBothModes) {
+  const GridMap map(serpentine(42, 30));
+  for (JumpMode mode : {JumpMode::Online, JumpMode::Precomputed}) {
+    JumpPointSearch jps(map, mode);
+    PlanQuery q;
+    q.start = {0, 0};
+    q.goal = {41, 29};
+    const PlanResult cut = jps.solve(q, Termination::iterations(5));
+    EXPECT_EQ(cut.status, PlanStatus::Timeout);
+    EXPECT_EQ(cut.stats.expansions, 5u);
+    EXPECT_TRUE(cut.path.empty());
+    // The same search object then solves the query in full: 10 walls crossed, each gap a
+    // detour, the length A* finds.
+    const PlanResult full = jps.solve(q);
+    ASSERT_EQ(full.status, PlanStatus::Exact);
+    const PlanResult a = plan(map, Algorithm::AStar, q.start, q.goal);
+    EXPECT_NEAR(full.stats.length_cells, a.stats.length_cells, 1e-9);
+    EXPECT_EQ(full.path.front(), q.start);
+    EXPECT_EQ(full.path.back(), q.goal);
+    EXPECT_EQ(full.path.size(), a.path.size());  // both list every cell of a shortest path
+  }
+}
+
+TEST(JumpPointSearch, ReusedSearchMatchesFreshOnesWithManyNodes) {
+  // A reused search keeps its node pool and cell slots from earlier queries; it must answer
+  // exactly as a fresh one, including queries with hundreds of jump points (the pool grows
+  // past its first 64 nodes) and unreachable goals (the A* fallback).
+  int many = 0, approximate = 0;
+  for (JumpMode mode : {JumpMode::Online, JumpMode::Precomputed})
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      const GridMap map(random_map(96, 80, 0.3, seed));
+      JumpPointSearch reused(map, mode);
+      for (int k = 0; k < 12; ++k) {
+        PlanQuery q;
+        q.start = {int(seed * 13 + k * 29) % 96, int(seed * 7 + k * 11) % 80};
+        q.goal = {int(seed * 31 + k * 17) % 96, int(seed * 3 + k * 23) % 80};
+        if (!map.passable(q.start)) continue;
+        const PlanResult a = reused.solve(q);
+        const PlanResult b = JumpPointSearch(map, mode).solve(q);
+        ASSERT_EQ(a.status, b.status) << seed << " " << k;
+        EXPECT_EQ(a.path, b.path) << seed << " " << k;
+        EXPECT_EQ(a.stats.expansions, b.stats.expansions) << seed << " " << k;
+        const PlanResult s = plan(map, Algorithm::AStar, q.start, q.goal);
+        EXPECT_EQ(a.status, s.status) << seed << " " << k;
+        EXPECT_NEAR(a.stats.length_cells, s.stats.length_cells, 1e-9) << seed << " " << k;
+        if (a.status == PlanStatus::Exact && a.stats.expansions > 64) ++many;
+        if (a.status == PlanStatus::Approximate) ++approximate;
+      }
+    }
+  EXPECT_GT(many, 4);
+  EXPECT_GT(approximate, 0);
 }
 
 TEST(ThetaStar, OpenGridGivesTheStraightLine) {
