@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "planning/jump_point_search.hpp"
@@ -94,6 +95,23 @@ TEST(JumpDistances, SameSearchesAsOnlineJps) {
       EXPECT_EQ(a.stats.expansions, b.stats.expansions) << seed << " " << k;
     }
   }
+}
+
+TEST(JumpDistances, AutoModeBuildsTheTableOnlyOnSmallMaps) {
+  // 254 x 254 pads to 256 x 256 = kAutoTableCells cells: the table; 255 x 255 one more row and
+  // column: the bit-row scans. Both answer the same query with the same path.
+  const GridMap small(Grid<std::uint8_t>(254, 254, 0)), large(Grid<std::uint8_t>(255, 255, 0));
+  ASSERT_EQ(small.padded_size(), kAutoTableCells);
+  JumpPointSearch a(small), b(large);
+  PlanQuery q;
+  q.start = {3, 5};
+  q.goal = {200, 17};
+  const PlanResult ra = a.solve(q), rb = b.solve(q);
+  EXPECT_EQ(a.mode(), JumpMode::Precomputed);
+  EXPECT_EQ(b.mode(), JumpMode::Online);
+  ASSERT_EQ(ra.status, PlanStatus::Exact);
+  EXPECT_EQ(ra.path, rb.path);
+  EXPECT_NEAR(ra.stats.length_cells, 185 + 12 * std::numbers::sqrt2, 1e-9);  // octile
 }
 
 // Moving AI .map body: '.', 'G' and 'S' passable, anything else blocked (planning must not

@@ -19,7 +19,9 @@ int sign(int v) {
 JumpPointSearch::JumpPointSearch(const GridMap& map, JumpMode mode)
     : map_(&map),
       fallback_(map),
-      want_table_(mode == JumpMode::Precomputed && map.stride() <= JumpDistances::kMaxSide &&
+      want_table_((mode == JumpMode::Precomputed ||
+                   (mode == JumpMode::Auto && map.padded_size() <= kAutoTableCells)) &&
+                  map.stride() <= JumpDistances::kMaxSide &&
                   map.height() + 2 <= JumpDistances::kMaxSide),
       stride_(map.stride()),
       rows_(map.height() + 2) {

@@ -7,12 +7,14 @@
 // stops where either of its two straight sub-jumps finds a jump point. Straight jumps scan 64
 // cells at a time on bit rows (row_bitset.hpp; Harabor & Grastien, ICAPS 2014): the map is kept
 // as bits four times (as is, mirrored, transposed, transposed and mirrored) so that each of the
-// four straight directions is an eastward scan on one of them. JumpMode::Precomputed (the
-// default) replaces both scans with JPS+ table lookups (jump_distances.hpp), built once per map on
-// the first query and reused by every later one; the jump points, hence paths and expansions,
-// are the same as the online scans'.
+// four straight directions is an eastward scan on one of them. JumpMode::Precomputed replaces
+// both scans with JPS+ table lookups (jump_distances.hpp), built once per map on the first query
+// and reused by every later one; the jump points, hence paths and expansions, are the same as
+// the online scans'. JumpMode::Auto (the default) takes the table only on maps small enough for
+// it to stay in cache, where it is the faster (docs/planning.md has the measurements).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -31,11 +33,19 @@ enum class JumpMode {
   Online,       ///< bit-row scans on every jump
   Precomputed,  ///< JPS+ distance table (falls back to Online on maps wider or taller than
                 ///< JumpDistances::kMaxSide)
+  Auto,         ///< Precomputed on maps of at most kAutoTableCells padded cells, else Online
 };
+
+/// Largest padded map (cells) on which JumpMode::Auto builds the JPS+ table: 16 bytes per cell,
+/// so 1 MiB, the L2 cache of this kind of core. On the 49 x 49 arena the table makes JPS about
+/// 2.7x faster than the bit-row scans; on the 512 x 512 Moving AI maps (a 4 MiB table) the
+/// scans over bit rows (0.5 byte per cell in all) are as fast on random512-10-0 and about 1.5x
+/// faster on maze512-1-0, whose lookups miss the cache.
+inline constexpr std::size_t kAutoTableCells = 65536;
 
 class JumpPointSearch {
  public:
-  explicit JumpPointSearch(const GridMap& map, JumpMode mode = JumpMode::Precomputed);
+  explicit JumpPointSearch(const GridMap& map, JumpMode mode = JumpMode::Auto);
   /// Always 8-connected without corner cutting (query.connectivity and corner_cutting are
   /// ignored). When the goal is not reached the closest-reachable path comes from an A* run on
   /// the same map (JPS closes only jump points); its expansions are added to the stats.

@@ -18,8 +18,8 @@ namespace swarmmap::planning {
 
 struct OpenEntry {
   double f;
-  float g;  ///< only breaks ties
-  std::uint32_t cell;
+  float g;             ///< only breaks ties
+  std::uint32_t cell;  ///< padded cell index (JPS: index into its node pool)
 };
 
 struct CellState {
