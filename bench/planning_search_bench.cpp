@@ -1,6 +1,10 @@
 // Grid search speed on the Moving AI benchmarks: for each scenario set and algorithm, every
-// benchmark iteration solves the next problem of a fixed sample (arena: all 130; random512-10-0:
-// every 4th; maze512-1-0: every 20th; Dijkstra and Theta* on the 512 maps every 4th of that);
+// benchmark iteration solves the next problem of a fixed sample (arena: all 130, in 8 passes;
+// random512-10-0: every 4th; maze512-1-0: every 20th; Dijkstra and Theta* on the 512 maps every
+// 4th of that). Arena's 130 queries take about 40 us in all for JPS, shorter than a scheduler
+// time slice, so one pass measures mostly whether another process evicted the map's data from
+// the caches just before; over 8 passes the median is the steady per-query cost of a planner
+// answering many queries on one map (the first pass's cold queries fall outside the median);
 // counters report the median time per query (the planners' own wall-clock stats), the mean CPU
 // time per query of this thread over the whole sample (robust when other processes share the
 // cores), expansions per CPU second, and mismatches against the optimal lengths (must be 0).
@@ -36,6 +40,7 @@ double thread_cpu_us() {
 struct Set {
   std::string name;
   int every;
+  int passes;
   Grid<std::uint8_t> grid;
   std::vector<world::MovingAiProblem> problems;
 };
@@ -89,7 +94,13 @@ void run(benchmark::State& state, const Set* set, Algorithm algo, std::size_t st
 int main(int argc, char** argv) {
   const std::string dir = std::string(SWARMMAP_ROOT) + "/../shared/datasets/movingai/";
   static std::vector<std::unique_ptr<Set>> sets;
-  for (auto [name, every] : {std::pair{"arena", 1}, {"random512-10-0", 4}, {"maze512-1-0", 20}}) {
+  struct Sample {
+    const char* name;
+    int every;   // every N-th problem of the .scen
+    int passes;  // times over the sample
+  };
+  for (auto [name, every, passes] :
+       {Sample{"arena", 1, 8}, Sample{"random512-10-0", 4, 1}, Sample{"maze512-1-0", 20, 1}}) {
     const std::string map = dir + name + ".map";
     if (!std::filesystem::exists(map)) {
       std::fprintf(stderr, "missing %s: skipping the %s set\n", map.c_str(), name);
@@ -98,6 +109,7 @@ int main(int argc, char** argv) {
     auto s = std::make_unique<Set>();
     s->name = name;
     s->every = every;
+    s->passes = passes;
     s->grid = world::read_movingai_grid(map);
     const auto all = world::read_movingai_scen(map + ".scen");
     for (std::size_t i = 0; i < all.size(); i += every) s->problems.push_back(all[i]);
@@ -107,7 +119,7 @@ int main(int argc, char** argv) {
     for (Algorithm a :
          {Algorithm::Dijkstra, Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar}) {
       // Dijkstra and Theta* on the 512 maps: a smaller sample keeps the run short.
-      std::size_t n = s->problems.size(), stride = 1;
+      std::size_t n = s->problems.size() * static_cast<std::size_t>(s->passes), stride = 1;
       if ((a == Algorithm::Dijkstra || a == Algorithm::ThetaStar) && s->name != "arena")
         n /= 4, stride = 4;
       benchmark::RegisterBenchmark((s->name + "/" + to_string(a)).c_str(), run, s.get(), a, stride)
