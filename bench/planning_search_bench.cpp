@@ -12,11 +12,14 @@
 // it is a system call, and on this machine (page-table isolation without PCID) every system call
 // flushes the TLB, so a read before each query made that query start cold and added about
 // 0.3 us (JPS) to 0.6 us (A*) to each arena median, more than JPS's whole warm query.
+// NAME/jps_vs_astar runs A* and JPS in alternating blocks and reports both medians and their
+// ratio from the same stretch of time (see run_paired).
 // Run: build/bench/planning_search_bench [--benchmark_filter=arena]
 #include <benchmark/benchmark.h>
 
 #include <time.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -89,6 +92,49 @@ void run(benchmark::State& state, const Set* set, Algorithm algo, std::size_t st
   state.counters["mismatches"] = mismatches;
 }
 
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// A* and JPS in alternating blocks, so both medians come from the same stretch of time: on a
+// shared machine the load changes from one second to the next, and the ratio of two separate
+// runs mixes moments. A block is one algorithm over the whole sample, once untimed (so its data
+// are back in the caches after the other algorithm's block, as in a run of its own) and once
+// recorded; arena has 8 blocks per algorithm (each ~40 to 200 us), the 512 maps one. Reports
+// both medians and astar_over_jps = astar_median_us / jps_median_us.
+void run_paired(benchmark::State& state, const Set* set) {
+  const GridMap map(set->grid);
+  Planner planner(map);
+  std::vector<double> astar, jps;
+  int mismatches = 0;
+  auto pass = [&](Algorithm a, std::vector<double>* times) {
+    for (const auto& p : set->problems) {
+      PlanProblem pr;
+      pr.query.start = {p.start_x, p.start_y};
+      pr.query.goal = {p.goal_x, p.goal_y};
+      pr.algorithm = a;
+      const PlanResult r = planner.solve(pr);
+      benchmark::DoNotOptimize(r.path.data());
+      if (r.status != PlanStatus::Exact || std::abs(r.stats.length_cells - p.optimal_length) > 1e-4)
+        ++mismatches;
+      if (times) times->push_back(r.stats.time_us);
+    }
+  };
+  for (auto _ : state)
+    for (int b = 0; b < set->passes; ++b)
+      for (Algorithm a : b % 2 == 0 ? std::array{Algorithm::AStar, Algorithm::Jps}
+                                    : std::array{Algorithm::Jps, Algorithm::AStar}) {
+        if (set->passes > 1) pass(a, nullptr);
+        pass(a, a == Algorithm::AStar ? &astar : &jps);
+      }
+  const double a = median(astar), j = median(jps);
+  state.counters["astar_median_us"] = a;
+  state.counters["jps_median_us"] = j;
+  state.counters["astar_over_jps"] = j > 0 ? a / j : 0;
+  state.counters["mismatches"] = mismatches;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -126,6 +172,10 @@ int main(int argc, char** argv) {
           ->Iterations(static_cast<benchmark::IterationCount>(n))
           ->Unit(benchmark::kMicrosecond);
     }
+  for (const auto& s : sets)
+    benchmark::RegisterBenchmark((s->name + "/jps_vs_astar").c_str(), run_paired, s.get())
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
