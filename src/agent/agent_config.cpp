@@ -1,5 +1,6 @@
 #include "agent/agent_config.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "core/error.hpp"
@@ -43,19 +44,32 @@ std::vector<PhaseSpec> read_mission(ConfigNode n, double duration_s) {
   auto phase_named = [](const ConfigNode& at, const std::string& name) {
     const auto p = mission_phase_from(name);
     if (!p) throw at.error("unknown mission phase '" + name + "'");
-    if (*p != MissionPhase::Explore && *p != MissionPhase::Done)
-      throw at.error("mission phase '" + name +
-                     "' is not available yet (this brain runs: explore, done)");
+    if (*p == MissionPhase::Scan)
+      throw at.error(
+          "mission phase 'scan' is not available (the explorer's start scan is part of "
+          "'explore'); phases: explore, share, plan, follow, done");
     return *p;
   };
+  const double inf = std::numeric_limits<double>::infinity();
+  // Explore lasts the run by default; share and follow have no time limit by default.
+  auto default_duration = [&](MissionPhase p) {
+    return p == MissionPhase::Share || p == MissionPhase::Follow ? inf : duration_s;
+  };
   if (n.is_scalar()) {
-    phases.push_back({phase_named(n, n.as<std::string>()), duration_s});
+    const MissionPhase p = phase_named(n, n.as<std::string>());
+    phases.push_back({p, default_duration(p)});
   } else {
     n.require_sequence(1);
     for (ConfigNode item : n.items()) {
       item.require_map();
       const MissionPhase p = phase_named(item, item.get<std::string>("phase"));
-      const double d = item.get_in_range("duration_s", duration_s, 0.0, 1e9);
+      double d = default_duration(p);
+      if (item.has("duration_s")) {
+        if (p == MissionPhase::Plan || p == MissionPhase::Done)
+          throw item.error("phase '" + std::string(to_string(p)) +
+                           "' takes no duration_s (plan ends when planned; done lasts)");
+        d = item.get_in_range("duration_s", 0.0, 1e9);
+      }
       item.finish();
       phases.push_back({p, d});
     }
@@ -93,6 +107,8 @@ AgentConfig read_agent_config(ConfigNode node, double duration_s) {
     m->finish();
   }
   c.points.sensors = mapping::sensor_subset(c.point_sensors);
+  if (auto n = node.find("navigation")) c.navigation = read_navigator_config(*n);
+  if (auto g = node.find("goal")) c.goal = read_goal_spec(*g);
   node.finish();
   return c;
 }
@@ -102,7 +118,9 @@ YAML::Node to_yaml(const AgentConfig& c) {
   for (const PhaseSpec& p : c.mission) {
     YAML::Node item;
     item["phase"] = to_string(p.phase);
-    item["duration_s"] = p.duration_s;
+    if (std::isfinite(p.duration_s) && p.phase != MissionPhase::Plan &&
+        p.phase != MissionPhase::Done)
+      item["duration_s"] = p.duration_s;
     n["mission"].push_back(item);
   }
   const auto& e = c.explorer;
@@ -137,6 +155,8 @@ YAML::Node to_yaml(const AgentConfig& c) {
   m["every_steps"] = c.point_every_steps;
   m["cell_m"] = c.workspace_cell_m;
   n["mapping"] = m;
+  n["navigation"] = to_yaml(c.navigation);
+  n["goal"] = to_yaml(c.goal);
   return n;
 }
 

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "agent/mission.hpp"
+#include "agent/navigator_config.hpp"
 #include "core/config.hpp"
 #include "estimation/thesis_dead_reckoning.hpp"
 #include "explore/thesis_explorer_config.hpp"
@@ -24,6 +25,8 @@ struct AgentConfig {
   mapping::ObstaclePointConfig points;   ///< .sensors is filled from point_sensors
   int point_every_steps = 1;             ///< take obstacle points every N control steps
   double workspace_cell_m = 0.1;         ///< the thesis matrix's cell (m)
+  NavigatorConfig navigation;            ///< plan and follow phases
+  GoalSpec goal;                         ///< where plan and follow go
 };
 
 /// Reads a `behaviour` map. duration_s is the run's duration, used when the mission does not set

@@ -171,13 +171,43 @@ TEST(Agent, WithoutACompassTheHeadingComesFromTheWheels) {
   EXPECT_NEAR(agent.estimate().yaw, kPi / 2, 1e-12);
 }
 
-TEST(Mission, PhasesEndAtTheirTimes) {
-  Mission m({{MissionPhase::Explore, 10.0}, {MissionPhase::Done, 0.0}});
-  EXPECT_EQ(m.phase_at(0.0), MissionPhase::Explore);
-  EXPECT_EQ(m.phase_at(9.999), MissionPhase::Explore);
-  EXPECT_EQ(m.phase_at(10.0), MissionPhase::Done);
+TEST(Mission, TimedPhasesEndAtTheirTimesOthersWhenFinished) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Mission m({{MissionPhase::Explore, 10.0},
+             {MissionPhase::Share, 30.0},
+             {MissionPhase::Plan, 0.0},
+             {MissionPhase::Follow, inf}});
+  EXPECT_EQ(m.phase(), MissionPhase::Explore);
   EXPECT_FALSE(m.update(5.0));
+  EXPECT_FALSE(m.update(9.999));
   EXPECT_TRUE(m.update(10.0));
+  EXPECT_EQ(m.phase(), MissionPhase::Share);
+  EXPECT_TRUE(m.last_timed_out());
+  EXPECT_DOUBLE_EQ(m.phase_start_s(), 10.0);
+  // Share ends when the brain finished it (the merged map came), before its 30 s limit.
+  EXPECT_FALSE(m.update(12.0));
+  EXPECT_TRUE(m.update(12.5, true));
+  EXPECT_FALSE(m.last_timed_out());
+  EXPECT_EQ(m.phase(), MissionPhase::Plan);
+  // Plan never ends by time, only when planned.
+  EXPECT_FALSE(m.update(1e6));
+  EXPECT_TRUE(m.update(12.503, true));
+  EXPECT_EQ(m.phase(), MissionPhase::Follow);
+  EXPECT_FALSE(m.update(1e9));
+  EXPECT_TRUE(m.update(1e9, true));
+  EXPECT_EQ(m.phase(), MissionPhase::Done);
+  EXPECT_FALSE(m.update(2e9, true));
+  EXPECT_TRUE(m.has(MissionPhase::Share));
+  EXPECT_FALSE(m.has(MissionPhase::Scan));
+}
+
+TEST(Mission, ShareTimesOutAndBadDurationsAreRejected) {
+  Mission m({{MissionPhase::Explore, 1.0}, {MissionPhase::Share, 2.0}});
+  EXPECT_TRUE(m.update(1.0));
+  EXPECT_FALSE(m.update(2.9));
+  EXPECT_TRUE(m.update(3.0));
+  EXPECT_TRUE(m.last_timed_out());
+  EXPECT_EQ(m.phase(), MissionPhase::Done);
   EXPECT_THROW(Mission({{MissionPhase::Explore, -1.0}}), Error);
   EXPECT_EQ(mission_phase_from("follow"), MissionPhase::Follow);
   EXPECT_FALSE(mission_phase_from("wander"));
@@ -215,6 +245,12 @@ TEST(AgentConfig, RejectsUnknownKeysBadValuesAndUnavailablePhases) {
   EXPECT_THROW(bad("behaviour: {explorer: {prototype: 3}}"), Error);
   EXPECT_THROW(bad("behaviour: {mapping: {sensors: ds7}}"), Error);
   EXPECT_THROW(bad("behaviour: {mission: [{phase: plan, duration_s: 5}]}"), Error);
+  EXPECT_THROW(bad("behaviour: {mission: [{phase: scan, duration_s: 5}]}"), Error);
+  EXPECT_THROW(bad("behaviour: {navigation: {controller: pid}}"), Error);
+  EXPECT_THROW(bad("behaviour: {navigation: {connectivity: 6}}"), Error);
+  EXPECT_THROW(bad("behaviour: {navigation: {algorithm: bfs}}"), Error);
+  EXPECT_THROW(bad("behaviour: {goal: {at: start, center: [0, 0]}}"), Error);
+  EXPECT_THROW(bad("behaviour: {goal: {center: [0]}}"), Error);
   EXPECT_THROW(bad("behaviour: {estimation: {dead_reckoning: kalman}}"), Error);
   EXPECT_THROW(bad("behaviour: {speed: 3}"), Error);
   try {

@@ -34,23 +34,30 @@ std::optional<MissionPhase> mission_phase_from(const std::string& name) {
 Mission::Mission(std::vector<PhaseSpec> phases) : phases_(std::move(phases)) {
   for (const PhaseSpec& p : phases_)
     if (!(p.duration_s >= 0)) throw Error("mission: phase durations must be >= 0 s");
-  current_ = phase_at(0.0);
+  // Leading zero-length timed phases are skipped (an explore of 0 s is no exploring at all).
+  while (index_ < phases_.size() && phases_[index_].duration_s <= 0 &&
+         phases_[index_].phase != MissionPhase::Plan)
+    ++index_;
+  current_ = index_ < phases_.size() ? phases_[index_].phase : MissionPhase::Done;
 }
 
-MissionPhase Mission::phase_at(double t_s) const {
-  double end = 0.0;
-  for (const PhaseSpec& p : phases_) {
-    end += p.duration_s;
-    if (t_s < end) return p.phase;
-  }
-  return MissionPhase::Done;
+bool Mission::has(MissionPhase p) const {
+  for (const PhaseSpec& s : phases_)
+    if (s.phase == p) return true;
+  return false;
 }
 
-bool Mission::update(double t_s) {
-  const MissionPhase p = phase_at(t_s);
-  const bool changed = p != current_;
-  current_ = p;
-  return changed;
+bool Mission::update(double t_s, bool finished) {
+  if (index_ >= phases_.size()) return false;
+  const PhaseSpec& p = phases_[index_];
+  const bool plan = p.phase == MissionPhase::Plan;
+  const bool time_up = !plan && t_s >= start_s_ + p.duration_s;
+  if (!finished && !time_up) return false;
+  timed_out_ = time_up && !finished;
+  ++index_;
+  start_s_ = t_s;
+  current_ = index_ < phases_.size() ? phases_[index_].phase : MissionPhase::Done;
+  return true;
 }
 
 }  // namespace swarmmap::agent

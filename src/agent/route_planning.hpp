@@ -16,7 +16,9 @@
 namespace swarmmap::agent {
 
 struct RoutePlanningConfig {
-  double cell_m = 0.05;                  ///< planning cell (m); the thesis used 0.1
+  /// Planning cell (m); the thesis used 0.1. 2.5 cm keeps the thesis robot (0.156 m) a free
+  /// band through map 1's 0.28 m corridor after inflation by its radius plus half a cell.
+  double cell_m = 0.025;
   planning::Algorithm algorithm = planning::Algorithm::AStar;
   planning::Connectivity connectivity = planning::Connectivity::Eight;
   bool thesis_start_shift = false;

@@ -24,6 +24,21 @@ nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
     jr["position_error_m_final"] = r.position_error_m_final;
     jr["drift_pct"] = r.drift_pct;
     jr["ate_rmse_m"] = r.ate_rmse_m;
+    if (r.navigation) {
+      const NavigationMetrics& n = *r.navigation;
+      jr["goal_reached"] = n.goal_reached;
+      jr["time_to_goal_s"] = n.time_to_goal_s ? nlohmann::json(*n.time_to_goal_s) : nlohmann::json(nullptr);
+      jr["route_length_m"] = n.route_length_m;
+      jr["driven_length_m"] = n.driven_length_m;
+      jr["tracking_rmse_m"] = n.tracking_rmse_m;
+      jr["tracking_max_m"] = n.tracking_max_m;
+      jr["collisions_following"] = n.collisions_following;
+      jr["robot_collisions_following"] = n.robot_collisions_following;
+      jr["replans"] = n.replans;
+      jr["end_reason"] = n.end_reason;
+      jr["final_goal_distance_m"] = n.final_goal_distance_m;
+      jr["merged_map"] = n.merged_map;
+    }
     if (with_nodes) {
       jr["node_series"] = nlohmann::json::array();
       for (const NodeMetrics& n : r.node_series) {
@@ -41,6 +56,11 @@ nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
     }
     j["robots"].push_back(jr);
   }
+  if (m.radio)
+    j["radio"] = {{"sent", m.radio->sent},
+                  {"delivered", m.radio->delivered},
+                  {"lost", m.radio->lost},
+                  {"out_of_range", m.radio->out_of_range}};
   return j;
 }
 

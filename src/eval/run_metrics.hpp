@@ -30,6 +30,22 @@ struct SectionEntry {
   double first_entry_s = 0.0;  ///< first time the robot centre was inside it
 };
 
+/// The plan-and-follow part of a mission (present when the mission plans a route).
+struct NavigationMetrics {
+  bool goal_reached = false;               ///< true pose inside the goal disc when following ended
+  std::optional<double> time_to_goal_s;    ///< from the first plan to the navigator's arrival
+  double route_length_m = 0.0;             ///< the first route planned
+  double driven_length_m = 0.0;            ///< true path length while following
+  double tracking_rmse_m = 0.0;            ///< true position to the route being followed, RMS
+  double tracking_max_m = 0.0;
+  std::int64_t collisions_following = 0;   ///< contact begins while following (any body)
+  std::int64_t robot_collisions_following = 0;  ///< of which with another robot
+  int replans = 0;
+  std::string end_reason;                  ///< "reached" or why not
+  double final_goal_distance_m = 0.0;      ///< true position to the goal centre at the end
+  bool merged_map = false;                 ///< planned on the team's merged map
+};
+
 struct RobotMetrics {
   std::string name;
   double distance_m = 0.0;
@@ -43,6 +59,12 @@ struct RobotMetrics {
   double drift_pct = 0.0;
   double ate_rmse_m = 0.0;
   std::vector<NodeMetrics> node_series;
+  std::optional<NavigationMetrics> navigation;
+};
+
+/// The radio's counts over the run (team missions).
+struct RadioMetrics {
+  std::int64_t sent = 0, delivered = 0, lost = 0, out_of_range = 0;
 };
 
 struct RunMetrics {
@@ -50,6 +72,7 @@ struct RunMetrics {
   double wall_time_s = 0.0;       ///< set by the runner; the only non-deterministic key
   double real_time_factor = 0.0;  ///< sim_time_s / wall_time_s
   std::vector<RobotMetrics> robots;
+  std::optional<RadioMetrics> radio;  ///< when the run had a fusion node
 };
 
 /// metrics.json (docs/metrics.md). The per-node series is left out unless with_nodes.

@@ -14,6 +14,7 @@ namespace {
 std::vector<Vec2> shifted(const std::array<Vec2, 4>& c, Vec2 corner) {
   return {c[0] - corner, c[1] - corner, c[2] - corner, c[3] - corner};
 }
+}  // namespace
 
 AxesSpec arena_axes(const world::World& w, Vec2 corner) {
   const world::Bounds b = w.bounds();
@@ -26,7 +27,6 @@ AxesSpec arena_axes(const world::World& w, Vec2 corner) {
   a.y_label = "y from the arena corner (m)";
   return a;
 }
-}  // namespace
 
 void draw_world_faint(Figure& fig, const world::World& w, Vec2 corner) {
   const Color wall = colors::gray.with_alpha(0.55), box = colors::box.with_alpha(0.35);

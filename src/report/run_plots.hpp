@@ -34,6 +34,9 @@ void plot_workspace(const mapping::WorkspaceMatrix& ws, const std::string& title
 
 /// Draws the world's obstacles faintly, shifted by -corner (helper shared by the plots).
 class Figure;
+struct AxesSpec;
+/// Axes spanning the world in arena coordinates (m from `corner`), labelled.
+AxesSpec arena_axes(const world::World& world, Vec2 corner);
 void draw_world_faint(Figure& fig, const world::World& world, Vec2 corner);
 
 }  // namespace swarmmap::report

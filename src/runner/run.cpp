@@ -3,14 +3,18 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "agent/agent.hpp"
+#include "runner/navigation_tracker.hpp"
+#include "team/fusion_centre.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -84,6 +88,40 @@ Pose2 start_pose(const Scenario& s, const ScenarioRobot& r, const world::World& 
   return set->poses[r.start_index];
 }
 
+struct ResolvedGoal {
+  bool at_start = false;  ///< each robot's own start
+  Vec2 center;            ///< world frame (m), when not at_start
+  double radius_m = 0.2;
+};
+
+// behaviour.goal against the world: `start`, a goal of the world, or a disc given in metres.
+ResolvedGoal resolve_goal(const Scenario& s, const world::World& w) {
+  const agent::GoalSpec& g = s.behaviour.goal;
+  ResolvedGoal r;
+  if (g.center) {
+    r.center = *g.center;
+    r.radius_m = g.radius_m.value_or(0.2);
+    return r;
+  }
+  if (g.name == "start") {
+    r.at_start = true;
+    r.radius_m = g.radius_m.value_or(0.2);
+    return r;
+  }
+  const world::Goal* found = w.find_goal(g.name);
+  if (!found) {
+    std::vector<std::string> list;
+    for (const auto& x : w.goals) list.push_back(x.name);
+    throw Error(s.path, g.line,
+                fmt::format("behaviour.goal: world '{}' has no goal '{}' (it has: {}; or use "
+                            "`start` or {{center: [x, y], radius: r}})",
+                            s.world, g.name, list.empty() ? "none" : fmt::format("{}", fmt::join(list, ", "))));
+  }
+  r.center = found->center;
+  r.radius_m = g.radius_m.value_or(found->radius);
+  return r;
+}
+
 std::string num(double v) {
   return fmt::format("{:.6f}", v);
 }
@@ -108,28 +146,68 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   };
 
   sim::Simulator sim(w, {s.dt_s, s.seed});
-  std::vector<std::unique_ptr<agent::Agent>> agents;
   std::vector<std::string> names;
   for (const ScenarioRobot& r : s.robots) {
-    const Pose2 p = start_pose(s, r, w);
+    Pose2 p = start_pose(s, r, w);
+    if (s.start_noise.position_m > 0 || s.start_noise.yaw_rad > 0) {
+      Rng rng = Rng::stream(s.seed, "start/" + r.name);
+      auto draw = [&](double sigma) { return std::clamp(rng.normal(), -2.0, 2.0) * sigma; };
+      const double dx = draw(s.start_noise.position_m), dy = draw(s.start_noise.position_m);
+      p = Pose2(p.x() + dx, p.y() + dy, p.yaw + draw(s.start_noise.yaw_rad));
+    }
     try {
       sim.add_robot(r.loaded.description, p);
     } catch (const Error& e) {
       throw Error(s.path, 0, "robot '" + r.name + "': " + e.message());
     }
-    agents.push_back(std::make_unique<agent::Agent>(r.loaded.description, s.behaviour,
-                                                    Rng::stream(s.seed, "agent/" + r.name)));
     names.push_back(r.name);
   }
   eval::Recorder rec(w, names,
                      {s.outputs.trajectory_every_steps, s.outputs.collision_episode_gap_s});
-  const int n = static_cast<int>(agents.size());
+  const int n = static_cast<int>(names.size());
   std::vector<Vec2> offsets;
   for (int i = 0; i < n; ++i) {
     // The thesis's offset: the GPS reading before the robot moves (the true start without GPS).
     const auto g = sim.gps(i);
     offsets.push_back(g ? *g : sim.true_pose(i).position);
     rec.set_start_offset(i, offsets.back());
+  }
+
+  // The team: a fusion node (address n, after the robots) when the mission shares maps, and the
+  // radio every message travels through.
+  const agent::Mission mission_spec(s.behaviour.mission);
+  const bool team = mission_spec.has(agent::MissionPhase::Share);
+  const int fusion_id = team ? n : -1;
+  const ResolvedGoal goal = resolve_goal(s, w);
+  std::optional<team::FusionCentre> fusion;
+  if (team) {
+    team::FusionCentreConfig fc;
+    fc.expected_robots = n;
+    fc.merge_cell_m = s.team.merge_cell_m;
+    fc.deadline_s = s.team.deadline_s;
+    // The centre sends the mission goal with the merged map, as the thesis's supervisor sent
+    // the checkpoint. With `goal: start` every robot goes back to its own start instead, so the
+    // robots ignore the message's goal (use_team_goal below).
+    fc.goal = {goal.center, goal.radius_m};
+    fusion.emplace(fusion_id, fc);
+  }
+  const Vec2 fusion_pos = s.team.fusion_position.value_or(
+      (w.bounds().min + w.bounds().max) * 0.5);
+  sim::RadioMedium radio(s.team.radio, Rng::stream(s.seed, "radio"));
+
+  std::vector<std::unique_ptr<agent::Agent>> agents;
+  std::vector<NavigationTracker> trackers;
+  for (int i = 0; i < n; ++i) {
+    agent::AgentDeployment d;
+    d.node_id = i;
+    d.fusion_node = fusion_id;
+    d.start_offset_m = offsets[i];
+    d.goal_world = goal.at_start ? offsets[i] : goal.center;
+    d.goal_radius_m = goal.radius_m;
+    d.use_team_goal = !goal.at_start;
+    agents.push_back(std::make_unique<agent::Agent>(s.robots[i].loaded.description, s.behaviour,
+                                                    Rng::stream(s.seed, "agent/" + names[i]), d));
+    trackers.emplace_back(offsets[i]);
   }
 
   LineFile traj(out("trajectory.csv"));
@@ -154,18 +232,36 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
 
   const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.dt_s));
   const std::int64_t report_every = std::max<std::int64_t>(1, steps / 200);
-  agent::Inbox inbox;
+  std::vector<agent::Inbox> inboxes(static_cast<std::size_t>(n + (team ? 1 : 0)));
+  std::vector<Vec2> node_positions(inboxes.size());
   agent::Outbox outbox;
+  // A mission that plans ends the run when every robot is done (duration_s is then a limit);
+  // an exploring run lasts its duration, as the thesis's timed runs did.
+  const bool stop_when_done = mission_spec.has(agent::MissionPhase::Plan) ||
+                              mission_spec.has(agent::MissionPhase::Follow);
+  std::int64_t steps_run = 0;
   for (std::int64_t k = 0; k < steps; ++k) {
+    if (stop_when_done &&
+        std::all_of(agents.begin(), agents.end(),
+                    [](const auto& a) { return a->phase() == agent::MissionPhase::Done; }))
+      break;
+    steps_run = k + 1;
     const double t = sim.time_s();
+    // Messages due now reach their receivers (true positions: the radio is physics).
+    for (int i = 0; i < n; ++i) node_positions[i] = sim.true_pose(i).position;
+    if (team) node_positions[n] = fusion_pos;
+    for (auto& in : inboxes) in.clear();
+    radio.deliver(t, node_positions, inboxes);
     for (int i = 0; i < n; ++i) {
       agent::Agent& a = *agents[i];
       outbox.clear();
-      const WheelCommand cmd = a.step(sim.frame(i), inbox, outbox);
+      const WheelCommand cmd = a.step(sim.frame(i), inboxes[i], outbox);
+      for (const Message& m : outbox) radio.send(m, node_positions[i], t);
       sim.set_command(i, cmd);
       const Pose2 truth = sim.true_pose(i);
       const auto gps = sim.gps(i);
       rec.record_step(i, k, t, truth, a.estimate(), gps);
+      trackers[i].observe(a, t, truth);
       for (const agent::AgentEvent& e : a.events()) {
         switch (e.kind) {
           case agent::AgentEventKind::Node:
@@ -179,12 +275,34 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
           case agent::AgentEventKind::MissionPhase:
             rec.record_event(i, t, "mission_phase", e.detail, truth.position);
             break;
+          case agent::AgentEventKind::Route:
+            rec.record_event(i, t, "route", e.detail, truth.position);
+            break;
+          case agent::AgentEventKind::Navigation:
+            rec.record_event(i, t, "navigation_end", e.detail, truth.position);
+            break;
+          case agent::AgentEventKind::Share:
+            rec.record_event(i, t, "share", e.detail, truth.position);
+            break;
         }
       }
     }
+    if (fusion) {
+      const bool was = fusion->answered();
+      for (const Message& m : fusion->step(t, inboxes[n])) radio.send(m, fusion_pos, t);
+      if (!was && fusion->answered())
+        for (int i = 0; i < n; ++i)
+          rec.record_event(i, t, "fusion",
+                           fmt::format("merged {} points from {} robots",
+                                       fusion->merged().points.size(),
+                                       fusion->merged().contributors),
+                           fusion_pos);
+    }
     sim.step();
-    for (const sim::CollisionEvent& c : sim.collisions_this_step())
+    for (const sim::CollisionEvent& c : sim.collisions_this_step()) {
       rec.record_collision(c.robot, c.time_s, contact_name(c.kind), c.point);
+      trackers[c.robot].contact(*agents[c.robot], c.kind);
+    }
     if (k % report_every == 0) {
       drain();
       if (k % (report_every * 20) == 0) {
@@ -199,9 +317,15 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   events.flush();
 
   RunResult result;
-  result.steps = steps;
+  result.steps = steps_run;
   result.state_hash = sim.state_hash();
   result.metrics = rec.metrics(sim.time_s());
+  for (int i = 0; i < n; ++i)
+    result.metrics.robots[i].navigation = trackers[i].finish(*agents[i], sim.true_pose(i));
+  if (team) {
+    const sim::RadioStats& r = radio.stats();
+    result.metrics.radio = eval::RadioMetrics{r.sent, r.delivered, r.lost, r.out_of_range};
+  }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.metrics.wall_time_s = wall;
@@ -232,17 +356,50 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
                                      agents[i]->workspace().cells);
       }
     }
+    // Routes (world frame): the first planned, and the one followed at the end.
+    for (int i = 0; i < n; ++i) {
+      const agent::Agent& a = *agents[i];
+      if (!a.navigation().planned) continue;
+      std::string csv = "route,x_m,y_m\n";
+      for (const Vec2& p : trackers[i].to_world(a.first_route().waypoints))
+        csv += fmt::format("first,{},{}\n", num(p.x), num(p.y));
+      for (const Vec2& p : trackers[i].to_world(a.route()))
+        csv += fmt::format("last,{},{}\n", num(p.x), num(p.y));
+      write_file_atomic(out("route_" + names[i] + ".csv"), csv);
+    }
+    if (fusion && fusion->answered()) {
+      std::string csv = "x_m,y_m\n";
+      for (const Vec2& p : fusion->merged().points)
+        csv += fmt::format("{},{}\n", num(p.x), num(p.y));
+      write_file_atomic(out("merged_points.csv"), csv);
+    }
     write_file_atomic(out("metrics.json"), to_json(result.metrics).dump(2) + "\n");
     if (s.outputs.plots || s.outputs.report) {
       std::vector<RobotRunArtifacts> art;
       for (int i = 0; i < n; ++i) {
+        const agent::Agent& ag = *agents[i];
         RobotRunArtifacts a;
         a.name = names[i];
-        for (const Vec2& p : agents[i]->obstacle_points()) a.points_world.push_back(p + offsets[i]);
-        a.workspace = agents[i]->workspace();
+        for (const Vec2& p : ag.obstacle_points()) a.points_world.push_back(p + offsets[i]);
+        a.workspace = ag.workspace();
+        if (ag.navigation().planned) {
+          a.navigation = report::RobotNavigationView{
+              names[i],
+              trackers[i].to_world(ag.first_route().waypoints),
+              trackers[i].to_world(ag.route()),
+              trackers[i].driven(),
+              result.metrics.robots[i].navigation && result.metrics.robots[i].navigation->goal_reached,
+              result.metrics.robots[i].navigation ? result.metrics.robots[i].navigation->end_reason : ""};
+          a.navigation_map_world = trackers[i].to_world(ag.navigation_points());
+          a.goal = {ag.goal() + offsets[i], ag.goal_radius_m()};
+        }
         art.push_back(std::move(a));
       }
-      write_run_report(opt.out_dir, s, w, rec, result.metrics, art);
+      std::optional<TeamRunArtifacts> team_art;
+      if (fusion && fusion->answered())
+        team_art = TeamRunArtifacts{fusion->merged().points,
+                                    {fusion->merged().goal.center, fusion->merged().goal.radius_m}};
+      write_run_report(opt.out_dir, s, w, rec, result.metrics, art, team_art);
     }
   }
   return result;

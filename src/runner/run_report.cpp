@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 
 void write_run_report(const std::string& out_dir, const Scenario& s, const world::World& w,
                       const eval::Recorder& rec, const eval::RunMetrics& metrics,
-                      const std::vector<RobotRunArtifacts>& robots) {
+                      const std::vector<RobotRunArtifacts>& robots,
+                      const std::optional<TeamRunArtifacts>& team) {
   report::HtmlReport page;
   page.title = fmt::format("swarmmap run: {}", s.name);
   page.subtitle = fmt::format("world {}, seed {}, {} robot(s)", fs::path(s.world).filename().string(), s.seed,
@@ -24,12 +25,37 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
                   {"real-time factor", fmt::format("{:.0f}x", metrics.real_time_factor)},
                   {"time step", fmt::format("{:g} ms", s.dt_s * 1000)}};
   page.metrics = eval::to_json(metrics);
+  // The mission's outcome first: did each robot reach the goal?
+  for (std::size_t i = 0; i < metrics.robots.size(); ++i)
+    if (const auto& nav = metrics.robots[i].navigation)
+      page.summary.push_back(
+          {metrics.robots[i].name,
+           nav->goal_reached
+               ? fmt::format("reached the goal in {:.1f} s ({:.2f} m driven, {} replans)",
+                             nav->time_to_goal_s.value_or(0.0), nav->driven_length_m, nav->replans)
+               : fmt::format("did not reach the goal: {} ({:.2f} m from its centre)",
+                             nav->end_reason, nav->final_goal_distance_m)});
   if (s.outputs.plots) {
     fs::create_directories(fs::path(out_dir) / "plots");
     const Vec2 corner = rec.arena_corner();
+    if (team) {
+      std::vector<report::RobotNavigationView> views;
+      for (const auto& r : robots)
+        if (r.navigation) views.push_back(*r.navigation);
+      report::plot_team_navigation(w, corner, team->merged_points, views, team->goal,
+                                   (fs::path(out_dir) / "plots/team_routes.png").string());
+      page.images.push_back({"plots/team_routes.png",
+                             "team: the merged map, every robot's route (dashed) and driven path "
+                             "(solid), and the goal"});
+    }
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const auto& r = robots[i];
       const auto file = [&](const std::string& kind) { return fmt::format("plots/{}_{}.png", kind, r.name); };
+      if (r.navigation) {
+        report::plot_robot_navigation(w, corner, r.navigation_map_world, *r.navigation, r.goal,
+                                      (fs::path(out_dir) / file("route")).string());
+        page.images.push_back({file("route"), fmt::format("{}: its map, planned route and driven path", r.name)});
+      }
       report::plot_trajectory(w, corner, rec.trajectory(), static_cast<int>(i), r.name,
                               (fs::path(out_dir) / file("trajectory")).string());
       page.images.push_back({file("trajectory"), fmt::format("{}: estimated and GPS trajectory (arena coordinates)", r.name)});

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <limits>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -102,6 +103,36 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     s.outputs.report = o->get<bool>("report", s.outputs.report);
     o->finish();
   }
+  if (auto sn = root.find("start_noise")) {
+    sn->require_map();
+    s.start_noise.position_m = sn->get_in_range("position_m", 0.0, 0.0, 1.0);
+    s.start_noise.yaw_rad = sn->get_in_range("yaw_rad", 0.0, 0.0, 3.15);
+    sn->finish();
+  }
+  if (auto t = root.find("team")) {
+    t->require_map();
+    const double inf = std::numeric_limits<double>::infinity();
+    if (auto r = t->find("radio")) {
+      r->require_map();
+      s.team.radio.range_m = r->get_in_range("range_m", s.team.radio.range_m, 0.0, inf);
+      s.team.radio.loss_probability =
+          r->get_in_range("loss_probability", s.team.radio.loss_probability, 0.0, 1.0);
+      s.team.radio.latency_s = r->get_in_range("latency_s", s.team.radio.latency_s, 0.0, 3600.0);
+      r->finish();
+    }
+    if (auto f = t->find("fusion")) {
+      f->require_map();
+      s.team.merge_cell_m = f->get_in_range("merge_cell_m", s.team.merge_cell_m, 1e-4, 10.0);
+      s.team.deadline_s = f->get_in_range("deadline_s", s.team.deadline_s, 0.0, 1e6);
+      if (auto p = f->find("position")) {
+        p->require_sequence(2, 2);
+        const auto v = p->as_vector<double>();
+        s.team.fusion_position = Vec2{v[0], v[1]};
+      }
+      f->finish();
+    }
+    t->finish();
+  }
   root.finish();
   if (s.dt_s == 0.0)
     s.dt_s = s.robots[0].loaded.control_step_s > 0 ? s.robots[0].loaded.control_step_s : 0.003;
@@ -144,6 +175,17 @@ YAML::Node resolved_yaml(const Scenario& s) {
   n["outputs"]["node_series"] = s.outputs.node_series;
   n["outputs"]["plots"] = s.outputs.plots;
   n["outputs"]["report"] = s.outputs.report;
+  n["start_noise"]["position_m"] = s.start_noise.position_m;
+  n["start_noise"]["yaw_rad"] = s.start_noise.yaw_rad;
+  n["team"]["radio"]["range_m"] = s.team.radio.range_m;
+  n["team"]["radio"]["loss_probability"] = s.team.radio.loss_probability;
+  n["team"]["radio"]["latency_s"] = s.team.radio.latency_s;
+  n["team"]["fusion"]["merge_cell_m"] = s.team.merge_cell_m;
+  n["team"]["fusion"]["deadline_s"] = s.team.deadline_s;
+  if (s.team.fusion_position) {
+    n["team"]["fusion"]["position"].push_back(s.team.fusion_position->x);
+    n["team"]["fusion"]["position"].push_back(s.team.fusion_position->y);
+  }
   return n;
 }
 

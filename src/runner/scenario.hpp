@@ -14,6 +14,7 @@
 
 #include "agent/agent_config.hpp"
 #include "core/pose2.hpp"
+#include "sim/radio_medium.hpp"
 #include "sim/robot_profile.hpp"
 
 namespace swarmmap::runner {
@@ -36,6 +37,23 @@ struct ScenarioOutputs {
   bool report = true;                    ///< report.html (with the plots when they are on)
 };
 
+/// The team's communication (docs/scenarios.md): the radio between robots and the fusion node,
+/// and the fusion node itself. A fusion node exists when the mission has a `share` phase.
+struct ScenarioTeam {
+  sim::RadioConfig radio;                 ///< defaults reach everywhere at once (Webots's channel)
+  double merge_cell_m = 0.01;             ///< the fusion node keeps one point per cell (m)
+  double deadline_s = 30.0;               ///< answer this long after the first report anyway (s)
+  std::optional<Vec2> fusion_position;    ///< where the node stands (m); default: world centre
+};
+
+/// Placement noise: each robot's start is moved by N(0, position_m) in x and y and turned by
+/// N(0, yaw_rad), drawn from the seed and truncated at 2 sigma (a hand placing robots; it makes
+/// seeds differ on noise-free sensor profiles). Default 0: the exact start.
+struct StartNoise {
+  double position_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
 struct Scenario {
   std::string path;  ///< the file read ("" for text)
   std::string name;
@@ -46,6 +64,8 @@ struct Scenario {
   std::vector<ScenarioRobot> robots;
   agent::AgentConfig behaviour;
   ScenarioOutputs outputs;
+  ScenarioTeam team;
+  StartNoise start_noise;
   YAML::Node source;  ///< the YAML after overrides (for the resolved file)
 };
 

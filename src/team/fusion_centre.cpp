@@ -35,6 +35,12 @@ std::vector<Message> FusionCentre::step(double time_s, const std::vector<Message
     if (m.to != id_ && m.to != -1) continue;
     auto rep = decode_obstacle_points(m);
     if (!rep) continue;
+    if (answered_) {
+      // A report after the merge (late, or sent again because the answer was lost): the map is
+      // fused once, so the sender gets the merged map as it stands.
+      out.push_back(encode(merged_, id_, m.from));
+      continue;
+    }
     reply_to_[rep->robot] = m.from;
     reports_[rep->robot] = std::move(*rep);
     if (!first_report_s_) first_report_s_ = time_s;

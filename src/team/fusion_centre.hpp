@@ -26,8 +26,8 @@ class FusionCentre {
   /// `node_id` is the centre's address on the radio (robots send to it).
   FusionCentre(int node_id, FusionCentreConfig config);
 
-  /// Handles the messages received this step; returns what to send (the merged map to each
-  /// contributing robot, once).
+  /// Handles the messages received this step; returns what to send: the merged map to each
+  /// contributing robot once, and to any robot that reports after the merge.
   std::vector<Message> step(double time_s, const std::vector<Message>& inbox);
 
   bool answered() const { return answered_; }

@@ -64,6 +64,15 @@ TEST(FusionCentre, AnswersAfterDeadlineWithWhatItHas) {
   const auto out = fc.step(11.0, {});
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(decode_merged_map(out[0])->contributors, 1);
+  // A late reporter (or one whose answer was lost and who sends again) gets the map as merged.
+  const auto late = fc.step(12.0, {encode(ObstaclePointsMsg{2, {5, 5}, {{1, 1}}}, 2, 100)});
+  ASSERT_EQ(late.size(), 1u);
+  EXPECT_EQ(late[0].to, 2);
+  const auto mm = decode_merged_map(late[0]);
+  ASSERT_TRUE(mm);
+  EXPECT_EQ(mm->contributors, 1);
+  ASSERT_EQ(mm->points.size(), 1u);
+  EXPECT_DOUBLE_EQ(mm->points[0].x, 1.0);
 }
 
 }  // namespace
