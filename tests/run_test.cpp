@@ -155,8 +155,18 @@ TEST(Run, BadScenariosAreRejectedWithFileAndLine) {
   expect_bad("world: /no/such/world.yaml\n" + robot, "/no/such/world.yaml");
   expect_bad("world: " + world + "\n" + robot + "behaviour:\n  explorer: {prototype: 7}\n",
              "bad.yaml:5: behaviour.explorer.prototype");
-  expect_bad("world: " + world + "\n" + robot + "behaviour:\n  mission: [{phase: plan}]\n",
-             "not available yet");
+  expect_bad("world: " + world + "\n" + robot + "behaviour:\n  mission: [{phase: scan}]\n",
+             "bad.yaml:5: behaviour.mission[0]: mission phase 'scan' is not available");
+  expect_bad("world: " + world + "\n" + robot +
+                 "behaviour:\n  mission: [{phase: plan, duration_s: 3}]\n",
+             "takes no duration_s");
+  expect_bad("world: " + world + "\n" + robot +
+                 "behaviour:\n  mission: [{phase: follow}]\n  goal: kitchen\n",
+             "bad.yaml:6: behaviour.goal: world");
+  expect_bad("world: " + world + "\n" + robot + "team:\n  radio: {loss_probability: 1.5}\n",
+             "bad.yaml:5: team.radio.loss_probability");
+  expect_bad("world: " + world + "\n" + robot + "start_noise: {position_m: -1}\n",
+             "bad.yaml:4: start_noise.position_m");
   expect_bad("world: " + world + "\n" + robot, "unknown key 'bogus'", {"--set", "bogus=1"});
   expect_bad("robots: [}\n", "bad.yaml:1");
 }

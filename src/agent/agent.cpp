@@ -26,9 +26,11 @@ control::DriveLimits drive_limits(const RobotDescription& d, const AgentConfig& 
   return {d.wheel_radius_m, odometry_axle(d),
           std::min(d.max_wheel_speed_rad_s, c.explorer.base_wheel_speed_rad_s)};
 }
-// The swept corridor ahead: the body plus 2 cm each side.
+// The swept corridor ahead: the body itself. It must stay narrower than the clearance the
+// route planner keeps (robot radius plus half a cell), or an obstacle the route passes at that
+// clearance would stop the robot as if it stood in the way.
 double corridor_half_width(const RobotDescription& d) {
-  return d.body_radius_m + 0.02;
+  return d.body_radius_m;
 }
 }  // namespace
 

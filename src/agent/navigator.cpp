@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "control/follower_factory.hpp"
 
 namespace swarmmap::agent {
@@ -24,14 +27,46 @@ Navigator::Navigator(control::DriveLimits drive, NavigatorConfig config)
   if (cfg_.final_pose_approach) approach_ = control::make_follower("pose", drive_);
 }
 
-bool Navigator::at_goal(const Pose2& est) const {
-  const double tol = goal_radius_ > 0 ? std::max(goal_radius_ - cfg_.disc_margin_m, cfg_.goal_tolerance_m)
-                                      : cfg_.goal_tolerance_m;
-  return distance(est.position, goal_) <= tol;
+double Navigator::reach_radius() const {
+  return goal_radius_ > 0 ? std::max(goal_radius_ - cfg_.disc_margin_m, cfg_.goal_tolerance_m)
+                          : cfg_.goal_tolerance_m;
 }
+
+bool Navigator::at_goal(const Pose2& est) const {
+  return distance(est.position, goal_) <= reach_radius();
+}
+
+namespace {
+// A goal disc is reached anywhere inside it: the route toward its centre ends where it first
+// comes `inside_m` within the disc's reach radius, so that robots of a team stop at the edge
+// they arrive from instead of all converging on the centre point.
+void cut_at_disc(PlannedRoute& r, Vec2 centre, double reach_m, double inside_m) {
+  const double cut = reach_m - inside_m;
+  if (cut <= 0 || r.waypoints.size() < 2) return;
+  std::vector<Vec2>& w = r.waypoints;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    if (distance(w[i], centre) > cut) continue;
+    // Segment w[i-1] -> w[i] enters the circle of radius `cut`: the first crossing.
+    const Vec2 a = w[i - 1], d = w[i] - a;
+    const Vec2 f = a - centre;
+    const double A = d.x * d.x + d.y * d.y, B = 2 * (f.x * d.x + f.y * d.y),
+                 C = f.x * f.x + f.y * f.y - cut * cut;
+    double t = 1.0;
+    if (A > 0 && C > 0) t = std::clamp((-B - std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A), 0.0, 1.0);
+    w.resize(i + 1);
+    w[i] = a + d * t;
+    if (i >= 1 && distance(w[i], w[i - 1]) < 1e-9) w.pop_back();
+    break;
+  }
+  r.length_m = 0;
+  for (std::size_t i = 1; i < w.size(); ++i) r.length_m += distance(w[i - 1], w[i]);
+}
+}  // namespace
 
 bool Navigator::plan(const std::vector<Vec2>& points, const Pose2& est) {
   route_ = plan_route(points, est.position, goal_, cfg_.planning);
+  if (goal_radius_ > 0 && route_.status != planning::PlanStatus::NoPath)
+    cut_at_disc(route_, goal_, reach_radius(), kDiscInsideM);
   if (route_.waypoints.size() < 2 && !at_goal(est)) {
     state_ = NavigationState::Failed;
     end_reason_ = fmt::format("no route: planner status {}", planning::to_string(route_.status));

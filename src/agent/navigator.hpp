@@ -19,7 +19,9 @@ struct NavigatorConfig {
   RoutePlanningConfig planning;
   std::string controller = "lqr";       ///< thesis_pid, lqr, pure_pursuit (control/)
   bool final_pose_approach = false;     ///< hand over to the pose controller for the last 0.15 m
-  int max_replans = 5;
+  /// Replans before giving up: each one follows a discovery (a wall the map lacked, a robot in the
+  /// way), and a route through unmapped space may need several.
+  int max_replans = 20;
   /// The goal counts as reached when the estimate is within this of the goal point (m); for a
   /// goal disc the mission passes max(radius - disc_margin, this).
   double goal_tolerance_m = 0.03;
@@ -59,6 +61,9 @@ class Navigator {
  private:
   bool plan(const std::vector<Vec2>& points, const Pose2& estimate);
   bool at_goal(const Pose2& estimate) const;
+  /// How close to the goal point counts as there (m).
+  double reach_radius() const;
+  static constexpr double kDiscInsideM = 0.05;  // a cut route ends this far inside the reach
 
   control::DriveLimits drive_;
   NavigatorConfig cfg_;

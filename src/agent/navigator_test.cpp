@@ -51,6 +51,16 @@ TEST(Navigator, StopsInsideAGoalDisc) {
   EXPECT_GT(distance(end.position, {2.0, 0.0}), 0.3);
 }
 
+TEST(Navigator, ARouteToADiscEndsJustInsideItsReach) {
+  NavigatorConfig cfg;  // disc margin 0.2 m: a 0.6 m disc is reached within 0.4 m of its centre
+  Navigator nav(kDrive, cfg);
+  nav.start({}, Pose2(0, 0, 0), {2.0, 0.0}, 0.6);
+  ASSERT_GE(nav.route().size(), 2u);
+  // Cut where the straight route first comes 0.05 m inside the 0.4 m reach: 0.35 m short.
+  EXPECT_NEAR(distance(nav.route().back(), {2.0, 0.0}), 0.35, 1e-9);
+  EXPECT_NEAR(nav.first_route().length_m, 1.65, 1e-9);
+}
+
 TEST(Navigator, SomethingAheadThatStaysMeansBackOffReplanAndFinallyGiveUp) {
   NavigatorConfig cfg;
   cfg.max_replans = 2;

@@ -18,6 +18,15 @@ Recorder::Recorder(const world::World& world, std::vector<std::string> robot_nam
   corner_ = world_.arena ? world_.arena->inner().min : world_.bounds().min;
   robots_.resize(names_.size());
   for (PerRobot& r : robots_) r.entered.assign(world_.sections.size(), false);
+  // Bounding boxes first: the polygon test then runs only for the section a robot is near.
+  for (const world::Region& s : world_.sections) {
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (const Vec2& p : s.polygon) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    section_boxes_.push_back({lo, hi});
+  }
 }
 
 void Recorder::set_start_offset(int robot, Vec2 offset_m) {
@@ -41,7 +50,10 @@ void Recorder::record_step(int robot, std::int64_t step, double time_s, const Po
   r.error_max = std::max(r.error_max, err);
   r.error_last = err;
   for (std::size_t s = 0; s < world_.sections.size(); ++s) {
-    if (!r.entered[s] && world_.sections[s].contains(truth.position)) {
+    const auto& [lo, hi] = section_boxes_[s];
+    const Vec2 p = truth.position;
+    if (r.entered[s] || p.x < lo.x || p.x > hi.x || p.y < lo.y || p.y > hi.y) continue;
+    if (world_.sections[s].contains(p)) {
       r.entered[s] = true;
       r.sections.push_back({world_.sections[s].name, time_s});
       events_.push_back(

@@ -92,6 +92,7 @@ class Recorder {
   std::vector<std::string> names_;
   RecorderConfig config_;
   Vec2 corner_;
+  std::vector<std::pair<Vec2, Vec2>> section_boxes_;  // min, max of each section's polygon
   std::vector<PerRobot> robots_;
   std::vector<TrajectorySample> trajectory_;
   std::vector<RecordedEvent> events_;

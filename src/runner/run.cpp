@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -122,8 +123,17 @@ ResolvedGoal resolve_goal(const Scenario& s, const world::World& w) {
   return r;
 }
 
+// Fixed, 6 decimals (micrometres, microseconds): the CSV number format. std::to_chars is
+// several times cheaper than fmt here, and trajectory.csv is written all through a run.
+void append_num(std::string& out, double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
+  out.append(buf, r.ptr);
+}
 std::string num(double v) {
-  return fmt::format("{:.6f}", v);
+  std::string s;
+  append_num(s, v);
+  return s;
 }
 
 }  // namespace
@@ -214,14 +224,25 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   LineFile events(out("events.jsonl"));
   traj.line("t_s,robot,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,gps_x_m,gps_y_m");
   std::size_t traj_written = 0;
+  std::string line;
   auto drain = [&] {
     const auto& t = rec.trajectory();
     for (; traj_written < t.size(); ++traj_written) {
       const eval::TrajectorySample& x = t[traj_written];
-      traj.line(fmt::format("{},{},{},{},{},{},{},{},{},{}", num(x.time_s), names[x.robot],
-                            num(x.truth.x()), num(x.truth.y()), num(x.truth.yaw),
-                            num(x.estimate.x()), num(x.estimate.y()), num(x.estimate.yaw),
-                            x.gps ? num(x.gps->x) : "", x.gps ? num(x.gps->y) : ""));
+      line.clear();
+      append_num(line, x.time_s);
+      line += ',';
+      line += names[x.robot];
+      for (double v : {x.truth.x(), x.truth.y(), x.truth.yaw, x.estimate.x(), x.estimate.y(),
+                       x.estimate.yaw}) {
+        line += ',';
+        append_num(line, v);
+      }
+      line += ',';
+      if (x.gps) append_num(line, x.gps->x);
+      line += ',';
+      if (x.gps) append_num(line, x.gps->y);
+      traj.line(line);
     }
     for (const eval::RecordedEvent& e : rec.take_new_events()) {
       const nlohmann::json j{{"t_s", e.time_s},    {"robot", names[e.robot]}, {"kind", e.kind},
