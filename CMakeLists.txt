@@ -122,7 +122,8 @@ if(SWARMMAP_BENCH)
     add_executable(${bname} ${b})
     target_link_libraries(${bname} PRIVATE swarmmap_core swarmmap_world swarmmap_sim
       swarmmap_estimation swarmmap_mapping swarmmap_planning swarmmap_control swarmmap_explore
-      swarmmap_team swarmmap_agent swarmmap_eval swarmmap_report benchmark::benchmark)
+      swarmmap_team swarmmap_agent swarmmap_eval swarmmap_report swarmmap_runner
+      benchmark::benchmark)
     target_compile_definitions(${bname} PRIVATE SWARMMAP_ROOT="${SWARMMAP_ROOT}")
     set_target_properties(${bname} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
   endforeach()

@@ -19,8 +19,10 @@ std::vector<Vec2> shifted(const std::vector<Vec2>& pts, Vec2 corner) {
 }
 
 void draw_goal(Figure& fig, const GoalDiscView& g, Vec2 corner) {
-  fig.circle(g.center - corner, g.radius_m, colors::orange.with_alpha(0.18), colors::orange, 2.0);
-  fig.legend(fmt::format("goal (r = {:.2f} m)", g.radius_m), colors::orange, LegendKind::Patch);
+  // Gold: apart from the robots' categorical hues and the red/green end markers.
+  const Color gold{0.86, 0.68, 0.10};
+  fig.circle(g.center - corner, g.radius_m, gold.with_alpha(0.2), gold, 2.0);
+  fig.legend(fmt::format("goal (r = {:.2f} m)", g.radius_m), gold, LegendKind::Patch);
 }
 
 void draw_robot(Figure& fig, const RobotNavigationView& r, Vec2 corner, Color c, bool label) {
