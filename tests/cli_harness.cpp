@@ -1,5 +1,6 @@
 #include "cli_harness.hpp"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <atomic>
@@ -19,13 +20,29 @@ std::string quote(const std::string& s) {
   }
   return q + "'";
 }
+}  // namespace
+
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
-}  // namespace
+
+nlohmann::json read_metrics(const std::string& run_dir) {
+  return nlohmann::json::parse(slurp(run_dir + "/metrics.json"));
+}
+
+void expect_identical_runs(const std::string& a, const std::string& b,
+                           const std::vector<std::string>& files) {
+  auto ma = read_metrics(a), mb = read_metrics(b);
+  for (auto* m : {&ma, &mb}) {
+    m->erase("wall_time_s");
+    m->erase("real_time_factor");
+  }
+  EXPECT_EQ(ma, mb);
+  for (const std::string& f : files) EXPECT_EQ(slurp(a + "/" + f), slurp(b + "/" + f)) << f;
+}
 
 std::string repo_root() { return SWARMMAP_ROOT; }
 

@@ -1,6 +1,7 @@
 // Runs the built swarmmap CLI as a user would and captures its exit status and output.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -20,5 +21,13 @@ std::string repo_root();
 std::string make_temp_dir(const std::string& tag);
 /// True when ../shared is present beside the repository.
 bool shared_present();
+/// A file's whole text ("" when it cannot be read).
+std::string slurp(const std::string& path);
+/// metrics.json of a run directory.
+nlohmann::json read_metrics(const std::string& run_dir);
+/// Two run directories hold the same results: metrics.json without its wall-clock keys, and
+/// each of `files` byte for byte (a gtest expectation).
+void expect_identical_runs(const std::string& a, const std::string& b,
+                           const std::vector<std::string>& files);
 
 }  // namespace swarmmap::test

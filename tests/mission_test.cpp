@@ -14,19 +14,10 @@
 namespace {
 
 using swarmmap::test::make_temp_dir;
+using swarmmap::test::expect_identical_runs;
+using swarmmap::test::read_metrics;
 using swarmmap::test::run_cli;
-
-nlohmann::json metrics(const std::string& dir) {
-  std::ifstream f(dir + "/metrics.json");
-  return nlohmann::json::parse(f);
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using swarmmap::test::slurp;
 
 const std::vector<std::string> kNoise{"--set", "start_noise.position_m=0.015", "--set",
                                       "start_noise.yaw_rad=0.02"};
@@ -39,7 +30,7 @@ nlohmann::json run_mission(const std::string& scenario, int seed, const std::str
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = run_cli(args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  return metrics(out);
+  return read_metrics(out);
 }
 
 TEST(Mission, TeamReachesTheCheckpointWithoutRobotCollisions) {
@@ -135,15 +126,7 @@ TEST(Mission, SameSeedGivesIdenticalTeamRuns) {
   for (const auto& out : {a, b})
     run_mission("scenarios/team-map1.yaml", 4, out,
                 {"--set", "outputs.plots=false", "--set", "outputs.report=false"});
-  auto ma = metrics(a), mb = metrics(b);
-  for (auto* m : {&ma, &mb}) {
-    m->erase("wall_time_s");
-    m->erase("real_time_factor");
-  }
-  EXPECT_EQ(ma, mb);
-  EXPECT_EQ(slurp(a + "/trajectory.csv"), slurp(b + "/trajectory.csv"));
-  EXPECT_EQ(slurp(a + "/events.jsonl"), slurp(b + "/events.jsonl"));
-  EXPECT_EQ(slurp(a + "/route_r2.csv"), slurp(b + "/route_r2.csv"));
+  expect_identical_runs(a, b, {"trajectory.csv", "events.jsonl", "route_r2.csv", "merged_points.csv"});
 }
 
 }  // namespace

@@ -13,17 +13,6 @@
 namespace swarmmap::test {
 namespace {
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-nlohmann::json metrics(const std::string& dir) {
-  return nlohmann::json::parse(slurp(dir + "/metrics.json"));
-}
-
 TEST(Run, ThesisLaserRunWritesItsDirectoryAndHoldsItsInvariants) {
   const std::string out = make_temp_dir("run");
   const auto r = run_cli({"run", "scenarios/thesis/p2-laser-s1-60min.yaml", "--duration", "150",
@@ -32,7 +21,7 @@ TEST(Run, ThesisLaserRunWritesItsDirectoryAndHoldsItsInvariants) {
   for (const char* f : {"scenario.resolved.yaml", "metrics.json", "trajectory.csv", "events.jsonl",
                         "nodes_r0.csv", "points_r0.csv", "workspace_r0.csv"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
-  const auto m = metrics(out);
+  const auto m = read_metrics(out);
   EXPECT_DOUBLE_EQ(m["sim_time_s"].get<double>(), 150.0);
   const auto& r0 = m["robots"][0];
   for (const char* k :
@@ -120,14 +109,7 @@ TEST(Run, SameSeedGivesIdenticalResults) {
                        "--seed", "3", "--out", out, "--quiet"})
                   .exit_code,
               0);
-  auto ma = metrics(a), mb = metrics(b);
-  for (auto* m : {&ma, &mb}) {
-    m->erase("wall_time_s");
-    m->erase("real_time_factor");
-  }
-  EXPECT_EQ(ma, mb);
-  EXPECT_EQ(slurp(a + "/trajectory.csv"), slurp(b + "/trajectory.csv"));
-  EXPECT_EQ(slurp(a + "/events.jsonl"), slurp(b + "/events.jsonl"));
+  expect_identical_runs(a, b, {"trajectory.csv", "events.jsonl"});
 }
 
 void expect_bad(const std::string& yaml, const std::string& needle,
