@@ -79,6 +79,11 @@ TEST(Mission, TeamReachesTheCheckpointWithoutRobotCollisions) {
     EXPECT_TRUE(std::filesystem::exists(s1 + "/route_" + std::string(r) + ".csv"));
   }
   EXPECT_TRUE(std::filesystem::exists(s1 + "/merged_points.csv"));
+  // The maps in ROS map_server format, which the world loaders read back (and `plan` plans on).
+  for (const char* m : {"map_r0", "map_r1", "map_r2", "map_team"}) {
+    EXPECT_TRUE(std::filesystem::exists(s1 + "/" + m + ".pgm")) << m;
+    EXPECT_EQ(run_cli({"world", s1 + "/" + m + ".yaml", "--info"}).exit_code, 0) << m;
+  }
   const std::string html = slurp(s1 + "/report.html");
   EXPECT_NE(html.find("team_routes.png"), std::string::npos);
   EXPECT_NE(html.find("reached the goal"), std::string::npos);

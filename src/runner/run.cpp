@@ -24,6 +24,7 @@
 #include "runner/run_report.hpp"
 #include "sim/simulator.hpp"
 #include "world/load_world.hpp"
+#include "world/ros_map_writer.hpp"
 
 namespace swarmmap::runner {
 
@@ -130,6 +131,23 @@ void append_num(std::string& out, double v) {
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
   out.append(buf, r.ptr);
 }
+// Obstacle points (world frame) as a ROS map over the world's bounds: a cell holding a point is
+// occupied, every other cell unknown (these maps record obstacles only; free space is not
+// estimated yet).
+void write_point_map(const std::string& yaml_path, const std::vector<Vec2>& points,
+                     const world::World& w, double cell_m) {
+  const world::Bounds b = w.bounds();
+  const int gw = std::max(1, static_cast<int>(std::ceil((b.max.x - b.min.x) / cell_m)));
+  const int gh = std::max(1, static_cast<int>(std::ceil((b.max.y - b.min.y) / cell_m)));
+  Grid<world::MapCell> g(gw, gh, world::MapCell::Unknown);
+  for (const Vec2& p : points) {
+    const int x = static_cast<int>(std::floor((p.x - b.min.x) / cell_m));
+    const int y = static_cast<int>(std::floor((p.y - b.min.y) / cell_m));
+    if (x >= 0 && y >= 0 && x < gw && y < gh) g(x, y) = world::MapCell::Occupied;
+  }
+  world::write_ros_map(yaml_path, g, cell_m, b.min);
+}
+
 std::string num(double v) {
   std::string s;
   append_num(s, v);
@@ -387,6 +405,15 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       for (const Vec2& p : trackers[i].to_world(a.route()))
         csv += fmt::format("last,{},{}\n", num(p.x), num(p.y));
       write_file_atomic(out("route_" + names[i] + ".csv"), csv);
+    }
+    if (s.outputs.maps) {
+      for (int i = 0; i < n; ++i) {
+        std::vector<Vec2> pts;
+        for (const Vec2& p : agents[i]->obstacle_points()) pts.push_back(p + offsets[i]);
+        write_point_map(out("map_" + names[i] + ".yaml"), pts, w, s.outputs.map_cell_m);
+      }
+      if (fusion && fusion->answered())
+        write_point_map(out("map_team.yaml"), fusion->merged().points, w, s.outputs.map_cell_m);
     }
     if (fusion && fusion->answered()) {
       std::string csv = "x_m,y_m\n";

@@ -98,6 +98,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     s.outputs.collision_episode_gap_s =
         o->get_in_range("collision_episode_gap_s", s.outputs.collision_episode_gap_s, 0.0, 1e6);
     s.outputs.workspace = o->get<bool>("workspace", s.outputs.workspace);
+    s.outputs.maps = o->get<bool>("maps", s.outputs.maps);
+    s.outputs.map_cell_m = o->get_in_range("map_cell_m", s.outputs.map_cell_m, 1e-3, 10.0);
     s.outputs.node_series = o->get<bool>("node_series", s.outputs.node_series);
     s.outputs.plots = o->get<bool>("plots", s.outputs.plots);
     s.outputs.report = o->get<bool>("report", s.outputs.report);
@@ -172,6 +174,8 @@ YAML::Node resolved_yaml(const Scenario& s) {
   n["outputs"]["trajectory_every_steps"] = s.outputs.trajectory_every_steps;
   n["outputs"]["collision_episode_gap_s"] = s.outputs.collision_episode_gap_s;
   n["outputs"]["workspace"] = s.outputs.workspace;
+  n["outputs"]["maps"] = s.outputs.maps;
+  n["outputs"]["map_cell_m"] = s.outputs.map_cell_m;
   n["outputs"]["node_series"] = s.outputs.node_series;
   n["outputs"]["plots"] = s.outputs.plots;
   n["outputs"]["report"] = s.outputs.report;

@@ -32,6 +32,8 @@ struct ScenarioOutputs {
   int trajectory_every_steps = 10;       ///< trajectory.csv sample period (steps)
   double collision_episode_gap_s = 1.0;  ///< see docs/metrics.md
   bool workspace = true;                 ///< workspace_<robot>.csv and points_<robot>.csv
+  bool maps = true;                      ///< map_<robot>.pgm/.yaml, map_team (ROS map_server)
+  double map_cell_m = 0.05;              ///< their cell (m)
   bool node_series = true;               ///< nodes_<robot>.csv
   bool plots = true;                     ///< plots/*.png
   bool report = true;                    ///< report.html (with the plots when they are on)
