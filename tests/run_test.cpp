@@ -13,17 +13,6 @@
 namespace swarmmap::test {
 namespace {
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-nlohmann::json metrics(const std::string& dir) {
-  return nlohmann::json::parse(slurp(dir + "/metrics.json"));
-}
-
 TEST(Run, ThesisLaserRunWritesItsDirectoryAndHoldsItsInvariants) {
   const std::string out = make_temp_dir("run");
   const auto r = run_cli({"run", "scenarios/thesis/p2-laser-s1-60min.yaml", "--duration", "150",
@@ -32,7 +21,7 @@ TEST(Run, ThesisLaserRunWritesItsDirectoryAndHoldsItsInvariants) {
   for (const char* f : {"scenario.resolved.yaml", "metrics.json", "trajectory.csv", "events.jsonl",
                         "nodes_r0.csv", "points_r0.csv", "workspace_r0.csv"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
-  const auto m = metrics(out);
+  const auto m = read_metrics(out);
   EXPECT_DOUBLE_EQ(m["sim_time_s"].get<double>(), 150.0);
   const auto& r0 = m["robots"][0];
   for (const char* k :
@@ -120,14 +109,7 @@ TEST(Run, SameSeedGivesIdenticalResults) {
                        "--seed", "3", "--out", out, "--quiet"})
                   .exit_code,
               0);
-  auto ma = metrics(a), mb = metrics(b);
-  for (auto* m : {&ma, &mb}) {
-    m->erase("wall_time_s");
-    m->erase("real_time_factor");
-  }
-  EXPECT_EQ(ma, mb);
-  EXPECT_EQ(slurp(a + "/trajectory.csv"), slurp(b + "/trajectory.csv"));
-  EXPECT_EQ(slurp(a + "/events.jsonl"), slurp(b + "/events.jsonl"));
+  expect_identical_runs(a, b, {"trajectory.csv", "events.jsonl"});
 }
 
 void expect_bad(const std::string& yaml, const std::string& needle,
@@ -155,8 +137,18 @@ TEST(Run, BadScenariosAreRejectedWithFileAndLine) {
   expect_bad("world: /no/such/world.yaml\n" + robot, "/no/such/world.yaml");
   expect_bad("world: " + world + "\n" + robot + "behaviour:\n  explorer: {prototype: 7}\n",
              "bad.yaml:5: behaviour.explorer.prototype");
-  expect_bad("world: " + world + "\n" + robot + "behaviour:\n  mission: [{phase: plan}]\n",
-             "not available yet");
+  expect_bad("world: " + world + "\n" + robot + "behaviour:\n  mission: [{phase: scan}]\n",
+             "bad.yaml:5: behaviour.mission[0]: mission phase 'scan' is not available");
+  expect_bad("world: " + world + "\n" + robot +
+                 "behaviour:\n  mission: [{phase: plan, duration_s: 3}]\n",
+             "takes no duration_s");
+  expect_bad("world: " + world + "\n" + robot +
+                 "behaviour:\n  mission: [{phase: follow}]\n  goal: kitchen\n",
+             "bad.yaml:6: behaviour.goal: world");
+  expect_bad("world: " + world + "\n" + robot + "team:\n  radio: {loss_probability: 1.5}\n",
+             "bad.yaml:5: team.radio.loss_probability");
+  expect_bad("world: " + world + "\n" + robot + "start_noise: {position_m: -1}\n",
+             "bad.yaml:4: start_noise.position_m");
   expect_bad("world: " + world + "\n" + robot, "unknown key 'bogus'", {"--set", "bogus=1"});
   expect_bad("robots: [}\n", "bad.yaml:1");
 }
