@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <numbers>
-#include <type_traits>
 
 #include "planning/search_common.hpp"
 
@@ -186,6 +185,7 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   const std::uint32_t s = m.index(start);
   set_goal(q.goal);
   const int gx = goal_x_, gy = goal_y_;
+  const bool table = !table_.empty();
   // Octile distances as exact (straight, diagonal) counts (search_buffers.hpp).
   auto counts = [](int dx, int dy, std::uint32_t* cs, std::uint32_t* cd) {
     dx = std::abs(dx), dy = std::abs(dy);
@@ -220,101 +220,94 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   r.start_used = start;
   std::uint64_t expansions = 0;
 
-  // The search, compiled once for table jumps and once for online scans, so the choice costs
-  // no branch per jump. Returns the goal's node, kNoNode when the goal is unreachable, or
-  // kTimedOut.
-  constexpr std::uint32_t kTimedOut = 0xFFFFFFFEu;
-  auto search = [&](auto use_table) -> std::uint32_t {
-    constexpr bool table = decltype(use_table)::value;
-    while (!open_.empty()) {
-      const OpenEntry e = open_.pop();
-      const std::uint32_t ni = e.cell;
-      if (nodes[ni].closed) continue;
-      nodes[ni].closed = true;
-      if (nodes[ni].cell == goal_) return ni;
-      if (term.should_stop(expansions)) return kTimedOut;
-      ++expansions;
-      const std::uint32_t c = nodes[ni].cell;
-      const int cx = nodes[ni].x, cy = nodes[ni].y;
-      const std::uint32_t c_s = nodes[ni].straight, c_d = nodes[ni].diagonal;
-      auto add = [&](std::uint32_t j, int jx, int jy) {
-        std::uint32_t k = node_of(j);
-        if (k != kNoNode && nodes[k].closed) return;
-        std::uint32_t ds, dd, hs, hd;
-        counts(jx - cx, jy - cy, &ds, &dd);
-        const std::uint32_t ns = c_s + ds, nd = c_d + dd;
-        const double ng = value(ns, nd);
-        if (k == kNoNode) {
-          if (count == nodes_.size()) {
-            nodes_.resize(2 * nodes_.size());
-            nodes = nodes_.data();
-          }
-          k = count++;
-          nodes[k] = Node{j, jx, jy, ns, nd, ni, false};
-          slot[j] = k;
-        } else if (ng < value(nodes[k].straight, nodes[k].diagonal)) {
-          Node& o = nodes[k];
-          o.straight = ns, o.diagonal = nd, o.parent = ni;
-        } else {
-          return;
-        }
-        counts(jx - gx, jy - gy, &hs, &hd);
-        open_.push({value(ns + hs, nd + hd), static_cast<float>(ng), k}, e.f);
-      };
-      // From the table the jump comes as a step count, so the jump point's coordinates need no
-      // division; the online scans give an index.
-      auto add_index = [&](std::uint32_t j) {
-        if (j == kNone) return;
-        const int jy = static_cast<int>(j) / W;
-        add(j, static_cast<int>(j) - jy * W, jy);
-      };
-      auto add_steps = [&](int k, int dx, int dy) {
-        if (k > 0) add(c + static_cast<std::uint32_t>(k * (dx + dy * W)), cx + k * dx, cy + k * dy);
-      };
-      auto straight = [&](Direction d) {
-        if constexpr (table)
-          add_steps(table_straight(c, cx, cy, d), JumpDistances::kSteps[d][0],
-                    JumpDistances::kSteps[d][1]);
-        else
-          add_index(jump_straight(cx, cy, d));
-      };
-      auto diagonal = [&](int dx, int dy) {
-        if constexpr (table)
-          add_steps(table_diagonal(c, cx, cy, dx, dy), dx, dy);
-        else
-          add_index(jump_diagonal(cx, cy, dx, dy));
-      };
-      if (ni == 0) {
-        straight(kEast), straight(kWest), straight(kNorth), straight(kSouth);
-        diagonal(1, 1), diagonal(-1, 1), diagonal(1, -1), diagonal(-1, -1);
-        continue;
-      }
-      const Node& par = nodes[nodes[ni].parent];
-      const int dx = sign(cx - par.x), dy = sign(cy - par.y);
-      const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
-      if (dx != 0 && dy != 0) {
-        straight(hx);
-        straight(vy);
-        diagonal(dx, dy);
-      } else if (dx != 0) {
-        straight(hx);
-        if (P[c + W] && !P[c - dx + W]) straight(kNorth), diagonal(dx, 1);
-        if (P[c - W] && !P[c - dx - W]) straight(kSouth), diagonal(dx, -1);
-      } else {
-        straight(vy);
-        if (P[c + 1] && !P[c + 1 - dy * W]) straight(kEast), diagonal(1, dy);
-        if (P[c - 1] && !P[c - 1 - dy * W]) straight(kWest), diagonal(-1, dy);
-      }
+  std::uint32_t goal_node = kNoNode;
+  while (!open_.empty()) {
+    const OpenEntry e = open_.pop();
+    const std::uint32_t ni = e.cell;
+    if (nodes[ni].closed) continue;
+    nodes[ni].closed = true;
+    if (nodes[ni].cell == goal_) {
+      goal_node = ni;
+      break;
     }
-    return kNoNode;
-  };
-  const std::uint32_t goal_node =
-      table_.empty() ? search(std::false_type{}) : search(std::true_type{});
-  if (goal_node == kTimedOut) {
-    r.status = PlanStatus::Timeout;
-    r.stats.expansions = expansions;
-    finish();
-    return r;
+    if (term.should_stop(expansions)) {
+      r.status = PlanStatus::Timeout;
+      r.stats.expansions = expansions;
+      finish();
+      return r;
+    }
+    ++expansions;
+    const std::uint32_t c = nodes[ni].cell;
+    const int cx = nodes[ni].x, cy = nodes[ni].y;
+    const std::uint32_t c_s = nodes[ni].straight, c_d = nodes[ni].diagonal;
+    auto add = [&](std::uint32_t j, int jx, int jy) {
+      std::uint32_t k = node_of(j);
+      if (k != kNoNode && nodes[k].closed) return;
+      std::uint32_t ds, dd, hs, hd;
+      counts(jx - cx, jy - cy, &ds, &dd);
+      const std::uint32_t ns = c_s + ds, nd = c_d + dd;
+      const double ng = value(ns, nd);
+      if (k == kNoNode) {
+        if (count == nodes_.size()) {
+          nodes_.resize(2 * nodes_.size());
+          nodes = nodes_.data();
+        }
+        k = count++;
+        nodes[k] = Node{j, jx, jy, ns, nd, ni, false};
+        slot[j] = k;
+      } else if (ng < value(nodes[k].straight, nodes[k].diagonal)) {
+        Node& o = nodes[k];
+        o.straight = ns, o.diagonal = nd, o.parent = ni;
+      } else {
+        return;
+      }
+      counts(jx - gx, jy - gy, &hs, &hd);
+      open_.push({value(ns + hs, nd + hd), static_cast<float>(ng), k}, e.f);
+    };
+    // From the table the jump comes as a step count, so the jump point's coordinates need no
+    // division; the online scans give an index.
+    auto add_index = [&](std::uint32_t j) {
+      if (j == kNone) return;
+      const int jy = static_cast<int>(j) / W;
+      add(j, static_cast<int>(j) - jy * W, jy);
+    };
+    auto add_steps = [&](int k, int dx, int dy) {
+      if (k > 0) add(c + static_cast<std::uint32_t>(k * (dx + dy * W)), cx + k * dx, cy + k * dy);
+    };
+    auto straight = [&](Direction d) {
+      if (table)
+        add_steps(table_straight(c, cx, cy, d), JumpDistances::kSteps[d][0],
+                  JumpDistances::kSteps[d][1]);
+      else
+        add_index(jump_straight(cx, cy, d));
+    };
+    auto diagonal = [&](int dx, int dy) {
+      if (table)
+        add_steps(table_diagonal(c, cx, cy, dx, dy), dx, dy);
+      else
+        add_index(jump_diagonal(cx, cy, dx, dy));
+    };
+    if (ni == 0) {
+      straight(kEast), straight(kWest), straight(kNorth), straight(kSouth);
+      diagonal(1, 1), diagonal(-1, 1), diagonal(1, -1), diagonal(-1, -1);
+      continue;
+    }
+    const Node& par = nodes[nodes[ni].parent];
+    const int dx = sign(cx - par.x), dy = sign(cy - par.y);
+    const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
+    if (dx != 0 && dy != 0) {
+      straight(hx);
+      straight(vy);
+      diagonal(dx, dy);
+    } else if (dx != 0) {
+      straight(hx);
+      if (P[c + W] && !P[c - dx + W]) straight(kNorth), diagonal(dx, 1);
+      if (P[c - W] && !P[c - dx - W]) straight(kSouth), diagonal(dx, -1);
+    } else {
+      straight(vy);
+      if (P[c + 1] && !P[c + 1 - dy * W]) straight(kEast), diagonal(1, dy);
+      if (P[c - 1] && !P[c - 1 - dy * W]) straight(kWest), diagonal(-1, dy);
+    }
   }
 
   if (goal_node == kNoNode) {
