@@ -73,8 +73,9 @@ class JumpPointSearch {
   /// One generated jump point of the current query. JPS generates a handful of nodes per query
   /// on open maps, so they live in a small pool in creation order (one or two cache lines and
   /// pages touched, instead of a record per map cell), with their coordinates kept so that
-  /// expansions and the path need no index division.
-  struct Node {
+  /// expansions and the path need no index division. 32-byte aligned so that a node's address
+  /// is its index shifted (28 bytes of fields; a little faster per arena query).
+  struct alignas(32) Node {
     std::uint32_t cell;      ///< padded index
     std::int32_t x, y;       ///< padded coordinates
     std::uint32_t straight;  ///< axis moves on the best path so far
