@@ -25,11 +25,13 @@ bool ray_circle(Vec2 o, Vec2 d, Vec2 c, double r, double& t) {
 }
 }  // namespace
 
+// floor((x - origin) / cell) clamped to the grid; the clamp is done on the double, so the
+// truncating cast equals the floor (the quotient is >= 0 then) and never overflows.
 int RayCaster::cell_x(double x) const {
-  return std::clamp(static_cast<int>(std::floor((x - origin_.x) / cell_)), 0, nx_ - 1);
+  return static_cast<int>(std::clamp((x - origin_.x) / cell_, 0.0, nx_ - 1.0));
 }
 int RayCaster::cell_y(double y) const {
-  return std::clamp(static_cast<int>(std::floor((y - origin_.y) / cell_)), 0, ny_ - 1);
+  return static_cast<int>(std::clamp((y - origin_.y) / cell_, 0.0, ny_ - 1.0));
 }
 
 RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cell_(cell_m) {
@@ -41,11 +43,11 @@ RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cel
   cell_ = std::max(cell_, std::max(w, h) / 4096.0);
   nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
+  far_corner_ = origin_ + Vec2{nx_ * cell_, ny_ * cell_};
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
 
   // Two passes (count, fill) over the cells each item crosses. A segment is put in the cells of
   // its bounding box whose square it really crosses (separating-axis test on its normal).
-  std::vector<std::int32_t> count(ncell + 1, 0);
   auto for_segment_cells = [&](const Segment& s, auto&& f) {
     const int x0 = cell_x(std::min(s.a.x, s.b.x)), x1 = cell_x(std::max(s.a.x, s.b.x));
     const int y0 = cell_y(std::min(s.a.y, s.b.y)), y1 = cell_y(std::max(s.a.y, s.b.y));
@@ -63,19 +65,29 @@ RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cel
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) f(static_cast<std::size_t>(y) * nx_ + x);
   };
-  for (const auto& s : g.segments()) for_segment_cells(s, [&](std::size_t c) { ++count[c + 1]; });
-  for (const auto& k : g.circles()) for_circle_cells(k, [&](std::size_t c) { ++count[c + 1]; });
-  for (std::size_t c = 0; c < ncell; ++c) count[c + 1] += count[c];
-  static_start_ = count;
-  static_items_.assign(static_cast<std::size_t>(count[ncell]), 0);
-  std::vector<std::int32_t> cursor(count.begin(), count.end() - 1);
+  std::vector<std::int32_t> nseg(ncell, 0), ncircle(ncell, 0);
+  for (const auto& s : g.segments()) for_segment_cells(s, [&](std::size_t c) { ++nseg[c]; });
+  for (const auto& k : g.circles()) for_circle_cells(k, [&](std::size_t c) { ++ncircle[c]; });
+  cells_.resize(ncell);
+  std::int32_t total = 0;
+  for (std::size_t c = 0; c < ncell; ++c) {
+    cells_[c] = {total, total + nseg[c], total + nseg[c] + ncircle[c], -1};
+    total = cells_[c].end;
+  }
+  static_items_.assign(static_cast<std::size_t>(total), 0);
+  std::vector<std::int32_t> seg_cursor(ncell), circle_cursor(ncell);
+  for (std::size_t c = 0; c < ncell; ++c) {
+    seg_cursor[c] = cells_[c].begin;
+    circle_cursor[c] = cells_[c].circles;
+  }
   for (std::size_t i = 0; i < g.segments().size(); ++i)
-    for_segment_cells(g.segments()[i],
-                      [&](std::size_t c) { static_items_[cursor[c]++] = static_cast<int>(i); });
+    for_segment_cells(g.segments()[i], [&](std::size_t c) {
+      static_items_[seg_cursor[c]++] = static_cast<std::int32_t>(i);
+    });
   for (std::size_t i = 0; i < g.circles().size(); ++i)
-    for_circle_cells(g.circles()[i],
-                     [&](std::size_t c) { static_items_[cursor[c]++] = -1 - static_cast<int>(i); });
-  robot_head_.assign(ncell, -1);
+    for_circle_cells(g.circles()[i], [&](std::size_t c) {
+      static_items_[circle_cursor[c]++] = static_cast<std::int32_t>(i);
+    });
   hot_.reserve(g.segments().size());
   for (const Segment& sg : g.segments())
     hot_.push_back({sg.a.x, sg.a.y, sg.e.x, sg.e.y, sg.height_m});
@@ -84,7 +96,7 @@ RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cel
 void RayCaster::set_robots(std::span<const Vec2> centers, std::span<const double> radii) {
   robot_center_.assign(centers.begin(), centers.end());
   robot_radius_.assign(radii.begin(), radii.end());
-  for (std::int32_t c : robot_cells_) robot_head_[c] = -1;
+  for (std::int32_t c : robot_cells_) cells_[c].robot_head = -1;
   robot_cells_.clear();
   robot_entries_.clear();
   for (std::size_t i = 0; i < robot_center_.size(); ++i) {
@@ -95,9 +107,10 @@ void RayCaster::set_robots(std::span<const Vec2> centers, std::span<const double
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const std::int32_t cell = y * nx_ + x;
-        if (robot_head_[cell] < 0) robot_cells_.push_back(cell);
-        robot_entries_.push_back({static_cast<std::int32_t>(i), robot_head_[cell]});
-        robot_head_[cell] = static_cast<std::int32_t>(robot_entries_.size() - 1);
+        std::int32_t& head = cells_[cell].robot_head;
+        if (head < 0) robot_cells_.push_back(cell);
+        robot_entries_.push_back({static_cast<std::int32_t>(i), head});
+        head = static_cast<std::int32_t>(robot_entries_.size() - 1);
       }
   }
 }
@@ -109,22 +122,20 @@ bool RayCaster::disc_is_clear(Vec2 c, double r, int skip_robot) const {
   const auto& circles = geometry_.circles();
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
-      const std::size_t cell = static_cast<std::size_t>(y) * nx_ + x;
-      for (std::int32_t k = static_start_[cell]; k < static_start_[cell + 1]; ++k) {
-        const std::int32_t item = static_items_[k];
-        if (item >= 0) {
-          // Squared distance from c to the segment (no square root on the common path).
-          const Segment& sg = segs[item];
-          const Vec2 ac = c - sg.a;
-          const double len2 = sg.e.squared_norm();
-          const double u = len2 > 0 ? std::clamp(ac.dot(sg.e) / len2, 0.0, 1.0) : 0.0;
-          if ((ac - sg.e * u).squared_norm() < r * r) return false;
-        } else {
-          const Circle& k2 = circles[-1 - item];
-          if (distance(c, k2.center) < r + k2.radius) return false;
-        }
+      const CellEntry& cell = cells_[static_cast<std::size_t>(y) * nx_ + x];
+      for (std::int32_t k = cell.begin; k < cell.circles; ++k) {
+        // Squared distance from c to the segment (no square root on the common path).
+        const Segment& sg = segs[static_items_[k]];
+        const Vec2 ac = c - sg.a;
+        const double len2 = sg.e.squared_norm();
+        const double u = len2 > 0 ? std::clamp(ac.dot(sg.e) / len2, 0.0, 1.0) : 0.0;
+        if ((ac - sg.e * u).squared_norm() < r * r) return false;
       }
-      for (std::int32_t k = robot_head_[cell]; k >= 0; k = robot_entries_[k].next) {
+      for (std::int32_t k = cell.circles; k < cell.end; ++k) {
+        const Circle& k2 = circles[static_items_[k]];
+        if (distance(c, k2.center) < r + k2.radius) return false;
+      }
+      for (std::int32_t k = cell.robot_head; k >= 0; k = robot_entries_[k].next) {
         const int o = robot_entries_[k].robot;
         if (o != skip_robot && distance(c, robot_center_[o]) < r + robot_radius_[o]) return false;
       }
@@ -136,71 +147,79 @@ bool RayCaster::disc_is_clear(Vec2 c, double r, int skip_robot) const {
 
 bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int skip_robot,
                      RayHit& hit) const {
-  // Clip the ray to the grid (slab test).
-  double t0 = 0.0, t1 = max_range;
-  const Vec2 lo = origin_, hi = origin_ + Vec2{nx_ * cell_, ny_ * cell_};
-  for (int axis = 0; axis < 2; ++axis) {
-    const double oa = axis ? o.y : o.x, da = axis ? d.y : d.x;
-    const double la = axis ? lo.y : lo.x, ha = axis ? hi.y : hi.x;
-    if (da == 0.0) {
-      if (oa < la || oa > ha) return false;
-    } else {
-      double ta = (la - oa) / da, tb = (ha - oa) / da;
-      if (ta > tb) std::swap(ta, tb);
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
+  // Clip the ray to the grid (slab test). A sensor's origin is almost always inside the grid;
+  // then the ray starts at t = 0 and leaving the grid ends the walk below, so no clip is needed.
+  double t0 = 0.0;
+  const Vec2 lo = origin_, hi = far_corner_;
+  if (!(o.x >= lo.x && o.x <= hi.x && o.y >= lo.y && o.y <= hi.y)) {
+    double t1 = max_range;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double oa = axis ? o.y : o.x, da = axis ? d.y : d.x;
+      const double la = axis ? lo.y : lo.x, ha = axis ? hi.y : hi.x;
+      if (da == 0.0) {
+        if (oa < la || oa > ha) return false;
+      } else {
+        double ta = (la - oa) / da, tb = (ha - oa) / da;
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+      }
     }
+    if (t0 > t1) return false;
   }
-  if (t0 > t1) return false;
 
   const Vec2 p = o + d * t0;
   int ix = cell_x(p.x), iy = cell_y(p.y);
   const int sx = d.x > 0 ? 1 : -1, sy = d.y > 0 ? 1 : -1;
+  const std::ptrdiff_t step_y = sy > 0 ? nx_ : -nx_;
   double tmx = d.x != 0.0 ? (origin_.x + (ix + (sx > 0)) * cell_ - o.x) / d.x : kInf;
   double tmy = d.y != 0.0 ? (origin_.y + (iy + (sy > 0)) * cell_ - o.y) / d.y : kInf;
   const double tdx = d.x != 0.0 ? cell_ / std::abs(d.x) : kInf;
   const double tdy = d.y != 0.0 ? cell_ / std::abs(d.y) : kInf;
 
+  // best starts at the range: a cell whose exit lies beyond it is the last one either way (a
+  // crossing exactly at the range lies on both cells' common edge and is listed in both).
   double best = max_range;
   bool found = false;
   int best_seg = -1, best_circle = -1, best_robot = -1;
   const auto& segs = geometry_.segments();
   const auto& circles = geometry_.circles();
+  const CellEntry* cell = &cells_[static_cast<std::size_t>(iy) * nx_ + ix];
   for (;;) {
-    const std::size_t c = static_cast<std::size_t>(iy) * nx_ + ix;
-    for (std::int32_t k = static_start_[c]; k < static_start_[c + 1]; ++k) {
+    for (std::int32_t k = cell->begin; k < cell->circles; ++k) {
+      // o + t d = a + u e: t = (a - o) x e / (d x e), u = (a - o) x d / (d x e); the range
+      // tests are done on the numerators (for either sign of d x e) so only an accepted hit
+      // pays for a division.
       const std::int32_t item = static_items_[k];
-      if (item >= 0) {
-        // o + t d = a + u e: t = (a - o) x e / (d x e), u = (a - o) x d / (d x e); the range
-        // tests are done on the numerators so only an accepted hit pays for a division.
-        const HotSegment& s = hot_[item];
-        if (s.height_m < min_height) continue;
-        double denom = d.x * s.ey - d.y * s.ex;
-        if (denom == 0.0) continue;
-        const double aox = s.ax - o.x, aoy = s.ay - o.y;
-        double tn = aox * s.ey - aoy * s.ex;
-        double un = aox * d.y - aoy * d.x;
-        if (denom < 0.0) {
-          denom = -denom;
-          tn = -tn;
-          un = -un;
-        }
+      const HotSegment& s = hot_[item];
+      if (s.height_m < min_height) continue;
+      const double denom = d.x * s.ey - d.y * s.ex;
+      const double aox = s.ax - o.x, aoy = s.ay - o.y;
+      const double tn = aox * s.ey - aoy * s.ex;
+      const double un = aox * d.y - aoy * d.x;
+      if (denom > 0.0) {
         if (tn < 0.0 || tn > best * denom || un < 0.0 || un > denom) continue;
-        best = tn / denom;
-        found = true;
-        best_seg = item, best_circle = -1, best_robot = -1;
+      } else if (denom < 0.0) {
+        if (tn > 0.0 || tn < best * denom || un > 0.0 || un < denom) continue;
       } else {
-        const Circle& k2 = circles[-1 - item];
-        if (k2.height_m < min_height) continue;
-        double t;
-        if (ray_circle(o, d, k2.center, k2.radius, t) && t <= best) {
-          best = t;
-          found = true;
-          best_seg = -1, best_circle = -1 - item, best_robot = -1;
-        }
+        continue;
+      }
+      best = tn / denom;
+      found = true;
+      best_seg = item, best_circle = -1, best_robot = -1;
+    }
+    for (std::int32_t k = cell->circles; k < cell->end; ++k) {
+      const std::int32_t item = static_items_[k];
+      const Circle& k2 = circles[item];
+      if (k2.height_m < min_height) continue;
+      double t;
+      if (ray_circle(o, d, k2.center, k2.radius, t) && t <= best) {
+        best = t;
+        found = true;
+        best_seg = -1, best_circle = item, best_robot = -1;
       }
     }
-    for (std::int32_t k = robot_head_[c]; k >= 0; k = robot_entries_[k].next) {
+    for (std::int32_t k = cell->robot_head; k >= 0; k = robot_entries_[k].next) {
       const int r = robot_entries_[k].robot;
       if (r == skip_robot) continue;
       double t;
@@ -210,16 +229,18 @@ bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int sk
         best_seg = -1, best_circle = -1, best_robot = r;
       }
     }
-    const double t_exit = std::min(tmx, tmy);
-    if ((found && best <= t_exit) || t_exit > t1) break;
     if (tmx < tmy) {
+      if (best <= tmx) break;
       ix += sx;
+      if (static_cast<unsigned>(ix) >= static_cast<unsigned>(nx_)) break;
       tmx += tdx;
-      if (ix < 0 || ix >= nx_) break;
+      cell += sx;
     } else {
+      if (best <= tmy) break;
       iy += sy;
+      if (static_cast<unsigned>(iy) >= static_cast<unsigned>(ny_)) break;
       tmy += tdy;
-      if (iy < 0 || iy >= ny_) break;
+      cell += step_y;
     }
   }
   if (!found) return false;

@@ -51,16 +51,21 @@ class RayCaster {
   int cell_y(double y) const;
   const StaticGeometry& geometry_;
   double cell_ = 0.25;
-  Vec2 origin_;
+  Vec2 origin_;      ///< lower-left corner of the grid (m)
+  Vec2 far_corner_;  ///< upper-right corner of the grid (m)
   int nx_ = 1, ny_ = 1;
-  // Static items per cell: a segment index s >= 0, or a circle index c as -1 - c.
-  std::vector<std::int32_t> static_start_;
+  // Per cell, one 16-byte record: static items [begin, circles) are segment indices and
+  // [circles, end) circle indices into static_items_; robot_head is the cell's first robot
+  // entry or -1. A ray reads one record per cell visited.
+  struct CellEntry {
+    std::int32_t begin, circles, end, robot_head;
+  };
+  std::vector<CellEntry> cells_;
   std::vector<std::int32_t> static_items_;
   struct RobotEntry {
     std::int32_t robot;
     std::int32_t next;  ///< next entry of the same cell, -1 at the end
   };
-  std::vector<std::int32_t> robot_head_;  ///< per cell, first entry or -1
   std::vector<RobotEntry> robot_entries_;
   std::vector<std::int32_t> robot_cells_;  ///< cells with a robot (cleared on the next call)
   struct HotSegment {                      ///< what the ray test reads, packed (40 bytes)
