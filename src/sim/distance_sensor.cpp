@@ -54,8 +54,22 @@ DistanceReading DistanceSensor::measure(Vec2 p, double c, double s, const RayCas
                                         int self, Rng& rng) const {
   auto rotate = [c, s](Vec2 v) { return Vec2{c * v.x - s * v.y, s * v.x + c * v.y}; };
   const Vec2 origin = p + rotate(spec_.mount.position);
-  Accumulator acc;
   RayHit hit;
+  if (spec_.type == DistanceSensorType::Laser) {
+    // One ray on the axis (the pattern of a laser): the nearest hit is the reading, so the
+    // weighted sums and the sonar echo of the general path are not needed.
+    DistanceReading out;
+    double d = max_range_m_;
+    if (caster.cast(origin, rotate(body_dirs_[0]), max_range_m_, spec_.height_m, self, hit)) {
+      d = hit.distance_m;
+      out.distance_m = d;
+      out.hit_point = hit.point;
+    }
+    out.value = lookup_value(spec_.lookup_table, d);
+    apply_noise_and_resolution(out.value, d, rng);
+    return out;
+  }
+  Accumulator acc;
   for (std::size_t i = 0; i < body_dirs_.size(); ++i) {
     const Vec2 dir = rotate(body_dirs_[i]);
     RaySample r;
@@ -116,13 +130,16 @@ DistanceReading DistanceSensor::finish(const Accumulator& acc, Rng& rng) const {
       out.value = lookup_value(table, d);
       break;
   }
-  if (noisy_) {
-    const double sigma = lookup_noise(table, d);
-    if (sigma > 0.0) out.value *= 1.0 + sigma * rng.normal();
-  }
-  if (spec_.resolution > 0.0)
-    out.value = std::round(out.value / spec_.resolution) * spec_.resolution;
+  apply_noise_and_resolution(out.value, d, rng);
   return out;
+}
+
+void DistanceSensor::apply_noise_and_resolution(double& value, double d, Rng& rng) const {
+  if (noisy_) {
+    const double sigma = lookup_noise(spec_.lookup_table, d);
+    if (sigma > 0.0) value *= 1.0 + sigma * rng.normal();
+  }
+  if (spec_.resolution > 0.0) value = std::round(value / spec_.resolution) * spec_.resolution;
 }
 
 }  // namespace swarmmap::sim

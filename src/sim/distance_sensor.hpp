@@ -64,6 +64,8 @@ class DistanceSensor {
  private:
   struct Accumulator;
   DistanceReading finish(const Accumulator& acc, Rng& rng) const;
+  /// Multiplicative noise at distance d (m), then rounding to the resolution.
+  void apply_noise_and_resolution(double& value, double d, Rng& rng) const;
   DistanceSensorSpec spec_;
   RayPattern pattern_;
   std::vector<Vec2> body_dirs_;  ///< each ray's unit direction in the body frame

@@ -25,6 +25,11 @@ std::int64_t period_steps(double period_s, double dt_s) {
   if (period_s <= 0) return 1;
   return std::max<std::int64_t>(1, std::llround(period_s / dt_s));
 }
+// Whether a device with that period samples at this step (most devices sample every step: no
+// 64-bit division then).
+bool due(std::int64_t step, std::int64_t period) {
+  return period == 1 || step % period == 0;
+}
 }  // namespace
 
 struct SimRobot {
@@ -74,17 +79,17 @@ struct Simulator::Impl {
     f.time_s = time();
     const double c = std::cos(r.pose.yaw), s = std::sin(r.pose.yaw);
     for (std::size_t k = 0; k < r.sensors.size(); ++k) {
-      if (!all && step % r.sensor_period[k] != 0) continue;
+      if (!all && !due(step, r.sensor_period[k])) continue;
       r.readings[k] = r.sensors[k].measure(r.pose.position, c, s, caster, index, r.sensor_rng[k]);
       f.distance_values[k] = r.readings[k].value;
     }
-    if (all || step % r.encoder_period == 0)
+    if (all || due(step, r.encoder_period))
       for (int w = 0; w < 2; ++w)
         f.wheel_angle_rad[w] =
             read_position_sensor(r.drive.angle_rad[w], r.desc.encoders, r.encoder_rng[w]);
-    if (r.desc.compass.present && (all || step % r.compass_period == 0))
+    if (r.desc.compass.present && (all || due(step, r.compass_period)))
       f.compass = read_compass(s, c, r.desc.compass, r.compass_rng);
-    if (r.desc.gps.present && (all || step % r.gps_period == 0))
+    if (r.desc.gps.present && (all || due(step, r.gps_period)))
       r.gps = read_gps(r.pose.position, r.desc.gps, r.gps_rng);
     for (std::size_t k = 0; k < r.lidars.size(); ++k) {
       const bool done = r.lidars[k].advance(time(), r.pose, caster, index, r.lidar_rng[k]);
