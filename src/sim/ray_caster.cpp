@@ -1,13 +1,21 @@
 #include "sim/ray_caster.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "core/error.hpp"
 
 namespace swarmmap::sim {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMargin = 1.0;  // m of empty grid around the geometry, for robots at the edge
+// A segment entry of a cell: the segment index, and which side neighbours list it too.
+constexpr std::uint32_t kIndexMask = (1u << 28) - 1;
+constexpr std::uint32_t kAlsoLeft = 1u << 28, kAlsoRight = 1u << 29, kAlsoBelow = 1u << 30,
+                        kAlsoAbove = 1u << 31;
 
 // Ray against a circle: the entry distance, or 0 when the origin is inside it.
 bool ray_circle(Vec2 o, Vec2 d, Vec2 c, double r, double& t) {
@@ -44,20 +52,28 @@ RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cel
   nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
   far_corner_ = origin_ + Vec2{nx_ * cell_, ny_ * cell_};
+  if (g.segments().size() > kIndexMask)
+    throw Error(fmt::format("{} obstacle edges are more than the ray caster's limit of {}",
+                            g.segments().size(), kIndexMask));
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
 
   // Two passes (count, fill) over the cells each item crosses. A segment is put in the cells of
   // its bounding box whose square it really crosses (separating-axis test on its normal).
+  auto crosses = [&](const Segment& s, int x, int y) {
+    if (x < 0 || x >= nx_ || y < 0 || y >= ny_) return false;
+    if (x < cell_x(std::min(s.a.x, s.b.x)) || x > cell_x(std::max(s.a.x, s.b.x))) return false;
+    if (y < cell_y(std::min(s.a.y, s.b.y)) || y > cell_y(std::max(s.a.y, s.b.y))) return false;
+    const Vec2 e = (s.b - s.a).normalized();
+    const double reach = cell_ / 2 * (std::abs(e.x) + std::abs(e.y));
+    const Vec2 c = origin_ + Vec2{(x + 0.5) * cell_, (y + 0.5) * cell_};
+    return std::abs(e.cross(c - s.a)) <= reach + 1e-12;
+  };
   auto for_segment_cells = [&](const Segment& s, auto&& f) {
     const int x0 = cell_x(std::min(s.a.x, s.b.x)), x1 = cell_x(std::max(s.a.x, s.b.x));
     const int y0 = cell_y(std::min(s.a.y, s.b.y)), y1 = cell_y(std::max(s.a.y, s.b.y));
-    const Vec2 e = (s.b - s.a).normalized();
-    const double reach = cell_ / 2 * (std::abs(e.x) + std::abs(e.y));
     for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const Vec2 c = origin_ + Vec2{(x + 0.5) * cell_, (y + 0.5) * cell_};
-        if (std::abs(e.cross(c - s.a)) <= reach + 1e-12) f(static_cast<std::size_t>(y) * nx_ + x);
-      }
+      for (int x = x0; x <= x1; ++x)
+        if (crosses(s, x, y)) f(static_cast<std::size_t>(y) * nx_ + x);
   };
   auto for_circle_cells = [&](const Circle& k, auto&& f) {
     const int x0 = cell_x(k.center.x - k.radius), x1 = cell_x(k.center.x + k.radius);
@@ -82,12 +98,25 @@ RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cel
   }
   for (std::size_t i = 0; i < g.segments().size(); ++i)
     for_segment_cells(g.segments()[i], [&](std::size_t c) {
-      static_items_[seg_cursor[c]++] = static_cast<std::int32_t>(i);
+      static_items_[seg_cursor[c]++] = static_cast<std::uint32_t>(i);
     });
   for (std::size_t i = 0; i < g.circles().size(); ++i)
     for_circle_cells(g.circles()[i], [&](std::size_t c) {
-      static_items_[circle_cursor[c]++] = static_cast<std::int32_t>(i);
+      static_items_[circle_cursor[c]++] = static_cast<std::uint32_t>(i);
     });
+  // Mark each segment entry with the side neighbours that list the same segment: a ray that
+  // enters a cell from such a neighbour has tested it already there.
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) {
+      const CellEntry& cell = cells_[static_cast<std::size_t>(y) * nx_ + x];
+      for (std::int32_t k = cell.begin; k < cell.circles; ++k) {
+        const Segment& sg = g.segments()[static_items_[k]];
+        if (crosses(sg, x - 1, y)) static_items_[k] |= kAlsoLeft;
+        if (crosses(sg, x + 1, y)) static_items_[k] |= kAlsoRight;
+        if (crosses(sg, x, y - 1)) static_items_[k] |= kAlsoBelow;
+        if (crosses(sg, x, y + 1)) static_items_[k] |= kAlsoAbove;
+      }
+    }
   hot_.reserve(g.segments().size());
   for (const Segment& sg : g.segments())
     hot_.push_back({sg.a.x, sg.a.y, sg.e.x, sg.e.y, sg.height_m});
@@ -125,7 +154,7 @@ bool RayCaster::disc_is_clear(Vec2 c, double r, int skip_robot) const {
       const CellEntry& cell = cells_[static_cast<std::size_t>(y) * nx_ + x];
       for (std::int32_t k = cell.begin; k < cell.circles; ++k) {
         // Squared distance from c to the segment (no square root on the common path).
-        const Segment& sg = segs[static_items_[k]];
+        const Segment& sg = segs[static_items_[k] & kIndexMask];
         const Vec2 ac = c - sg.a;
         const double len2 = sg.e.squared_norm();
         const double u = len2 > 0 ? std::clamp(ac.dot(sg.e) / len2, 0.0, 1.0) : 0.0;
@@ -185,12 +214,19 @@ bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int sk
   const auto& segs = geometry_.segments();
   const auto& circles = geometry_.circles();
   const CellEntry* cell = &cells_[static_cast<std::size_t>(iy) * nx_ + ix];
+  // Segments the previous cell listed too were tested there (with a farther or equal best, so
+  // the outcome cannot change): skip them. Nothing is skipped in the first cell.
+  const std::uint32_t seen_x = sx > 0 ? kAlsoLeft : kAlsoRight;
+  const std::uint32_t seen_y = sy > 0 ? kAlsoBelow : kAlsoAbove;
+  std::uint32_t seen = 0;
   for (;;) {
     for (std::int32_t k = cell->begin; k < cell->circles; ++k) {
       // o + t d = a + u e: t = (a - o) x e / (d x e), u = (a - o) x d / (d x e); the range
       // tests are done on the numerators (for either sign of d x e) so only an accepted hit
       // pays for a division.
-      const std::int32_t item = static_items_[k];
+      const std::uint32_t entry = static_items_[k];
+      if (entry & seen) continue;
+      const int item = static_cast<int>(entry & kIndexMask);
       const HotSegment& s = hot_[item];
       if (s.height_m < min_height) continue;
       const double denom = d.x * s.ey - d.y * s.ex;
@@ -209,7 +245,7 @@ bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int sk
       best_seg = item, best_circle = -1, best_robot = -1;
     }
     for (std::int32_t k = cell->circles; k < cell->end; ++k) {
-      const std::int32_t item = static_items_[k];
+      const int item = static_cast<int>(static_items_[k]);
       const Circle& k2 = circles[item];
       if (k2.height_m < min_height) continue;
       double t;
@@ -235,12 +271,14 @@ bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int sk
       if (static_cast<unsigned>(ix) >= static_cast<unsigned>(nx_)) break;
       tmx += tdx;
       cell += sx;
+      seen = seen_x;
     } else {
       if (best <= tmy) break;
       iy += sy;
       if (static_cast<unsigned>(iy) >= static_cast<unsigned>(ny_)) break;
       tmy += tdy;
       cell += step_y;
+      seen = seen_y;
     }
   }
   if (!found) return false;

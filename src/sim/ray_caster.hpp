@@ -61,7 +61,9 @@ class RayCaster {
     std::int32_t begin, circles, end, robot_head;
   };
   std::vector<CellEntry> cells_;
-  std::vector<std::int32_t> static_items_;
+  /// Segment entries: index in the low 28 bits, and 4 bits naming the side neighbours
+  /// (left, right, below, above) whose lists hold the same segment. Circle entries: the index.
+  std::vector<std::uint32_t> static_items_;
   struct RobotEntry {
     std::int32_t robot;
     std::int32_t next;  ///< next entry of the same cell, -1 at the end
