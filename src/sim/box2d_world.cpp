@@ -4,6 +4,21 @@
 
 #include <cmath>
 
+// Box2D's clock, replaced. b2World::Step times its phases for b2World::GetProfile with b2Timer,
+// which reads gettimeofday: 15 reads per step with one robot in contact, about 30 ns each here,
+// 0.45 us of a 1.6 us thesis-robot step. swarmmap never reads the profile, so these definitions
+// read no clock and every b2Profile field stays 0. They take the place of libbox2d's own (ELF
+// interposition: the shared library calls its b2Timer members through its PLT, and an
+// executable's definitions come first). Results do not change: Box2D's physics never reads
+// the timer. A static libbox2d would fail to link here (duplicate symbols), never run silently.
+#if defined(__linux__)
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const {
+  return 0.0f;
+}
+#endif
+
 namespace swarmmap::sim {
 namespace {
 constexpr double S = kBox2dUnitsPerMetre;
