@@ -146,9 +146,11 @@ int Box2dWorld::add_robot(const Pose2& pose, double radius_m, double mass_kg) {
 
 void Box2dWorld::drive(int robot, double linear_m_s, double angular_rad_s) {
   b2Body* b = impl_->robots[robot];
-  const float a = b->GetAngle();
+  // The body's rotation holds cosf and sinf of its angle already (b2Rot::Set, from every Step
+  // and SetTransform): the same numbers as std::cos / std::sin of GetAngle(), without a sincos.
+  const b2Rot& q = b->GetTransform().q;
   const float v = static_cast<float>(linear_m_s * S);
-  b->SetLinearVelocity(b2Vec2(v * std::cos(a), v * std::sin(a)));
+  b->SetLinearVelocity(b2Vec2(v * q.c, v * q.s));
   b->SetAngularVelocity(static_cast<float>(angular_rad_s));
 }
 
@@ -173,7 +175,10 @@ const std::vector<BeganContact>& Box2dWorld::began() const {
 
 Pose2 Box2dWorld::pose(int robot) const {
   const b2Body* b = impl_->robots[robot];
-  return {from_b2(b->GetPosition()), wrap_angle(b->GetAngle())};
+  // Box2D's angle is never wrapped; inside (-pi, pi] wrap_angle returns it unchanged, so the
+  // std::remainder is paid only once the robot has turned past half a turn.
+  const double a = b->GetAngle();
+  return {from_b2(b->GetPosition()), a > -kPi && a <= kPi ? a : wrap_angle(a)};
 }
 
 Vec2 Box2dWorld::linear_velocity(int robot) const {

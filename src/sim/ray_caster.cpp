@@ -125,16 +125,26 @@ RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cel
 void RayCaster::set_robots(std::span<const Vec2> centers, std::span<const double> radii) {
   robot_center_.assign(centers.begin(), centers.end());
   robot_radius_.assign(radii.begin(), radii.end());
-  for (std::int32_t c : robot_cells_) cells_[c].robot_head = -1;
-  robot_cells_.clear();
-  robot_entries_.clear();
+  // The cells each disc covers; when none changed (a robot crosses a cell edge every few
+  // hundred steps), the cell lists are still right and only the discs' positions are new.
+  bool same = robot_ranges_.size() == robot_center_.size();
+  robot_ranges_.resize(robot_center_.size());
   for (std::size_t i = 0; i < robot_center_.size(); ++i) {
     const Vec2 c = robot_center_[i];
     const double r = robot_radius_[i];
-    const int x0 = cell_x(c.x - r), x1 = cell_x(c.x + r);
-    const int y0 = cell_y(c.y - r), y1 = cell_y(c.y + r);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
+    const CellRange k{cell_x(c.x - r), cell_x(c.x + r), cell_y(c.y - r), cell_y(c.y + r)};
+    same = same && k.x0 == robot_ranges_[i].x0 && k.x1 == robot_ranges_[i].x1 &&
+           k.y0 == robot_ranges_[i].y0 && k.y1 == robot_ranges_[i].y1;
+    robot_ranges_[i] = k;
+  }
+  if (same) return;
+  for (std::int32_t c : robot_cells_) cells_[c].robot_head = -1;
+  robot_cells_.clear();
+  robot_entries_.clear();
+  for (std::size_t i = 0; i < robot_ranges_.size(); ++i) {
+    const CellRange& k = robot_ranges_[i];
+    for (int y = k.y0; y <= k.y1; ++y)
+      for (int x = k.x0; x <= k.x1; ++x) {
         const std::int32_t cell = y * nx_ + x;
         std::int32_t& head = cells_[cell].robot_head;
         if (head < 0) robot_cells_.push_back(cell);

@@ -70,7 +70,11 @@ class RayCaster {
   };
   std::vector<RobotEntry> robot_entries_;
   std::vector<std::int32_t> robot_cells_;  ///< cells with a robot (cleared on the next call)
-  struct HotSegment {                      ///< what the ray test reads, packed (40 bytes)
+  struct CellRange {
+    int x0, x1, y0, y1;  ///< inclusive cell index ranges a robot's disc covers
+  };
+  std::vector<CellRange> robot_ranges_;  ///< per robot, as listed by the last set_robots
+  struct HotSegment {                    ///< what the ray test reads, packed (40 bytes)
     double ax, ay, ex, ey, height_m;
   };
   std::vector<HotSegment> hot_;
