@@ -50,7 +50,7 @@ DistanceReading DistanceSensor::measure(const Pose2& robot_pose, const RayCaster
                  self, rng);
 }
 
-DistanceReading DistanceSensor::measure(Vec2 p, double c, double s, const RayCaster& caster,
+DistanceReading DistanceSensor::measure(const Vec2& p, double c, double s, const RayCaster& caster,
                                         int self, Rng& rng) const {
   auto rotate = [c, s](Vec2 v) { return Vec2{c * v.x - s * v.y, s * v.x + c * v.y}; };
   const Vec2 origin = p + rotate(spec_.mount.position);

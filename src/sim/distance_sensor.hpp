@@ -56,7 +56,7 @@ class DistanceSensor {
   DistanceReading measure(const Pose2& robot_pose, const RayCaster& caster, int self,
                           Rng& rng) const;
   /// The same with the robot's heading given as its cosine and sine (one sincos per robot).
-  DistanceReading measure(Vec2 robot_position, double cos_yaw, double sin_yaw,
+  DistanceReading measure(const Vec2& robot_position, double cos_yaw, double sin_yaw,
                           const RayCaster& caster, int self, Rng& rng) const;
   /// The reading for given ray results (one per ray of pattern(), in order).
   DistanceReading evaluate(std::span<const RaySample> rays, Rng& rng) const;

@@ -184,8 +184,9 @@ bool RayCaster::disc_is_clear(Vec2 c, double r, int skip_robot) const {
   return true;
 }
 
-bool RayCaster::cast(Vec2 o, Vec2 d, double max_range, double min_height, int skip_robot,
-                     RayHit& hit) const {
+bool RayCaster::cast(double ox, double oy, double dx, double dy, double max_range,
+                     double min_height, int skip_robot, RayHit& hit) const {
+  const Vec2 o{ox, oy}, d{dx, dy};
   // Clip the ray to the grid (slab test). A sensor's origin is almost always inside the grid;
   // then the ray starts at t = 0 and leaving the grid ends the walk below, so no clip is needed.
   double t0 = 0.0;

@@ -36,7 +36,14 @@ class RayCaster {
   /// against obstacles at least min_height_m tall and every robot except skip_robot. An origin
   /// inside a solid (obstacle or robot) hits it at distance 0.
   bool cast(Vec2 origin, Vec2 dir, double max_range_m, double min_height_m, int skip_robot,
-            RayHit& hit) const;
+            RayHit& hit) const {
+    return cast(origin.x, origin.y, dir.x, dir.y, max_range_m, min_height_m, skip_robot, hit);
+  }
+  /// The same with the vectors as coordinates. (GCC passes a Vec2 argument through the stack
+  /// as two 8-byte stores and reads it back as one 16-byte load, which cannot be forwarded and
+  /// stalls every ray; coordinates in registers avoid that.)
+  bool cast(double ox, double oy, double dx, double dy, double max_range_m, double min_height_m,
+            int skip_robot, RayHit& hit) const;
 
   /// True when no obstacle (of any height) and no robot other than skip_robot comes within
   /// `radius_m` of `center` (robots as given to the last set_robots).
