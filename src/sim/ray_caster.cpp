@@ -154,21 +154,31 @@ void RayCaster::set_robots(std::span<const Vec2> centers, std::span<const double
   }
 }
 
-bool RayCaster::disc_is_clear(Vec2 c, double r, int skip_robot) const {
+bool RayCaster::disc_is_clear(const Vec2& c, double r, int skip_robot, int* hint) const {
+  const auto& segs = geometry_.segments();
+  // Squared distance from c to the segment (no square root on the common path).
+  auto touches = [&](const Segment& sg) {
+    const Vec2 ac = c - sg.a;
+    const double len2 = sg.e.squared_norm();
+    const double u = len2 > 0 ? std::clamp(ac.dot(sg.e) / len2, 0.0, 1.0) : 0.0;
+    return (ac - sg.e * u).squared_norm() < r * r;
+  };
+  // A segment that touched the disc last time usually still does (a robot pressed on a wall):
+  // test it first. It lies in the cells scanned below, so the answer is the same either way.
+  if (hint && *hint >= 0 && static_cast<std::size_t>(*hint) < segs.size() && touches(segs[*hint]))
+    return false;
   const int x0 = cell_x(c.x - r), x1 = cell_x(c.x + r);
   const int y0 = cell_y(c.y - r), y1 = cell_y(c.y + r);
-  const auto& segs = geometry_.segments();
   const auto& circles = geometry_.circles();
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const CellEntry& cell = cells_[static_cast<std::size_t>(y) * nx_ + x];
       for (std::int32_t k = cell.begin; k < cell.circles; ++k) {
-        // Squared distance from c to the segment (no square root on the common path).
-        const Segment& sg = segs[static_items_[k] & kIndexMask];
-        const Vec2 ac = c - sg.a;
-        const double len2 = sg.e.squared_norm();
-        const double u = len2 > 0 ? std::clamp(ac.dot(sg.e) / len2, 0.0, 1.0) : 0.0;
-        if ((ac - sg.e * u).squared_norm() < r * r) return false;
+        const int item = static_cast<int>(static_items_[k] & kIndexMask);
+        if (touches(segs[item])) {
+          if (hint) *hint = item;
+          return false;
+        }
       }
       for (std::int32_t k = cell.circles; k < cell.end; ++k) {
         const Circle& k2 = circles[static_items_[k]];
@@ -181,6 +191,7 @@ bool RayCaster::disc_is_clear(Vec2 c, double r, int skip_robot) const {
     }
   // A disc wholly inside a solid would touch no segment, but placement and contacts keep robots
   // out of solids, so the outlines suffice.
+  if (hint) *hint = -1;
   return true;
 }
 

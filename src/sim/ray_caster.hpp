@@ -47,7 +47,10 @@ class RayCaster {
 
   /// True when no obstacle (of any height) and no robot other than skip_robot comes within
   /// `radius_m` of `center` (robots as given to the last set_robots).
-  bool disc_is_clear(Vec2 center, double radius_m, int skip_robot) const;
+  /// `hint`, if given, is a segment index (or -1) tested first and updated to the segment that
+  /// touched: keep one per disc across calls. It changes the cost, never the answer.
+  bool disc_is_clear(const Vec2& center, double radius_m, int skip_robot,
+                     int* hint = nullptr) const;
 
   double cell_m() const { return cell_; }
   int nx() const { return nx_; }

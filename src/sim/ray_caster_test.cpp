@@ -150,5 +150,33 @@ TEST(RayCaster, DiscClearance) {
   EXPECT_FALSE(caster.disc_is_clear(c[0], 0.15 + 0.078, 0));
 }
 
+TEST(RayCaster, DiscClearanceHintChangesNoAnswer) {
+  // Random discs on map 1, each asked with no hint, with the hint kept from the previous disc,
+  // and with arbitrary (even out-of-range) hints: always the same answer. A blocked disc's hint
+  // names a segment that really is within reach; a clear one resets it.
+  const world::World w = thesis_map1_world();
+  const StaticGeometry g(w);
+  const RayCaster caster(g, 0.25);
+  Rng rng(5);
+  int kept = -1, blocked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec2 c{rng.uniform(-2.6, 2.6), rng.uniform(-2.6, 2.6)};
+    const double r = rng.uniform(0.01, 0.3);
+    const bool plain = caster.disc_is_clear(c, r, -1);
+    int arbitrary = static_cast<int>(rng.below(200)) - 20;
+    EXPECT_EQ(caster.disc_is_clear(c, r, -1, &arbitrary), plain);
+    EXPECT_EQ(caster.disc_is_clear(c, r, -1, &kept), plain);
+    if (plain) {
+      EXPECT_EQ(kept, -1);
+    } else {
+      ++blocked;
+      ASSERT_GE(kept, 0);
+      const Segment& s = g.segments()[kept];
+      EXPECT_LT(distance_to_segment(c, s.a, s.b), r + 1e-12);
+    }
+  }
+  EXPECT_GT(blocked, 2000);
+}
+
 }  // namespace
 }  // namespace swarmmap::sim

@@ -48,6 +48,7 @@ struct SimRobot {
   std::int64_t encoder_period = 1, compass_period = 1, gps_period = 1;
   std::optional<Vec2> gps;
   SensorFrame frame;
+  int touching_segment = -1;  ///< the static segment last found within contact reach, or -1
 };
 
 struct Simulator::Impl {
@@ -240,9 +241,9 @@ void Simulator::step() {
   // Clearance: own travel + the other's travel + Box2D's contact skin, with room to spare.
   bool clear = m.config.skip_contact_free_steps;
   for (std::size_t i = 0; clear && i < m.robots.size(); ++i)
-    clear =
-        m.caster.disc_is_clear(m.robots[i].pose.position,
-                               m.radii[i] + 2 * travel + kContactClearance_m, static_cast<int>(i));
+    clear = m.caster.disc_is_clear(m.robots[i].pose.position,
+                                   m.radii[i] + 2 * travel + kContactClearance_m,
+                                   static_cast<int>(i), &m.robots[i].touching_segment);
   if (clear)
     m.physics.advance_free(dt);
   else
