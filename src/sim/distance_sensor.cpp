@@ -55,10 +55,12 @@ DistanceReading DistanceSensor::measure(const Vec2& p, double c, double s, const
   auto rotate = [c, s](Vec2 v) { return Vec2{c * v.x - s * v.y, s * v.x + c * v.y}; };
   const Vec2 origin = p + rotate(spec_.mount.position);
   RayHit hit;
+  // Every path returns `out`, so it is built in the caller's slot (no copy of the optionals
+  // through the stack).
+  DistanceReading out;
   if (spec_.type == DistanceSensorType::Laser) {
     // One ray on the axis (the pattern of a laser): the nearest hit is the reading, so the
     // weighted sums and the sonar echo of the general path are not needed.
-    DistanceReading out;
     double d = max_range_m_;
     if (caster.cast(origin, rotate(body_dirs_[0]), max_range_m_, spec_.height_m, self, hit)) {
       d = hit.distance_m;
@@ -83,7 +85,8 @@ DistanceReading DistanceSensor::measure(const Vec2& p, double c, double s, const
     }
     acc.add(r, pattern_.weight[i], max_range_m_);
   }
-  return finish(acc, rng);
+  out = finish(acc, rng);
+  return out;
 }
 
 DistanceReading DistanceSensor::evaluate(std::span<const RaySample> rays, Rng& rng) const {
