@@ -1,10 +1,11 @@
 // Ray casting against the static geometry and the robots, through a uniform grid
 // (Amanatides & Woo 1987, "A fast voxel traversal algorithm for ray tracing"). Each cell lists
 // the segments and circles that cross it (compressed rows, built once) and the robot discs
-// over it (rebuilt each step by set_robots). A ray visits cells in order and stops as soon as
-// its best hit lies before the exit of the current cell. No allocation per ray. The robots'
-// lists are linked lists through a flat array, and only the cells used last time are cleared,
-// so moving few robots over a large grid costs nothing per empty cell.
+// over it (rebuilt by set_robots when a disc covers other cells). A ray visits cells in order
+// and stops as soon as its best hit lies before the exit of the current cell; a segment the
+// previous cell listed too is not tested again. No allocation per ray. The robots' lists are
+// linked lists through a flat array, and only the cells used last time are cleared, so moving
+// few robots over a large grid costs nothing per empty cell.
 #pragma once
 
 #include <cstdint>
