@@ -56,7 +56,7 @@ class DistanceSensor {
   DistanceReading measure(const Pose2& robot_pose, const RayCaster& caster, int self,
                           Rng& rng) const;
   /// The same with the robot's heading given as its cosine and sine (one sincos per robot).
-  DistanceReading measure(Vec2 robot_position, double cos_yaw, double sin_yaw,
+  DistanceReading measure(const Vec2& robot_position, double cos_yaw, double sin_yaw,
                           const RayCaster& caster, int self, Rng& rng) const;
   /// The reading for given ray results (one per ray of pattern(), in order).
   DistanceReading evaluate(std::span<const RaySample> rays, Rng& rng) const;
@@ -64,6 +64,8 @@ class DistanceSensor {
  private:
   struct Accumulator;
   DistanceReading finish(const Accumulator& acc, Rng& rng) const;
+  /// Multiplicative noise at distance d (m), then rounding to the resolution.
+  void apply_noise_and_resolution(double& value, double d, Rng& rng) const;
   DistanceSensorSpec spec_;
   RayPattern pattern_;
   std::vector<Vec2> body_dirs_;  ///< each ray's unit direction in the body frame
