@@ -17,6 +17,8 @@
 // Run: build/bench/planning_search_bench [--benchmark_filter=arena]
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 #include <time.h>
 #include <algorithm>
 #include <array>
@@ -106,7 +108,7 @@ double median(std::vector<double> v) {
 void run_paired(benchmark::State& state, const Set* set) {
   const GridMap map(set->grid);
   Planner planner(map);
-  std::vector<double> astar, jps;
+  std::vector<double> astar, jps, astar_batch, jps_batch;
   int mismatches = 0;
   auto pass = [&](Algorithm a, std::vector<double>* times) {
     for (const auto& p : set->problems) {
@@ -121,17 +123,41 @@ void run_paired(benchmark::State& state, const Set* set) {
       if (times) times->push_back(r.stats.time_us);
     }
   };
+  // Each problem solved `reps` times in a row untimed inside (PlanQuery::timed off: no clock
+  // reads in the planner) between two clock reads of our own: its time per query without the
+  // measuring in it. On arena a JPS query lasts ~0.25 us, and the planner's own two reads
+  // (~28 ns each here) would be a tenth of it.
+  const int reps = set->passes > 1 ? 8 : 1;
+  auto repeated = [&](Algorithm a, std::vector<double>* times) {
+    for (const auto& p : set->problems) {
+      PlanProblem pr;
+      pr.query.start = {p.start_x, p.start_y};
+      pr.query.goal = {p.goal_x, p.goal_y};
+      pr.query.timed = false;
+      pr.algorithm = a;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int k = 0; k < reps; ++k) benchmark::DoNotOptimize(planner.solve(pr).path.data());
+      const double us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      times->push_back(us / reps);
+    }
+  };
   for (auto _ : state)
     for (int b = 0; b < set->passes; ++b)
       for (Algorithm a : b % 2 == 0 ? std::array{Algorithm::AStar, Algorithm::Jps}
                                     : std::array{Algorithm::Jps, Algorithm::AStar}) {
         if (set->passes > 1) pass(a, nullptr);
         pass(a, a == Algorithm::AStar ? &astar : &jps);
+        repeated(a, a == Algorithm::AStar ? &astar_batch : &jps_batch);
       }
   const double a = median(astar), j = median(jps);
   state.counters["astar_median_us"] = a;
   state.counters["jps_median_us"] = j;
   state.counters["astar_over_jps"] = j > 0 ? a / j : 0;
+  const double ab = median(astar_batch), jb = median(jps_batch);
+  state.counters["astar_median_rep_us"] = ab;
+  state.counters["jps_median_rep_us"] = jb;
+  state.counters["astar_over_jps_rep"] = jb > 0 ? ab / jb : 0;
   state.counters["mismatches"] = mismatches;
 }
 

@@ -74,6 +74,7 @@ PlannedRoute plan_route(const std::vector<Vec2>& points, Vec2 from, Vec2 to, con
   prob.algorithm = cfg.algorithm;
   prob.query.connectivity = cfg.connectivity;
   prob.query.thesis_start_shift = cfg.thesis_start_shift;
+  prob.query.timed = false;  // a robot replanning has no use for the planner's own timing
   const planning::Cell start = planning::world_to_cell(from, out.frame);
   planning::Cell start_used = start;
   if (!cfg.thesis_start_shift) {

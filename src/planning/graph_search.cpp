@@ -10,7 +10,7 @@
 namespace swarmmap::planning {
 
 PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = q.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   term.start();
   Cell start;
   PlanResult r;
@@ -33,8 +33,9 @@ PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term)
     }
   }
   if (r.stats.length_cells == 0) set_lengths(*map_, &r);  // else set from the move counts
-  r.stats.time_us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  if (q.timed)
+    r.stats.time_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 

@@ -183,3 +183,29 @@ TEST(GraphSearch, ReusedPlannerGivesSameAnswersAsFreshOnes) {
 
 }  // namespace
 }  // namespace swarmmap::planning
+
+namespace swarmmap::planning {
+namespace {
+
+TEST(Planner, UntimedQueriesGiveTheSameResultsWithoutTheirTime) {
+  const GridMap map(random_map(40, 30, 0.2, 7));
+  for (Algorithm a : {Algorithm::Dijkstra, Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar}) {
+    PlanProblem pr;
+    pr.query.start = {0, 0};
+    pr.query.goal = {39, 29};
+    pr.query.thesis_start_shift = true;
+    pr.algorithm = a;
+    Planner planner(map);
+    const PlanResult timed = planner.solve(pr);
+    pr.query.timed = false;
+    const PlanResult untimed = planner.solve(pr);
+    EXPECT_EQ(untimed.stats.time_us, 0.0) << to_string(a);
+    EXPECT_EQ(untimed.status, timed.status) << to_string(a);
+    EXPECT_EQ(untimed.path, timed.path) << to_string(a);
+    EXPECT_EQ(untimed.stats.expansions, timed.stats.expansions) << to_string(a);
+    EXPECT_EQ(untimed.stats.length_cells, timed.stats.length_cells) << to_string(a);
+  }
+}
+
+}  // namespace
+}  // namespace swarmmap::planning

@@ -161,7 +161,7 @@ std::uint32_t JumpPointSearch::jump_diagonal(int x, int y, int dx, int dy) const
 }
 
 PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = query.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   term.start();
   PlanQuery q = query;
   q.connectivity = Connectivity::Eight;
@@ -170,8 +170,9 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   PlanResult r;
   auto finish = [&]() {
     if (r.stats.length_cells == 0) set_lengths(*map_, &r);  // else set from the move counts
-    r.stats.time_us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    if (query.timed)
+      r.stats.time_us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   };
   if (auto early = check_query(*map_, q, &start)) {
     r = *early;

@@ -43,12 +43,16 @@ struct PlanQuery {
   bool corner_cutting = false;
   /// The thesis rule (FACTS.md 1.6): a blocked start moves diagonally (+1, +1) until free.
   bool thesis_start_shift = false;
+  /// Fill PlanStats::time_us. It costs two clock reads per query (about 28 ns each on the
+  /// development VM: a sixth of a short JPS query); callers that time batches of queries
+  /// themselves, or do not need it (a robot replanning), turn it off.
+  bool timed = true;
 };
 
 struct PlanStats {
   std::uint64_t expansions = 0;  ///< nodes taken off the open list and expanded (or ant/particle
                                  ///< steps for ACO/PSO: iterations x colony size)
-  double time_us = 0.0;          ///< wall-clock time of solve(), microseconds
+  double time_us = 0.0;          ///< wall-clock time of solve(), microseconds (0 unless timed)
   double length_cells = 0.0;     ///< Euclidean length of the path polyline, in cell sizes
   double length_m = 0.0;         ///< length_cells x cell size (m)
 };

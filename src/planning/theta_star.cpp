@@ -10,14 +10,15 @@
 namespace swarmmap::planning {
 
 PlanResult ThetaStar::solve(const PlanQuery& query, Termination term) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = query.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   term.start();
   PlanResult r;
   Cell start;
   auto finish = [&]() {
     set_lengths(*map_, &r);
-    r.stats.time_us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    if (query.timed)
+      r.stats.time_us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   };
   if (auto early = check_query(*map_, query, &start)) {
     r = *early;
