@@ -50,6 +50,15 @@ struct Set {
   std::vector<world::MovingAiProblem> problems;
 };
 
+PlanProblem problem(const world::MovingAiProblem& p, Algorithm algo, bool timed = true) {
+  PlanProblem pr;
+  pr.query.start = {p.start_x, p.start_y};
+  pr.query.goal = {p.goal_x, p.goal_y};
+  pr.query.timed = timed;
+  pr.algorithm = algo;
+  return pr;
+}
+
 void run(benchmark::State& state, const Set* set, Algorithm algo, std::size_t stride) {
   const GridMap map(set->grid);
   Planner planner(map);
@@ -62,19 +71,13 @@ void run(benchmark::State& state, const Set* set, Algorithm algo, std::size_t st
     // One untimed query first: JPS builds its JPS+ table once per map on its first query, a
     // one-off cost the per-query figures leave out (docs/planning.md gives it separately).
     const auto& p = set->problems.front();
-    PlanProblem pr;
-    pr.query.start = {p.start_x, p.start_y};
-    pr.query.goal = {p.goal_x, p.goal_y};
-    pr.algorithm = algo;
+    const PlanProblem pr = problem(p, algo);
     benchmark::DoNotOptimize(planner.solve(pr).path.data());
   }
   const double c0 = thread_cpu_us();
   for (auto _ : state) {
     const auto& p = set->problems[(i++ * stride) % set->problems.size()];
-    PlanProblem pr;
-    pr.query.start = {p.start_x, p.start_y};
-    pr.query.goal = {p.goal_x, p.goal_y};
-    pr.algorithm = algo;
+    const PlanProblem pr = problem(p, algo);
     const PlanResult r = planner.solve(pr);
     benchmark::DoNotOptimize(r.path.data());
     times.push_back(r.stats.time_us);
@@ -112,10 +115,7 @@ void run_paired(benchmark::State& state, const Set* set) {
   int mismatches = 0;
   auto pass = [&](Algorithm a, std::vector<double>* times) {
     for (const auto& p : set->problems) {
-      PlanProblem pr;
-      pr.query.start = {p.start_x, p.start_y};
-      pr.query.goal = {p.goal_x, p.goal_y};
-      pr.algorithm = a;
+      const PlanProblem pr = problem(p, a);
       const PlanResult r = planner.solve(pr);
       benchmark::DoNotOptimize(r.path.data());
       if (r.status != PlanStatus::Exact || std::abs(r.stats.length_cells - p.optimal_length) > 1e-4)
@@ -130,11 +130,7 @@ void run_paired(benchmark::State& state, const Set* set) {
   const int reps = set->passes > 1 ? 8 : 1;
   auto repeated = [&](Algorithm a, std::vector<double>* times) {
     for (const auto& p : set->problems) {
-      PlanProblem pr;
-      pr.query.start = {p.start_x, p.start_y};
-      pr.query.goal = {p.goal_x, p.goal_y};
-      pr.query.timed = false;
-      pr.algorithm = a;
+      const PlanProblem pr = problem(p, a, false);
       const auto t0 = std::chrono::steady_clock::now();
       for (int k = 0; k < reps; ++k) benchmark::DoNotOptimize(planner.solve(pr).path.data());
       const double us =

@@ -67,7 +67,6 @@ void Agent::end_navigation(double t, const std::string& reason, bool reached) {
   outcome_.end_reason = reason;
   outcome_.reached = reached;
   outcome_.ended_at_s = t;
-  outcome_.replans = navigator_.replans();
   event(AgentEventKind::Navigation, reason);
 }
 
@@ -99,7 +98,7 @@ bool Agent::receive_merged_map(const Inbox& inbox) {
   return false;
 }
 
-void Agent::enter_phase(MissionPhase p, double t, const Pose2& /*est*/, Outbox& outbox) {
+void Agent::enter_phase(MissionPhase p, double t, Outbox& outbox) {
   if (p != MissionPhase::Explore && p != MissionPhase::Scan && !navigating_) {
     // Exploring is over: close the segment in progress and estimate every step from here on.
     dead_reckoning_.end_segment();
@@ -113,7 +112,6 @@ void Agent::enter_phase(MissionPhase p, double t, const Pose2& /*est*/, Outbox& 
     outcome_.planned = true;
     outcome_.planned_at_s = t;
     outcome_.route_length_m = navigator_.first_route().length_m;
-    seen_replans_ = 0;
     if (navigator_.done())
       end_navigation(t, navigator_.end_reason(),
                      navigator_.state() == NavigationState::Reached);
@@ -204,9 +202,8 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& o
                                       t - outcome_.planned_at_s),
                        false);
     }
-    events_.push_back(
-        {AgentEventKind::MissionPhase, 0, estimate(), 0.0, 0, to_string(mission_.phase())});
-    enter_phase(mission_.phase(), t, estimate(), outbox);
+    event(AgentEventKind::MissionPhase, to_string(mission_.phase()));
+    enter_phase(mission_.phase(), t, outbox);
   }
 
   WheelCommand cmd{};
@@ -216,8 +213,7 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& o
       cmd = explorer_.step(frame, h);
       const explore::ExplorerStep& s = explorer_.last();
       if (s.emergency_brake)
-        events_.push_back(
-            {AgentEventKind::EmergencyBrake, 0, estimate(), 0.0, 0, "emergency_brake"});
+        event(AgentEventKind::EmergencyBrake, "emergency_brake");
       if (s.node) {
         const double d = dead_reckoning_.end_segment();
         AgentEvent e{AgentEventKind::Node, explorer_.nodes(), estimate(), d,
@@ -245,10 +241,10 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& o
       }
       cmd = navigator_.step(nav_points_, estimate(), dt, frame.bumper[0] || frame.bumper[1],
                             front_(frame));
-      if (navigator_.replans() != seen_replans_) {
-        seen_replans_ = navigator_.replans();
+      if (navigator_.replans() != outcome_.replans) {
+        outcome_.replans = navigator_.replans();
         event(AgentEventKind::Route,
-              fmt::format("replanned ({}): {:.2f} m", seen_replans_,
+              fmt::format("replanned ({}): {:.2f} m", outcome_.replans,
                           navigator_.current_plan().length_m));
       }
       if (navigator_.done())

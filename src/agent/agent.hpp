@@ -59,7 +59,7 @@ struct NavigationOutcome {
   bool reached = false;          ///< the navigator believes it reached the goal
   double planned_at_s = -1.0, ended_at_s = -1.0;
   double route_length_m = 0.0;   ///< the first route planned
-  int replans = 0;
+  int replans = 0;               ///< so far (kept up to date while following)
   std::string end_reason;        ///< "" while running; "reached" or why not
   bool merged_map = false;       ///< a team mission received the merged map
 };
@@ -94,7 +94,6 @@ class Agent {
   const std::vector<Vec2>& route() const { return navigator_.route(); }
   const PlannedRoute& first_route() const { return navigator_.first_route(); }
   const NavigationOutcome& navigation() const { return outcome_; }
-  int navigator_replans() const { return navigator_.replans(); }
   const AgentDeployment& deployment() const { return deployment_; }
   /// The thesis workspace matrix of the points so far (origin: the points' lower-left corner).
   mapping::WorkspaceMatrix workspace() const;
@@ -105,7 +104,7 @@ class Agent {
 
  private:
   double heading(const SensorFrame& frame) const;
-  void enter_phase(MissionPhase p, double t, const Pose2& est, Outbox& outbox);
+  void enter_phase(MissionPhase p, double t, Outbox& outbox);
   bool receive_merged_map(const Inbox& inbox);
   void end_navigation(double t, const std::string& reason, bool reached);
   void event(AgentEventKind kind, std::string detail);
@@ -132,7 +131,6 @@ class Agent {
   double last_time_s_ = 0.0;
   std::array<double, 2> last_wheels_{0.0, 0.0};
   double last_heading_ = 0.0;
-  int seen_replans_ = 0;
   double last_sent_s_ = 0.0;
   bool started_ = false;
   bool straight_ = false;  // the motion since the last frame was a straight segment

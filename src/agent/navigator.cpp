@@ -55,7 +55,7 @@ void cut_at_disc(PlannedRoute& r, Vec2 centre, double reach_m, double inside_m) 
     if (A > 0 && C > 0) t = std::clamp((-B - std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A), 0.0, 1.0);
     w.resize(i + 1);
     w[i] = a + d * t;
-    if (i >= 1 && distance(w[i], w[i - 1]) < 1e-9) w.pop_back();
+    if (distance(w[i], w[i - 1]) < 1e-9) w.pop_back();
     break;
   }
   r.length_m = 0;

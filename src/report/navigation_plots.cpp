@@ -39,6 +39,15 @@ void draw_robot(Figure& fig, const RobotNavigationView& r, Vec2 corner, Color c,
     fig.text(r.driven.front() - corner + Vec2{0.0, -0.12}, r.name, c, 13.0);
 }
 
+// The faint world, the map's points and the goal disc, in arena coordinates.
+void draw_map(Figure& fig, const world::World& w, Vec2 corner, const std::vector<Vec2>& points,
+              const GoalDiscView& goal) {
+  fig.set_axes(arena_axes(w, corner));
+  draw_world_faint(fig, w, corner);
+  fig.markers(shifted(points, corner), colors::black, 1.0);
+  draw_goal(fig, goal, corner);
+}
+
 }  // namespace
 
 void plot_robot_navigation(const world::World& w, Vec2 corner, const std::vector<Vec2>& map_points,
@@ -48,10 +57,7 @@ void plot_robot_navigation(const world::World& w, Vec2 corner, const std::vector
   fig.set_title(fmt::format("Route of {}: {}", r.name, r.reached ? "goal reached" : r.end_reason));
   fig.subtitle(fmt::format("map of {} points; dashed: planned route, solid: driven (truth)",
                            map_points.size()));
-  fig.set_axes(arena_axes(w, corner));
-  draw_world_faint(fig, w, corner);
-  fig.markers(shifted(map_points, corner), colors::black, 1.0);
-  draw_goal(fig, goal, corner);
+  draw_map(fig, w, corner, map_points, goal);
   const Color c = colors::blue;
   draw_robot(fig, r, corner, c, false);
   fig.legend("map point (estimate)", colors::black, LegendKind::Marker);
@@ -72,10 +78,7 @@ void plot_team_navigation(const world::World& w, Vec2 corner, const std::vector<
                             robots.size()));
   fig.subtitle(fmt::format("{} merged points; dashed: planned routes, solid: driven (truth)",
                            merged.size()));
-  fig.set_axes(arena_axes(w, corner));
-  draw_world_faint(fig, w, corner);
-  fig.markers(shifted(merged, corner), colors::black, 1.0);
-  draw_goal(fig, goal, corner);
+  draw_map(fig, w, corner, merged, goal);
   fig.legend("merged map point", colors::black, LegendKind::Marker);
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const Color c = colors::categorical(static_cast<int>(i));

@@ -21,7 +21,7 @@ bool NavigationTracker::following(const agent::Agent& a) const {
   return a.phase() == agent::MissionPhase::Follow && a.navigation().end_reason.empty();
 }
 
-void NavigationTracker::observe(const agent::Agent& a, double /*t_s*/, const Pose2& truth) {
+void NavigationTracker::observe(const agent::Agent& a, const Pose2& truth) {
   if (ended_) return;
   if (!a.navigation().end_reason.empty() && a.navigation().planned) {
     ended_ = score(a, truth);
@@ -65,7 +65,7 @@ eval::NavigationMetrics NavigationTracker::score(const agent::Agent& a, const Po
   m.tracking_max_m = max_;
   m.collisions_following = contacts_;
   m.robot_collisions_following = robot_contacts_;
-  m.replans = a.navigator_replans();
+  m.replans = o.replans;
   m.end_reason = o.end_reason.empty() ? "the run ended while following" : o.end_reason;
   m.merged_map = o.merged_map;
   return m;

@@ -20,8 +20,8 @@ class NavigationTracker {
   /// offset: the robot frame's origin in the world (m).
   explicit NavigationTracker(Vec2 offset) : offset_(offset) {}
 
-  /// After the robot's brain stepped at time t (s), with its true pose.
-  void observe(const agent::Agent& a, double t_s, const Pose2& truth);
+  /// After the robot's brain stepped, with its true pose.
+  void observe(const agent::Agent& a, const Pose2& truth);
   /// A contact of this robot during the step just simulated.
   void contact(const agent::Agent& a, sim::ContactKind kind);
   /// The metrics at the end of the run (nullopt when the mission never planned).

@@ -90,6 +90,25 @@ Pose2 start_pose(const Scenario& s, const ScenarioRobot& r, const world::World& 
   return set->poses[r.start_index];
 }
 
+// The events.jsonl `kind` of a brain event (Node events are recorded as nodes).
+const char* event_kind(agent::AgentEventKind k) {
+  switch (k) {
+    case agent::AgentEventKind::Node:
+      return "node";
+    case agent::AgentEventKind::EmergencyBrake:
+      return "emergency_brake";
+    case agent::AgentEventKind::MissionPhase:
+      return "mission_phase";
+    case agent::AgentEventKind::Route:
+      return "route";
+    case agent::AgentEventKind::Navigation:
+      return "navigation_end";
+    case agent::AgentEventKind::Share:
+      return "share";
+  }
+  return "?";
+}
+
 struct ResolvedGoal {
   bool at_start = false;  ///< each robot's own start
   Vec2 center;            ///< world frame (m), when not at_start
@@ -152,6 +171,18 @@ std::string num(double v) {
   std::string s;
   append_num(s, v);
   return s;
+}
+
+// "x_m,y_m" then one line per point.
+std::string points_csv(const std::vector<Vec2>& points) {
+  std::string csv = "x_m,y_m\n";
+  for (const Vec2& p : points) {
+    append_num(csv, p.x);
+    csv += ',';
+    append_num(csv, p.y);
+    csv += '\n';
+  }
+  return csv;
 }
 
 }  // namespace
@@ -300,30 +331,14 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       const Pose2 truth = sim.true_pose(i);
       const auto gps = sim.gps(i);
       rec.record_step(i, k, t, truth, a.estimate(), gps);
-      trackers[i].observe(a, t, truth);
+      trackers[i].observe(a, truth);
       for (const agent::AgentEvent& e : a.events()) {
-        switch (e.kind) {
-          case agent::AgentEventKind::Node:
-            rec.record_node(i, t, e.node, truth, e.estimate, gps,
-                            fmt::format("turn {} deg ({}) ds_cm [{:.1f}]", 45 * e.turn_steps_45,
-                                        e.detail, fmt::join(e.readings_cm, ", ")));
-            break;
-          case agent::AgentEventKind::EmergencyBrake:
-            rec.record_event(i, t, "emergency_brake", e.detail, truth.position);
-            break;
-          case agent::AgentEventKind::MissionPhase:
-            rec.record_event(i, t, "mission_phase", e.detail, truth.position);
-            break;
-          case agent::AgentEventKind::Route:
-            rec.record_event(i, t, "route", e.detail, truth.position);
-            break;
-          case agent::AgentEventKind::Navigation:
-            rec.record_event(i, t, "navigation_end", e.detail, truth.position);
-            break;
-          case agent::AgentEventKind::Share:
-            rec.record_event(i, t, "share", e.detail, truth.position);
-            break;
-        }
+        if (e.kind == agent::AgentEventKind::Node)
+          rec.record_node(i, t, e.node, truth, e.estimate, gps,
+                          fmt::format("turn {} deg ({}) ds_cm [{:.1f}]", 45 * e.turn_steps_45,
+                                      e.detail, fmt::join(e.readings_cm, ", ")));
+        else
+          rec.record_event(i, t, event_kind(e.kind), e.detail, truth.position);
       }
     }
     if (fusion) {
@@ -371,6 +386,12 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   result.metrics.real_time_factor = wall > 0 ? result.metrics.sim_time_s / wall : 0.0;
 
   if (write) {
+    std::vector<std::vector<Vec2>> points_world;  // each robot's obstacle points, world frame
+    std::vector<mapping::WorkspaceMatrix> workspaces;   // the thesis matrix of each robot's points
+    for (int i = 0; i < n; ++i) {
+      points_world.push_back(trackers[i].to_world(agents[i]->obstacle_points()));
+      workspaces.push_back(agents[i]->workspace());
+    }
     for (int i = 0; i < n; ++i) {
       const eval::RobotMetrics& m = result.metrics.robots[i];
       if (s.outputs.node_series) {
@@ -387,12 +408,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       }
       if (s.outputs.workspace) {
         // Points in the world frame (brain frame + start offset), for plots against the map.
-        std::string csv = "x_m,y_m\n";
-        for (const Vec2& p : agents[i]->obstacle_points())
-          csv += fmt::format("{},{}\n", num(p.x + offsets[i].x), num(p.y + offsets[i].y));
-        write_file_atomic(out("points_" + names[i] + ".csv"), csv);
-        mapping::write_workspace_csv(out("workspace_" + names[i] + ".csv"),
-                                     agents[i]->workspace().cells);
+        write_file_atomic(out("points_" + names[i] + ".csv"), points_csv(points_world[i]));
+        mapping::write_workspace_csv(out("workspace_" + names[i] + ".csv"), workspaces[i].cells);
       }
     }
     // Routes (world frame): the first planned, and the one followed at the end.
@@ -407,20 +424,13 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       write_file_atomic(out("route_" + names[i] + ".csv"), csv);
     }
     if (s.outputs.maps) {
-      for (int i = 0; i < n; ++i) {
-        std::vector<Vec2> pts;
-        for (const Vec2& p : agents[i]->obstacle_points()) pts.push_back(p + offsets[i]);
-        write_point_map(out("map_" + names[i] + ".yaml"), pts, w, s.outputs.map_cell_m);
-      }
+      for (int i = 0; i < n; ++i)
+        write_point_map(out("map_" + names[i] + ".yaml"), points_world[i], w, s.outputs.map_cell_m);
       if (fusion && fusion->answered())
         write_point_map(out("map_team.yaml"), fusion->merged().points, w, s.outputs.map_cell_m);
     }
-    if (fusion && fusion->answered()) {
-      std::string csv = "x_m,y_m\n";
-      for (const Vec2& p : fusion->merged().points)
-        csv += fmt::format("{},{}\n", num(p.x), num(p.y));
-      write_file_atomic(out("merged_points.csv"), csv);
-    }
+    if (fusion && fusion->answered())
+      write_file_atomic(out("merged_points.csv"), points_csv(fusion->merged().points));
     write_file_atomic(out("metrics.json"), to_json(result.metrics).dump(2) + "\n");
     if (s.outputs.plots || s.outputs.report) {
       std::vector<RobotRunArtifacts> art;
@@ -428,8 +438,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
         const agent::Agent& ag = *agents[i];
         RobotRunArtifacts a;
         a.name = names[i];
-        for (const Vec2& p : ag.obstacle_points()) a.points_world.push_back(p + offsets[i]);
-        a.workspace = ag.workspace();
+        a.points_world = std::move(points_world[i]);
+        a.workspace = std::move(workspaces[i]);
         if (ag.navigation().planned) {
           a.navigation = report::RobotNavigationView{
               names[i],
