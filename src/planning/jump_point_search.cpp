@@ -55,13 +55,6 @@ int JumpPointSearch::scan_east(const RowBitset& b, int x, int y, int gx, int gy)
   }
 }
 
-void JumpPointSearch::ensure_table() {
-  // Built on first use: a Planner made for A* queries only never pays for it.
-  if (want_table_ && table_.empty()) {
-    table_ = JumpDistances(*map_);
-  }
-}
-
 void JumpPointSearch::set_goal(Cell goal) {
   goal_ = map_->index(goal);
   goal_x_ = goal.x + 1, goal_y_ = goal.y + 1;
@@ -72,8 +65,9 @@ std::optional<Cell> JumpPointSearch::jump(Cell from, int dx, int dy, Cell goal) 
   set_goal(goal);
   const int x = from.x + 1, y = from.y + 1;
   std::uint32_t j;
+  bool to_goal = false;
   if (dx != 0 && dy != 0)
-    j = jump_diagonal(x, y, dx, dy);
+    j = jump_diagonal(x, y, dx, dy, &to_goal);
   else
     j = jump_straight(x, y, dx > 0 ? kEast : dx < 0 ? kWest : dy > 0 ? kNorth : kSouth);
   if (j == kNone) return std::nullopt;
@@ -82,7 +76,10 @@ std::optional<Cell> JumpPointSearch::jump(Cell from, int dx, int dy, Cell goal) 
 
 // A straight jump from the table: the goal ends it when on the ray within reach (the free
 // cells up to the jump point, or up to the obstacle).
-int JumpPointSearch::table_straight(std::uint32_t c, int x, int y, Direction dir) const {
+// Both table lookups are forced inline into the expansion loop (their call overhead was a tenth
+// of an arena query).
+[[gnu::always_inline]] inline int JumpPointSearch::table_straight(std::uint32_t c, int x, int y,
+                                                                  Direction dir) const {
   const int k = table_.at(c)[dir];
   const int reach = k > 0 ? k : -k;
   const int dx = JumpDistances::kSteps[dir][0], dy = JumpDistances::kSteps[dir][1];
@@ -97,7 +94,9 @@ int JumpPointSearch::table_straight(std::uint32_t c, int x, int y, Direction dir
 
 // A diagonal jump from the table. Its straight sub-jumps can reach the goal only from the
 // diagonal cell on the goal's row or column (m steps on); it stops there when they do.
-int JumpPointSearch::table_diagonal(std::uint32_t c, int x, int y, int dx, int dy) const {
+[[gnu::always_inline]] inline int JumpPointSearch::table_diagonal(std::uint32_t c, int x, int y,
+                                                                  int dx, int dy,
+                                                                  bool* to_goal) const {
   const int dir = JumpDistances::direction(dx, dy);
   const int k = table_.at(c)[dir];
   const int reach = k > 0 ? k : -k;
@@ -110,7 +109,10 @@ int JumpPointSearch::table_diagonal(std::uint32_t c, int x, int y, int dx, int d
     if (ex == ey) return m;  // the goal itself
     const int rest = ex < ey ? ey - m : ex - m;
     const int sub = table_.at(n)[ex < ey ? (dy > 0 ? kNorth : kSouth) : (dx > 0 ? kEast : kWest)];
-    if (rest <= (sub > 0 ? sub : -sub)) return m;
+    if (rest <= (sub > 0 ? sub : -sub)) {
+      *to_goal = true;
+      return m;
+    }
   }
   return k > 0 ? k : 0;
 }
@@ -141,10 +143,10 @@ std::uint32_t JumpPointSearch::jump_straight(int x, int y, Direction dir) const 
   return kNone;
 }
 
-std::uint32_t JumpPointSearch::jump_diagonal(int x, int y, int dx, int dy) const {
+std::uint32_t JumpPointSearch::jump_diagonal(int x, int y, int dx, int dy, bool* to_goal) const {
   if (!table_.empty()) {
     const std::uint32_t c = static_cast<std::uint32_t>(y * stride_ + x);
-    const int k = table_diagonal(c, x, y, dx, dy);
+    const int k = table_diagonal(c, x, y, dx, dy, to_goal);
     return k > 0 ? c + static_cast<std::uint32_t>(k * (dx + dy * stride_)) : kNone;
   }
   const std::uint8_t* P = map_->free_cells();
@@ -156,7 +158,11 @@ std::uint32_t JumpPointSearch::jump_diagonal(int x, int y, int dx, int dy) const
     c += step;
     x += dx, y += dy;
     if (c == goal_) return c;
-    if (jump_straight(x, y, hx) != kNone || jump_straight(x, y, vy) != kNone) return c;
+    const std::uint32_t h = jump_straight(x, y, hx), v = jump_straight(x, y, vy);
+    if (h != kNone || v != kNone) {
+      *to_goal = h == goal_ || v == goal_;
+      return c;
+    }
   }
 }
 
@@ -203,10 +209,12 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   // nodes, so the pointer and count stay in registers; it doubles when full.
   if (nodes_.size() < 64) nodes_.resize(64);
   Node* nodes = nodes_.data();
+  std::uint32_t capacity = static_cast<std::uint32_t>(nodes_.size());
   std::uint32_t count = 0;
   open_.clear();
   // The node of `cell` in this query, or kNoNode.
   constexpr std::uint32_t kNoNode = 0xFFFFFFFFu;
+  // Written to compile to conditional moves: whether slot[cell] is stale is unpredictable.
   auto node_of = [&](std::uint32_t cell) {
     const std::uint32_t k = slot[cell];
     return k < count && nodes[k].cell == cell ? k : kNoNode;
@@ -241,52 +249,84 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     const std::uint32_t c = nodes[ni].cell;
     const int cx = nodes[ni].x, cy = nodes[ni].y;
     const std::uint32_t c_s = nodes[ni].straight, c_d = nodes[ni].diagonal;
-    auto add = [&](std::uint32_t j, int jx, int jy) {
+    // Jump point j = (jx, jy) reached with move counts (ns, nd). The lambdas are forced inline:
+    // called from up to 16 sites per expansion, they were left as calls, whose saving and
+    // reloading of the captured state cost a fifth of an arena query.
+    // Returns the node's index when this path is its best so far (it was pushed), else kNoNode.
+    auto add = [&](std::uint32_t j, int jx, int jy, std::uint32_t ns, std::uint32_t nd,
+                   std::uint32_t parent) __attribute__((always_inline)) {
       std::uint32_t k = node_of(j);
-      if (k != kNoNode && nodes[k].closed) return;
-      std::uint32_t ds, dd, hs, hd;
-      counts(jx - cx, jy - cy, &ds, &dd);
-      const std::uint32_t ns = c_s + ds, nd = c_d + dd;
+      if (k != kNoNode && nodes[k].closed) return kNoNode;
       const double ng = value(ns, nd);
       if (k == kNoNode) {
-        if (count == nodes_.size()) {
+        if (count == capacity) {
           nodes_.resize(2 * nodes_.size());
           nodes = nodes_.data();
+          capacity = static_cast<std::uint32_t>(nodes_.size());
         }
         k = count++;
-        nodes[k] = Node{j, jx, jy, ns, nd, ni, false};
+        nodes[k] = Node{j, jx, jy, ns, nd, parent, false};
         slot[j] = k;
       } else if (ng < value(nodes[k].straight, nodes[k].diagonal)) {
         Node& o = nodes[k];
-        o.straight = ns, o.diagonal = nd, o.parent = ni;
+        o.straight = ns, o.diagonal = nd, o.parent = parent;
       } else {
-        return;
+        return kNoNode;
       }
+      std::uint32_t hs, hd;
       counts(jx - gx, jy - gy, &hs, &hd);
       open_.push({value(ns + hs, nd + hd), static_cast<float>(ng), k}, e.f);
+      return k;
     };
-    // From the table the jump comes as a step count, so the jump point's coordinates need no
-    // division; the online scans give an index.
-    auto add_index = [&](std::uint32_t j) {
-      if (j == kNone) return;
-      const int jy = static_cast<int>(j) / W;
-      add(j, static_cast<int>(j) - jy * W, jy);
+    // A diagonal jump that stopped at n = (jx, jy) because a straight jump from n reaches the
+    // goal (on n's row or column) also generates the goal, with n as its parent. n's own f
+    // equals the goal's (h(n) is that straight distance) and the goal's g is larger, so the goal
+    // is taken off the open list before n, and the search ends one expansion (n's) earlier. It
+    // stays optimal: a cheaper path to n would give n a smaller f, so n would be expanded first
+    // and would improve the goal as before. Skipping n's other successors loses nothing, since
+    // none of them leads to the goal more cheaply than the straight line from n.
+    auto add_goal_after = [&](std::uint32_t n) __attribute__((always_inline)) {
+      if (n == kNoNode) return;
+      const std::uint32_t rest =
+          static_cast<std::uint32_t>(std::abs(gx - nodes[n].x) + std::abs(gy - nodes[n].y));
+      add(goal_, gx, gy, nodes[n].straight + rest, nodes[n].diagonal, n);
     };
-    auto add_steps = [&](int k, int dx, int dy) {
-      if (k > 0) add(c + static_cast<std::uint32_t>(k * (dx + dy * W)), cx + k * dx, cy + k * dy);
+    // From the table a jump comes as a step count k along its direction, so the jump point's
+    // coordinates and move counts need no division or octile split; the online scans give an
+    // index.
+    auto add_index = [&](std::uint32_t j) __attribute__((always_inline)) {
+      if (j == kNone) return kNoNode;
+      const int jy = static_cast<int>(j) / W, jx = static_cast<int>(j) - jy * W;
+      std::uint32_t ds, dd;
+      counts(jx - cx, jy - cy, &ds, &dd);
+      return add(j, jx, jy, c_s + ds, c_d + dd, ni);
     };
-    auto straight = [&](Direction d) {
-      if (table)
-        add_steps(table_straight(c, cx, cy, d), JumpDistances::kSteps[d][0],
-                  JumpDistances::kSteps[d][1]);
-      else
+    auto straight = [&](Direction d) __attribute__((always_inline)) {
+      if (table) {
+        const int k = table_straight(c, cx, cy, d);
+        const int dx = JumpDistances::kSteps[d][0], dy = JumpDistances::kSteps[d][1];
+        if (k > 0)
+          add(c + static_cast<std::uint32_t>(k * (dx + dy * W)), cx + k * dx, cy + k * dy,
+              c_s + static_cast<std::uint32_t>(k), c_d, ni);
+      } else {
         add_index(jump_straight(cx, cy, d));
+      }
     };
-    auto diagonal = [&](int dx, int dy) {
-      if (table)
-        add_steps(table_diagonal(c, cx, cy, dx, dy), dx, dy);
-      else
-        add_index(jump_diagonal(cx, cy, dx, dy));
+    auto diagonal = [&](int dx, int dy) __attribute__((always_inline)) {
+      bool to_goal = false;
+      if (table) {
+        const int k = table_diagonal(c, cx, cy, dx, dy, &to_goal);
+        if (k > 0) {
+          const std::uint32_t n =
+              add(c + static_cast<std::uint32_t>(k * (dx + dy * W)), cx + k * dx, cy + k * dy, c_s,
+                  c_d + static_cast<std::uint32_t>(k), ni);
+          if (to_goal) add_goal_after(n);
+        }
+      } else {
+        const std::uint32_t j = jump_diagonal(cx, cy, dx, dy, &to_goal);
+        const std::uint32_t n = add_index(j);
+        if (to_goal) add_goal_after(n);
+      }
     };
     if (ni == 0) {
       straight(kEast), straight(kWest), straight(kNorth), straight(kSouth);
@@ -327,10 +367,11 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   *out = Cell{goal.x - 1, goal.y - 1};
   for (std::uint32_t k = goal_node; k != 0;) {
     const Node& to = nodes[nodes[k].parent];
-    const int tx = to.x - 1, ty = to.y - 1;
     Cell at = *out;
-    const int sx = sign(tx - at.x), sy = sign(ty - at.y);
-    while (!(at == Cell{tx, ty})) {
+    const int sx = sign(to.x - 1 - at.x), sy = sign(to.y - 1 - at.y);
+    // The segment's length in moves is the difference of the two nodes' move counts.
+    for (std::uint32_t n = nodes[k].straight + nodes[k].diagonal - to.straight - to.diagonal; n > 0;
+         --n) {
       at.x += sx, at.y += sy;
       *--out = at;
     }

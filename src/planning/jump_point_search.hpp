@@ -60,15 +60,19 @@ class JumpPointSearch {
   enum Direction { kEast, kWest, kNorth, kSouth };  // +x, -x, +y, -y
   /// From padded cell (x, y) along dir: the padded index of the jump point, or 0 for none.
   std::uint32_t jump_straight(int x, int y, Direction dir) const;
-  std::uint32_t jump_diagonal(int x, int y, int dx, int dy) const;
+  /// *to_goal is set when the jump stopped because a straight sub-jump reaches the goal.
+  std::uint32_t jump_diagonal(int x, int y, int dx, int dy, bool* to_goal) const;
   /// Eastward scan in one frame: the frame x of the jump point, or -1.
   static int scan_east(const RowBitset& bits, int x, int y, int goal_x, int goal_y);
   /// The same jumps from the JPS+ table, from padded cell c = (x, y): the number of steps to
   /// the jump point, 0 for none.
   int table_straight(std::uint32_t c, int x, int y, Direction dir) const;
-  int table_diagonal(std::uint32_t c, int x, int y, int dx, int dy) const;
+  int table_diagonal(std::uint32_t c, int x, int y, int dx, int dy, bool* to_goal) const;
   void set_goal(Cell goal);
-  void ensure_table();
+  /// Builds the table on first use: a Planner made for A* queries only never pays for it.
+  void ensure_table() {
+    if (want_table_ && table_.empty()) table_ = JumpDistances(*map_);
+  }
 
   /// One generated jump point of the current query. JPS generates a handful of nodes per query
   /// on open maps, so they live in a small pool in creation order (one or two cache lines and
