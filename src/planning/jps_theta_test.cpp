@@ -59,6 +59,38 @@ TEST(JumpPointSearch, SameLengthsAsAStarOnRandomMaps) {
   EXPECT_LT(jps_expansions, astar_expansions);
 }
 
+TEST(JumpPointSearch, DiagonalThenStraightRouteEndsAfterTheStartExpansion) {
+  // On an open 12 x 10 grid the route (1, 1) -> (8, 4) is 3 diagonal moves to (4, 4) and 4
+  // straight ones. The diagonal jump from the start stops at (4, 4), where the straight jump
+  // reaches the goal; the goal is generated there and then, so the start is the only node
+  // expanded (the goal is taken off the open list before (4, 4)). In both jump modes, at the
+  // optimal length, through every cell of the route.
+  const GridMap map(Grid<std::uint8_t>(12, 10, 0));
+  for (JumpMode mode : {JumpMode::Online, JumpMode::Precomputed}) {
+    JumpPointSearch jps(map, mode);
+    PlanQuery q;
+    q.start = {1, 1};
+    q.goal = {8, 4};
+    const PlanResult r = jps.solve(q);
+    ASSERT_EQ(r.status, PlanStatus::Exact);
+    EXPECT_EQ(r.stats.expansions, 1u);
+    EXPECT_DOUBLE_EQ(r.stats.length_cells, 4 + 3 * std::numbers::sqrt2);
+    const std::vector<Cell> want{{1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 4}, {6, 4}, {7, 4}, {8, 4}};
+    EXPECT_EQ(r.path, want);
+    // An obstacle on the straight part: (6, 4) blocked, so the goal is not reached from (4, 4)
+    // and the search goes on; the length is A*'s.
+    Grid<std::uint8_t> g(12, 10, 0);
+    g(6, 4) = 1;
+    const GridMap blocked(g);
+    JumpPointSearch around(blocked, mode);
+    const PlanResult b = around.solve(q);
+    ASSERT_EQ(b.status, PlanStatus::Exact);
+    EXPECT_GT(b.stats.expansions, 1u);
+    EXPECT_NEAR(b.stats.length_cells,
+                plan(blocked, Algorithm::AStar, q.start, q.goal).stats.length_cells, 1e-9);
+  }
+}
+
 // A serpentine: walls at x = 3, 7, 11, ... each with one gap, alternately at the top and the
 // bottom row, so the route from (0, 0) to the far corner zigzags through every gap.
 Grid<std::uint8_t> serpentine(int w, int h) {

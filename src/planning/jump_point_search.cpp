@@ -167,7 +167,8 @@ std::uint32_t JumpPointSearch::jump_diagonal(int x, int y, int dx, int dy, bool*
 }
 
 PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
-  const auto t0 = query.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  const auto t0 =
+      query.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   term.start();
   PlanQuery q = query;
   q.connectivity = Connectivity::Eight;
