@@ -3,20 +3,22 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace swarmmap::test {
 namespace {
 std::string quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) {
-    if (c == '\'') q += "'\\''";
-    else q += c;
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
   }
   return q + "'";
 }
@@ -44,15 +46,19 @@ void expect_identical_runs(const std::string& a, const std::string& b,
   for (const std::string& f : files) EXPECT_EQ(slurp(a + "/" + f), slurp(b + "/" + f)) << f;
 }
 
-std::string repo_root() { return SWARMMAP_ROOT; }
+std::string repo_root() {
+  return SWARMMAP_ROOT;
+}
 
-bool shared_present() { return std::filesystem::exists(repo_root() + "/../shared/thesis/FACTS.md"); }
+bool shared_present() {
+  return std::filesystem::exists(repo_root() + "/../shared/thesis/FACTS.md");
+}
 
 std::string make_temp_dir(const std::string& tag) {
   static std::atomic<int> counter{0};
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("swarmmap-test-" + tag + "-" + std::to_string(::getpid()) + "-" +
-                    std::to_string(counter++));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("swarmmap-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
@@ -63,7 +69,11 @@ CliResult run_cli(const std::vector<std::string>& args) {
   std::string cmd;
   cmd.append("cd ").append(quote(repo_root())).append(" && ").append(quote(SWARMMAP_CLI));
   for (const auto& a : args) cmd.append(" ").append(quote(a));
-  cmd.append(" >").append(quote(dir + "/out")).append(" 2>").append(quote(dir + "/err")).append(" </dev/null");
+  cmd.append(" >")
+      .append(quote(dir + "/out"))
+      .append(" 2>")
+      .append(quote(dir + "/err"))
+      .append(" </dev/null");
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

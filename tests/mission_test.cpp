@@ -13,8 +13,8 @@
 
 namespace {
 
-using swarmmap::test::make_temp_dir;
 using swarmmap::test::expect_identical_runs;
+using swarmmap::test::make_temp_dir;
 using swarmmap::test::read_metrics;
 using swarmmap::test::run_cli;
 using swarmmap::test::slurp;
@@ -24,8 +24,8 @@ const std::vector<std::string> kNoise{"--set", "start_noise.position_m=0.015", "
 
 nlohmann::json run_mission(const std::string& scenario, int seed, const std::string& out,
                            std::vector<std::string> extra = {}) {
-  std::vector<std::string> args{"run", scenario, "--seed", std::to_string(seed), "--out", out,
-                                "--quiet"};
+  std::vector<std::string> args{"run",   scenario, "--seed", std::to_string(seed),
+                                "--out", out,      "--quiet"};
   args.insert(args.end(), kNoise.begin(), kNoise.end());
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = run_cli(args);
@@ -93,9 +93,9 @@ TEST(Mission, ReturnToStartEndsWithinTwentyCentimetres) {
   const std::string dir = make_temp_dir("return");
   int within = 0;
   for (int seed = 1; seed <= 10; ++seed) {
-    const auto m = run_mission("scenarios/return-to-start-s1.yaml", seed,
-                               dir + "/s" + std::to_string(seed),
-                               {"--set", "outputs.plots=false", "--set", "outputs.report=false"});
+    const auto m =
+        run_mission("scenarios/return-to-start-s1.yaml", seed, dir + "/s" + std::to_string(seed),
+                    {"--set", "outputs.plots=false", "--set", "outputs.report=false"});
     const auto& r = m["robots"][0];
     // 10 minutes of exploring from section 1: the robot is far from its start by then.
     EXPECT_GT(r["route_length_m"].get<double>(), 2.0) << "seed " << seed;
@@ -114,8 +114,9 @@ TEST(Mission, LossyRadioAndNoRadioStillEndEveryRobotWithAReason) {
   EXPECT_GT(lossy["radio"]["lost"].get<int>(), 0);
   EXPECT_GT(lossy["radio"]["sent"].get<int>(), 6);  // some sent again
   // Out of range of the fusion node: the share phase times out, each robot plans on its own map.
-  const auto alone = run_mission("scenarios/team-map1.yaml", 1, dir + "/alone",
-                                 {"--set", "team.radio.range_m=0.1", "--set", "outputs.plots=false"});
+  const auto alone =
+      run_mission("scenarios/team-map1.yaml", 1, dir + "/alone",
+                  {"--set", "team.radio.range_m=0.1", "--set", "outputs.plots=false"});
   EXPECT_EQ(alone["radio"]["delivered"], 0);
   EXPECT_GT(alone["radio"]["out_of_range"].get<int>(), 0);
   for (const auto& r : alone["robots"]) {
@@ -131,7 +132,8 @@ TEST(Mission, SameSeedGivesIdenticalTeamRuns) {
   for (const auto& out : {a, b})
     run_mission("scenarios/team-map1.yaml", 4, out,
                 {"--set", "outputs.plots=false", "--set", "outputs.report=false"});
-  expect_identical_runs(a, b, {"trajectory.csv", "events.jsonl", "route_r2.csv", "merged_points.csv"});
+  expect_identical_runs(a, b,
+                        {"trajectory.csv", "events.jsonl", "route_r2.csv", "merged_points.csv"});
 }
 
 }  // namespace

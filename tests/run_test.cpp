@@ -139,9 +139,9 @@ TEST(Run, BadScenariosAreRejectedWithFileAndLine) {
              "bad.yaml:5: behaviour.explorer.prototype");
   expect_bad("world: " + world + "\n" + robot + "behaviour:\n  mission: [{phase: scan}]\n",
              "bad.yaml:5: behaviour.mission[0]: mission phase 'scan' is not available");
-  expect_bad("world: " + world + "\n" + robot +
-                 "behaviour:\n  mission: [{phase: plan, duration_s: 3}]\n",
-             "takes no duration_s");
+  expect_bad(
+      "world: " + world + "\n" + robot + "behaviour:\n  mission: [{phase: plan, duration_s: 3}]\n",
+      "takes no duration_s");
   expect_bad("world: " + world + "\n" + robot +
                  "behaviour:\n  mission: [{phase: follow}]\n  goal: kitchen\n",
              "bad.yaml:6: behaviour.goal: world");

@@ -25,13 +25,17 @@ TEST(StudyThesis, OneShortExperimentWritesTableCsvAndRunDirectory) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto csv = lines(slurp(out + "/study.csv"));
   ASSERT_EQ(csv.size(), 2u);
-  EXPECT_EQ(csv[0].rfind("experiment,prototype,sensor,start_section,minutes,thesis_sections,ours_sections", 0), 0u);
+  EXPECT_EQ(
+      csv[0].rfind(
+          "experiment,prototype,sensor,start_section,minutes,thesis_sections,ours_sections", 0),
+      0u);
   // The thesis row: prototype 1, laser, section 1, 5 minutes, 8 sections, bound < 1 %.
   EXPECT_EQ(csv[1].rfind("p1-laser-s1-5min,1,laser,1,5,8,", 0), 0u) << csv[1];
   // 20 s from the end of the corridor: the robot is still in section 1.
   EXPECT_NE(csv[1].find(",1,1,"), std::string::npos) << csv[1];
   const std::string md = slurp(out + "/study.md");
-  EXPECT_NE(md.find("| p1-laser-s1-5min | 1 | laser | 1 | 5 | 8 (all but 7) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| p1-laser-s1-5min | 1 | laser | 1 | 5 | 8 (all but 7) |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("## Summary"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(out + "/p1-laser-s1-5min/metrics.json"));
   EXPECT_TRUE(std::filesystem::exists(out + "/p1-laser-s1-5min/report.html"));
@@ -42,7 +46,8 @@ TEST(StudyThesis, UnknownExperimentAndBadOverrideAreBadInput) {
   auto r = run_cli({"study", "thesis", "--only", "p9-laser", "--quiet"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("p9-laser"), std::string::npos) << r.err;
-  r = run_cli({"study", "thesis", "--set", "duration_s=-5", "--quiet", "--out", make_temp_dir("bad")});
+  r = run_cli(
+      {"study", "thesis", "--set", "duration_s=-5", "--quiet", "--out", make_temp_dir("bad")});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("duration_s"), std::string::npos) << r.err;
 }
@@ -58,18 +63,20 @@ TEST(StudyControllers, EveryControllerReachesEveryGoalWithoutCollision) {
     std::string cur;
     bool quoted = false;
     for (char c : csv[i]) {
-      if (c == '"') quoted = !quoted;
+      if (c == '"')
+        quoted = !quoted;
       else if (c == ',' && !quoted) {
         f.push_back(cur);
         cur.clear();
-      } else cur += c;
+      } else
+        cur += c;
     }
     f.push_back(cur);
     ASSERT_EQ(f.size(), 11u) << csv[i];
-    EXPECT_EQ(f[4], "true") << csv[i];                 // reached
-    EXPECT_LT(std::stod(f[7]), 0.02) << csv[i];        // tracking RMSE (m)
-    EXPECT_LT(std::stod(f[9]), 0.05) << csv[i];        // final error (m)
-    EXPECT_EQ(f[10], "0") << csv[i];                   // collisions
+    EXPECT_EQ(f[4], "true") << csv[i];           // reached
+    EXPECT_LT(std::stod(f[7]), 0.02) << csv[i];  // tracking RMSE (m)
+    EXPECT_LT(std::stod(f[9]), 0.05) << csv[i];  // final error (m)
+    EXPECT_EQ(f[10], "0") << csv[i];             // collisions
   }
   std::filesystem::remove_all(out);
 }

@@ -49,10 +49,11 @@ int run_command(const RunArgs& a) {
         rb.position_error_m_max, rb.ate_rmse_m);
     if (const auto& nav = rb.navigation) {
       if (nav->goal_reached)
-        fmt::print("      goal reached in {:.1f} s: route {:.2f} m, driven {:.2f} m, tracking RMSE "
-                   "{:.3f} m, {} replans, {} collisions following\n",
-                   nav->time_to_goal_s.value_or(0.0), nav->route_length_m, nav->driven_length_m,
-                   nav->tracking_rmse_m, nav->replans, nav->collisions_following);
+        fmt::print(
+            "      goal reached in {:.1f} s: route {:.2f} m, driven {:.2f} m, tracking RMSE "
+            "{:.3f} m, {} replans, {} collisions following\n",
+            nav->time_to_goal_s.value_or(0.0), nav->route_length_m, nav->driven_length_m,
+            nav->tracking_rmse_m, nav->replans, nav->collisions_following);
       else
         fmt::print("      goal NOT reached: {} ({:.2f} m from its centre, {} replans)\n",
                    nav->end_reason, nav->final_goal_distance_m, nav->replans);

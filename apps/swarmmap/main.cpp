@@ -1,7 +1,7 @@
 // swarmmap: the command-line interface. Exit status: 0 success, 2 bad input (one line naming
 // the file, line and what is wrong), 1 internal failure.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -20,13 +20,15 @@ std::vector<Command>& command_registry() {
 
 int main(int argc, char** argv) {
   using namespace swarmmap;
-  CLI::App app{"swarmmap: explore, map, plan and follow with teams of small differential-drive robots"};
+  CLI::App app{
+      "swarmmap: explore, map, plan and follow with teams of small differential-drive robots"};
   app.set_version_flag("--version", std::string("swarmmap ") + SWARMMAP_VERSION);
   app.require_subcommand(1);
 
   auto& commands = cli::command_registry();
-  std::sort(commands.begin(), commands.end(),
-            [](const auto& a, const auto& b) { return a.order != b.order ? a.order < b.order : a.name < b.name; });
+  std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) {
+    return a.order != b.order ? a.order < b.order : a.name < b.name;
+  });
   std::map<CLI::App*, cli::CommandRunner> runners;
   try {
     for (auto& c : commands) {

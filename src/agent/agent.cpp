@@ -113,8 +113,7 @@ void Agent::enter_phase(MissionPhase p, double t, Outbox& outbox) {
     outcome_.planned_at_s = t;
     outcome_.route_length_m = navigator_.first_route().length_m;
     if (navigator_.done())
-      end_navigation(t, navigator_.end_reason(),
-                     navigator_.state() == NavigationState::Reached);
+      end_navigation(t, navigator_.end_reason(), navigator_.state() == NavigationState::Reached);
     else
       event(AgentEventKind::Route,
             fmt::format("planned {:.2f} m ({} waypoints, {})", outcome_.route_length_m,
@@ -198,9 +197,10 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& o
         event(AgentEventKind::Share,
               "no merged map within the share phase's time limit: planning on the robot's own map");
       if (before == MissionPhase::Follow)
-        end_navigation(t, fmt::format("timeout: the follow phase's {:.0f} s ran out",
-                                      t - outcome_.planned_at_s),
-                       false);
+        end_navigation(
+            t,
+            fmt::format("timeout: the follow phase's {:.0f} s ran out", t - outcome_.planned_at_s),
+            false);
     }
     event(AgentEventKind::MissionPhase, to_string(mission_.phase()));
     enter_phase(mission_.phase(), t, outbox);
@@ -212,11 +212,13 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& o
     case MissionPhase::Explore: {
       cmd = explorer_.step(frame, h);
       const explore::ExplorerStep& s = explorer_.last();
-      if (s.emergency_brake)
-        event(AgentEventKind::EmergencyBrake, "emergency_brake");
+      if (s.emergency_brake) event(AgentEventKind::EmergencyBrake, "emergency_brake");
       if (s.node) {
         const double d = dead_reckoning_.end_segment();
-        AgentEvent e{AgentEventKind::Node, explorer_.nodes(), estimate(), d,
+        AgentEvent e{AgentEventKind::Node,
+                     explorer_.nodes(),
+                     estimate(),
+                     d,
                      s.decision ? s.decision->steps_45 : 0,
                      s.decision ? explore::to_string(s.decision->reason) : ""};
         e.readings_cm = explorer_.readings_cm(frame);
@@ -243,13 +245,11 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& o
                             front_(frame));
       if (navigator_.replans() != outcome_.replans) {
         outcome_.replans = navigator_.replans();
-        event(AgentEventKind::Route,
-              fmt::format("replanned ({}): {:.2f} m", outcome_.replans,
-                          navigator_.current_plan().length_m));
+        event(AgentEventKind::Route, fmt::format("replanned ({}): {:.2f} m", outcome_.replans,
+                                                 navigator_.current_plan().length_m));
       }
       if (navigator_.done())
-        end_navigation(t, navigator_.end_reason(),
-                       navigator_.state() == NavigationState::Reached);
+        end_navigation(t, navigator_.end_reason(), navigator_.state() == NavigationState::Reached);
       break;
     }
     default:

@@ -2,8 +2,9 @@
 // it, and returns a WheelCommand (and messages). Inside: heading from the compass, the thesis dead
 // reckoning and wheel odometry side by side, obstacle points at the estimated pose, the mission
 // and its explorer; after exploring, the map sharing with the fusion node (team missions), the
-// route planning and the Navigator that follows the route to the goal. THE ONE RULE (DESIGN.md): nothing here sees ground truth; the estimate lives
-// in the robot's own frame, starting at (0, 0) with the compass heading (the thesis's frame).
+// route planning and the Navigator that follows the route to the goal. THE ONE RULE (DESIGN.md):
+// nothing here sees ground truth; the estimate lives in the robot's own frame, starting at (0, 0)
+// with the compass heading (the thesis's frame).
 #pragma once
 
 #include <array>
@@ -46,9 +47,9 @@ struct AgentEvent {
 /// the supervisor) and the mission goal in the world frame.
 struct AgentDeployment {
   int node_id = 0;
-  int fusion_node = -1;     ///< -1: no fusion node (a share phase then ends at its time limit)
-  Vec2 start_offset_m;      ///< world position of the robot frame's origin (m)
-  Vec2 goal_world;          ///< m
+  int fusion_node = -1;  ///< -1: no fusion node (a share phase then ends at its time limit)
+  Vec2 start_offset_m;   ///< world position of the robot frame's origin (m)
+  Vec2 goal_world;       ///< m
   double goal_radius_m = 0.2;
   bool use_team_goal = true;  ///< take the goal the fusion node sends with the merged map
 };
@@ -56,12 +57,12 @@ struct AgentDeployment {
 /// How the plan/follow part of the mission went (robot frame).
 struct NavigationOutcome {
   bool planned = false;
-  bool reached = false;          ///< the navigator believes it reached the goal
+  bool reached = false;  ///< the navigator believes it reached the goal
   double planned_at_s = -1.0, ended_at_s = -1.0;
-  double route_length_m = 0.0;   ///< the first route planned
-  int replans = 0;               ///< so far (kept up to date while following)
-  std::string end_reason;        ///< "" while running; "reached" or why not
-  bool merged_map = false;       ///< a team mission received the merged map
+  double route_length_m = 0.0;  ///< the first route planned
+  int replans = 0;              ///< so far (kept up to date while following)
+  std::string end_reason;       ///< "" while running; "reached" or why not
+  bool merged_map = false;      ///< a team mission received the merged map
 };
 
 class Agent {
@@ -76,9 +77,7 @@ class Agent {
   /// The estimate (robot frame: starts at (0, 0)): the thesis dead reckoning while exploring;
   /// after that the same equations applied every step (the route follower does not drive only
   /// straight segments), continuing from the last node.
-  Pose2 estimate() const {
-    return navigating_ ? follow_reckoning_.pose() : dead_reckoning_.pose();
-  }
+  Pose2 estimate() const { return navigating_ ? follow_reckoning_.pose() : dead_reckoning_.pose(); }
   /// Plain wheel odometry, for comparison (robot frame).
   const Pose2& odometry() const { return odometry_.pose(); }
   /// Events of the last step.

@@ -23,7 +23,8 @@ struct Loop {
   Room room;
   Agent agent;
   std::vector<AgentEvent> events;
-  Loop(AgentConfig cfg, AgentDeployment d) : agent(thesis_robot(), std::move(cfg), Rng::stream(1, "r0"), d) {}
+  Loop(AgentConfig cfg, AgentDeployment d)
+      : agent(thesis_robot(), std::move(cfg), Rng::stream(1, "r0"), d) {}
   long k = 0;  // steps so far; time is k * kDt (no accumulated rounding)
   /// Steps until time t_end (s) or until the mission is done; inbox given at the first step.
   void run(double t_end, Inbox first = {}, Outbox* sent = nullptr) {
@@ -56,8 +57,11 @@ TEST(AgentMission, ExploresThenPlansBackToItsStartAndDrivesThere) {
   AgentDeployment d;
   d.start_offset_m = {1.5, 1.5};  // the room fixture's start
   d.goal_world = {1.5, 1.5};
-  d.goal_radius_m = 0.0;          // a point goal: reached within goal_tolerance_m (0.03 m)
-  Loop l(mission({{MissionPhase::Explore, 120.0}, {MissionPhase::Plan, 0.0}, {MissionPhase::Follow, kInf}}), d);
+  d.goal_radius_m = 0.0;  // a point goal: reached within goal_tolerance_m (0.03 m)
+  Loop l(mission({{MissionPhase::Explore, 120.0},
+                  {MissionPhase::Plan, 0.0},
+                  {MissionPhase::Follow, kInf}}),
+         d);
   l.run(400.0);
   ASSERT_EQ(l.agent.phase(), MissionPhase::Done) << l.agent.navigation().end_reason;
   const NavigationOutcome& o = l.agent.navigation();
@@ -80,7 +84,9 @@ TEST(AgentMission, SharesItsPointsAndPlansOnTheMergedMapToTheGoalItReceives) {
   d.fusion_node = 7;
   d.start_offset_m = {1.5, 1.5};
   d.goal_world = {1.5, 1.5};  // replaced by the goal in the merged map
-  Loop l(mission({{MissionPhase::Explore, 10.0}, {MissionPhase::Share, 30.0}, {MissionPhase::Plan, 0.0},
+  Loop l(mission({{MissionPhase::Explore, 10.0},
+                  {MissionPhase::Share, 30.0},
+                  {MissionPhase::Plan, 0.0},
                   {MissionPhase::Follow, kInf}}),
          d);
   Outbox sent;
@@ -126,7 +132,9 @@ TEST(AgentMission, AShareWithoutAnswerFallsBackOnTheRobotsOwnMap) {
   d.start_offset_m = {1.5, 1.5};
   d.goal_world = {1.5, 1.5};
   d.goal_radius_m = 0.0;
-  Loop l(mission({{MissionPhase::Explore, 20.0}, {MissionPhase::Share, 6.0}, {MissionPhase::Follow, kInf}}),
+  Loop l(mission({{MissionPhase::Explore, 20.0},
+                  {MissionPhase::Share, 6.0},
+                  {MissionPhase::Follow, kInf}}),
          d);
   l.run(300.0);
   EXPECT_TRUE(l.has_event(AgentEventKind::Share, "no merged map within the share phase"));
@@ -137,7 +145,8 @@ TEST(AgentMission, AShareWithoutAnswerFallsBackOnTheRobotsOwnMap) {
 }
 
 TEST(FrontClearance, CountsOnlyWhatStandsInTheSweptCorridor) {
-  const RobotDescription d = thesis_robot();  // ds_0 at 0 deg, ds_1 at -45, ds_5 at +45, ring 0.08 m
+  const RobotDescription d =
+      thesis_robot();  // ds_0 at 0 deg, ds_1 at -45, ds_5 at +45, ring 0.08 m
   const FrontClearance fc(d, 0.075);
   SensorFrame f;
   f.distance_values = {200, 200, 200, 200, 200, 200};  // 2 m: nothing seen

@@ -11,12 +11,18 @@ namespace swarmmap::agent {
 
 const char* to_string(NavigationState s) {
   switch (s) {
-    case NavigationState::Idle: return "idle";
-    case NavigationState::Following: return "following";
-    case NavigationState::Waiting: return "waiting";
-    case NavigationState::BackingOff: return "backing_off";
-    case NavigationState::Reached: return "reached";
-    case NavigationState::Failed: return "failed";
+    case NavigationState::Idle:
+      return "idle";
+    case NavigationState::Following:
+      return "following";
+    case NavigationState::Waiting:
+      return "waiting";
+    case NavigationState::BackingOff:
+      return "backing_off";
+    case NavigationState::Reached:
+      return "reached";
+    case NavigationState::Failed:
+      return "failed";
   }
   return "unknown";
 }
@@ -52,7 +58,8 @@ void cut_at_disc(PlannedRoute& r, Vec2 centre, double reach_m, double inside_m) 
     const double A = d.x * d.x + d.y * d.y, B = 2 * (f.x * d.x + f.y * d.y),
                  C = f.x * f.x + f.y * f.y - cut * cut;
     double t = 1.0;
-    if (A > 0 && C > 0) t = std::clamp((-B - std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A), 0.0, 1.0);
+    if (A > 0 && C > 0)
+      t = std::clamp((-B - std::sqrt(std::max(0.0, B * B - 4 * A * C))) / (2 * A), 0.0, 1.0);
     w.resize(i + 1);
     w[i] = a + d * t;
     if (distance(w[i], w[i - 1]) < 1e-9) w.pop_back();
@@ -78,7 +85,8 @@ bool Navigator::plan(const std::vector<Vec2>& points, const Pose2& est) {
   return true;
 }
 
-void Navigator::start(const std::vector<Vec2>& points, const Pose2& est, Vec2 goal, double goal_radius_m) {
+void Navigator::start(const std::vector<Vec2>& points, const Pose2& est, Vec2 goal,
+                      double goal_radius_m) {
   goal_ = goal;
   goal_radius_ = goal_radius_m;
   replans_ = 0;
@@ -88,8 +96,10 @@ void Navigator::start(const std::vector<Vec2>& points, const Pose2& est, Vec2 go
     end_reason_ = "reached";
     return;
   }
-  if (plan(points, est)) first_route_ = route_;
-  else first_route_ = route_;
+  if (plan(points, est))
+    first_route_ = route_;
+  else
+    first_route_ = route_;
 }
 
 WheelCommand Navigator::step(const std::vector<Vec2>& points, const Pose2& est, double dt,

@@ -17,8 +17,8 @@ namespace swarmmap::agent {
 
 struct NavigatorConfig {
   RoutePlanningConfig planning;
-  std::string controller = "lqr";       ///< thesis_pid, lqr, pure_pursuit (control/)
-  bool final_pose_approach = false;     ///< hand over to the pose controller for the last 0.15 m
+  std::string controller = "lqr";    ///< thesis_pid, lqr, pure_pursuit (control/)
+  bool final_pose_approach = false;  ///< hand over to the pose controller for the last 0.15 m
   /// Replans before giving up: each one follows a discovery (a wall the map lacked, a robot in the
   /// way), and a route through unmapped space may need several.
   int max_replans = 20;
@@ -30,7 +30,7 @@ struct NavigatorConfig {
   /// stays longer than wait_s the way counts as blocked (another robot may just pass).
   double stop_distance_m = 0.14;
   double wait_s = 3.0;
-  double backoff_s = 0.6;               ///< reverse this long before replanning
+  double backoff_s = 0.6;  ///< reverse this long before replanning
   double backoff_speed_rad_s = 2.0;
 };
 
@@ -50,7 +50,9 @@ class Navigator {
                     bool bumper, std::optional<double> front_clearance_m);
 
   NavigationState state() const { return state_; }
-  bool done() const { return state_ == NavigationState::Reached || state_ == NavigationState::Failed; }
+  bool done() const {
+    return state_ == NavigationState::Reached || state_ == NavigationState::Failed;
+  }
   const std::string& end_reason() const { return end_reason_; }
   int replans() const { return replans_; }
   /// The route being followed (m) and the first one planned.

@@ -18,11 +18,11 @@ namespace swarmmap::agent {
 /// in world coordinates. The runner resolves names against the world. In a team mission the
 /// fusion node's merged-map message carries the goal, as in the thesis, and it wins.
 struct GoalSpec {
-  std::string name = "start";      ///< "start", a world goal's name, or "" when `center` is set
-  std::optional<Vec2> center;      ///< world frame (m)
+  std::string name = "start";  ///< "start", a world goal's name, or "" when `center` is set
+  std::optional<Vec2> center;  ///< world frame (m)
   /// m: the disc's radius; unset = 0.2 m for `start` and `center`, the world's for a name.
   std::optional<double> radius_m;
-  int line = 0;                    ///< where it was read (for messages about unknown names)
+  int line = 0;  ///< where it was read (for messages about unknown names)
 };
 
 NavigatorConfig read_navigator_config(ConfigNode node);

@@ -12,7 +12,8 @@ Pose2 run(Navigator& nav, const std::vector<Vec2>& pts, Pose2 pose, double max_s
           const std::function<std::optional<double>(const Pose2&)>& clearance = nullptr) {
   const double dt = 0.003;
   for (int k = 0; k * dt < max_s && !nav.done(); ++k) {
-    const WheelCommand c = nav.step(pts, pose, dt, false, clearance ? clearance(pose) : std::nullopt);
+    const WheelCommand c =
+        nav.step(pts, pose, dt, false, clearance ? clearance(pose) : std::nullopt);
     const double v = kDrive.wheel_radius_m * (c.left_rad_s + c.right_rad_s) / 2;
     const double w = kDrive.wheel_radius_m * (c.right_rad_s - c.left_rad_s) / kDrive.axle_m;
     pose.position += pose.heading() * (v * dt);
@@ -70,7 +71,8 @@ TEST(Navigator, SomethingAheadThatStaysMeansBackOffReplanAndFinallyGiveUp) {
   run(nav, {}, Pose2(0, 0, 0), 300.0, [](const Pose2&) { return std::optional<double>(0.1); });
   EXPECT_EQ(nav.state(), NavigationState::Failed);
   EXPECT_EQ(nav.replans(), 2);
-  EXPECT_NE(nav.end_reason().find("gave up after 2 replans"), std::string::npos) << nav.end_reason();
+  EXPECT_NE(nav.end_reason().find("gave up after 2 replans"), std::string::npos)
+      << nav.end_reason();
 }
 
 TEST(Navigator, NoRouteIsReported) {

@@ -34,7 +34,8 @@ std::optional<planning::Cell> nearest_free(const planning::GridMap& map, plannin
 }
 }  // namespace
 
-PlannedRoute plan_route(const std::vector<Vec2>& points, Vec2 from, Vec2 to, const RoutePlanningConfig& cfg) {
+PlannedRoute plan_route(const std::vector<Vec2>& points, Vec2 from, Vec2 to,
+                        const RoutePlanningConfig& cfg) {
   PlannedRoute out;
   // The grid covers the points, the start and the goal, plus a margin.
   Vec2 lo = from, hi = from;

@@ -25,23 +25,23 @@ struct RoutePlanningConfig {
   /// Robot radius to keep clear of obstacle cells (m); 0 = plan for a point (the thesis).
   /// Half a cell is added, since an obstacle point may lie anywhere in its cell.
   double robot_radius_m = 0.078;
-  double inflation_radius_m = 0.25;      ///< decaying cost out to here (m)
-  double cost_scaling = 10.0;            ///< Nav2 cost_scaling_factor (1/m)
-  double cost_weight = 2.0;              ///< how much the decaying cost lengthens a step
-  bool smooth = true;                    ///< line-of-sight shortcutting on the inflated grid
-  double margin_m = 0.3;                 ///< grid extends this far beyond points, start, goal
+  double inflation_radius_m = 0.25;  ///< decaying cost out to here (m)
+  double cost_scaling = 10.0;        ///< Nav2 cost_scaling_factor (1/m)
+  double cost_weight = 2.0;          ///< how much the decaying cost lengthens a step
+  bool smooth = true;                ///< line-of-sight shortcutting on the inflated grid
+  double margin_m = 0.3;             ///< grid extends this far beyond points, start, goal
 };
 
 struct PlannedRoute {
   planning::PlanStatus status = planning::PlanStatus::NoPath;
-  std::vector<Vec2> waypoints;           ///< metres, start (current position) first
-  double length_m = 0.0;                 ///< length of the waypoint polyline
+  std::vector<Vec2> waypoints;  ///< metres, start (current position) first
+  double length_m = 0.0;        ///< length of the waypoint polyline
   std::uint64_t expansions = 0;
-  mapping::WorkspaceMatrix workspace;    ///< the 0/1 map planned on (before inflation)
-  Grid<std::uint8_t> costmap;            ///< its inflated costmap
-  planning::GridFrame frame;             ///< how its cells sit in the world
-  std::vector<planning::Cell> cells;     ///< the planner's cell path
-  bool start_moved = false;              ///< the start cell was inside the inflation: moved out
+  mapping::WorkspaceMatrix workspace;  ///< the 0/1 map planned on (before inflation)
+  Grid<std::uint8_t> costmap;          ///< its inflated costmap
+  planning::GridFrame frame;           ///< how its cells sit in the world
+  std::vector<planning::Cell> cells;   ///< the planner's cell path
+  bool start_moved = false;            ///< the start cell was inside the inflation: moved out
 };
 
 /// Plans from `from` to `to` (the frame of the points) around the obstacle points.

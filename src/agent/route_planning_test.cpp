@@ -52,7 +52,8 @@ TEST(PlanRoute, ThesisModeIsFourConnectedDijkstraOnTenCentimetreCells) {
 TEST(PlanRoute, UnreachableGoalGivesTheClosestReachablePath) {
   // A closed ring of points around the goal.
   std::vector<Vec2> ring;
-  for (int i = 0; i < 400; ++i) ring.push_back(Vec2{2.0, 0.0} + Vec2::from_angle(i * 2 * swarmmap::kPi / 400) * 0.4);
+  for (int i = 0; i < 400; ++i)
+    ring.push_back(Vec2{2.0, 0.0} + Vec2::from_angle(i * 2 * swarmmap::kPi / 400) * 0.4);
   const auto r = plan_route(ring, {0.0, 0.0}, {2.0, 0.0}, {});
   EXPECT_EQ(r.status, planning::PlanStatus::Approximate);
   ASSERT_FALSE(r.waypoints.empty());

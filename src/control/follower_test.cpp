@@ -34,7 +34,8 @@ Trial drive(PathFollower& f, const std::vector<Vec2>& route, Pose2 pose, double 
     t.status = out.status;
     if (out.status != FollowStatus::Following) break;
     const double v = kDrive.wheel_radius_m * (out.command.left_rad_s + out.command.right_rad_s) / 2;
-    const double w = kDrive.wheel_radius_m * (out.command.right_rad_s - out.command.left_rad_s) / kDrive.axle_m;
+    const double w =
+        kDrive.wheel_radius_m * (out.command.right_rad_s - out.command.left_rad_s) / kDrive.axle_m;
     EXPECT_LE(std::abs(out.command.left_rad_s), kDrive.max_wheel_speed_rad_s + 1e-9);
     EXPECT_LE(std::abs(out.command.right_rad_s), kDrive.max_wheel_speed_rad_s + 1e-9);
     // Exact unicycle integration over dt (arc of constant v, w).
@@ -42,7 +43,9 @@ Trial drive(PathFollower& f, const std::vector<Vec2>& route, Pose2 pose, double 
       pose.position += pose.heading() * (v * dt);
     } else {
       const double th2 = pose.yaw + w * dt;
-      pose.position += Vec2{(std::sin(th2) - std::sin(pose.yaw)), -(std::cos(th2) - std::cos(pose.yaw))} * (v / w);
+      pose.position +=
+          Vec2{(std::sin(th2) - std::sin(pose.yaw)), -(std::cos(th2) - std::cos(pose.yaw))} *
+          (v / w);
       pose.yaw = wrap_angle(th2);
     }
     errs.push_back(geo.distance_to(pose.position));
@@ -116,7 +119,8 @@ TEST(Lqr, ScalarGainMatchesClosedForm) {
   const auto s = solve_dlqr(A, B, Q, R);
   ASSERT_TRUE(s.converged);
   // P^2 dt^2 = q r + q dt^2 P  =>  P = (q dt^2 + sqrt(q^2 dt^4 + 4 dt^2 q r)) / (2 dt^2).
-  const double P = (q * dt * dt + std::sqrt(q * q * std::pow(dt, 4) + 4 * dt * dt * q * r)) / (2 * dt * dt);
+  const double P =
+      (q * dt * dt + std::sqrt(q * q * std::pow(dt, 4) + 4 * dt * dt * q * r)) / (2 * dt * dt);
   EXPECT_NEAR(s.P(0, 0), P, 1e-6 * P);
   EXPECT_NEAR(s.K(0, 0), dt * P / (r + dt * dt * P), 1e-8);
 }
@@ -147,7 +151,8 @@ TEST(PathFollower, NoProgressMeansBlockedAfterStallWindow) {
   f->set_route(straight());
   FollowStatus s = FollowStatus::Following;
   int k = 0;
-  for (; k < 2000 && s == FollowStatus::Following; ++k) s = f->update({Pose2(0.3, 0, 0), 0.003, false, {}}).status;
+  for (; k < 2000 && s == FollowStatus::Following; ++k)
+    s = f->update({Pose2(0.3, 0, 0), 0.003, false, {}}).status;
   EXPECT_EQ(s, FollowStatus::Blocked);
   // 2 s stall window at 3 ms steps: blocked on step ~667, not before.
   EXPECT_GE(k, 660);
@@ -159,7 +164,9 @@ TEST(PathFollower, EmptyRouteIsNoRoute) {
   EXPECT_EQ(f->update({}).status, FollowStatus::NoRoute);
 }
 
-TEST(FollowerFactory, UnknownNameIsAnError) { EXPECT_THROW(make_follower("mpc", kDrive), Error); }
+TEST(FollowerFactory, UnknownNameIsAnError) {
+  EXPECT_THROW(make_follower("mpc", kDrive), Error);
+}
 
 }  // namespace
 }  // namespace swarmmap::control

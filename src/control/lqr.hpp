@@ -15,7 +15,8 @@ struct LqrSolution {
 };
 
 LqrSolution solve_dlqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                       const Eigen::MatrixXd& R, int max_iterations = 10000, double tolerance = 1e-12);
+                       const Eigen::MatrixXd& R, int max_iterations = 10000,
+                       double tolerance = 1e-12);
 
 /// The residual of the DARE at P (max absolute entry): 0 for the exact solution.
 double dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,

@@ -16,13 +16,13 @@
 namespace swarmmap::control {
 
 struct LqrParams {
-  double epsilon_m = 0.05;        ///< control point ahead of the axle
-  double speed_m_s = 0.15;        ///< nominal reference speed along the route
-  double q = 1.0;                 ///< state weight (Q = q I)
-  double r = 0.02;                ///< input weight (R = r I)
-  double control_dt_s = 0.003;    ///< discretisation step for the gain
-  double max_lead_m = 0.08;       ///< the reference never runs further ahead of the robot
-  double goal_tolerance_m = 0.02; ///< axle centre within this of the end: reached
+  double epsilon_m = 0.05;         ///< control point ahead of the axle
+  double speed_m_s = 0.15;         ///< nominal reference speed along the route
+  double q = 1.0;                  ///< state weight (Q = q I)
+  double r = 0.02;                 ///< input weight (R = r I)
+  double control_dt_s = 0.003;     ///< discretisation step for the gain
+  double max_lead_m = 0.08;        ///< the reference never runs further ahead of the robot
+  double goal_tolerance_m = 0.02;  ///< axle centre within this of the end: reached
 };
 
 class LqrFollower final : public PathFollower {

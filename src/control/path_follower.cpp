@@ -23,10 +23,14 @@ WheelCommand saturate_keep_curvature(double v, double w, const DriveLimits& d) {
 
 const char* to_string(FollowStatus s) {
   switch (s) {
-    case FollowStatus::Following: return "following";
-    case FollowStatus::Reached: return "reached";
-    case FollowStatus::Blocked: return "blocked";
-    case FollowStatus::NoRoute: return "no_route";
+    case FollowStatus::Following:
+      return "following";
+    case FollowStatus::Reached:
+      return "reached";
+    case FollowStatus::Blocked:
+      return "blocked";
+    case FollowStatus::NoRoute:
+      return "no_route";
   }
   return "unknown";
 }

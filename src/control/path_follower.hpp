@@ -16,7 +16,7 @@ namespace swarmmap::control {
 /// What the drive can do, from the robot description (what the brain believes).
 struct DriveLimits {
   double wheel_radius_m = 0.035;
-  double axle_m = 0.1497;            ///< wheel separation used for kinematics (m)
+  double axle_m = 0.1497;  ///< wheel separation used for kinematics (m)
   double max_wheel_speed_rad_s = 8.0;
 };
 
@@ -36,8 +36,8 @@ const char* to_string(FollowStatus s);
 
 /// Per-step input beside the pose.
 struct FollowInput {
-  Pose2 pose;                          ///< estimated pose (m, rad)
-  double dt_s = 0.003;                 ///< time since the previous call
+  Pose2 pose;           ///< estimated pose (m, rad)
+  double dt_s = 0.003;  ///< time since the previous call
   bool bumper_pressed = false;
   /// Distance to the nearest obstacle the robot senses ahead (m), when it knows one; used by
   /// controllers that slow down near obstacles.
@@ -47,19 +47,22 @@ struct FollowInput {
 struct FollowOutput {
   WheelCommand command;
   FollowStatus status = FollowStatus::Following;
-  std::size_t target_index = 0;        ///< index of the waypoint being approached
+  std::size_t target_index = 0;  ///< index of the waypoint being approached
 };
 
 /// Detects a stall: the controller asks for motion but the estimate does not move.
 struct StallDetector {
-  double window_s = 2.0;               ///< how long without progress counts as blocked
-  double min_progress_m = 0.01;        ///< displacement (or 0.1 rad turn) that counts as progress
+  double window_s = 2.0;         ///< how long without progress counts as blocked
+  double min_progress_m = 0.01;  ///< displacement (or 0.1 rad turn) that counts as progress
   double elapsed_s = 0.0;
   Pose2 anchor;
   bool started = false;
   /// Returns true when the last window_s of commanded motion moved less than min_progress_m.
   bool update(const Pose2& pose, double dt_s, bool commanding_motion);
-  void reset() { started = false; elapsed_s = 0.0; }
+  void reset() {
+    started = false;
+    elapsed_s = 0.0;
+  }
 };
 
 class PathFollower {

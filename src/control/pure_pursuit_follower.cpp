@@ -23,7 +23,8 @@ WheelCommand PurePursuitFollower::control(const FollowInput& in, bool& reached) 
     reached = true;
     return {};
   }
-  const double L = std::clamp(std::abs(v_) * p_.lookahead_time_s, p_.min_lookahead_m, p_.max_lookahead_m);
+  const double L =
+      std::clamp(std::abs(v_) * p_.lookahead_time_s, p_.min_lookahead_m, p_.max_lookahead_m);
   // The lookahead point: the first route point at least L from the robot, past the projection.
   Vec2 target = route_.back();
   for (double s = s_; s <= total; s += 0.01) {
@@ -48,7 +49,8 @@ WheelCommand PurePursuitFollower::control(const FollowInput& in, bool& reached) 
   const double radius = std::abs(curvature) > 1e-9 ? 1.0 / std::abs(curvature) : 1e9;
   if (radius < p_.regulated_min_radius_m) v *= radius / p_.regulated_min_radius_m;
   if (in.obstacle_distance_m && *in.obstacle_distance_m < p_.proximity_distance_m)
-    v *= std::clamp(p_.proximity_gain * *in.obstacle_distance_m / p_.proximity_distance_m, 0.0, 1.0);
+    v *=
+        std::clamp(p_.proximity_gain * *in.obstacle_distance_m / p_.proximity_distance_m, 0.0, 1.0);
   if (remaining < p_.approach_distance_m) v *= remaining / p_.approach_distance_m;
   v = std::max(v, p_.min_speed_m_s);
   const double dv = p_.max_accel_m_s2 * in.dt_s;

@@ -12,15 +12,15 @@ namespace swarmmap::control {
 
 struct PurePursuitParams {
   double desired_speed_m_s = 0.2;
-  double lookahead_time_s = 1.0;        ///< L = v * t, clamped to [min, max]
+  double lookahead_time_s = 1.0;  ///< L = v * t, clamped to [min, max]
   double min_lookahead_m = 0.08;
   double max_lookahead_m = 0.4;
   double regulated_min_radius_m = 0.3;  ///< below this turning radius, speed scales with r
   double proximity_distance_m = 0.25;   ///< obstacles closer than this slow the robot
   double proximity_gain = 1.0;
-  double approach_distance_m = 0.15;    ///< slow down within this of the end
+  double approach_distance_m = 0.15;  ///< slow down within this of the end
   double min_speed_m_s = 0.03;
-  double rotate_to_heading_rad = 0.8;   ///< rotate in place when the target is this far off
+  double rotate_to_heading_rad = 0.8;  ///< rotate in place when the target is this far off
   double rotate_speed_rad_s = 1.5;
   double max_accel_m_s2 = 0.5;
   double goal_tolerance_m = 0.02;
@@ -39,8 +39,8 @@ class PurePursuitFollower final : public PathFollower {
   DriveLimits drive_;
   PurePursuitParams p_;
   RouteGeometry geo_;
-  double s_ = 0.0;   ///< progress along the route (m)
-  double v_ = 0.0;   ///< last commanded speed (m/s)
+  double s_ = 0.0;  ///< progress along the route (m)
+  double v_ = 0.0;  ///< last commanded speed (m/s)
 };
 
 }  // namespace swarmmap::control

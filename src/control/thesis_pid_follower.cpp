@@ -25,7 +25,8 @@ WheelCommand ThesisPidFollower::control(const FollowInput& in, bool& reached) {
   const Vec2 to = route_[target_] - in.pose.position;
   const double error = angle_diff(to.angle(), in.pose.yaw);
   integral_ = std::clamp(integral_ + error * in.dt_s, -p_.integral_limit, p_.integral_limit);
-  const double derivative = have_prev_ && in.dt_s > 0 ? angle_diff(error, prev_error_) / in.dt_s : 0.0;
+  const double derivative =
+      have_prev_ && in.dt_s > 0 ? angle_diff(error, prev_error_) / in.dt_s : 0.0;
   prev_error_ = error;
   have_prev_ = true;
   const double u = p_.kp * error + p_.ki * integral_ + p_.kd * derivative;  // wheel rad/s
@@ -34,8 +35,8 @@ WheelCommand ThesisPidFollower::control(const FollowInput& in, bool& reached) {
     const double w = std::clamp(u, -cap, cap);
     return {-w, w};
   }
-  const double speed = std::min({to.norm() / p_.cell_size_m, p_.max_drive_speed_rad_s,
-                                 drive_.max_wheel_speed_rad_s});
+  const double speed = std::min(
+      {to.norm() / p_.cell_size_m, p_.max_drive_speed_rad_s, drive_.max_wheel_speed_rad_s});
   const double corr = std::clamp(u, -cap, cap);
   WheelCommand c{speed - corr, speed + corr};
   const double m = std::max(std::abs(c.left_rad_s), std::abs(c.right_rad_s));

@@ -9,13 +9,13 @@
 namespace swarmmap::control {
 
 struct ThesisPidParams {
-  double kp = 15.0, ki = 0.1, kd = 2.0;     ///< thesis gains (on heading error, rad)
-  double turn_threshold_rad = 0.03;         ///< turn in place above this error
-  double waypoint_tolerance_m = 0.02;       ///< 0.2 cell of 0.1 m
-  double cell_size_m = 0.1;                 ///< speed = distance in cells (rad/s)
-  double max_drive_speed_rad_s = 4.0;       ///< cap on the drive wheel speed
-  double max_turn_speed_rad_s = 4.0;        ///< cap on each wheel while turning
-  double integral_limit = 1.0;              ///< |integral of error| bound (rad s): anti-windup
+  double kp = 15.0, ki = 0.1, kd = 2.0;  ///< thesis gains (on heading error, rad)
+  double turn_threshold_rad = 0.03;      ///< turn in place above this error
+  double waypoint_tolerance_m = 0.02;    ///< 0.2 cell of 0.1 m
+  double cell_size_m = 0.1;              ///< speed = distance in cells (rad/s)
+  double max_drive_speed_rad_s = 4.0;    ///< cap on the drive wheel speed
+  double max_turn_speed_rad_s = 4.0;     ///< cap on each wheel while turning
+  double integral_limit = 1.0;           ///< |integral of error| bound (rad s): anti-windup
 };
 
 class ThesisPidFollower final : public PathFollower {

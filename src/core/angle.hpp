@@ -9,8 +9,12 @@ namespace swarmmap {
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-constexpr double deg2rad(double deg) { return deg * kPi / 180.0; }
-constexpr double rad2deg(double rad) { return rad * 180.0 / kPi; }
+constexpr double deg2rad(double deg) {
+  return deg * kPi / 180.0;
+}
+constexpr double rad2deg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
 /// Wraps an angle (rad) into (-pi, pi].
 inline double wrap_angle(double a) {
@@ -19,6 +23,8 @@ inline double wrap_angle(double a) {
 }
 
 /// Smallest signed difference a - b (rad), in (-pi, pi].
-inline double angle_diff(double a, double b) { return wrap_angle(a - b); }
+inline double angle_diff(double a, double b) {
+  return wrap_angle(a - b);
+}
 
 }  // namespace swarmmap

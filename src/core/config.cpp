@@ -12,10 +12,14 @@ namespace swarmmap {
 namespace {
 template <typename T>
 const char* type_name() {
-  if constexpr (std::is_same_v<T, bool>) return "a boolean (true or false)";
-  else if constexpr (std::is_integral_v<T>) return "an integer";
-  else if constexpr (std::is_floating_point_v<T>) return "a number";
-  else return "a string";
+  if constexpr (std::is_same_v<T, bool>)
+    return "a boolean (true or false)";
+  else if constexpr (std::is_integral_v<T>)
+    return "an integer";
+  else if constexpr (std::is_floating_point_v<T>)
+    return "a number";
+  else
+    return "a string";
 }
 }  // namespace
 
@@ -72,7 +76,9 @@ void ConfigNode::require_sequence(std::size_t min_size, std::size_t max_size) co
   }
 }
 
-bool ConfigNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+bool ConfigNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key];
+}
 
 ConfigNode ConfigNode::at(const std::string& key) {
   auto c = find(key);
@@ -182,7 +188,8 @@ void ConfigNode::finish() const {
     if (!used_->count(key)) {
       const YAML::Mark m = kv.first.Mark();
       const std::string where = key_path_.empty() ? "" : " in '" + key_path_ + "'";
-      throw Error(*file_, m.is_null() ? 0 : m.line + 1, fmt::format("unknown key '{}'{}", key, where));
+      throw Error(*file_, m.is_null() ? 0 : m.line + 1,
+                  fmt::format("unknown key '{}'{}", key, where));
     }
   }
 }
@@ -218,9 +225,12 @@ void apply_override(YAML::Node root, const std::string& assignment) {
         throw Error(fmt::format("--set '{}': '{}' is a list; expected an index", assignment, p));
       }
       if (idx >= node.size())
-        throw Error(fmt::format("--set '{}': index {} is past the end of the list", assignment, idx));
-      if (last) node[idx] = value;
-      else set(node[idx], i + 1);
+        throw Error(
+            fmt::format("--set '{}': index {} is past the end of the list", assignment, idx));
+      if (last)
+        node[idx] = value;
+      else
+        set(node[idx], i + 1);
       return;
     }
     if (!node.IsMap() && !node.IsNull() && node.IsDefined())

@@ -10,7 +10,9 @@ std::uint64_t splitmix64(std::uint64_t& x) {
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
 }
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+std::uint64_t rotl(std::uint64_t x, int k) {
+  return (x << k) | (x >> (64 - k));
+}
 __extension__ typedef unsigned __int128 u128;
 }  // namespace
 
@@ -23,7 +25,9 @@ std::uint64_t fnv1a64(const void* data, std::size_t size, std::uint64_t h) {
   return h;
 }
 
-std::uint64_t fnv1a64(std::string_view s, std::uint64_t h) { return fnv1a64(s.data(), s.size(), h); }
+std::uint64_t fnv1a64(std::string_view s, std::uint64_t h) {
+  return fnv1a64(s.data(), s.size(), h);
+}
 
 Rng::Rng(std::uint64_t seed) : identity_(seed) {
   std::uint64_t x = seed;
@@ -35,7 +39,9 @@ Rng Rng::stream(std::uint64_t run_seed, std::string_view name) {
   return Rng(fnv1a64(name, splitmix64(x)));
 }
 
-Rng Rng::derive(std::string_view name) const { return stream(identity_, name); }
+Rng Rng::derive(std::string_view name) const {
+  return stream(identity_, name);
+}
 
 std::uint64_t Rng::next_u64() {
   const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
@@ -49,7 +55,9 @@ std::uint64_t Rng::next_u64() {
   return result;
 }
 
-double Rng::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
+double Rng::uniform() {
+  return static_cast<double>(next_u64() >> 11) * 0x1.0p-53;
+}
 
 std::uint64_t Rng::below(std::uint64_t n) {
   // Lemire (2019), "Fast random integer generation in an interval".

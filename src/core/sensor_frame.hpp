@@ -10,15 +10,15 @@ namespace swarmmap {
 
 struct LidarScan {
   double stamp_s = 0.0;
-  double angle_min_rad = 0.0;       ///< angle of ranges[0] in the sensor frame
-  double angle_increment_rad = 0.0; ///< counter-clockwise step between readings
+  double angle_min_rad = 0.0;        ///< angle of ranges[0] in the sensor frame
+  double angle_increment_rad = 0.0;  ///< counter-clockwise step between readings
   double max_range_m = 0.0;
-  std::vector<float> ranges_m;      ///< +inf where nothing was hit
+  std::vector<float> ranges_m;  ///< +inf where nothing was hit
 };
 
 struct SensorFrame {
-  std::int64_t step = 0;            ///< simulation step index
-  double time_s = 0.0;              ///< step * dt
+  std::int64_t step = 0;  ///< simulation step index
+  double time_s = 0.0;    ///< step * dt
   /// Webots values of each distance sensor, in the profile's order (sensor units).
   std::vector<double> distance_values;
   /// Wheel angles (rad) from the position sensors: [left, right].

@@ -17,9 +17,21 @@ struct Vec2 {
   constexpr Vec2 operator-() const { return {-x, -y}; }
   constexpr Vec2 operator*(double s) const { return {x * s, y * s}; }
   constexpr Vec2 operator/(double s) const { return {x / s, y / s}; }
-  constexpr Vec2& operator+=(Vec2 o) { x += o.x; y += o.y; return *this; }
-  constexpr Vec2& operator-=(Vec2 o) { x -= o.x; y -= o.y; return *this; }
-  constexpr Vec2& operator*=(double s) { x *= s; y *= s; return *this; }
+  constexpr Vec2& operator+=(Vec2 o) {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  constexpr Vec2& operator-=(Vec2 o) {
+    x -= o.x;
+    y -= o.y;
+    return *this;
+  }
+  constexpr Vec2& operator*=(double s) {
+    x *= s;
+    y *= s;
+    return *this;
+  }
   constexpr bool operator==(const Vec2&) const = default;
 
   constexpr double dot(Vec2 o) const { return x * o.x + y * o.y; }
@@ -29,7 +41,10 @@ struct Vec2 {
   double norm() const { return std::hypot(x, y); }
   /// Angle of the vector from +x, counter-clockwise, in rad, in (-pi, pi].
   double angle() const { return std::atan2(y, x); }
-  Vec2 normalized() const { const double n = norm(); return n > 0 ? Vec2{x / n, y / n} : Vec2{}; }
+  Vec2 normalized() const {
+    const double n = norm();
+    return n > 0 ? Vec2{x / n, y / n} : Vec2{};
+  }
   /// Rotated counter-clockwise by a (rad).
   Vec2 rotated(double a) const {
     const double c = std::cos(a), s = std::sin(a);
@@ -41,7 +56,11 @@ struct Vec2 {
   static Vec2 from_angle(double a) { return {std::cos(a), std::sin(a)}; }
 };
 
-constexpr Vec2 operator*(double s, Vec2 v) { return v * s; }
-inline double distance(Vec2 a, Vec2 b) { return (a - b).norm(); }
+constexpr Vec2 operator*(double s, Vec2 v) {
+  return v * s;
+}
+inline double distance(Vec2 a, Vec2 b) {
+  return (a - b).norm();
+}
 
 }  // namespace swarmmap

@@ -42,7 +42,8 @@ void run_parallel(int count, int threads, const std::function<void(int)>& job,
       --state.running;
       ++state.done;
       state.last_finished = label ? label(i) : std::to_string(i);
-      state.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      state.elapsed_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (progress) progress(state);
     }
   };
@@ -60,12 +61,12 @@ void print_progress_bar(const JobProgress& p) {
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(width, '.');
   if (tty) {
-    std::fprintf(stderr, "\r[%s] %d/%d  %5.1f s  %-40.40s", bar.c_str(), p.done, p.total, p.elapsed_s,
-                 p.last_finished.c_str());
+    std::fprintf(stderr, "\r[%s] %d/%d  %5.1f s  %-40.40s", bar.c_str(), p.done, p.total,
+                 p.elapsed_s, p.last_finished.c_str());
     if (p.done == p.total) std::fprintf(stderr, "\n");
   } else {
-    std::fprintf(stderr, "[%s] %d/%d  %.1f s  done: %s\n", bar.c_str(), p.done, p.total, p.elapsed_s,
-                 p.last_finished.c_str());
+    std::fprintf(stderr, "[%s] %d/%d  %.1f s  done: %s\n", bar.c_str(), p.done, p.total,
+                 p.elapsed_s, p.last_finished.c_str());
   }
   std::fflush(stderr);
 }

@@ -27,7 +27,8 @@ nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
     if (r.navigation) {
       const NavigationMetrics& n = *r.navigation;
       jr["goal_reached"] = n.goal_reached;
-      jr["time_to_goal_s"] = n.time_to_goal_s ? nlohmann::json(*n.time_to_goal_s) : nlohmann::json(nullptr);
+      jr["time_to_goal_s"] =
+          n.time_to_goal_s ? nlohmann::json(*n.time_to_goal_s) : nlohmann::json(nullptr);
       jr["route_length_m"] = n.route_length_m;
       jr["driven_length_m"] = n.driven_length_m;
       jr["tracking_rmse_m"] = n.tracking_rmse_m;

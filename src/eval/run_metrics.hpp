@@ -32,18 +32,18 @@ struct SectionEntry {
 
 /// The plan-and-follow part of a mission (present when the mission plans a route).
 struct NavigationMetrics {
-  bool goal_reached = false;               ///< true pose inside the goal disc when following ended
-  std::optional<double> time_to_goal_s;    ///< from the first plan to the navigator's arrival
-  double route_length_m = 0.0;             ///< the first route planned
-  double driven_length_m = 0.0;            ///< true path length while following
-  double tracking_rmse_m = 0.0;            ///< true position to the route being followed, RMS
+  bool goal_reached = false;             ///< true pose inside the goal disc when following ended
+  std::optional<double> time_to_goal_s;  ///< from the first plan to the navigator's arrival
+  double route_length_m = 0.0;           ///< the first route planned
+  double driven_length_m = 0.0;          ///< true path length while following
+  double tracking_rmse_m = 0.0;          ///< true position to the route being followed, RMS
   double tracking_max_m = 0.0;
-  std::int64_t collisions_following = 0;   ///< contact begins while following (any body)
+  std::int64_t collisions_following = 0;        ///< contact begins while following (any body)
   std::int64_t robot_collisions_following = 0;  ///< of which with another robot
   int replans = 0;
-  std::string end_reason;                  ///< "reached" or why not
-  double final_goal_distance_m = 0.0;      ///< true position to the goal centre at the end
-  bool merged_map = false;                 ///< planned on the team's merged map
+  std::string end_reason;              ///< "reached" or why not
+  double final_goal_distance_m = 0.0;  ///< true position to the goal centre at the end
+  bool merged_map = false;             ///< planned on the team's merged map
 };
 
 struct RobotMetrics {

@@ -10,7 +10,8 @@
 namespace swarmmap::planning {
 
 PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term) {
-  const auto t0 = q.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  const auto t0 =
+      q.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   term.start();
   Cell start;
   PlanResult r;

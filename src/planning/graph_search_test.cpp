@@ -189,7 +189,8 @@ namespace {
 
 TEST(Planner, UntimedQueriesGiveTheSameResultsWithoutTheirTime) {
   const GridMap map(random_map(40, 30, 0.2, 7));
-  for (Algorithm a : {Algorithm::Dijkstra, Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar}) {
+  for (Algorithm a :
+       {Algorithm::Dijkstra, Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar}) {
     PlanProblem pr;
     pr.query.start = {0, 0};
     pr.query.goal = {39, 29};

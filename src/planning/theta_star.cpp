@@ -10,7 +10,8 @@
 namespace swarmmap::planning {
 
 PlanResult ThetaStar::solve(const PlanQuery& query, Termination term) {
-  const auto t0 = query.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  const auto t0 =
+      query.timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   term.start();
   PlanResult r;
   Cell start;

@@ -12,10 +12,10 @@
 namespace swarmmap::report {
 
 Color colors::categorical(int i) {
-  static constexpr Color tab10[] = {
-      {0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
-      {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50},
-      {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
+  static constexpr Color tab10[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17},
+                                    {0.84, 0.15, 0.16}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29},
+                                    {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50}, {0.74, 0.74, 0.13},
+                                    {0.09, 0.75, 0.81}};
   return tab10[((i % 10) + 10) % 10];
 }
 
@@ -30,7 +30,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     if (step >= raw) break;
   }
   const double first = std::ceil(lo / step - 1e-9) * step;
-  for (double t = first; t <= hi + step * 1e-9; t += step) ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
+  for (double t = first; t <= hi + step * 1e-9; t += step)
+    ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
   return ticks;
 }
 
@@ -47,9 +48,13 @@ Figure::~Figure() {
   cairo_surface_destroy(surface_);
 }
 
-void Figure::set_color(Color c) { cairo_set_source_rgba(cr_, c.r, c.g, c.b, c.a); }
+void Figure::set_color(Color c) {
+  cairo_set_source_rgba(cr_, c.r, c.g, c.b, c.a);
+}
 
-void Figure::set_title(const std::string& title) { title_ = title; }
+void Figure::set_title(const std::string& title) {
+  title_ = title;
+}
 void Figure::subtitle(const std::string& s) {
   subtitle_ = s;
   top_ = 62;
@@ -271,7 +276,8 @@ void Figure::draw_frame() {
     }
     cairo_set_font_size(cr_, 13);
     cairo_text_extents(cr_, axes_.x_label.c_str(), &ext);
-    cairo_move_to(cr_, plot_x0_ + plot_w_ / 2 - ext.width / 2 - ext.x_bearing, plot_y0_ + plot_h_ + 40);
+    cairo_move_to(cr_, plot_x0_ + plot_w_ / 2 - ext.width / 2 - ext.x_bearing,
+                  plot_y0_ + plot_h_ + 40);
     cairo_show_text(cr_, axes_.x_label.c_str());
     cairo_text_extents(cr_, axes_.y_label.c_str(), &ext);
     cairo_save(cr_);

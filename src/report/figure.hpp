@@ -95,8 +95,8 @@ class Figure {
   std::string title_, subtitle_;
   double left_ = 72, right_ = 24, top_ = 46, bottom_ = 56;
   double plot_x0_ = 0, plot_y0_ = 0, plot_w_ = 0, plot_h_ = 0;  ///< plot area (px)
-  double sx_ = 1, sy_ = 1;                                       ///< px per data unit
-  double ox_ = 0, oy_ = 0;                                       ///< data origin offset
+  double sx_ = 1, sy_ = 1;                                      ///< px per data unit
+  double ox_ = 0, oy_ = 0;                                      ///< data origin offset
   struct LegendEntry {
     std::string label;
     Color color;

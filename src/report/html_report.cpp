@@ -13,12 +13,23 @@ std::string html_escape(const std::string& s) {
   o.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&#39;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      case '\'':
+        o += "&#39;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -34,7 +45,8 @@ std::string cell_text(const nlohmann::json& v) {
     for (const auto& e : v) {
       if (!out.empty()) out += ", ";
       if (e.is_object() && e.contains("section"))
-        out += fmt::format("{} ({:.0f} s)", e["section"].get<std::string>(), e.value("first_entry_s", 0.0));
+        out += fmt::format("{} ({:.0f} s)", e["section"].get<std::string>(),
+                           e.value("first_entry_s", 0.0));
       else
         out += cell_text(e);
     }
@@ -75,12 +87,14 @@ figcaption{color:#555;font-size:.9em} pre{background:#f7f7f7;padding:1em;overflo
         if (!it.value().is_object() && seen.insert(it.key()).second && it.key() != "nodes_series")
           keys.push_back(it.key());
     h += "<h2>Per robot</h2>\n<table>\n<tr><th>metric</th>";
-    for (const auto& rb : robots) h += fmt::format("<th>{}</th>", html_escape(rb.value("name", std::string("robot"))));
+    for (const auto& rb : robots)
+      h += fmt::format("<th>{}</th>", html_escape(rb.value("name", std::string("robot"))));
     h += "</tr>\n";
     for (const auto& k : keys) {
       if (k == "name") continue;
       h += fmt::format("<tr><th>{}</th>", html_escape(k));
-      for (const auto& rb : robots) h += fmt::format("<td>{}</td>", rb.contains(k) ? html_escape(cell_text(rb[k])) : "");
+      for (const auto& rb : robots)
+        h += fmt::format("<td>{}</td>", rb.contains(k) ? html_escape(cell_text(rb[k])) : "");
       h += "</tr>\n";
     }
     h += "</table>\n";
@@ -88,8 +102,10 @@ figcaption{color:#555;font-size:.9em} pre{background:#f7f7f7;padding:1em;overflo
   if (!r.images.empty()) {
     h += "<h2>Plots</h2>\n<div class=\"figs\">\n";
     for (const auto& im : r.images)
-      h += fmt::format("<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\"></a><figcaption>{1}</figcaption></figure>\n",
-                       html_escape(im.file), html_escape(im.caption));
+      h += fmt::format(
+          "<figure><a href=\"{0}\"><img src=\"{0}\" "
+          "alt=\"{1}\"></a><figcaption>{1}</figcaption></figure>\n",
+          html_escape(im.file), html_escape(im.caption));
     h += "</div>\n";
   }
   for (const auto& [title, text] : r.text_sections)

@@ -11,7 +11,7 @@
 namespace swarmmap::report {
 
 struct ReportImage {
-  std::string file;     ///< relative to the report
+  std::string file;  ///< relative to the report
   std::string caption;
 };
 

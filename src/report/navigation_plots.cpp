@@ -83,9 +83,9 @@ void plot_team_navigation(const world::World& w, Vec2 corner, const std::vector<
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const Color c = colors::categorical(static_cast<int>(i));
     draw_robot(fig, robots[i], corner, c, true);
-    fig.legend(fmt::format("{}: {}", robots[i].name,
-                           robots[i].reached ? "reached" : robots[i].end_reason),
-               c, LegendKind::Line);
+    fig.legend(
+        fmt::format("{}: {}", robots[i].name, robots[i].reached ? "reached" : robots[i].end_reason),
+        c, LegendKind::Line);
   }
   fig.write_png(path);
 }

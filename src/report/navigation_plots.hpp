@@ -14,7 +14,7 @@
 namespace swarmmap::report {
 
 struct GoalDiscView {
-  Vec2 center;      ///< world frame (m)
+  Vec2 center;  ///< world frame (m)
   double radius_m = 0.0;
 };
 
@@ -29,12 +29,13 @@ struct RobotNavigationView {
 };
 
 /// One robot: its map points, its route(s), its driven path, the goal.
-void plot_robot_navigation(const world::World& world, Vec2 corner, const std::vector<Vec2>& map_points,
-                           const RobotNavigationView& robot, const GoalDiscView& goal,
-                           const std::string& path);
+void plot_robot_navigation(const world::World& world, Vec2 corner,
+                           const std::vector<Vec2>& map_points, const RobotNavigationView& robot,
+                           const GoalDiscView& goal, const std::string& path);
 
 /// A team: the merged map, every robot's first route and driven path, the goal.
-void plot_team_navigation(const world::World& world, Vec2 corner, const std::vector<Vec2>& merged_points,
+void plot_team_navigation(const world::World& world, Vec2 corner,
+                          const std::vector<Vec2>& merged_points,
                           const std::vector<RobotNavigationView>& robots, const GoalDiscView& goal,
                           const std::string& path);
 

@@ -31,7 +31,8 @@ AxesSpec arena_axes(const world::World& w, Vec2 corner) {
 void draw_world_faint(Figure& fig, const world::World& w, Vec2 corner) {
   const Color wall = colors::gray.with_alpha(0.55), box = colors::box.with_alpha(0.35);
   if (w.arena)
-    for (const auto& a : world::arena_walls(*w.arena)) fig.polygon(shifted(a.corners(), corner), wall, wall, 0.5);
+    for (const auto& a : world::arena_walls(*w.arena))
+      fig.polygon(shifted(a.corners(), corner), wall, wall, 0.5);
   for (const auto& o : w.walls) fig.polygon(shifted(o.corners(), corner), wall, wall, 0.5);
   for (const auto& o : w.boxes) fig.polygon(shifted(o.corners(), corner), box, box, 0.5);
   for (const auto& p : w.polygons) {
@@ -85,7 +86,8 @@ void plot_node_errors(const eval::RobotMetrics& r, const std::string& path) {
   }
   AxesSpec a;
   a.x_min = 0;
-  a.x_max = std::max<double>(1.0, static_cast<double>(r.node_series.empty() ? 1 : r.node_series.back().node));
+  a.x_max = std::max<double>(
+      1.0, static_cast<double>(r.node_series.empty() ? 1 : r.node_series.back().node));
   a.y_min = 0;
   a.y_max = ymax > 0 ? ymax * 1.08 : 1.0;
   a.x_label = "node (stop between straight segments)";
@@ -115,9 +117,11 @@ void plot_obstacle_points(const world::World& w, Vec2 corner, const std::vector<
   fig.write_png(path);
 }
 
-void plot_workspace(const mapping::WorkspaceMatrix& ws, const std::string& title, const std::string& path) {
+void plot_workspace(const mapping::WorkspaceMatrix& ws, const std::string& title,
+                    const std::string& path) {
   Figure fig(900, 900);
-  const int occupied = static_cast<int>(std::count(ws.cells.cells().begin(), ws.cells.cells().end(), 1));
+  const int occupied =
+      static_cast<int>(std::count(ws.cells.cells().begin(), ws.cells.cells().end(), 1));
   fig.set_title(title);
   fig.subtitle(fmt::format("{} x {} cells of {:g} m, {} obstacle cells, origin ({:.2f}, {:.2f}) m",
                            ws.cells.width(), ws.cells.height(), ws.cell_m, occupied, ws.origin.x,

@@ -46,7 +46,8 @@ std::vector<Vec2> truth_points(const world::World& w) {
   std::vector<Vec2> pts;
   for (int y = 0; y < g.occupied.height(); ++y)
     for (int x = 0; x < g.occupied.width(); ++x)
-      if (g.occupied(x, y)) pts.push_back(g.origin + Vec2{(x + 0.5) * g.resolution_m, (y + 0.5) * g.resolution_m});
+      if (g.occupied(x, y))
+        pts.push_back(g.origin + Vec2{(x + 0.5) * g.resolution_m, (y + 0.5) * g.resolution_m});
   return pts;
 }
 
@@ -82,10 +83,12 @@ std::vector<RouteCase> route_cases() {
     if (const auto* cp = w.find_goal("checkpoint"))
       wanted.push_back({"section1 -> checkpoint", {s1->poses[0], cp->center}});
     const Vec2 far = farthest_free(w, pts, s1->poses[0].position, cfg);
-    wanted.push_back({fmt::format("section1 -> farthest ({:.2f}, {:.2f})", far.x, far.y), {s1->poses[0], far}});
+    wanted.push_back(
+        {fmt::format("section1 -> farthest ({:.2f}, {:.2f})", far.x, far.y), {s1->poses[0], far}});
     if (const auto* s6 = w.find_start("section6")) {
       const Vec2 f6 = farthest_free(w, pts, s6->poses[0].position, cfg);
-      wanted.push_back({fmt::format("section6 -> farthest ({:.2f}, {:.2f})", f6.x, f6.y), {s6->poses[0], f6}});
+      wanted.push_back(
+          {fmt::format("section6 -> farthest ({:.2f}, {:.2f})", f6.x, f6.y), {s6->poses[0], f6}});
     }
     for (const auto& [name, se] : wanted) {
       const auto r = agent::plan_route(pts, se.first.position, se.second, cfg);
@@ -97,8 +100,8 @@ std::vector<RouteCase> route_cases() {
   return cases;
 }
 
-ControllerTrial run_trial(const RouteCase& rc, const std::string& controller, const RobotDescription& robot,
-                          double timeout_s) {
+ControllerTrial run_trial(const RouteCase& rc, const std::string& controller,
+                          const RobotDescription& robot, double timeout_s) {
   ControllerTrial t;
   t.map = rc.map;
   t.route = rc.name;
@@ -110,7 +113,8 @@ ControllerTrial run_trial(const RouteCase& rc, const std::string& controller, co
   sc.seed = 1;
   sim::Simulator sim(w, sc);
   const int id = sim.add_robot(robot, rc.start);
-  control::DriveLimits drive{robot.wheel_radius_m, robot.axle_length_m, std::min(robot.max_wheel_speed_rad_s, 8.0)};
+  control::DriveLimits drive{robot.wheel_radius_m, robot.axle_length_m,
+                             std::min(robot.max_wheel_speed_rad_s, 8.0)};
   auto f = control::make_follower(controller, drive);
   f->set_route(rc.waypoints);
   const control::RouteGeometry geo(rc.waypoints);
@@ -159,9 +163,15 @@ ControllerStudyResult run_controller_study(const ControllerStudyOptions& opt) {
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
   eval::run_parallel(
       static_cast<int>(res.trials.size()), jobs,
-      [&](int i) { res.trials[i] = run_trial(cases[i / controllers.size()], controllers[i % controllers.size()], robot, opt.timeout_s); },
-      [&](int i) { return cases[i / controllers.size()].map + ": " + controllers[i % controllers.size()]; },
-      opt.progress ? std::function<void(const eval::JobProgress&)>(eval::print_progress_bar) : nullptr);
+      [&](int i) {
+        res.trials[i] = run_trial(cases[i / controllers.size()],
+                                  controllers[i % controllers.size()], robot, opt.timeout_s);
+      },
+      [&](int i) {
+        return cases[i / controllers.size()].map + ": " + controllers[i % controllers.size()];
+      },
+      opt.progress ? std::function<void(const eval::JobProgress&)>(eval::print_progress_bar)
+                   : nullptr);
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::filesystem::create_directories(opt.out_dir);
   res.markdown_path = (std::filesystem::path(opt.out_dir) / "study.md").string();
@@ -177,17 +187,19 @@ std::string controller_study_markdown(const ControllerStudyResult& r) {
        "smoothed); the thesis robot (profile thesis-webots) follows each in the simulator, fed its "
        "true pose so that only the controller is measured. Tracking error: distance of the true "
        "axle centre to the planned route, sampled every 30 ms.\n\n";
-  m += "| map | route | route m | controller | reached | time to goal s | tracking RMSE m | tracking max m | final error m | collisions |\n";
+  m += "| map | route | route m | controller | reached | time to goal s | tracking RMSE m | "
+       "tracking max m | final error m | collisions |\n";
   m += "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : r.trials)
-    m += fmt::format("| {} | {} | {:.2f} | {} | {} | {} | {:.4f} | {:.4f} | {:.4f} | {} |\n", t.map, t.route,
-                     t.route_length_m, t.controller, t.reached ? "yes" : t.end_reason,
+    m += fmt::format("| {} | {} | {:.2f} | {} | {} | {} | {:.4f} | {:.4f} | {:.4f} | {} |\n", t.map,
+                     t.route, t.route_length_m, t.controller, t.reached ? "yes" : t.end_reason,
                      t.reached ? fmt::format("{:.1f}", t.time_to_goal_s) : "-", t.tracking_rmse_m,
                      t.tracking_max_m, t.final_error_m, t.collisions);
   // Per controller means over the trials.
   std::map<std::string, std::vector<const ControllerTrial*>> by;
   for (const auto& t : r.trials) by[t.controller].push_back(&t);
-  m += "\n## Per controller\n\n| controller | reached | mean tracking RMSE m | mean time to goal s | collisions |\n|---|---|---|---|---|\n";
+  m += "\n## Per controller\n\n| controller | reached | mean tracking RMSE m | mean time to goal s "
+       "| collisions |\n|---|---|---|---|---|\n";
   for (const auto& [c, v] : by) {
     int reached = 0, col = 0;
     double rmse = 0, time = 0;
@@ -197,18 +209,21 @@ std::string controller_study_markdown(const ControllerStudyResult& r) {
       rmse += t->tracking_rmse_m;
       time += t->reached ? t->time_to_goal_s : 0.0;
     }
-    m += fmt::format("| {} | {} of {} | {:.4f} | {} | {} |\n", c, reached, v.size(), rmse / v.size(),
-                     reached ? fmt::format("{:.1f}", time / reached) : "-", col);
+    m += fmt::format("| {} | {} of {} | {:.4f} | {} | {} |\n", c, reached, v.size(),
+                     rmse / v.size(), reached ? fmt::format("{:.1f}", time / reached) : "-", col);
   }
   return m;
 }
 
 std::string controller_study_csv(const ControllerStudyResult& r) {
-  std::string c = "map,route,route_length_m,controller,reached,end_reason,time_to_goal_s,tracking_rmse_m,tracking_max_m,final_error_m,collisions\n";
+  std::string c =
+      "map,route,route_length_m,controller,reached,end_reason,time_to_goal_s,tracking_rmse_m,"
+      "tracking_max_m,final_error_m,collisions\n";
   for (const auto& t : r.trials)
-    c += fmt::format("{},\"{}\",{:.4f},{},{},{},{:.3f},{:.5f},{:.5f},{:.5f},{}\n", t.map, t.route, t.route_length_m,
-                     t.controller, t.reached ? "true" : "false", t.end_reason, t.time_to_goal_s, t.tracking_rmse_m,
-                     t.tracking_max_m, t.final_error_m, t.collisions);
+    c += fmt::format("{},\"{}\",{:.4f},{},{},{},{:.3f},{:.5f},{:.5f},{:.5f},{}\n", t.map, t.route,
+                     t.route_length_m, t.controller, t.reached ? "true" : "false", t.end_reason,
+                     t.time_to_goal_s, t.tracking_rmse_m, t.tracking_max_m, t.final_error_m,
+                     t.collisions);
   return c;
 }
 

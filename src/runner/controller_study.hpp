@@ -12,8 +12,8 @@
 namespace swarmmap::runner {
 
 struct ControllerTrial {
-  std::string map;         ///< world file stem
-  std::string route;       ///< "section1 -> checkpoint"
+  std::string map;    ///< world file stem
+  std::string route;  ///< "section1 -> checkpoint"
   std::string controller;
   double route_length_m = 0.0;
   bool reached = false;
@@ -28,8 +28,8 @@ struct ControllerTrial {
 struct ControllerStudyOptions {
   std::string out_dir = "runs/study-controllers";
   std::string profile = "thesis-webots";
-  double timeout_s = 240.0;   ///< per trial
-  int jobs = 0;               ///< 0 = core count
+  double timeout_s = 240.0;  ///< per trial
+  int jobs = 0;              ///< 0 = core count
   bool progress = true;
 };
 

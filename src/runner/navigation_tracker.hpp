@@ -41,8 +41,8 @@ class NavigationTracker {
   double driven_m_ = 0.0;
   Vec2 last_;
   bool have_last_ = false;
-  std::vector<Vec2> route_;             // the route last seen (robot frame)
-  control::RouteGeometry geometry_;     // of route_ in the world frame
+  std::vector<Vec2> route_;          // the route last seen (robot frame)
+  control::RouteGeometry geometry_;  // of route_ in the world frame
   double sq_sum_ = 0.0, max_ = 0.0;
   long samples_ = 0;
   long steps_ = 0;

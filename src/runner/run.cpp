@@ -10,19 +10,19 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "agent/agent.hpp"
-#include "runner/navigation_tracker.hpp"
-#include "team/fusion_centre.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "eval/recorder.hpp"
 #include "mapping/workspace_csv.hpp"
+#include "runner/navigation_tracker.hpp"
 #include "runner/run_report.hpp"
 #include "sim/simulator.hpp"
+#include "team/fusion_centre.hpp"
 #include "world/load_world.hpp"
 #include "world/ros_map_writer.hpp"
 
@@ -136,7 +136,8 @@ ResolvedGoal resolve_goal(const Scenario& s, const world::World& w) {
     throw Error(s.path, g.line,
                 fmt::format("behaviour.goal: world '{}' has no goal '{}' (it has: {}; or use "
                             "`start` or {{center: [x, y], radius: r}})",
-                            s.world, g.name, list.empty() ? "none" : fmt::format("{}", fmt::join(list, ", "))));
+                            s.world, g.name,
+                            list.empty() ? "none" : fmt::format("{}", fmt::join(list, ", "))));
   }
   r.center = found->center;
   r.radius_m = g.radius_m.value_or(found->radius);
@@ -250,8 +251,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
     fc.goal = {goal.center, goal.radius_m};
     fusion.emplace(fusion_id, fc);
   }
-  const Vec2 fusion_pos = s.team.fusion_position.value_or(
-      (w.bounds().min + w.bounds().max) * 0.5);
+  const Vec2 fusion_pos = s.team.fusion_position.value_or((w.bounds().min + w.bounds().max) * 0.5);
   sim::RadioMedium radio(s.team.radio, Rng::stream(s.seed, "radio"));
 
   std::vector<std::unique_ptr<agent::Agent>> agents;
@@ -307,13 +307,13 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   agent::Outbox outbox;
   // A mission that plans ends the run when every robot is done (duration_s is then a limit);
   // an exploring run lasts its duration, as the thesis's timed runs did.
-  const bool stop_when_done = mission_spec.has(agent::MissionPhase::Plan) ||
-                              mission_spec.has(agent::MissionPhase::Follow);
+  const bool stop_when_done =
+      mission_spec.has(agent::MissionPhase::Plan) || mission_spec.has(agent::MissionPhase::Follow);
   std::int64_t steps_run = 0;
   for (std::int64_t k = 0; k < steps; ++k) {
-    if (stop_when_done &&
-        std::all_of(agents.begin(), agents.end(),
-                    [](const auto& a) { return a->phase() == agent::MissionPhase::Done; }))
+    if (stop_when_done && std::all_of(agents.begin(), agents.end(), [](const auto& a) {
+          return a->phase() == agent::MissionPhase::Done;
+        }))
       break;
     steps_run = k + 1;
     const double t = sim.time_s();
@@ -346,11 +346,11 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       for (const Message& m : fusion->step(t, inboxes[n])) radio.send(m, fusion_pos, t);
       if (!was && fusion->answered())
         for (int i = 0; i < n; ++i)
-          rec.record_event(i, t, "fusion",
-                           fmt::format("merged {} points from {} robots",
-                                       fusion->merged().points.size(),
-                                       fusion->merged().contributors),
-                           fusion_pos);
+          rec.record_event(
+              i, t, "fusion",
+              fmt::format("merged {} points from {} robots", fusion->merged().points.size(),
+                          fusion->merged().contributors),
+              fusion_pos);
     }
     sim.step();
     for (const sim::CollisionEvent& c : sim.collisions_this_step()) {
@@ -386,8 +386,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   result.metrics.real_time_factor = wall > 0 ? result.metrics.sim_time_s / wall : 0.0;
 
   if (write) {
-    std::vector<std::vector<Vec2>> points_world;  // each robot's obstacle points, world frame
-    std::vector<mapping::WorkspaceMatrix> workspaces;   // the thesis matrix of each robot's points
+    std::vector<std::vector<Vec2>> points_world;       // each robot's obstacle points, world frame
+    std::vector<mapping::WorkspaceMatrix> workspaces;  // the thesis matrix of each robot's points
     for (int i = 0; i < n; ++i) {
       points_world.push_back(trackers[i].to_world(agents[i]->obstacle_points()));
       workspaces.push_back(agents[i]->workspace());
@@ -446,8 +446,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
               trackers[i].to_world(ag.first_route().waypoints),
               trackers[i].to_world(ag.route()),
               trackers[i].driven(),
-              result.metrics.robots[i].navigation && result.metrics.robots[i].navigation->goal_reached,
-              result.metrics.robots[i].navigation ? result.metrics.robots[i].navigation->end_reason : ""};
+              result.metrics.robots[i].navigation &&
+                  result.metrics.robots[i].navigation->goal_reached,
+              result.metrics.robots[i].navigation ? result.metrics.robots[i].navigation->end_reason
+                                                  : ""};
           a.navigation_map_world = trackers[i].to_world(ag.navigation_points());
           a.goal = {ag.goal() + offsets[i], ag.goal_radius_m()};
         }

@@ -18,8 +18,8 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
                       const std::optional<TeamRunArtifacts>& team) {
   report::HtmlReport page;
   page.title = fmt::format("swarmmap run: {}", s.name);
-  page.subtitle = fmt::format("world {}, seed {}, {} robot(s)", fs::path(s.world).filename().string(), s.seed,
-                              robots.size());
+  page.subtitle = fmt::format("world {}, seed {}, {} robot(s)",
+                              fs::path(s.world).filename().string(), s.seed, robots.size());
   page.summary = {{"simulated time", fmt::format("{:.1f} s", metrics.sim_time_s)},
                   {"wall time", fmt::format("{:.2f} s", metrics.wall_time_s)},
                   {"real-time factor", fmt::format("{:.0f}x", metrics.real_time_factor)},
@@ -50,30 +50,40 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
     }
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const auto& r = robots[i];
-      const auto file = [&](const std::string& kind) { return fmt::format("plots/{}_{}.png", kind, r.name); };
+      const auto file = [&](const std::string& kind) {
+        return fmt::format("plots/{}_{}.png", kind, r.name);
+      };
       if (r.navigation) {
         report::plot_robot_navigation(w, corner, r.navigation_map_world, *r.navigation, r.goal,
                                       (fs::path(out_dir) / file("route")).string());
-        page.images.push_back({file("route"), fmt::format("{}: its map, planned route and driven path", r.name)});
+        page.images.push_back(
+            {file("route"), fmt::format("{}: its map, planned route and driven path", r.name)});
       }
       report::plot_trajectory(w, corner, rec.trajectory(), static_cast<int>(i), r.name,
                               (fs::path(out_dir) / file("trajectory")).string());
-      page.images.push_back({file("trajectory"), fmt::format("{}: estimated and GPS trajectory (arena coordinates)", r.name)});
+      page.images.push_back(
+          {file("trajectory"),
+           fmt::format("{}: estimated and GPS trajectory (arena coordinates)", r.name)});
       if (i < metrics.robots.size()) {
-        report::plot_node_errors(metrics.robots[i], (fs::path(out_dir) / file("node_errors")).string());
-        page.images.push_back({file("node_errors"), fmt::format("{}: accumulated error at each node", r.name)});
+        report::plot_node_errors(metrics.robots[i],
+                                 (fs::path(out_dir) / file("node_errors")).string());
+        page.images.push_back(
+            {file("node_errors"), fmt::format("{}: accumulated error at each node", r.name)});
       }
-      report::plot_obstacle_points(w, corner, r.points_world, r.name, (fs::path(out_dir) / file("obstacle_points")).string());
+      report::plot_obstacle_points(w, corner, r.points_world, r.name,
+                                   (fs::path(out_dir) / file("obstacle_points")).string());
       page.images.push_back({file("obstacle_points"), fmt::format("{}: obstacle points", r.name)});
       if (!r.workspace.cells.empty()) {
         report::plot_workspace(r.workspace, fmt::format("Workspace matrix of {}", r.name),
                                (fs::path(out_dir) / file("workspace")).string());
-        page.images.push_back({file("workspace"), fmt::format("{}: thesis workspace matrix (1 = obstacle)", r.name)});
+        page.images.push_back(
+            {file("workspace"), fmt::format("{}: thesis workspace matrix (1 = obstacle)", r.name)});
       }
     }
   }
   page.text_sections.push_back({"Scenario (resolved)", to_yaml_text(resolved_yaml(s))});
-  if (s.outputs.report) report::write_html_report((fs::path(out_dir) / "report.html").string(), page);
+  if (s.outputs.report)
+    report::write_html_report((fs::path(out_dir) / "report.html").string(), page);
 }
 
 }  // namespace swarmmap::runner

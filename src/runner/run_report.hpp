@@ -18,8 +18,8 @@ namespace swarmmap::runner {
 
 struct RobotRunArtifacts {
   std::string name;
-  std::vector<Vec2> points_world;       ///< obstacle points in the world frame (m)
-  mapping::WorkspaceMatrix workspace;   ///< the brain's own thesis matrix
+  std::vector<Vec2> points_world;      ///< obstacle points in the world frame (m)
+  mapping::WorkspaceMatrix workspace;  ///< the brain's own thesis matrix
   /// When the mission planned: the route, the driven path, the map planned on and the goal.
   std::optional<report::RobotNavigationView> navigation;
   std::vector<Vec2> navigation_map_world;

@@ -42,10 +42,10 @@ struct ScenarioOutputs {
 /// The team's communication (docs/scenarios.md): the radio between robots and the fusion node,
 /// and the fusion node itself. A fusion node exists when the mission has a `share` phase.
 struct ScenarioTeam {
-  sim::RadioConfig radio;                 ///< defaults reach everywhere at once (Webots's channel)
-  double merge_cell_m = 0.01;             ///< the fusion node keeps one point per cell (m)
-  double deadline_s = 30.0;               ///< answer this long after the first report anyway (s)
-  std::optional<Vec2> fusion_position;    ///< where the node stands (m); default: world centre
+  sim::RadioConfig radio;               ///< defaults reach everywhere at once (Webots's channel)
+  double merge_cell_m = 0.01;           ///< the fusion node keeps one point per cell (m)
+  double deadline_s = 30.0;             ///< answer this long after the first report anyway (s)
+  std::optional<Vec2> fusion_position;  ///< where the node stands (m); default: world centre
 };
 
 /// Placement noise: each robot's start is moved by N(0, position_m) in x and y and turned by

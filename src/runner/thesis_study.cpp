@@ -21,15 +21,21 @@ const std::vector<ThesisExperiment>& thesis_experiments() {
   // entered, max accumulated error bound, collisions the thesis reports.
   static const std::vector<ThesisExperiment> table{
       {"p1-sonar-s1-5min", 1, "sonar", 1, 5, 3, "1, 2, 3", 0.175, false, false, ""},
-      {"p1-sonar-s1-60min", 1, "sonar", 1, 60, 3, "1, 2, 3 (stuck looping in 3)", 0.25, false, false, "stuck looping in 3"},
-      {"p1-sonar-s6-5min", 1, "sonar", 6, 5, 2, "6, 7", 20.0, true, true, "collision with a box corner"},
+      {"p1-sonar-s1-60min", 1, "sonar", 1, 60, 3, "1, 2, 3 (stuck looping in 3)", 0.25, false,
+       false, "stuck looping in 3"},
+      {"p1-sonar-s6-5min", 1, "sonar", 6, 5, 2, "6, 7", 20.0, true, true,
+       "collision with a box corner"},
       {"p1-sonar-s6-60min", 1, "sonar", 6, 60, 2, "6, 7", 160.0, true, true, "repeated collisions"},
       {"p1-laser-s1-5min", 1, "laser", 1, 5, 8, "all but 7", 1.0, false, false, ""},
-      {"p1-laser-s1-60min", 1, "laser", 1, 60, 9, "all nine", 14.0, false, false, "error grows after 10,000 nodes, looping 6-7"},
+      {"p1-laser-s1-60min", 1, "laser", 1, 60, 9, "all nine", 14.0, false, false,
+       "error grows after 10,000 nodes, looping 6-7"},
       {"p1-laser-s6-5min", 1, "laser", 6, 5, 4, "6, 5, 8, 9", 1.4, false, false, ""},
-      {"p1-laser-s6-60min", 1, "laser", 6, 60, 9, "all nine (then stuck looping 4-5)", 7.0, false, false, "stuck looping 4-5"},
-      {"p2-sonar-s1-60min", 2, "sonar", 1, 60, 3, "1, 2, 3 (stuck in 3)", 0.7, false, false, "stuck in 3"},
-      {"p2-sonar-s6-60min", 2, "sonar", 6, 60, 2, "6, 7 only", 250.0, true, true, "repeated collisions"},
+      {"p1-laser-s6-60min", 1, "laser", 6, 60, 9, "all nine (then stuck looping 4-5)", 7.0, false,
+       false, "stuck looping 4-5"},
+      {"p2-sonar-s1-60min", 2, "sonar", 1, 60, 3, "1, 2, 3 (stuck in 3)", 0.7, false, false,
+       "stuck in 3"},
+      {"p2-sonar-s6-60min", 2, "sonar", 6, 60, 2, "6, 7 only", 250.0, true, true,
+       "repeated collisions"},
       {"p2-laser-s1-60min", 2, "laser", 1, 60, 9, "all nine", 1.75, false, false, ""},
       {"p2-laser-s6-60min", 2, "laser", 6, 60, 5, "6, 7, 5, 8, 9", 1.75, false, false, ""},
   };
@@ -63,10 +69,14 @@ double mean(const std::vector<double>& v) {
 
 StudyResult run_thesis_study(const StudyOptions& opt) {
   const auto dir = find_data_path("scenarios/thesis");
-  if (!dir) throw Error("scenarios/thesis not found in the current directory, beside the executable or in their parents");
+  if (!dir)
+    throw Error(
+        "scenarios/thesis not found in the current directory, beside the executable or in their "
+        "parents");
   std::vector<ThesisExperiment> todo;
   for (const auto& e : thesis_experiments())
-    if (opt.only.empty() || std::find(opt.only.begin(), opt.only.end(), e.scenario) != opt.only.end())
+    if (opt.only.empty() ||
+        std::find(opt.only.begin(), opt.only.end(), e.scenario) != opt.only.end())
       todo.push_back(e);
   for (const auto& o : opt.only)
     if (std::none_of(todo.begin(), todo.end(), [&](const auto& e) { return e.scenario == o; }))
@@ -75,7 +85,8 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
   // Read every scenario first, so a broken file stops the study before anything runs.
   std::vector<Scenario> scenarios;
   for (const auto& e : todo)
-    scenarios.push_back(load_scenario((std::filesystem::path(*dir) / (e.scenario + ".yaml")).string(), opt.overrides));
+    scenarios.push_back(load_scenario(
+        (std::filesystem::path(*dir) / (e.scenario + ".yaml")).string(), opt.overrides));
 
   std::filesystem::create_directories(opt.out_dir);
   StudyResult result;
@@ -98,13 +109,15 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
         RunOptions ro;
         ro.out_dir = row.run_dir;
         const RunResult r = run_scenario(scenarios[i], ro);
-        if (r.metrics.robots.empty()) throw Error(scenarios[i].path, 0, "the scenario has no robot");
+        if (r.metrics.robots.empty())
+          throw Error(scenarios[i].path, 0, "the scenario has no robot");
         row.ours = r.metrics.robots.front();
         row.sim_time_s = r.metrics.sim_time_s;
         row.wall_time_s = r.metrics.wall_time_s;
       },
       [&](int k) { return todo[order[k]].scenario; },
-      opt.progress ? std::function<void(const eval::JobProgress&)>(eval::print_progress_bar) : nullptr);
+      opt.progress ? std::function<void(const eval::JobProgress&)>(eval::print_progress_bar)
+                   : nullptr);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.markdown_path = (std::filesystem::path(opt.out_dir) / "study.md").string();
   result.csv_path = (std::filesystem::path(opt.out_dir) / "study.csv").string();
@@ -118,7 +131,8 @@ std::string thesis_study_summary(const std::vector<StudyRow>& rows) {
   int sonar_s6 = 0, sonar_s6_colliding = 0, laser_colliding = 0;
   for (const auto& r : rows) {
     const bool laser = r.experiment.sensor == "laser";
-    (laser ? laser_sections : sonar_sections).push_back(static_cast<double>(r.ours.sections_entered.size()));
+    (laser ? laser_sections : sonar_sections)
+        .push_back(static_cast<double>(r.ours.sections_entered.size()));
     (laser ? laser_err : sonar_err).push_back(r.ours.thesis_error_pct_max);
     if (!laser && r.experiment.start_section == 6) {
       ++sonar_s6;
@@ -132,7 +146,8 @@ std::string thesis_study_summary(const std::vector<StudyRow>& rows) {
     const double le = mean(laser_err), se = mean(sonar_err);
     const bool beats = ls >= ss && le <= se;
     s += fmt::format(
-        "- **Laser against sonar**: laser runs entered {:.1f} sections on average against {:.1f} for "
+        "- **Laser against sonar**: laser runs entered {:.1f} sections on average against {:.1f} "
+        "for "
         "sonar, with a mean max accumulated error of {:.2f} % against {:.2f} %. {}\n",
         ls, ss, le, se,
         beats ? "Laser beats sonar here too, as in the thesis."
@@ -140,11 +155,13 @@ std::string thesis_study_summary(const std::vector<StudyRow>& rows) {
   }
   if (sonar_s6 > 0)
     s += fmt::format(
-        "- **Sonar collisions from section 6**: {} of {} sonar runs from section 6 collided{}; the thesis "
-        "reports collisions in all of them (a box corner, then repeated collisions). Laser runs with "
+        "- **Sonar collisions from section 6**: {} of {} sonar runs from section 6 collided{}; the "
+        "thesis "
+        "reports collisions in all of them (a box corner, then repeated collisions). Laser runs "
+        "with "
         "collisions: {}.\n",
-        sonar_s6_colliding, sonar_s6, sonar_s6_colliding == sonar_s6 ? " (they appear here too)" : "",
-        laser_colliding);
+        sonar_s6_colliding, sonar_s6,
+        sonar_s6_colliding == sonar_s6 ? " (they appear here too)" : "", laser_colliding);
   std::vector<std::string> diffs;
   for (const auto& r : rows) {
     const auto& e = r.experiment;
@@ -153,10 +170,13 @@ std::string thesis_study_summary(const std::vector<StudyRow>& rows) {
     if (std::abs(ours - e.thesis_sections) >= 2)
       what.push_back(fmt::format("{} sections against the thesis's {}", ours, e.thesis_sections));
     if (!within_bound(e, r.ours.thesis_error_pct_max))
-      what.push_back(fmt::format("max error {:.3g} % where the thesis has {}", r.ours.thesis_error_pct_max, bound_text(e)));
+      what.push_back(fmt::format("max error {:.3g} % where the thesis has {}",
+                                 r.ours.thesis_error_pct_max, bound_text(e)));
     if (e.thesis_collisions != (r.ours.collisions > 0))
-      what.push_back(e.thesis_collisions ? "no collision where the thesis saw some"
-                                         : fmt::format("{} collisions where the thesis reports none", r.ours.collisions));
+      what.push_back(
+          e.thesis_collisions
+              ? "no collision where the thesis saw some"
+              : fmt::format("{} collisions where the thesis reports none", r.ours.collisions));
     if (!what.empty()) diffs.push_back(fmt::format("{}: {}", e.scenario, fmt::join(what, "; ")));
   }
   if (diffs.empty()) {
@@ -164,7 +184,8 @@ std::string thesis_study_summary(const std::vector<StudyRow>& rows) {
   } else {
     s += fmt::format("- **Where we differ** ({} of {} rows):\n", diffs.size(), rows.size());
     for (const auto& d : diffs) s += "  - " + d + "\n";
-    s += "- **Why, as far as the model explains it**: the section-6 start is approximate (the thesis "
+    s += "- **Why, as far as the model explains it**: the section-6 start is approximate (the "
+         "thesis "
          "gives only a picture of it); the sonar table, ray count and cone are ours (the thesis "
          "does not give them; docs/sensors.md), and they decide which box corners a sonar misses; "
          "a run is one seed of a chaotic process: a 1 mm difference at a turn sends the robot down "
@@ -179,42 +200,49 @@ std::string thesis_study_markdown(const StudyResult& res) {
   std::string m = "# The thesis study: chapter 9 rerun\n\n";
   double sim = 0;
   for (const auto& r : res.rows) sim += r.sim_time_s;
-  m += fmt::format("{} experiments, {:.0f} simulated minutes in {:.1f} s of wall time.\n\n", res.rows.size(),
-                   sim / 60.0, res.wall_time_s);
-  m += "| experiment | proto | sensor | start | min | sections (thesis) | sections (ours) | max error % (thesis) | max error % (ours) | position error max m | collisions (thesis) | collisions (ours) | nodes |\n";
+  m += fmt::format("{} experiments, {:.0f} simulated minutes in {:.1f} s of wall time.\n\n",
+                   res.rows.size(), sim / 60.0, res.wall_time_s);
+  m += "| experiment | proto | sensor | start | min | sections (thesis) | sections (ours) | max "
+       "error % (thesis) | max error % (ours) | position error max m | collisions (thesis) | "
+       "collisions (ours) | nodes |\n";
   m += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : res.rows) {
     const auto& e = r.experiment;
-    m += fmt::format("| {} | {} | {} | {} | {} | {} ({}) | {} ({}) | {} | {:.3f}{} | {:.3f} | {} | {} | {} |\n", e.scenario,
-                     e.prototype, e.sensor, e.start_section, e.minutes, e.thesis_sections,
-                     e.thesis_sections_text, r.ours.sections_entered.size(), sections_text(r.ours),
-                     bound_text(e), r.ours.thesis_error_pct_max, within_bound(e, r.ours.thesis_error_pct_max) ? "" : " (outside)",
-                     r.ours.position_error_m_max, e.thesis_collisions ? "yes" : "none reported",
-                     r.ours.collisions, r.ours.nodes);
+    m += fmt::format(
+        "| {} | {} | {} | {} | {} | {} ({}) | {} ({}) | {} | {:.3f}{} | {:.3f} | {} | {} | {} |\n",
+        e.scenario, e.prototype, e.sensor, e.start_section, e.minutes, e.thesis_sections,
+        e.thesis_sections_text, r.ours.sections_entered.size(), sections_text(r.ours),
+        bound_text(e), r.ours.thesis_error_pct_max,
+        within_bound(e, r.ours.thesis_error_pct_max) ? "" : " (outside)",
+        r.ours.position_error_m_max, e.thesis_collisions ? "yes" : "none reported",
+        r.ours.collisions, r.ours.nodes);
   }
   m += "\n## Summary\n\n" + thesis_study_summary(res.rows);
-  m += "\nEach run's directory (metrics.json, plots, report.html) is beside this file, named after the experiment.\n";
+  m += "\nEach run's directory (metrics.json, plots, report.html) is beside this file, named after "
+       "the experiment.\n";
   return m;
 }
 
 std::string thesis_study_csv(const StudyResult& res) {
   std::string c =
-      "experiment,prototype,sensor,start_section,minutes,thesis_sections,ours_sections,ours_sections_list,"
+      "experiment,prototype,sensor,start_section,minutes,thesis_sections,ours_sections,ours_"
+      "sections_list,"
       "thesis_error_bound_pct,thesis_error_above,ours_thesis_error_pct_max,within_thesis_bound,"
-      "ours_position_error_m_max,ours_ate_rmse_m,thesis_collisions,ours_collisions,ours_nodes,ours_distance_m,"
+      "ours_position_error_m_max,ours_ate_rmse_m,thesis_collisions,ours_collisions,ours_nodes,ours_"
+      "distance_m,"
       "sim_time_s,wall_time_s\n";
   for (const auto& r : res.rows) {
     const auto& e = r.experiment;
     std::string list;
     for (const auto& s : r.ours.sections_entered) list += (list.empty() ? "" : " ") + s.section;
-    c += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.6f},{},{:.6f},{:.6f},{},{},{},{:.4f},{:.3f},{:.3f}\n", e.scenario,
-                     e.prototype, e.sensor, e.start_section, e.minutes, e.thesis_sections,
-                     r.ours.sections_entered.size(), list, e.thesis_error_bound_pct,
-                     e.thesis_error_above ? "true" : "false", r.ours.thesis_error_pct_max,
-                     within_bound(e, r.ours.thesis_error_pct_max) ? "true" : "false",
-                     r.ours.position_error_m_max, r.ours.ate_rmse_m,
-                     e.thesis_collisions ? "true" : "false", r.ours.collisions, r.ours.nodes,
-                     r.ours.distance_m, r.sim_time_s, r.wall_time_s);
+    c += fmt::format(
+        "{},{},{},{},{},{},{},{},{},{},{:.6f},{},{:.6f},{:.6f},{},{},{},{:.4f},{:.3f},{:.3f}\n",
+        e.scenario, e.prototype, e.sensor, e.start_section, e.minutes, e.thesis_sections,
+        r.ours.sections_entered.size(), list, e.thesis_error_bound_pct,
+        e.thesis_error_above ? "true" : "false", r.ours.thesis_error_pct_max,
+        within_bound(e, r.ours.thesis_error_pct_max) ? "true" : "false",
+        r.ours.position_error_m_max, r.ours.ate_rmse_m, e.thesis_collisions ? "true" : "false",
+        r.ours.collisions, r.ours.nodes, r.ours.distance_m, r.sim_time_s, r.wall_time_s);
   }
   return c;
 }

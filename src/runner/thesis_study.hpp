@@ -12,13 +12,13 @@ namespace swarmmap::runner {
 
 /// One row of the thesis's results table.
 struct ThesisExperiment {
-  std::string scenario;          ///< file stem under scenarios/thesis/
+  std::string scenario;  ///< file stem under scenarios/thesis/
   int prototype = 2;
-  std::string sensor;            ///< "laser" or "sonar"
-  int start_section = 1;         ///< 1 or 6
+  std::string sensor;     ///< "laser" or "sonar"
+  int start_section = 1;  ///< 1 or 6
   int minutes = 60;
-  int thesis_sections = 0;       ///< sections entered
-  std::string thesis_sections_text;  ///< as the thesis states them
+  int thesis_sections = 0;            ///< sections entered
+  std::string thesis_sections_text;   ///< as the thesis states them
   double thesis_error_bound_pct = 0;  ///< the bound of the max accumulated error
   bool thesis_error_above = false;    ///< true: "> bound" (collisions); false: "< bound"
   bool thesis_collisions = false;     ///< collisions the thesis reports (seen in Webots)
@@ -38,8 +38,8 @@ struct StudyRow {
 
 struct StudyOptions {
   std::string out_dir = "runs/study-thesis";
-  int jobs = 0;                       ///< 0 = the core count
-  std::vector<std::string> overrides; ///< --set applied to every scenario (e.g. seed=3)
+  int jobs = 0;                        ///< 0 = the core count
+  std::vector<std::string> overrides;  ///< --set applied to every scenario (e.g. seed=3)
   bool progress = true;
   /// Only these experiments (scenario stems); empty = all twelve.
   std::vector<std::string> only;

@@ -16,7 +16,8 @@ void RadioMedium::deliver(double now_s, const std::vector<Vec2>& positions,
   if (queue_.empty()) return;
   inboxes.resize(positions.size());
   // Stable: due time first, send order second (the queue is in send order already).
-  std::stable_sort(queue_.begin(), queue_.end(), [](const InFlight& a, const InFlight& b) { return a.due_s < b.due_s; });
+  std::stable_sort(queue_.begin(), queue_.end(),
+                   [](const InFlight& a, const InFlight& b) { return a.due_s < b.due_s; });
   std::size_t n = 0;
   while (n < queue_.size() && queue_[n].due_s <= now_s + 1e-12) ++n;
   for (std::size_t k = 0; k < n; ++k) {

@@ -33,7 +33,8 @@ class RadioMedium {
   /// Delivers the messages due at now_s: inboxes[i] gets what node i receives, nodes placed at
   /// positions[i]. A broadcast goes to every node but the sender. Order: by due time, then by
   /// send order, so delivery is deterministic.
-  void deliver(double now_s, const std::vector<Vec2>& positions, std::vector<std::vector<Message>>& inboxes);
+  void deliver(double now_s, const std::vector<Vec2>& positions,
+               std::vector<std::vector<Message>>& inboxes);
   const RadioStats& stats() const { return stats_; }
   std::size_t in_flight() const { return queue_.size(); }
 

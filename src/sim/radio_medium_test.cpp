@@ -5,7 +5,9 @@
 namespace swarmmap::sim {
 namespace {
 
-Message msg(int from, int to, std::string topic) { return {from, to, std::move(topic), {1, 2, 3}}; }
+Message msg(int from, int to, std::string topic) {
+  return {from, to, std::move(topic), {1, 2, 3}};
+}
 
 TEST(RadioMedium, DefaultReachesEveryoneAtOnce) {
   RadioMedium radio({}, Rng(1));

@@ -14,7 +14,8 @@ std::vector<int> FusionCentre::reporters() const {
   return r;
 }
 
-std::vector<Vec2> FusionCentre::merge(const std::vector<ObstaclePointsMsg>& reports, double cell_m) {
+std::vector<Vec2> FusionCentre::merge(const std::vector<ObstaclePointsMsg>& reports,
+                                      double cell_m) {
   std::vector<Vec2> out;
   std::unordered_set<std::uint64_t> seen;
   for (const auto& rep : reports) {
@@ -22,7 +23,8 @@ std::vector<Vec2> FusionCentre::merge(const std::vector<ObstaclePointsMsg>& repo
       const Vec2 w = p + rep.start_offset_m;
       const auto cx = static_cast<std::int64_t>(std::floor(w.x / cell_m));
       const auto cy = static_cast<std::int64_t>(std::floor(w.y / cell_m));
-      const std::uint64_t key = (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
+      const std::uint64_t key =
+          (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
       if (seen.insert(key).second) out.push_back(w);
     }
   }

@@ -16,8 +16,8 @@ namespace swarmmap::team {
 
 struct FusionCentreConfig {
   int expected_robots = 3;
-  double merge_cell_m = 0.01;       ///< points closer than this merge into one
-  double deadline_s = 30.0;         ///< after the first report, answer anyway after this long
+  double merge_cell_m = 0.01;  ///< points closer than this merge into one
+  double deadline_s = 30.0;    ///< after the first report, answer anyway after this long
   GoalDisc goal;
 };
 

@@ -18,19 +18,19 @@ inline constexpr const char* kTopicMergedMap = "merged_map";
 
 struct ObstaclePointsMsg {
   int robot = 0;
-  Vec2 start_offset_m;        ///< world position of the robot frame's origin (m)
-  std::vector<Vec2> points;   ///< robot frame (m)
+  Vec2 start_offset_m;       ///< world position of the robot frame's origin (m)
+  std::vector<Vec2> points;  ///< robot frame (m)
 };
 
 struct GoalDisc {
-  Vec2 center;                ///< world frame (m)
+  Vec2 center;  ///< world frame (m)
   double radius_m = 0.0;
 };
 
 struct MergedMapMsg {
-  std::vector<Vec2> points;   ///< world frame (m)
+  std::vector<Vec2> points;  ///< world frame (m)
   GoalDisc goal;
-  int contributors = 0;       ///< how many robots' points are merged
+  int contributors = 0;  ///< how many robots' points are merged
 };
 
 Message encode(const ObstaclePointsMsg& m, int from, int to);

@@ -81,7 +81,8 @@ class WireReader {
   }
   std::vector<Vec2> points() {
     const std::uint32_t n = u32();
-    if (static_cast<std::size_t>(n) * 8 > b_.size() - pos_) throw WireError("point list longer than its payload");
+    if (static_cast<std::size_t>(n) * 8 > b_.size() - pos_)
+      throw WireError("point list longer than its payload");
     std::vector<Vec2> out;
     out.reserve(n);
     for (std::uint32_t i = 0; i < n; ++i) {
