@@ -76,8 +76,7 @@ std::optional<Cell> JumpPointSearch::jump(Cell from, int dx, int dy, Cell goal) 
 
 // A straight jump from the table: the goal ends it when on the ray within reach (the free
 // cells up to the jump point, or up to the obstacle).
-// Both table lookups are forced inline into the expansion loop (their call overhead was a tenth
-// of an arena query).
+// Both table lookups are forced inline into the expansion loop (see the lambdas in solve()).
 [[gnu::always_inline]] inline int JumpPointSearch::table_straight(std::uint32_t c, int x, int y,
                                                                   Direction dir) const {
   const int k = table_.at(c)[dir];
@@ -215,7 +214,6 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   open_.clear();
   // The node of `cell` in this query, or kNoNode.
   constexpr std::uint32_t kNoNode = 0xFFFFFFFFu;
-  // Written to compile to conditional moves: whether slot[cell] is stale is unpredictable.
   auto node_of = [&](std::uint32_t cell) {
     const std::uint32_t k = slot[cell];
     return k < count && nodes[k].cell == cell ? k : kNoNode;
@@ -251,8 +249,9 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     const int cx = nodes[ni].x, cy = nodes[ni].y;
     const std::uint32_t c_s = nodes[ni].straight, c_d = nodes[ni].diagonal;
     // Jump point j = (jx, jy) reached with move counts (ns, nd). The lambdas are forced inline:
-    // called from up to 16 sites per expansion, they were left as calls, whose saving and
-    // reloading of the captured state cost a fifth of an arena query.
+    // called from up to 16 sites per expansion, the compiler left them as calls, and inlining
+    // them cut the instructions of an arena query by a fifth (callgrind). The wall-clock time
+    // did not measurably change on the development machine (docs/planning.md).
     // Returns the node's index when this path is its best so far (it was pushed), else kNoNode.
     auto add = [&](std::uint32_t j, int jx, int jy, std::uint32_t ns, std::uint32_t nd,
                    std::uint32_t parent) __attribute__((always_inline)) {
