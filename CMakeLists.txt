@@ -81,6 +81,11 @@ swarmmap_module(mapping DEPS swarmmap_core)
 swarmmap_module(planning DEPS swarmmap_core)
 swarmmap_module(control DEPS swarmmap_core Eigen3::Eigen)
 swarmmap_module(explore DEPS swarmmap_core swarmmap_mapping swarmmap_planning)
+# The frontier explorer's closed-loop test rasterises a truth world (the test knows the truth;
+# the explorer library does not link world/).
+if(TARGET explore_tests)
+  target_link_libraries(explore_tests PRIVATE swarmmap_world)
+endif()
 swarmmap_module(team DEPS swarmmap_core swarmmap_mapping)
 swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping swarmmap_planning
                 swarmmap_control swarmmap_explore swarmmap_team)

@@ -1,0 +1,595 @@
+#include "explore/frontier_explorer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "planning/costmap.hpp"
+#include "planning/search_common.hpp"
+
+namespace swarmmap::explore {
+
+using mapping::CellState;
+using planning::Cell;
+
+const char* to_string(FrontierStatus s) {
+  switch (s) {
+    case FrontierStatus::Candidate:
+      return "candidate";
+    case FrontierStatus::Chosen:
+      return "chosen";
+    case FrontierStatus::Unreachable:
+      return "unreachable";
+    case FrontierStatus::Blacklisted:
+      return "blacklisted";
+    case FrontierStatus::GivenUp:
+      return "given_up";
+  }
+  return "unknown";
+}
+
+const char* to_string(EndReason r) {
+  switch (r) {
+    case EndReason::None:
+      return "none";
+    case EndReason::Explored:
+      return "explored";
+    case EndReason::TimeUp:
+      return "time_up";
+    case EndReason::Stuck:
+      return "stuck";
+  }
+  return "unknown";
+}
+
+FrontierExplorer::FrontierExplorer(const FrontierExplorerConfig& config) : config_(config) {
+  validate(config_);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The map. Working grids carry a ring of one Unknown cell around the snapshot: a free cell on the
+// snapshot's border then has a frontier neighbour (the map ends there, the world does not), and
+// the ring is a cell that is always blocked, the target of the exhaustive Dijkstra below.
+
+void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
+                                std::optional<std::uint64_t> version) {
+  ++stats_.map_reads;
+  const mapping::MapGeometry& mg = map.geometry;
+  mapping::MapGeometry g{{mg.origin_m.x - mg.cell_m, mg.origin_m.y - mg.cell_m},
+                         mg.cell_m,
+                         mg.width + 2,
+                         mg.height + 2};
+  const int W = g.width, H = g.height;
+  if (!have_map_ || !(g == geometry_)) {
+    geometry_ = g;
+    cells_ = Grid<CellState>(W, H, CellState::Unknown);
+    for (int y = 0; y < mg.height; ++y)
+      std::memcpy(&cells_(1, y + 1), &map.cells(0, y), static_cast<std::size_t>(mg.width));
+    occupied_ = Grid<std::uint8_t>(W, H, 0);
+    blocked_ = Grid<std::uint8_t>(W, H, 1);
+    row_unknown_ = Grid<std::int32_t>(W + 1, H, 0);
+    label_ = Grid<std::int32_t>(W, H, 0);
+    known_cells_ = 0;
+    for (int y = 0; y < H; ++y) {
+      std::int32_t unknown = 0;
+      for (int x = 0; x < W; ++x) {
+        const CellState s = cells_(x, y);
+        occupied_(x, y) = s == CellState::Occupied;
+        blocked_(x, y) = s != CellState::Free;
+        row_unknown_(x, y) = unknown;
+        unknown += s == CellState::Unknown;
+      }
+      row_unknown_(W, y) = unknown;
+      known_cells_ += W - unknown;
+    }
+    planning::InflationParams ip{g.cell_m, config_.robot_radius_m, config_.inflation_radius_m,
+                                 config_.cost_scaling_factor};
+    costmap_ = planning::inflate(occupied_, ip);
+    have_map_ = true;
+    map_changed_ = true;
+    version_ = version;
+    return;
+  }
+  if (version && version_ && *version == *version_) return;
+  version_ = version;
+  // Changed rows and the columns they changed in, by comparing with the last snapshot.
+  int x0 = W, x1 = -1, y0 = H, y1 = -1;      // any change
+  int ox0 = W, ox1 = -1, oy0 = H, oy1 = -1;  // occupancy changes (the costmap's input)
+  for (int y = 0; y < mg.height; ++y) {
+    const CellState* src = &map.cells(0, y);
+    CellState* dst = &cells_(1, y + 1);
+    if (std::memcmp(src, dst, static_cast<std::size_t>(mg.width)) == 0) continue;
+    const int iy = y + 1;
+    std::int32_t unknown = 0;
+    for (int x = 0; x < W; ++x) {
+      if (x >= 1 && x <= mg.width && src[x - 1] != dst[x - 1]) {
+        const CellState was = dst[x - 1], now = src[x - 1];
+        dst[x - 1] = now;
+        x0 = std::min(x0, x), x1 = std::max(x1, x);
+        if ((was == CellState::Occupied) != (now == CellState::Occupied)) {
+          occupied_(x, iy) = now == CellState::Occupied;
+          ox0 = std::min(ox0, x), ox1 = std::max(ox1, x);
+          oy0 = std::min(oy0, iy), oy1 = std::max(oy1, iy);
+        }
+        blocked_(x, iy) = now != CellState::Free;
+      }
+      row_unknown_(x, iy) = unknown;
+      unknown += cells_(x, iy) == CellState::Unknown;
+    }
+    known_cells_ += (W - unknown) - (W - row_unknown_(W, iy));
+    row_unknown_(W, iy) = unknown;
+    y0 = std::min(y0, iy), y1 = std::max(y1, iy);
+  }
+  if (y1 < 0) return;
+  map_changed_ = true;
+  if (oy1 >= 0) rebuild_costs(ox0, oy0, ox1 + 1, oy1 + 1);
+}
+
+void FrontierExplorer::rebuild_costs(int x0, int y0, int x1, int y1) {
+  // Costs change only within the inflation radius of a changed cell, and those depend only on
+  // occupied cells within the radius again: inflate that outer window alone and copy the inner.
+  const int W = geometry_.width, H = geometry_.height;
+  const int r = static_cast<int>(std::ceil(config_.inflation_radius_m / geometry_.cell_m)) + 1;
+  const int ix0 = std::max(0, x0 - r), iy0 = std::max(0, y0 - r);
+  const int ix1 = std::min(W, x1 + r), iy1 = std::min(H, y1 + r);
+  const int sx0 = std::max(0, ix0 - r), sy0 = std::max(0, iy0 - r);
+  const int sx1 = std::min(W, ix1 + r), sy1 = std::min(H, iy1 + r);
+  Grid<std::uint8_t> window(sx1 - sx0, sy1 - sy0, 0);
+  for (int y = sy0; y < sy1; ++y)
+    std::memcpy(&window(0, y - sy0), &occupied_(sx0, y), static_cast<std::size_t>(sx1 - sx0));
+  planning::InflationParams ip{geometry_.cell_m, config_.robot_radius_m, config_.inflation_radius_m,
+                               config_.cost_scaling_factor};
+  const Grid<std::uint8_t> cost = planning::inflate(window, ip);
+  for (int y = iy0; y < iy1; ++y)
+    std::memcpy(&costmap_(ix0, y), &cost(ix0 - sx0, y - sy0), static_cast<std::size_t>(ix1 - ix0));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Detection.
+
+bool FrontierExplorer::is_frontier(int x, int y) const {
+  if (cells_(x, y) != CellState::Unknown) return false;
+  const int W = geometry_.width, H = geometry_.height;
+  return (x > 0 && cells_(x - 1, y) == CellState::Free) ||
+         (x + 1 < W && cells_(x + 1, y) == CellState::Free) ||
+         (y > 0 && cells_(x, y - 1) == CellState::Free) ||
+         (y + 1 < H && cells_(x, y + 1) == CellState::Free);
+}
+
+void FrontierExplorer::detect_frontiers() {
+  frontiers_.clear();
+  const int W = geometry_.width, H = geometry_.height;
+  const double cell = geometry_.cell_m;
+  const int min_cells =
+      std::max(1, static_cast<int>(std::ceil(config_.min_frontier_length_m / cell - 1e-9)));
+  std::vector<Cell> dropped;  // labelled cells of groups too small, to reset
+  int label = 0;
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      if (label_(x, y) != 0 || !is_frontier(x, y)) continue;
+      // Flood fill over 8-connected frontier cells.
+      ++label;
+      Frontier f;
+      stack_.clear();
+      stack_.push_back(static_cast<std::uint32_t>(y * W + x));
+      label_(x, y) = label;
+      double sx = 0, sy = 0;
+      while (!stack_.empty()) {
+        const std::uint32_t i = stack_.back();
+        stack_.pop_back();
+        const int cx = static_cast<int>(i) % W, cy = static_cast<int>(i) / W;
+        f.cells.push_back({cx, cy});
+        sx += cx, sy += cy;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = cx + dx, ny = cy + dy;
+            if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+            if (label_(nx, ny) != 0 || !is_frontier(nx, ny)) continue;
+            label_(nx, ny) = label;
+            stack_.push_back(static_cast<std::uint32_t>(ny * W + nx));
+          }
+      }
+      f.size_cells = static_cast<int>(f.cells.size());
+      if (f.size_cells < min_cells) {
+        dropped.insert(dropped.end(), f.cells.begin(), f.cells.end());
+        continue;
+      }
+      const double n = f.size_cells;
+      f.centroid_m = {geometry_.origin_m.x + (sx / n + 0.5) * cell,
+                      geometry_.origin_m.y + (sy / n + 0.5) * cell};
+      frontiers_.push_back(std::move(f));
+    }
+  }
+  for (const Cell& c : dropped) label_(c.x, c.y) = 0;
+  for (const Frontier& f : frontiers_)
+    for (const Cell& c : f.cells) label_(c.x, c.y) = 0;
+}
+
+std::vector<Frontier> FrontierExplorer::frontiers() const {
+  // Working cells are shifted by the ring of one cell.
+  std::vector<Frontier> out = frontiers_;
+  for (Frontier& f : out) {
+    for (Cell& c : f.cells) c = {c.x - 1, c.y - 1};
+    f.goal_cell = {f.goal_cell.x - 1, f.goal_cell.y - 1};
+  }
+  return out;
+}
+
+std::vector<Frontier> FrontierExplorer::detect(const mapping::CellStateGrid& map) {
+  sync_map(map, std::nullopt);
+  detect_frontiers();
+  return frontiers();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Path cost: one Dijkstra (planning::GraphSearch, h = 0) from the robot over the inflated
+// known-free cells, run to exhaustion by asking for a cell that is always blocked (the ring);
+// the search's buffers then hold the cost of every reachable cell.
+
+bool FrontierExplorer::plan_from(const Vec2& robot_m) {
+  search_valid_ = false;
+  if (map_changed_) {
+    grid_map_ = planning::GridMap(blocked_, costmap_, config_.cost_weight, geometry_.cell_m);
+    map_changed_ = false;
+  }
+  const int W = geometry_.width, H = geometry_.height;
+  const int rx = geometry_.cell_x(robot_m.x), ry = geometry_.cell_y(robot_m.y);
+  Cell start{-1, -1};
+  if (grid_map_.passable({rx, ry})) {
+    start = {rx, ry};
+  } else {
+    const int r = static_cast<int>(std::floor(config_.start_snap_radius_m / geometry_.cell_m));
+    long long best = std::numeric_limits<long long>::max();
+    for (int y = std::max(0, ry - r); y <= std::min(H - 1, ry + r); ++y)
+      for (int x = std::max(0, rx - r); x <= std::min(W - 1, rx + r); ++x) {
+        const long long d2 = 1LL * (x - rx) * (x - rx) + 1LL * (y - ry) * (y - ry);
+        if (d2 <= 1LL * r * r && d2 < best && grid_map_.passable({x, y})) best = d2, start = {x, y};
+      }
+  }
+  if (start.x < 0) return false;
+  planning::PlanQuery q;
+  q.start = start;
+  q.goal = {0, 0};  // the ring: never passable
+  q.connectivity = planning::Connectivity::Eight;
+  q.timed = false;
+  const planning::PlanResult r = search_.solve(q, planning::Heuristic::Zero);
+  if (r.status != planning::PlanStatus::Approximate && r.status != planning::PlanStatus::Exact)
+    return false;
+  start_cell_ = start;
+  search_valid_ = true;
+  return true;
+}
+
+std::vector<Vec2> FrontierExplorer::trace(std::uint32_t target) const {
+  std::vector<Vec2> path;
+  for (const Cell& c : planning::trace_path(grid_map_, search_.buffers(), target))
+    path.push_back(geometry_.center(c.x, c.y));
+  return path;
+}
+
+int FrontierExplorer::unknown_in_disc(int cx, int cy) const {
+  const int W = geometry_.width, H = geometry_.height;
+  const double rc = config_.sensor_range_m / geometry_.cell_m;
+  const int r = static_cast<int>(std::floor(rc));
+  int n = 0;
+  for (int dy = -r; dy <= r; ++dy) {
+    const int y = cy + dy;
+    if (y < 0 || y >= H) continue;
+    const int hw = static_cast<int>(std::floor(std::sqrt(std::max(0.0, rc * rc - dy * dy))));
+    const int a = std::max(0, cx - hw), b = std::min(W, cx + hw + 1);
+    if (a < b) n += row_unknown_(b, y) - row_unknown_(a, y);
+  }
+  return n;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Blacklist.
+
+const FrontierExplorer::BlacklistEntry* FrontierExplorer::blacklist_hit(const Vec2& p) const {
+  for (const BlacklistEntry& e : blacklist_)
+    if ((e.position_m - p).norm() <= config_.blacklist_radius_m) return &e;
+  return nullptr;
+}
+
+void FrontierExplorer::add_blacklist(const Vec2& p, double t_s, bool failed_to_reach) {
+  ++stats_.blacklist_entries;
+  for (BlacklistEntry& e : blacklist_)
+    if ((e.position_m - p).norm() <= config_.blacklist_radius_m) {
+      e.until_s = t_s + config_.blacklist_time_s;
+      ++e.attempts;
+      e.failed_to_reach = failed_to_reach;
+      return;
+    }
+  blacklist_.push_back({p, t_s + config_.blacklist_time_s, 1, failed_to_reach});
+}
+
+// ---------------------------------------------------------------------------------------------
+// Steps.
+
+void FrontierExplorer::finish(EndReason reason, double t_s, const Vec2& where,
+                              const std::string& why) {
+  end_.reason = reason;
+  end_.t_s = t_s;
+  end_.where_m = where;
+  end_.why = why;
+  end_.frontiers_left.clear();
+  end_.unreachable_frontiers = end_.given_up_frontiers = 0;
+  for (const Frontier& f : frontiers_) {
+    end_.frontiers_left.push_back({f.centroid_m, f.size_cells, f.status});
+    end_.unreachable_frontiers += f.status == FrontierStatus::Unreachable;
+    end_.given_up_frontiers += f.status == FrontierStatus::GivenUp;
+  }
+  has_goal_ = false;
+}
+
+FrontierDecision FrontierExplorer::current_decision() const {
+  FrontierDecision d;
+  if (done()) {
+    d.action = FrontierDecision::Action::Done;
+    d.why = std::string(to_string(end_.reason)) + ": " + end_.why;
+  } else if (has_goal_) {
+    d.action = FrontierDecision::Action::Goal;
+    d.goal_m = goal_m_;
+    d.path_m = goal_path_m_;
+    d.goal_id = goal_id_;
+  } else {
+    d.action = FrontierDecision::Action::Wait;
+    d.why = wait_why_;
+  }
+  return d;
+}
+
+bool FrontierExplorer::choice_due(const Pose2& pose, double t_s) const {
+  if (done()) return false;
+  if (!have_map_ || goal_reached_) return true;
+  if (t_s - last_choice_t_s_ >= config_.replan_period_s) return true;
+  if (!has_goal_ && t_s >= next_expiry_s_) return true;
+  if (has_goal_) {
+    if ((pose.position - goal_m_).norm() <= config_.goal_tolerance_m) return true;
+    if (t_s - last_progress_t_s_ >= config_.stall_timeout_s) return true;
+  }
+  return false;
+}
+
+bool FrontierExplorer::wants_map(const Pose2& pose, double t_s) const {
+  return choice_due(pose, t_s);
+}
+
+void FrontierExplorer::fail_goal(double t_s, bool stalled) {
+  add_blacklist(goal_m_, t_s, true);
+  if (stalled)
+    ++stats_.stalls;
+  else
+    ++stats_.navigator_failures;
+  ++consecutive_failures_;
+  has_goal_ = false;
+}
+
+void FrontierExplorer::report_goal_failed(double t_s, const std::string& why) {
+  if (!has_goal_ || done()) return;
+  wait_why_ = "goal failed: " + why;
+  fail_goal(t_s, false);
+  last_choice_t_s_ = -1e300;  // choose at the next update
+}
+
+FrontierDecision FrontierExplorer::update(const mapping::CellStateGrid& map, const Pose2& pose,
+                                          double t_s, std::optional<std::uint64_t> map_version) {
+  if (done()) return current_decision();
+  if (!started_) {
+    started_ = true;
+    t_start_s_ = t_s;
+    last_progress_t_s_ = t_s;
+  }
+  if (config_.time_limit_s > 0 && t_s - t_start_s_ >= config_.time_limit_s) {
+    finish(EndReason::TimeUp, t_s, pose.position,
+           fmt::format("time limit of {} s reached with {} frontiers left", config_.time_limit_s,
+                       frontiers_.size()));
+    return current_decision();
+  }
+  if (has_goal_) {
+    const double d = (pose.position - goal_m_).norm();
+    if (d < best_goal_dist_m_ - config_.progress_min_m) {
+      best_goal_dist_m_ = d;
+      last_progress_t_s_ = t_s;
+    }
+    if (d <= config_.goal_tolerance_m) {
+      goal_reached_ = true;
+      reached_goal_m_ = goal_m_;
+      has_goal_ = false;
+      ++stats_.goals_reached;
+      consecutive_failures_ = 0;
+    }
+  }
+  if (!choice_due(pose, t_s)) return current_decision();
+  sync_map(map, map_version);
+  if (known_cells_ >= progress_known_cells_ + config_.progress_min_cells) {
+    progress_known_cells_ = known_cells_;
+    last_progress_t_s_ = t_s;
+  }
+  if (has_goal_ && t_s - last_progress_t_s_ >= config_.stall_timeout_s) {
+    wait_why_ = "goal stalled";
+    fail_goal(t_s, true);
+  }
+  FrontierDecision out;
+  choose(pose, t_s, &out);
+  return out;
+}
+
+void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s,
+                                bool same_frontier, FrontierDecision* out) {
+  const Vec2 old = goal_m_;
+  has_goal_ = true;
+  goal_cell_ = f.goal_cell;
+  goal_m_ = f.goal_m;
+  goal_path_m_ = trace(grid_map_.index(f.goal_cell));
+  if (!same_frontier) {
+    ++goal_id_;
+    ++stats_.goals_chosen;
+    best_goal_dist_m_ = (pose.position - goal_m_).norm();
+    last_progress_t_s_ = t_s;
+    progress_known_cells_ = known_cells_;
+  } else if (!(old == goal_m_)) {
+    best_goal_dist_m_ = std::min(best_goal_dist_m_, (pose.position - goal_m_).norm());
+  }
+  *out = current_decision();
+  out->new_goal = !same_frontier;
+}
+
+void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* out) {
+  ++stats_.choices;
+  last_choice_t_s_ = t_s;
+  const bool changed = map_changed_;
+  if (changed || frontiers_.empty()) detect_frontiers();
+  const bool have_start = plan_from(pose.position);
+  const double cell = geometry_.cell_m;
+  const planning::SearchBuffers& b = search_.buffers();
+  auto reachable = [&](int x, int y) {
+    return search_valid_ && grid_map_.in_bounds({x, y}) && b.closed(grid_map_.index({x, y}));
+  };
+  const int W = geometry_.width, H = geometry_.height;
+  for (Frontier& f : frontiers_) {
+    f.has_goal = false;
+    f.status = FrontierStatus::Unreachable;
+    if (!have_start) continue;
+    // The free frontier-adjacent reachable cell nearest the centroid (ties: smaller cost).
+    const double cx = (f.centroid_m.x - geometry_.origin_m.x) / cell - 0.5;
+    const double cy = (f.centroid_m.y - geometry_.origin_m.y) / cell - 0.5;
+    double best_d2 = std::numeric_limits<double>::infinity(), best_g = best_d2;
+    auto consider = [&](int x, int y) {
+      if (!reachable(x, y)) return;
+      const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+      const double g = b.state[grid_map_.index({x, y})].g;
+      if (d2 < best_d2 || (d2 == best_d2 && g < best_g)) {
+        best_d2 = d2, best_g = g;
+        f.goal_cell = {x, y};
+        f.has_goal = true;
+      }
+    };
+    for (const Cell& c : f.cells)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) consider(c.x + dx, c.y + dy);
+    if (!f.has_goal) {
+      const int r = static_cast<int>(std::floor(config_.goal_fallback_radius_m / cell));
+      const int icx = static_cast<int>(std::lround(cx)), icy = static_cast<int>(std::lround(cy));
+      for (int y = std::max(0, icy - r); y <= std::min(H - 1, icy + r); ++y)
+        for (int x = std::max(0, icx - r); x <= std::min(W - 1, icx + r); ++x)
+          if ((x - icx) * (x - icx) + (y - icy) * (y - icy) <= r * r) consider(x, y);
+    }
+    if (!f.has_goal) continue;
+    f.goal_m = geometry_.center(f.goal_cell.x, f.goal_cell.y);
+    f.path_cost_m = best_g * cell;
+    f.gain = config_.gain == FrontierGain::UnknownArea
+                 ? unknown_in_disc(f.goal_cell.x, f.goal_cell.y) * cell * cell
+                 : f.size_cells * cell;
+    f.score = config_.gain_scale * f.gain - config_.potential_scale * f.path_cost_m;
+    f.status = FrontierStatus::Candidate;
+  }
+  // A goal reached while a frontier stays there would be chosen again and again: blacklist it.
+  if (goal_reached_) {
+    goal_reached_ = false;
+    for (const Frontier& f : frontiers_)
+      if (f.has_goal && (f.goal_m - reached_goal_m_).norm() <= config_.blacklist_radius_m) {
+        add_blacklist(reached_goal_m_, t_s, false);
+        ++stats_.reached_not_cleared;
+        break;
+      }
+  }
+  double next_expiry = std::numeric_limits<double>::infinity();
+  next_expiry_s_ = 1e300;
+  for (Frontier& f : frontiers_) {
+    if (!f.has_goal) continue;
+    if (const BlacklistEntry* e = blacklist_hit(f.goal_m)) {
+      if (e->attempts >= config_.max_goal_attempts) {
+        f.status = FrontierStatus::GivenUp;
+      } else if (t_s < e->until_s) {
+        f.status = FrontierStatus::Blacklisted;
+        next_expiry = std::min(next_expiry, e->until_s);
+      }
+    }
+  }
+  if (consecutive_failures_ >= config_.max_consecutive_failures) {
+    finish(EndReason::Stuck, t_s, pose.position,
+           fmt::format("{} goals in a row not reached (stalled or navigator failed); robot at "
+                       "({:.3f}, {:.3f}) m",
+                       consecutive_failures_, pose.position.x, pose.position.y));
+    *out = current_decision();
+    return;
+  }
+  // The current goal stays while its frontier is a candidate (the one whose goal lies nearest,
+  // within the blacklist radius), so periodic choices do not flip between near-equal frontiers.
+  const Frontier* best = nullptr;
+  bool same = false;
+  if (has_goal_) {
+    double bd = config_.blacklist_radius_m;
+    for (const Frontier& f : frontiers_)
+      if (f.status == FrontierStatus::Candidate && (f.goal_m - goal_m_).norm() <= bd)
+        bd = (f.goal_m - goal_m_).norm(), best = &f, same = true;
+  }
+  if (!best)
+    for (const Frontier& f : frontiers_) {
+      if (f.status != FrontierStatus::Candidate) continue;
+      if (!best || f.score > best->score ||
+          (f.score == best->score && f.path_cost_m < best->path_cost_m))
+        best = &f;
+    }
+  if (best) {
+    no_start_since_s_ = -1.0;
+    Frontier& chosen = frontiers_[static_cast<std::size_t>(best - frontiers_.data())];
+    chosen.status = FrontierStatus::Chosen;
+    set_goal(chosen, pose, t_s, same, out);
+    return;
+  }
+  has_goal_ = false;
+  if (!have_start) {
+    if (no_start_since_s_ < 0) no_start_since_s_ = t_s;
+    const std::string where =
+        fmt::format("robot at ({:.3f}, {:.3f}) m has no traversable known-free cell within {} m",
+                    pose.position.x, pose.position.y, config_.start_snap_radius_m);
+    if (t_s - no_start_since_s_ >= config_.stall_timeout_s) {
+      finish(EndReason::Stuck, t_s, pose.position,
+             where + fmt::format(" for {} s", config_.stall_timeout_s));
+    } else {
+      wait_why_ = where;
+    }
+    *out = current_decision();
+    return;
+  }
+  no_start_since_s_ = -1.0;
+  if (std::isfinite(next_expiry)) {
+    int n = 0;
+    for (const Frontier& f : frontiers_) n += f.status == FrontierStatus::Blacklisted;
+    wait_why_ = fmt::format("{} reachable frontiers all blacklisted; first entry expires at {} s",
+                            n, next_expiry);
+    next_expiry_s_ = next_expiry;
+    *out = current_decision();
+    return;
+  }
+  // Nothing reachable is left. A place the robot could not get to in max_goal_attempts tries is
+  // a failure of the robot (stuck); a place reached without clearing its frontier is not.
+  for (const Frontier& f : frontiers_) {
+    if (f.status != FrontierStatus::GivenUp) continue;
+    const BlacklistEntry* e = blacklist_hit(f.goal_m);
+    if (e && e->failed_to_reach) {
+      finish(EndReason::Stuck, t_s, f.goal_m,
+             fmt::format("goal ({:.3f}, {:.3f}) m not reached in {} attempts; robot at ({:.3f}, "
+                         "{:.3f}) m",
+                         f.goal_m.x, f.goal_m.y, e->attempts, pose.position.x, pose.position.y));
+      *out = current_decision();
+      return;
+    }
+  }
+  int unreachable = 0, given_up = 0;
+  for (const Frontier& f : frontiers_) {
+    unreachable += f.status == FrontierStatus::Unreachable;
+    given_up += f.status == FrontierStatus::GivenUp;
+  }
+  finish(EndReason::Explored, t_s, pose.position,
+         fmt::format("no reachable frontier left ({} unreachable, {} reached without clearing)",
+                     unreachable, given_up));
+  *out = current_decision();
+}
+
+}  // namespace swarmmap::explore

@@ -1,0 +1,207 @@
+// Frontier exploration (Yamauchi 1997) on the robot's own map: frontier cells are unknown cells
+// with a free 4-neighbour, grouped 8-connected; each frontier gets a reachable goal cell, a path
+// cost from one Dijkstra from the robot over the inflated known-free space (planning::GraphSearch
+// with h = 0 on a planning::GridMap built from planning::inflate), and a gain (unknown area
+// within the sensor range, or frontier length); the largest gain_scale * gain - potential_scale *
+// cost wins. Goals that fail (stall, navigator failure, or reached without the frontier going
+// away) are blacklisted for a while, and given up after max_goal_attempts. The run always ends
+// for a written reason: explored (no reachable frontier left; unreachable ones listed), time_up,
+// or stuck (where and why). docs/exploration.md has the rules, the formula and the keys.
+//
+// All positions are in the map's frame (the robot's own frame, as the map's geometry); the
+// explorer never sees ground truth. It holds its working grids and search buffers, so a warm
+// explorer allocates only when the map's geometry changes or frontiers are (re)listed.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/grid.hpp"
+#include "core/pose2.hpp"
+#include "core/vec2.hpp"
+#include "explore/frontier_explorer_config.hpp"
+#include "mapping/map_geometry.hpp"
+#include "planning/graph_search.hpp"
+#include "planning/grid_map.hpp"
+#include "planning/plan_types.hpp"
+
+namespace swarmmap::explore {
+
+/// What became of a frontier at the last choice.
+enum class FrontierStatus {
+  Candidate,    ///< reachable and not blacklisted: competed for the choice
+  Chosen,       ///< the current goal
+  Unreachable,  ///< no goal cell on the robot's traversable component
+  Blacklisted,  ///< its goal lies in an active blacklist entry (expires)
+  GivenUp,      ///< its goal lies where max_goal_attempts failed
+};
+const char* to_string(FrontierStatus status);
+
+struct Frontier {
+  std::vector<planning::Cell> cells;  ///< the unknown frontier cells (map cells)
+  int size_cells = 0;
+  Vec2 centroid_m;           ///< mean of the cell centres (m, map frame)
+  bool has_goal = false;     ///< a reachable goal cell exists
+  planning::Cell goal_cell;  ///< free and traversable (valid when has_goal)
+  Vec2 goal_m;               ///< its centre (m)
+  double path_cost_m = 0.0;  ///< Dijkstra cost to the goal (m, costmap-weighted)
+  double gain = 0.0;         ///< m^2 (unknown_area) or m (frontier_length)
+  double score = 0.0;        ///< gain_scale * gain - potential_scale * path_cost_m
+  FrontierStatus status = FrontierStatus::Unreachable;
+};
+
+enum class EndReason { None, Explored, TimeUp, Stuck };
+const char* to_string(EndReason reason);  ///< "none", "explored", "time_up", "stuck"
+
+/// A frontier left at the end, as it was last seen.
+struct FrontierSummary {
+  Vec2 centroid_m;
+  int size_cells = 0;
+  FrontierStatus status = FrontierStatus::Unreachable;
+};
+
+struct ExplorationEnd {
+  EndReason reason = EndReason::None;
+  double t_s = 0.0;
+  Vec2 where_m;     ///< the robot's position, or for a given-up goal that goal (m)
+  std::string why;  ///< one line, for events and the run summary
+  std::vector<FrontierSummary> frontiers_left;  ///< every frontier left, unreachable included
+  int unreachable_frontiers = 0;
+  int given_up_frontiers = 0;
+};
+
+struct FrontierExplorerStats {
+  int goals_chosen = 0;  ///< distinct goals handed out
+  int choices = 0;       ///< frontier detections + choices run
+  int map_reads = 0;     ///< snapshots compared
+  int goals_reached = 0;
+  int reached_not_cleared = 0;  ///< reached, but a frontier stayed there: blacklisted
+  int stalls = 0;               ///< goals failed by the stall rule
+  int navigator_failures = 0;   ///< goals failed by report_goal_failed
+  int blacklist_entries = 0;    ///< entries made (repeats at one place counted)
+};
+
+/// What the robot should do now.
+struct FrontierDecision {
+  enum class Action {
+    Goal,  ///< drive to goal_m (path_m is a route on the inflated grid, robot first)
+    Wait,  ///< stand still: why says for what (blacklist expiry, no free space yet); bounded
+    Done,  ///< exploration ended: see FrontierExplorer::end()
+  };
+  Action action = Action::Wait;
+  Vec2 goal_m;
+  std::vector<Vec2> path_m;  ///< cell centres from the robot's cell to the goal (m)
+  bool new_goal = false;     ///< the goal differs from the previous decision's
+  int goal_id = 0;           ///< 1, 2, ... per distinct goal
+  std::string why;
+};
+
+class FrontierExplorer {
+ public:
+  explicit FrontierExplorer(const FrontierExplorerConfig& config);
+  // The search holds a pointer to the explorer's own grid.
+  FrontierExplorer(const FrontierExplorer&) = delete;
+  FrontierExplorer& operator=(const FrontierExplorer&) = delete;
+
+  const FrontierExplorerConfig& config() const { return config_; }
+
+  /// True when update() at this pose and time will read the map (a choice is due). A caller
+  /// whose snapshots are costly builds one only then; otherwise it may pass its last snapshot.
+  bool wants_map(const Pose2& pose, double t_s) const;
+
+  /// One step. `map` is the robot's current map; `pose` the estimated pose in its frame; t_s the
+  /// run's time (s, nondecreasing). `map_version`, when given, must change whenever a cell
+  /// changes (the map is then not compared cell by cell). Cheap unless a choice is due.
+  FrontierDecision update(const mapping::CellStateGrid& map, const Pose2& pose, double t_s,
+                          std::optional<std::uint64_t> map_version = std::nullopt);
+
+  /// The navigator could not follow the route to the current goal: blacklist it and choose
+  /// anew at the next update.
+  void report_goal_failed(double t_s, const std::string& why);
+
+  bool done() const { return end_.reason != EndReason::None; }
+  const ExplorationEnd& end() const { return end_; }
+  const FrontierExplorerStats& stats() const { return stats_; }
+  /// The frontiers of the last choice (statuses set; cells in the map's cells, see detect()),
+  /// for plots, tests and team allocation.
+  std::vector<Frontier> frontiers() const;
+
+  struct BlacklistEntry {
+    Vec2 position_m;
+    double until_s = 0.0;  ///< active while t < until_s
+    int attempts = 0;      ///< times blacklisted here; >= max_goal_attempts: given up for good
+    bool failed_to_reach = false;  ///< last cause: not reached (stall/navigator), not "reached"
+  };
+  const std::vector<BlacklistEntry>& blacklist() const { return blacklist_; }
+
+  /// Detection alone on `map` (no path cost): frontiers with cells, size and centroid, as the
+  /// choice sees them (minimum size applied). For tests and the benchmark.
+  std::vector<Frontier> detect(const mapping::CellStateGrid& map);
+
+  /// Frontier cells are given in the map's cells; a free cell on the map's border has its
+  /// frontier cell just outside (x = -1 or width, y = -1 or height): the map ends there, so
+  /// what lies beyond is unknown.
+
+ private:
+  void sync_map(const mapping::CellStateGrid& map, std::optional<std::uint64_t> version);
+  void rebuild_costs(int x0, int y0, int x1, int y1);
+  void detect_frontiers();
+  bool plan_from(const Vec2& robot_m);
+  void choose(const Pose2& pose, double t_s, FrontierDecision* out);
+  void add_blacklist(const Vec2& p, double t_s, bool failed_to_reach);
+  const BlacklistEntry* blacklist_hit(const Vec2& p) const;
+  void finish(EndReason reason, double t_s, const Vec2& where, const std::string& why);
+  void set_goal(const Frontier& f, const Pose2& pose, double t_s, bool same_frontier,
+                FrontierDecision* out);
+  FrontierDecision current_decision() const;
+  bool choice_due(const Pose2& pose, double t_s) const;
+  void fail_goal(double t_s, bool stalled);
+  int unknown_in_disc(int cx, int cy) const;
+  bool is_frontier(int x, int y) const;
+  std::vector<Vec2> trace(std::uint32_t target) const;
+
+  FrontierExplorerConfig config_;
+  // The map as last read, and what is derived from it.
+  mapping::MapGeometry geometry_;
+  Grid<mapping::CellState> cells_;
+  std::optional<std::uint64_t> version_;
+  bool have_map_ = false;
+  bool map_changed_ = false;  ///< since the last choice
+  long long known_cells_ = 0;
+  Grid<std::uint8_t> occupied_;     ///< 1 = Occupied (the inflation's input)
+  Grid<std::uint8_t> costmap_;      ///< planning::inflate of occupied_, kept up to date by windows
+  Grid<std::uint8_t> blocked_;      ///< 1 = not Free (unknown is never traversable)
+  Grid<std::int32_t> row_unknown_;  ///< per row, unknown cells in [0, x) (width + 1 per row)
+  planning::GridMap grid_map_;
+  planning::GraphSearch search_{grid_map_};
+  bool search_valid_ = false;
+  planning::Cell start_cell_;
+  std::vector<Frontier> frontiers_;
+  Grid<std::int32_t> label_;  ///< frontier label + 1 per cell, 0 = none (reset after use)
+  std::vector<std::uint32_t> stack_;
+  // Goal state.
+  bool has_goal_ = false;
+  Vec2 goal_m_;
+  planning::Cell goal_cell_;
+  std::vector<Vec2> goal_path_m_;
+  int goal_id_ = 0;
+  double best_goal_dist_m_ = 0.0;
+  double last_progress_t_s_ = 0.0;
+  long long progress_known_cells_ = 0;
+  bool goal_reached_ = false;
+  Vec2 reached_goal_m_;
+  std::string wait_why_;
+  int consecutive_failures_ = 0;
+  double last_choice_t_s_ = -1e300;
+  double t_start_s_ = 0.0;
+  bool started_ = false;
+  double no_start_since_s_ = -1.0;
+  double next_expiry_s_ = 1e300;  ///< waiting on the blacklist: choose again at this time
+  std::vector<BlacklistEntry> blacklist_;
+  FrontierExplorerStats stats_;
+  ExplorationEnd end_;
+};
+
+}  // namespace swarmmap::explore

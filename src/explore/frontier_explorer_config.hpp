@@ -1,0 +1,69 @@
+// Settings of the frontier explorer (frontier_explorer.hpp), read strictly from
+// `behaviour.explorer` with `kind: frontier`. Every key, its unit, default and range is listed
+// in docs/exploration.md (one table); the reader and the writer below follow that table.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+
+namespace swarmmap::explore {
+
+/// How a frontier's information gain is measured.
+enum class FrontierGain {
+  UnknownArea,     ///< unknown area (m^2) within sensor_range_m of the goal cell
+  FrontierLength,  ///< frontier size x cell edge (m), explore_lite's measure
+};
+
+struct FrontierExplorerConfig {
+  // Frontier rules.
+  double min_frontier_length_m = 0.1;   ///< frontiers with fewer cells than ceil(len / cell) drop
+  double goal_fallback_radius_m = 0.3;  ///< goal search around the centroid when no free cell
+                                        ///< next to the frontier is reachable (m)
+  // Path cost on the inflated grid (planning/costmap.hpp).
+  double robot_radius_m = 0.0485;     ///< inscribed radius: closer to a wall is blocked (m)
+  double inflation_radius_m = 0.15;   ///< costmap decay reaches this far (m)
+  double cost_scaling_factor = 10.0;  ///< costmap decay rate k (1/m)
+  double cost_weight = 1.0;           ///< step cost x (1 + cost_weight * cost / 252)
+  double start_snap_radius_m = 0.1;   ///< a robot cell that is blocked searches this far (m)
+  // Choice: score = gain_scale * gain - potential_scale * path_cost_m, largest wins.
+  FrontierGain gain = FrontierGain::UnknownArea;
+  double sensor_range_m = 1.2;   ///< range of the mapping sensor, for UnknownArea (m)
+  double gain_scale = 1.0;       ///< per m^2 (UnknownArea) or per m (FrontierLength)
+  double potential_scale = 1.0;  ///< per m of path
+  // Goals, blacklist, stall.
+  double goal_tolerance_m = 0.05;    ///< the goal is reached within this distance (m)
+  double blacklist_radius_m = 0.2;   ///< an entry covers goals within this distance (m)
+  double blacklist_time_s = 60.0;    ///< an entry expires after this (s)
+  int max_goal_attempts = 3;         ///< blacklisted this often at one place: given up for good
+  int max_consecutive_failures = 5;  ///< goals in a row not reached: the run ends `stuck`
+  double stall_timeout_s = 10.0;     ///< no progress for this long: the goal failed (s)
+  double progress_min_m = 0.05;      ///< a decrease of the goal distance that counts (m)
+  int progress_min_cells = 10;       ///< newly known cells that count as progress
+  double replan_period_s = 1.0;      ///< map read and choice at most this often, absent events (s)
+  double time_limit_s = 0.0;         ///< `time_up` after this long (s); 0 = no limit
+};
+
+/// Range and cross-key checks; an Error naming the setting otherwise.
+void validate(const FrontierExplorerConfig& config);
+
+/// Reads `behaviour.explorer` (a map with `kind: frontier`) strictly: unknown keys, wrong types
+/// and values out of range are Errors naming file, line and key.
+FrontierExplorerConfig read_frontier_explorer_config(ConfigNode node);
+
+/// Every key with its value (for scenario.resolved.yaml), `kind: frontier` included.
+YAML::Node write_frontier_explorer_config(const FrontierExplorerConfig& config);
+
+/// One row of the key table (the reader's and writer's own), for docs and their test.
+struct FrontierConfigKey {
+  std::string key;
+  std::string default_value;
+  std::string range;
+  std::string doc;
+};
+std::vector<FrontierConfigKey> frontier_explorer_config_keys();
+
+}  // namespace swarmmap::explore

@@ -1,0 +1,504 @@
+#include "explore/frontier_explorer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "explore/frontier_test_grid.hpp"
+
+namespace swarmmap::explore {
+namespace {
+
+using mapping::CellState;
+using planning::Cell;
+using testing::centre;
+using testing::draw_grid;
+
+using Action = FrontierDecision::Action;
+
+std::vector<Cell> sorted(std::vector<Cell> v) {
+  std::sort(v.begin(), v.end(), [](Cell a, Cell b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
+  return v;
+}
+
+// Exact path costs: no costmap weighting in these hand-drawn maps (0.1 m cells).
+FrontierExplorerConfig exact_config() {
+  FrontierExplorerConfig c;
+  c.cost_weight = 0.0;
+  c.min_frontier_length_m = 0.1;
+  c.goal_fallback_radius_m = 0.0;
+  return c;
+}
+
+// Three frontiers: {(1,5), (2,4)} joined only diagonally, {(4,4), (5,4)}, and the single unknown
+// cell (4,1) in the open.
+const std::vector<std::string> kThree = {
+    "########",  // y = 6
+    "#?######",  // y = 5
+    "#.?#??.#",  // y = 4
+    "#..#...#",  // y = 3
+    "#......#",  // y = 2
+    "#...?..#",  // y = 1
+    "########",  // y = 0
+};
+
+TEST(FrontierDetection, CellsAndEightConnectedGroups) {
+  FrontierExplorer ex(exact_config());
+  const auto f = ex.detect(draw_grid(kThree));
+  ASSERT_EQ(f.size(), 3u);
+  // Scan order: row by row from the south.
+  EXPECT_EQ(sorted(f[0].cells), (std::vector<Cell>{{4, 1}}));
+  EXPECT_EQ(sorted(f[1].cells), (std::vector<Cell>{{2, 4}, {1, 5}}));
+  EXPECT_EQ(sorted(f[2].cells), (std::vector<Cell>{{4, 4}, {5, 4}}));
+  EXPECT_EQ(f[1].size_cells, 2);
+  EXPECT_NEAR(f[0].centroid_m.x, 0.45, 1e-12);
+  EXPECT_NEAR(f[0].centroid_m.y, 0.15, 1e-12);
+  EXPECT_NEAR(f[1].centroid_m.x, 0.2, 1e-12);
+  EXPECT_NEAR(f[1].centroid_m.y, 0.5, 1e-12);
+  EXPECT_NEAR(f[2].centroid_m.x, 0.5, 1e-12);
+  EXPECT_NEAR(f[2].centroid_m.y, 0.45, 1e-12);
+}
+
+TEST(FrontierDetection, MinimumSizeFromMetres) {
+  FrontierExplorerConfig c = exact_config();
+  c.min_frontier_length_m = 0.15;  // ceil(1.5) = 2 cells: the single cell drops
+  FrontierExplorer ex(c);
+  const auto f = ex.detect(draw_grid(kThree));
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_EQ(f[0].size_cells, 2);
+  EXPECT_EQ(f[1].size_cells, 2);
+  c.min_frontier_length_m = 0.25;  // 3 cells: none left
+  FrontierExplorer ex3(c);
+  EXPECT_TRUE(ex3.detect(draw_grid(kThree)).empty());
+}
+
+TEST(FrontierDetection, FreeCellsOnTheMapBorderFaceUnknownBeyondIt) {
+  // A 3 x 3 free map: the map ends, the world does not. The ring outside without its corners
+  // (a corner has no free 4-neighbour) is one 8-connected frontier of 12 cells.
+  FrontierExplorer ex(exact_config());
+  const auto f = ex.detect(draw_grid({"...", "...", "..."}));
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].size_cells, 12);
+  for (const Cell& c : f[0].cells) {
+    EXPECT_TRUE(c.x == -1 || c.x == 3 || c.y == -1 || c.y == 3);
+    EXPECT_FALSE((c.x == -1 || c.x == 3) && (c.y == -1 || c.y == 3));
+  }
+}
+
+// A corridor (y = 3) from the robot at (4, 3): a one-cell frontier (1, 3) at the west end, 2
+// cells away, and a five-cell frontier x = 11, y = 1..5 behind the free column x = 10, 6 away.
+const std::vector<std::string> kCorridor = {
+    "###############",  // y = 6
+    "##########.???#",  // y = 5
+    "##########.???#",  // y = 4
+    "#?.........???#",  // y = 3
+    "##########.???#",  // y = 2
+    "##########.???#",  // y = 1
+    "###############",  // y = 0
+};
+
+TEST(FrontierChoice, CostsGoalsAndGainsAreExact) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  ex.update(map, Pose2(centre(map, 4, 3), 0.0), 0.0);
+  const auto f = ex.frontiers();
+  ASSERT_EQ(f.size(), 2u);
+  // Scan order: (11, 1) comes before (1, 3).
+  const Frontier& east = f[0];
+  const Frontier& west = f[1];
+  EXPECT_EQ(east.size_cells, 5);
+  EXPECT_EQ(west.size_cells, 1);
+  EXPECT_EQ(west.goal_cell, (Cell{2, 3}));
+  EXPECT_EQ(east.goal_cell, (Cell{10, 3}));  // the free cell next to the frontier nearest (11, 3)
+  EXPECT_NEAR(west.path_cost_m, 0.2, 1e-12);
+  EXPECT_NEAR(east.path_cost_m, 0.6, 1e-12);
+  EXPECT_NEAR(west.gain, 0.1, 1e-12);
+  EXPECT_NEAR(east.gain, 0.5, 1e-12);
+}
+
+TEST(FrontierChoice, UnknownAreaGainCountsTheDiscAroundTheGoal) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::UnknownArea;
+  c.sensor_range_m = 0.25;  // 2.5 cells: rows of half-width 1, 2, 2, 2, 1
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  ex.update(map, Pose2(centre(map, 4, 3), 0.0), 0.0);
+  const auto f = ex.frontiers();
+  ASSERT_EQ(f.size(), 2u);
+  // Around (10, 3): rows 2-4 see x = 11, 12 unknown (2 each), rows 1 and 5 see x = 11 (1 each).
+  EXPECT_NEAR(f[0].gain, 8 * 0.01, 1e-12);
+  // Around (2, 3): only (1, 3) itself.
+  EXPECT_NEAR(f[1].gain, 1 * 0.01, 1e-12);
+}
+
+TEST(FrontierChoice, BiggerFrontierWinsWhenGainWeighsMore) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 2.0;  // west 2 * 0.1 - 0.2 = 0; east 2 * 0.5 - 0.6 = 0.4
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  const auto d = ex.update(map, Pose2(centre(map, 4, 3), 0.0), 0.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_TRUE(d.new_goal);
+  EXPECT_EQ(d.goal_id, 1);
+  EXPECT_NEAR(d.goal_m.x, 1.05, 1e-12);
+  EXPECT_NEAR(d.goal_m.y, 0.35, 1e-12);
+  EXPECT_NEAR(ex.frontiers()[0].score, 0.4, 1e-12);
+  // The route runs along the corridor: 7 cells from (4, 3) to (10, 3).
+  ASSERT_EQ(d.path_m.size(), 7u);
+  EXPECT_NEAR(d.path_m.front().x, 0.45, 1e-12);
+  EXPECT_NEAR(d.path_m.back().x, 1.05, 1e-12);
+  for (const Vec2& p : d.path_m) EXPECT_NEAR(p.y, 0.35, 1e-12);
+}
+
+TEST(FrontierChoice, NearerFrontierWinsWhenCostWeighsMore) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 0.5;  // west 0.05 - 0.2 = -0.15; east 0.25 - 0.6 = -0.35
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  const auto d = ex.update(map, Pose2(centre(map, 4, 3), 0.0), 0.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  EXPECT_NEAR(ex.frontiers()[1].score, -0.15, 1e-12);
+  EXPECT_EQ(ex.frontiers()[1].status, FrontierStatus::Chosen);
+  EXPECT_EQ(ex.frontiers()[0].status, FrontierStatus::Candidate);
+}
+
+// A room with the robot and a frontier (1, 3) to the west, and a sealed pocket (free (9, 3),
+// unknown (10, 3)) that no path reaches.
+const std::vector<std::string> kPocket = {
+    "############",  // y = 5
+    "#....#######",  // y = 4
+    "?....####.?#",  // y = 3
+    "#....#######",  // y = 2
+    "#....#######",  // y = 1
+    "############",  // y = 0
+};
+
+TEST(FrontierChoice, UnreachableFrontierIsReportedNotChosen) {
+  FrontierExplorer ex(exact_config());
+  const auto map = draw_grid(kPocket);
+  const auto d = ex.update(map, Pose2(centre(map, 3, 2), 0.0), 0.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_NEAR(d.goal_m.x, 0.15, 1e-12);  // (1, 3), next to the west frontier (0, 3)
+  const auto f = ex.frontiers();
+  ASSERT_EQ(f.size(), 2u);
+  int unreachable = 0;
+  for (const Frontier& x : f) unreachable += x.status == FrontierStatus::Unreachable;
+  EXPECT_EQ(unreachable, 1);
+}
+
+TEST(FrontierEnd, ExploredListsAndCountsUnreachableFrontiers) {
+  FrontierExplorer ex(exact_config());
+  // As kPocket with the west frontier closed: only the sealed pocket is left.
+  const auto map = draw_grid({"############", "#....#######", "#....####.?#", "#....#######",
+                              "#....#######", "############"});
+  const auto d = ex.update(map, Pose2(centre(map, 3, 2), 0.0), 0.0);
+  ASSERT_EQ(d.action, Action::Done);
+  EXPECT_EQ(ex.end().reason, EndReason::Explored);
+  EXPECT_EQ(ex.end().unreachable_frontiers, 1);
+  ASSERT_EQ(ex.end().frontiers_left.size(), 1u);
+  EXPECT_EQ(ex.end().frontiers_left[0].status, FrontierStatus::Unreachable);
+  EXPECT_NEAR(ex.end().frontiers_left[0].centroid_m.x, 1.05, 1e-12);
+  EXPECT_NE(ex.end().why.find("1 unreachable"), std::string::npos);
+  EXPECT_EQ(ex.stats().goals_chosen, 0);
+  // Done stays done.
+  EXPECT_EQ(ex.update(map, Pose2(centre(map, 3, 2), 0.0), 1.0).action, Action::Done);
+}
+
+TEST(FrontierEnd, ExploredWhenNoFrontierIsLeft) {
+  FrontierExplorer ex(exact_config());
+  const auto map = draw_grid({"#####", "#...#", "#.#.#", "#...#", "#####"});
+  const auto d = ex.update(map, Pose2(centre(map, 1, 1), 0.0), 3.0);
+  ASSERT_EQ(d.action, Action::Done);
+  EXPECT_EQ(ex.end().reason, EndReason::Explored);
+  EXPECT_EQ(ex.end().t_s, 3.0);
+  EXPECT_TRUE(ex.end().frontiers_left.empty());
+  EXPECT_STREQ(to_string(ex.end().reason), "explored");
+}
+
+TEST(FrontierEnd, TimeUp) {
+  FrontierExplorerConfig c = exact_config();
+  c.time_limit_s = 3.0;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  const Pose2 pose(centre(map, 4, 3), 0.0);
+  EXPECT_EQ(ex.update(map, pose, 1.0).action, Action::Goal);
+  EXPECT_EQ(ex.update(map, pose, 3.9).action, Action::Goal);
+  EXPECT_EQ(ex.update(map, pose, 4.0).action, Action::Done);  // 3 s after the first update
+  EXPECT_EQ(ex.end().reason, EndReason::TimeUp);
+  EXPECT_EQ(ex.end().frontiers_left.size(), 2u);
+}
+
+TEST(FrontierEnd, StuckWithoutFreeSpaceAtTheRobotSaysWhereAndWhy) {
+  FrontierExplorerConfig c = exact_config();
+  c.stall_timeout_s = 4.0;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid({"?????", "?????", "?????"});  // nothing seen yet
+  const Pose2 pose(centre(map, 2, 1), 0.0);
+  for (double t = 0.0; t < 4.0; t += 0.5) {
+    const auto d = ex.update(map, pose, t);
+    ASSERT_EQ(d.action, Action::Wait) << t;
+    EXPECT_NE(d.why.find("no traversable known-free cell"), std::string::npos);
+  }
+  EXPECT_EQ(ex.update(map, pose, 4.0).action, Action::Done);
+  EXPECT_EQ(ex.end().reason, EndReason::Stuck);
+  EXPECT_NEAR(ex.end().where_m.x, 0.25, 1e-12);
+  EXPECT_NE(ex.end().why.find("(0.250, 0.150)"), std::string::npos);
+}
+
+TEST(FrontierBlacklist, FailedGoalIsBlacklistedAndExpires) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 0.5;  // west first (see NearerFrontierWins...)
+  c.blacklist_time_s = 10.0;
+  c.stall_timeout_s = 100.0;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  const Pose2 pose(centre(map, 4, 3), 0.0);
+  auto d = ex.update(map, pose, 0.0);
+  ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  ex.report_goal_failed(1.0, "blocked");
+  d = ex.update(map, pose, 1.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_NEAR(d.goal_m.x, 1.05, 1e-12);  // east now
+  EXPECT_TRUE(d.new_goal);
+  ASSERT_EQ(ex.blacklist().size(), 1u);
+  EXPECT_EQ(ex.blacklist()[0].until_s, 11.0);
+  ex.report_goal_failed(2.0, "blocked");
+  d = ex.update(map, pose, 2.0);
+  ASSERT_EQ(d.action, Action::Wait);  // both blacklisted: wait for the first expiry
+  EXPECT_NE(d.why.find("expires at 11 s"), std::string::npos);
+  EXPECT_EQ(ex.update(map, pose, 10.9).action, Action::Wait);
+  d = ex.update(map, pose, 11.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_NEAR(d.goal_m.x, 0.25, 1e-12);  // west again, its entry expired
+  EXPECT_EQ(ex.stats().navigator_failures, 2);
+  EXPECT_EQ(ex.stats().goals_chosen, 3);
+}
+
+TEST(FrontierBlacklist, AGoalThatAlwaysFailsEndsStuckNotInALoop) {
+  FrontierExplorerConfig c = exact_config();
+  c.max_goal_attempts = 2;
+  c.blacklist_time_s = 5.0;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kPocket);
+  const Pose2 pose(centre(map, 3, 2), 0.0);
+  double t = 0.0;
+  int failures = 0;
+  for (; t < 100.0 && !ex.done(); t += 1.0) {
+    const auto d = ex.update(map, pose, t);
+    if (d.action == Action::Goal) ex.report_goal_failed(t, "wheels spin"), ++failures;
+  }
+  ASSERT_TRUE(ex.done());
+  EXPECT_EQ(ex.end().reason, EndReason::Stuck);
+  EXPECT_EQ(failures, 2);  // tried max_goal_attempts times, then given up
+  EXPECT_NE(ex.end().why.find("not reached in 2 attempts"), std::string::npos);
+  EXPECT_EQ(ex.end().given_up_frontiers, 1);
+  EXPECT_EQ(ex.end().unreachable_frontiers, 1);
+}
+
+TEST(FrontierBlacklist, ReachedWithoutClearingIsGivenUpAndEndsExplored) {
+  // The robot stands on the goal and the map never changes (a sensor that cannot see it).
+  FrontierExplorerConfig c = exact_config();
+  c.max_goal_attempts = 3;
+  c.blacklist_time_s = 5.0;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kPocket);
+  Pose2 pose(centre(map, 3, 2), 0.0);
+  int goals = 0;
+  for (double t = 0.0; t < 200.0 && !ex.done(); t += 1.0) {
+    const auto d = ex.update(map, pose, t);
+    if (d.action == Action::Goal) {
+      goals += d.new_goal;
+      pose.position = d.goal_m;  // teleport onto it
+    }
+  }
+  ASSERT_TRUE(ex.done());
+  EXPECT_EQ(ex.end().reason, EndReason::Explored);
+  EXPECT_EQ(goals, 3);
+  EXPECT_EQ(ex.stats().reached_not_cleared, 3);
+  EXPECT_EQ(ex.end().given_up_frontiers, 1);
+  EXPECT_EQ(ex.end().unreachable_frontiers, 1);
+}
+
+TEST(FrontierStall, NoProgressTriggersANewChoice) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 0.5;
+  c.stall_timeout_s = 5.0;
+  c.replan_period_s = 1.0;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  const Pose2 pose(centre(map, 4, 3), 0.0);  // never moves
+  auto d = ex.update(map, pose, 0.0);
+  ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  for (double t = 0.5; t < 5.0; t += 0.5) {
+    d = ex.update(map, pose, t);
+    EXPECT_NEAR(d.goal_m.x, 0.25, 1e-12) << t;
+  }
+  d = ex.update(map, pose, 5.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_NEAR(d.goal_m.x, 1.05, 1e-12);
+  EXPECT_TRUE(d.new_goal);
+  EXPECT_EQ(ex.stats().stalls, 1);
+}
+
+TEST(FrontierStall, MovingCloserOrRevealingCellsIsProgress) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 2.0;  // east, 0.6 m away
+  c.stall_timeout_s = 2.0;
+  c.replan_period_s = 0.5;
+  c.progress_min_m = 0.05;
+  c.progress_min_cells = 3;
+  FrontierExplorer ex(c);
+  auto map = draw_grid(kCorridor);
+  Pose2 pose(centre(map, 4, 3), 0.0);
+  ex.update(map, pose, 0.0);
+  // 0.06 m closer every 1.5 s: each is progress, no stall over 6 s.
+  for (double t = 0.5; t <= 6.0; t += 0.5) {
+    if (std::fmod(t, 1.5) == 0.0) pose.position.x += 0.06;
+    ASSERT_EQ(ex.update(map, pose, t).goal_id, 1) << t;
+  }
+  // Standing still while the map grows by 3 cells every 1.5 s (the east room's unknown column
+  // x = 13 turns free) is progress too.
+  const Cell reveal[12] = {{13, 1}, {13, 2}, {13, 3}, {13, 4}, {13, 5}, {12, 1},
+                           {12, 2}, {12, 3}, {12, 4}, {12, 5}, {11, 5}, {11, 1}};
+  for (int k = 0; k < 4; ++k) {
+    const double t = 7.5 + 1.5 * k;
+    for (int i = 3 * k; i < 3 * k + 3; ++i) map.cells(reveal[i].x, reveal[i].y) = CellState::Free;
+    ex.update(map, pose, t - 1.0);
+    ex.update(map, pose, t);
+  }
+  EXPECT_EQ(ex.stats().stalls, 0);
+  // Then nothing for 2 s: a stall.
+  ex.update(map, pose, 14.0);
+  ex.update(map, pose, 14.5);
+  EXPECT_EQ(ex.stats().stalls, 1);
+}
+
+TEST(FrontierStall, ConsecutiveFailuresEndStuck) {
+  FrontierExplorerConfig c = exact_config();
+  c.max_consecutive_failures = 2;
+  c.max_goal_attempts = 10;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  const Pose2 pose(centre(map, 4, 3), 0.0);
+  for (double t = 0.0; t < 20.0 && !ex.done(); t += 1.0)
+    if (ex.update(map, pose, t).action == Action::Goal) ex.report_goal_failed(t, "x");
+  ASSERT_TRUE(ex.done());
+  EXPECT_EQ(ex.end().reason, EndReason::Stuck);
+  EXPECT_NE(ex.end().why.find("2 goals in a row"), std::string::npos);
+}
+
+TEST(FrontierMap, IncrementalCostmapMatchesAFreshOne) {
+  // After a change the windowed inflation must give what a fresh explorer computes: compare the
+  // path costs of the same choice on a map reached by edits and on the final map read at once.
+  FrontierExplorerConfig c;
+  c.cost_weight = 2.0;
+  c.inflation_radius_m = 0.3;
+  auto map = draw_grid(kCorridor);
+  FrontierExplorer warm(c);
+  const Pose2 pose(centre(map, 4, 3), 0.0);
+  warm.update(map, pose, 0.0);
+  map.cells(10, 5) = CellState::Occupied;  // a new wall cell
+  map.cells(11, 3) = CellState::Free;
+  map.cells(11, 4) = CellState::Occupied;
+  warm.update(map, pose, 5.0);
+  FrontierExplorer fresh(c);
+  fresh.update(map, pose, 5.0);
+  const auto a = warm.frontiers(), b = fresh.frontiers();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].cells, b[i].cells);
+    EXPECT_EQ(a[i].path_cost_m, b[i].path_cost_m);
+    EXPECT_EQ(a[i].gain, b[i].gain);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Configuration.
+
+TEST(FrontierConfig, ReadsEveryKeyAndWritesItBack) {
+  auto n = ConfigNode::parse(
+      "kind: frontier\nmin_frontier_length_m: 0.2\nsensor_range_m: 1.2\ngain: frontier_length\n"
+      "max_goal_attempts: 4\npotential_scale: 3.0\n",
+      "s.yaml");
+  const FrontierExplorerConfig c = read_frontier_explorer_config(n);
+  EXPECT_EQ(c.min_frontier_length_m, 0.2);
+  EXPECT_EQ(c.gain, FrontierGain::FrontierLength);
+  EXPECT_EQ(c.max_goal_attempts, 4);
+  EXPECT_EQ(c.potential_scale, 3.0);
+  const YAML::Node w = write_frontier_explorer_config(c);
+  const FrontierExplorerConfig back =
+      read_frontier_explorer_config(ConfigNode::parse(to_yaml_text(w), "w.yaml"));
+  EXPECT_EQ(back.min_frontier_length_m, 0.2);
+  EXPECT_EQ(back.gain, FrontierGain::FrontierLength);
+  EXPECT_EQ(back.max_goal_attempts, 4);
+  EXPECT_EQ(back.stall_timeout_s, c.stall_timeout_s);
+  EXPECT_EQ(w.size(), frontier_explorer_config_keys().size());
+}
+
+std::string error_of(const std::string& yaml) {
+  try {
+    read_frontier_explorer_config(ConfigNode::parse(yaml, "scen.yaml"));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FrontierConfig, BadValuesNameFileLineAndKey) {
+  std::string e = error_of("kind: frontier\nmin_frontier_length_m: -0.1\n");
+  EXPECT_NE(e.find("scen.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("min_frontier_length_m"), std::string::npos) << e;
+  e = error_of("kind: frontier\nsensor_range_m: 0\n");
+  EXPECT_NE(e.find("scen.yaml:2"), std::string::npos) << e;
+  e = error_of("kind: frontier\nblacklist_time_s: -5\n");
+  EXPECT_NE(e.find("scen.yaml:2"), std::string::npos) << e;
+  e = error_of("kind: frontier\nmax_goal_attempts: 0\n");
+  EXPECT_NE(e.find("scen.yaml:2"), std::string::npos) << e;
+  e = error_of("kind: frontier\n\nsensor_rnage_m: 1\n");
+  EXPECT_NE(e.find("scen.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("sensor_rnage_m"), std::string::npos) << e;
+  e = error_of("kind: thesis\n");
+  EXPECT_NE(e.find("scen.yaml:1"), std::string::npos) << e;
+  e = error_of("kind: frontier\ngain: everything\n");
+  EXPECT_NE(e.find("scen.yaml:2"), std::string::npos) << e;
+  e = error_of("kind: frontier\nmin_frontier_length_m: abc\n");
+  EXPECT_NE(e.find("scen.yaml:2"), std::string::npos) << e;
+  // Cross-key rules name the explorer's node.
+  e = error_of("kind: frontier\nrobot_radius_m: 0.2\ninflation_radius_m: 0.1\n");
+  EXPECT_NE(e.find("scen.yaml:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("inflation_radius_m must be >= robot_radius_m"), std::string::npos) << e;
+  e = error_of("kind: frontier\nreplan_period_s: 20\nstall_timeout_s: 10\n");
+  EXPECT_NE(e.find("replan_period_s must be < stall_timeout_s"), std::string::npos) << e;
+  e = error_of("kind: frontier\ngain_scale: 0\npotential_scale: 0\n");
+  EXPECT_NE(e.find("both 0"), std::string::npos) << e;
+  EXPECT_EQ(error_of("kind: frontier\n"), "");
+  FrontierExplorerConfig bad;
+  bad.robot_radius_m = -1;
+  EXPECT_THROW(FrontierExplorer{bad}, Error);
+}
+
+TEST(FrontierConfig, EveryKeyIsInTheDocs) {
+  std::ifstream in(std::string(SWARMMAP_ROOT) + "/docs/exploration.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string doc = s.str();
+  for (const auto& k : frontier_explorer_config_keys())
+    EXPECT_NE(doc.find("| `" + k.key + "` | " + k.default_value + " |"), std::string::npos)
+        << k.key << " (default " << k.default_value << ") not in the key table";
+}
+
+}  // namespace
+}  // namespace swarmmap::explore
