@@ -23,6 +23,8 @@ const char* to_string(FrontierStatus s) {
       return "chosen";
     case FrontierStatus::Unreachable:
       return "unreachable";
+    case FrontierStatus::Beyond:
+      return "beyond";
     case FrontierStatus::Blacklisted:
       return "blacklisted";
     case FrontierStatus::GivenUp:
@@ -73,10 +75,12 @@ void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
     row_unknown_ = Grid<std::int32_t>(W + 1, H, 0);
     label_ = Grid<std::int32_t>(W, H, 0);
     known_cells_ = 0;
+    fx0_ = W, fy0_ = H, fx1_ = 0, fy1_ = 0;
     for (int y = 0; y < H; ++y) {
       std::int32_t unknown = 0;
       for (int x = 0; x < W; ++x) {
         const CellState s = cells_(x, y);
+        if (s == CellState::Free) grow_free_box(x, y);
         occupied_(x, y) = s == CellState::Occupied;
         blocked_(x, y) = s != CellState::Free;
         row_unknown_(x, y) = unknown;
@@ -115,6 +119,7 @@ void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
           oy0 = std::min(oy0, iy), oy1 = std::max(oy1, iy);
         }
         blocked_(x, iy) = now != CellState::Free;
+        if (now == CellState::Free) grow_free_box(x, iy);
       }
       row_unknown_(x, iy) = unknown;
       unknown += cells_(x, iy) == CellState::Unknown;
@@ -167,8 +172,9 @@ void FrontierExplorer::detect_frontiers() {
       std::max(1, static_cast<int>(std::ceil(config_.min_frontier_length_m / cell - 1e-9)));
   std::vector<Cell> dropped;  // labelled cells of groups too small, to reset
   int label = 0;
-  for (int y = 0; y < H; ++y) {
-    for (int x = 0; x < W; ++x) {
+  // Frontier cells touch free cells: the box of free cells plus one holds them all.
+  for (int y = std::max(0, fy0_ - 1); y < std::min(H, fy1_ + 1); ++y) {
+    for (int x = std::max(0, fx0_ - 1); x < std::min(W, fx1_ + 1); ++x) {
       if (label_(x, y) != 0 || !is_frontier(x, y)) continue;
       // Flood fill over 8-connected frontier cells.
       ++label;
@@ -229,44 +235,123 @@ std::vector<Frontier> FrontierExplorer::detect(const mapping::CellStateGrid& map
 // known-free cells, run to exhaustion by asking for a cell that is always blocked (the ring);
 // the search's buffers then hold the cost of every reachable cell.
 
-bool FrontierExplorer::plan_from(const Vec2& robot_m) {
-  search_valid_ = false;
-  if (map_changed_) {
-    grid_map_ = planning::GridMap(blocked_, costmap_, config_.cost_weight, geometry_.cell_m);
-    map_changed_ = false;
-  }
+bool FrontierExplorer::find_start(const Vec2& robot_m, Cell* start) const {
   const int W = geometry_.width, H = geometry_.height;
+  auto passable = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < W && y < H && !blocked_(x, y) &&
+           costmap_(x, y) < planning::kInscribedCost;
+  };
   const int rx = geometry_.cell_x(robot_m.x), ry = geometry_.cell_y(robot_m.y);
-  Cell start{-1, -1};
-  if (grid_map_.passable({rx, ry})) {
-    start = {rx, ry};
-  } else {
-    const int r = static_cast<int>(std::floor(config_.start_snap_radius_m / geometry_.cell_m));
-    long long best = std::numeric_limits<long long>::max();
-    for (int y = std::max(0, ry - r); y <= std::min(H - 1, ry + r); ++y)
-      for (int x = std::max(0, rx - r); x <= std::min(W - 1, rx + r); ++x) {
-        const long long d2 = 1LL * (x - rx) * (x - rx) + 1LL * (y - ry) * (y - ry);
-        if (d2 <= 1LL * r * r && d2 < best && grid_map_.passable({x, y})) best = d2, start = {x, y};
-      }
+  if (passable(rx, ry)) {
+    *start = {rx, ry};
+    return true;
   }
-  if (start.x < 0) return false;
+  const int r = static_cast<int>(std::floor(config_.start_snap_radius_m / geometry_.cell_m));
+  long long best = std::numeric_limits<long long>::max();
+  for (int y = std::max(0, ry - r); y <= std::min(H - 1, ry + r); ++y)
+    for (int x = std::max(0, rx - r); x <= std::min(W - 1, rx + r); ++x) {
+      const long long d2 = 1LL * (x - rx) * (x - rx) + 1LL * (y - ry) * (y - ry);
+      if (d2 <= 1LL * r * r && d2 < best && passable(x, y)) best = d2, *start = {x, y};
+    }
+  return best != std::numeric_limits<long long>::max();
+}
+
+bool FrontierExplorer::plan_window(Cell start, double bound_cells) {
+  // Every cell whose path cost is at most the bound lies within that (Euclidean) distance of
+  // the start, as no step costs less than its length: a window of that half-width holds all of
+  // their optimal paths, so their costs in the window are exact.
+  // No path leaves the box of known-free cells, so the window is clipped to it (plus the
+  // blocked cell around), and a window that holds the whole box makes the search exhaustive.
+  const int W = geometry_.width, H = geometry_.height;
+  const int bx0 = std::max(0, fx0_ - 1), by0 = std::max(0, fy0_ - 1);
+  const int bx1 = std::min(W, fx1_ + 1), by1 = std::min(H, fy1_ + 1);
+  const int r = bound_cells >= W + H ? W + H : static_cast<int>(std::ceil(bound_cells)) + 1;
+  const int x0 = std::max(bx0, start.x - r), y0 = std::max(by0, start.y - r);
+  const int x1 = std::min(bx1, start.x + r + 1), y1 = std::min(by1, start.y + r + 1);
+  win_full_ = x0 == bx0 && y0 == by0 && x1 == bx1 && y1 == by1;
+  build_window(x0, y0, x1, y1);
   planning::PlanQuery q;
-  q.start = start;
-  q.goal = {0, 0};  // the ring: never passable
+  q.start = {start.x - x0, start.y - y0};
+  q.goal = {0, 0};
   q.connectivity = planning::Connectivity::Eight;
   q.timed = false;
-  const planning::PlanResult r = search_.solve(q, planning::Heuristic::Zero);
-  if (r.status != planning::PlanStatus::Approximate && r.status != planning::PlanStatus::Exact)
-    return false;
-  start_cell_ = start;
-  search_valid_ = true;
+  const planning::PlanResult res = search_.solve(q, planning::Heuristic::Zero);
+  search_valid_ =
+      res.status == planning::PlanStatus::Approximate || res.status == planning::PlanStatus::Exact;
+  return search_valid_;
+}
+
+void FrontierExplorer::build_window(int x0, int y0, int x1, int y1) {
+  const int w = x1 - x0, h = y1 - y0;
+  if (win_blocked_.width() != w || win_blocked_.height() != h) {
+    win_blocked_ = Grid<std::uint8_t>(w, h, 0);
+    win_cost_ = Grid<std::uint8_t>(w, h, 0);
+  }
+  for (int y = y0; y < y1; ++y) {
+    std::memcpy(&win_blocked_(0, y - y0), &blocked_(x0, y), static_cast<std::size_t>(w));
+    std::memcpy(&win_cost_(0, y - y0), &costmap_(x0, y), static_cast<std::size_t>(w));
+  }
+  // The search runs to exhaustion towards a cell it cannot enter: the window's corner, farther
+  // than the bound (or the ring's corner when the window is the whole grid).
+  win_blocked_(0, 0) = 1;
+  win_x0_ = x0, win_y0_ = y0;
+  grid_map_ = planning::GridMap(win_blocked_, win_cost_, config_.cost_weight, geometry_.cell_m);
+}
+
+bool FrontierExplorer::keep_goal(const Pose2& pose, double t_s, FrontierDecision* out) {
+  // A periodic choice with a goal: the current goal stays while a frontier is still next to it
+  // (the same-frontier rule of the full choice), so only that and a fresh route are needed:
+  // an A* in the box around robot and goal, not the Dijkstra over everything.
+  const double cell = geometry_.cell_m;
+  const double reach = config_.blacklist_radius_m + 1.5 * cell;
+  const Frontier* near = nullptr;
+  double nd = reach;
+  for (const Frontier& f : frontiers_)
+    for (const Cell& c : f.cells) {
+      const double d = (geometry_.center(c.x, c.y) - goal_m_).norm();
+      if (d <= nd) nd = d, near = &f;
+    }
+  if (!near) return false;  // the goal's frontier is gone: a full choice
+  Cell start;
+  if (!find_start(pose.position, &start)) return false;
+  const int W = geometry_.width, H = geometry_.height;
+  const Cell g = goal_cell_;
+  const int margin = std::max(static_cast<int>(std::ceil(1.0 / cell)),
+                              std::max(std::abs(g.x - start.x), std::abs(g.y - start.y)) / 2);
+  const int x0 = std::max({0, fx0_ - 1, std::min(start.x, g.x) - margin});
+  const int y0 = std::max({0, fy0_ - 1, std::min(start.y, g.y) - margin});
+  const int x1 = std::min({W, fx1_ + 1, std::max(start.x, g.x) + margin + 1});
+  const int y1 = std::min({H, fy1_ + 1, std::max(start.y, g.y) + margin + 1});
+  build_window(x0, y0, x1, y1);
+  planning::PlanQuery q;
+  q.start = {start.x - x0, start.y - y0};
+  q.goal = {g.x - x0, g.y - y0};
+  q.connectivity = planning::Connectivity::Eight;
+  q.timed = false;
+  search_valid_ = false;
+  const planning::PlanResult res = search_.solve(q, planning::Heuristic::Matching);
+  if (res.status != planning::PlanStatus::Exact) return false;  // blocked now: a full choice
+  goal_path_m_.clear();
+  for (const Cell& c : res.path) goal_path_m_.push_back(geometry_.center(c.x + x0, c.y + y0));
+  ++stats_.route_refreshes;
+  (void)t_s;
+  *out = current_decision();
+  out->new_goal = false;
   return true;
+}
+
+double FrontierExplorer::closed_cost(int x, int y) const {
+  const Cell c{x - win_x0_, y - win_y0_};
+  if (!search_valid_ || !grid_map_.in_bounds(c)) return -1.0;
+  const std::uint32_t i = grid_map_.index(c);
+  const planning::SearchBuffers& b = search_.buffers();
+  return b.closed(i) ? b.state[i].g : -1.0;
 }
 
 std::vector<Vec2> FrontierExplorer::trace(std::uint32_t target) const {
   std::vector<Vec2> path;
   for (const Cell& c : planning::trace_path(grid_map_, search_.buffers(), target))
-    path.push_back(geometry_.center(c.x, c.y));
+    path.push_back(geometry_.center(c.x + win_x0_, c.y + win_y0_));
   return path;
 }
 
@@ -424,7 +509,7 @@ void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s
   has_goal_ = true;
   goal_cell_ = f.goal_cell;
   goal_m_ = f.goal_m;
-  goal_path_m_ = trace(grid_map_.index(f.goal_cell));
+  goal_path_m_ = trace(grid_map_.index({f.goal_cell.x - win_x0_, f.goal_cell.y - win_y0_}));
   if (!same_frontier) {
     ++goal_id_;
     ++stats_.goals_chosen;
@@ -438,30 +523,23 @@ void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s
   out->new_goal = !same_frontier;
 }
 
-void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* out) {
-  ++stats_.choices;
-  last_choice_t_s_ = t_s;
-  const bool changed = map_changed_;
-  if (changed || frontiers_.empty()) detect_frontiers();
-  const bool have_start = plan_from(pose.position);
+void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_cells) {
   const double cell = geometry_.cell_m;
-  const planning::SearchBuffers& b = search_.buffers();
-  auto reachable = [&](int x, int y) {
-    return search_valid_ && grid_map_.in_bounds({x, y}) && b.closed(grid_map_.index({x, y}));
-  };
   const int W = geometry_.width, H = geometry_.height;
   for (Frontier& f : frontiers_) {
     f.has_goal = false;
-    f.status = FrontierStatus::Unreachable;
+    f.path_cost_m = f.gain = f.score = 0.0;
+    f.status = exhaustive || !have_start ? FrontierStatus::Unreachable : FrontierStatus::Beyond;
     if (!have_start) continue;
-    // The free frontier-adjacent reachable cell nearest the centroid (ties: smaller cost).
+    // The free frontier-adjacent reachable cell nearest the centroid (ties: smaller cost); in a
+    // bounded search only cells whose cost is exact (within the bound) count.
     const double cx = (f.centroid_m.x - geometry_.origin_m.x) / cell - 0.5;
     const double cy = (f.centroid_m.y - geometry_.origin_m.y) / cell - 0.5;
     double best_d2 = std::numeric_limits<double>::infinity(), best_g = best_d2;
     auto consider = [&](int x, int y) {
-      if (!reachable(x, y)) return;
+      const double g = closed_cost(x, y);
+      if (g < 0 || (!exhaustive && g > bound_cells)) return;
       const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
-      const double g = b.state[grid_map_.index({x, y})].g;
       if (d2 < best_d2 || (d2 == best_d2 && g < best_g)) {
         best_d2 = d2, best_g = g;
         f.goal_cell = {x, y};
@@ -487,29 +565,97 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     f.score = config_.gain_scale * f.gain - config_.potential_scale * f.path_cost_m;
     f.status = FrontierStatus::Candidate;
   }
-  // A goal reached while a frontier stays there would be chosen again and again: blacklist it.
-  if (goal_reached_) {
-    goal_reached_ = false;
-    for (const Frontier& f : frontiers_)
-      if (f.has_goal && (f.goal_m - reached_goal_m_).norm() <= config_.blacklist_radius_m) {
-        add_blacklist(reached_goal_m_, t_s, false);
-        ++stats_.reached_not_cleared;
-        break;
-      }
+}
+
+void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* out) {
+  ++stats_.choices;
+  last_choice_t_s_ = t_s;
+  const bool changed = map_changed_;
+  map_changed_ = false;
+  if (changed || frontiers_.empty()) detect_frontiers();
+  if (has_goal_ && !goal_reached_ && keep_goal(pose, t_s, out)) return;
+  const double cell = geometry_.cell_m;
+  Cell start;
+  const bool have_start = find_start(pose.position, &start);
+  // The largest gain any frontier can have: the whole sensor disc unknown, or the longest
+  // frontier. A frontier costlier than bound_m then scores at most
+  // gain_scale * gain_max - potential_scale * bound_m.
+  double gain_max = 0.0;
+  if (config_.gain == FrontierGain::UnknownArea) {
+    const double rc = config_.sensor_range_m / cell;
+    for (int dy = -static_cast<int>(rc); dy <= static_cast<int>(rc); ++dy)
+      gain_max += 2 * std::floor(std::sqrt(std::max(0.0, rc * rc - dy * dy))) + 1;
+    gain_max *= cell * cell;
+  } else {
+    for (const Frontier& f : frontiers_) gain_max = std::max(gain_max, f.size_cells * cell);
   }
+  double bound_cells = std::max(1.0, 2 * config_.sensor_range_m) / cell;
+  if (config_.potential_scale <= 0) bound_cells = std::numeric_limits<double>::infinity();
+  const Frontier* best = nullptr;
+  bool same = false;
   double next_expiry = std::numeric_limits<double>::infinity();
-  next_expiry_s_ = 1e300;
-  for (Frontier& f : frontiers_) {
-    if (!f.has_goal) continue;
-    if (const BlacklistEntry* e = blacklist_hit(f.goal_m)) {
-      if (e->attempts >= config_.max_goal_attempts) {
-        f.status = FrontierStatus::GivenUp;
-      } else if (t_s < e->until_s) {
-        f.status = FrontierStatus::Blacklisted;
-        next_expiry = std::min(next_expiry, e->until_s);
+  for (;;) {
+    bool exhaustive = true;
+    if (have_start) {
+      plan_window(start, bound_cells);
+      exhaustive = win_full_ || !search_valid_;
+    }
+    ++stats_.searches;
+    evaluate(have_start && search_valid_, exhaustive, bound_cells);
+    // A goal reached while a frontier stays there would be chosen again and again: blacklist
+    // it. (It lies at the robot, well within the first bound.)
+    if (goal_reached_) {
+      goal_reached_ = false;
+      for (const Frontier& f : frontiers_)
+        if (f.has_goal && (f.goal_m - reached_goal_m_).norm() <= config_.blacklist_radius_m) {
+          add_blacklist(reached_goal_m_, t_s, false);
+          ++stats_.reached_not_cleared;
+          break;
+        }
+    }
+    next_expiry = std::numeric_limits<double>::infinity();
+    for (Frontier& f : frontiers_) {
+      if (!f.has_goal) continue;
+      if (const BlacklistEntry* e = blacklist_hit(f.goal_m)) {
+        if (e->attempts >= config_.max_goal_attempts) {
+          f.status = FrontierStatus::GivenUp;
+        } else if (t_s < e->until_s) {
+          f.status = FrontierStatus::Blacklisted;
+          next_expiry = std::min(next_expiry, e->until_s);
+        }
       }
     }
+    // The current goal stays while its frontier is a candidate (the one whose goal lies
+    // nearest, within the blacklist radius), so periodic choices do not flip between near-equal
+    // frontiers.
+    best = nullptr;
+    same = false;
+    if (has_goal_) {
+      double bd = config_.blacklist_radius_m;
+      for (const Frontier& f : frontiers_)
+        if (f.status == FrontierStatus::Candidate && (f.goal_m - goal_m_).norm() <= bd)
+          bd = (f.goal_m - goal_m_).norm(), best = &f, same = true;
+    }
+    if (!best)
+      for (const Frontier& f : frontiers_) {
+        if (f.status != FrontierStatus::Candidate) continue;
+        if (!best || f.score > best->score ||
+            (f.score == best->score && f.path_cost_m < best->path_cost_m))
+          best = &f;
+      }
+    if (exhaustive || same) break;
+    // Branch and bound: a frontier beyond the bound cannot beat the best one found when
+    // potential_scale * bound_m >= gain_scale * gain_max - best score.
+    if (best) {
+      const double needed_m =
+          (config_.gain_scale * gain_max - best->score) / config_.potential_scale;
+      if (needed_m <= bound_cells * cell) break;
+      bound_cells = std::max(2 * bound_cells, 1.05 * needed_m / cell);
+    } else {
+      bound_cells *= 2;
+    }
   }
+  next_expiry_s_ = 1e300;
   if (consecutive_failures_ >= config_.max_consecutive_failures) {
     finish(EndReason::Stuck, t_s, pose.position,
            fmt::format("{} goals in a row not reached (stalled or navigator failed); robot at "
@@ -518,23 +664,6 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     *out = current_decision();
     return;
   }
-  // The current goal stays while its frontier is a candidate (the one whose goal lies nearest,
-  // within the blacklist radius), so periodic choices do not flip between near-equal frontiers.
-  const Frontier* best = nullptr;
-  bool same = false;
-  if (has_goal_) {
-    double bd = config_.blacklist_radius_m;
-    for (const Frontier& f : frontiers_)
-      if (f.status == FrontierStatus::Candidate && (f.goal_m - goal_m_).norm() <= bd)
-        bd = (f.goal_m - goal_m_).norm(), best = &f, same = true;
-  }
-  if (!best)
-    for (const Frontier& f : frontiers_) {
-      if (f.status != FrontierStatus::Candidate) continue;
-      if (!best || f.score > best->score ||
-          (f.score == best->score && f.path_cost_m < best->path_cost_m))
-        best = &f;
-    }
   if (best) {
     no_start_since_s_ = -1.0;
     Frontier& chosen = frontiers_[static_cast<std::size_t>(best - frontiers_.data())];

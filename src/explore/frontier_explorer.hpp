@@ -13,6 +13,7 @@
 // explorer allocates only when the map's geometry changes or frontiers are (re)listed.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -33,7 +34,8 @@ namespace swarmmap::explore {
 enum class FrontierStatus {
   Candidate,    ///< reachable and not blacklisted: competed for the choice
   Chosen,       ///< the current goal
-  Unreachable,  ///< no goal cell on the robot's traversable component
+  Unreachable,  ///< no goal cell on the robot's traversable component (exhaustive search)
+  Beyond,       ///< not reached within the cost bound this choice needed: cannot win (below)
   Blacklisted,  ///< its goal lies in an active blacklist entry (expires)
   GivenUp,      ///< its goal lies where max_goal_attempts failed
 };
@@ -73,9 +75,11 @@ struct ExplorationEnd {
 };
 
 struct FrontierExplorerStats {
-  int goals_chosen = 0;  ///< distinct goals handed out
-  int choices = 0;       ///< frontier detections + choices run
-  int map_reads = 0;     ///< snapshots compared
+  int goals_chosen = 0;     ///< distinct goals handed out
+  int choices = 0;          ///< frontier choices run
+  int searches = 0;         ///< Dijkstra runs (a choice widens its cost bound when it must)
+  int route_refreshes = 0;  ///< periodic choices that kept the goal: only an A* for its route
+  int map_reads = 0;        ///< snapshots compared
   int goals_reached = 0;
   int reached_not_cleared = 0;  ///< reached, but a frontier stayed there: blacklisted
   int stalls = 0;               ///< goals failed by the stall rule
@@ -148,8 +152,13 @@ class FrontierExplorer {
   void sync_map(const mapping::CellStateGrid& map, std::optional<std::uint64_t> version);
   void rebuild_costs(int x0, int y0, int x1, int y1);
   void detect_frontiers();
-  bool plan_from(const Vec2& robot_m);
+  bool find_start(const Vec2& robot_m, planning::Cell* start) const;
+  bool plan_window(planning::Cell start, double bound_cells);
+  void build_window(int x0, int y0, int x1, int y1);
+  bool keep_goal(const Pose2& pose, double t_s, FrontierDecision* out);
+  double closed_cost(int x, int y) const;  ///< cells of cost, or -1 when not reached
   void choose(const Pose2& pose, double t_s, FrontierDecision* out);
+  void evaluate(bool have_start, bool exhaustive, double bound_cells);
   void add_blacklist(const Vec2& p, double t_s, bool failed_to_reach);
   const BlacklistEntry* blacklist_hit(const Vec2& p) const;
   void finish(EndReason reason, double t_s, const Vec2& where, const std::string& why);
@@ -170,14 +179,25 @@ class FrontierExplorer {
   bool have_map_ = false;
   bool map_changed_ = false;  ///< since the last choice
   long long known_cells_ = 0;
+  // Box of every cell ever free [fx0_, fx1_) x [fy0_, fy1_) (working cells; grows only): no
+  // path and no frontier lies outside it plus one cell.
+  int fx0_ = 0, fy0_ = 0, fx1_ = 0, fy1_ = 0;
+  void grow_free_box(int x, int y) {
+    fx0_ = std::min(fx0_, x), fy0_ = std::min(fy0_, y);
+    fx1_ = std::max(fx1_, x + 1), fy1_ = std::max(fy1_, y + 1);
+  }
   Grid<std::uint8_t> occupied_;     ///< 1 = Occupied (the inflation's input)
   Grid<std::uint8_t> costmap_;      ///< planning::inflate of occupied_, kept up to date by windows
   Grid<std::uint8_t> blocked_;      ///< 1 = not Free (unknown is never traversable)
   Grid<std::int32_t> row_unknown_;  ///< per row, unknown cells in [0, x) (width + 1 per row)
+  // The Dijkstra runs on a window of the working grid around the robot (the whole grid when the
+  // bound demands it); window cell (0, 0) is working cell (win_x0_, win_y0_).
+  Grid<std::uint8_t> win_blocked_, win_cost_;
+  int win_x0_ = 0, win_y0_ = 0;
+  bool win_full_ = false;  ///< the window is the whole grid: the search was exhaustive
   planning::GridMap grid_map_;
   planning::GraphSearch search_{grid_map_};
   bool search_valid_ = false;
-  planning::Cell start_cell_;
   std::vector<Frontier> frontiers_;
   Grid<std::int32_t> label_;  ///< frontier label + 1 per cell, 0 = none (reset after use)
   std::vector<std::uint32_t> stack_;

@@ -24,12 +24,15 @@ struct LoopResult {
   int truth_occupied_visits = 0;  ///< route cells that are walls in the truth (collisions)
   double t_end_s = 0.0;
   int unreachable = 0;
+  double reachable_m2 = 0.0;  ///< area of the free truth cells connected to the start
+  double free_area_m2 = 0.0;  ///< world::free_area of the world
 };
 
 class TruthWorld {
  public:
   TruthWorld(const std::string& world_path, double cell_m) {
     const world::World w = world::load_world(world_path).world;
+    free_area_m2 = world::free_area(w);
     truth_ = world::rasterize(w, cell_m);
     map_.geometry = {truth_.origin, cell_m, truth_.occupied.width(), truth_.occupied.height()};
     map_.cells = Grid<CellState>(map_.geometry.width, map_.geometry.height, CellState::Unknown);
@@ -77,9 +80,12 @@ class TruthWorld {
           stack.push_back({n[0], n[1]});
         }
     }
+    reachable_cells = reachable;
     return static_cast<double>(known) / static_cast<double>(reachable);
   }
   const mapping::CellStateGrid& map() const { return map_; }
+  double free_area_m2 = 0.0;
+  mutable long long reachable_cells = 0;
 
  private:
   world::SourceGrid truth_;
@@ -120,13 +126,22 @@ LoopResult explore_world(const std::string& world_path, Vec2 start, double senso
   r.goals_chosen = ex.stats().goals_chosen;
   r.unreachable = ex.end().unreachable_frontiers;
   r.explored_fraction = world.explored_fraction(start);
+  r.reachable_m2 = static_cast<double>(world.reachable_cells) * cell * cell;
+  r.free_area_m2 = world.free_area_m2;
   return r;
 }
 
 void report(const char* name, const LoopResult& r) {
   ::testing::Test::RecordProperty(std::string(name) + "_goals_chosen", r.goals_chosen);
-  std::printf("%s: %s after %.1f s, explored %.4f, %d goals, %d unreachable frontiers left\n", name,
-              to_string(r.reason), r.t_end_s, r.explored_fraction, r.goals_chosen, r.unreachable);
+  std::printf(
+      "%s: %s after %.1f s, explored %.4f of %.2f m^2 reachable (free area %.2f m^2), %d goals, "
+      "%d unreachable frontiers left\n",
+      name, to_string(r.reason), r.t_end_s, r.explored_fraction, r.reachable_m2, r.free_area_m2,
+      r.goals_chosen, r.unreachable);
+  // The fraction is of a real area: the free space connected to the start is most of the
+  // world's free area (the rest: cells that the rasterised walls' boundary cells take).
+  EXPECT_GT(r.reachable_m2, 0.9 * r.free_area_m2);
+  EXPECT_LT(r.reachable_m2, 1.0 * r.free_area_m2);
 }
 
 const Vec2 kSection1Start{-2.31867, -2.11749};

@@ -408,7 +408,7 @@ TEST(FrontierMap, IncrementalCostmapMatchesAFreshOne) {
   auto map = draw_grid(kCorridor);
   FrontierExplorer warm(c);
   const Pose2 pose(centre(map, 4, 3), 0.0);
-  warm.update(map, pose, 0.0);
+  warm.detect(map);                        // reads the map and inflates it whole
   map.cells(10, 5) = CellState::Occupied;  // a new wall cell
   map.cells(11, 3) = CellState::Free;
   map.cells(11, 4) = CellState::Occupied;
@@ -417,11 +417,15 @@ TEST(FrontierMap, IncrementalCostmapMatchesAFreshOne) {
   fresh.update(map, pose, 5.0);
   const auto a = warm.frontiers(), b = fresh.frontiers();
   ASSERT_EQ(a.size(), b.size());
+  int compared = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].cells, b[i].cells);
+    if (!a[i].has_goal || !b[i].has_goal) continue;
+    ++compared;
     EXPECT_EQ(a[i].path_cost_m, b[i].path_cost_m);
     EXPECT_EQ(a[i].gain, b[i].gain);
   }
+  EXPECT_GE(compared, 1);
 }
 
 // ---------------------------------------------------------------------------------------------
