@@ -65,7 +65,10 @@ void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
                          mg.width + 2,
                          mg.height + 2};
   const int W = g.width, H = g.height;
-  if (!have_map_ || !(g == geometry_)) {
+  if (have_map_ && !(g == geometry_) && shift_into(g)) {
+    // Grown (or moved) by whole cells: what was derived stays valid where it was, and the new
+    // cells are compared below like any change.
+  } else if (!have_map_ || !(g == geometry_)) {
     geometry_ = g;
     cells_ = Grid<CellState>(W, H, CellState::Unknown);
     for (int y = 0; y < mg.height; ++y)
@@ -131,6 +134,46 @@ void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
   if (y1 < 0) return;
   map_changed_ = true;
   if (oy1 >= 0) rebuild_costs(ox0, oy0, ox1 + 1, oy1 + 1);
+}
+
+bool FrontierExplorer::shift_into(const mapping::MapGeometry& g) {
+  const mapping::MapGeometry& o = geometry_;
+  if (g.cell_m != o.cell_m) return false;
+  const double fx = (o.origin_m.x - g.origin_m.x) / g.cell_m;
+  const double fy = (o.origin_m.y - g.origin_m.y) / g.cell_m;
+  const int dx = static_cast<int>(std::lround(fx)), dy = static_cast<int>(std::lround(fy));
+  if (std::abs(fx - dx) > 1e-6 || std::abs(fy - dy) > 1e-6) return false;
+  if (dx < 0 || dy < 0 || dx + o.width > g.width || dy + o.height > g.height) return false;
+  const int W = g.width, H = g.height, ow = o.width;
+  auto move = [&](auto& grid, auto fill) {
+    std::remove_reference_t<decltype(grid)> n(W, H, fill);
+    for (int y = 0; y < o.height; ++y)
+      std::memcpy(&n(dx, y + dy), &grid(0, y), static_cast<std::size_t>(ow) * sizeof(fill));
+    grid = std::move(n);
+  };
+  move(cells_, CellState::Unknown);
+  move(occupied_, std::uint8_t{0});
+  move(blocked_, std::uint8_t{1});
+  move(costmap_, std::uint8_t{0});
+  label_ = Grid<std::int32_t>(W, H, 0);
+  row_unknown_ = Grid<std::int32_t>(W + 1, H, 0);
+  known_cells_ = 0;
+  for (int y = 0; y < H; ++y) {
+    std::int32_t unknown = 0;
+    for (int x = 0; x < W; ++x) {
+      row_unknown_(x, y) = unknown;
+      unknown += cells_(x, y) == CellState::Unknown;
+    }
+    row_unknown_(W, y) = unknown;
+    known_cells_ += W - unknown;
+  }
+  if (fx1_ > fx0_) fx0_ += dx, fx1_ += dx, fy0_ += dy, fy1_ += dy;
+  geometry_ = g;
+  frontiers_.clear();  // their cells were in the old frame
+  goal_cell_ = {goal_cell_.x + dx, goal_cell_.y + dy};
+  map_changed_ = true;
+  ++stats_.map_shifts;
+  return true;
 }
 
 void FrontierExplorer::rebuild_costs(int x0, int y0, int x1, int y1) {

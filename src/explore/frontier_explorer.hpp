@@ -79,7 +79,8 @@ struct FrontierExplorerStats {
   int choices = 0;          ///< frontier choices run
   int searches = 0;         ///< Dijkstra runs (a choice widens its cost bound when it must)
   int route_refreshes = 0;  ///< periodic choices that kept the goal: only an A* for its route
-  int map_reads = 0;        ///< snapshots compared
+  int map_shifts = 0;  ///< snapshots whose window grew or moved by whole cells (no full rebuild)
+  int map_reads = 0;   ///< snapshots compared
   int goals_reached = 0;
   int reached_not_cleared = 0;  ///< reached, but a frontier stayed there: blacklisted
   int stalls = 0;               ///< goals failed by the stall rule
@@ -151,6 +152,7 @@ class FrontierExplorer {
  private:
   void sync_map(const mapping::CellStateGrid& map, std::optional<std::uint64_t> version);
   void rebuild_costs(int x0, int y0, int x1, int y1);
+  bool shift_into(const mapping::MapGeometry& g);
   void detect_frontiers();
   bool find_start(const Vec2& robot_m, planning::Cell* start) const;
   bool plan_window(planning::Cell start, double bound_cells);

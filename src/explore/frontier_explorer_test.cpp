@@ -428,6 +428,85 @@ TEST(FrontierMap, IncrementalCostmapMatchesAFreshOne) {
   EXPECT_GE(compared, 1);
 }
 
+TEST(FrontierMap, AGrownMapIsShiftedNotRebuiltAndMatchesAFreshRead) {
+  // The corridor map, then the same map grown by 3 columns west and 2 rows south (origin moved
+  // by whole cells) with the new cells free and a new wall cell in them.
+  FrontierExplorerConfig c;
+  c.cost_weight = 2.0;
+  const auto small = draw_grid(kCorridor);
+  mapping::CellStateGrid big;
+  big.geometry = {{-0.3, -0.2}, 0.1, small.geometry.width + 3, small.geometry.height + 2};
+  big.cells = Grid<CellState>(big.geometry.width, big.geometry.height, CellState::Unknown);
+  for (int y = 0; y < small.geometry.height; ++y)
+    for (int x = 0; x < small.geometry.width; ++x) big.cells(x + 3, y + 2) = small.cells(x, y);
+  big.cells(2, 5) = CellState::Free;  // west of the west frontier (old cell (-1, 3))
+  big.cells(1, 5) = CellState::Occupied;
+  const Pose2 pose(centre(small, 4, 3), 0.0);
+  FrontierExplorer warm(c);
+  warm.detect(small);
+  const auto dw = warm.update(big, pose, 1.0);
+  EXPECT_EQ(warm.stats().map_shifts, 1);
+  FrontierExplorer fresh(c);
+  const auto df = fresh.update(big, pose, 1.0);
+  EXPECT_EQ(fresh.stats().map_shifts, 0);
+  ASSERT_EQ(dw.action, Action::Goal);
+  EXPECT_EQ(dw.goal_m, df.goal_m);
+  EXPECT_EQ(dw.path_m, df.path_m);
+  const auto a = warm.frontiers(), b = fresh.frontiers();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].cells, b[i].cells);
+    EXPECT_EQ(a[i].status, b[i].status);
+    EXPECT_EQ(a[i].path_cost_m, b[i].path_cost_m);
+    EXPECT_EQ(a[i].gain, b[i].gain);
+  }
+}
+
+TEST(FrontierChoice, AVanishedGoalFrontierIsReplacedAtOnceAndAKeptGoalOnlyGetsARoute) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 0.5;  // west first
+  FrontierExplorer ex(c);
+  auto map = draw_grid(kCorridor);
+  const Pose2 pose(centre(map, 4, 3), 0.0);
+  auto d = ex.update(map, pose, 0.0);
+  ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  d = ex.update(map, pose, 1.0);  // periodic: the west frontier is still there
+  EXPECT_FALSE(d.new_goal);
+  EXPECT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  EXPECT_EQ(ex.stats().route_refreshes, 1);
+  EXPECT_EQ(d.path_m.size(), 3u);
+  map.cells(1, 3) = CellState::Occupied;  // seen from afar: the west end is a wall
+  d = ex.update(map, pose, 2.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_TRUE(d.new_goal);
+  EXPECT_NEAR(d.goal_m.x, 1.05, 1e-12);
+  EXPECT_EQ(ex.blacklist().size(), 0u);  // nothing failed
+}
+
+TEST(FrontierChoice, BoundedSearchWidensUntilTheFarBetterFrontierIsProvenBest) {
+  // A 6 m corridor: a one-cell frontier 0.3 m west of the robot, a 50-cell frontier 5.5 m east.
+  // With frontier_length gains and gain_scale 1.5 the east one wins (1.5 * 5 - 5.5 = 2.0 against
+  // 1.5 * 0.1 - 0.3 = -0.15), but it lies beyond the first bound of 2 sensor ranges (2.4 m).
+  std::vector<std::string> rows(53, std::string(67, '#'));
+  for (int x = 2; x < 61; ++x) rows[26][static_cast<std::size_t>(x)] = '.';
+  rows[26][1] = '?';
+  for (int y = 1; y < 52; ++y) rows[static_cast<std::size_t>(y)][61] = '.';
+  for (int y = 1; y < 52; ++y) rows[static_cast<std::size_t>(y)][62] = '?';
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 1.5;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(rows);
+  const auto d = ex.update(map, Pose2(centre(map, 4, 26), 0.0), 0.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_NEAR(d.goal_m.x, 6.15, 1e-9);
+  EXPECT_GE(ex.stats().searches, 2);
+  const auto f = ex.frontiers();
+  ASSERT_EQ(f.size(), 2u);
+  for (const Frontier& x : f) EXPECT_NE(x.status, FrontierStatus::Unreachable);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Configuration.
 
