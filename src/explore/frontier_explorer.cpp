@@ -503,9 +503,12 @@ void FrontierExplorer::report_goal_failed(double t_s, const std::string& why) {
   last_choice_t_s_ = -1e300;  // choose at the next update
 }
 
-FrontierDecision FrontierExplorer::update(const mapping::CellStateGrid& map, const Pose2& pose,
-                                          double t_s, std::optional<std::uint64_t> map_version) {
-  if (done()) return current_decision();
+const FrontierDecision& FrontierExplorer::update(const mapping::CellStateGrid& map,
+                                                 const Pose2& pose, double t_s,
+                                                 std::optional<std::uint64_t> map_version) {
+  // Between choices the last decision is handed back as it is (no copy, no allocation).
+  decision_.new_goal = false;
+  if (done()) return decision_;
   if (!started_) {
     started_ = true;
     t_start_s_ = t_s;
@@ -515,7 +518,8 @@ FrontierDecision FrontierExplorer::update(const mapping::CellStateGrid& map, con
     finish(EndReason::TimeUp, t_s, pose.position,
            fmt::format("time limit of {} s reached with {} frontiers left", config_.time_limit_s,
                        frontiers_.size()));
-    return current_decision();
+    decision_ = current_decision();
+    return decision_;
   }
   if (has_goal_) {
     const double d = (pose.position - goal_m_).norm();
@@ -531,7 +535,7 @@ FrontierDecision FrontierExplorer::update(const mapping::CellStateGrid& map, con
       consecutive_failures_ = 0;
     }
   }
-  if (!choice_due(pose, t_s)) return current_decision();
+  if (!choice_due(pose, t_s)) return decision_;
   sync_map(map, map_version);
   if (known_cells_ >= progress_known_cells_ + config_.progress_min_cells) {
     progress_known_cells_ = known_cells_;
@@ -541,9 +545,8 @@ FrontierDecision FrontierExplorer::update(const mapping::CellStateGrid& map, con
     wait_why_ = "goal stalled";
     fail_goal(t_s, true);
   }
-  FrontierDecision out;
-  choose(pose, t_s, &out);
-  return out;
+  choose(pose, t_s, &decision_);
+  return decision_;
 }
 
 void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s,

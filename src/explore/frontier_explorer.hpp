@@ -119,8 +119,10 @@ class FrontierExplorer {
   /// One step. `map` is the robot's current map; `pose` the estimated pose in its frame; t_s the
   /// run's time (s, nondecreasing). `map_version`, when given, must change whenever a cell
   /// changes (the map is then not compared cell by cell). Cheap unless a choice is due.
-  FrontierDecision update(const mapping::CellStateGrid& map, const Pose2& pose, double t_s,
-                          std::optional<std::uint64_t> map_version = std::nullopt);
+  /// The reference stays valid until the next call. Between choices it is the last decision
+  /// with new_goal false, handed back without a copy (no allocation on the per-step path).
+  const FrontierDecision& update(const mapping::CellStateGrid& map, const Pose2& pose, double t_s,
+                                 std::optional<std::uint64_t> map_version = std::nullopt);
 
   /// The navigator could not follow the route to the current goal: blacklist it and choose
   /// anew at the next update.
@@ -224,6 +226,7 @@ class FrontierExplorer {
   std::vector<BlacklistEntry> blacklist_;
   FrontierExplorerStats stats_;
   ExplorationEnd end_;
+  FrontierDecision decision_;  ///< what update() hands back
 };
 
 }  // namespace swarmmap::explore
