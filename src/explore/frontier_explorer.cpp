@@ -472,7 +472,7 @@ FrontierDecision FrontierExplorer::current_decision() const {
 
 bool FrontierExplorer::choice_due(const Pose2& pose, double t_s) const {
   if (done()) return false;
-  if (!have_map_ || goal_reached_) return true;
+  if (!have_map_ || goal_reached_ || force_full_choice_) return true;
   if (t_s - last_choice_t_s_ >= config_.replan_period_s) return true;
   if (!has_goal_ && t_s >= next_expiry_s_) return true;
   if (has_goal_) {
@@ -494,6 +494,13 @@ void FrontierExplorer::fail_goal(double t_s, bool stalled) {
     ++stats_.navigator_failures;
   ++consecutive_failures_;
   has_goal_ = false;
+}
+
+void FrontierExplorer::set_team_targets(std::vector<Vec2> targets_m, double radius_m) {
+  if (targets_m == team_targets_m_ && radius_m == team_radius_m_) return;
+  team_targets_m_ = std::move(targets_m);
+  team_radius_m_ = radius_m > 0 ? radius_m : config_.sensor_range_m;
+  force_full_choice_ = true;
 }
 
 void FrontierExplorer::report_goal_failed(double t_s, const std::string& why) {
@@ -575,6 +582,7 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
   for (Frontier& f : frontiers_) {
     f.has_goal = false;
     f.path_cost_m = f.gain = f.score = 0.0;
+    f.utility = 1.0;
     f.status = exhaustive || !have_start ? FrontierStatus::Unreachable : FrontierStatus::Beyond;
     if (!have_start) continue;
     // The free frontier-adjacent reachable cell nearest the centroid (ties: smaller cost); in a
@@ -608,7 +616,11 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
     f.gain = config_.gain == FrontierGain::UnknownArea
                  ? unknown_in_disc(f.goal_cell.x, f.goal_cell.y) * cell * cell
                  : f.size_cells * cell;
-    f.score = config_.gain_scale * f.gain - config_.potential_scale * f.path_cost_m;
+    f.utility = 1.0;
+    for (const Vec2& t : team_targets_m_)
+      f.utility -= std::max(0.0, 1.0 - (f.goal_m - t).norm() / team_radius_m_);
+    f.utility = std::max(0.0, f.utility);
+    f.score = config_.gain_scale * f.gain * f.utility - config_.potential_scale * f.path_cost_m;
     f.status = FrontierStatus::Candidate;
   }
 }
@@ -619,7 +631,9 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
   const bool changed = map_changed_;
   map_changed_ = false;
   if (changed || frontiers_.empty()) detect_frontiers();
-  if (has_goal_ && !goal_reached_ && keep_goal(pose, t_s, out)) return;
+  const bool forced = force_full_choice_;
+  force_full_choice_ = false;
+  if (has_goal_ && !goal_reached_ && !forced && keep_goal(pose, t_s, out)) return;
   const double cell = geometry_.cell_m;
   Cell start;
   const bool have_start = find_start(pose.position, &start);
@@ -676,7 +690,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     // frontiers.
     best = nullptr;
     same = false;
-    if (has_goal_) {
+    if (has_goal_ && !forced) {
       double bd = config_.blacklist_radius_m;
       for (const Frontier& f : frontiers_)
         if (f.status == FrontierStatus::Candidate && (f.goal_m - goal_m_).norm() <= bd)
@@ -711,6 +725,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     return;
   }
   if (best) {
+    if (!same && has_goal_ && best->goal_m == goal_m_) same = true;  // forced, same place
     no_start_since_s_ = -1.0;
     Frontier& chosen = frontiers_[static_cast<std::size_t>(best - frontiers_.data())];
     chosen.status = FrontierStatus::Chosen;

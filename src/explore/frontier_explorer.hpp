@@ -50,7 +50,8 @@ struct Frontier {
   Vec2 goal_m;               ///< its centre (m)
   double path_cost_m = 0.0;  ///< Dijkstra cost to the goal (m, costmap-weighted)
   double gain = 0.0;         ///< m^2 (unknown_area) or m (frontier_length)
-  double score = 0.0;        ///< gain_scale * gain - potential_scale * path_cost_m
+  double utility = 1.0;  ///< 1 less the team discount around teammates' targets (set_team_targets)
+  double score = 0.0;    ///< gain_scale * gain * utility - potential_scale * path_cost_m
   FrontierStatus status = FrontierStatus::Unreachable;
 };
 
@@ -123,6 +124,12 @@ class FrontierExplorer {
   /// with new_goal false, handed back without a copy (no allocation on the per-step path).
   const FrontierDecision& update(const mapping::CellStateGrid& map, const Pose2& pose, double t_s,
                                  std::optional<std::uint64_t> map_version = std::nullopt);
+
+  /// Targets teammates are heading to (m, map frame), for coordinated exploration (Burgard et
+  /// al. 2005): a frontier's gain is scaled by its utility max(0, 1 - sum_t P(|goal - t|)),
+  /// P(d) = max(0, 1 - d / radius_m) (radius_m: the sensor range, say), so robots spread out.
+  /// Changing them forces a full choice at the next update. An empty list turns it off.
+  void set_team_targets(std::vector<Vec2> targets_m, double radius_m);
 
   /// The navigator could not follow the route to the current goal: blacklist it and choose
   /// anew at the next update.
@@ -227,6 +234,9 @@ class FrontierExplorer {
   FrontierExplorerStats stats_;
   ExplorationEnd end_;
   FrontierDecision decision_;  ///< what update() hands back
+  std::vector<Vec2> team_targets_m_;
+  double team_radius_m_ = 1.0;
+  bool force_full_choice_ = false;
 };
 
 }  // namespace swarmmap::explore

@@ -507,6 +507,33 @@ TEST(FrontierChoice, BoundedSearchWidensUntilTheFarBetterFrontierIsProvenBest) {
   for (const Frontier& x : f) EXPECT_NE(x.status, FrontierStatus::Unreachable);
 }
 
+TEST(FrontierChoice, TeamTargetsDiscountTheUtilityAroundThem) {
+  // Two equal frontiers 0.4 m either side of the robot; the tie goes to the first found (west).
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid({"###########", "#?.......?#", "###########"});
+  const Pose2 pose(centre(map, 5, 1), 0.0);
+  auto d = ex.update(map, pose, 0.0);
+  ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  // A teammate heads for the west goal: west utility 1 - (1 - 0 / 1.2) = 0; east, 0.6 m from
+  // it: 1 - (1 - 0.6 / 1.2) = 0.5. Scores: west 0 - 0.3, east 0.5 * 0.1 - 0.3 = -0.25.
+  ex.set_team_targets({centre(map, 2, 1)}, 1.2);
+  EXPECT_TRUE(ex.wants_map(pose, 0.1));
+  d = ex.update(map, pose, 0.1);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_TRUE(d.new_goal);
+  EXPECT_NEAR(d.goal_m.x, 0.85, 1e-12);
+  const auto f = ex.frontiers();
+  EXPECT_NEAR(f[0].utility, 0.0, 1e-12);
+  EXPECT_NEAR(f[1].utility, 0.5, 1e-12);
+  EXPECT_NEAR(f[1].score, -0.25, 1e-12);
+  // Without targets the utilities are 1 again.
+  ex.set_team_targets({}, 1.2);
+  ex.update(map, pose, 0.2);
+  EXPECT_NEAR(ex.frontiers()[0].utility, 1.0, 1e-12);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Configuration.
 
