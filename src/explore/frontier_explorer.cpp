@@ -649,7 +649,11 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
   } else {
     for (const Frontier& f : frontiers_) gain_max = std::max(gain_max, f.size_cells * cell);
   }
-  double bound_cells = std::max(1.0, 2 * config_.sensor_range_m) / cell;
+  // First bound: gain_scale * gain_max / potential_scale, past which a frontier cannot score
+  // above 0, so one search suffices whenever the best score is positive (at least 1 m).
+  double bound_cells =
+      std::max(1.0, config_.gain_scale * gain_max / std::max(config_.potential_scale, 1e-12)) /
+      cell;
   if (config_.potential_scale <= 0) bound_cells = std::numeric_limits<double>::infinity();
   const Frontier* best = nullptr;
   bool same = false;

@@ -485,26 +485,27 @@ TEST(FrontierChoice, AVanishedGoalFrontierIsReplacedAtOnceAndAKeptGoalOnlyGetsAR
 }
 
 TEST(FrontierChoice, BoundedSearchWidensUntilTheFarBetterFrontierIsProvenBest) {
-  // A 6 m corridor: a one-cell frontier 0.3 m west of the robot, a 50-cell frontier 5.5 m east.
-  // With frontier_length gains and gain_scale 1.5 the east one wins (1.5 * 5 - 5.5 = 2.0 against
-  // 1.5 * 0.1 - 0.3 = -0.15), but it lies beyond the first bound of 2 sensor ranges (2.4 m).
-  std::vector<std::string> rows(53, std::string(67, '#'));
-  for (int x = 2; x < 61; ++x) rows[26][static_cast<std::size_t>(x)] = '.';
+  // A corridor: a one-cell frontier 0.3 m west of the robot, a 51-cell frontier 5.2 m east.
+  // frontier_length gains, scales 1: west 0.1 - 0.3 = -0.2, east 5.1 - 5.2 = -0.1: east wins,
+  // but it costs more than the first bound (gain_max / potential_scale = 5.1 m), so the search
+  // must widen to prove it.
+  std::vector<std::string> rows(53, std::string(60, '#'));
+  for (int x = 2; x < 57; ++x) rows[26][static_cast<std::size_t>(x)] = '.';
   rows[26][1] = '?';
-  for (int y = 1; y < 52; ++y) rows[static_cast<std::size_t>(y)][61] = '.';
-  for (int y = 1; y < 52; ++y) rows[static_cast<std::size_t>(y)][62] = '?';
+  for (int y = 1; y < 52; ++y) rows[static_cast<std::size_t>(y)][57] = '.';
+  for (int y = 1; y < 52; ++y) rows[static_cast<std::size_t>(y)][58] = '?';
   FrontierExplorerConfig c = exact_config();
   c.gain = FrontierGain::FrontierLength;
-  c.gain_scale = 1.5;
   FrontierExplorer ex(c);
   const auto map = draw_grid(rows);
-  const auto d = ex.update(map, Pose2(centre(map, 4, 26), 0.0), 0.0);
+  const auto d = ex.update(map, Pose2(centre(map, 5, 26), 0.0), 0.0);
   ASSERT_EQ(d.action, Action::Goal);
-  EXPECT_NEAR(d.goal_m.x, 6.15, 1e-9);
-  EXPECT_GE(ex.stats().searches, 2);
+  EXPECT_NEAR(d.goal_m.x, 5.75, 1e-9);
+  EXPECT_EQ(ex.stats().searches, 2);
   const auto f = ex.frontiers();
   ASSERT_EQ(f.size(), 2u);
-  for (const Frontier& x : f) EXPECT_NE(x.status, FrontierStatus::Unreachable);
+  EXPECT_NEAR(f[0].score, -0.1, 1e-9);
+  EXPECT_NEAR(f[1].score, -0.2, 1e-9);
 }
 
 TEST(FrontierChoice, TeamTargetsDiscountTheUtilityAroundThem) {
