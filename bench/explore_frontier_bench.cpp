@@ -14,7 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
+#include <vector>
 
 #include "explore/frontier_explorer.hpp"
 
@@ -30,7 +32,7 @@ double thread_cpu_us() {
 }
 
 constexpr double kCell = 0.025;
-constexpr int kN = 800;
+int kN = 800;  // cells per side; BM_FrontierExploreLoop sets it per run
 
 bool truth_wall(int x, int y) {
   if (x == 0 || y == 0 || x == kN - 1 || y == kN - 1) return true;
@@ -44,7 +46,7 @@ bool truth_wall(int x, int y) {
 
 mapping::CellStateGrid make_map(double known_m) {
   mapping::CellStateGrid g;
-  g.geometry = {{-10.0, -10.0}, kCell, kN, kN};
+  g.geometry = {{-kN * kCell / 2, -kN * kCell / 2}, kCell, kN, kN};
   g.cells = Grid<CellState>(kN, kN, CellState::Unknown);
   for (int y = 0; y < kN; ++y)
     for (int x = 0; x < kN; ++x) {
@@ -110,6 +112,61 @@ void BM_FrontierChoice(benchmark::State& state) {
 BENCHMARK(BM_FrontierChoice)
     ->ArgsProduct({{2, 6, 9}, {1, 0}, {1, 0}})
     ->ArgNames({"known_m", "near", "full"})
+    ->Unit(benchmark::kMillisecond);
+
+// A small closed loop on the same kind of world (range(0) cells a side): the robot reveals a 1.2 m
+// disc around itself (no line of sight: a bench, not a sensor), the explorer updates once per
+// simulated second, and the robot moves 0.25 m (one second at 0.25 m/s) along the route it was
+// given. Each iteration is one such second; the explorer starts afresh when it ends. Counters: CPU
+// us per update and the share of updates that ran a full choice (the rest kept their goal:
+// detection + an A* route).
+void BM_FrontierExploreLoop(benchmark::State& state) {
+  kN = static_cast<int>(state.range(0));
+  explore::FrontierExplorerConfig c;
+  c.sensor_range_m = 1.2;
+  auto ex = std::make_unique<explore::FrontierExplorer>(c);
+  mapping::CellStateGrid map = make_map(0.0);
+  Pose2 robot({1.05, 1.05}, 0.0);
+  reveal(map, robot.position, 1.2);
+  std::vector<Vec2> route;
+  std::size_t next = 0;
+  double t = 0.0, cpu = 0.0;
+  long long updates = 0, full = 0, ends = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    if (ex->done()) {
+      ++ends;
+      ex = std::make_unique<explore::FrontierExplorer>(c);
+      map = make_map(0.0);
+      robot.position = {1.05, 1.05};
+      t = 0.0;
+    }
+    reveal(map, robot.position, 1.2);
+    const int searches = ex->stats().searches;
+    state.ResumeTiming();
+    const double c0 = thread_cpu_us();
+    const explore::FrontierDecision& d = ex->update(map, robot, t);
+    cpu += thread_cpu_us() - c0;
+    state.PauseTiming();
+    ++updates;
+    full += ex->stats().searches != searches;
+    if (d.action == explore::FrontierDecision::Action::Goal) {
+      if (!d.path_m.empty()) route = d.path_m, next = 0;
+      for (int k = 0; k < 10 && next < route.size(); ++k) robot.position = route[next++];
+    }
+    t += 1.0;
+    state.ResumeTiming();
+  }
+  state.counters["us_per_update"] = cpu / static_cast<double>(updates);
+  state.counters["full_choice_share"] = static_cast<double>(full) / static_cast<double>(updates);
+  state.counters["runs_ended"] = static_cast<double>(ends);
+  kN = 800;
+}
+// 208 cells: a 5.2 m world (thesis map 1's size); 800: 20 m.
+BENCHMARK(BM_FrontierExploreLoop)
+    ->Arg(208)
+    ->Arg(800)
+    ->Iterations(600)
     ->Unit(benchmark::kMillisecond);
 
 void BM_FrontierDetect(benchmark::State& state) {

@@ -398,9 +398,8 @@ std::vector<Vec2> FrontierExplorer::trace(std::uint32_t target) const {
   return path;
 }
 
-int FrontierExplorer::unknown_in_disc(int cx, int cy) const {
+int FrontierExplorer::unknown_in_disc(int cx, int cy, double rc) const {
   const int W = geometry_.width, H = geometry_.height;
-  const double rc = config_.sensor_range_m / geometry_.cell_m;
   const int r = static_cast<int>(std::floor(rc));
   int n = 0;
   for (int dy = -r; dy <= r; ++dy) {
@@ -614,7 +613,8 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
     f.goal_m = geometry_.center(f.goal_cell.x, f.goal_cell.y);
     f.path_cost_m = best_g * cell;
     f.gain = config_.gain == FrontierGain::UnknownArea
-                 ? unknown_in_disc(f.goal_cell.x, f.goal_cell.y) * cell * cell
+                 ? unknown_in_disc(f.goal_cell.x, f.goal_cell.y, config_.sensor_range_m / cell) *
+                       cell * cell
                  : f.size_cells * cell;
     f.utility = 1.0;
     for (const Vec2& t : team_targets_m_)
@@ -645,6 +645,24 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     const double rc = config_.sensor_range_m / cell;
     for (int dy = -static_cast<int>(rc); dy <= static_cast<int>(rc); ++dy)
       gain_max += 2 * std::floor(std::sqrt(std::max(0.0, rc * rc - dy * dy))) + 1;
+    // Tighter, when it is cheap enough: a goal is an 8-neighbour of a frontier cell (within
+    // sqrt 2 cells), so its disc lies in the disc of rc + 1.5 around that cell; a fallback goal
+    // lies within goal_fallback_radius_m of the centroid. The largest such count bounds every
+    // frontier's gain.
+    long long cells_total = 0;
+    for (const Frontier& f : frontiers_) cells_total += f.size_cells;
+    const double rc_cell = rc + 1.5;
+    const double rc_fall = rc + config_.goal_fallback_radius_m / cell + 1.5;
+    if (cells_total * static_cast<long long>(2 * rc_cell + 1) <= 400000) {
+      int most = 0;
+      for (const Frontier& f : frontiers_) {
+        for (const Cell& c : f.cells) most = std::max(most, unknown_in_disc(c.x, c.y, rc_cell));
+        if (config_.goal_fallback_radius_m > 0)
+          most = std::max(most, unknown_in_disc(geometry_.cell_x(f.centroid_m.x),
+                                                geometry_.cell_y(f.centroid_m.y), rc_fall));
+      }
+      gain_max = std::min(gain_max, static_cast<double>(most));
+    }
     gain_max *= cell * cell;
   } else {
     for (const Frontier& f : frontiers_) gain_max = std::max(gain_max, f.size_cells * cell);

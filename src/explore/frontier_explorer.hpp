@@ -178,7 +178,8 @@ class FrontierExplorer {
   FrontierDecision current_decision() const;
   bool choice_due(const Pose2& pose, double t_s) const;
   void fail_goal(double t_s, bool stalled);
-  int unknown_in_disc(int cx, int cy) const;
+  /// Unknown cells whose centres lie within rc cells of cell (cx, cy)'s centre.
+  int unknown_in_disc(int cx, int cy, double rc) const;
   bool is_frontier(int x, int y) const;
   std::vector<Vec2> trace(std::uint32_t target) const;
 
