@@ -1,0 +1,181 @@
+#include "mapping/inverse_sensor_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/angle.hpp"
+
+namespace swarmmap::mapping {
+
+namespace {
+
+// The table segment [rows[i-1], rows[i]] that holds distance d (the first or last beyond them).
+std::size_t segment_of(const std::vector<LookupRow>& rows, double d) {
+  std::size_t i = 1;
+  while (i + 1 < rows.size() && d > rows[i].distance_m) ++i;
+  return i;
+}
+
+// Metres per value unit on segment i (0 on a flat segment, which no value can resolve).
+double slope_m_per_value(const std::vector<LookupRow>& rows, std::size_t i) {
+  const double dv = std::abs(rows[i].value - rows[i - 1].value);
+  return dv > 0 ? (rows[i].distance_m - rows[i - 1].distance_m) / dv : 0.0;
+}
+
+}  // namespace
+
+void add_ray_reading(ScanUpdate& scan, Vec2 origin, double angle_rad, double range_m,
+                     bool nothing_seen, double free_stop_m) {
+  if (!std::isfinite(range_m) || range_m < 0) return;
+  const Vec2 dir = Vec2::from_angle(angle_rad);
+  if (nothing_seen) {
+    scan.free.push_back({origin, origin + dir * range_m});
+    return;
+  }
+  scan.hits.push_back(origin + dir * range_m);
+  const double free_m = range_m - free_stop_m;
+  if (free_m > 0) scan.free.push_back({origin, origin + dir * free_m});
+}
+
+void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double aperture_rad,
+                      double range_m, bool nothing_seen, double free_stop_m, double cell_m) {
+  if (!std::isfinite(range_m) || range_m < 0) return;
+  // Ends at most half a cell apart along the arc: every cell the arc crosses gets a ray end.
+  const int n = std::max(2, static_cast<int>(std::ceil(aperture_rad * range_m / (0.5 * cell_m))) + 1);
+  const double step = aperture_rad / (n - 1);
+  for (int i = 0; i < n; ++i)
+    add_ray_reading(scan, origin, axis_rad - 0.5 * aperture_rad + i * step, range_m, nothing_seen,
+                    free_stop_m);
+}
+
+double distance_sigma_m(const DistanceSensorSpec& spec, double d) {
+  const auto& rows = spec.lookup_table;
+  if (rows.size() < 2) return 0.0;
+  const std::size_t i = segment_of(rows, d);
+  const LookupRow& a = rows[i - 1];
+  const LookupRow& b = rows[i];
+  const double t = std::clamp((d - a.distance_m) / (b.distance_m - a.distance_m), 0.0, 1.0);
+  const double value = a.value + t * (b.value - a.value);
+  const double noise = a.noise + t * (b.noise - a.noise);
+  return std::abs(noise * value) * slope_m_per_value(rows, i);
+}
+
+double nothing_seen_margin_m(const DistanceSensorSpec& spec, double sigmas) {
+  const auto& rows = spec.lookup_table;
+  if (rows.size() < 2) return 0.0;
+  const double quantum =
+      spec.resolution > 0 ? spec.resolution * slope_m_per_value(rows, rows.size() - 1) : 0.0;
+  return sigmas * distance_sigma_m(spec, rows.back().distance_m) + quantum;
+}
+
+double lidar_sigma_m(const LidarSpec& spec, double r) {
+  return std::hypot(spec.range_noise_m, spec.range_noise_rel * r);
+}
+
+void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan& lidar,
+                    const LidarSpec& spec, const InverseModelConfig& config) {
+  const auto& r = lidar.ranges_m;
+  const int n = static_cast<int>(r.size());
+  if (n == 0) return;
+  const double max_range = lidar.max_range_m > 0 ? lidar.max_range_m : spec.max_range_m;
+  const double clear_m =
+      std::max(0.0, max_range - config.nothing_seen_sigmas * lidar_sigma_m(spec, max_range));
+  const double near_m = spec.min_range_m + config.lidar_near_band_m;
+  const Vec2 o = sensor_pose.position;
+  auto angle = [&](int k) {
+    return sensor_pose.yaw + lidar.angle_min_rad + k * lidar.angle_increment_rad;
+  };
+  auto finite = [&](int k) { return std::isfinite(r[k]) && r[k] >= 0; };
+
+  for (int k = 0; k < n; ++k)
+    if (finite(k))
+      add_ray_reading(scan, o, angle(k), r[k], false,
+                      config.free_stop_sigmas * lidar_sigma_m(spec, r[k]));
+
+  // Runs of beams with no return, in scan order; a full turn wraps round.
+  const bool full_turn =
+      std::abs(n * lidar.angle_increment_rad) >= kTwoPi - 1.5 * std::abs(lidar.angle_increment_rad);
+  int first_finite = -1;
+  for (int k = 0; k < n && first_finite < 0; ++k)
+    if (finite(k)) first_finite = k;
+  if (first_finite < 0) {
+    for (int k = 0; k < n; ++k) add_ray_reading(scan, o, angle(k), clear_m, true, 0.0);
+    return;
+  }
+  auto near = [&](int k) { return finite(k) && r[k] < near_m; };
+  // Walk from just after a finite beam (wrapping on a full turn) so no run is cut in two.
+  const int start = full_turn ? first_finite + 1 : 0;
+  const int count = full_turn ? n - 1 : n;
+  int i = 0;
+  while (i < count) {
+    const int k = (start + i) % n;
+    if (finite(k)) {
+      ++i;
+      continue;
+    }
+    int len = 0;
+    while (i + len < count && !finite((start + i + len) % n)) ++len;
+    const int before = k - 1, after = k + len;  // unwrapped indices of the bounding beams
+    const bool has_before = full_turn || before >= 0;
+    const bool has_after = full_turn || after < n;
+    const bool too_close = (has_before && near(((before % n) + n) % n)) ||
+                           (has_after && near(after % n));
+    if (!too_close)
+      for (int j = 0; j < len; ++j)
+        add_ray_reading(scan, o, angle((k + j) % n), clear_m, true, 0.0);
+    i += len;
+  }
+}
+
+RobotInverseModel::RobotInverseModel(const RobotDescription& description, InverseModelConfig config)
+    : config_(config), lidars_(description.lidars) {
+  for (const DistanceSensorSpec& spec : description.distance_sensors) {
+    Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1};
+    s.cone = spec.type != DistanceSensorType::Laser && spec.number_of_rays > 1;
+    s.margin_m = mapping::nothing_seen_margin_m(spec, config_.nothing_seen_sigmas);
+    sensors_.push_back(std::move(s));
+  }
+}
+
+void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
+                                  const SensorFrame& frame, double cell_m) {
+  const int n = std::min<int>(static_cast<int>(sensors_.size()),
+                              static_cast<int>(frame.distance_values.size()));
+  for (int k = 0; k < n; ++k) {
+    Sensor& s = sensors_[k];
+    const double v = frame.distance_values[k];
+    if (!std::isfinite(v)) continue;
+    if (s.spec.sampling_period_s > 0) {
+      const long long sample =
+          static_cast<long long>(std::floor(frame.time_s / s.spec.sampling_period_s + 1e-9));
+      if (sample == s.last_sample) continue;
+      s.last_sample = sample;
+    }
+    const Pose2 sensor = robot_pose.compose(s.spec.mount);
+    const bool nothing = s.table.nothing_seen(v, s.margin_m);
+    const double d = nothing ? std::max(0.0, s.table.max_range_m() - s.margin_m)
+                             : s.table.distance_m(v);
+    const double stop = nothing ? 0.0 : config_.free_stop_sigmas * distance_sigma_m(s.spec, d);
+    if (s.cone)
+      add_cone_reading(scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop,
+                       cell_m);
+    else
+      add_ray_reading(scan, sensor.position, sensor.yaw, d, nothing, stop);
+  }
+  const int nl = std::min<int>(static_cast<int>(lidars_.size()),
+                               static_cast<int>(frame.lidar_scans.size()));
+  for (int i = 0; i < nl; ++i) {
+    if (i >= static_cast<int>(frame.lidar_fresh.size()) || !frame.lidar_fresh[i]) continue;
+    add_lidar_scan(scan, robot_pose.compose(lidars_[i].mount), frame.lidar_scans[i], lidars_[i],
+                   config_);
+  }
+}
+
+void RobotInverseModel::insert_frame(OccupancyGrid& grid, const Pose2& robot_pose,
+                                     const SensorFrame& frame) {
+  scratch_.clear();
+  add_frame(scratch_, robot_pose, frame, grid.cell_m());
+  grid.insert(scratch_);
+}
+
+}  // namespace swarmmap::mapping

@@ -1,0 +1,101 @@
+// Inverse sensor models: what one reading says about the cells around the sensor, as hits and
+// free segments of a ScanUpdate (map frame, m). After Thrun, Burgard & Fox, Probabilistic
+// Robotics, sec. 9.2 and table 9.2: cells nearer than the reading are free, the cells at the
+// reading are occupied, cells beyond are not touched. Here free space stops free_stop_m short of
+// the reading (the caller passes k sigma of the range noise) so that noise does not wipe out the
+// wall it measured, and the occupied part is the reading's cell (a ray) or arc (a cone).
+//
+// "Nothing seen" (the reading at the far end of the sensor's range, or a lidar beam with no
+// return) clears free space out to the range less a margin and marks nothing occupied.
+#pragma once
+
+#include <vector>
+
+#include "core/pose2.hpp"
+#include "core/robot_description.hpp"
+#include "core/sensor_frame.hpp"
+#include "mapping/distance_sensor_model.hpp"
+#include "mapping/occupancy_grid.hpp"
+
+namespace swarmmap::mapping {
+
+/// A single ray (the thesis's lasers, one lidar beam) from `origin` along `angle_rad` (map frame).
+/// A hit at range_m: the cell there is a hit, the segment to range_m - free_stop_m is free.
+/// nothing_seen: the segment to range_m is free and nothing is hit (the caller has already taken
+/// the margin off range_m).
+void add_ray_reading(ScanUpdate& scan, Vec2 origin, double angle_rad, double range_m,
+                     bool nothing_seen, double free_stop_m);
+
+/// A cone (sonar, VL53L0X/VL53L1X time of flight) of full angle aperture_rad about axis_rad: rays
+/// fanned over the aperture so that their ends lie at most half a cell apart at range_m; each
+/// ray's end is a hit (together: the occupied arc) and its segment up to range_m - free_stop_m
+/// free. nothing_seen: the whole cone free to range_m, no hit.
+void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double aperture_rad,
+                      double range_m, bool nothing_seen, double free_stop_m, double cell_m);
+
+struct InverseModelConfig {
+  /// Free space ends this many sigma of the range noise before a reading (Thrun et al.'s alpha/2).
+  double free_stop_sigmas = 1.0;
+  /// "Nothing seen" margin: this many sigma of the range noise at the sensor's largest range
+  /// (issue 14 item 10: 3 sigma at the table's maximum).
+  double nothing_seen_sigmas = 3.0;
+  /// A lidar run of beams with no return bounded by a return nearer than min_range + this is an
+  /// obstacle too close to measure (an RPLidar reads nothing under 0.15 m): not cleared (m).
+  double lidar_near_band_m = 0.1;
+};
+
+/// Sigma (m) of a distance sensor's reading at distance d (m): the table's relative noise times
+/// the value at d, turned into distance by the slope of the table segment holding d (Webots:
+/// value * (1 + noise * N(0, 1))).
+double distance_sigma_m(const DistanceSensorSpec& spec, double d);
+/// The "nothing seen" margin (m) of a distance sensor: `sigmas` sigma at the table's largest
+/// distance plus one value quantum (resolution) turned into distance. VL53L0X table of the
+/// pololu-3pi-plus profile: 3 x 5 % x 2 m = 0.30 m; thesis sonar 0.03 m; thesis lasers 0 (no
+/// noise), 0.01 m on ds_4 (resolution 1 cm).
+double nothing_seen_margin_m(const DistanceSensorSpec& spec, double sigmas);
+/// Sigma (m) of a lidar range r: the simulator's r + abs N + rel r N, sqrt(abs^2 + (rel r)^2).
+double lidar_sigma_m(const LidarSpec& spec, double r);
+
+/// A whole LidarScan taken at sensor_pose (map frame; the scan's angles are in the sensor frame).
+/// Finite ranges are hits. Runs of beams with no return are cleared to max_range - 3 sigma
+/// (config.nothing_seen_sigmas), unless a beam bounding the run returned nearer than
+/// min_range + lidar_near_band_m (then the run is an obstacle under the minimum range).
+void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan& lidar,
+                    const LidarSpec& spec, const InverseModelConfig& config = {});
+
+/// The inverse models of a robot's sensors, from its RobotDescription: each distance sensor by
+/// its type (a laser, or one ray, as a ray; a sonar or a generic/infra-red sensor with several
+/// rays as a cone of its aperture) through its lookup table, and each lidar.
+class RobotInverseModel {
+ public:
+  /// Errors when a lookup table cannot be inverted (see DistanceSensorModel).
+  explicit RobotInverseModel(const RobotDescription& description, InverseModelConfig config = {});
+
+  /// Adds one frame's readings taken at robot_pose (map frame) to `scan` (which it does not
+  /// clear). A distance sensor's value is used at most once per sampling period (a held value is
+  /// not new evidence); a lidar scan when its lidar_fresh flag is set. cell_m sets the cone's ray
+  /// density.
+  void add_frame(ScanUpdate& scan, const Pose2& robot_pose, const SensorFrame& frame,
+                 double cell_m);
+  /// add_frame into an internal ScanUpdate, then grid.insert(): one scan, one update per cell.
+  void insert_frame(OccupancyGrid& grid, const Pose2& robot_pose, const SensorFrame& frame);
+
+  /// The "nothing seen" margin of distance sensor k (m), see nothing_seen_margin_m().
+  double nothing_seen_margin_m(int k) const { return sensors_[k].margin_m; }
+  int distance_sensor_count() const { return static_cast<int>(sensors_.size()); }
+
+ private:
+  struct Sensor {
+    DistanceSensorSpec spec;
+    DistanceSensorModel table;
+    bool cone = false;
+    double margin_m = 0.0;
+    long long last_sample = -1;  ///< sampling period index last used
+  };
+  InverseModelConfig config_;
+  std::vector<Sensor> sensors_;
+  std::vector<LidarSpec> lidars_;
+  ScanUpdate scratch_;
+};
+
+}  // namespace swarmmap::mapping
