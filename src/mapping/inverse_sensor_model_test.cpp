@@ -1,0 +1,215 @@
+#include "mapping/inverse_sensor_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/angle.hpp"
+#include "mapping/mapping_test_robot.hpp"
+
+namespace swarmmap::mapping {
+namespace {
+
+int count_state(const OccupancyGrid& g, CellState s) {
+  const CellStateGrid snap = g.snapshot();
+  int n = 0;
+  for (CellState c : snap.cells.cells()) n += c == s;
+  return n;
+}
+
+CellState state_at(const OccupancyGrid& g, Vec2 p) {
+  return g.state(g.cell_index(p.x), g.cell_index(p.y));
+}
+
+// A laser from (0.0125, 0.0125) along +x reading 0.5 m: the hit is in cell 20 of row 0, cells
+// 0..19 are free, nothing beyond or beside is touched.
+TEST(InverseSensorModel, LaserMarksTheHitCellOccupiedAndTheCellsBeforeItFree) {
+  OccupancyGrid g;
+  ScanUpdate s;
+  add_ray_reading(s, {0.0125, 0.0125}, 0.0, 0.5, false, 0.0);
+  g.insert(s);
+  for (int x = 0; x < 20; ++x) EXPECT_EQ(g.state(x, 0), CellState::Free) << x;
+  EXPECT_EQ(g.state(20, 0), CellState::Occupied);
+  EXPECT_EQ(g.state(21, 0), CellState::Unknown);
+  EXPECT_EQ(g.state(10, 1), CellState::Unknown);
+  EXPECT_EQ(count_state(g, CellState::Free), 20);
+  EXPECT_EQ(count_state(g, CellState::Occupied), 1);
+}
+
+TEST(InverseSensorModel, FreeSpaceStopsShortOfTheReading) {
+  OccupancyGrid g;
+  ScanUpdate s;
+  add_ray_reading(s, {0.0125, 0.0125}, 0.0, 0.5, false, 0.1);  // free to 0.4 m: cells 0..16
+  g.insert(s);
+  EXPECT_EQ(g.state(16, 0), CellState::Free);
+  for (int x = 17; x < 20; ++x) EXPECT_EQ(g.state(x, 0), CellState::Unknown) << x;
+  EXPECT_EQ(g.state(20, 0), CellState::Occupied);
+}
+
+// A 30 degree cone reading 1 m: every occupied cell lies on the arc (its centre within a cell's
+// half-diagonal of 1 m, and inside the aperture), the arc's middle and ends are occupied, the
+// cone inside is free, outside the cone and beyond the reading nothing is known.
+TEST(InverseSensorModel, ConeMarksItsArcOccupiedAndItsInsideFree) {
+  OccupancyGrid g;
+  ScanUpdate s;
+  const Vec2 o{0.0125, 0.0125};
+  const double half = deg2rad(15);
+  add_cone_reading(s, o, 0.0, 2 * half, 1.0, false, 0.0, g.cell_m());
+  g.insert(s);
+  const CellStateGrid snap = g.snapshot();
+  int occupied = 0;
+  for (int y = 0; y < snap.geometry.height; ++y)
+    for (int x = 0; x < snap.geometry.width; ++x) {
+      if (snap.cells(x, y) != CellState::Occupied) continue;
+      ++occupied;
+      const Vec2 c = snap.geometry.center(x, y) - o;
+      EXPECT_NEAR(c.norm(), 1.0, 0.025 * 0.7072) << x << "," << y;
+      EXPECT_LE(std::abs(c.angle()), half + 0.025);
+    }
+  // Arc length 0.524 m over 0.025 m cells: at least 21 cells, and no more than the 2 x 21 a
+  // digital arc one or two cells thick can hold.
+  EXPECT_GE(occupied, 21);
+  EXPECT_LE(occupied, 42);
+  EXPECT_EQ(state_at(g, o + Vec2{1.0, 0.0}), CellState::Occupied);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(half - 0.01) * 1.0), CellState::Occupied);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(-half + 0.01) * 1.0), CellState::Occupied);
+  EXPECT_EQ(state_at(g, o + Vec2{0.5, 0.0}), CellState::Free);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(half - 0.02) * 0.9), CellState::Free);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(deg2rad(25)) * 0.8), CellState::Unknown);
+  EXPECT_EQ(state_at(g, o + Vec2{1.2, 0.0}), CellState::Unknown);
+}
+
+TEST(InverseSensorModel, NothingSeenMarksNoOccupiedCell) {
+  OccupancyGrid g;
+  ScanUpdate s;
+  add_ray_reading(s, {0.0125, 0.0125}, 0.3, 1.7, true, 0.0);
+  add_cone_reading(s, {0.0125, 0.0125}, 2.0, 0.4363, 1.7, true, 0.0, g.cell_m());
+  g.insert(s);
+  EXPECT_EQ(count_state(g, CellState::Occupied), 0);
+  EXPECT_GT(count_state(g, CellState::Free), 68 + 2 * 68);
+  EXPECT_EQ(state_at(g, Vec2{0.0125, 0.0125} + Vec2::from_angle(0.3) * 1.65), CellState::Free);
+  EXPECT_EQ(state_at(g, Vec2{0.0125, 0.0125} + Vec2::from_angle(0.3) * 1.75), CellState::Unknown);
+}
+
+DistanceSensorSpec vl53l0x() {
+  DistanceSensorSpec s;
+  s.lookup_table = {{0, 0, 0}, {0.03, 30, 0.03}, {1.2, 1200, 0.03}, {2, 2000, 0.05}};
+  s.type = DistanceSensorType::Generic;
+  s.number_of_rays = 5;
+  s.aperture_rad = 0.4363;
+  s.resolution = 1;
+  return s;
+}
+
+// Issue 14 item 10: 3 sigma at the table's maximum, plus one value quantum in distance.
+TEST(InverseSensorModel, NothingSeenMarginComesFromTheTableNoise) {
+  DistanceSensorSpec tof = vl53l0x();
+  EXPECT_NEAR(distance_sigma_m(tof, 2.0), 0.05 * 2.0, 1e-12);
+  EXPECT_NEAR(distance_sigma_m(tof, 0.6), 0.03 * 0.6, 1e-12);
+  EXPECT_NEAR(nothing_seen_margin_m(tof, 3.0), 0.30 + 0.001, 1e-12);
+  DistanceSensorSpec sonar;
+  sonar.lookup_table = {{0, 2, 0}, {0.02, 2, 0.005}, {2, 200, 0.005}};
+  EXPECT_NEAR(nothing_seen_margin_m(sonar, 3.0), 3 * 0.005 * 2.0, 1e-12);
+  DistanceSensorSpec laser;
+  laser.lookup_table = {{0, 0, 0}, {2, 200, 0}};
+  EXPECT_EQ(nothing_seen_margin_m(laser, 3.0), 0.0);
+  laser.resolution = 1;
+  EXPECT_NEAR(nothing_seen_margin_m(laser, 3.0), 0.01, 1e-12);
+}
+
+// The pololu ring's VL53L0X reading 1,800 mm is within 3 sigma of its 2 m end: nothing seen. It
+// clears the cone out to 2 - 0.301 m from the sensor and marks nothing occupied; a reading of
+// 500 mm marks an arc 0.5 m from the sensor.
+TEST(InverseSensorModel, RobotModelTreatsANoisyFarToFReadingAsNothingSeen) {
+  RobotDescription d;
+  DistanceSensorSpec s = vl53l0x();
+  s.name = "ds_0";
+  s.mount = Pose2(0.045, 0.0, 0.0);
+  d.distance_sensors.push_back(s);
+  RobotInverseModel model(d);
+  EXPECT_NEAR(model.nothing_seen_margin_m(0), 0.301, 1e-12);
+  OccupancyGrid g;
+  SensorFrame f;
+  f.distance_values = {1800.0};
+  model.insert_frame(g, Pose2(0.0125, 0.0125, 0.0), f);
+  EXPECT_EQ(count_state(g, CellState::Occupied), 0);
+  EXPECT_EQ(state_at(g, {0.0125 + 0.045 + 1.65, 0.0125}), CellState::Free);
+  EXPECT_EQ(state_at(g, {0.0125 + 0.045 + 1.75, 0.0125}), CellState::Unknown);
+  // On a fresh grid (on this one the hit would meet the miss of the first reading: p = 0.61,
+  // contested, Unknown).
+  OccupancyGrid fresh;
+  f.distance_values = {500.0};
+  model.insert_frame(fresh, Pose2(0.0125, 0.0125, 0.0), f);
+  EXPECT_EQ(state_at(fresh, {0.0125 + 0.045 + 0.5, 0.0125}), CellState::Occupied);
+  EXPECT_GT(count_state(fresh, CellState::Occupied), 8);  // the arc: 0.5 m x 25 deg = 0.22 m
+}
+
+// The thesis robot: ds_0 reads 200 (nothing seen: free out to 0.08 + 2 m), ds_2 (east... -90 deg:
+// south) reads 50 cm: a hit 0.58 m south of the centre.
+TEST(InverseSensorModel, RobotModelOnTheThesisLasers) {
+  RobotInverseModel model(testing::thesis_robot());
+  OccupancyGrid g;
+  SensorFrame f;
+  f.distance_values = {200, 200, 50, 200, 200, 200};
+  model.insert_frame(g, Pose2(0.0125, 0.0125, 0.0), f);
+  EXPECT_EQ(count_state(g, CellState::Occupied), 1);
+  EXPECT_EQ(state_at(g, {0.0125, 0.0125 - 0.58}), CellState::Occupied);
+  EXPECT_EQ(state_at(g, {0.0125, 0.0125 - 0.3}), CellState::Free);
+  EXPECT_EQ(state_at(g, {0.0125 + 2.05, 0.0125}), CellState::Free);
+  EXPECT_EQ(state_at(g, {0.0125 + 2.1, 0.0125}), CellState::Unknown);
+}
+
+TEST(InverseSensorModel, AHeldReadingIsUsedOncePerSamplingPeriod) {
+  RobotDescription d;
+  DistanceSensorSpec s = vl53l0x();
+  s.sampling_period_s = 0.033;
+  d.distance_sensors.push_back(s);
+  RobotInverseModel model(d);
+  OccupancyGrid g;
+  SensorFrame f;
+  f.distance_values = {500.0};
+  for (double t : {0.0, 0.01, 0.02, 0.03}) {
+    f.time_s = t;
+    model.insert_frame(g, Pose2(), f);
+  }
+  EXPECT_EQ(g.version(), 1u);
+  f.time_s = 0.04;
+  model.insert_frame(g, Pose2(), f);
+  EXPECT_EQ(g.version(), 2u);
+}
+
+LidarScan full_turn(int n, float range) {
+  LidarScan s;
+  s.angle_min_rad = -kPi;
+  s.angle_increment_rad = kTwoPi / n;
+  s.max_range_m = 12.0;
+  s.ranges_m.assign(n, range);
+  return s;
+}
+
+// Beams with no return bounded by far returns are cleared to 12 m - 3 sigma (0.36 m); a run
+// bounded by a return just over the 0.15 m minimum is an obstacle too close to measure: kept.
+TEST(InverseSensorModel, LidarNoReturnRunsAreClearedUnlessAnObstacleIsTooClose) {
+  LidarSpec spec;  // RPLidar A1 defaults: 0.15-12 m, 0.005 m + 1 %
+  const double clear = 12.0 - 3 * std::hypot(0.005, 0.12);
+  LidarScan s = full_turn(360, 3.0f);
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int k = 175; k < 185; ++k) s.ranges_m[k] = inf;  // around 0 rad: east, far returns beside
+  for (int k = 85; k < 95; ++k) s.ranges_m[k] = inf;    // around -pi/2: south
+  s.ranges_m[84] = 0.16f;                               // an obstacle under the minimum range
+  OccupancyGrid g;
+  ScanUpdate u;
+  add_lidar_scan(u, Pose2(0.0125, 0.0125, 0.0), s, spec);
+  g.insert(u);
+  EXPECT_EQ(state_at(g, {0.0125 + clear - 0.05, 0.0125}), CellState::Free);
+  EXPECT_EQ(state_at(g, {0.0125 + clear + 0.05, 0.0125}), CellState::Unknown);
+  EXPECT_EQ(state_at(g, {0.0125 + 3.0, 0.0125 + 3.0 * std::tan(0.1)}), CellState::Unknown);
+  EXPECT_EQ(state_at(g, {0.0125, 0.0125 - 1.0}), CellState::Unknown);
+  const double beam300 = -kPi + 300 * kTwoPi / 360;  // a beam with a return at 3 m
+  EXPECT_EQ(state_at(g, Vec2{0.0125, 0.0125} + Vec2::from_angle(beam300) * 3.0),
+            CellState::Occupied);
+}
+
+}  // namespace
+}  // namespace swarmmap::mapping
