@@ -41,7 +41,8 @@ void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double ape
                       double range_m, bool nothing_seen, double free_stop_m, double cell_m) {
   if (!std::isfinite(range_m) || range_m < 0) return;
   // Ends at most half a cell apart along the arc: every cell the arc crosses gets a ray end.
-  const int n = std::max(2, static_cast<int>(std::ceil(aperture_rad * range_m / (0.5 * cell_m))) + 1);
+  const int n =
+      std::max(2, static_cast<int>(std::ceil(aperture_rad * range_m / (0.5 * cell_m))) + 1);
   const double step = aperture_rad / (n - 1);
   for (int i = 0; i < n; ++i)
     add_ray_reading(scan, origin, axis_rad - 0.5 * aperture_rad + i * step, range_m, nothing_seen,
@@ -118,8 +119,8 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
     const int before = k - 1, after = k + len;  // unwrapped indices of the bounding beams
     const bool has_before = full_turn || before >= 0;
     const bool has_after = full_turn || after < n;
-    const bool too_close = (has_before && near(((before % n) + n) % n)) ||
-                           (has_after && near(after % n));
+    const bool too_close =
+        (has_before && near(((before % n) + n) % n)) || (has_after && near(after % n));
     if (!too_close)
       for (int j = 0; j < len; ++j)
         add_ray_reading(scan, o, angle((k + j) % n), clear_m, true, 0.0);
@@ -153,8 +154,8 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
     }
     const Pose2 sensor = robot_pose.compose(s.spec.mount);
     const bool nothing = s.table.nothing_seen(v, s.margin_m);
-    const double d = nothing ? std::max(0.0, s.table.max_range_m() - s.margin_m)
-                             : s.table.distance_m(v);
+    const double d =
+        nothing ? std::max(0.0, s.table.max_range_m() - s.margin_m) : s.table.distance_m(v);
     const double stop = nothing ? 0.0 : config_.free_stop_sigmas * distance_sigma_m(s.spec, d);
     if (s.cone)
       add_cone_reading(scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop,
@@ -162,8 +163,8 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
     else
       add_ray_reading(scan, sensor.position, sensor.yaw, d, nothing, stop);
   }
-  const int nl = std::min<int>(static_cast<int>(lidars_.size()),
-                               static_cast<int>(frame.lidar_scans.size()));
+  const int nl =
+      std::min<int>(static_cast<int>(lidars_.size()), static_cast<int>(frame.lidar_scans.size()));
   for (int i = 0; i < nl; ++i) {
     if (i >= static_cast<int>(frame.lidar_fresh.size()) || !frame.lidar_fresh[i]) continue;
     add_lidar_scan(scan, robot_pose.compose(lidars_[i].mount), frame.lidar_scans[i], lidars_[i],

@@ -57,8 +57,8 @@ OccupancyGrid::OccupancyGrid(OccupancyGridConfig config) : config_(config) {
   const bool ok = c.min_probability > 0 && c.min_probability <= c.free_threshold &&
                   c.free_threshold < 0.5 && c.occupied_threshold > 0.5 &&
                   c.occupied_threshold <= c.max_probability && c.max_probability < 1 &&
-                  c.miss_probability > 0 && c.miss_probability < 0.5 &&
-                  c.hit_probability > 0.5 && c.hit_probability < 1;
+                  c.miss_probability > 0 && c.miss_probability < 0.5 && c.hit_probability > 0.5 &&
+                  c.hit_probability < 1;
   if (!ok)
     throw Error(
         "occupancy grid: probabilities must satisfy 0 < min <= free_threshold < 0.5 < "
