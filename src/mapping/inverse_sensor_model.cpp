@@ -9,6 +9,8 @@ namespace swarmmap::mapping {
 
 namespace {
 
+constexpr double kHitBeyondSurfaceM = 1e-6;
+
 // The table segment [rows[i-1], rows[i]] that holds distance d (the first or last beyond them).
 std::size_t segment_of(const std::vector<LookupRow>& rows, double d) {
   std::size_t i = 1;
@@ -32,7 +34,9 @@ void add_ray_reading(ScanUpdate& scan, Vec2 origin, double angle_rad, double ran
     scan.free.push_back({origin, origin + dir * range_m});
     return;
   }
-  scan.hits.push_back(origin + dir * range_m);
+  // The surface is at range_m and the obstacle beyond it: a hit 1 um further puts a surface that
+  // lies on a cell boundary (an axis-aligned wall) in the obstacle's cell, not the free one.
+  scan.hits.push_back(origin + dir * (range_m + kHitBeyondSurfaceM));
   const double free_m = range_m - free_stop_m;
   if (free_m > 0) scan.free.push_back({origin, origin + dir * free_m});
 }

@@ -34,8 +34,9 @@ void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double ape
                       double range_m, bool nothing_seen, double free_stop_m, double cell_m);
 
 struct InverseModelConfig {
-  /// Free space ends this many sigma of the range noise before a reading (Thrun et al.'s alpha/2).
-  double free_stop_sigmas = 1.0;
+  /// Free space ends this many sigma of the range noise before a reading (Thrun et al.'s alpha/2):
+  /// at 2 sigma a reading longer than the truth clears the surface's cell only 2.3 % of the time.
+  double free_stop_sigmas = 2.0;
   /// "Nothing seen" margin: this many sigma of the range noise at the sensor's largest range
   /// (issue 14 item 10: 3 sigma at the table's maximum).
   double nothing_seen_sigmas = 3.0;

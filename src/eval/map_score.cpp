@@ -1,0 +1,118 @@
+#include "eval/map_score.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+#include "world/rasterize.hpp"
+
+namespace swarmmap::eval {
+
+using mapping::CellState;
+
+MapTruth make_map_truth(const world::World& world, double cell_m, Vec2 start_world) {
+  if (!(cell_m > 0) || !std::isfinite(cell_m))
+    throw Error(fmt::format("map scoring: cell size must be > 0, got {}", cell_m));
+  MapTruth t;
+  t.occupied = world::rasterize(world, cell_m);
+  const Grid<std::uint8_t>& occ = t.occupied.occupied;
+  const int w = occ.width(), h = occ.height();
+  const int sx = static_cast<int>(std::floor((start_world.x - t.occupied.origin.x) / cell_m));
+  const int sy = static_cast<int>(std::floor((start_world.y - t.occupied.origin.y) / cell_m));
+  if (!occ.in_bounds(sx, sy))
+    throw Error(fmt::format("map scoring: start ({}, {}) lies outside the world's raster",
+                            start_world.x, start_world.y));
+  if (occ(sx, sy))
+    throw Error(fmt::format("map scoring: start ({}, {}) lies in an occupied cell", start_world.x,
+                            start_world.y));
+  t.reachable = Grid<std::uint8_t>(w, h, 0);
+  std::vector<int> stack{sy * w + sx};
+  t.reachable[static_cast<std::size_t>(sy) * w + sx] = 1;
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    ++t.reachable_cells;
+    const int x = i % w, y = i / w;
+    const int nx[4] = {x + 1, x - 1, x, x};
+    const int ny[4] = {y, y, y + 1, y - 1};
+    for (int k = 0; k < 4; ++k) {
+      if (!occ.in_bounds(nx[k], ny[k]) || occ(nx[k], ny[k]) || t.reachable(nx[k], ny[k])) continue;
+      t.reachable(nx[k], ny[k]) = 1;
+      stack.push_back(ny[k] * w + nx[k]);
+    }
+  }
+  t.surface = Grid<std::uint8_t>(w, h, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!occ(x, y)) continue;
+      bool seen = false;
+      for (int dy = -1; dy <= 1 && !seen; ++dy)
+        for (int dx = -1; dx <= 1 && !seen; ++dx)
+          seen = t.reachable.in_bounds(x + dx, y + dy) && t.reachable(x + dx, y + dy);
+      t.surface(x, y) = seen;
+      t.surface_cells += seen;
+    }
+  return t;
+}
+
+MapScore score_map(const MapTruth& truth, const mapping::CellStateGrid& map,
+                   const Pose2& map_to_world) {
+  MapScore s;
+  const Grid<std::uint8_t>& occ = truth.occupied.occupied;
+  const double c = truth.occupied.resolution_m;
+  std::int64_t surface_seen = 0;
+  for (int y = 0; y < occ.height(); ++y)
+    for (int x = 0; x < occ.width(); ++x) {
+      const Vec2 world_c{truth.occupied.origin.x + (x + 0.5) * c,
+                         truth.occupied.origin.y + (y + 0.5) * c};
+      const Vec2 p = map_to_world.inverse_transform(world_c);
+      const CellState m = map.at(map.geometry.cell_x(p.x), map.geometry.cell_y(p.y));
+      if (m == CellState::Unknown) continue;
+      const bool wall = occ(x, y) != 0;
+      const bool says_wall = m == CellState::Occupied;
+      ++s.known_cells;
+      s.agreeing_cells += wall == says_wall;
+      if (says_wall) {
+        ++s.map_occupied_cells;
+        if (!wall) ++s.false_occupied_cells;
+        if (truth.surface(x, y)) ++surface_seen;
+      } else {
+        if (wall) ++s.false_free_cells;
+        if (truth.reachable(x, y)) ++s.explored_cells;
+      }
+    }
+  auto ratio = [](std::int64_t a, std::int64_t b) {
+    return b > 0 ? static_cast<double>(a) / b : 0.0;
+  };
+  s.map_accuracy = ratio(s.agreeing_cells, s.known_cells);
+  s.occupied_precision = ratio(s.map_occupied_cells - s.false_occupied_cells, s.map_occupied_cells);
+  s.occupied_recall = ratio(surface_seen, truth.surface_cells);
+  s.explored_fraction = ratio(s.explored_cells, truth.reachable_cells);
+  return s;
+}
+
+void CoverageTracker::record(double t_s, const MapScore& score) {
+  if (!rows_.empty() && t_s < rows_.back().t_s)
+    throw Error(fmt::format("coverage '{}': record at t = {} s after t = {} s", name_, t_s,
+                            rows_.back().t_s));
+  rows_.push_back({t_s, score.explored_fraction, score.map_accuracy, score.false_free_cells,
+                   score.known_cells});
+  if (!t50_ && score.explored_fraction >= 0.5) t50_ = t_s;
+  if (!t90_ && score.explored_fraction >= 0.9) t90_ = t_s;
+}
+
+const char* CoverageTracker::csv_header() {
+  return "t_s,map,explored_fraction,map_accuracy,false_free_cells,known_cells";
+}
+
+std::string CoverageTracker::csv_rows() const {
+  std::string out;
+  for (const CoverageRow& r : rows_)
+    out += fmt::format("{:.3f},{},{:.6f},{:.6f},{},{}\n", r.t_s, name_, r.explored_fraction,
+                       r.map_accuracy, r.false_free_cells, r.known_cells);
+  return out;
+}
+
+}  // namespace swarmmap::eval

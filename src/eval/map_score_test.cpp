@@ -1,0 +1,137 @@
+#include "eval/map_score.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/angle.hpp"
+#include "core/error.hpp"
+#include "world/ros_map.hpp"
+
+namespace swarmmap::eval {
+namespace {
+
+using mapping::CellState;
+using mapping::CellStateGrid;
+
+// A 6 x 5 world of 0.1 m cells (rows from the south). The start is in cell (1, 1); cells (4, 2)
+// and (4, 3) are free but walled off. Reachable: (1..3, 1), (1..2, 2), (1..2, 3) = 7 cells.
+// Surface (occupied with a reachable 8-neighbour): row 0 x 0..4, (0, 1), (4, 1), (0, 2), (3, 2),
+// (0, 3), (3, 3), row 4 x 0..3 = 15 cells.
+world::World pocket_world() {
+  const char* rows[5] = {"111111", "100011", "100101", "100101", "111111"};  // south first
+  world::SourceGrid g;
+  g.occupied = Grid<std::uint8_t>(6, 5, 0);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 6; ++x) g.occupied(x, y) = rows[y][x] == '1';
+  g.resolution_m = 0.1;
+  g.origin = {0, 0};
+  return world::world_from_grid(g, 0.0, 0.5);
+}
+
+TEST(MapScore, TruthIsRasterisedAndFloodFilledFromTheStart) {
+  const MapTruth t = make_map_truth(pocket_world(), 0.1, {0.15, 0.15});
+  EXPECT_EQ(t.reachable_cells, 7);
+  EXPECT_EQ(t.surface_cells, 15);
+  EXPECT_EQ(t.reachable(3, 1), 1);
+  EXPECT_EQ(t.reachable(4, 2), 0);
+  EXPECT_EQ(t.surface(5, 0), 0);
+  EXPECT_EQ(t.surface(4, 1), 1);
+}
+
+TEST(MapScore, BadTruthInputIsAnError) {
+  EXPECT_THROW(make_map_truth(pocket_world(), 0.0, {0.15, 0.15}), Error);
+  EXPECT_THROW(make_map_truth(pocket_world(), 0.1, {0.35, 0.25}), Error);  // in the wall (3, 2)
+  EXPECT_THROW(make_map_truth(pocket_world(), 0.1, {5.0, 0.15}), Error);
+}
+
+// The map lives in the robot's frame, whose origin is world (0.3, 0.2): map cell (x, y) of a map
+// with origin (-0.3, -0.2) is truth cell (x, y). By hand: 15 cells known, 13 agree ((2, 1) is
+// falsely occupied, (3, 2) falsely free); 9 occupied of which 8 are walls; 7 of the 15 surface
+// cells occupied; 4 of the 7 reachable cells free ((2, 1) is wrong, (1, 3), (2, 3) unknown).
+TEST(MapScore, HandBuiltMapHasTheHandCountedScores) {
+  const MapTruth t = make_map_truth(pocket_world(), 0.1, {0.15, 0.15});
+  CellStateGrid m;
+  m.geometry = {{-0.3, -0.2}, 0.1, 6, 5};
+  m.cells = Grid<CellState>(6, 5, CellState::Unknown);
+  for (int x = 0; x < 6; ++x) m.cells(x, 0) = CellState::Occupied;
+  m.cells(0, 1) = m.cells(0, 2) = CellState::Occupied;
+  m.cells(2, 1) = CellState::Occupied;
+  for (auto [x, y] : {std::pair{1, 1}, {3, 1}, {1, 2}, {2, 2}, {4, 2}, {3, 2}})
+    m.cells(x, y) = CellState::Free;
+  const MapScore s = score_map(t, m, Pose2(0.3, 0.2, 0.0));
+  EXPECT_EQ(s.known_cells, 15);
+  EXPECT_EQ(s.agreeing_cells, 13);
+  EXPECT_DOUBLE_EQ(s.map_accuracy, 13.0 / 15);
+  EXPECT_EQ(s.map_occupied_cells, 9);
+  EXPECT_DOUBLE_EQ(s.occupied_precision, 8.0 / 9);
+  EXPECT_DOUBLE_EQ(s.occupied_recall, 7.0 / 15);
+  EXPECT_EQ(s.explored_cells, 4);
+  EXPECT_DOUBLE_EQ(s.explored_fraction, 4.0 / 7);
+  EXPECT_EQ(s.false_free_cells, 1);
+  EXPECT_EQ(s.false_occupied_cells, 1);
+  // Placed one cell further east, the same map no longer lines up: scores change.
+  const MapScore off = score_map(t, m, Pose2(0.4, 0.2, 0.0));
+  EXPECT_NE(off.agreeing_cells, 13);
+}
+
+TEST(MapScore, AnEmptyMapKnowsNothing) {
+  const MapTruth t = make_map_truth(pocket_world(), 0.1, {0.15, 0.15});
+  const MapScore s = score_map(t, CellStateGrid{}, Pose2());
+  EXPECT_EQ(s.known_cells, 0);
+  EXPECT_EQ(s.map_accuracy, 0.0);
+  EXPECT_EQ(s.explored_fraction, 0.0);
+}
+
+// A perfect map in a frame turned by +90 degrees and moved: every cell agrees once the transform
+// is applied, and the whole reachable space is explored.
+TEST(MapScore, APerfectMapInATurnedFrameScoresOne) {
+  const MapTruth t = make_map_truth(pocket_world(), 0.1, {0.15, 0.15});
+  const Pose2 map_to_world(0.3, 0.2, kPi / 2);
+  CellStateGrid m;
+  m.geometry = {{-0.5, -0.5}, 0.1, 10, 10};
+  m.cells = Grid<CellState>(10, 10, CellState::Unknown);
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 10; ++x) {
+      const Vec2 w = map_to_world.transform(m.geometry.center(x, y));
+      const int tx = static_cast<int>(std::floor(w.x / 0.1)),
+                ty = static_cast<int>(std::floor(w.y / 0.1));
+      if (!t.occupied.occupied.in_bounds(tx, ty)) continue;
+      m.cells(x, y) = t.occupied.occupied(tx, ty) ? CellState::Occupied : CellState::Free;
+    }
+  const MapScore s = score_map(t, m, map_to_world);
+  EXPECT_EQ(s.known_cells, 30);
+  EXPECT_DOUBLE_EQ(s.map_accuracy, 1.0);
+  EXPECT_DOUBLE_EQ(s.occupied_precision, 1.0);
+  EXPECT_DOUBLE_EQ(s.occupied_recall, 1.0);
+  EXPECT_DOUBLE_EQ(s.explored_fraction, 1.0);
+  EXPECT_EQ(s.false_free_cells, 0);
+}
+
+TEST(CoverageTracker, FirstRecordsAtFiftyAndNinetyPercentAndTheCsvRows) {
+  CoverageTracker c("robot0");
+  MapScore s;
+  const double t[4] = {0.0, 1.0, 2.5, 3.0};
+  const double f[4] = {0.2, 0.55, 0.89, 0.95};
+  for (int k = 0; k < 4; ++k) {
+    s.explored_fraction = f[k];
+    s.map_accuracy = 0.99;
+    s.false_free_cells = k;
+    s.known_cells = 100 * k;
+    c.record(t[k], s);
+  }
+  ASSERT_TRUE(c.t50_s() && c.t90_s());
+  EXPECT_EQ(*c.t50_s(), 1.0);
+  EXPECT_EQ(*c.t90_s(), 3.0);
+  EXPECT_EQ(c.rows().size(), 4u);
+  EXPECT_EQ(std::string(CoverageTracker::csv_header()),
+            "t_s,map,explored_fraction,map_accuracy,false_free_cells,known_cells");
+  EXPECT_EQ(c.csv_rows().substr(0, 44), "0.000,robot0,0.200000,0.990000,0,0\n1.000,rob");
+  EXPECT_THROW(c.record(2.0, s), Error);
+  CoverageTracker never("team");
+  s.explored_fraction = 0.4;
+  never.record(0.0, s);
+  EXPECT_FALSE(never.t50_s());
+  EXPECT_FALSE(never.t90_s());
+}
+
+}  // namespace
+}  // namespace swarmmap::eval
