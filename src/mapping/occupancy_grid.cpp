@@ -149,9 +149,43 @@ void OccupancyGrid::reserve(const CellBox& box) {
     std::copy(src, src + stride_,
               &cells[static_cast<std::size_t>(y - grown.y0) * w + (window_.x0 - grown.x0)]);
   }
+  // The chunk versions move with their chunks (both windows are chunk-aligned).
+  const int cw = static_cast<int>(w / ch), chh = static_cast<int>(h / ch);
+  std::vector<std::uint64_t> versions(static_cast<std::size_t>(cw) * chh, 0);
+  if (!window_.empty()) {
+    const int ow = (window_.x1 - window_.x0) / ch, oh = (window_.y1 - window_.y0) / ch;
+    const int dx = (window_.x0 - grown.x0) / ch, dy = (window_.y0 - grown.y0) / ch;
+    for (int y = 0; y < oh; ++y)
+      for (int x = 0; x < ow; ++x)
+        versions[static_cast<std::size_t>(y + dy) * cw + (x + dx)] =
+            chunk_version_[static_cast<std::size_t>(y) * ow + x];
+  }
+  chunk_version_ = std::move(versions);
   cells_ = std::move(cells);
   window_ = grown;
   stride_ = static_cast<std::size_t>(w);
+}
+
+void OccupancyGrid::mark_changed(const CellBox& box) {
+  dirty_ = dirty_.united(box);
+  const CellBox in = box.intersected(window_);
+  if (in.empty()) return;
+  const int ch = config_.chunk_cells, cw = (window_.x1 - window_.x0) / ch;
+  for (int cy = (in.y0 - window_.y0) / ch; cy <= (in.y1 - 1 - window_.y0) / ch; ++cy)
+    for (int cx = (in.x0 - window_.x0) / ch; cx <= (in.x1 - 1 - window_.x0) / ch; ++cx)
+      chunk_version_[static_cast<std::size_t>(cy) * cw + cx] = version_;
+}
+
+std::vector<CellBox> OccupancyGrid::changed_chunks_since(std::uint64_t version) const {
+  std::vector<CellBox> out;
+  const int ch = config_.chunk_cells;
+  const int cw = (window_.x1 - window_.x0) / ch, chh = (window_.y1 - window_.y0) / ch;
+  for (int cy = 0; cy < chh; ++cy)
+    for (int cx = 0; cx < cw; ++cx)
+      if (chunk_version_[static_cast<std::size_t>(cy) * cw + cx] > version)
+        out.push_back({window_.x0 + cx * ch, window_.y0 + cy * ch, window_.x0 + (cx + 1) * ch,
+                       window_.y0 + (cy + 1) * ch});
+  return out;
 }
 
 std::uint16_t OccupancyGrid::next_stamp() {
@@ -219,8 +253,8 @@ void OccupancyGrid::insert(const ScanUpdate& scan) {
       apply(idx);
     }
   }
-  dirty_ = dirty_.united(box);
   ++version_;
+  mark_changed(box);
 }
 
 void OccupancyGrid::add_log_odds(int x0, int y0, const Grid<std::int16_t>& cells) {
@@ -237,8 +271,8 @@ void OccupancyGrid::add_log_odds(int x0, int y0, const Grid<std::int16_t>& cells
       Cell* c = cell_ptr(x, y);
       c->log_odds = clamp_l(c->log_odds + v, min_l_, max_l_);
     }
-  dirty_ = dirty_.united(nz);
   ++version_;
+  mark_changed(nz);
 }
 
 void OccupancyGrid::add_log_odds(const OccupancyGrid& other) {

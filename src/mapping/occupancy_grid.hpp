@@ -132,6 +132,10 @@ class OccupancyGrid {
   /// were touched without changing, e.g. already at a clamping limit). Empty when none.
   const CellBox& dirty_box() const { return dirty_; }
   void mark_clean() { dirty_ = {}; }
+  /// For any number of readers, each remembering the version() it last saw (a planner, each
+  /// teammate's last acknowledged delta): the chunks (chunk_cells square, clipped to the window)
+  /// with a change after `version`, row by row from the south-west. Conservative as dirty_box().
+  std::vector<CellBox> changed_chunks_since(std::uint64_t version) const;
 
   /// Cells with a value other than 0 (ever seen and not back at exactly even odds).
   std::int64_t known_cells() const;
@@ -155,6 +159,9 @@ class OccupancyGrid {
   std::uint16_t stamp_ = 0;
   std::uint64_t version_ = 0;
   CellBox dirty_;
+  /// Per chunk of the window (row-major, chunk_cells square): the version of its last change.
+  std::vector<std::uint64_t> chunk_version_;
+  void mark_changed(const CellBox& box);
 };
 
 }  // namespace swarmmap::mapping

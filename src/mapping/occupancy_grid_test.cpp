@@ -147,6 +147,26 @@ TEST(OccupancyGrid, GrowsInChunksAndKeepsEarlierCells) {
   EXPECT_TRUE(g.dirty_box().empty());
 }
 
+// Two readers at different versions: each gets the chunks changed after the version it saw, and
+// chunk versions survive the window growing west.
+TEST(OccupancyGrid, ChangedChunksSinceAVersion) {
+  OccupancyGrid g(decimetre());  // chunks of 64 cells = 6.4 m
+  ScanUpdate a, b, c;
+  a.hits.push_back({0.05, 0.05});    // chunk (0, 0)
+  b.hits.push_back({7.05, 0.05});    // chunk (1, 0)
+  c.hits.push_back({-20.05, 0.05});  // chunk (-4, 0): the window grows west
+  g.insert(a);
+  const std::uint64_t planner_saw = g.version();
+  g.insert(b);
+  g.insert(c);
+  EXPECT_EQ(g.changed_chunks_since(0).size(), 3u);
+  const std::vector<CellBox> since = g.changed_chunks_since(planner_saw);
+  ASSERT_EQ(since.size(), 2u);
+  EXPECT_EQ(since[0], (CellBox{-256, 0, -192, 64}));
+  EXPECT_EQ(since[1], (CellBox{64, 0, 128, 64}));
+  EXPECT_TRUE(g.changed_chunks_since(g.version()).empty());
+}
+
 TEST(OccupancyGrid, TooLargeAWindowIsAnError) {
   OccupancyGrid g(decimetre());
   ScanUpdate s;
@@ -208,6 +228,13 @@ TEST(OccupancyGrid, AddingAnotherGridSumsAndClamps) {
   a.add_log_odds(b);
   EXPECT_EQ(a.log_odds(0, 0), 348);
   EXPECT_EQ(a.log_odds(30, 30), -82);
+  // A raw window (a team delta): cell (0, 0) of it is global (30, 30).
+  Grid<std::int16_t> delta(2, 1, 0);
+  delta(0, 0) = -300;
+  delta(1, 0) = 100;
+  a.add_log_odds(30, 30, delta);
+  EXPECT_EQ(a.log_odds(30, 30), -199);
+  EXPECT_EQ(a.log_odds(31, 30), 100);
   OccupancyGridConfig other;
   other.cell_m = 0.05;
   EXPECT_THROW(a.add_log_odds(OccupancyGrid(other)), Error);
