@@ -115,4 +115,19 @@ std::string CoverageTracker::csv_rows() const {
   return out;
 }
 
+nlohmann::json to_json(const MapScore& s, const CoverageTracker& coverage) {
+  auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  return {{"map_accuracy", s.map_accuracy},
+          {"map_known_cells", s.known_cells},
+          {"occupied_precision", s.occupied_precision},
+          {"occupied_recall", s.occupied_recall},
+          {"explored_fraction", s.explored_fraction},
+          {"false_free_cells", s.false_free_cells},
+          {"false_occupied_cells", s.false_occupied_cells},
+          {"t50_s", opt(coverage.t50_s())},
+          {"t90_s", opt(coverage.t90_s())}};
+}
+
 }  // namespace swarmmap::eval

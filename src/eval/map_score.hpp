@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/grid.hpp"
 #include "core/pose2.hpp"
 #include "mapping/map_geometry.hpp"
@@ -85,5 +87,10 @@ class CoverageTracker {
   std::vector<CoverageRow> rows_;
   std::optional<double> t50_, t90_;
 };
+
+/// The metrics.json keys of one map (docs/metrics.md, "Maps scored against the truth"):
+/// map_accuracy, map_known_cells, occupied_precision, occupied_recall, explored_fraction,
+/// false_free_cells, false_occupied_cells, t50_s and t90_s (null when not reached).
+nlohmann::json to_json(const MapScore& score, const CoverageTracker& coverage);
 
 }  // namespace swarmmap::eval

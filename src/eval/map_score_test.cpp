@@ -126,11 +126,17 @@ TEST(CoverageTracker, FirstRecordsAtFiftyAndNinetyPercentAndTheCsvRows) {
             "t_s,map,explored_fraction,map_accuracy,false_free_cells,known_cells");
   EXPECT_EQ(c.csv_rows().substr(0, 44), "0.000,robot0,0.200000,0.990000,0,0\n1.000,rob");
   EXPECT_THROW(c.record(2.0, s), Error);
+  const nlohmann::json j = to_json(s, c);
+  EXPECT_EQ(j["t50_s"], 1.0);
+  EXPECT_EQ(j["t90_s"], 3.0);
+  EXPECT_EQ(j["false_free_cells"], 3);
+  EXPECT_EQ(j.size(), 9u);
   CoverageTracker never("team");
   s.explored_fraction = 0.4;
   never.record(0.0, s);
   EXPECT_FALSE(never.t50_s());
   EXPECT_FALSE(never.t90_s());
+  EXPECT_TRUE(to_json(s, never)["t50_s"].is_null());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/angle.hpp"
+#include "core/error.hpp"
 
 namespace swarmmap::mapping {
 
@@ -134,6 +135,11 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
 
 RobotInverseModel::RobotInverseModel(const RobotDescription& description, InverseModelConfig config)
     : config_(config), lidars_(description.lidars) {
+  if (!(config_.free_stop_sigmas >= 0) || !(config_.nothing_seen_sigmas >= 0) ||
+      !(config_.lidar_near_band_m >= 0))
+    throw Error(
+        "inverse sensor model: free_stop_sigmas, nothing_seen_sigmas and "
+        "lidar_near_band_m must be >= 0");
   for (const DistanceSensorSpec& spec : description.distance_sensors) {
     Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1};
     s.cone = spec.type != DistanceSensorType::Laser && spec.number_of_rays > 1;

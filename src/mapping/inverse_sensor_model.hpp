@@ -69,7 +69,8 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
 /// rays as a cone of its aperture) through its lookup table, and each lidar.
 class RobotInverseModel {
  public:
-  /// Errors when a lookup table cannot be inverted (see DistanceSensorModel).
+  /// Errors when a lookup table cannot be inverted (see DistanceSensorModel) or a config value is
+  /// negative.
   explicit RobotInverseModel(const RobotDescription& description, InverseModelConfig config = {});
 
   /// Adds one frame's readings taken at robot_pose (map frame) to `scan` (which it does not

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/angle.hpp"
+#include "core/error.hpp"
 #include "mapping/mapping_test_robot.hpp"
 
 namespace swarmmap::mapping {
@@ -158,6 +159,20 @@ TEST(InverseSensorModel, RobotModelOnTheThesisLasers) {
   EXPECT_EQ(state_at(g, {0.0125, 0.0125 - 0.3}), CellState::Free);
   EXPECT_EQ(state_at(g, {0.0125 + 2.05, 0.0125}), CellState::Free);
   EXPECT_EQ(state_at(g, {0.0125 + 2.1, 0.0125}), CellState::Unknown);
+}
+
+TEST(InverseSensorModel, BadModelConfigurationIsAnError) {
+  InverseModelConfig c;
+  c.nothing_seen_sigmas = -1;
+  EXPECT_THROW(RobotInverseModel(testing::thesis_robot(), c), Error);
+  c = {};
+  c.free_stop_sigmas = std::nan("");
+  EXPECT_THROW(RobotInverseModel(testing::thesis_robot(), c), Error);
+  RobotDescription flat;
+  DistanceSensorSpec s;
+  s.lookup_table = {{0, 5, 0}, {1, 5, 0}};  // constant: cannot be inverted
+  flat.distance_sensors.push_back(s);
+  EXPECT_THROW(RobotInverseModel{flat}, Error);
 }
 
 TEST(InverseSensorModel, AHeldReadingIsUsedOncePerSamplingPeriod) {

@@ -115,6 +115,8 @@ class OccupancyGrid {
   // --- Updates ---
   /// Applies one scan: grows the window to hold every point, then one hit per hit cell and one
   /// miss per crossed cell not already updated by this scan. Allocates only when the window grows.
+  /// Error (before any cell changes) when a point is not finite or the window would grow past
+  /// its limit.
   void insert(const ScanUpdate& scan);
   /// Grows the stored window to hold `box` (plus the margin, rounded out to chunks).
   void reserve(const CellBox& box);
