@@ -43,15 +43,25 @@ void add_ray_reading(ScanUpdate& scan, Vec2 origin, double angle_rad, double ran
 }
 
 void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double aperture_rad,
-                      double range_m, bool nothing_seen, double free_stop_m, double cell_m) {
+                      double range_m, bool nothing_seen, double free_stop_m, double cell_m,
+                      double free_fraction) {
   if (!std::isfinite(range_m) || range_m < 0) return;
   // Ends at most half a cell apart along the arc: every cell the arc crosses gets a ray end.
   const int n =
       std::max(2, static_cast<int>(std::ceil(aperture_rad * range_m / (0.5 * cell_m))) + 1);
   const double step = aperture_rad / (n - 1);
-  for (int i = 0; i < n; ++i)
-    add_ray_reading(scan, origin, axis_rad - 0.5 * aperture_rad + i * step, range_m, nothing_seen,
-                    free_stop_m);
+  const double free_half = 0.5 * aperture_rad * free_fraction + 1e-12;
+  const double free_m = nothing_seen ? range_m : range_m - free_stop_m;
+  for (int i = 0; i < n; ++i) {
+    const double off = -0.5 * aperture_rad + i * step;
+    const Vec2 dir = Vec2::from_angle(axis_rad + off);
+    if (!nothing_seen) scan.hits.push_back(origin + dir * (range_m + kHitBeyondSurfaceM));
+    if (std::abs(off) <= free_half && free_m > 0)
+      scan.free.push_back({origin, origin + dir * free_m});
+  }
+  // The axis always clears (with an even ray count no fanned ray lies on it).
+  if (free_fraction < 1.0 && free_m > 0)
+    scan.free.push_back({origin, origin + Vec2::from_angle(axis_rad) * free_m});
 }
 
 double distance_sigma_m(const DistanceSensorSpec& spec, double d) {
@@ -136,10 +146,11 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
 RobotInverseModel::RobotInverseModel(const RobotDescription& description, InverseModelConfig config)
     : config_(config), lidars_(description.lidars) {
   if (!(config_.free_stop_sigmas >= 0) || !(config_.nothing_seen_sigmas >= 0) ||
-      !(config_.lidar_near_band_m >= 0))
+      !(config_.lidar_near_band_m >= 0) ||
+      !(config_.cone_free_fraction >= 0 && config_.cone_free_fraction <= 1))
     throw Error(
-        "inverse sensor model: free_stop_sigmas, nothing_seen_sigmas and "
-        "lidar_near_band_m must be >= 0");
+        "inverse sensor model: free_stop_sigmas, nothing_seen_sigmas and lidar_near_band_m must "
+        "be >= 0, cone_free_fraction in [0, 1]");
   for (const DistanceSensorSpec& spec : description.distance_sensors) {
     Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1};
     s.cone = spec.type != DistanceSensorType::Laser && spec.number_of_rays > 1;
@@ -167,9 +178,11 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
     const double d =
         nothing ? std::max(0.0, s.table.max_range_m() - s.margin_m) : s.table.distance_m(v);
     const double stop = nothing ? 0.0 : config_.free_stop_sigmas * distance_sigma_m(s.spec, d);
+    if (nothing && s.spec.type == DistanceSensorType::Sonar && !config_.sonar_clears_nothing_seen)
+      continue;
     if (s.cone)
       add_cone_reading(scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop,
-                       cell_m);
+                       cell_m, config_.cone_free_fraction);
     else
       add_ray_reading(scan, sensor.position, sensor.yaw, d, nothing, stop);
   }

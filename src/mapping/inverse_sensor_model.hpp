@@ -28,10 +28,12 @@ void add_ray_reading(ScanUpdate& scan, Vec2 origin, double angle_rad, double ran
 
 /// A cone (sonar, VL53L0X/VL53L1X time of flight) of full angle aperture_rad about axis_rad: rays
 /// fanned over the aperture so that their ends lie at most half a cell apart at range_m; each
-/// ray's end is a hit (together: the occupied arc) and its segment up to range_m - free_stop_m
-/// free. nothing_seen: the whole cone free to range_m, no hit.
+/// ray's end is a hit (together: the occupied arc), and the rays within free_fraction of the
+/// aperture (plus the axis) are free up to range_m - free_stop_m. nothing_seen: the same rays
+/// free to range_m, no hit.
 void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double aperture_rad,
-                      double range_m, bool nothing_seen, double free_stop_m, double cell_m);
+                      double range_m, bool nothing_seen, double free_stop_m, double cell_m,
+                      double free_fraction = 1.0);
 
 struct InverseModelConfig {
   /// Free space ends this many sigma of the range noise before a reading (Thrun et al.'s alpha/2):
@@ -43,6 +45,16 @@ struct InverseModelConfig {
   /// A lidar run of beams with no return bounded by a return nearer than min_range + this is an
   /// obstacle too close to measure (an RPLidar reads nothing under 0.15 m): not cleared (m).
   double lidar_near_band_m = 0.1;
+  /// Share of a cone's aperture whose rays clear free space (the occupied arc keeps the whole
+  /// aperture; the axis always clears). A multi-ray generic sensor (the VL53L0X ring) reads the
+  /// Gaussian-weighted MEAN of its rays (docs/sensors.md), not the nearest, so a wall nearer than
+  /// the reading at the cone's edge is possible; clearing only the middle half keeps the cone
+  /// from erasing it (docs/mapping.md has the measured effect).
+  double cone_free_fraction = 0.5;
+  /// Whether a sonar's "nothing seen" clears its cone. Off by default: a sonar whose echo is lost
+  /// (incidence above 22.5 deg, docs/sensors.md) reads exactly what "nothing there" reads, so
+  /// clearing on it erases every wall seen obliquely.
+  bool sonar_clears_nothing_seen = false;
 };
 
 /// Sigma (m) of a distance sensor's reading at distance d (m): the table's relative noise times

@@ -81,6 +81,42 @@ TEST(InverseSensorModel, ConeMarksItsArcOccupiedAndItsInsideFree) {
   EXPECT_EQ(state_at(g, o + Vec2{1.2, 0.0}), CellState::Unknown);
 }
 
+// Clearing only the middle half of the aperture: the arc is whole, the cone's outer parts unknown.
+TEST(InverseSensorModel, ConeClearsOnlyItsFreeFraction) {
+  OccupancyGrid g;
+  ScanUpdate s;
+  const Vec2 o{0.0125, 0.0125};
+  const double half = deg2rad(15);
+  add_cone_reading(s, o, 0.0, 2 * half, 1.0, false, 0.0, g.cell_m(), 0.5);
+  g.insert(s);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(half - 0.01) * 1.0), CellState::Occupied);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(0.5 * half - 0.02) * 0.9), CellState::Free);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(half - 0.02) * 0.9), CellState::Unknown);
+  EXPECT_EQ(state_at(g, o + Vec2{0.9, 0.0}), CellState::Free);
+}
+
+// A sonar's lost echo reads as nothing seen: by default it clears nothing (and marks nothing).
+TEST(InverseSensorModel, SonarNothingSeenClearsOnlyWhenAsked) {
+  RobotDescription d;
+  DistanceSensorSpec s;
+  s.type = DistanceSensorType::Sonar;
+  s.lookup_table = {{0, 2, 0}, {0.02, 2, 0.005}, {2, 200, 0.005}};
+  s.number_of_rays = 5;
+  s.aperture_rad = 0.2618;
+  d.distance_sensors.push_back(s);
+  OccupancyGrid g;
+  SensorFrame f;
+  f.distance_values = {200.0};
+  RobotInverseModel(d).insert_frame(g, Pose2(), f);
+  EXPECT_EQ(g.version(), 0u);
+  InverseModelConfig c;
+  c.sonar_clears_nothing_seen = true;
+  RobotInverseModel(d, c).insert_frame(g, Pose2(), f);
+  EXPECT_EQ(g.version(), 1u);
+  EXPECT_EQ(count_state(g, CellState::Occupied), 0);
+  EXPECT_EQ(g.state(g.cell_index(1.9), 0), CellState::Free);  // 2 m less the 0.03 m margin
+}
+
 TEST(InverseSensorModel, NothingSeenMarksNoOccupiedCell) {
   OccupancyGrid g;
   ScanUpdate s;
@@ -164,6 +200,9 @@ TEST(InverseSensorModel, RobotModelOnTheThesisLasers) {
 TEST(InverseSensorModel, BadModelConfigurationIsAnError) {
   InverseModelConfig c;
   c.nothing_seen_sigmas = -1;
+  EXPECT_THROW(RobotInverseModel(testing::thesis_robot(), c), Error);
+  c = {};
+  c.cone_free_fraction = 1.5;
   EXPECT_THROW(RobotInverseModel(testing::thesis_robot(), c), Error);
   c = {};
   c.free_stop_sigmas = std::nan("");
