@@ -96,7 +96,7 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
   const double max_range = lidar.max_range_m > 0 ? lidar.max_range_m : spec.max_range_m;
   const double clear_m =
       std::max(0.0, max_range - config.nothing_seen_sigmas * lidar_sigma_m(spec, max_range));
-  const double near_m = spec.min_range_m + config.lidar_near_band_m;
+  const double open_m = config.lidar_open_fraction * max_range;
   const Vec2 o = sensor_pose.position;
   auto angle = [&](int k) {
     return sensor_pose.yaw + lidar.angle_min_rad + k * lidar.angle_increment_rad;
@@ -118,7 +118,7 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
     for (int k = 0; k < n; ++k) add_ray_reading(scan, o, angle(k), clear_m, true, 0.0);
     return;
   }
-  auto near = [&](int k) { return finite(k) && r[k] < near_m; };
+  auto open = [&](int k) { return finite(k) && r[k] >= open_m; };
   // Walk from just after a finite beam (wrapping on a full turn) so no run is cut in two.
   const int start = full_turn ? first_finite + 1 : 0;
   const int count = full_turn ? n - 1 : n;
@@ -134,9 +134,9 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
     const int before = k - 1, after = k + len;  // unwrapped indices of the bounding beams
     const bool has_before = full_turn || before >= 0;
     const bool has_after = full_turn || after < n;
-    const bool too_close =
-        (has_before && near(((before % n) + n) % n)) || (has_after && near(after % n));
-    if (!too_close)
+    const bool open_run =
+        (!has_before || open(((before % n) + n) % n)) && (!has_after || open(after % n));
+    if (open_run)
       for (int j = 0; j < len; ++j)
         add_ray_reading(scan, o, angle((k + j) % n), clear_m, true, 0.0);
     i += len;
@@ -146,11 +146,11 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
 RobotInverseModel::RobotInverseModel(const RobotDescription& description, InverseModelConfig config)
     : config_(config), lidars_(description.lidars) {
   if (!(config_.free_stop_sigmas >= 0) || !(config_.nothing_seen_sigmas >= 0) ||
-      !(config_.lidar_near_band_m >= 0) ||
+      !(config_.lidar_open_fraction >= 0 && config_.lidar_open_fraction <= 1) ||
       !(config_.cone_free_fraction >= 0 && config_.cone_free_fraction <= 1))
     throw Error(
-        "inverse sensor model: free_stop_sigmas, nothing_seen_sigmas and lidar_near_band_m must "
-        "be >= 0, cone_free_fraction in [0, 1]");
+        "inverse sensor model: free_stop_sigmas and nothing_seen_sigmas must be >= 0, "
+        "cone_free_fraction and lidar_open_fraction in [0, 1]");
   for (const DistanceSensorSpec& spec : description.distance_sensors) {
     Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1};
     s.cone = spec.type != DistanceSensorType::Laser && spec.number_of_rays > 1;

@@ -42,9 +42,11 @@ struct InverseModelConfig {
   /// "Nothing seen" margin: this many sigma of the range noise at the sensor's largest range
   /// (issue 14 item 10: 3 sigma at the table's maximum).
   double nothing_seen_sigmas = 3.0;
-  /// A lidar run of beams with no return bounded by a return nearer than min_range + this is an
-  /// obstacle too close to measure (an RPLidar reads nothing under 0.15 m): not cleared (m).
-  double lidar_near_band_m = 0.1;
+  /// A lidar run of beams with no return is "nothing seen" only when the returns on both sides
+  /// of it reach at least this share of the maximum range (open space going on into the run).
+  /// Otherwise it is taken for an obstacle under the minimum range (an RPLidar reads nothing
+  /// under 0.15 m: a wall beside the robot, a wall's end, a box corner) and not cleared.
+  double lidar_open_fraction = 0.5;
   /// Share of a cone's aperture whose rays clear free space (the occupied arc keeps the whole
   /// aperture; the axis always clears). A multi-ray generic sensor (the VL53L0X ring) reads the
   /// Gaussian-weighted MEAN of its rays (docs/sensors.md), not the nearest, so a wall nearer than
@@ -70,9 +72,9 @@ double nothing_seen_margin_m(const DistanceSensorSpec& spec, double sigmas);
 double lidar_sigma_m(const LidarSpec& spec, double r);
 
 /// A whole LidarScan taken at sensor_pose (map frame; the scan's angles are in the sensor frame).
-/// Finite ranges are hits. Runs of beams with no return are cleared to max_range - 3 sigma
-/// (config.nothing_seen_sigmas), unless a beam bounding the run returned nearer than
-/// min_range + lidar_near_band_m (then the run is an obstacle under the minimum range).
+/// Finite ranges are hits. A run of beams with no return is cleared to max_range - 3 sigma
+/// (config.nothing_seen_sigmas) when the beams bounding it returned at least
+/// lidar_open_fraction x max_range (or when no beam returned at all), else left alone.
 void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan& lidar,
                     const LidarSpec& spec, const InverseModelConfig& config = {});
 

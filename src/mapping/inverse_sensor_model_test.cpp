@@ -242,27 +242,43 @@ LidarScan full_turn(int n, float range) {
   return s;
 }
 
-// Beams with no return bounded by far returns are cleared to 12 m - 3 sigma (0.36 m); a run
-// bounded by a return just over the 0.15 m minimum is an obstacle too close to measure: kept.
-TEST(InverseSensorModel, LidarNoReturnRunsAreClearedUnlessAnObstacleIsTooClose) {
+// Runs of beams with no return: bounded by far returns (8 m, beyond half the 12 m range) a run is
+// open space, cleared to 12 m - 3 sigma (0.36 m); bounded by a return just over the 0.15 m
+// minimum, or by a 3 m wall, it is taken for an obstacle too close to measure: left alone.
+TEST(InverseSensorModel, LidarNoReturnRunsAreClearedOnlyBetweenFarReturns) {
   LidarSpec spec;  // RPLidar A1 defaults: 0.15-12 m, 0.005 m + 1 %
   const double clear = 12.0 - 3 * std::hypot(0.005, 0.12);
-  LidarScan s = full_turn(360, 3.0f);
+  LidarScan s = full_turn(360, 8.0f);
   const float inf = std::numeric_limits<float>::infinity();
-  for (int k = 175; k < 185; ++k) s.ranges_m[k] = inf;  // around 0 rad: east, far returns beside
-  for (int k = 85; k < 95; ++k) s.ranges_m[k] = inf;    // around -pi/2: south
+  for (int k = 175; k < 185; ++k) s.ranges_m[k] = inf;  // around 0 rad (east): far returns beside
+  for (int k = 85; k < 95; ++k) s.ranges_m[k] = inf;    // around -pi/2 (south)
   s.ranges_m[84] = 0.16f;                               // an obstacle under the minimum range
+  for (int k = 265; k < 275; ++k) s.ranges_m[k] = inf;  // around +pi/2 (north)
+  s.ranges_m[275] = 3.0f;                               // next to a wall 3 m away
   OccupancyGrid g;
   ScanUpdate u;
   add_lidar_scan(u, Pose2(0.0125, 0.0125, 0.0), s, spec);
   g.insert(u);
-  EXPECT_EQ(state_at(g, {0.0125 + clear - 0.05, 0.0125}), CellState::Free);
-  EXPECT_EQ(state_at(g, {0.0125 + clear + 0.05, 0.0125}), CellState::Unknown);
-  EXPECT_EQ(state_at(g, {0.0125 + 3.0, 0.0125 + 3.0 * std::tan(0.1)}), CellState::Unknown);
-  EXPECT_EQ(state_at(g, {0.0125, 0.0125 - 1.0}), CellState::Unknown);
-  const double beam300 = -kPi + 300 * kTwoPi / 360;  // a beam with a return at 3 m
-  EXPECT_EQ(state_at(g, Vec2{0.0125, 0.0125} + Vec2::from_angle(beam300) * 3.0),
-            CellState::Occupied);
+  const Vec2 o{0.0125, 0.0125};
+  EXPECT_EQ(state_at(g, o + Vec2{clear - 0.05, 0.0}), CellState::Free);
+  EXPECT_EQ(state_at(g, o + Vec2{clear + 0.05, 0.0}), CellState::Unknown);
+  EXPECT_EQ(state_at(g, o + Vec2{0.0, -1.0}), CellState::Unknown);
+  EXPECT_EQ(state_at(g, o + Vec2{0.0, 1.0}), CellState::Unknown);
+  const double beam300 = -kPi + 300 * kTwoPi / 360;  // a beam with a return at 8 m
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(beam300) * 8.0), CellState::Occupied);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(beam300) * 4.0), CellState::Free);
+}
+
+// No beam returned at all: the whole turn is open space.
+TEST(InverseSensorModel, LidarWithNoReturnAtAllClearsTheTurn) {
+  LidarSpec spec;
+  LidarScan s = full_turn(360, std::numeric_limits<float>::infinity());
+  OccupancyGrid g;
+  ScanUpdate u;
+  add_lidar_scan(u, Pose2(0.0125, 0.0125, 0.0), s, spec);
+  g.insert(u);
+  EXPECT_EQ(count_state(g, CellState::Occupied), 0);
+  EXPECT_EQ(state_at(g, {0.0125, 0.0125 + 11.0}), CellState::Free);
 }
 
 }  // namespace
