@@ -161,8 +161,10 @@ RobotInverseModel::RobotInverseModel(const RobotDescription& description, Invers
 
 void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
                                   const SensorFrame& frame, double cell_m) {
-  const int n = std::min<int>(static_cast<int>(sensors_.size()),
-                              static_cast<int>(frame.distance_values.size()));
+  const int n = !lidars_.empty() && !config_.distance_sensors_with_lidar
+                    ? 0
+                    : std::min<int>(static_cast<int>(sensors_.size()),
+                                    static_cast<int>(frame.distance_values.size()));
   for (int k = 0; k < n; ++k) {
     Sensor& s = sensors_[k];
     const double v = frame.distance_values[k];

@@ -57,6 +57,9 @@ struct InverseModelConfig {
   /// (incidence above 22.5 deg, docs/sensors.md) reads exactly what "nothing there" reads, so
   /// clearing on it erases every wall seen obliquely.
   bool sonar_clears_nothing_seen = false;
+  /// Whether a robot with a lidar also maps with its distance sensors. Off by default: on thesis
+  /// map 1 the VL53L0X cones' errors cost the lidar's map more than they add (docs/mapping.md).
+  bool distance_sensors_with_lidar = false;
 };
 
 /// Sigma (m) of a distance sensor's reading at distance d (m): the table's relative noise times
@@ -89,8 +92,8 @@ class RobotInverseModel {
 
   /// Adds one frame's readings taken at robot_pose (map frame) to `scan` (which it does not
   /// clear). A distance sensor's value is used at most once per sampling period (a held value is
-  /// not new evidence); a lidar scan when its lidar_fresh flag is set. cell_m sets the cone's ray
-  /// density.
+  /// not new evidence), and not at all on a robot with a lidar unless distance_sensors_with_lidar;
+  /// a lidar scan when its lidar_fresh flag is set. cell_m sets the cone's ray density.
   void add_frame(ScanUpdate& scan, const Pose2& robot_pose, const SensorFrame& frame,
                  double cell_m);
   /// add_frame into an internal ScanUpdate, then grid.insert(): one scan, one update per cell.

@@ -269,6 +269,29 @@ TEST(InverseSensorModel, LidarNoReturnRunsAreClearedOnlyBetweenFarReturns) {
   EXPECT_EQ(state_at(g, o + Vec2::from_angle(beam300) * 4.0), CellState::Free);
 }
 
+// A robot with a lidar maps with the lidar only, unless asked to use its distance sensors too.
+TEST(InverseSensorModel, ALidarRobotMapsWithItsLidarUnlessAskedOtherwise) {
+  RobotDescription d;
+  DistanceSensorSpec tof = vl53l0x();
+  d.distance_sensors.push_back(tof);
+  d.lidars.push_back(LidarSpec{});
+  SensorFrame f;
+  f.distance_values = {500.0};
+  f.lidar_scans.push_back(full_turn(360, 8.0f));
+  f.lidar_fresh.push_back(false);
+  OccupancyGrid g;
+  RobotInverseModel(d).insert_frame(g, Pose2(), f);
+  EXPECT_EQ(g.version(), 0u);  // no fresh scan, ToF ignored
+  InverseModelConfig c;
+  c.distance_sensors_with_lidar = true;
+  RobotInverseModel(d, c).insert_frame(g, Pose2(), f);
+  EXPECT_EQ(g.state(g.cell_index(0.5), 0), CellState::Occupied);
+  f.lidar_fresh = {true};
+  OccupancyGrid h;
+  RobotInverseModel(d).insert_frame(h, Pose2(), f);
+  EXPECT_EQ(h.state(h.cell_index(0.5), 0), CellState::Free);  // the lidar's ray, not the ToF
+}
+
 // No beam returned at all: the whole turn is open space.
 TEST(InverseSensorModel, LidarWithNoReturnAtAllClearsTheTurn) {
   LidarSpec spec;
