@@ -29,6 +29,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(Ceres REQUIRED)
 if(SWARMMAP_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -86,6 +88,7 @@ swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping sw
                 swarmmap_control swarmmap_explore swarmmap_team)
 swarmmap_module(eval DEPS swarmmap_core swarmmap_world)
 swarmmap_module(report DEPS swarmmap_eval swarmmap_mapping swarmmap_world swarmmap_planning PkgConfig::CAIRO)
+swarmmap_module(slam DEPS swarmmap_core Eigen3::Eigen Ceres::ceres BZip2::BZip2 fmt::fmt)
 swarmmap_module(runner DEPS swarmmap_core swarmmap_world swarmmap_sim swarmmap_agent swarmmap_eval
                 swarmmap_mapping swarmmap_report)
 
@@ -94,7 +97,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/swarmma
 add_executable(swarmmap ${cli_sources})
 target_link_libraries(swarmmap PRIVATE swarmmap_core swarmmap_world swarmmap_sim swarmmap_estimation
   swarmmap_mapping swarmmap_planning swarmmap_control swarmmap_explore swarmmap_team swarmmap_agent
-  swarmmap_eval swarmmap_report swarmmap_runner CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  swarmmap_eval swarmmap_report swarmmap_runner swarmmap_slam CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(swarmmap PRIVATE SWARMMAP_VERSION="${PROJECT_VERSION}")
 set_target_properties(swarmmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -122,7 +125,7 @@ if(SWARMMAP_BENCH)
     add_executable(${bname} ${b})
     target_link_libraries(${bname} PRIVATE swarmmap_core swarmmap_world swarmmap_sim
       swarmmap_estimation swarmmap_mapping swarmmap_planning swarmmap_control swarmmap_explore
-      swarmmap_team swarmmap_agent swarmmap_eval swarmmap_report swarmmap_runner
+      swarmmap_team swarmmap_agent swarmmap_eval swarmmap_report swarmmap_runner swarmmap_slam
       benchmark::benchmark)
     target_compile_definitions(${bname} PRIVATE SWARMMAP_ROOT="${SWARMMAP_ROOT}")
     set_target_properties(${bname} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
