@@ -164,6 +164,11 @@ std::uint64_t CarmenReader::bytes_read() const {
   return source_->total;
 }
 
+std::uint64_t CarmenReader::compressed_bytes_read() const {
+  const long pos = source_->file ? std::ftell(source_->file) : -1;
+  return pos < 0 ? 0 : static_cast<std::uint64_t>(pos);
+}
+
 bool CarmenReader::read_line(std::string& line) {
   line.clear();
   Source& s = *source_;

@@ -100,6 +100,8 @@ class CarmenReader {
   const std::string& path() const { return path_; }
   /// Bytes of (decompressed) text read so far, for progress.
   std::uint64_t bytes_read() const;
+  /// Bytes of the file itself consumed so far (compressed bytes for a .bz2), for progress.
+  std::uint64_t compressed_bytes_read() const;
 
  private:
   struct Source;

@@ -19,7 +19,9 @@ std::vector<RotatedScan> rotations(const LikelihoodGrid& grid, std::span<const V
                                    double* step_out, int* n_out) {
   double max_r = 0;
   for (const Vec2& p : points) max_r = std::max(max_r, p.norm());
-  const double step = angular_step(grid.resolution_m(), std::max(max_r, grid.resolution_m()));
+  const double step = window.angular_step_rad > 0
+                          ? window.angular_step_rad
+                          : angular_step(grid.resolution_m(), std::max(max_r, grid.resolution_m()));
   const int n = static_cast<int>(std::ceil(window.angular_rad / step));
   std::vector<RotatedScan> out(static_cast<std::size_t>(2 * n + 1));
   const double inv = 1.0 / grid.resolution_m();
@@ -66,7 +68,7 @@ double angular_step(double resolution_m, double max_range_m) {
 
 double score_at(const LikelihoodGrid& grid, std::span<const Vec2> points, const Pose2& pose) {
   if (points.empty()) return 0;
-  const SearchWindow none{0, 0};
+  const SearchWindow none{0, 0, 1};
   double step = 0;
   int n = 0;
   const auto rot = rotations(grid, points, pose, none, &step, &n);

@@ -21,6 +21,9 @@ namespace swarmmap::slam {
 struct SearchWindow {
   double linear_m = 0.1;     ///< half-width in x and in y (m)
   double angular_rad = 0.1;  ///< half-width in yaw (rad)
+  /// Yaw lattice (rad); 0: angular_step(resolution, farthest return), the exact lattice. A
+  /// search followed by refine() may use a coarser one (the refinement finds the rest).
+  double angular_step_rad = 0;
 };
 
 struct MatchResult {
