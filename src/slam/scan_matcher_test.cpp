@@ -8,27 +8,19 @@
 #include <optional>
 #include <vector>
 
+#include "slam/synthetic_room.hpp"
+
 namespace swarmmap::slam {
 namespace {
 
-struct Segment {
-  Vec2 a, b;
-};
+using synthetic::Segment;
 
 // An 8 m x 6 m room with an L-shaped inner wall and a pillar: no symmetry a match could slip on.
 std::vector<Segment> room() {
-  return {{{0, 0}, {8, 0}},       {{8, 0}, {8, 6}},   {{8, 6}, {0, 6}},   {{0, 6}, {0, 0}},
-          {{2, 4}, {5, 4}},       {{5, 4}, {5, 2.5}}, {{6, 1}, {6.4, 1}}, {{6.4, 1}, {6.4, 1.4}},
-          {{6.4, 1.4}, {6, 1.4}}, {{6, 1.4}, {6, 1}}, {{1, 1}, {1.5, 2}}};
-}
-
-std::optional<double> ray_hit(Vec2 o, Vec2 d, const Segment& s) {
-  const Vec2 e = s.b - s.a;
-  const double den = d.cross(e);
-  if (std::abs(den) < 1e-12) return std::nullopt;
-  const double t = (s.a - o).cross(e) / den, u = (s.a - o).cross(d) / den;
-  if (t > 0 && u >= 0 && u <= 1) return t;
-  return std::nullopt;
+  std::vector<Segment> w{{{2, 4}, {5, 4}}, {{5, 4}, {5, 2.5}}, {{1, 1}, {1.5, 2}}};
+  synthetic::add_box(w, {0, 0}, {8, 6});
+  synthetic::add_box(w, {6, 1}, {6.4, 1.4});
+  return w;
 }
 
 // 360 beams over 360 degrees from pose, returns in the scan frame.
@@ -36,11 +28,8 @@ std::vector<Vec2> scan_from(const Pose2& pose) {
   std::vector<Vec2> pts;
   for (int i = 0; i < 360; ++i) {
     const double b = deg2rad(i);
-    const Vec2 d = Vec2::from_angle(pose.yaw + b);
-    double best = 1e9;
-    for (const auto& s : room())
-      if (auto t = ray_hit(pose.position, d, s)) best = std::min(best, *t);
-    if (best < 20) pts.push_back(Vec2::from_angle(b) * best);
+    const double r = synthetic::cast(room(), pose, b, 1e9);
+    if (r < 20) pts.push_back(Vec2::from_angle(b) * r);
   }
   return pts;
 }
