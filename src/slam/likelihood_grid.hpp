@@ -81,6 +81,14 @@ class PrecomputedGrids {
     return levels_[static_cast<std::size_t>(level)][static_cast<std::size_t>(py) * w_ + px];
   }
   const LikelihoodGrid* fine() const { return fine_; }
+  /// Raw access for the search's inner loop: level l's cells, row-major, stride() per row,
+  /// rows() rows, fine cell (x, y) at (x + pad(), y + pad()).
+  const Likelihood* level_data(int level) const {
+    return levels_[static_cast<std::size_t>(level)].data();
+  }
+  int stride() const { return w_; }
+  int rows() const { return h_; }
+  int pad() const { return pad_; }
   std::size_t bytes() const;
 
  private:

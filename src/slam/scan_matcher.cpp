@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace swarmmap::slam {
@@ -14,16 +15,20 @@ struct RotatedScan {
   std::vector<int> cx, cy;
 };
 
-std::vector<RotatedScan> rotations(const LikelihoodGrid& grid, std::span<const Vec2> points,
-                                   const Pose2& prediction, const SearchWindow& window,
-                                   double* step_out, int* n_out) {
+// The rotated scans live in a per-thread scratch buffer that keeps its capacity, so a search
+// allocates nothing once the buffer has grown to the largest window.
+const std::vector<RotatedScan>& rotations(const LikelihoodGrid& grid, std::span<const Vec2> points,
+                                          const Pose2& prediction, const SearchWindow& window,
+                                          double* step_out, int* n_out) {
+  thread_local std::vector<RotatedScan> out;
   double max_r = 0;
   for (const Vec2& p : points) max_r = std::max(max_r, p.norm());
   const double step = window.angular_step_rad > 0
                           ? window.angular_step_rad
                           : angular_step(grid.resolution_m(), std::max(max_r, grid.resolution_m()));
   const int n = static_cast<int>(std::ceil(window.angular_rad / step));
-  std::vector<RotatedScan> out(static_cast<std::size_t>(2 * n + 1));
+  if (out.size() < static_cast<std::size_t>(2 * n + 1))
+    out.resize(static_cast<std::size_t>(2 * n + 1));
   const double inv = 1.0 / grid.resolution_m();
   for (int k = -n; k <= n; ++k) {
     RotatedScan& r = out[static_cast<std::size_t>(k + n)];
@@ -54,8 +59,14 @@ long sum_fine(const Grid<Likelihood>& g, const RotatedScan& r, int dx, int dy) {
 }
 
 long sum_level(const PrecomputedGrids& g, int level, const RotatedScan& r, int dx, int dy) {
+  const Likelihood* d = g.level_data(level);
+  const unsigned w = static_cast<unsigned>(g.stride()), h = static_cast<unsigned>(g.rows());
+  const int ox = dx + g.pad(), oy = dy + g.pad();
   long s = 0;
-  for (std::size_t i = 0; i < r.cx.size(); ++i) s += g.at(level, r.cx[i] + dx, r.cy[i] + dy);
+  for (std::size_t i = 0; i < r.cx.size(); ++i) {
+    const unsigned x = static_cast<unsigned>(r.cx[i] + ox), y = static_cast<unsigned>(r.cy[i] + oy);
+    if (x < w && y < h) s += d[static_cast<std::size_t>(y) * w + x];
+  }
   return s;
 }
 
@@ -71,7 +82,7 @@ double score_at(const LikelihoodGrid& grid, std::span<const Vec2> points, const 
   const SearchWindow none{0, 0, 1};
   double step = 0;
   int n = 0;
-  const auto rot = rotations(grid, points, pose, none, &step, &n);
+  const auto& rot = rotations(grid, points, pose, none, &step, &n);
   return sum_fine(grid.cells(), rot[0], 0, 0) / (kLikelihoodScale * points.size());
 }
 
@@ -81,13 +92,14 @@ MatchResult match_correlative(const LikelihoodGrid& grid, std::span<const Vec2> 
   if (points.empty() || grid.empty()) return best;
   double step = 0;
   int n = 0;
-  const auto rot = rotations(grid, points, prediction, window, &step, &n);
+  const auto& rot = rotations(grid, points, prediction, window, &step, &n);
   const int wl = static_cast<int>(std::ceil(window.linear_m / grid.resolution_m()));
   long best_sum = -1;
   double best_cost = 0;
-  for (const RotatedScan& r : rot)
+  for (int k = 0; k <= 2 * n; ++k)
     for (int dy = -wl; dy <= wl; ++dy)
       for (int dx = -wl; dx <= wl; ++dx) {
+        const RotatedScan& r = rot[static_cast<std::size_t>(k)];
         const long s = sum_fine(grid.cells(), r, dx, dy);
         // Ties go to the candidate nearest the prediction (Olson's prior, in its simplest form).
         const double cost = std::hypot(dx, dy) + std::abs(r.yaw - prediction.yaw) / step;
@@ -110,7 +122,7 @@ MatchResult match_branch_and_bound(const PrecomputedGrids& grids, std::span<cons
   if (points.empty() || grid.empty()) return best;
   double step = 0;
   int n = 0;
-  const auto rot = rotations(grid, points, prediction, window, &step, &n);
+  const auto& rot = rotations(grid, points, prediction, window, &step, &n);
   const int wl = static_cast<int>(std::ceil(window.linear_m / grid.resolution_m()));
   const int top = grids.levels() - 1;
   struct Candidate {
@@ -121,10 +133,11 @@ MatchResult match_branch_and_bound(const PrecomputedGrids& grids, std::span<cons
   int best_r = -1, best_dx = 0, best_dy = 0;
 
   // Depth-first, best child first; a node is cut when its bound cannot beat the best leaf.
-  auto search = [&](auto&& self, std::vector<Candidate>& cands, int level) -> void {
-    std::sort(cands.begin(), cands.end(),
+  auto search = [&](auto&& self, Candidate* cands, std::size_t count, int level) -> void {
+    std::sort(cands, cands + count,
               [](const Candidate& a, const Candidate& b) { return a.sum > b.sum; });
-    for (const Candidate& c : cands) {
+    for (std::size_t ci = 0; ci < count; ++ci) {
+      const Candidate& c = cands[ci];
       if (c.sum <= best_sum) return;
       if (level == 0) {
         best_sum = c.sum;
@@ -134,26 +147,27 @@ MatchResult match_branch_and_bound(const PrecomputedGrids& grids, std::span<cons
         continue;
       }
       const int half = 1 << (level - 1);
-      std::vector<Candidate> kids;
-      kids.reserve(4);
+      std::array<Candidate, 4> kids{};
+      std::size_t nk = 0;
       for (int oy : {0, half})
         for (int ox : {0, half}) {
           const int dx = c.dx + ox, dy = c.dy + oy;
           if (dx > wl || dy > wl) continue;
-          kids.push_back({c.r, dx, dy,
-                          sum_level(grids, level - 1, rot[static_cast<std::size_t>(c.r)], dx, dy)});
+          kids[nk++] = {c.r, dx, dy,
+                        sum_level(grids, level - 1, rot[static_cast<std::size_t>(c.r)], dx, dy)};
         }
-      self(self, kids, level - 1);
+      self(self, kids.data(), nk, level - 1);
     }
   };
-  std::vector<Candidate> roots;
+  thread_local std::vector<Candidate> roots;
+  roots.clear();
   const int width = 1 << top;
-  for (int r = 0; r < static_cast<int>(rot.size()); ++r)
+  for (int r = 0; r <= 2 * n; ++r)
     for (int dy = -wl; dy <= wl; dy += width)
       for (int dx = -wl; dx <= wl; dx += width)
         roots.push_back(
             {r, dx, dy, sum_level(grids, top, rot[static_cast<std::size_t>(r)], dx, dy)});
-  search(search, roots, top);
+  search(search, roots.data(), roots.size(), top);
   if (best_r < 0) return best;
   best.pose = Pose2(prediction.position + Vec2(best_dx, best_dy) * grid.resolution_m(),
                     rot[static_cast<std::size_t>(best_r)].yaw);
