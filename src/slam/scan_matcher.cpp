@@ -167,7 +167,10 @@ MatchResult match_branch_and_bound(const PrecomputedGrids& grids, std::span<cons
       for (int dx = -wl; dx <= wl; dx += width)
         roots.push_back(
             {r, dx, dy, sum_level(grids, top, rot[static_cast<std::size_t>(r)], dx, dy)});
-  search(search, roots.data(), roots.size(), top);
+  // Roots whose bound is below min_score can hold no answer: drop them before sorting.
+  const auto keep = std::partition(roots.begin(), roots.end(),
+                                   [&](const Candidate& c) { return c.sum > best_sum; });
+  search(search, roots.data(), static_cast<std::size_t>(keep - roots.begin()), top);
   if (best_r < 0) return best;
   best.pose = Pose2(prediction.position + Vec2(best_dx, best_dy) * grid.resolution_m(),
                     rot[static_cast<std::size_t>(best_r)].yaw);
