@@ -33,6 +33,7 @@ struct ReplayArgs {
   double max_gap_s = 0.5;
   double max_range_m = 0;  // 0: the reader's default
   bool quiet = false;
+  bool no_loops = false;
 };
 
 nlohmann::json stats_json(const slam::ErrorStats& s) {
@@ -99,6 +100,7 @@ int run_replay(const ReplayArgs& a) {
 
   slam::ReplayOptions opt;
   if (a.max_range_m > 0) opt.reader.default_max_range_m = a.max_range_m;
+  opt.slam.loop_closure = !a.no_loops;
   const bool bar = !a.quiet && ::isatty(STDERR_FILENO);
   if (bar)
     opt.progress = [](double log_s, double fraction) {
@@ -212,6 +214,8 @@ const CommandRegistration reg{
        app.add_option("--max-range", a->max_range_m,
                       "laser maximum range (m) when the log does not say (default 80, the "
                       "SICK LMS); readings at or beyond it are 'nothing seen'");
+       app.add_flag("--no-loops", a->no_loops,
+                    "no loop closure: local scan matching and odometry only (an ablation)");
        app.add_flag("--quiet", a->quiet, "no progress bar (it only shows on a terminal)");
        return [a] { return run_replay(*a); };
      }}};

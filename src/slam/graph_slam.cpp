@@ -164,7 +164,7 @@ void GraphSlam::add_keyframe(const Pose2& local, const Pose2& odometry,
     stats_.grid_bytes += oldest.pyramid.bytes();
     active_.erase(active_.begin());
   }
-  if (id % o_.loop_every_n_nodes == 0) search_loops(id);
+  if (o_.loop_closure && id % o_.loop_every_n_nodes == 0) search_loops(id);
   if (++nodes_since_optimize_ >= o_.optimize_every_n_nodes) optimize();
 }
 

@@ -38,6 +38,7 @@ struct SlamOptions {
   double odometry_rotation_noise = 0.1;        ///< std of wheel yaw per radian turned (fraction)
   int optimize_every_n_nodes = 100;
   int loop_every_n_nodes = 3;  ///< a node in this many searches for closures
+  bool loop_closure = true;    ///< false: local SLAM and odometry only (an ablation)
 };
 
 struct SlamStats {

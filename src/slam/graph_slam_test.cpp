@@ -53,12 +53,21 @@ std::vector<Pose2> drive(int laps, double speed_m_s, double dt_s) {
   return out;
 }
 
-TEST(GraphSlam, RingCorridorTwiceBeatsOdometryAndClosesLoops) {
+struct RingRun {
+  double slam_err = 0, slam_max = 0, odo_err = 0;
+  SlamStats stats;
+  std::size_t scans = 0, truth = 0;
+};
+
+// Drives the ring twice; mean and max position error of the SLAM estimate and of the odometry,
+// both in the frame of their first pose.
+RingRun run_ring(const SlamOptions& options) {
+  RingRun out;
   const auto walls = ring();
   const auto truth = drive(2, 0.4, 0.2);
-  ASSERT_GT(truth.size(), 600u);
+  out.truth = truth.size();
   Rng rng(11);
-  GraphSlam slam;
+  GraphSlam slam(options);
   // Odometry: 3 % scale error, a yaw bias of 2 degrees per metre, and white noise.
   Pose2 odo = truth[0];
   std::vector<Pose2> odometry;
@@ -81,26 +90,42 @@ TEST(GraphSlam, RingCorridorTwiceBeatsOdometryAndClosesLoops) {
     slam.add_scan(odo, pts);
   }
   slam.finish();
-  ASSERT_EQ(slam.scans(), truth.size());
-  // Compare in the frame of the first pose (SLAM starts at the origin, odometry at truth[0]).
-  double slam_err = 0, odo_err = 0, slam_max = 0;
+  out.scans = slam.scans();
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const Pose2 t = truth[0].inverse().compose(truth[i]);
     const Pose2 s = slam.scan_pose(0).inverse().compose(slam.scan_pose(i));
     const Pose2 o = odometry[0].inverse().compose(odometry[i]);
     const double e = (s.position - t.position).norm();
-    slam_err += e;
-    slam_max = std::max(slam_max, e);
-    odo_err += (o.position - t.position).norm();
+    out.slam_err += e;
+    out.slam_max = std::max(out.slam_max, e);
+    out.odo_err += (o.position - t.position).norm();
   }
-  slam_err /= truth.size();
-  odo_err /= truth.size();
-  EXPECT_GT(odo_err, 1.0);    // the odometry is off by metres after two laps
-  EXPECT_LT(slam_err, 0.05);  // measured 0.025 m mean, 0.10 m max; odometry 6.9 m
-  EXPECT_LT(slam_max, 0.15);
-  EXPECT_GT(slam.stats().loop_closures, 10);
-  EXPECT_GT(slam.stats().submaps, 4);
-  EXPECT_GT(slam.stats().mean_local_score, 0.7);
+  out.slam_err /= truth.size();
+  out.odo_err /= truth.size();
+  out.stats = slam.stats();
+  return out;
+}
+
+TEST(GraphSlam, RingCorridorTwiceBeatsOdometryAndClosesLoops) {
+  const RingRun r = run_ring({});
+  ASSERT_GT(r.truth, 600u);
+  ASSERT_EQ(r.scans, r.truth);
+  EXPECT_GT(r.odo_err, 1.0);    // the odometry is off by metres after two laps
+  EXPECT_LT(r.slam_err, 0.05);  // measured 0.025 m mean, 0.10 m max; odometry 6.9 m
+  EXPECT_LT(r.slam_max, 0.15);
+  EXPECT_GT(r.stats.loop_closures, 10);
+  EXPECT_GT(r.stats.submaps, 4);
+  EXPECT_GT(r.stats.mean_local_score, 0.7);
+}
+
+TEST(GraphSlam, WithoutLoopClosureTheSecondLapDrifts) {
+  SlamOptions o;
+  o.loop_closure = false;
+  const RingRun off = run_ring(o), on = run_ring({});
+  EXPECT_EQ(off.stats.loop_closures, 0);
+  EXPECT_EQ(off.stats.loop_searches, 0);
+  EXPECT_LT(off.slam_err, off.odo_err);  // local scan matching alone still beats the wheels
+  EXPECT_GT(off.slam_err, 2 * on.slam_err);  // measured 0.18 m without, 0.025 m with
 }
 
 }  // namespace
