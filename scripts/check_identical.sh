@@ -18,7 +18,7 @@
 #                        dropped.
 #
 # Durations (to keep the whole check to a few minutes on a loaded 2-core machine): a scenario
-# longer than CAP_S (default 90 s) is run with --duration CAP_S, except the missions below, whose
+# longer than CAP_S (default 60 s) is run with --duration CAP_S, except the missions below, whose
 # phases are shortened instead so that every phase (explore, share, plan, follow) still runs:
 #   return-to-start-s1        explore 120 s, follow at most 300 s (the run ends when done)
 #   team-map1*                explore 60 s, share 60 s, follow at most 300 s
@@ -42,7 +42,7 @@ done
 python3 -c 'import yaml' 2>/dev/null || { echo "$0: needs python3 with PyYAML" >&2; exit 2; }
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-CAP_S=${CAP_S:-90}
+CAP_S=${CAP_S:-60}
 JOBS=${JOBS:-2}
 if [[ $# -gt 0 ]]; then
   SCENARIOS=("$@")

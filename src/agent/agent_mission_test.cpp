@@ -49,7 +49,7 @@ struct Loop {
 AgentConfig mission(std::vector<PhaseSpec> phases) {
   AgentConfig c;
   c.mission = std::move(phases);
-  c.point_every_steps = 5;
+  c.mapping.every_steps = 5;
   return c;
 }
 

@@ -19,8 +19,8 @@ using testing::thesis_robot;
 TEST(Agent, ExploresARoomWithAnExactEstimateAndPointsOnTheWalls) {
   AgentConfig cfg;
   cfg.mission = {{MissionPhase::Explore, 240.0}};
-  cfg.points.correction_m = 0.0;  // the points then lie exactly on the walls
-  cfg.point_sensors = "front5";
+  cfg.mapping.points.correction_m = 0.0;  // the points then lie exactly on the walls
+  cfg.mapping.sensors = "front5";
   Agent agent(thesis_robot(), cfg, Rng::stream(1, "robot/0"));
   Room room;
   const Vec2 start = room.pose.position;
@@ -107,7 +107,7 @@ std::pair<std::uint64_t, std::int64_t> run_room(const RobotDescription& d, Agent
 
 TEST(Agent, Prototype1OnTheSixtyDegreeRingStaysInsideTheRoom) {
   AgentConfig cfg;
-  cfg.explorer.prototype = explore::ThesisPrototype::One;
+  cfg.explorer.thesis.prototype = explore::ThesisPrototype::One;
   cfg.mission = {{MissionPhase::Explore, 1e9}};
   Room room;
   room.L = 2.0;
@@ -134,7 +134,7 @@ TEST(Agent, SameSeedSameRunOtherSeedOtherRun) {
   AgentConfig cfg;
   // Prototype 2 with random ties and 1 m sensors in a 5 m room: the robot stops about 0.9 m
   // from a wall, where both diagonals see nothing (108 cm each) and a coin decides.
-  cfg.explorer.tie_break = explore::TieBreak::Random;
+  cfg.explorer.thesis.tie_break = explore::TieBreak::Random;
   cfg.mission = {{MissionPhase::Explore, 1e9}};
   RobotDescription d = thesis_robot();
   for (auto& s : d.distance_sensors) s.lookup_table = {{0.0, 0.0, 0.0}, {1.0, 100.0, 0.0}};
@@ -223,17 +223,34 @@ behaviour:
 )",
                                 "s.yaml");
   const AgentConfig c = read_agent_config(root.at("behaviour"), 300.0);
-  EXPECT_EQ(c.explorer.prototype, explore::ThesisPrototype::One);
-  EXPECT_EQ(c.explorer.brake_cm, 12.0);
-  EXPECT_EQ(c.explorer.tie_break, explore::TieBreak::Random);
-  EXPECT_EQ(c.dead_reckoning, estimation::DeadReckoningMode::Continuous);
-  EXPECT_EQ(c.points.sensors, (std::vector<int>{0, 2, 4}));
+  EXPECT_EQ(c.explorer.thesis.prototype, explore::ThesisPrototype::One);
+  EXPECT_EQ(c.explorer.thesis.brake_cm, 12.0);
+  EXPECT_EQ(c.explorer.thesis.tie_break, explore::TieBreak::Random);
+  EXPECT_EQ(c.estimation.dead_reckoning, estimation::DeadReckoningMode::Continuous);
+  EXPECT_EQ(c.mapping.points.sensors, (std::vector<int>{0, 2, 4}));
   ASSERT_EQ(c.mission.size(), 1u);
   EXPECT_EQ(c.mission[0].duration_s, 300.0);
   // Written back and read again: the same settings.
   YAML::Node y = to_yaml(c);
   const AgentConfig again = read_agent_config(ConfigNode(y, "resolved.yaml", "behaviour"), 300.0);
   EXPECT_EQ(to_yaml_text(to_yaml(again)), to_yaml_text(y));
+}
+
+TEST(AgentConfig, KindsDefaultToTheThesisAndAreChosenByName) {
+  auto read = [](const std::string& text) {
+    auto root = ConfigNode::parse(text, "s.yaml");
+    return read_agent_config(root.at("behaviour"), 60.0);
+  };
+  const AgentConfig d = read("behaviour: {}");
+  EXPECT_EQ(d.estimation.kind, "thesis");
+  EXPECT_EQ(d.explorer.kind, "thesis");
+  EXPECT_EQ(d.mapping.kind, "points");
+  EXPECT_EQ(read("behaviour: {estimation: {kind: wheel_odometry}}").estimation.kind,
+            "wheel_odometry");
+  const YAML::Node y = to_yaml(d);
+  EXPECT_EQ(y["estimation"]["kind"].as<std::string>(), "thesis");
+  EXPECT_EQ(y["mapping"]["kind"].as<std::string>(), "points");
+  EXPECT_EQ(y["explorer"]["kind"].as<std::string>(), "thesis");
 }
 
 TEST(AgentConfig, RejectsUnknownKeysBadValuesAndUnavailablePhases) {
@@ -253,6 +270,18 @@ TEST(AgentConfig, RejectsUnknownKeysBadValuesAndUnavailablePhases) {
   EXPECT_THROW(bad("behaviour: {goal: {center: [0]}}"), Error);
   EXPECT_THROW(bad("behaviour: {estimation: {dead_reckoning: kalman}}"), Error);
   EXPECT_THROW(bad("behaviour: {speed: 3}"), Error);
+  // The kinds: each an Error at its line naming the key.
+  for (const std::string text : {"behaviour:\n  estimation:\n    kind: kalman\n",
+                                 "behaviour:\n  explorer:\n    kind: wander\n",
+                                 "behaviour:\n  mapping:\n    kind: voxels\n"}) {
+    try {
+      bad(text);
+      FAIL() << text;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.line(), 3) << text;
+      EXPECT_NE(std::string(e.what()).find(".kind"), std::string::npos) << e.what();
+    }
+  }
   try {
     bad("behaviour:\n  explorer:\n    turn_kp: -1\n");
     FAIL();

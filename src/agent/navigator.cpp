@@ -70,8 +70,8 @@ void cut_at_disc(PlannedRoute& r, Vec2 centre, double reach_m, double inside_m) 
 }
 }  // namespace
 
-bool Navigator::plan(const std::vector<Vec2>& points, const Pose2& est) {
-  route_ = plan_route(points, est.position, goal_, cfg_.planning);
+bool Navigator::plan(const mapping::Map& map, const Pose2& est) {
+  route_ = plan_route(map, est.position, goal_, cfg_.planning);
   if (goal_radius_ > 0 && route_.status != planning::PlanStatus::NoPath)
     cut_at_disc(route_, goal_, reach_radius(), kDiscInsideM);
   if (route_.waypoints.size() < 2 && !at_goal(est)) {
@@ -85,8 +85,7 @@ bool Navigator::plan(const std::vector<Vec2>& points, const Pose2& est) {
   return true;
 }
 
-void Navigator::start(const std::vector<Vec2>& points, const Pose2& est, Vec2 goal,
-                      double goal_radius_m) {
+void Navigator::start(const mapping::Map& map, const Pose2& est, Vec2 goal, double goal_radius_m) {
   goal_ = goal;
   goal_radius_ = goal_radius_m;
   replans_ = 0;
@@ -96,14 +95,14 @@ void Navigator::start(const std::vector<Vec2>& points, const Pose2& est, Vec2 go
     end_reason_ = "reached";
     return;
   }
-  if (plan(points, est))
+  if (plan(map, est))
     first_route_ = route_;
   else
     first_route_ = route_;
 }
 
-WheelCommand Navigator::step(const std::vector<Vec2>& points, const Pose2& est, double dt,
-                             bool bumper, std::optional<double> front_clearance) {
+WheelCommand Navigator::step(const mapping::Map& map, const Pose2& est, double dt, bool bumper,
+                             std::optional<double> front_clearance) {
   if (done() || state_ == NavigationState::Idle) return {};
   if (at_goal(est)) {
     state_ = NavigationState::Reached;
@@ -117,7 +116,7 @@ WheelCommand Navigator::step(const std::vector<Vec2>& points, const Pose2& est, 
       return {};
     }
     ++replans_;
-    plan(points, est);
+    plan(map, est);
     return {};
   };
   switch (state_) {

@@ -1,4 +1,4 @@
-// Goes to a goal on the robot's own map: plans a route from the obstacle points (route_planning),
+// Goes to a goal on the robot's own map: plans a route on the map (route_planning),
 // follows it with a PathFollower on the estimated pose, and when the follower reports it cannot
 // progress (bumper, stall) or something stands close ahead for too long, backs off, adds what it
 // has sensed since, and replans from the current estimate, up to a bound. It always says why it
@@ -42,12 +42,11 @@ class Navigator {
   Navigator(control::DriveLimits drive, NavigatorConfig config);
 
   /// Plans from the estimate to the goal (disc radius 0 = a point) and starts following.
-  void start(const std::vector<Vec2>& obstacle_points, const Pose2& estimate, Vec2 goal,
-             double goal_radius_m = 0.0);
-  /// One control step. obstacle_points: the map now (points keep being added while driving);
+  void start(const mapping::Map& map, const Pose2& estimate, Vec2 goal, double goal_radius_m = 0.0);
+  /// One control step. map: the map now (it keeps growing while driving);
   /// front_clearance_m: nearest obstacle sensed ahead (from the robot centre), if any.
-  WheelCommand step(const std::vector<Vec2>& obstacle_points, const Pose2& estimate, double dt_s,
-                    bool bumper, std::optional<double> front_clearance_m);
+  WheelCommand step(const mapping::Map& map, const Pose2& estimate, double dt_s, bool bumper,
+                    std::optional<double> front_clearance_m);
 
   NavigationState state() const { return state_; }
   bool done() const {
@@ -61,7 +60,7 @@ class Navigator {
   const PlannedRoute& current_plan() const { return route_; }
 
  private:
-  bool plan(const std::vector<Vec2>& points, const Pose2& estimate);
+  bool plan(const mapping::Map& map, const Pose2& estimate);
   bool at_goal(const Pose2& estimate) const;
   /// How close to the goal point counts as there (m).
   double reach_radius() const;

@@ -2,15 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include "mapping/point_map.hpp"
+
 namespace swarmmap::agent {
 namespace {
 
 constexpr control::DriveLimits kDrive{0.035, 0.1497, 8.0};
 
 // Drives an ideal unicycle with the navigator's commands; returns the final pose.
-Pose2 run(Navigator& nav, const std::vector<Vec2>& pts, Pose2 pose, double max_s,
+Pose2 run(Navigator& nav, const std::vector<Vec2>& points, Pose2 pose, double max_s,
           const std::function<std::optional<double>(const Pose2&)>& clearance = nullptr) {
   const double dt = 0.003;
+  const mapping::PointMap pts(points);
   for (int k = 0; k * dt < max_s && !nav.done(); ++k) {
     const WheelCommand c =
         nav.step(pts, pose, dt, false, clearance ? clearance(pose) : std::nullopt);
@@ -33,7 +36,7 @@ TEST(Navigator, ReachesAPointGoalAroundAWall) {
     NavigatorConfig cfg;
     cfg.controller = c;
     Navigator nav(kDrive, cfg);
-    nav.start(wall(), Pose2(0, 0, 0), {2.0, 0.0});
+    nav.start(mapping::PointMap(wall()), Pose2(0, 0, 0), {2.0, 0.0});
     ASSERT_EQ(nav.state(), NavigationState::Following) << c;
     const Pose2 end = run(nav, wall(), Pose2(0, 0, 0), 600.0);
     EXPECT_EQ(nav.state(), NavigationState::Reached) << c << ": " << nav.end_reason();
@@ -45,7 +48,7 @@ TEST(Navigator, ReachesAPointGoalAroundAWall) {
 TEST(Navigator, StopsInsideAGoalDisc) {
   NavigatorConfig cfg;
   Navigator nav(kDrive, cfg);
-  nav.start({}, Pose2(0, 0, 0), {2.0, 0.0}, 0.6);
+  nav.start(mapping::PointMap(std::vector<Vec2>{}), Pose2(0, 0, 0), {2.0, 0.0}, 0.6);
   const Pose2 end = run(nav, {}, Pose2(0, 0, 0), 120.0);
   EXPECT_EQ(nav.state(), NavigationState::Reached);
   EXPECT_LE(distance(end.position, {2.0, 0.0}), 0.4 + 1e-9);
@@ -55,7 +58,7 @@ TEST(Navigator, StopsInsideAGoalDisc) {
 TEST(Navigator, ARouteToADiscEndsJustInsideItsReach) {
   NavigatorConfig cfg;  // disc margin 0.2 m: a 0.6 m disc is reached within 0.4 m of its centre
   Navigator nav(kDrive, cfg);
-  nav.start({}, Pose2(0, 0, 0), {2.0, 0.0}, 0.6);
+  nav.start(mapping::PointMap(std::vector<Vec2>{}), Pose2(0, 0, 0), {2.0, 0.0}, 0.6);
   ASSERT_GE(nav.route().size(), 2u);
   // Cut where the straight route first comes 0.05 m inside the 0.4 m reach: 0.35 m short.
   EXPECT_NEAR(distance(nav.route().back(), {2.0, 0.0}), 0.35, 1e-9);
@@ -66,7 +69,7 @@ TEST(Navigator, SomethingAheadThatStaysMeansBackOffReplanAndFinallyGiveUp) {
   NavigatorConfig cfg;
   cfg.max_replans = 2;
   Navigator nav(kDrive, cfg);
-  nav.start({}, Pose2(0, 0, 0), {2.0, 0.0});
+  nav.start(mapping::PointMap(std::vector<Vec2>{}), Pose2(0, 0, 0), {2.0, 0.0});
   // An invisible obstacle the map does not hold: always 0.1 m ahead.
   run(nav, {}, Pose2(0, 0, 0), 300.0, [](const Pose2&) { return std::optional<double>(0.1); });
   EXPECT_EQ(nav.state(), NavigationState::Failed);
@@ -81,7 +84,7 @@ TEST(Navigator, NoRouteIsReported) {
   // Goal outside every grid the planner could build is impossible; an enclosed start is not:
   std::vector<Vec2> box;
   for (int i = 0; i < 400; ++i) box.push_back(Vec2::from_angle(i * 2 * 3.14159265 / 400) * 0.3);
-  nav.start(box, Pose2(0, 0, 0), {2.0, 0.0});
+  nav.start(mapping::PointMap(box), Pose2(0, 0, 0), {2.0, 0.0});
   // Enclosed: the closest reachable cell is inside; the route is approximate and ends short,
   // so the navigator replans until it gives up, and says so.
   run(nav, box, Pose2(0, 0, 0), 600.0);

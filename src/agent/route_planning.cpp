@@ -4,6 +4,7 @@
 #include <cmath>
 #include <deque>
 
+#include "mapping/point_map.hpp"
 #include "planning/costmap.hpp"
 
 namespace swarmmap::agent {
@@ -32,29 +33,32 @@ std::optional<planning::Cell> nearest_free(const planning::GridMap& map, plannin
   }
   return std::nullopt;
 }
-}  // namespace
 
-PlannedRoute plan_route(const std::vector<Vec2>& points, Vec2 from, Vec2 to,
-                        const RoutePlanningConfig& cfg) {
+// Plans over the obstacles that `occupancy` puts into a window covering `extent`, the start and
+// the goal.
+template <typename Occupancy>
+PlannedRoute plan_over(const mapping::MapBox& extent, const Occupancy& occupancy, Vec2 from,
+                       Vec2 to, const RoutePlanningConfig& cfg) {
   PlannedRoute out;
-  // The grid covers the points, the start and the goal, plus a margin.
+  // The grid covers the obstacles, the start and the goal, plus a margin.
   Vec2 lo = from, hi = from;
   auto grow = [&](Vec2 p) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   };
   grow(to);
-  for (const auto& p : points) grow(p);
+  if (!extent.empty()) {
+    grow(extent.min);
+    grow(extent.max);
+  }
   const Vec2 origin{std::floor((lo.x - cfg.margin_m) / cfg.cell_m) * cfg.cell_m,
                     std::floor((lo.y - cfg.margin_m) / cfg.cell_m) * cfg.cell_m};
   const int w = static_cast<int>(std::ceil((hi.x + cfg.margin_m - origin.x) / cfg.cell_m));
   const int h = static_cast<int>(std::ceil((hi.y + cfg.margin_m - origin.y) / cfg.cell_m));
-  mapping::WorkspaceSpec spec;
-  spec.cell_m = cfg.cell_m;
-  spec.origin = origin;
-  spec.width_cells = std::max(w, 1);
-  spec.height_cells = std::max(h, 1);
-  out.workspace = mapping::build_workspace(points, spec);
+  const mapping::MapGeometry window{origin, cfg.cell_m, std::max(w, 1), std::max(h, 1)};
+  out.workspace.cell_m = cfg.cell_m;
+  out.workspace.origin = origin;
+  occupancy(window, out.workspace.cells);
   out.frame = {origin, cfg.cell_m, out.workspace.cells.height(), false};
 
   planning::GridMap map;
@@ -106,6 +110,27 @@ PlannedRoute plan_route(const std::vector<Vec2>& points, Vec2 from, Vec2 to,
   for (std::size_t i = 1; i < out.waypoints.size(); ++i)
     out.length_m += distance(out.waypoints[i - 1], out.waypoints[i]);
   return out;
+}
+}  // namespace
+
+PlannedRoute plan_route(const mapping::Map& map, Vec2 from, Vec2 to,
+                        const RoutePlanningConfig& cfg) {
+  return plan_over(
+      map.extent(),
+      [&](const mapping::MapGeometry& g, Grid<std::uint8_t>& out) { map.occupancy(g, out); }, from,
+      to, cfg);
+}
+
+PlannedRoute plan_route(const std::vector<Vec2>& points, Vec2 from, Vec2 to,
+                        const RoutePlanningConfig& cfg) {
+  mapping::MapBox extent;
+  for (const Vec2& p : points) extent.add(p);
+  return plan_over(
+      extent,
+      [&](const mapping::MapGeometry& g, Grid<std::uint8_t>& out) {
+        mapping::point_occupancy(points, g, out);
+      },
+      from, to, cfg);
 }
 
 }  // namespace swarmmap::agent

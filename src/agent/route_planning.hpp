@@ -1,5 +1,6 @@
-// From obstacle points to a route a follower can drive: the brain's map (thesis workspace
-// matrix of its own or the team's merged points), a costmap inflated by the robot radius, one
+// From the brain's map to a route a follower can drive: the map's obstacle cells over a planning
+// window (for the thesis point map, the workspace matrix of its own or the team's merged
+// points), a costmap inflated by the robot radius, one
 // planner query from the current estimate to the goal, then smoothing and waypoints in metres.
 // The thesis mode (FACTS.md 1.6: 0.1 m cells, 4-connected Dijkstra, start shift, no inflation)
 // is one setting of this; the default keeps the robot body clear of every mapped point.
@@ -9,6 +10,7 @@
 
 #include "core/grid.hpp"
 #include "core/vec2.hpp"
+#include "mapping/map.hpp"
 #include "mapping/workspace_matrix.hpp"
 #include "planning/path_smoothing.hpp"
 #include "planning/planner.hpp"
@@ -44,7 +46,11 @@ struct PlannedRoute {
   bool start_moved = false;            ///< the start cell was inside the inflation: moved out
 };
 
-/// Plans from `from` to `to` (the frame of the points) around the obstacle points.
+/// Plans from `from` to `to` (the map's frame) around the map's obstacles (Map::occupancy over
+/// a window covering the map's extent, the start and the goal, plus the margin).
+PlannedRoute plan_route(const mapping::Map& map, Vec2 from, Vec2 to,
+                        const RoutePlanningConfig& config);
+/// The same around bare obstacle points (the frame of the points).
 PlannedRoute plan_route(const std::vector<Vec2>& obstacle_points, Vec2 from, Vec2 to,
                         const RoutePlanningConfig& config);
 

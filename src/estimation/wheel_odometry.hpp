@@ -8,8 +8,14 @@
 #include <array>
 
 #include "core/pose2.hpp"
+#include "core/robot_description.hpp"
 
 namespace swarmmap::estimation {
+
+/// The axle the brain believes (the profile's odometry axle, else the true one), m.
+inline double believed_axle_m(const RobotDescription& d) {
+  return d.odometry_axle_m > 0 ? d.odometry_axle_m : d.axle_length_m;
+}
 
 class WheelOdometry {
  public:

@@ -141,4 +141,19 @@ const char* to_string(ExplorerPhase p) {
   return "?";
 }
 
+ExplorerOutput ThesisExplorer::explore(const ExplorerInput& in) {
+  ExplorerOutput out;
+  out.command = step(in.frame, in.heading_rad);
+  out.emergency_brake = last_.emergency_brake;
+  if (last_.node) {
+    out.segment_end = true;
+    out.thesis_node =
+        ThesisNode{nodes_, last_.decision ? last_.decision->steps_45 : 0,
+                   last_.decision ? to_string(last_.decision->reason) : "", readings_cm(in.frame)};
+  }
+  // Straight motion: commanded driving, or coasting to a stop after it.
+  out.straight = last_.driving || last_.phase == ExplorerPhase::Stopping;
+  return out;
+}
+
 }  // namespace swarmmap::explore

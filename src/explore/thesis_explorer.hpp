@@ -12,6 +12,7 @@
 #include "core/rng.hpp"
 #include "core/robot_description.hpp"
 #include "core/sensor_frame.hpp"
+#include "explore/explorer.hpp"
 #include "explore/thesis_explorer_config.hpp"
 #include "explore/thesis_turn_controller.hpp"
 #include "explore/turn_rules.hpp"
@@ -30,7 +31,7 @@ struct ExplorerStep {
   std::optional<TurnDecision> decision;  ///< the turn chosen at this node
 };
 
-class ThesisExplorer {
+class ThesisExplorer final : public Explorer {
  public:
   /// Needs at least six distance sensors (ds_0..ds_5) and positive wheel radius and axle; an Error
   /// otherwise. `rng` is this robot's stream for the random choices.
@@ -38,6 +39,10 @@ class ThesisExplorer {
 
   /// One control step. heading_rad: the robot's heading (rad) from its compass.
   WheelCommand step(const SensorFrame& frame, double heading_rad);
+  /// The same step behind the Explorer interface (it uses the frame and the heading only; it
+  /// never sets a goal or an end).
+  ExplorerOutput explore(const ExplorerInput& input) override;
+  const char* kind() const override { return "thesis"; }
 
   /// The readings of the last step as the thesis compares them (cm from the robot centre).
   RingReadingsCm readings_cm(const SensorFrame& frame) const;

@@ -16,6 +16,7 @@
 #include "core/data_path.hpp"
 #include "core/error.hpp"
 #include "eval/parallel_jobs.hpp"
+#include "runner/step_loop.hpp"
 #include "sim/robot_profile.hpp"
 #include "sim/simulator.hpp"
 #include "world/footprint.hpp"
@@ -118,34 +119,56 @@ ControllerTrial run_trial(const RouteCase& rc, const std::string& controller,
   auto f = control::make_follower(controller, drive);
   f->set_route(rc.waypoints);
   const control::RouteGeometry geo(rc.waypoints);
-  double sq = 0;
-  long n = 0;
   t.end_reason = "timeout";
-  const auto steps = static_cast<long>(timeout_s / sc.dt_s);
-  for (long k = 0; k < steps; ++k) {
-    const Pose2 truth = sim.true_pose(id);
-    const auto& fr = sim.frame(id);
-    const auto out = f->update({truth, sc.dt_s, fr.bumper[0] || fr.bumper[1], {}});
-    if (out.status == control::FollowStatus::Reached) {
-      t.reached = distance(truth.position, rc.waypoints.back()) < 0.05;
-      t.end_reason = t.reached ? "reached" : "reached (estimate only)";
-      t.time_to_goal_s = sim.time_s();
-      break;
+  // The follower on the true pose; the loop ends when it reaches the route's end or is blocked.
+  class FollowDriver final : public StepDriver {
+   public:
+    FollowDriver(sim::Simulator& sim, int id, control::PathFollower& f,
+                 const control::RouteGeometry& geo, const RouteCase& rc, double dt,
+                 ControllerTrial& t)
+        : sim_(sim), id_(id), f_(f), geo_(geo), rc_(rc), dt_(dt), t_(t) {}
+    bool drive(std::int64_t, double) override {
+      const Pose2 truth = sim_.true_pose(id_);
+      const auto& fr = sim_.frame(id_);
+      const auto out = f_.update({truth, dt_, fr.bumper[0] || fr.bumper[1], {}});
+      if (out.status == control::FollowStatus::Reached) {
+        t_.reached = distance(truth.position, rc_.waypoints.back()) < 0.05;
+        t_.end_reason = t_.reached ? "reached" : "reached (estimate only)";
+        t_.time_to_goal_s = sim_.time_s();
+        return false;
+      }
+      if (out.status == control::FollowStatus::Blocked) {
+        t_.end_reason = "blocked";
+        return false;
+      }
+      sim_.set_command(id_, out.command);
+      return true;
     }
-    if (out.status == control::FollowStatus::Blocked) {
-      t.end_reason = "blocked";
-      break;
+    void stepped(std::int64_t k) override {
+      t_.collisions += static_cast<int>(sim_.collisions_this_step().size());
+      if (k % 10 == 0) {
+        const double e = geo_.distance_to(sim_.true_pose(id_).position);
+        sq += e * e;
+        ++n;
+        t_.tracking_max_m = std::max(t_.tracking_max_m, e);
+      }
     }
-    sim.set_command(id, out.command);
-    sim.step();
-    t.collisions += static_cast<int>(sim.collisions_this_step().size());
-    if (k % 10 == 0) {
-      const double e = geo.distance_to(sim.true_pose(id).position);
-      sq += e * e;
-      ++n;
-      t.tracking_max_m = std::max(t.tracking_max_m, e);
-    }
-  }
+    double sq = 0;
+    long n = 0;
+
+   private:
+    sim::Simulator& sim_;
+    int id_;
+    control::PathFollower& f_;
+    const control::RouteGeometry& geo_;
+    const RouteCase& rc_;
+    double dt_;
+    ControllerTrial& t_;
+  };
+  FollowDriver driver(sim, id, *f, geo, rc, sc.dt_s, t);
+  run_steps(sim, static_cast<long>(timeout_s / sc.dt_s), driver);
+  const double sq = driver.sq;
+  const long n = driver.n;
   t.tracking_rmse_m = n ? std::sqrt(sq / n) : 0.0;
   t.final_error_m = distance(sim.true_pose(id).position, rc.waypoints.back());
   return t;

@@ -1,14 +1,8 @@
-// The run loop: world + simulator + one Agent per robot + the Recorder, for the scenario's
-// duration at its fixed step, and the run directory it writes (DESIGN.md "Run directory"):
-//   scenario.resolved.yaml  every setting, defaults filled in (written first)
-//   trajectory.csv          t, robot, true x y yaw, estimated x y yaw, GPS x y (line by line)
-//   events.jsonl            nodes, turns, brakes, collisions, sections, phases (line by line)
-//   metrics.json            docs/metrics.md (written at the end, atomically)
-//   nodes_<robot>.csv       per node: thesis error %, position error, drift (atomically)
-//   points_<robot>.csv      the brain's obstacle points, in the world frame (atomically)
-//   workspace_<robot>.csv   the brain's thesis 0/1 matrix (north-most row first)
-// The brain's estimate is moved into the world frame with the first GPS reading, as the thesis
-// did; only the evaluator does this, the brain never sees it.
+// A scenario run: assembled (run_assembly.hpp: world, simulator, one Agent per robot), stepped
+// through the one step loop (step_loop.hpp) with the team network (team_network.hpp: radio and
+// fusion node), recorded (eval::Recorder) and written to its run directory (run_writer.hpp lists
+// the files). The brain's estimate is moved into the world frame with the first GPS reading, as
+// the thesis did; only the evaluation does this, the brain never sees it.
 #pragma once
 
 #include <cstdint>

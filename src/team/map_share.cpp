@@ -4,6 +4,17 @@
 
 namespace swarmmap::team {
 
+ObstaclePointsMsg points_report(const mapping::Map& map, int robot, Vec2 start_offset_m) {
+  return {robot, start_offset_m, map.obstacle_points()};
+}
+
+void adopt_merged_map(const MergedMapMsg& merged, Vec2 start_offset_m, mapping::Map& map) {
+  std::vector<Vec2> local;
+  local.reserve(merged.points.size());
+  for (const Vec2& p : merged.points) local.push_back(p - start_offset_m);
+  map.assign_obstacle_points(local);
+}
+
 Message encode(const ObstaclePointsMsg& m, int from, int to) {
   WireWriter w;
   w.i32(m.robot);

@@ -10,6 +10,7 @@
 
 #include "core/message.hpp"
 #include "core/vec2.hpp"
+#include "mapping/map.hpp"
 
 namespace swarmmap::team {
 
@@ -32,6 +33,11 @@ struct MergedMapMsg {
   GoalDisc goal;
   int contributors = 0;  ///< how many robots' points are merged
 };
+
+/// A robot's report of its map: its obstacle points (robot frame) and start offset.
+ObstaclePointsMsg points_report(const mapping::Map& map, int robot, Vec2 start_offset_m);
+/// The merged map in a robot's frame (world points minus its start offset) replaces `map`.
+void adopt_merged_map(const MergedMapMsg& merged, Vec2 start_offset_m, mapping::Map& map);
 
 Message encode(const ObstaclePointsMsg& m, int from, int to);
 Message encode(const MergedMapMsg& m, int from, int to);

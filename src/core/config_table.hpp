@@ -1,0 +1,137 @@
+// One table per configuration struct: each row names a key, how it is read strictly from a
+// ConfigNode (range, choices), how it is written back for scenario.resolved.yaml, and what it
+// means, so that reading, the resolved file and the docs cannot drift apart. A row reaches its
+// member through an accessor written once as a generic lambda, `[](auto& c) -> auto& { return
+// c.field; }`, which serves both the reader (T&) and the writer (const T&); nested members work
+// the same way. Rows are read and written in table order (the order of the resolved file).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/config.hpp"
+
+namespace swarmmap {
+
+template <typename T>
+class ConfigTable {
+ public:
+  struct Row {
+    std::string key;
+    std::string values;   ///< the accepted values, for the docs ("[0, 1]", "literal | random")
+    std::string meaning;  ///< what it is, with units
+    std::function<void(ConfigNode&, T&)> read;
+    std::function<void(const T&, YAML::Node&)> write;
+  };
+
+  /// A number in [lo, hi] (either may be infinite).
+  template <typename Get>
+  ConfigTable& number(std::string key, Get get, double lo, double hi, std::string meaning) {
+    Row r{key, fmt::format("[{}, {}]", lo, hi), std::move(meaning), nullptr, nullptr};
+    r.read = [key, get, lo, hi](ConfigNode& n, T& c) {
+      double& v = get(c);
+      v = n.get_in_range(key, v, lo, hi);
+    };
+    r.write = [key, get](const T& c, YAML::Node& n) { n[key] = get(c); };
+    rows_.push_back(std::move(r));
+    return *this;
+  }
+  /// An integer in [lo, hi].
+  template <typename Get>
+  ConfigTable& integer(std::string key, Get get, int lo, int hi, std::string meaning) {
+    Row r{key, fmt::format("{} .. {}", lo, hi), std::move(meaning), nullptr, nullptr};
+    r.read = [key, get, lo, hi](ConfigNode& n, T& c) {
+      int& v = get(c);
+      v = n.get_int_in_range(key, v, lo, hi);
+    };
+    r.write = [key, get](const T& c, YAML::Node& n) { n[key] = get(c); };
+    rows_.push_back(std::move(r));
+    return *this;
+  }
+  /// true or false.
+  template <typename Get>
+  ConfigTable& flag(std::string key, Get get, std::string meaning) {
+    Row r{key, "true | false", std::move(meaning), nullptr, nullptr};
+    r.read = [key, get](ConfigNode& n, T& c) {
+      bool& v = get(c);
+      v = n.get<bool>(key, v);
+    };
+    r.write = [key, get](const T& c, YAML::Node& n) { n[key] = get(c); };
+    rows_.push_back(std::move(r));
+    return *this;
+  }
+  /// One of named values, each standing for a value of the member (an enum, a string).
+  template <typename Get, typename V>
+  ConfigTable& choice(std::string key, Get get, std::vector<std::pair<std::string, V>> values,
+                      std::string meaning) {
+    std::vector<std::string> names;
+    for (const auto& [name, v] : values) names.push_back(name);
+    Row r{key, fmt::format("{}", fmt::join(names, " | ")), std::move(meaning), nullptr, nullptr};
+    r.read = [key, get, values, names](ConfigNode& n, T& c) {
+      V& v = get(c);
+      const std::string picked = n.get_choice(key, name_of(values, v), names);
+      for (const auto& [name, value] : values)
+        if (name == picked) v = value;
+    };
+    r.write = [key, get, values](const T& c, YAML::Node& n) { n[key] = name_of(values, get(c)); };
+    rows_.push_back(std::move(r));
+    return *this;
+  }
+  /// Anything else: the caller's own reader and writer.
+  ConfigTable& custom(std::string key, std::string values, std::string meaning,
+                      std::function<void(ConfigNode&, T&)> read,
+                      std::function<void(const T&, YAML::Node&)> write) {
+    rows_.push_back(
+        {std::move(key), std::move(values), std::move(meaning), std::move(read), std::move(write)});
+    return *this;
+  }
+
+  /// Reads every row's key present in the map n; absent keys keep c's value. Does not call
+  /// finish(): the caller may read keys of its own first.
+  void read(ConfigNode& n, T& c) const {
+    for (const Row& r : rows_) r.read(n, c);
+  }
+  /// Writes every row (defaults included) into n.
+  void write(const T& c, YAML::Node& n) const {
+    for (const Row& r : rows_) r.write(c, n);
+  }
+  /// A markdown table of the keys with their values in `defaults`, for docs/.
+  std::string markdown(const T& defaults, const std::string& prefix = "") const {
+    std::string md = "| key | default | values | meaning |\n|---|---|---|---|\n";
+    for (const Row& r : rows_) {
+      YAML::Node n;
+      r.write(defaults, n);
+      md += fmt::format("| `{}{}` | `{}` | {} | {} |\n", prefix, r.key, YAML::Dump(n[r.key]),
+                        cell(r.values), cell(r.meaning));
+    }
+    return md;
+  }
+  const std::vector<Row>& rows() const { return rows_; }
+
+ private:
+  // A markdown table cell: '|' escaped.
+  static std::string cell(const std::string& text) {
+    std::string out;
+    for (char ch : text) {
+      if (ch == '|') out += '\\';
+      out += ch;
+    }
+    return out;
+  }
+  template <typename V>
+  static std::string name_of(const std::vector<std::pair<std::string, V>>& values, const V& v) {
+    for (const auto& [name, value] : values)
+      if (value == v) return name;
+    return values.empty() ? std::string() : values.front().first;
+  }
+  std::vector<Row> rows_;
+};
+
+}  // namespace swarmmap

@@ -1,0 +1,70 @@
+// An explorer: what every exploration strategy offers the agent while its mission explores, so
+// that the thesis's reactive rules and a frontier explorer are interchangeable. Each control step
+// it gets the frame, the heading, the estimate and the robot's own map, and answers with either a
+// wheel command or a goal to go to (the agent plans and follows the route with its Navigator and
+// reports back through GoalFeedback), and, once exploring is over, the reason (ExplorationEnd).
+// Frame: the robot's own (the estimate's and the map's); units m, rad, s. No ground truth.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/pose2.hpp"
+#include "core/sensor_frame.hpp"
+#include "mapping/map.hpp"
+
+namespace swarmmap::explore {
+
+/// How the last goal the explorer asked for is going (kept by the agent's navigator).
+enum class GoalState { None, Driving, Reached, Failed };
+struct GoalFeedback {
+  GoalState state = GoalState::None;
+  std::string reason;  ///< Failed: why (the navigator's end reason)
+};
+
+struct ExplorerInput {
+  const SensorFrame& frame;
+  double heading_rad;       ///< the compass heading (or the odometry's without a compass)
+  Pose2 estimate;           ///< the estimator's pose
+  const mapping::Map& map;  ///< the robot's own map, readings of this step included
+  GoalFeedback goal;        ///< the last goal's progress
+};
+
+/// Why exploring ended (written to events.jsonl and the metrics by the run).
+struct ExplorationEnd {
+  std::string reason;  ///< "explored", "stuck", ...: a word, see docs/exploration.md
+  std::string detail;  ///< what and where, for people
+};
+
+/// The thesis explorer's node: a stop between straight segments and the turn decided there.
+struct ThesisNode {
+  std::int64_t node = 0;                ///< 1-based
+  int turn_steps_45 = 0;                ///< the turn decided (45 deg steps)
+  std::string reason;                   ///< the turn rule that decided
+  std::array<double, 6> readings_cm{};  ///< ds_0..ds_5 from the centre (cm)
+};
+
+struct ExplorerOutput {
+  WheelCommand command;      ///< used unless `goal` is set
+  std::optional<Vec2> goal;  ///< drive there (robot frame, m) instead; a new value replans
+  /// Straight-line motion since the previous step (the thesis dead reckoning's segments).
+  bool straight = false;
+  /// A stop between straight segments was completed: the estimator closes its segment.
+  bool segment_end = false;
+  bool emergency_brake = false;           ///< the thesis prototype 2's brake fired
+  std::optional<ThesisNode> thesis_node;  ///< the thesis explorer's node, with segment_end
+  std::optional<ExplorationEnd> end;      ///< set once: exploring is over (the mission moves on)
+};
+
+class Explorer {
+ public:
+  virtual ~Explorer() = default;
+  /// One control step.
+  virtual ExplorerOutput explore(const ExplorerInput& input) = 0;
+  /// The kind's name (behaviour.explorer.kind).
+  virtual const char* kind() const = 0;
+};
+
+}  // namespace swarmmap::explore

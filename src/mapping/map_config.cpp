@@ -1,0 +1,66 @@
+#include "mapping/map_config.hpp"
+
+#include "core/config_table.hpp"
+#include "mapping/map_registry.hpp"
+
+namespace swarmmap::mapping {
+
+namespace {
+const ConfigTable<MapConfig>& table() {
+  static const ConfigTable<MapConfig> t = [] {
+    std::vector<std::pair<std::string, std::string>> kinds, subsets;
+    for (const MapKind& k : map_kinds()) kinds.emplace_back(k.name, k.name);
+    for (const char* s : {"ds0", "ds024", "ds015", "front5", "all"}) subsets.emplace_back(s, s);
+    ConfigTable<MapConfig> x;
+    x.choice(
+        "kind", [](auto& c) -> auto& { return c.kind; }, kinds, "the map kind (see below)");
+    x.choice(
+        "sensors", [](auto& c) -> auto& { return c.sensors; }, subsets,
+        "the distance sensors that make points (thesis subsets)");
+    x.number(
+        "ring_radius_m", [](auto& c) -> auto& { return c.points.ring_radius_m; }, 0.0, 1.0,
+        "added to each sensor distance (m)");
+    x.number(
+        "correction_m", [](auto& c) -> auto& { return c.points.correction_m; }, 0.0, 1.0,
+        "subtracted from each distance (m; the thesis's 4 cm)");
+    x.flag(
+        "skip_nothing_seen", [](auto& c) -> auto& { return c.points.skip_nothing_seen; },
+        "a reading at the table's far end makes no point");
+    x.number(
+        "nothing_seen_margin_m", [](auto& c) -> auto& { return c.points.nothing_seen_margin_m; },
+        0.0, 1.0, "\"nothing seen\" = distance >= table max - this (m)");
+    x.integer(
+        "every_steps", [](auto& c) -> auto& { return c.every_steps; }, 1, 1000000,
+        "insert readings every N control steps");
+    x.number(
+        "cell_m", [](auto& c) -> auto& { return c.cell_m; }, 1e-3, 10.0,
+        "the thesis workspace matrix's cell (m)");
+    return x;
+  }();
+  return t;
+}
+}  // namespace
+
+MapConfig read_map_config(ConfigNode n) {
+  MapConfig c;
+  n.require_map();
+  table().read(n, c);
+  n.finish();
+  c.points.sensors = sensor_subset(c.sensors);
+  return c;
+}
+
+YAML::Node to_yaml(const MapConfig& c) {
+  YAML::Node n;
+  table().write(c, n);
+  return n;
+}
+
+std::string map_keys_markdown() {
+  std::string md = table().markdown(MapConfig{}, "mapping.");
+  md += "\nKinds:\n\n";
+  for (const MapKind& k : map_kinds()) md += fmt::format("- `{}`: {}\n", k.name, k.meaning);
+  return md;
+}
+
+}  // namespace swarmmap::mapping

@@ -1,0 +1,222 @@
+#include "runner/run_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "mapping/workspace_csv.hpp"
+#include "runner/run_report.hpp"
+#include "world/ros_map_writer.hpp"
+
+namespace swarmmap::runner {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Fixed, 6 decimals (micrometres, microseconds): the CSV number format. std::to_chars is
+// several times cheaper than fmt here, and trajectory.csv is written all through a run.
+void append_num(std::string& out, double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
+  out.append(buf, r.ptr);
+}
+
+std::string num(double v) {
+  std::string s;
+  append_num(s, v);
+  return s;
+}
+
+// "x_m,y_m" then one line per point.
+std::string points_csv(const std::vector<Vec2>& points) {
+  std::string csv = "x_m,y_m\n";
+  for (const Vec2& p : points) {
+    append_num(csv, p.x);
+    csv += ',';
+    append_num(csv, p.y);
+    csv += '\n';
+  }
+  return csv;
+}
+
+// Obstacle points (world frame) as a ROS map over the world's bounds: a cell holding a point is
+// occupied, every other cell unknown (these maps record obstacles only; free space is not
+// estimated yet).
+void write_point_map(const std::string& yaml_path, const std::vector<Vec2>& points,
+                     const world::World& w, double cell_m) {
+  const world::Bounds b = w.bounds();
+  const int gw = std::max(1, static_cast<int>(std::ceil((b.max.x - b.min.x) / cell_m)));
+  const int gh = std::max(1, static_cast<int>(std::ceil((b.max.y - b.min.y) / cell_m)));
+  Grid<world::MapCell> g(gw, gh, world::MapCell::Unknown);
+  for (const Vec2& p : points) {
+    const int x = static_cast<int>(std::floor((p.x - b.min.x) / cell_m));
+    const int y = static_cast<int>(std::floor((p.y - b.min.y) / cell_m));
+    if (x >= 0 && y >= 0 && x < gw && y < gh) g(x, y) = world::MapCell::Occupied;
+  }
+  world::write_ros_map(yaml_path, g, cell_m, b.min);
+}
+
+std::string node_series_csv(const eval::RobotMetrics& m) {
+  std::string csv =
+      "node,t_s,est_arena_x_m,est_arena_y_m,ref_arena_x_m,ref_arena_y_m,thesis_error_pct,"
+      "position_error_m,travelled_m,drift_pct\n";
+  for (const eval::NodeMetrics& nd : m.node_series)
+    csv +=
+        fmt::format("{},{},{},{},{},{},{},{},{},{}\n", nd.node, num(nd.time_s),
+                    num(nd.estimate_arena.x), num(nd.estimate_arena.y), num(nd.reference_arena.x),
+                    num(nd.reference_arena.y), nd.thesis_error_pct ? num(*nd.thesis_error_pct) : "",
+                    num(nd.position_error_m), num(nd.travelled_m), num(nd.drift_pct));
+  return csv;
+}
+
+std::FILE* open_line_file(const std::string& path) {
+  if (path.empty()) return nullptr;
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw Error(path, 0, "cannot write");
+  return f;
+}
+
+}  // namespace
+
+RunWriter::RunWriter(std::string out_dir, const Scenario& s) : dir_(std::move(out_dir)) {
+  if (!dir_.empty()) {
+    std::error_code ec;
+    fs::create_directories(dir_, ec);
+    if (ec) throw Error(dir_, 0, "cannot create the run directory: " + ec.message());
+    write_file_atomic(path("scenario.resolved.yaml"), to_yaml_text(resolved_yaml(s)));
+  }
+}
+
+void RunWriter::open_lines() {
+  trajectory_ = open_line_file(path("trajectory.csv"));
+  events_ = open_line_file(path("events.jsonl"));
+  line(trajectory_,
+       "t_s,robot,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,gps_x_m,gps_y_m");
+}
+
+RunWriter::~RunWriter() {
+  if (trajectory_) std::fclose(trajectory_);
+  if (events_) std::fclose(events_);
+}
+
+std::string RunWriter::path(const std::string& file) const {
+  return dir_.empty() ? std::string() : (fs::path(dir_) / file).string();
+}
+
+void RunWriter::line(std::FILE* f, const std::string& s) {
+  if (!f) return;
+  std::fputs(s.c_str(), f);
+  std::fputc('\n', f);
+}
+
+void RunWriter::flush() {
+  if (trajectory_) std::fflush(trajectory_);
+  if (events_) std::fflush(events_);
+}
+
+void RunWriter::drain(eval::Recorder& rec, const std::vector<std::string>& names) {
+  const auto& t = rec.trajectory();
+  for (; trajectory_written_ < t.size(); ++trajectory_written_) {
+    const eval::TrajectorySample& x = t[trajectory_written_];
+    line_.clear();
+    append_num(line_, x.time_s);
+    line_ += ',';
+    line_ += names[x.robot];
+    for (double v :
+         {x.truth.x(), x.truth.y(), x.truth.yaw, x.estimate.x(), x.estimate.y(), x.estimate.yaw}) {
+      line_ += ',';
+      append_num(line_, v);
+    }
+    line_ += ',';
+    if (x.gps) append_num(line_, x.gps->x);
+    line_ += ',';
+    if (x.gps) append_num(line_, x.gps->y);
+    line(trajectory_, line_);
+  }
+  for (const eval::RecordedEvent& e : rec.take_new_events()) {
+    const nlohmann::json j{{"t_s", e.time_s},    {"robot", names[e.robot]}, {"kind", e.kind},
+                           {"detail", e.detail}, {"x_m", e.where.x},        {"y_m", e.where.y}};
+    line(events_, j.dump());
+  }
+}
+
+void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Recorder& rec,
+                       const eval::RunMetrics& metrics,
+                       const std::vector<NavigationTracker>& trackers, const TeamNetwork& net) {
+  if (dir_.empty()) return;
+  const int n = run.robots();
+  const world::World& w = run.world();
+  const auto& names = run.names;
+  const auto& fusion = net.fusion();
+  const bool merged = fusion && fusion->answered();
+  std::vector<std::vector<Vec2>> points_world;       // each robot's obstacle points, world frame
+  std::vector<mapping::WorkspaceMatrix> workspaces;  // the thesis matrix of each robot's points
+  for (int i = 0; i < n; ++i) {
+    points_world.push_back(trackers[i].to_world(run.agents[i]->obstacle_points()));
+    workspaces.push_back(run.agents[i]->workspace());
+  }
+  for (int i = 0; i < n; ++i) {
+    if (s.outputs.node_series)
+      write_file_atomic(path("nodes_" + names[i] + ".csv"), node_series_csv(metrics.robots[i]));
+    if (s.outputs.workspace) {
+      // Points in the world frame (brain frame + start offset), for plots against the map.
+      write_file_atomic(path("points_" + names[i] + ".csv"), points_csv(points_world[i]));
+      mapping::write_workspace_csv(path("workspace_" + names[i] + ".csv"), workspaces[i].cells);
+    }
+  }
+  // Routes (world frame): the first planned, and the one followed at the end.
+  for (int i = 0; i < n; ++i) {
+    const agent::Agent& a = *run.agents[i];
+    if (!a.navigation().planned) continue;
+    std::string csv = "route,x_m,y_m\n";
+    for (const Vec2& p : trackers[i].to_world(a.first_route().waypoints))
+      csv += fmt::format("first,{},{}\n", num(p.x), num(p.y));
+    for (const Vec2& p : trackers[i].to_world(a.route()))
+      csv += fmt::format("last,{},{}\n", num(p.x), num(p.y));
+    write_file_atomic(path("route_" + names[i] + ".csv"), csv);
+  }
+  if (s.outputs.maps) {
+    for (int i = 0; i < n; ++i)
+      write_point_map(path("map_" + names[i] + ".yaml"), points_world[i], w, s.outputs.map_cell_m);
+    if (merged)
+      write_point_map(path("map_team.yaml"), fusion->merged().points, w, s.outputs.map_cell_m);
+  }
+  if (merged) write_file_atomic(path("merged_points.csv"), points_csv(fusion->merged().points));
+  write_file_atomic(path("metrics.json"), to_json(metrics).dump(2) + "\n");
+  if (!s.outputs.plots && !s.outputs.report) return;
+  std::vector<RobotRunArtifacts> art;
+  for (int i = 0; i < n; ++i) {
+    const agent::Agent& ag = *run.agents[i];
+    RobotRunArtifacts a;
+    a.name = names[i];
+    a.points_world = std::move(points_world[i]);
+    a.workspace = std::move(workspaces[i]);
+    if (ag.navigation().planned) {
+      const auto& nav = metrics.robots[i].navigation;
+      a.navigation = report::RobotNavigationView{names[i],
+                                                 trackers[i].to_world(ag.first_route().waypoints),
+                                                 trackers[i].to_world(ag.route()),
+                                                 trackers[i].driven(),
+                                                 nav && nav->goal_reached,
+                                                 nav ? nav->end_reason : ""};
+      a.navigation_map_world = trackers[i].to_world(ag.navigation_points());
+      a.goal = {ag.goal() + run.offsets[i], ag.goal_radius_m()};
+    }
+    art.push_back(std::move(a));
+  }
+  std::optional<TeamRunArtifacts> team_art;
+  if (merged)
+    team_art = TeamRunArtifacts{fusion->merged().points,
+                                {fusion->merged().goal.center, fusion->merged().goal.radius_m}};
+  write_run_report(dir_, s, w, rec, metrics, art, team_art);
+}
+
+}  // namespace swarmmap::runner

@@ -1,0 +1,58 @@
+// A run directory (DESIGN.md "Run directory"), written as the run goes:
+//   scenario.resolved.yaml  every setting, defaults filled in (written first)
+//   trajectory.csv          t, robot, true x y yaw, estimated x y yaw, GPS x y (line by line)
+//   events.jsonl            nodes, turns, brakes, collisions, sections, phases (line by line)
+// and at the end (each atomically):
+//   metrics.json            docs/metrics.md
+//   nodes_<robot>.csv       per node: thesis error %, position error, drift
+//   points_<robot>.csv      the brain's obstacle points, in the world frame
+//   workspace_<robot>.csv   the brain's thesis 0/1 matrix (north-most row first)
+//   route_<robot>.csv       the first and the last route (missions that plan)
+//   map_<robot>.yaml/.pgm   the brain's map as a ROS map over the world; map_team, merged_points
+//   plots/, report.html     runner/run_report.hpp
+// The brain's frame is moved into the world frame with its start offset (the first GPS
+// reading, as the thesis did); only the evaluation does this, the brain never sees it.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "eval/recorder.hpp"
+#include "runner/navigation_tracker.hpp"
+#include "runner/run_assembly.hpp"
+#include "runner/team_network.hpp"
+
+namespace swarmmap::runner {
+
+class RunWriter {
+ public:
+  /// out_dir "" writes nothing. Creates the directory and writes scenario.resolved.yaml.
+  RunWriter(std::string out_dir, const Scenario& scenario);
+  /// Opens trajectory.csv (with its header) and events.jsonl, once the run is assembled.
+  void open_lines();
+  ~RunWriter();
+  RunWriter(const RunWriter&) = delete;
+  RunWriter& operator=(const RunWriter&) = delete;
+
+  /// Appends what the recorder gathered since the last call to trajectory.csv and events.jsonl.
+  void drain(eval::Recorder& recorder, const std::vector<std::string>& names);
+  /// Flushes both line files (an interrupted run leaves whole lines).
+  void flush();
+  /// Everything written at the end.
+  void finish(const Scenario& scenario, const RunAssembly& run, const eval::Recorder& recorder,
+              const eval::RunMetrics& metrics, const std::vector<NavigationTracker>& trackers,
+              const TeamNetwork& network);
+
+ private:
+  std::string path(const std::string& file) const;
+  void line(std::FILE* f, const std::string& s);
+
+  std::string dir_;
+  std::FILE* trajectory_ = nullptr;
+  std::FILE* events_ = nullptr;
+  std::size_t trajectory_written_ = 0;
+  std::string line_;
+};
+
+}  // namespace swarmmap::runner

@@ -1,0 +1,26 @@
+// The one step loop every simulated run goes through (a scenario run, the controller study):
+// at each fixed step the driver reads the simulator and sets every robot's wheel command, the
+// simulator advances one step, and the driver sees the result (collisions, poses). What a
+// driver does in between (brains, radio, recording, a follower fed the truth) is its own.
+#pragma once
+
+#include <cstdint>
+
+#include "sim/simulator.hpp"
+
+namespace swarmmap::runner {
+
+class StepDriver {
+ public:
+  virtual ~StepDriver() = default;
+  /// Before step k at simulated time t_s: set the commands; false ends the run here (the
+  /// simulator does not advance).
+  virtual bool drive(std::int64_t k, double t_s) = 0;
+  /// After the simulator advanced through step k.
+  virtual void stepped(std::int64_t k) = 0;
+};
+
+/// Runs up to max_steps steps; returns how many the simulator advanced.
+std::int64_t run_steps(sim::Simulator& sim, std::int64_t max_steps, StepDriver& driver);
+
+}  // namespace swarmmap::runner
