@@ -108,7 +108,7 @@ class ConfigTable {
     for (const Row& r : rows_) {
       YAML::Node n;
       r.write(defaults, n);
-      md += fmt::format("| `{}{}` | `{}` | {} | {} |\n", prefix, r.key, YAML::Dump(n[r.key]),
+      md += fmt::format("| `{}{}` | `{}` | {} | {} |\n", prefix, r.key, shortest(n[r.key]),
                         cell(r.values), cell(r.meaning));
     }
     return md;
@@ -116,6 +116,12 @@ class ConfigTable {
   const std::vector<Row>& rows() const { return rows_; }
 
  private:
+  // A value as people write it: numbers in their shortest form (0.08, not 0.0800000001).
+  static std::string shortest(const YAML::Node& v) {
+    double d = 0.0;
+    if (v.IsScalar() && YAML::convert<double>::decode(v, d)) return fmt::format("{}", d);
+    return YAML::Dump(v);
+  }
   // A markdown table cell: '|' escaped.
   static std::string cell(const std::string& text) {
     std::string out;

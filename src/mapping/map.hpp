@@ -47,6 +47,8 @@ class Map {
 
   /// What the map believes of the place p (m, robot frame).
   virtual CellState state_at(Vec2 p) const = 0;
+  /// The probability that p is occupied (0.5: nothing known; the point map knows only 1 and 0.5).
+  virtual double occupied_probability(Vec2 p) const = 0;
   /// The beliefs over a window (cells outside what the map covers are Unknown).
   virtual CellStateGrid snapshot(const MapGeometry& window) const = 0;
 

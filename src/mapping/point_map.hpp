@@ -26,6 +26,9 @@ class PointMap final : public Map {
 
   void insert(const Pose2& pose, const SensorFrame& frame) override;
   CellState state_at(Vec2 p) const override;
+  double occupied_probability(Vec2 p) const override {
+    return state_at(p) == CellState::Occupied ? 1.0 : 0.5;
+  }
   CellStateGrid snapshot(const MapGeometry& window) const override;
   std::uint64_t version() const override { return log_.version(); }
   MapBox changed_since(std::uint64_t version) const override { return log_.since(version); }

@@ -47,6 +47,8 @@ TEST(PointMap, CellsAreOccupiedWherePointsFallAndUnknownElsewhere) {
   const PointMap m(std::vector<Vec2>{{0.05, 0.05}, {0.31, 0.12}});
   EXPECT_EQ(m.state_at({0.09, 0.01}), CellState::Occupied);  // the same 0.1 m cell
   EXPECT_EQ(m.state_at({0.15, 0.05}), CellState::Unknown);
+  EXPECT_EQ(m.occupied_probability({0.09, 0.01}), 1.0);
+  EXPECT_EQ(m.occupied_probability({0.15, 0.05}), 0.5);
   const MapGeometry g{{0.0, 0.0}, 0.1, 4, 2};
   const CellStateGrid s = m.snapshot(g);
   EXPECT_EQ(s.at(0, 0), CellState::Occupied);
