@@ -34,38 +34,24 @@ class ConfigTable {
   /// A number in [lo, hi] (either may be infinite).
   template <typename Get>
   ConfigTable& number(std::string key, Get get, double lo, double hi, std::string meaning) {
-    Row r{key, fmt::format("[{}, {}]", lo, hi), std::move(meaning), nullptr, nullptr};
-    r.read = [key, get, lo, hi](ConfigNode& n, T& c) {
-      double& v = get(c);
-      v = n.get_in_range(key, v, lo, hi);
-    };
-    r.write = [key, get](const T& c, YAML::Node& n) { n[key] = get(c); };
-    rows_.push_back(std::move(r));
-    return *this;
+    return row(std::move(key), fmt::format("[{}, {}]", lo, hi), std::move(meaning), get,
+               [lo, hi](ConfigNode& n, const std::string& k, double v) {
+                 return n.get_in_range(k, v, lo, hi);
+               });
   }
   /// An integer in [lo, hi].
   template <typename Get>
   ConfigTable& integer(std::string key, Get get, int lo, int hi, std::string meaning) {
-    Row r{key, fmt::format("{} .. {}", lo, hi), std::move(meaning), nullptr, nullptr};
-    r.read = [key, get, lo, hi](ConfigNode& n, T& c) {
-      int& v = get(c);
-      v = n.get_int_in_range(key, v, lo, hi);
-    };
-    r.write = [key, get](const T& c, YAML::Node& n) { n[key] = get(c); };
-    rows_.push_back(std::move(r));
-    return *this;
+    return row(std::move(key), fmt::format("{} .. {}", lo, hi), std::move(meaning), get,
+               [lo, hi](ConfigNode& n, const std::string& k, int v) {
+                 return n.get_int_in_range(k, v, lo, hi);
+               });
   }
   /// true or false.
   template <typename Get>
   ConfigTable& flag(std::string key, Get get, std::string meaning) {
-    Row r{key, "true | false", std::move(meaning), nullptr, nullptr};
-    r.read = [key, get](ConfigNode& n, T& c) {
-      bool& v = get(c);
-      v = n.get<bool>(key, v);
-    };
-    r.write = [key, get](const T& c, YAML::Node& n) { n[key] = get(c); };
-    rows_.push_back(std::move(r));
-    return *this;
+    return row(std::move(key), "true | false", std::move(meaning), get,
+               [](ConfigNode& n, const std::string& k, bool v) { return n.get<bool>(k, v); });
   }
   /// One of named values, each standing for a value of the member (an enum, a string).
   template <typename Get, typename V>
@@ -98,6 +84,20 @@ class ConfigTable {
   void read(ConfigNode& n, T& c) const {
     for (const Row& r : rows_) r.read(n, c);
   }
+  /// A whole map of these settings: every key read onto `c`, then finish() (an unknown key is an
+  /// Error at its line).
+  T read_map(ConfigNode n, T c = T{}) const {
+    n.require_map();
+    read(n, c);
+    n.finish();
+    return c;
+  }
+  /// Every row as a YAML map.
+  YAML::Node to_yaml(const T& c) const {
+    YAML::Node n;
+    write(c, n);
+    return n;
+  }
   /// Writes every row (defaults included) into n.
   void write(const T& c, YAML::Node& n) const {
     for (const Row& r : rows_) r.write(c, n);
@@ -116,6 +116,19 @@ class ConfigTable {
   const std::vector<Row>& rows() const { return rows_; }
 
  private:
+  // A row whose value is read by read_value(node, key, current) and written as it is.
+  template <typename Get, typename ReadValue>
+  ConfigTable& row(std::string key, std::string values, std::string meaning, Get get,
+                   ReadValue read_value) {
+    Row r{key, std::move(values), std::move(meaning), nullptr, nullptr};
+    r.read = [key, get, read_value](ConfigNode& n, T& c) {
+      auto& v = get(c);
+      v = read_value(n, key, v);
+    };
+    r.write = [key, get](const T& c, YAML::Node& n) { n[key] = get(c); };
+    rows_.push_back(std::move(r));
+    return *this;
+  }
   // A value as people write it: numbers in their shortest form (0.08, not 0.0800000001).
   static std::string shortest(const YAML::Node& v) {
     double d = 0.0;

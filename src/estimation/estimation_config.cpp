@@ -1,6 +1,7 @@
 #include "estimation/estimation_config.hpp"
 
 #include "core/config_table.hpp"
+#include "core/kind_registry.hpp"
 #include "estimation/estimator_registry.hpp"
 
 namespace swarmmap::estimation {
@@ -8,11 +9,9 @@ namespace swarmmap::estimation {
 namespace {
 const ConfigTable<EstimationConfig>& table() {
   static const ConfigTable<EstimationConfig> t = [] {
-    std::vector<std::pair<std::string, std::string>> kinds;
-    for (const EstimatorKind& k : estimator_kinds()) kinds.emplace_back(k.name, k.name);
     ConfigTable<EstimationConfig> x;
     x.choice(
-        "kind", [](auto& c) -> auto& { return c.kind; }, kinds,
+        "kind", [](auto& c) -> auto& { return c.kind; }, kind_choices(estimator_kinds()),
         "the estimator (see the kinds below)");
     x.choice(
         "dead_reckoning", [](auto& c) -> auto& { return c.dead_reckoning; },
@@ -26,17 +25,11 @@ const ConfigTable<EstimationConfig>& table() {
 }  // namespace
 
 EstimationConfig read_estimation_config(ConfigNode n) {
-  EstimationConfig c;
-  n.require_map();
-  table().read(n, c);
-  n.finish();
-  return c;
+  return table().read_map(n);
 }
 
 YAML::Node to_yaml(const EstimationConfig& c) {
-  YAML::Node n;
-  table().write(c, n);
-  return n;
+  return table().to_yaml(c);
 }
 
 std::string estimation_keys_markdown() {

@@ -1,8 +1,6 @@
 #include "estimation/estimator_registry.hpp"
 
-#include <fmt/format.h>
-
-#include "core/error.hpp"
+#include "core/kind_registry.hpp"
 #include "estimation/thesis_estimator.hpp"
 #include "estimation/wheel_odometry_estimator.hpp"
 
@@ -25,9 +23,7 @@ const std::vector<EstimatorKind>& estimator_kinds() {
 }
 
 std::unique_ptr<Estimator> make_estimator(const RobotDescription& d, const EstimationConfig& c) {
-  for (const EstimatorKind& k : estimator_kinds())
-    if (c.kind == k.name) return k.make(d, c);
-  throw Error(fmt::format("estimation: unknown kind '{}'", c.kind));
+  return kind_named(estimator_kinds(), c.kind, "estimation").make(d, c);
 }
 
 }  // namespace swarmmap::estimation

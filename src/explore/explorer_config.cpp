@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "core/config_table.hpp"
+#include "core/kind_registry.hpp"
 #include "explore/explorer_registry.hpp"
 
 namespace swarmmap::explore {
@@ -91,8 +92,7 @@ ExplorerConfig read_explorer_config(ConfigNode n) {
   std::vector<std::string> names;
   for (const ExplorerKind& k : explorer_kinds()) names.push_back(k.name);
   c.kind = n.get_choice("kind", c.kind, names);
-  const ExplorerKind* kind = find_explorer_kind(c.kind);
-  kind->read(n, c);
+  kind_named(explorer_kinds(), c.kind, "explorer").read(n, c);
   n.finish();
   validate(c.thesis);
   return c;
@@ -101,7 +101,7 @@ ExplorerConfig read_explorer_config(ConfigNode n) {
 YAML::Node to_yaml(const ExplorerConfig& c) {
   YAML::Node n;
   n["kind"] = c.kind;
-  if (const ExplorerKind* kind = find_explorer_kind(c.kind)) kind->write(c, n);
+  if (const ExplorerKind* kind = find_kind(explorer_kinds(), c.kind)) kind->write(c, n);
   return n;
 }
 

@@ -1,8 +1,6 @@
 #include "explore/explorer_registry.hpp"
 
-#include <fmt/format.h>
-
-#include "core/error.hpp"
+#include "core/kind_registry.hpp"
 #include "explore/thesis_explorer.hpp"
 
 namespace swarmmap::explore {
@@ -21,17 +19,9 @@ const std::vector<ExplorerKind>& explorer_kinds() {
   return kinds;
 }
 
-const ExplorerKind* find_explorer_kind(const std::string& name) {
-  for (const ExplorerKind& k : explorer_kinds())
-    if (name == k.name) return &k;
-  return nullptr;
-}
-
 std::unique_ptr<Explorer> make_explorer(const RobotDescription& d, const ExplorerConfig& c,
                                         const Rng& rng) {
-  const ExplorerKind* k = find_explorer_kind(c.kind);
-  if (!k) throw Error(fmt::format("explorer: unknown kind '{}'", c.kind));
-  return k->make(d, c, rng);
+  return kind_named(explorer_kinds(), c.kind, "explorer").make(d, c, rng);
 }
 
 }  // namespace swarmmap::explore

@@ -30,8 +30,6 @@ struct ExplorerKind {
 
 /// The kinds in docs order; the first is the default.
 const std::vector<ExplorerKind>& explorer_kinds();
-/// The kind of that name, or nullptr.
-const ExplorerKind* find_explorer_kind(const std::string& name);
 /// The explorer config.kind names (an Error for an unknown kind).
 std::unique_ptr<Explorer> make_explorer(const RobotDescription& description,
                                         const ExplorerConfig& config, const Rng& rng);

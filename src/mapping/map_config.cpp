@@ -1,6 +1,7 @@
 #include "mapping/map_config.hpp"
 
 #include "core/config_table.hpp"
+#include "core/kind_registry.hpp"
 #include "mapping/map_registry.hpp"
 
 namespace swarmmap::mapping {
@@ -8,12 +9,12 @@ namespace swarmmap::mapping {
 namespace {
 const ConfigTable<MapConfig>& table() {
   static const ConfigTable<MapConfig> t = [] {
-    std::vector<std::pair<std::string, std::string>> kinds, subsets;
-    for (const MapKind& k : map_kinds()) kinds.emplace_back(k.name, k.name);
+    std::vector<std::pair<std::string, std::string>> subsets;
     for (const char* s : {"ds0", "ds024", "ds015", "front5", "all"}) subsets.emplace_back(s, s);
     ConfigTable<MapConfig> x;
     x.choice(
-        "kind", [](auto& c) -> auto& { return c.kind; }, kinds, "the map kind (see below)");
+        "kind", [](auto& c) -> auto& { return c.kind; }, kind_choices(map_kinds()),
+        "the map kind (see below)");
     x.choice(
         "sensors", [](auto& c) -> auto& { return c.sensors; }, subsets,
         "the distance sensors that make points (thesis subsets)");
@@ -42,18 +43,13 @@ const ConfigTable<MapConfig>& table() {
 }  // namespace
 
 MapConfig read_map_config(ConfigNode n) {
-  MapConfig c;
-  n.require_map();
-  table().read(n, c);
-  n.finish();
+  MapConfig c = table().read_map(n);
   c.points.sensors = sensor_subset(c.sensors);
   return c;
 }
 
 YAML::Node to_yaml(const MapConfig& c) {
-  YAML::Node n;
-  table().write(c, n);
-  return n;
+  return table().to_yaml(c);
 }
 
 std::string map_keys_markdown() {

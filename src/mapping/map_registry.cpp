@@ -1,8 +1,6 @@
 #include "mapping/map_registry.hpp"
 
-#include <fmt/format.h>
-
-#include "core/error.hpp"
+#include "core/kind_registry.hpp"
 #include "mapping/point_map.hpp"
 
 namespace swarmmap::mapping {
@@ -21,9 +19,7 @@ const std::vector<MapKind>& map_kinds() {
 }
 
 std::unique_ptr<Map> make_map(const RobotDescription& d, const MapConfig& c) {
-  for (const MapKind& k : map_kinds())
-    if (c.kind == k.name) return k.make(d, c);
-  throw Error(fmt::format("mapping: unknown kind '{}'", c.kind));
+  return kind_named(map_kinds(), c.kind, "mapping").make(d, c);
 }
 
 }  // namespace swarmmap::mapping
