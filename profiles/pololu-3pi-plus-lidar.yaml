@@ -15,6 +15,23 @@ encoders:
 compass: {present: true, noise: 0.02}   # LIS3MDL after calibration: about 1 deg of heading
 gps: {present: true, accuracy_m: 0}     # ground truth for evaluation only
 bumper: {present: true, arc_deg: 100}   # two bump sensors across the front
+# LSM6DS33 z gyro (docs/robot-profiles.md): noise density 7 mdps/sqrt(Hz) (datasheet, typical);
+# range 1000 dps with 35 mdps/LSB (datasheet sensitivity at the Pololu library's full scale);
+# bias after the usual start-up calibration 0.1 dps and its drift: estimates.
+gyro:
+  noise_density_rad_s_sqrt_hz: 1.2217e-4   # 7 mdps/sqrt(Hz)
+  bias_sigma_rad_s: 1.745e-3               # 0.1 dps: estimate (0.05 dps/degC x 2 degC)
+  bias_drift_rad_s_sqrt_s: 7.1e-5          # estimate: 0.1 dps of walk over 10 minutes
+  resolution_rad_s: 6.109e-4               # 35 mdps/LSB
+  range_rad_s: 17.453                      # +-1000 dps
+# Real wheels (docs/robot-profiles.md): Borenstein's Ed and Eb and a random slip; estimates.
+motion_model:
+  enabled: true
+  wheel_diameter_ratio: 1.002   # the two 32 mm tyres differ by 0.064 mm
+  axle_scale: 1.02              # effective contact 1 mm outside each 7 mm tyre's centre line
+  slip_variance_m2_per_m: 1.0e-6  # sigma 1 mm per metre rolled, per wheel, slow and steady
+  slip_speed_scale_m_s: 1.0     # slip variance doubles at 1 m/s
+  slip_accel_scale_m_s2: 2.0    # and at 2 m/s^2 (a fifth of the traction limit mu g, mu ~ 1)
 # A ring of six VL53L0X time-of-flight sensors at the thesis's prototype-2 angles.
 # Datasheet: up to 2 m (long-range mode), 25 deg field of view, ranging error about 3 % up to
 # 1.2 m and 5 % beyond, 33 ms default timing budget. Value in mm.

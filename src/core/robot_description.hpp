@@ -82,6 +82,40 @@ struct GpsSpec {
   double sampling_period_s = 0.0;
 };
 
+/// A yaw-rate gyro (the 3pi+'s LSM6DS33, z axis): reading = true yaw rate over the step
+/// + bias + white noise, rounded to the resolution and clipped to the range. The bias starts at
+/// N(0, bias_sigma) and walks: b += bias_drift * sqrt(dt) * N(0,1) per step. White noise of
+/// density N (rad/s/sqrt(Hz)) averaged over a step dt has sigma N / sqrt(dt), so the integrated
+/// angle's sigma grows as N sqrt(t) (angle random walk). docs/robot-profiles.md gives sources.
+struct GyroSpec {
+  bool present = false;
+  double noise_density_rad_s_sqrt_hz = 0.0;  ///< rate noise density (rad/s/sqrt(Hz))
+  double bias_sigma_rad_s = 0.0;             ///< sigma of the bias at start (rad/s)
+  double bias_drift_rad_s_sqrt_s = 0.0;      ///< bias random walk (rad/s per sqrt(s))
+  double resolution_rad_s = 0.0;             ///< quantum (rad/s); 0 = none
+  double range_rad_s = 0.0;                  ///< full scale |rate| (rad/s); 0 = unlimited
+};
+
+/// The realistic wheel-floor model (sim/wheel_floor_contact.hpp). Off: the body moves exactly
+/// r times the wheel angle (the thesis's Webots world). On: Borenstein & Feng's (1996)
+/// systematic errors Ed (unequal wheel diameters) and Eb (true axle != believed axle) and a
+/// random slip on each wheel's travel whose variance grows with distance, speed and
+/// acceleration.
+struct MotionModelSpec {
+  bool enabled = false;
+  // Defaults: estimates for a small robot with moulded tyres (docs/robot-profiles.md says why).
+  /// Borenstein's Ed = D_right / D_left of the true wheels; their mean stays wheel_radius_m.
+  double wheel_diameter_ratio = 1.002;
+  /// True effective axle = axle_m * axle_scale (the contact patches' spread); with
+  /// odometry_axle_m this gives Borenstein's Eb = axle_m * axle_scale / odometry_axle_m.
+  double axle_scale = 1.02;
+  /// Slip variance of a wheel's ground travel per metre it rolls (m^2/m), at rest speed and no
+  /// acceleration; scaled by (1 + |v|/slip_speed_scale + |a|/slip_accel_scale).
+  double slip_variance_m2_per_m = 1e-6;
+  double slip_speed_scale_m_s = 1.0;   ///< wheel speed at which the slip variance doubles
+  double slip_accel_scale_m_s2 = 2.0;  ///< wheel acceleration at which it doubles
+};
+
 struct BumperSpec {
   bool present = false;
   double arc_rad = 1.5708;  ///< total front arc covered, split in left and right halves
@@ -102,6 +136,8 @@ struct RobotDescription {
   CompassSpec compass;
   GpsSpec gps;
   BumperSpec bumper;
+  GyroSpec gyro;
+  MotionModelSpec motion;
 };
 
 }  // namespace swarmmap

@@ -26,6 +26,9 @@ struct SensorFrame {
   /// Compass: direction of north in the sensor frame (x forward, y left, z up).
   std::array<double, 3> compass{0.0, 1.0, 0.0};
   bool has_compass = false;
+  /// Gyro: yaw rate about body z (rad/s, counter-clockwise positive), with bias and noise.
+  double gyro_z_rad_s = 0.0;
+  bool has_gyro = false;
   /// Bump sensors: [left, right] pressed.
   std::array<bool, 2> bumper{false, false};
   /// Newest complete lidar scan per lidar, and whether it arrived this step.

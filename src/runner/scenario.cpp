@@ -39,6 +39,8 @@ ScenarioRobot read_robot(ConfigNode n, std::size_t index, const std::string& bas
     throw Error(n.file(), at ? at->line() : n.line(),
                 fmt::format("robot '{}': profile '{}': {}", r.name, r.profile, e.what()));
   }
+  // The realistic motion model, switched or tuned per robot over what its profile says.
+  if (auto m = n.find("motion_model")) sim::read_motion_model(*m, r.loaded.description.motion);
   ConfigNode start = n.at("start");
   if (start.is_scalar()) {
     r.start = start.as<std::string>();
@@ -168,6 +170,17 @@ YAML::Node resolved_yaml(const Scenario& s) {
       y["start"] = r.start;
     }
     y["start_index"] = r.start_index;
+    // Written only when on, so runs without it keep their resolved file as it was.
+    if (const MotionModelSpec& m = r.loaded.description.motion; m.enabled) {
+      YAML::Node mm;
+      mm["enabled"] = true;
+      mm["wheel_diameter_ratio"] = m.wheel_diameter_ratio;
+      mm["axle_scale"] = m.axle_scale;
+      mm["slip_variance_m2_per_m"] = m.slip_variance_m2_per_m;
+      mm["slip_speed_scale_m_s"] = m.slip_speed_scale_m_s;
+      mm["slip_accel_scale_m_s2"] = m.slip_accel_scale_m_s2;
+      y["motion_model"] = mm;
+    }
     n["robots"].push_back(y);
   }
   n["behaviour"] = agent::to_yaml(s.behaviour);

@@ -98,6 +98,20 @@ LidarSpec read_lidar(ConfigNode n) {
 }
 }  // namespace
 
+void read_motion_model(ConfigNode n, MotionModelSpec& m) {
+  n.require_map();
+  m.enabled = n.get<bool>("enabled", m.enabled);
+  m.wheel_diameter_ratio = n.get_in_range("wheel_diameter_ratio", m.wheel_diameter_ratio, 0.5, 2.0);
+  m.axle_scale = n.get_in_range("axle_scale", m.axle_scale, 0.5, 2.0);
+  m.slip_variance_m2_per_m =
+      n.get_in_range("slip_variance_m2_per_m", m.slip_variance_m2_per_m, 0.0, 1.0);
+  m.slip_speed_scale_m_s =
+      n.get_in_range("slip_speed_scale_m_s", m.slip_speed_scale_m_s, 1e-6, 1e6);
+  m.slip_accel_scale_m_s2 =
+      n.get_in_range("slip_accel_scale_m_s2", m.slip_accel_scale_m_s2, 1e-6, 1e6);
+  n.finish();
+}
+
 RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name) {
   root.require_map();
   RobotProfile p;
@@ -139,6 +153,18 @@ RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name
     d.compass.sampling_period_s = c->get_in_range("sampling_period_s", 0.0, 0.0, 3600.0);
     c->finish();
   }
+  if (auto g = root.find("gyro")) {
+    g->require_map();
+    GyroSpec& y = d.gyro;
+    y.present = g->get<bool>("present", true);
+    y.noise_density_rad_s_sqrt_hz = g->get_in_range("noise_density_rad_s_sqrt_hz", 0.0, 0.0, 10.0);
+    y.bias_sigma_rad_s = g->get_in_range("bias_sigma_rad_s", 0.0, 0.0, 100.0);
+    y.bias_drift_rad_s_sqrt_s = g->get_in_range("bias_drift_rad_s_sqrt_s", 0.0, 0.0, 100.0);
+    y.resolution_rad_s = g->get_in_range("resolution_rad_s", 0.0, 0.0, 10.0);
+    y.range_rad_s = g->get_in_range("range_rad_s", 0.0, 0.0, 1e4);
+    g->finish();
+  }
+  if (auto m = root.find("motion_model")) read_motion_model(*m, d.motion);
   if (auto g = root.find("gps")) {
     g->require_map();
     d.gps.present = g->get<bool>("present", true);

@@ -17,6 +17,10 @@ struct RobotProfile {
   std::string path;             ///< the file it was read from
 };
 
+/// Reads a `motion_model` block over `model` (keys not given keep their value): the profile's
+/// block, or a scenario robot entry's block laid over its profile's (docs/robot-profiles.md).
+void read_motion_model(ConfigNode node, MotionModelSpec& model);
+
 /// Reads a profile file.
 RobotProfile load_robot_profile(const std::string& path);
 /// Reads a profile from YAML text; `name` stands for the file in messages and is the default

@@ -11,10 +11,12 @@
 #include "sim/compass.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/gps.hpp"
+#include "sim/gyro.hpp"
 #include "sim/lidar.hpp"
 #include "sim/position_sensor.hpp"
 #include "sim/ray_caster.hpp"
 #include "sim/static_geometry.hpp"
+#include "sim/wheel_floor_contact.hpp"
 
 namespace swarmmap::sim {
 namespace {
@@ -35,6 +37,7 @@ bool due(std::int64_t step, std::int64_t period) {
 struct SimRobot {
   RobotDescription desc;
   DiffDrive drive;
+  std::unique_ptr<WheelFloorContact> contact;  ///< how the wheels' turning moves the body
   WheelCommand command;
   Pose2 pose;
   std::vector<DistanceSensor> sensors;
@@ -47,6 +50,8 @@ struct SimRobot {
   Rng compass_rng, gps_rng;
   std::int64_t encoder_period = 1, compass_period = 1, gps_period = 1;
   std::optional<Vec2> gps;
+  Gyro gyro;
+  double yaw_before_step = 0.0;  ///< true yaw before the last step (rad), for the gyro
   SensorFrame frame;
   int touching_segment = -1;  ///< the static segment last found within contact reach, or -1
 };
@@ -90,6 +95,9 @@ struct Simulator::Impl {
             read_position_sensor(r.drive.angle_rad[w], r.desc.encoders, r.encoder_rng[w]);
     if (r.desc.compass.present && (all || due(step, r.compass_period)))
       f.compass = read_compass(s, c, r.desc.compass, r.compass_rng);
+    if (r.desc.gyro.present)
+      f.gyro_z_rad_s =
+          r.gyro.read(wrap_angle(r.pose.yaw - r.yaw_before_step) / config.dt_s, config.dt_s);
     if (r.desc.gps.present && (all || due(step, r.gps_period)))
       r.gps = read_gps(r.pose.position, r.desc.gps, r.gps_rng);
     for (std::size_t k = 0; k < r.lidars.size(); ++k) {
@@ -182,6 +190,9 @@ int Simulator::add_robot(const RobotDescription& d, const Pose2& start) {
   SimRobot r;
   r.desc = d;
   r.drive = DiffDrive::from(d);
+  // Streams derived by name: adding them leaves every other stream's draws as they were.
+  r.contact = make_wheel_floor_contact(d, base.derive("wheel_slip"));
+  if (d.gyro.present) r.gyro = Gyro(d.gyro, base.derive("gyro"));
   r.pose = {start.position, wrap_angle(start.yaw)};
   for (const auto& s : d.distance_sensors) {
     r.sensors.emplace_back(s);
@@ -202,6 +213,8 @@ int Simulator::add_robot(const RobotDescription& d, const Pose2& start) {
   r.gps_period = period_steps(d.gps.sampling_period_s, m.config.dt_s);
   r.frame.distance_values.assign(d.distance_sensors.size(), 0.0);
   r.frame.has_compass = d.compass.present;
+  r.frame.has_gyro = d.gyro.present;
+  r.yaw_before_step = r.pose.yaw;
   r.frame.compass = {std::sin(r.pose.yaw), std::cos(r.pose.yaw), 0.0};
   r.frame.lidar_scans.resize(d.lidars.size());
   r.frame.lidar_fresh.assign(d.lidars.size(), false);
@@ -233,8 +246,10 @@ void Simulator::step() {
   for (std::size_t i = 0; i < m.robots.size(); ++i) {
     SimRobot& r = m.robots[i];
     r.drive.advance(r.command, dt);
-    m.physics.drive(static_cast<int>(i), r.drive.linear_m_s(), r.drive.angular_rad_s());
-    travel = std::max(travel, std::abs(r.drive.linear_m_s()) * dt);
+    const BodyTwist t = r.contact->twist(r.drive, dt);
+    m.physics.drive(static_cast<int>(i), t.linear_m_s, t.angular_rad_s);
+    travel = std::max(travel, std::abs(t.linear_m_s) * dt);
+    r.yaw_before_step = r.pose.yaw;
   }
   // When no robot can touch anything this step, Box2D has nothing to resolve and the step is
   // pure integration: do it directly (same arithmetic, same result, a third of the cost).
@@ -324,6 +339,11 @@ std::uint64_t Simulator::state_hash() const {
     mix_rng(r.encoder_rng[1]);
     mix_rng(r.compass_rng);
     mix_rng(r.gps_rng);
+    if (r.desc.gyro.present) {
+      mix(r.frame.gyro_z_rad_s);
+      mix(r.gyro.bias_rad_s());
+      mix_rng(r.gyro.rng());
+    }
   }
   return h;
 }
