@@ -159,6 +159,33 @@ TEST(Ekf, GyroBiasIsLearntWhileStandingStill) {
   EXPECT_NEAR(f.pose().yaw, 0.0, 1e-12);
 }
 
+TEST(Ekf, ASlowTurnBetweenEncoderCountsIsNotTakenForGyroBias) {
+  // The 3pi+'s encoders (358.3 counts per wheel turn) in a slow turn in place at 0.05 rad/s:
+  // a wheel moves one count (0.28 mm) every 0.12 s, so most 10 ms steps see no count at all.
+  // Odometry alone would call those steps "no rotation, exactly" and blame the gyro's reading
+  // on its bias; with the counts' quantisation in the model the gyro carries the turn.
+  auto run = [](double resolution_rad) {
+    EkfConfig c;
+    c.encoder_resolution_rad = resolution_rad;
+    Ekf f(c);
+    const double q = kTwoPi / 358.3, dt = 0.01, w = 0.05;
+    const double wheel_rate = w * c.axle_m / 2 / c.wheel_radius_m;  // rad/s per wheel
+    f.reset({0, 0, 0}, Eigen::Matrix3d::Zero(), {0, 0});
+    Rng rng(8);
+    for (int i = 1; i <= 2000; ++i) {
+      const double a = wheel_rate * dt * i;
+      const std::array<double, 2> counts{std::round(-a / q) * q, std::round(a / q) * q};
+      f.predict(counts, dt, w + c.gyro_noise_density_rad_s_sqrt_hz / std::sqrt(dt) * rng.normal());
+    }
+    return std::make_pair(f.gyro_bias_rad_s(), wrap_angle(f.pose().yaw - w * 20.0));
+  };
+  const auto with = run(kTwoPi / 358.3);
+  EXPECT_LT(std::abs(with.first), 2e-3);  // the true bias is 0
+  EXPECT_LT(std::abs(with.second), 0.01);
+  const auto without = run(0.0);
+  EXPECT_GT(std::abs(without.first), 5e-3);  // what the quantisation term is there for
+}
+
 TEST(Ekf, PoseUpdateIsTheKalmanWeightedMean) {
   EkfConfig c;
   Ekf f(c);
