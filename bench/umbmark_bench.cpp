@@ -9,6 +9,7 @@
 // error per metre (eval/relative_pose_error.hpp, 1 m segments).
 //
 //   build/bench/umbmark_bench [--profile NAME] [--runs N] [--side M] [--speed M_S] [--seed S]
+//                             [--plot DIR]   (estimate-vs-truth PNGs of the first run each way)
 //
 // Not a timing benchmark: it prints the figures (docs/estimation.md records them).
 #include <fmt/format.h>
@@ -25,6 +26,7 @@
 #include "estimation/ekf.hpp"
 #include "estimation/wheel_odometry.hpp"
 #include "eval/relative_pose_error.hpp"
+#include "report/estimate_plot.hpp"
 #include "sim/robot_profile.hpp"
 #include "sim/simulator.hpp"
 
@@ -37,6 +39,7 @@ struct Options {
   double side_m = 4.0;
   double speed_m_s = 0.3;
   std::uint64_t seed = 1;
+  std::string plot_dir;  ///< when set: estimate-vs-truth plots of the first run each way
 };
 
 struct RunResult {
@@ -45,6 +48,7 @@ struct RunResult {
   double path_m = 0;
   double odometry_rpe = 0, ekf_rpe = 0, gyro_ekf_rpe = 0;
   double ekf_sigma_m = 0;  ///< sqrt of the trace of the EKF's position covariance at the end
+  std::vector<report::EstimateSample> ekf_track, gyro_ekf_track;  ///< every 0.1 s
 };
 
 // One square, driven on wheel odometry: straight legs with a heading and cross-track hold,
@@ -81,6 +85,7 @@ RunResult drive_square(const RobotDescription& d, const Options& o, bool clockwi
   const double compass_sigma = std::max(d.compass.noise, 1e-3);
 
   std::vector<eval::PoseSample> odo_samples, ekf_samples, gyro_ekf_samples;
+  std::vector<report::EstimateSample> ekf_track, gyro_ekf_track;
   const double turn_sign = clockwise ? -1.0 : 1.0;
   double v = 0, wz = 0;  // commanded body speeds (m/s, rad/s), ramped
   auto command = [&](double v_want, double w_want) {
@@ -102,6 +107,11 @@ RunResult drive_square(const RobotDescription& d, const Options& o, bool clockwi
       odo_samples.push_back({sim.true_pose(0), odo.pose()});
       ekf_samples.push_back({sim.true_pose(0), ekf.pose()});
       gyro_ekf_samples.push_back({sim.true_pose(0), gyro_ekf.pose()});
+      for (auto* f : {&ekf, &gyro_ekf}) {
+        const Eigen::Matrix3d P = f->covariance();
+        (f == &ekf ? ekf_track : gyro_ekf_track)
+            .push_back({sim.true_pose(0), f->pose(), P(0, 0), P(0, 1), P(1, 1)});
+      }
     }
   };
 
@@ -160,6 +170,8 @@ RunResult drive_square(const RobotDescription& d, const Options& o, bool clockwi
   out.ekf_rpe = eval::relative_pose_error(ekf_samples, 1.0).rpe_m_per_m;
   const Eigen::Matrix3d P = ekf.covariance();
   out.ekf_sigma_m = std::sqrt(P(0, 0) + P(1, 1));
+  out.ekf_track = std::move(ekf_track);
+  out.gyro_ekf_track = std::move(gyro_ekf_track);
   return out;
 }
 
@@ -189,6 +201,17 @@ int run(const Options& o) {
           "{:+8.4f} {:+8.4f}\n",
           k + 1, r.odometry_error.x, r.odometry_error.y, r.ekf_error.x, r.ekf_error.y,
           r.ekf_sigma_m, r.gyro_ekf_error.x, r.gyro_ekf_error.y);
+      if (k == 0 && !o.plot_dir.empty()) {
+        const char* way = cw ? "cw" : "ccw";
+        report::write_estimate_plot(
+            r.ekf_track, 100, fmt::format("UMBmark {} run 1: EKF (odometry + gyro + compass)", way),
+            fmt::format("return error {:.4f} m; ellipses 95 % every 10 s", r.ekf_error.norm()),
+            fmt::format("{}/umbmark_{}_ekf.png", o.plot_dir, way));
+        report::write_estimate_plot(
+            r.gyro_ekf_track, 100, fmt::format("UMBmark {} run 1: EKF (odometry + gyro)", way),
+            fmt::format("return error {:.4f} m; ellipses 95 % every 10 s", r.gyro_ekf_error.norm()),
+            fmt::format("{}/umbmark_{}_gyro_ekf.png", o.plot_dir, way));
+      }
       cg_gyro = cg_gyro + r.gyro_ekf_error / o.runs;
       rpe_gyro += r.gyro_ekf_rpe / o.runs;
       worst_gyro = std::max(worst_gyro, r.gyro_ekf_error.norm());
@@ -243,6 +266,8 @@ int main(int argc, char** argv) {
       o.speed_m_s = std::atof(v.c_str());
     else if (k == "--seed")
       o.seed = std::strtoull(v.c_str(), nullptr, 10);
+    else if (k == "--plot")
+      o.plot_dir = v;
     else {
       fmt::print(stderr, "umbmark_bench: unknown option {}\n", k);
       return 2;
@@ -251,7 +276,8 @@ int main(int argc, char** argv) {
   if (argc % 2 == 0 || o.runs < 1 || !(o.side_m > 0) || !(o.speed_m_s > 0)) {
     fmt::print(
         stderr,
-        "usage: umbmark_bench [--profile NAME] [--runs N] [--side M] [--speed M_S] [--seed S]\n");
+        "usage: umbmark_bench [--profile NAME] [--runs N] [--side M] [--speed M_S] [--seed S] "
+        "[--plot DIR]\n");
     return 2;
   }
   try {
