@@ -73,6 +73,10 @@ struct Simulator::Impl {
 
   double time() const { return static_cast<double>(step) * config.dt_s; }
 
+  BodyVelocity body_velocity(int i) const {
+    return {physics.linear_velocity(i), robots[i].pose.yaw, physics.angular_velocity(i)};
+  }
+
   void update_caster() {
     for (std::size_t i = 0; i < robots.size(); ++i) centers[i] = robots[i].pose.position;
     caster.set_robots(centers, radii);
@@ -246,7 +250,7 @@ void Simulator::step() {
   for (std::size_t i = 0; i < m.robots.size(); ++i) {
     SimRobot& r = m.robots[i];
     r.drive.advance(r.command, dt);
-    const BodyTwist t = r.contact->twist(r.drive, dt);
+    const BodyTwist t = r.contact->twist(r.drive, m.body_velocity(static_cast<int>(i)), dt);
     m.physics.drive(static_cast<int>(i), t.linear_m_s, t.angular_rad_s);
     travel = std::max(travel, std::abs(t.linear_m_s) * dt);
     r.yaw_before_step = r.pose.yaw;

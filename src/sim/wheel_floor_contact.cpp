@@ -4,7 +4,7 @@
 
 namespace swarmmap::sim {
 
-BodyTwist RigidContact::twist(const DiffDrive& wheels, double) {
+BodyTwist RigidContact::twist(DiffDrive& wheels, const BodyVelocity&, double) {
   return {wheels.linear_m_s(), wheels.angular_rad_s()};
 }
 
@@ -22,7 +22,7 @@ double SlipContact::slip_variance_m2(double travel_m, double speed_m_s, double a
           std::abs(accel_m_s2) / spec_.slip_accel_scale_m_s2);
 }
 
-BodyTwist SlipContact::twist(const DiffDrive& wheels, double dt_s) {
+BodyTwist SlipContact::twist(DiffDrive& wheels, const BodyVelocity&, double dt_s) {
   for (int i = 0; i < 2; ++i) {
     const double r = radius_m_[i];
     const double travel = r * wheels.step_mean_rad_s[i] * dt_s;

@@ -17,10 +17,12 @@
 //   acceleration.
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "core/rng.hpp"
 #include "core/robot_description.hpp"
+#include "core/vec2.hpp"
 #include "sim/diff_drive.hpp"
 
 namespace swarmmap::sim {
@@ -31,17 +33,28 @@ struct BodyTwist {
   double angular_rad_s = 0.0;
 };
 
+/// The body's motion as the last physics step left it (contacts included): what a friction
+/// model compares the wheels' rim speeds with. World frame (no trigonometry paid for models
+/// that do not look); forward speed = linear . (cos yaw, sin yaw).
+struct BodyVelocity {
+  Vec2 linear_m_s;  ///< world frame (m/s)
+  double yaw_rad = 0.0;
+  double yaw_rate_rad_s = 0.0;
+};
+
 class WheelFloorContact {
  public:
   virtual ~WheelFloorContact() = default;
-  /// The twist the floor gives the body for the wheels' last step (`wheels` after
-  /// DiffDrive::advance over dt_s). Called once per step; no allocation.
-  virtual BodyTwist twist(const DiffDrive& wheels, double dt_s) = 0;
+  /// The twist the floor gives the body for the wheels' step (`wheels` after DiffDrive::advance
+  /// over dt_s; `body` as the previous step left it). A model may also change the wheels' speeds
+  /// and angles of the step (a wheel that spins up or locks under its load): the encoders count
+  /// whatever `wheels` holds afterwards. Called once per step; no allocation.
+  virtual BodyTwist twist(DiffDrive& wheels, const BodyVelocity& body, double dt_s) = 0;
 };
 
 class RigidContact final : public WheelFloorContact {
  public:
-  BodyTwist twist(const DiffDrive& wheels, double dt_s) override;
+  BodyTwist twist(DiffDrive& wheels, const BodyVelocity& body, double dt_s) override;
 };
 
 class SlipContact final : public WheelFloorContact {
@@ -49,7 +62,7 @@ class SlipContact final : public WheelFloorContact {
   /// wheel_radius_m and axle_m: the profile's nominal values; spec: the errors; rng: the
   /// robot's own slip stream (one draw per wheel per step that the wheel moves).
   SlipContact(double wheel_radius_m, double axle_m, const MotionModelSpec& spec, Rng rng);
-  BodyTwist twist(const DiffDrive& wheels, double dt_s) override;
+  BodyTwist twist(DiffDrive& wheels, const BodyVelocity& body, double dt_s) override;
 
   /// True rolling radii [left, right] (m): mean = nominal, right / left = Ed.
   double radius_m(int wheel) const { return radius_m_[wheel]; }

@@ -41,10 +41,10 @@ TEST(WheelFloorContact, RigidContactIsTheKinematicTwistBitForBit) {
   RigidContact rigid;
   for (int i = 0; i < 50; ++i) {
     d.advance({30.0 + i, -12.5}, 0.01);
-    const BodyTwist t = rigid.twist(d, 0.01);
+    const BodyTwist t = rigid.twist(d, {}, 0.01);
     EXPECT_EQ(t.linear_m_s, d.wheel_radius_m * (d.step_mean_rad_s[0] + d.step_mean_rad_s[1]) / 2);
-    EXPECT_EQ(t.angular_rad_s, d.wheel_radius_m * (d.step_mean_rad_s[1] - d.step_mean_rad_s[0]) /
-                                   d.axle_m);
+    EXPECT_EQ(t.angular_rad_s,
+              d.wheel_radius_m * (d.step_mean_rad_s[1] - d.step_mean_rad_s[0]) / d.axle_m);
   }
 }
 
@@ -99,7 +99,7 @@ SlipStats slip_at(double wheel_rad_s, double accel_rad_s2) {
       d.speed_rad_s = {wheel_rad_s, 0};
       d.advance({wheel_rad_s, 0}, dt);
     }
-    c.twist(d, dt);
+    c.twist(d, {}, dt);
     const double nominal = 0.016 * d.step_mean_rad_s[0] * dt;
     const double e = c.last_travel_m()[0] - nominal;
     sum += e;
@@ -112,8 +112,8 @@ SlipStats slip_at(double wheel_rad_s, double accel_rad_s2) {
 
 TEST(WheelFloorContact, SlipVarianceGrowsWithSpeedAsConfigured) {
   // k0 = 1e-6 m^2/m, v_s = 1 m/s: a step of 10 ms at v has variance k0 v dt (1 + v).
-  const SlipStats slow = slip_at(6.25, 0);   // 0.1 m/s: 1e-6 x 1e-3 x 1.1 = 1.10e-9 m^2
-  const SlipStats fast = slip_at(62.5, 0);   // 1.0 m/s: 1e-6 x 1e-2 x 2.0 = 2.00e-8 m^2
+  const SlipStats slow = slip_at(6.25, 0);  // 0.1 m/s: 1e-6 x 1e-3 x 1.1 = 1.10e-9 m^2
+  const SlipStats fast = slip_at(62.5, 0);  // 1.0 m/s: 1e-6 x 1e-2 x 2.0 = 2.00e-8 m^2
   EXPECT_NEAR(slow.expected_m2, 1.10e-9, 1e-15);
   EXPECT_NEAR(fast.expected_m2, 2.00e-8, 1e-14);
   // 40000 draws: the sample variance is within 1.5 % (1 sigma 0.7 %).
@@ -185,7 +185,7 @@ TEST(WheelFloorContact, PinnedOnAWallTheWheelsKeepCountingWhileTheBodyStays) {
   ASSERT_TRUE(d.motion.enabled);
   Simulator sim(square_arena(1), {0.01, 3});
   sim.add_robot(d, {0.5, 0, 0});
-  sim.set_command(0, {12.5, 12.5});  // 0.2 m/s
+  sim.set_command(0, {12.5, 12.5});          // 0.2 m/s
   for (int i = 0; i < 300; ++i) sim.step();  // 3 s: the wall is 0.45 m away
   const Pose2 pinned = sim.true_pose(0);
   EXPECT_NEAR(pinned.x(), 1.0 - 0.0485, 3e-3);
