@@ -66,18 +66,9 @@ RunResult drive_square(const RobotDescription& d, const Options& o, bool clockwi
   const double r = d.wheel_radius_m, b = d.odometry_axle_m;
   estimation::WheelOdometry odo(r, b);
   odo.reset(start, sim.frame(0).wheel_angle_rad);
-  estimation::EkfConfig ec;
-  ec.wheel_radius_m = r;
-  ec.axle_m = b;
-  ec.wheel_travel_variance_m2_per_m = d.motion.enabled ? d.motion.slip_variance_m2_per_m : 1e-6;
-  ec.encoder_resolution_rad = d.encoders.counts_per_wheel_turn > 0
-                                  ? kTwoPi / d.encoders.counts_per_wheel_turn
-                                  : d.encoders.resolution_rad;
-  ec.gyro_noise_density_rad_s_sqrt_hz = d.gyro.noise_density_rad_s_sqrt_hz;
-  ec.gyro_resolution_rad_s = d.gyro.resolution_rad_s;
-  ec.gyro_range_rad_s = d.gyro.range_rad_s;
-  ec.gyro_bias_drift_rad_s_sqrt_s = d.gyro.bias_drift_rad_s_sqrt_s;
-  ec.initial_bias_sigma_rad_s = d.gyro.bias_sigma_rad_s;
+  // The EKF believes the profile's slip figure (a calibrated noise model); Ed and Eb are unknown.
+  const estimation::EkfConfig ec =
+      estimation::ekf_config_for(d, d.motion.enabled ? d.motion.slip_variance_m2_per_m : 1e-6);
   estimation::Ekf ekf(ec), gyro_ekf(ec);
   ekf.reset(start, Eigen::Matrix3d::Zero(), sim.frame(0).wheel_angle_rad);
   gyro_ekf.reset(start, Eigen::Matrix3d::Zero(), sim.frame(0).wheel_angle_rad);

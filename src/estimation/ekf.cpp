@@ -11,6 +11,22 @@ namespace {
 constexpr int kX = 0, kY = 1, kYaw = 2, kBias = 3, kAnchor = 4;
 }
 
+EkfConfig ekf_config_for(const RobotDescription& d, double k) {
+  EkfConfig c;
+  c.wheel_radius_m = d.wheel_radius_m;
+  c.axle_m = d.odometry_axle_m;
+  c.wheel_travel_variance_m2_per_m = k;
+  c.encoder_resolution_rad = d.encoders.counts_per_wheel_turn > 0
+                                 ? kTwoPi / d.encoders.counts_per_wheel_turn
+                                 : d.encoders.resolution_rad;
+  c.gyro_noise_density_rad_s_sqrt_hz = d.gyro.present ? d.gyro.noise_density_rad_s_sqrt_hz : 0.0;
+  c.gyro_resolution_rad_s = d.gyro.resolution_rad_s;
+  c.gyro_range_rad_s = d.gyro.range_rad_s;
+  c.gyro_bias_drift_rad_s_sqrt_s = d.gyro.bias_drift_rad_s_sqrt_s;
+  c.initial_bias_sigma_rad_s = d.gyro.bias_sigma_rad_s;
+  return c;
+}
+
 Ekf::Ekf(const EkfConfig& c) : config_(c) {
   if (!(c.wheel_radius_m > 0) || !(c.axle_m > 0))
     throw Error("EKF: wheel radius and axle must be > 0");

@@ -24,6 +24,7 @@
 #include <optional>
 
 #include "core/pose2.hpp"
+#include "core/robot_description.hpp"
 
 namespace swarmmap::estimation {
 
@@ -46,6 +47,12 @@ struct EkfConfig {
   double gyro_bias_drift_rad_s_sqrt_s = 7.1e-5;  ///< bias random walk (rad/s per sqrt(s))
   double initial_bias_sigma_rad_s = 1.745e-3;    ///< prior sigma of the bias (rad/s)
 };
+
+/// The configuration a robot's brain can know from its profile: the believed wheel radius and
+/// axle (odometry_axle_m), the encoder quantum and the gyro's datasheet figures. The wheel
+/// travel variance is the brain's belief, given by the caller (the profile's slip is the
+/// simulator's truth and stays there).
+EkfConfig ekf_config_for(const RobotDescription& robot, double wheel_travel_variance_m2_per_m);
 
 class Ekf {
  public:

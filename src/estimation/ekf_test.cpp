@@ -228,6 +228,24 @@ TEST(Ekf, RelativePoseIsMeasuredInTheAnchorsFrame) {
   EXPECT_NEAR(f.pose().y(), 1.0, 1e-4);
 }
 
+TEST(Ekf, ConfigurationFromAProfileTakesWhatTheBrainMayKnow) {
+  RobotDescription d;
+  d.wheel_radius_m = 0.016;
+  d.axle_length_m = 0.096;
+  d.odometry_axle_m = 0.097;
+  d.encoders.counts_per_wheel_turn = 358.3;
+  d.gyro.present = true;
+  d.gyro.noise_density_rad_s_sqrt_hz = 1.2217e-4;
+  d.gyro.range_rad_s = 17.453;
+  const EkfConfig c = ekf_config_for(d, 2e-6);
+  EXPECT_EQ(c.axle_m, 0.097);  // the believed axle, not the true one
+  EXPECT_EQ(c.wheel_travel_variance_m2_per_m, 2e-6);
+  EXPECT_NEAR(c.encoder_resolution_rad, kTwoPi / 358.3, 1e-15);
+  EXPECT_EQ(c.gyro_range_rad_s, 17.453);
+  d.gyro.present = false;
+  EXPECT_EQ(ekf_config_for(d, 2e-6).gyro_noise_density_rad_s_sqrt_hz, 0.0);  // no gyro updates
+}
+
 TEST(Ekf, BadConfigurationIsAnError) {
   EkfConfig c;
   c.axle_m = 0;
