@@ -29,6 +29,7 @@ GridMap::GridMap(const Grid<std::uint8_t>& occupancy, const Grid<std::uint8_t>& 
       const auto i = index({x, y});
       if (c >= kInscribedCost) free_[i] = 0;
       factor_[i] = static_cast<float>(1.0 + cost_weight * c / 252.0);
+      if (factor_[i] > max_factor_) max_factor_ = factor_[i];
     }
 }
 

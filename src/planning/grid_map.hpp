@@ -42,6 +42,8 @@ class GridMap {
   /// Step-cost multipliers (>= 1) by padded index; empty when the map has no costs.
   const std::vector<float>& cost_factors() const { return factor_; }
   bool weighted() const { return !factor_.empty(); }
+  /// The largest cost factor (1 when the map has no costs).
+  float max_cost_factor() const { return max_factor_; }
 
  private:
   int width_ = 0;
@@ -50,6 +52,7 @@ class GridMap {
   double cell_size_m_ = 1.0;
   std::vector<std::uint8_t> free_;
   std::vector<float> factor_;
+  float max_factor_ = 1.0f;
 };
 
 }  // namespace swarmmap::planning

@@ -1,0 +1,126 @@
+#include "planning/cost_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace swarmmap::planning {
+
+bool CostField::compute(Cell start, const CostFieldOptions& options) {
+  const GridMap& m = *map_;
+  const std::size_t n = m.padded_size();
+  if (node_.size() != n || generation_ >= 0xFFFFFFF0u) {
+    node_.assign(n, Node{0.0, 0, 0});
+    generation_ = 0;
+  }
+  generation_ += 2;
+  reached_count_ = 0;
+  exhausted_ = false;
+  if (!m.passable(start)) return false;
+  const bool eight = options.connectivity == Connectivity::Eight;
+  if (!m.weighted() && (straight_.size() != n)) {
+    straight_.resize(n);
+    diagonal_.resize(n);
+  }
+  // Buckets: a step costs at most sqrt2 * the largest factor, so live costs span fewer than
+  // that + 2 buckets; a power of two of them makes the circular index a mask.
+  const double max_step = (eight ? std::numbers::sqrt2 : 1.0) * double(m.max_cost_factor());
+  std::size_t count = 4;
+  while (count < static_cast<std::size_t>(std::ceil(max_step)) + 2) count *= 2;
+  if (buckets_.size() != count) buckets_.assign(count, {});
+  for (auto& b : buckets_) b.clear();
+  const std::uint32_t s = m.index(start);
+  if (eight) {
+    if (m.weighted())
+      run<true, true>(s, options.corner_cutting, options.bound);
+    else
+      run<true, false>(s, options.corner_cutting, options.bound);
+  } else {
+    if (m.weighted())
+      run<false, true>(s, options.corner_cutting, options.bound);
+    else
+      run<false, false>(s, options.corner_cutting, options.bound);
+  }
+  return true;
+}
+
+template <bool kEight, bool kWeighted>
+void CostField::run(std::uint32_t s, bool cut, double bound) {
+  const GridMap& m = *map_;
+  const std::uint8_t* P = m.free_cells();
+  const float* F = kWeighted ? m.cost_factors().data() : nullptr;
+  const std::uint32_t W = static_cast<std::uint32_t>(m.stride());
+  Node* node = node_.data();
+  std::uint32_t* straight = kWeighted ? nullptr : straight_.data();
+  std::uint32_t* diagonal = kWeighted ? nullptr : diagonal_.data();
+  const std::uint32_t seen = generation_, closed = generation_ + 1;
+  const std::size_t mask = buckets_.size() - 1;
+  std::vector<std::uint32_t>* buckets = buckets_.data();
+
+  node[s] = {0.0, s, seen};
+  if constexpr (!kWeighted) straight[s] = diagonal[s] = 0;
+  buckets[0].push_back(s);
+  std::size_t pending = 1;
+  std::uint64_t reached = 0;
+  for (std::size_t k = 0; pending > 0; ++k) {
+    if (static_cast<double>(k) > bound) break;  // every cost below k is final, and k > bound
+    std::vector<std::uint32_t>& bucket = buckets[k & mask];
+    // Pushes land in later buckets only (each step costs >= 1), never in this one.
+    for (std::size_t j = 0; j < bucket.size(); ++j) {
+      const std::uint32_t c = bucket[j];
+      if (node[c].stamp == closed) continue;  // a stale entry
+      node[c].stamp = closed;
+      ++reached;
+      const double gc = node[c].g;
+      std::uint32_t cs = 0, cd = 0;
+      if constexpr (!kWeighted) cs = straight[c], cd = diagonal[c];
+      // The same operations as GraphSearch::run, so the costs are the same doubles.
+      auto relax = [&](std::uint32_t nb, bool diag) {
+        double ng;
+        std::uint32_t ns = 0, nd = 0;
+        if constexpr (kWeighted) {
+          ng = gc + (diag ? std::numbers::sqrt2 : 1.0) * F[nb];
+        } else {
+          ns = cs + (diag ? 0 : 1), nd = cd + (diag ? 1 : 0);
+          ng = double(ns) + std::numbers::sqrt2 * double(nd);
+        }
+        Node& x = node[nb];
+        // A closed neighbour costs less than k + 1 <= ng, so it never passes the test.
+        if (x.stamp < seen || ng < x.g) {
+          x = {ng, c, seen};
+          if constexpr (!kWeighted) straight[nb] = ns, diagonal[nb] = nd;
+          buckets[static_cast<std::size_t>(ng) & mask].push_back(nb);
+          ++pending;
+        }
+      };
+      const bool e_ = P[c + 1], w_ = P[c - 1], n_ = P[c + W], s_ = P[c - W];
+      if (e_) relax(c + 1, false);
+      if (w_) relax(c - 1, false);
+      if (n_) relax(c + W, false);
+      if (s_) relax(c - W, false);
+      if constexpr (kEight) {
+        if (P[c + 1 + W] && (cut || (e_ && n_))) relax(c + 1 + W, true);
+        if (P[c - 1 + W] && (cut || (w_ && n_))) relax(c - 1 + W, true);
+        if (P[c + 1 - W] && (cut || (e_ && s_))) relax(c + 1 - W, true);
+        if (P[c - 1 - W] && (cut || (w_ && s_))) relax(c - 1 - W, true);
+      }
+    }
+    pending -= bucket.size();
+    bucket.clear();
+  }
+  reached_count_ = reached;
+  exhausted_ = pending == 0;
+}
+
+std::vector<Cell> CostField::path_to(std::uint32_t target) const {
+  std::vector<Cell> path;
+  if (target >= node_.size() || !reached(target)) return path;
+  for (std::uint32_t i = target;; i = node_[i].parent) {
+    path.push_back(map_->cell(i));
+    if (node_[i].parent == i) break;
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+}  // namespace swarmmap::planning
