@@ -54,7 +54,7 @@ FrontierExplorer::FrontierExplorer(const FrontierExplorerConfig& config) : confi
 // ---------------------------------------------------------------------------------------------
 // The map. Working grids carry a ring of one Unknown cell around the snapshot: a free cell on the
 // snapshot's border then has a frontier neighbour (the map ends there, the world does not), and
-// the ring is a cell that is always blocked, the target of the exhaustive Dijkstra below.
+// the ring is always blocked, so no path leaves the working grid.
 
 void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
                                 std::optional<std::uint64_t> version) {
@@ -274,9 +274,9 @@ std::vector<Frontier> FrontierExplorer::detect(const mapping::CellStateGrid& map
 }
 
 // ---------------------------------------------------------------------------------------------
-// Path cost: one Dijkstra (planning::GraphSearch, h = 0) from the robot over the inflated
-// known-free cells, run to exhaustion by asking for a cell that is always blocked (the ring);
-// the search's buffers then hold the cost of every reachable cell.
+// Path cost: one Dijkstra (planning::CostField) from the robot over the inflated known-free
+// cells of a window, to exhaustion or to the cost bound; it then holds the cost of every cell
+// reached (the same costs as the GraphSearch flood it replaced, bit for bit).
 
 bool FrontierExplorer::find_start(const Vec2& robot_m, Cell* start) const {
   const int W = geometry_.width, H = geometry_.height;
@@ -313,14 +313,11 @@ bool FrontierExplorer::plan_window(Cell start, double bound_cells) {
   const int x1 = std::min(bx1, start.x + r + 1), y1 = std::min(by1, start.y + r + 1);
   win_full_ = x0 == bx0 && y0 == by0 && x1 == bx1 && y1 == by1;
   build_window(x0, y0, x1, y1);
-  planning::PlanQuery q;
-  q.start = {start.x - x0, start.y - y0};
-  q.goal = {0, 0};
-  q.connectivity = planning::Connectivity::Eight;
-  q.timed = false;
-  const planning::PlanResult res = search_.solve(q, planning::Heuristic::Zero);
-  search_valid_ =
-      res.status == planning::PlanStatus::Approximate || res.status == planning::PlanStatus::Exact;
+  // A window smaller than the box may stop at the bound: evaluate() counts no cost above it.
+  planning::CostFieldOptions o;
+  o.connectivity = planning::Connectivity::Eight;
+  if (!win_full_) o.bound = bound_cells;
+  search_valid_ = field_.compute({start.x - x0, start.y - y0}, o);
   return search_valid_;
 }
 
@@ -334,8 +331,10 @@ void FrontierExplorer::build_window(int x0, int y0, int x1, int y1) {
     std::memcpy(&win_blocked_(0, y - y0), &blocked_(x0, y), static_cast<std::size_t>(w));
     std::memcpy(&win_cost_(0, y - y0), &costmap_(x0, y), static_cast<std::size_t>(w));
   }
-  // The search runs to exhaustion towards a cell it cannot enter: the window's corner, farther
-  // than the bound (or the ring's corner when the window is the whole grid).
+  // The window's corner is blocked, as the flood that CostField replaced needed an unreachable
+  // goal. It changes no cost that counts: it lies beyond the bound, or outside the box of
+  // known-free cells (never free) when the window is the whole box; keep_goal's A* keeps its
+  // routes as they were.
   win_blocked_(0, 0) = 1;
   win_x0_ = x0, win_y0_ = y0;
   grid_map_ = planning::GridMap(win_blocked_, win_cost_, config_.cost_weight, geometry_.cell_m);
@@ -386,14 +385,12 @@ bool FrontierExplorer::keep_goal(const Pose2& pose, double t_s, FrontierDecision
 double FrontierExplorer::closed_cost(int x, int y) const {
   const Cell c{x - win_x0_, y - win_y0_};
   if (!search_valid_ || !grid_map_.in_bounds(c)) return -1.0;
-  const std::uint32_t i = grid_map_.index(c);
-  const planning::SearchBuffers& b = search_.buffers();
-  return b.closed(i) ? b.state[i].g : -1.0;
+  return field_.cost(grid_map_.index(c));
 }
 
 std::vector<Vec2> FrontierExplorer::trace(std::uint32_t target) const {
   std::vector<Vec2> path;
-  for (const Cell& c : planning::trace_path(grid_map_, search_.buffers(), target))
+  for (const Cell& c : field_.path_to(target))
     path.push_back(geometry_.center(c.x + win_x0_, c.y + win_y0_));
   return path;
 }

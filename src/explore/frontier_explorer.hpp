@@ -1,7 +1,7 @@
 // Frontier exploration (Yamauchi 1997) on the robot's own map: frontier cells are unknown cells
 // with a free 4-neighbour, grouped 8-connected; each frontier gets a reachable goal cell, a path
-// cost from one Dijkstra from the robot over the inflated known-free space (planning::GraphSearch
-// with h = 0 on a planning::GridMap built from planning::inflate), and a gain (unknown area
+// cost from one Dijkstra from the robot over the inflated known-free space (planning::CostField
+// on a planning::GridMap built from planning::inflate), and a gain (unknown area
 // within the sensor range, or frontier length); the largest gain_scale * gain - potential_scale *
 // cost wins. Goals that fail (stall, navigator failure, or reached without the frontier going
 // away) are blacklisted for a while, and given up after max_goal_attempts. The run always ends
@@ -24,6 +24,7 @@
 #include "core/vec2.hpp"
 #include "explore/frontier_explorer_config.hpp"
 #include "mapping/map_geometry.hpp"
+#include "planning/cost_field.hpp"
 #include "planning/graph_search.hpp"
 #include "planning/grid_map.hpp"
 #include "planning/plan_types.hpp"
@@ -208,7 +209,8 @@ class FrontierExplorer {
   int win_x0_ = 0, win_y0_ = 0;
   bool win_full_ = false;  ///< the window is the whole grid: the search was exhaustive
   planning::GridMap grid_map_;
-  planning::GraphSearch search_{grid_map_};
+  planning::CostField field_{grid_map_};     ///< the frontier choice's costs from the robot
+  planning::GraphSearch search_{grid_map_};  ///< keep_goal's A* route
   bool search_valid_ = false;
   std::vector<Frontier> frontiers_;
   Grid<std::int32_t> label_;  ///< frontier label + 1 per cell, 0 = none (reset after use)
