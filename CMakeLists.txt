@@ -29,6 +29,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Beast (HTTP + WebSocket) and Asio for the viewer
 if(SWARMMAP_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -86,6 +87,8 @@ swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping sw
                 swarmmap_control swarmmap_explore swarmmap_team)
 swarmmap_module(eval DEPS swarmmap_core swarmmap_world)
 swarmmap_module(report DEPS swarmmap_eval swarmmap_mapping swarmmap_world swarmmap_planning PkgConfig::CAIRO)
+swarmmap_module(viewer DEPS swarmmap_core swarmmap_world swarmmap_sim Boost::headers
+                Threads::Threads nlohmann_json::nlohmann_json)
 swarmmap_module(runner DEPS swarmmap_core swarmmap_world swarmmap_sim swarmmap_agent swarmmap_eval
                 swarmmap_mapping swarmmap_report)
 
@@ -94,9 +97,45 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/swarmma
 add_executable(swarmmap ${cli_sources})
 target_link_libraries(swarmmap PRIVATE swarmmap_core swarmmap_world swarmmap_sim swarmmap_estimation
   swarmmap_mapping swarmmap_planning swarmmap_control swarmmap_explore swarmmap_team swarmmap_agent
-  swarmmap_eval swarmmap_report swarmmap_runner CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  swarmmap_eval swarmmap_report swarmmap_runner swarmmap_viewer CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(swarmmap PRIVATE SWARMMAP_VERSION="${PROJECT_VERSION}")
 set_target_properties(swarmmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The browser viewer (web/): `npm ci` (again only when package-lock.json changes) and the esbuild
+# bundle into web/dist, which `swarmmap serve` finds beside the binary's repository at run time.
+# Node.js and npm come from scripts/deps.sh; the npm registry is reached only by `npm ci`.
+find_program(NPM npm)
+find_program(NODE node)
+if(NPM AND NODE)
+  set(web_dir ${CMAKE_CURRENT_SOURCE_DIR}/web)
+  file(GLOB web_sources CONFIGURE_DEPENDS ${web_dir}/src/*.js)
+  set(web_installed ${web_dir}/node_modules/.package-lock.json)
+  add_custom_command(OUTPUT ${web_installed}
+    COMMAND ${NPM} ci --no-audit --no-fund --loglevel=error
+    WORKING_DIRECTORY ${web_dir}
+    DEPENDS ${web_dir}/package-lock.json ${web_dir}/package.json
+    COMMENT "web: npm ci")
+  add_custom_command(OUTPUT ${web_dir}/dist/app.js ${web_dir}/dist/index.html ${web_dir}/dist/style.css
+    COMMAND ${NODE} build.mjs
+    WORKING_DIRECTORY ${web_dir}
+    DEPENDS ${web_installed} ${web_sources} ${web_dir}/index.html ${web_dir}/style.css
+            ${web_dir}/build.mjs
+    COMMENT "web: bundle the viewer page")
+  add_custom_target(web ALL DEPENDS ${web_dir}/dist/app.js)
+  add_dependencies(swarmmap web)
+  if(SWARMMAP_TESTS)
+    # Node's test runner: the protocol and security tests, and the browser tests in Debian's
+    # Chromium driven by playwright-core. Each starts `swarmmap serve` on a free loopback port.
+    foreach(t protocol browser)
+      add_test(NAME viewer_${t} COMMAND ${NODE} --test --test-reporter=spec test/${t}.test.mjs
+               WORKING_DIRECTORY ${web_dir})
+      set_tests_properties(viewer_${t} PROPERTIES LABELS "viewer" TIMEOUT 300
+        ENVIRONMENT "SWARMMAP_CLI=$<TARGET_FILE:swarmmap>;VIEWER_TEST_OUT=${CMAKE_BINARY_DIR}/viewer-test-output/${t}")
+    endforeach()
+  endif()
+else()
+  message(WARNING "node/npm not found: the viewer page (web/) is not built; run scripts/deps.sh")
+endif()
 
 # Whole-program tests: tests/*_test.cpp drive the built CLI as a user would (label "cli").
 if(SWARMMAP_TESTS)

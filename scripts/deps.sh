@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
-# Installs the Debian packages swarmmap needs (idempotent). Only apt-get; nothing else is fetched.
+# Installs the Debian packages swarmmap needs (idempotent), with apt-get only. The viewer page's npm
+# packages (web/package-lock.json) are installed by `npm ci` in the build (the CMake target `web`).
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libbox2d-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libfmt-dev libspdlog-dev libcairo2-dev libpng-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libboost-dev
+  chromium
 )
+# The viewer page is built with Node.js and npm (web/, `npm ci`); a Node.js already installed
+# some other way (node on PATH) is used as it is.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
