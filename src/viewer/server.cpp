@@ -122,13 +122,15 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     const auto cur = static_cast<std::int64_t>(std::llround(t_ns_));
     if (cur == sent_until_ns_) return;
     send_time(cur);
-    for (const auto& [sub, ch] : subs_) {
+    for (auto& [sub, s] : subs_) {
+      const int ch = s.channel;
       const Channel& c = sh_.topics.channels()[ch - 1];
       if (c.kind != ChannelKind::Timed) {
         if (auto m = sh_.topics.state_at(ch, cur)) send_data(sub, cur, *m);
         continue;
       }
-      const auto msgs = sh_.topics.between(ch, sent_until_ns_, cur);  // empty going back
+      const auto msgs = sh_.topics.between(ch, s.until_ns, cur);  // empty going back
+      s.until_ns = cur;
       if (c.every_message) {
         for (const TimedMessage* m : msgs) send_data(sub, m->t_ns, *m->json);
       } else if (!msgs.empty()) {
@@ -144,6 +146,10 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   struct Out {
     std::shared_ptr<const std::string> data;
     bool binary = false;
+  };
+  struct Subscription {
+    int channel = 0;
+    std::int64_t until_ns = -1;  ///< timed messages up to this time have been sent
   };
 
   void on_accept(beast::error_code ec) {
@@ -169,7 +175,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       return;
     }
     if (!ws_.got_text()) {
-      close_with(websocket::close_code::bad_payload, "binary client messages are not supported");
+      close_with(websocket::close_code::unknown_data, "binary client messages are not supported");
       return;
     }
     const std::string text = beast::buffers_to_string(buf_.data());
@@ -209,8 +215,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
           send_status(2, "too many subscriptions");
           continue;
         }
-        subs_[sub] = static_cast<int>(ch);
-        send_current(sub, static_cast<int>(ch));
+        subs_[sub] = {static_cast<int>(ch), -1};
+        send_current(sub, subs_[sub]);
       }
       return true;
     }
@@ -265,7 +271,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     if (seeked) {
       const auto cur = static_cast<std::int64_t>(std::llround(t_ns_));
       send_time(cur);
-      for (const auto& [sub, ch] : subs_) send_current(sub, ch);
+      for (auto& [sub, s] : subs_) send_current(sub, s);
       sent_until_ns_ = cur;
     }
     send_playback_state(seeked, request_id);
@@ -274,9 +280,11 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
 
   // What a new subscription (or one after a seek) needs: the state at the clock's time, or the
   // last few messages of an every-message channel.
-  void send_current(std::uint32_t sub, int ch) {
+  void send_current(std::uint32_t sub, Subscription& s) {
+    const int ch = s.channel;
     const Channel& c = sh_.topics.channels()[ch - 1];
     const auto cur = static_cast<std::int64_t>(std::llround(t_ns_));
+    s.until_ns = cur;
     if (c.every_message) {
       const auto msgs = sh_.topics.between(ch, -1, cur);
       const std::size_t from = msgs.size() > kLogBacklog ? msgs.size() - kLogBacklog : 0;
@@ -388,7 +396,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   bool writing_ = false;
   bool open_ = false;
   bool dead_ = false;
-  std::map<std::uint32_t, int> subs_;  // subscription id -> channel id
+  std::map<std::uint32_t, Subscription> subs_;  // by subscription id
   double t_ns_ = 0;
   bool playing_ = false;
   double speed_ = 1.0;

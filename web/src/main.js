@@ -179,7 +179,7 @@ const client = new FoxgloveClient(wsUrl, {
     state.time = s.currentTime;
     state.start = s.startTime;
     state.end = s.endTime;
-    if (s.requestId === 'init') state.initialised = true;
+    if (s.requestId) state.lastRequest = s.requestId;
     updateClock();
   },
   time: (t) => {
