@@ -115,13 +115,13 @@ if(NPM AND NODE)
     WORKING_DIRECTORY ${web_dir}
     DEPENDS ${web_dir}/package-lock.json ${web_dir}/package.json
     COMMENT "web: npm ci")
-  add_custom_command(OUTPUT ${web_dir}/dist/app.js ${web_dir}/dist/index.html ${web_dir}/dist/style.css
+  add_custom_command(OUTPUT ${web_dir}/dist/main.js ${web_dir}/dist/index.html ${web_dir}/dist/style.css
     COMMAND ${NODE} build.mjs
     WORKING_DIRECTORY ${web_dir}
     DEPENDS ${web_installed} ${web_sources} ${web_dir}/index.html ${web_dir}/style.css
             ${web_dir}/build.mjs
     COMMENT "web: bundle the viewer page")
-  add_custom_target(web ALL DEPENDS ${web_dir}/dist/app.js)
+  add_custom_target(web ALL DEPENDS ${web_dir}/dist/main.js)
   add_dependencies(swarmmap web)
   if(SWARMMAP_TESTS)
     # Node's test runner: the protocol and security tests, and the browser tests in Debian's

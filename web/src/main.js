@@ -2,7 +2,6 @@
 // protocol, keeps the latest state of every topic and draws it in 2D and 3D at display rate.
 import { FoxgloveClient, decodeGrid, yawOf } from './client.js';
 import { View2D } from './view2d.js';
-import { View3D } from './view3d.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -34,7 +33,17 @@ const LAYER_NAMES = {
 };
 
 const view2d = new View2D($('map2d'), state);
-const view3d = new View3D($('view3d'), state);
+const params = new URLSearchParams(location.search);
+// The 3D view (three.js, most of the code) loads after the 2D view is up, so that the page is
+// usable before it is parsed; ?3d=0 leaves it out.
+let view3d = { ok: false, draw() {} };
+let view3dLoaded = params.get('3d') === '0';
+if (!view3dLoaded)
+  import('./view3d.js').then(({ View3D }) => {
+    view3d = new View3D($('view3d'), state);
+    view3dLoaded = true;
+    state.dirty3d = true;
+  });
 const stats = { frameTimes: [], drawTimes: [], loadedAt: null, frames: 0 };
 
 function robotOf(topic) {
@@ -153,7 +162,6 @@ function seek(tNs) {
   state.logDirty = true;
 }
 
-const params = new URLSearchParams(location.search);
 const wsUrl = params.get('ws') ?? `ws://${location.host}/`;
 const client = new FoxgloveClient(wsUrl, {
   open: () => {
@@ -232,14 +240,22 @@ document.addEventListener('keydown', (e) => {
 });
 
 let last = performance.now();
+let frameNo = 0;
 function frame(now) {
+  frameNo++;
   stats.frameTimes.push(now - last);
   if (stats.frameTimes.length > 2000) stats.frameTimes.shift();
   last = now;
-  if (state.dirty) {
+  if (state.dirty || state.dirty3d) {
     const t0 = performance.now();
-    view2d.draw();
-    view3d.draw();
+    if (state.dirty) view2d.draw();
+    // The 3D view redraws at most every other frame: under a software WebGL (headless Chromium)
+    // it is the costliest part of a frame, and the 2D view should keep the display rate.
+    state.dirty3d = state.dirty3d || state.dirty;
+    if (state.dirty3d && frameNo % 2 === 0) {
+      view3d.draw();
+      state.dirty3d = false;
+    }
     stats.drawTimes.push(performance.now() - t0);
     if (stats.drawTimes.length > 2000) stats.drawTimes.shift();
     state.dirty = false;
@@ -257,6 +273,7 @@ window.viewer = {
   stats,
   view2d,
   has3d: () => view3d.ok,
+  view3dLoaded: () => view3dLoaded,
   toCanvas: (x, y) => view2d.toCanvas(x, y),
   seek,
   control: (f) => client.control(f),

@@ -9,7 +9,7 @@ export class View3D {
     this.state = state;
     this.ok = false;
     try {
-      this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+      this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
     } catch (e) {
       return; // no WebGL: the 2D view still works
     }
@@ -43,19 +43,30 @@ export class View3D {
     );
     floor.position.set(grid.x0 + w / 2, grid.y0 + h / 2, 0);
     this.static.add(floor);
-    let n = 0;
-    for (const v of grid.cells) if (v >= 50) n++;
-    const height = 0.1;
-    const box = new THREE.BoxGeometry(grid.cell, grid.cell, height);
-    const blocks = new THREE.InstancedMesh(box, new THREE.MeshLambertMaterial({ color: '#555b66' }), n);
-    const m = new THREE.Matrix4();
-    let k = 0;
-    for (let y = 0; y < grid.height; y++)
-      for (let x = 0; x < grid.width; x++)
-        if (grid.cells[y * grid.width + x] >= 50) {
-          m.makeTranslation(grid.x0 + (x + 0.5) * grid.cell, grid.y0 + (y + 0.5) * grid.cell, height / 2);
-          blocks.setMatrixAt(k++, m);
+    // Occupied cells merged into horizontal runs: one block per run keeps the instance count (and
+    // a software WebGL's work) low.
+    const runs = [];
+    for (let y = 0; y < grid.height; y++) {
+      let x = 0;
+      while (x < grid.width) {
+        if (grid.cells[y * grid.width + x] < 50) {
+          x++;
+          continue;
         }
+        const x0 = x;
+        while (x < grid.width && grid.cells[y * grid.width + x] >= 50) x++;
+        runs.push([x0, x, y]);
+      }
+    }
+    const height = 0.1;
+    const box = new THREE.BoxGeometry(1, 1, 1);
+    const blocks = new THREE.InstancedMesh(box, new THREE.MeshLambertMaterial({ color: '#555b66' }), runs.length);
+    const m = new THREE.Matrix4();
+    runs.forEach(([x0, x1, y], k) => {
+      m.makeScale((x1 - x0) * grid.cell, grid.cell, height);
+      m.setPosition(grid.x0 + ((x0 + x1) / 2) * grid.cell, grid.y0 + (y + 0.5) * grid.cell, height / 2);
+      blocks.setMatrixAt(k, m);
+    });
     this.static.add(blocks);
     const cx = grid.x0 + w / 2;
     const cy = grid.y0 + h / 2;
