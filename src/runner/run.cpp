@@ -21,6 +21,7 @@
 #include "mapping/workspace_csv.hpp"
 #include "runner/navigation_tracker.hpp"
 #include "runner/run_report.hpp"
+#include "runner/viewer_recording.hpp"
 #include "sim/simulator.hpp"
 #include "team/fusion_centre.hpp"
 #include "world/load_world.hpp"
@@ -271,6 +272,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
 
   LineFile traj(out("trajectory.csv"));
   LineFile events(out("events.jsonl"));
+  ViewerRecording viewer_rec(out("viewer.jsonl"), names, offsets, s.dt_s);
   traj.line("t_s,robot,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,gps_x_m,gps_y_m");
   std::size_t traj_written = 0;
   std::string line;
@@ -352,6 +354,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
                           fusion->merged().contributors),
               fusion_pos);
     }
+    viewer_rec.step(k, t, sim, agents);
     sim.step();
     for (const sim::CollisionEvent& c : sim.collisions_this_step()) {
       rec.record_collision(c.robot, c.time_s, contact_name(c.kind), c.point);
@@ -369,6 +372,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   drain();
   traj.flush();
   events.flush();
+  viewer_rec.flush();
 
   RunResult result;
   result.steps = steps_run;

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -96,6 +97,47 @@ std::string ros_map_grid(const fs::path& yaml_path, std::int64_t t_ns) {
                {"data", base64(cells)}};
   return g.dump();
 }
+
+struct GridGeometry {
+  double x0 = 0, y0 = 0, cell = 0.05;
+  int width = 0, height = 0;
+};
+
+GridGeometry ros_map_geometry(const fs::path& yaml_path) {
+  const YAML::Node y = YAML::LoadFile(yaml_path.string());
+  const world::GrayImage img =
+      world::read_gray_image((yaml_path.parent_path() / y["image"].as<std::string>()).string());
+  return {y["origin"][0].as<double>(), y["origin"][1].as<double>(), y["resolution"].as<double>(),
+          img.width, img.height};
+}
+
+// Obstacle points (world frame) as a Grid over `g`: a cell holding a point is occupied (100),
+// every other cell unknown (-1), as the runner's map_<robot> files are made.
+std::string points_grid(const std::vector<std::array<double, 2>>& pts, const GridGeometry& g,
+                        std::int64_t t_ns) {
+  std::string cells(static_cast<std::size_t>(g.width) * g.height, static_cast<char>(-1));
+  for (const auto& p : pts) {
+    const int x = static_cast<int>(std::floor((p[0] - g.x0) / g.cell));
+    const int y = static_cast<int>(std::floor((p[1] - g.y0) / g.cell));
+    if (x >= 0 && y >= 0 && x < g.width && y < g.height)
+      cells[static_cast<std::size_t>(y) * g.width + x] = static_cast<char>(100);
+  }
+  const json m{{"timestamp", stamp(t_ns)},
+               {"frame_id", "world"},
+               {"pose", pose_json(g.x0, g.y0, 0.0)},
+               {"column_count", g.width},
+               {"cell_size", {{"x", g.cell}, {"y", g.cell}}},
+               {"row_stride", g.width},
+               {"cell_stride", 1},
+               {"fields", json::array({{{"name", "occupancy"}, {"offset", 0}, {"type", 2}}})},
+               {"data", base64(cells)}};
+  return m.dump();
+}
+
+// What viewer.jsonl recorded for one robot.
+struct Recorded {
+  std::vector<TimedMessage> rays;  // SceneUpdate line lists
+};
 
 }  // namespace
 
@@ -226,6 +268,64 @@ RunTopics RunTopics::load(const std::string& run_dir) {
   std::stable_sort(log.begin(), log.end(),
                    [](const TimedMessage& a, const TimedMessage& b) { return a.t_ns < b.t_ns; });
 
+  // viewer.jsonl (runner/viewer_recording.hpp): rays and growing obstacle points per robot.
+  std::map<std::string, Recorded> recorded;
+  std::map<std::string, std::vector<std::array<double, 2>>> points;
+  // Per robot, its points after each simulated second that added some (t, points).
+  std::map<std::string, std::vector<std::pair<double, std::vector<std::array<double, 2>>>>>
+      snapshots;
+  const std::string vj = (dir / "viewer.jsonl").string();
+  std::ifstream vin(vj);
+  line_no = 0;
+  while (vin && std::getline(vin, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const json r = json::parse(line, nullptr, false);
+    if (r.is_discarded() || !r.is_object() || !r.contains("t_s") || !r["t_s"].is_number() ||
+        !r.contains("robot") || !r["robot"].is_string() || !r.contains("kind"))
+      throw Error(vj, line_no, "not a viewer record (t_s, robot, kind)");
+    const double t = r["t_s"].get<double>();
+    const std::string robot = r["robot"].get<std::string>();
+    const std::string kind = r["kind"].get<std::string>();
+    if (kind == "rays") {
+      json pts = json::array();
+      for (const json& ray : r.at("rays")) {
+        if (!ray.is_array() || ray.size() != 5)
+          throw Error(vj, line_no, "a ray is [x0,y0,x1,y1,hit]");
+        pts.push_back({{"x", ray[0]}, {"y", ray[1]}, {"z", 0.0}});
+        pts.push_back({{"x", ray[2]}, {"y", ray[3]}, {"z", 0.0}});
+      }
+      const json line_list{{"type", 2},
+                           {"pose", pose_json(0, 0, 0)},
+                           {"thickness", 0.005},
+                           {"scale_invariant", false},
+                           {"points", pts},
+                           {"color", {{"r", 1.0}, {"g", 0.55}, {"b", 0.0}, {"a", 0.8}}},
+                           {"colors", json::array()},
+                           {"indices", json::array()}};
+      const json m{{"deletions", json::array()},
+                   {"entities", json::array({{{"timestamp", stamp(to_ns(t))},
+                                              {"frame_id", "world"},
+                                              {"id", robot + "/rays"},
+                                              {"lifetime", stamp(0)},
+                                              {"frame_locked", false},
+                                              {"metadata", json::array()},
+                                              {"lines", json::array({line_list})}}})}};
+      recorded[robot].rays.push_back({to_ns(t), std::make_shared<const std::string>(m.dump())});
+    } else if (kind == "points") {
+      auto& p = points[robot];
+      const std::size_t from = r.at("from").get<std::size_t>();
+      if (from > p.size()) throw Error(vj, line_no, "points from beyond those recorded");
+      p.resize(from);
+      for (const json& q : r.at("points"))
+        p.push_back({q.at(0).get<double>(), q.at(1).get<double>()});
+      auto& snaps = snapshots[robot];
+      if (!snaps.empty() && std::floor(snaps.back().first) == std::floor(t))
+        snaps.back() = {t, p};
+      else
+        snaps.push_back({t, p});
+    }
+  }
   auto add = [&](std::string topic, std::string schema, ChannelKind kind, int robot,
                  std::vector<TimedMessage> msgs = {}, bool every = false) {
     Channel c;
@@ -293,7 +393,16 @@ RunTopics RunTopics::load(const std::string& run_dir) {
     add("/" + n + "/true_pose", "foxglove.PoseInFrame", ChannelKind::TruePose, r);
     add("/" + n + "/estimated_pose", "foxglove.PoseInFrame", ChannelKind::EstimatedPose, r);
     const fs::path map = dir / ("map_" + n + ".yaml");
-    if (fs::exists(map, ec)) {
+    const auto snaps = snapshots.find(n);
+    if (snaps != snapshots.end() && fs::exists(map, ec)) {
+      // The map as it grew: the grid geometry of map_<robot>.yaml, the points of viewer.jsonl.
+      const GridGeometry g = ros_map_geometry(map);
+      std::vector<TimedMessage> msgs;
+      for (const auto& [t, pts] : snaps->second)
+        msgs.push_back(
+            {to_ns(t), std::make_shared<const std::string>(points_grid(pts, g, to_ns(t)))});
+      add("/" + n + "/map", "foxglove.Grid", ChannelKind::Timed, r, std::move(msgs));
+    } else if (fs::exists(map, ec)) {
       const auto share = first_share.find(n);
       const std::int64_t t = to_ns(share != first_share.end() ? share->second : last_t);
       add("/" + n + "/map", "foxglove.Grid", ChannelKind::Timed, r,
@@ -338,6 +447,12 @@ RunTopics RunTopics::load(const std::string& run_dir) {
       add("/" + n + "/route", "foxglove.SceneUpdate", ChannelKind::Timed, r,
           {{t, std::make_shared<const std::string>(m.dump())}});
     }
+  }
+  for (int r = 0; r < static_cast<int>(rt.robots_.size()); ++r) {
+    auto it = recorded.find(rt.robots_[r]);
+    if (it != recorded.end() && !it->second.rays.empty())
+      add("/" + rt.robots_[r] + "/rays", "foxglove.SceneUpdate", ChannelKind::Timed, r,
+          std::move(it->second.rays));
   }
   return rt;
 }

@@ -74,15 +74,15 @@ function onMessage(channel, msg) {
       state.routes.set(robot, msg.entities.flatMap((e) => e.lines));
       state.routesVersion++;
     } else if (kind === 'rays') {
-      const ox = msg.pose.position.x;
-      const oy = msg.pose.position.y;
-      const yaw = yawOf(msg.pose.orientation);
-      const n = msg.ranges.length;
-      const step = n > 1 ? (msg.end_angle - msg.start_angle) / (n - 1) : 0;
-      state.rays.set(robot, msg.ranges.map((r, i) => {
-        const a = yaw + msg.start_angle + i * step;
-        return [ox, oy, ox + Math.cos(a) * r, oy + Math.sin(a) * r];
-      }));
+      // A SceneUpdate line list: sensor origin, end of the ray, pair after pair (world frame).
+      const segs = [];
+      for (const e of msg.entities)
+        for (const line of e.lines)
+          for (let i = 0; i + 1 < line.points.length; i += 2) {
+            const [a, b] = [line.points[i], line.points[i + 1]];
+            segs.push([a.x, a.y, b.x, b.y]);
+          }
+      state.rays.set(robot, segs);
     }
     state.poses.set(robot, p);
   }

@@ -57,7 +57,7 @@ test('serverInfo and advertise describe the run', async () => {
   const topics = c.channels.map((ch) => ch.topic).sort();
   const expected = ['/events', '/team/map', '/world/map'];
   for (const r of ['r0', 'r1', 'r2'])
-    for (const t of ['tf', 'true_pose', 'estimated_pose', 'map', 'route']) expected.push(`/${r}/${t}`);
+    for (const t of ['tf', 'true_pose', 'estimated_pose', 'map', 'route', 'rays']) expected.push(`/${r}/${t}`);
   assert.deepEqual(topics, expected.sort());
   const ajv = new Ajv({ strict: false });
   for (const ch of c.channels) {
@@ -311,6 +311,8 @@ test('at most 16 clients at once; the next is refused until one leaves', async (
   const again = await connect(srv.ws);
   assert.ok(again.info);
   for (const c of [...clients, again]) c.ws.close();
+  for (const c of [...clients, again]) await c.waitFor(() => c.closed);
+  await sleep(200);
 });
 
 test('the server binds to loopback unless told, and warns when told otherwise', () => {
@@ -320,4 +322,35 @@ test('the server binds to loopback unless told, and warns when told otherwise', 
   const r = spawnSync(cli, ['serve', run, '--bind', '192.0.2.1', '--port', '0'], { encoding: 'utf8', timeout: 20000 });
   assert.match(r.stderr, /WARNING: listening on 192\.0\.2\.1, not loopback/);
   assert.equal(r.status, 2);
+});
+
+test('recorded rays start on the robot; recorded maps grow over the run', async () => {
+  const c = await connect(srv.ws);
+  const subs = subscribeAll(c, 7000);
+  const subOf = (topic) => [...subs].find(([, ch]) => ch.topic === topic)[0];
+  const radius = Number(c.info.metadata.robotRadius);
+  const occupiedAt = async (tS) => {
+    const id = `grow-${tS}`;
+    c.data.length = 0;
+    c.send({ op: 'playbackControl', seekTime: Math.round(tS * 1e9), requestId: id });
+    await c.waitFor(() => c.states.some((s) => s.requestId === id));
+    const g = c.data.findLast((d) => d.sub === subOf('/r0/map'));
+    const rays = c.data.findLast((d) => d.sub === subOf('/r0/rays'));
+    const cells = g ? Buffer.from(JSON.parse(g.payload).data, 'base64') : Buffer.alloc(0);
+    return { occupied: [...cells].filter((v) => v === 100).length, rays: rays && JSON.parse(rays.payload) };
+  };
+  await sleep(200);
+  const early = await occupiedAt(5);
+  const late = await occupiedAt(100);
+  assert.ok(early.occupied > 0 && late.occupied > early.occupied, `${early.occupied} then ${late.occupied} cells`);
+  // Rays at t = 100 s: pairs of points, each pair starting within the body of r0 at that time.
+  const rows = traj.r0;
+  const tRay = late.rays.entities[0].timestamp.sec + late.rays.entities[0].timestamp.nsec * 1e-9;
+  const row = rows.reduce((a, b) => (Math.abs(b[0] - tRay) < Math.abs(a[0] - tRay) ? b : a));
+  const pts = late.rays.entities[0].lines[0].points;
+  assert.equal(late.rays.entities[0].lines[0].type, 2); // LINE_LIST
+  assert.ok(pts.length >= 2 && pts.length % 2 === 0);
+  for (let i = 0; i < pts.length; i += 2)
+    assert.ok(Math.hypot(pts[i].x - row[1], pts[i].y - row[2]) <= radius + 0.01, `ray ${i / 2} starts on the robot`);
+  c.ws.close();
 });
