@@ -194,7 +194,11 @@ RunTopics RunTopics::load(const std::string& run_dir) {
       throw Error(resolved.string(), e.mark.line + 1, e.msg);
     }
   }
-  if (rt.name_.empty()) rt.name_ = fs::absolute(dir).filename().string();
+  if (rt.name_.empty()) {
+    fs::path a = fs::absolute(dir).lexically_normal();
+    if (a.filename().empty()) a = a.parent_path();  // "runs/x/"
+    rt.name_ = a.filename().string();
+  }
 
   // trajectory.csv: t_s,robot,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,...
   const std::string traj = (dir / "trajectory.csv").string();
