@@ -372,7 +372,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   drain();
   traj.flush();
   events.flush();
-  viewer_rec.flush();
+  viewer_rec.finish(sim.time_s(), agents);
 
   RunResult result;
   result.steps = steps_run;

@@ -45,10 +45,6 @@ ViewerRecording::~ViewerRecording() {
   if (f_) std::fclose(f_);
 }
 
-void ViewerRecording::flush() {
-  if (f_) std::fflush(f_);
-}
-
 void ViewerRecording::step(std::int64_t k, double t_s, const sim::Simulator& sim,
                            const std::vector<std::unique_ptr<agent::Agent>>& agents) {
   if (!f_ || k % every_ != 0) return;
@@ -83,30 +79,40 @@ void ViewerRecording::step(std::int64_t k, double t_s, const sim::Simulator& sim
       line_ += "]}\n";
       std::fputs(line_.c_str(), f_);
     }
-    const std::vector<Vec2>& pts = agents[i]->obstacle_points();
-    std::size_t from = points_sent_[i];
-    // The list normally only grows; if it was rebuilt, record it whole again.
-    if (pts.size() < from ||
-        (from > 0 && (pts[from - 1].x != last_point_[i].x || pts[from - 1].y != last_point_[i].y)))
-      from = 0;
-    if (pts.size() == from) continue;
-    head(line_, t_s, names_[i], "points");
-    line_ += ",\"from\":";
-    line_ += std::to_string(from);
-    line_ += ",\"points\":[";
-    for (std::size_t p = from; p < pts.size(); ++p) {
-      if (p > from) line_ += ',';
-      line_ += '[';
-      num(line_, pts[p].x + offsets_[i].x);
-      line_ += ',';
-      num(line_, pts[p].y + offsets_[i].y);
-      line_ += ']';
-    }
-    line_ += "]}\n";
-    std::fputs(line_.c_str(), f_);
-    points_sent_[i] = pts.size();
-    last_point_[i] = pts.back();
+    write_points(i, t_s, *agents[i]);
   }
+}
+
+void ViewerRecording::write_points(std::size_t i, double t_s, const agent::Agent& agent) {
+  const std::vector<Vec2>& pts = agent.obstacle_points();
+  std::size_t from = points_sent_[i];
+  // The list normally only grows; if it was rebuilt, record it whole again.
+  if (pts.size() < from ||
+      (from > 0 && (pts[from - 1].x != last_point_[i].x || pts[from - 1].y != last_point_[i].y)))
+    from = 0;
+  if (pts.size() == from) return;
+  head(line_, t_s, names_[i], "points");
+  line_ += ",\"from\":";
+  line_ += std::to_string(from);
+  line_ += ",\"points\":[";
+  for (std::size_t p = from; p < pts.size(); ++p) {
+    if (p > from) line_ += ',';
+    line_ += '[';
+    num(line_, pts[p].x + offsets_[i].x);
+    line_ += ',';
+    num(line_, pts[p].y + offsets_[i].y);
+    line_ += ']';
+  }
+  line_ += "]}\n";
+  std::fputs(line_.c_str(), f_);
+  points_sent_[i] = pts.size();
+  last_point_[i] = pts.back();
+}
+
+void ViewerRecording::finish(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents) {
+  if (!f_) return;
+  for (std::size_t i = 0; i < names_.size(); ++i) write_points(i, t_s, *agents[i]);
+  std::fflush(f_);
 }
 
 }  // namespace swarmmap::runner

@@ -33,7 +33,9 @@ class ViewerRecording {
   /// Called once per step k at time t (s), after the brains stepped and before physics.
   void step(std::int64_t k, double t_s, const sim::Simulator& sim,
             const std::vector<std::unique_ptr<agent::Agent>>& agents);
-  void flush();
+  /// After the last step (t = the run's end, s): the points added since the last record, so the
+  /// recorded points end equal to points_<robot>.csv; flushes the file.
+  void finish(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents);
 
  private:
   std::FILE* f_ = nullptr;
@@ -43,6 +45,8 @@ class ViewerRecording {
   std::vector<std::size_t> points_sent_;  ///< per robot, how many points are recorded
   std::vector<Vec2> last_point_;          ///< per robot, the last recorded point (brain frame)
   std::string line_;
+
+  void write_points(std::size_t robot, double t_s, const agent::Agent& agent);
 };
 
 }  // namespace swarmmap::runner

@@ -291,6 +291,7 @@ RunTopics RunTopics::load(const std::string& run_dir) {
     const double t = r["t_s"].get<double>();
     const std::string robot = r["robot"].get<std::string>();
     const std::string kind = r["kind"].get<std::string>();
+    rt.end_ns_ = std::max(rt.end_ns_, to_ns(t));
     if (kind == "rays") {
       json pts = json::array();
       for (const json& ray : r.at("rays")) {

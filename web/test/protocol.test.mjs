@@ -189,6 +189,37 @@ test('play, pause and speed drive the clock', async () => {
   c.ws.close();
 });
 
+test('recorded rays start on the robot; recorded maps grow over the run', async () => {
+  const c = await connect(srv.ws);
+  const subs = subscribeAll(c, 7000);
+  const subOf = (topic) => [...subs].find(([, ch]) => ch.topic === topic)[0];
+  const radius = Number(c.info.metadata.robotRadius);
+  const occupiedAt = async (tS) => {
+    const id = `grow-${tS}`;
+    c.data.length = 0;
+    c.send({ op: 'playbackControl', seekTime: Math.round(tS * 1e9), requestId: id });
+    await c.waitFor(() => c.states.some((s) => s.requestId === id));
+    const g = c.data.findLast((d) => d.sub === subOf('/r0/map'));
+    const rays = c.data.findLast((d) => d.sub === subOf('/r0/rays'));
+    const cells = g ? Buffer.from(JSON.parse(g.payload).data, 'base64') : Buffer.alloc(0);
+    return { occupied: [...cells].filter((v) => v === 100).length, rays: rays && JSON.parse(rays.payload) };
+  };
+  await sleep(200);
+  const early = await occupiedAt(5);
+  const late = await occupiedAt(100);
+  assert.ok(early.occupied > 0 && late.occupied > early.occupied, `${early.occupied} then ${late.occupied} cells`);
+  // Rays at t = 100 s: pairs of points, each pair starting within the body of r0 at that time.
+  const rows = traj.r0;
+  const tRay = late.rays.entities[0].timestamp.sec + late.rays.entities[0].timestamp.nsec * 1e-9;
+  const row = rows.reduce((a, b) => (Math.abs(b[0] - tRay) < Math.abs(a[0] - tRay) ? b : a));
+  const pts = late.rays.entities[0].lines[0].points;
+  assert.equal(late.rays.entities[0].lines[0].type, 2); // LINE_LIST
+  assert.ok(pts.length >= 2 && pts.length % 2 === 0);
+  for (let i = 0; i < pts.length; i += 2)
+    assert.ok(Math.hypot(pts[i].x - row[1], pts[i].y - row[2]) <= radius + 0.01, `ray ${i / 2} starts on the robot`);
+  c.ws.close();
+});
+
 // ---- security -----------------------------------------------------------------------------
 
 // A raw HTTP/1.1 request, so that the target reaches the server exactly as written.
@@ -297,9 +328,19 @@ test('a client that never reads is dropped; the others keep going', async () => 
 });
 
 test('at most 16 clients at once; the next is refused until one leaves', async () => {
-  await sleep(300); // earlier tests' connections finish closing
+  // Earlier tests' connections may still be closing: wait for room rather than for a time.
+  const connectWhenFree = async () => {
+    for (let i = 0; ; i++) {
+      try {
+        return await connect(srv.ws);
+      } catch (e) {
+        if (i > 100 || !/503/.test(e.message)) throw e;
+        await sleep(100);
+      }
+    }
+  };
   const clients = [];
-  for (let i = 0; i < 16; i++) clients.push(await connect(srv.ws));
+  for (let i = 0; i < 16; i++) clients.push(await connectWhenFree());
   const refused = await new Promise((resolve) => {
     const ws = new WebSocket(srv.ws, ['foxglove.websocket.v1']);
     ws.on('unexpected-response', (_req, res) => resolve(res.statusCode));
@@ -307,8 +348,7 @@ test('at most 16 clients at once; the next is refused until one leaves', async (
   });
   assert.equal(refused, 503);
   clients.pop().ws.close();
-  await sleep(300);
-  const again = await connect(srv.ws);
+  const again = await connectWhenFree();
   assert.ok(again.info);
   for (const c of [...clients, again]) c.ws.close();
   for (const c of [...clients, again]) await c.waitFor(() => c.closed);
@@ -324,33 +364,3 @@ test('the server binds to loopback unless told, and warns when told otherwise', 
   assert.equal(r.status, 2);
 });
 
-test('recorded rays start on the robot; recorded maps grow over the run', async () => {
-  const c = await connect(srv.ws);
-  const subs = subscribeAll(c, 7000);
-  const subOf = (topic) => [...subs].find(([, ch]) => ch.topic === topic)[0];
-  const radius = Number(c.info.metadata.robotRadius);
-  const occupiedAt = async (tS) => {
-    const id = `grow-${tS}`;
-    c.data.length = 0;
-    c.send({ op: 'playbackControl', seekTime: Math.round(tS * 1e9), requestId: id });
-    await c.waitFor(() => c.states.some((s) => s.requestId === id));
-    const g = c.data.findLast((d) => d.sub === subOf('/r0/map'));
-    const rays = c.data.findLast((d) => d.sub === subOf('/r0/rays'));
-    const cells = g ? Buffer.from(JSON.parse(g.payload).data, 'base64') : Buffer.alloc(0);
-    return { occupied: [...cells].filter((v) => v === 100).length, rays: rays && JSON.parse(rays.payload) };
-  };
-  await sleep(200);
-  const early = await occupiedAt(5);
-  const late = await occupiedAt(100);
-  assert.ok(early.occupied > 0 && late.occupied > early.occupied, `${early.occupied} then ${late.occupied} cells`);
-  // Rays at t = 100 s: pairs of points, each pair starting within the body of r0 at that time.
-  const rows = traj.r0;
-  const tRay = late.rays.entities[0].timestamp.sec + late.rays.entities[0].timestamp.nsec * 1e-9;
-  const row = rows.reduce((a, b) => (Math.abs(b[0] - tRay) < Math.abs(a[0] - tRay) ? b : a));
-  const pts = late.rays.entities[0].lines[0].points;
-  assert.equal(late.rays.entities[0].lines[0].type, 2); // LINE_LIST
-  assert.ok(pts.length >= 2 && pts.length % 2 === 0);
-  for (let i = 0; i < pts.length; i += 2)
-    assert.ok(Math.hypot(pts[i].x - row[1], pts[i].y - row[2]) <= radius + 0.01, `ray ${i / 2} starts on the robot`);
-  c.ws.close();
-});
