@@ -38,12 +38,14 @@ const params = new URLSearchParams(location.search);
 // usable before it is parsed; ?3d=0 leaves it out.
 let view3d = { ok: false, draw() {} };
 let view3dLoaded = params.get('3d') === '0';
-if (!view3dLoaded)
+function load3d() {
+  if (view3dLoaded) return;
   import('./view3d.js').then(({ View3D }) => {
     view3d = new View3D($('view3d'), state);
     view3dLoaded = true;
     state.dirty3d = true;
   });
+}
 const stats = { frameTimes: [], drawTimes: [], loadedAt: null, frames: 0 };
 
 function robotOf(topic) {
@@ -260,7 +262,10 @@ function frame(now) {
     if (stats.drawTimes.length > 2000) stats.drawTimes.shift();
     state.dirty = false;
     stats.frames++;
-    if (!stats.loadedAt && state.grids.get('world') && state.poses.size) stats.loadedAt = performance.now();
+    if (!stats.loadedAt && state.grids.get('world') && state.poses.size) {
+      stats.loadedAt = performance.now();
+      load3d(); // only now: parsing three.js must not delay the first 2D picture
+    }
   }
   if (state.logDirty) renderLog();
   requestAnimationFrame(frame);
