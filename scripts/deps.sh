@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages swarmmap needs (idempotent). Only apt-get; nothing else is fetched.
+# Installs the Debian packages swarmmap needs (idempotent), with apt-get only. The viewer page's npm
+# packages (web/package-lock.json) are installed by `npm ci` in the build (the CMake target `web`).
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
@@ -7,7 +8,14 @@ packages=(
   libfmt-dev libspdlog-dev libcairo2-dev libpng-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libbz2-dev libceres-dev
+  libboost-dev
+  chromium
 )
+# The viewer page is built with Node.js and npm (web/, `npm ci`); a Node.js already installed
+# some other way (node on PATH) is used as it is.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 
 #include "eval/recorder.hpp"
 #include "runner/navigation_tracker.hpp"
@@ -13,8 +14,11 @@
 #include "runner/run_writer.hpp"
 #include "runner/step_loop.hpp"
 #include "runner/team_network.hpp"
+#include "runner/viewer_recording.hpp"
 
 namespace swarmmap::runner {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -59,13 +63,14 @@ const char* event_kind(agent::AgentEventKind k) {
 class MissionDriver final : public StepDriver {
  public:
   MissionDriver(const Scenario& s, RunAssembly& run, TeamNetwork& net, eval::Recorder& rec,
-                std::vector<NavigationTracker>& trackers, RunWriter& writer, const RunOptions& opt,
-                std::int64_t steps)
+                std::vector<NavigationTracker>& trackers, RunWriter& writer,
+                ViewerRecording& viewer, const RunOptions& opt, std::int64_t steps)
       : run_(run),
         net_(net),
         rec_(rec),
         trackers_(trackers),
         writer_(writer),
+        viewer_(viewer),
         opt_(opt),
         steps_(steps),
         report_every_(std::max<std::int64_t>(1, steps / 200)) {
@@ -112,6 +117,7 @@ class MissionDriver final : public StepDriver {
             fmt::format("merged {} points from {} robots", m.points.size(), m.contributors),
             net_.fusion_position());
     }
+    viewer_.step(k, t, sim, run_.agents);
     return true;
   }
 
@@ -133,6 +139,7 @@ class MissionDriver final : public StepDriver {
   eval::Recorder& rec_;
   std::vector<NavigationTracker>& trackers_;
   RunWriter& writer_;
+  ViewerRecording& viewer_;
   const RunOptions& opt_;
   std::int64_t steps_, report_every_;
   bool stop_when_done_ = false;
@@ -158,10 +165,14 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   writer.open_lines();
 
   const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.dt_s));
-  MissionDriver driver(s, *run, net, rec, trackers, writer, opt, steps);
+  ViewerRecording viewer(
+      opt.out_dir.empty() ? std::string() : (fs::path(opt.out_dir) / "viewer.jsonl").string(),
+      run->names, run->offsets, s.dt_s);
+  MissionDriver driver(s, *run, net, rec, trackers, writer, viewer, opt, steps);
   const std::int64_t steps_run = run_steps(run->sim, steps, driver);
   writer.drain(rec, run->names);
   writer.flush();
+  viewer.finish(run->sim.time_s(), run->agents);
 
   RunResult result;
   result.steps = steps_run;

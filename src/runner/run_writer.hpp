@@ -9,6 +9,7 @@
 //   workspace_<robot>.csv   the brain's thesis 0/1 matrix (north-most row first)
 //   route_<robot>.csv       the first and the last route (missions that plan)
 //   map_<robot>.yaml/.pgm   the brain's map as a ROS map over the world; map_team, merged_points
+//   viewer.jsonl            rays and obstacle points over time, for `swarmmap serve` (docs/viewer.md)
 //   plots/, report.html     runner/run_report.hpp
 // The brain's frame is moved into the world frame with its start offset (the first GPS
 // reading, as the thesis did); only the evaluation does this, the brain never sees it.
