@@ -30,7 +30,9 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& o
     s_.odometry.update(frame.wheel_angle_rad);
   }
   const double h = heading(frame);
-  s_.estimator->predict({frame.time_s, frame.wheel_angle_rad, s_.straight});
+  s_.estimator->predict(
+      {frame.time_s, frame.wheel_angle_rad, s_.straight,
+       frame.has_gyro ? std::optional<double>(frame.gyro_z_rad_s) : std::nullopt});
   s_.estimator->update_heading({h, frame.has_compass});
 
   const StepInput in{

@@ -18,6 +18,26 @@ const ConfigTable<EstimationConfig>& table() {
         std::vector<std::pair<std::string, DeadReckoningMode>>{
             {"segment", DeadReckoningMode::Segment}, {"continuous", DeadReckoningMode::Continuous}},
         "kind thesis: apply the equations at each node (the text) or every step");
+    // The EKF's settings are written back only for kind ekf, so the resolved file of the other
+    // kinds stays as it was.
+    auto ekf_number = [&x](const char* key, double EstimationConfig::*member, double lo, double hi,
+                           const char* meaning) {
+      x.custom(
+          key, fmt::format("[{}, {}]", lo, hi), meaning,
+          [key, member, lo, hi](ConfigNode& n, EstimationConfig& c) {
+            c.*member = n.get_in_range(key, c.*member, lo, hi);
+          },
+          [key, member](const EstimationConfig& c, YAML::Node& n) {
+            if (c.kind == "ekf") n[key] = c.*member;
+          });
+    };
+    ekf_number("ekf_wheel_travel_variance_m2_per_m",
+               &EstimationConfig::ekf_wheel_travel_variance_m2_per_m, 0.0, 1.0,
+               "kind ekf: the variance the brain believes each wheel's travel has per metre "
+               "rolled (m^2/m)");
+    ekf_number("ekf_compass_sigma_rad", &EstimationConfig::ekf_compass_sigma_rad, 0.0, 3.2,
+               "kind ekf: the compass heading's sigma (rad); 0 = the profile's compass noise, "
+               "at least 0.0087 rad");
     return x;
   }();
   return t;

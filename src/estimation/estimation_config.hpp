@@ -16,7 +16,16 @@ struct EstimationConfig {
   std::string kind = "thesis";  ///< a name of estimator_kinds()
   /// kind thesis: when the dead reckoning applies its equations while exploring.
   DeadReckoningMode dead_reckoning = DeadReckoningMode::Segment;
+  /// kind ekf: the variance the brain believes each wheel's travel has per metre rolled
+  /// (m^2/m; Siegwart's k). Its own belief: the simulator's slip figures are ground truth.
+  double ekf_wheel_travel_variance_m2_per_m = 1e-6;
+  /// kind ekf: the compass heading's sigma (rad); 0 = the profile's compass noise, at least
+  /// kEkfCompassSigmaFloorRad.
+  double ekf_compass_sigma_rad = 0.0;
 };
+
+/// The least compass sigma the EKF assumes (rad, 0.5 deg): a magnetometer is never exact.
+inline constexpr double kEkfCompassSigmaFloorRad = 0.0087;
 
 /// Reads a `behaviour.estimation` map strictly (unknown kinds and keys: Errors at their line).
 EstimationConfig read_estimation_config(ConfigNode node);

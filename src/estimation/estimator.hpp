@@ -23,6 +23,8 @@ struct MotionInput {
   /// The explorer drove a straight segment since the previous step (the thesis dead reckoning
   /// averages only those headings); other estimators may ignore it.
   bool straight = false;
+  /// The gyro's yaw rate averaged over the step (rad/s), when the robot has a gyro.
+  std::optional<double> gyro_z_rad_s;
 };
 
 /// An absolute heading (rad, counter-clockwise from world +x).

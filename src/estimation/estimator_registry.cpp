@@ -1,6 +1,7 @@
 #include "estimation/estimator_registry.hpp"
 
 #include "core/kind_registry.hpp"
+#include "estimation/ekf_estimator.hpp"
 #include "estimation/thesis_estimator.hpp"
 #include "estimation/wheel_odometry_estimator.hpp"
 
@@ -17,6 +18,12 @@ const std::vector<EstimatorKind>& estimator_kinds() {
       {"wheel_odometry", "differential-drive odometry from the encoders alone (no compass)",
        [](const RobotDescription& d, const EstimationConfig&) -> std::unique_ptr<Estimator> {
          return std::make_unique<WheelOdometryEstimator>(d.wheel_radius_m, believed_axle_m(d));
+       }},
+      {"ekf",
+       "an extended Kalman filter: wheel odometry as the motion model, the gyro fused in each "
+       "prediction, the compass as a heading update, the covariance kept (docs/estimation.md)",
+       [](const RobotDescription& d, const EstimationConfig& c) -> std::unique_ptr<Estimator> {
+         return std::make_unique<EkfEstimator>(d, c);
        }},
   };
   return kinds;

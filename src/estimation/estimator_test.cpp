@@ -91,3 +91,69 @@ TEST(EstimatorRegistry, KindsByNameAndStrictReading) {
 
 }  // namespace
 }  // namespace swarmmap::estimation
+
+namespace swarmmap::estimation {
+namespace {
+
+RobotDescription ekf_robot() {
+  RobotDescription d;
+  d.wheel_radius_m = kR;
+  d.axle_length_m = 0.1;
+  d.odometry_axle_m = 0.1;
+  d.compass.noise = 0.0;
+  return d;
+}
+
+TEST(EkfEstimator, IsRegisteredAndFollowsExactWheelsWithAGrowingCovariance) {
+  EstimationConfig c;
+  c.kind = "ekf";
+  const auto e = make_estimator(ekf_robot(), c);
+  EXPECT_STREQ(e->kind(), "ekf");
+  e->reset(Pose2(0, 0, 0), {0.0, 0.0});
+  // 1 m east in 50 steps of 0.02 s (1 rad of each wheel per step), the compass agreeing.
+  for (int k = 1; k <= 50; ++k) {
+    e->predict({0.02 * k, {double(k), double(k)}, true, 0.0});
+    e->update_heading({0.0, true});
+  }
+  EXPECT_NEAR(e->pose().x(), 1.0, 1e-9);
+  EXPECT_NEAR(e->pose().y(), 0.0, 1e-9);
+  EXPECT_NEAR(e->end_segment(), 1.0, 1e-12);
+  const auto cov = e->covariance();
+  ASSERT_TRUE(cov);
+  // Along-track variance: two wheels of 1e-6 m^2/m each over 1 m, averaged: 0.5e-6 m^2.
+  EXPECT_NEAR((*cov)[0], 0.5e-6, 0.05e-6);
+  // The compass (sigma 0.0087 rad, the floor) bounds the yaw variance.
+  EXPECT_LT((*cov)[8], 0.0087 * 0.0087);
+}
+
+TEST(EkfEstimator, APoseUpdatePullsTheEstimateByTheKalmanGain) {
+  EstimationConfig c;
+  c.kind = "ekf";
+  const auto e = make_estimator(ekf_robot(), c);
+  e->reset(Pose2(0, 0, 0), {0.0, 0.0});
+  for (int k = 1; k <= 50; ++k) e->predict({0.02 * k, {double(k), double(k)}, true});
+  const double px = (*e->covariance())[0];
+  // A measurement 1 cm further east with the same variance as the prediction: halfway.
+  Covariance3 r{px, 0, 0, 0, 1.0, 0, 0, 0, 1.0};
+  ASSERT_TRUE(e->update_pose(Pose2(1.01, 0.0, 0.0), r));
+  EXPECT_NEAR(e->pose().x(), 1.005, 1e-4);
+}
+
+TEST(EstimationConfig, EkfKeysAreReadAndWrittenOnlyForTheEkf) {
+  auto root = ConfigNode::parse("e:\n  kind: ekf\n  ekf_compass_sigma_rad: 0.02\n", "e.yaml");
+  const EstimationConfig c = read_estimation_config(root.at("e"));
+  EXPECT_EQ(c.kind, "ekf");
+  EXPECT_DOUBLE_EQ(c.ekf_compass_sigma_rad, 0.02);
+  EXPECT_TRUE(to_yaml(c)["ekf_compass_sigma_rad"]);
+  EXPECT_FALSE(to_yaml(EstimationConfig{})["ekf_compass_sigma_rad"]);
+  auto bad = ConfigNode::parse("e:\n  kind: ekf\n  ekf_compass_sigma_rad: -1\n", "e.yaml");
+  try {
+    read_estimation_config(bad.at("e"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+}
+
+}  // namespace
+}  // namespace swarmmap::estimation
