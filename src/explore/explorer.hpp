@@ -28,13 +28,14 @@ struct ExplorerInput {
   const SensorFrame& frame;
   double heading_rad;       ///< the compass heading (or the odometry's without a compass)
   Pose2 estimate;           ///< the estimator's pose
-  const mapping::Map& map;  ///< the robot's own map, readings of this step included
+  const mapping::Map& map;  ///< the robot's own map, up to the previous step (this step's readings
+                            ///< go in after the explorer, at the estimate it leaves)
   GoalFeedback goal;        ///< the last goal's progress
 };
 
-/// Why exploring ended (written to events.jsonl and the metrics by the run).
+/// Why exploring ended (an `exploration_end` event in events.jsonl).
 struct ExplorationEnd {
-  std::string reason;  ///< "explored", "stuck", ...: a word, see docs/exploration.md
+  std::string reason;  ///< one word: "explored", "time_up", "stuck" (issue 10 section 5)
   std::string detail;  ///< what and where, for people
 };
 
