@@ -7,7 +7,7 @@
 //   nodes_<robot>.csv       per node: thesis error %, position error, drift (atomically)
 //   points_<robot>.csv      the brain's obstacle points, in the world frame (atomically)
 //   workspace_<robot>.csv   the brain's thesis 0/1 matrix (north-most row first)
-//   viewer.jsonl            rays and obstacle points over time, for `swarmmap serve` (docs/viewer.md)
+//   viewer.jsonl            rays and obstacle points over time, for the viewer (docs/viewer.md)
 // The brain's estimate is moved into the world frame with the first GPS reading, as the thesis
 // did; only the evaluator does this, the brain never sees it.
 #pragma once
