@@ -57,30 +57,50 @@ MapTruth make_map_truth(const world::World& world, double cell_m, Vec2 start_wor
   return t;
 }
 
+CellAgreement compare_cell(const MapTruth& truth, const mapping::CellStateGrid& map,
+                           const Pose2& map_to_world, int x, int y) {
+  const double c = truth.occupied.resolution_m;
+  const Vec2 world_c{truth.occupied.origin.x + (x + 0.5) * c,
+                     truth.occupied.origin.y + (y + 0.5) * c};
+  const Vec2 p = map_to_world.inverse_transform(world_c);
+  const CellState m = map.at(map.geometry.cell_x(p.x), map.geometry.cell_y(p.y));
+  if (m == CellState::Unknown) return CellAgreement::Unknown;
+  const bool wall = truth.occupied.occupied(x, y) != 0;
+  if (m == CellState::Occupied)
+    return wall ? CellAgreement::CorrectOccupied : CellAgreement::FalseOccupied;
+  return wall ? CellAgreement::FalseFree : CellAgreement::CorrectFree;
+}
+
 MapScore score_map(const MapTruth& truth, const mapping::CellStateGrid& map,
                    const Pose2& map_to_world) {
   MapScore s;
   const Grid<std::uint8_t>& occ = truth.occupied.occupied;
-  const double c = truth.occupied.resolution_m;
   std::int64_t surface_seen = 0;
   for (int y = 0; y < occ.height(); ++y)
     for (int x = 0; x < occ.width(); ++x) {
-      const Vec2 world_c{truth.occupied.origin.x + (x + 0.5) * c,
-                         truth.occupied.origin.y + (y + 0.5) * c};
-      const Vec2 p = map_to_world.inverse_transform(world_c);
-      const CellState m = map.at(map.geometry.cell_x(p.x), map.geometry.cell_y(p.y));
-      if (m == CellState::Unknown) continue;
-      const bool wall = occ(x, y) != 0;
-      const bool says_wall = m == CellState::Occupied;
-      ++s.known_cells;
-      s.agreeing_cells += wall == says_wall;
-      if (says_wall) {
-        ++s.map_occupied_cells;
-        if (!wall) ++s.false_occupied_cells;
-        if (truth.surface(x, y)) ++surface_seen;
-      } else {
-        if (wall) ++s.false_free_cells;
-        if (truth.reachable(x, y)) ++s.explored_cells;
+      switch (compare_cell(truth, map, map_to_world, x, y)) {
+        case CellAgreement::Unknown:
+          break;
+        case CellAgreement::CorrectFree:
+          ++s.known_cells;
+          ++s.agreeing_cells;
+          if (truth.reachable(x, y)) ++s.explored_cells;
+          break;
+        case CellAgreement::CorrectOccupied:
+          ++s.known_cells;
+          ++s.agreeing_cells;
+          ++s.map_occupied_cells;
+          if (truth.surface(x, y)) ++surface_seen;
+          break;
+        case CellAgreement::FalseFree:
+          ++s.known_cells;
+          ++s.false_free_cells;
+          break;
+        case CellAgreement::FalseOccupied:
+          ++s.known_cells;
+          ++s.map_occupied_cells;
+          ++s.false_occupied_cells;
+          break;
       }
     }
   auto ratio = [](std::int64_t a, std::int64_t b) {

@@ -53,6 +53,21 @@ struct MapScore {
   std::int64_t false_occupied_cells = 0;  ///< truth-free cells the map holds Occupied
 };
 
+/// How one truth cell compares with the map: the one rule score_map counts by and the map-error
+/// plot (report/map_error_plot) colours by.
+enum class CellAgreement : std::uint8_t {
+  Unknown = 0,      ///< the map holds the cell Unknown (or the cell lies outside the map)
+  CorrectFree,      ///< truth free, map Free
+  CorrectOccupied,  ///< truth occupied, map Occupied
+  FalseFree,        ///< truth occupied, map Free: the dangerous error
+  FalseOccupied,    ///< truth free, map Occupied
+};
+
+/// Compares truth cell (x, y) (in the truth raster, in bounds) with the map cell holding its
+/// centre after moving that centre into the map frame by map_to_world's inverse.
+CellAgreement compare_cell(const MapTruth& truth, const mapping::CellStateGrid& map,
+                           const Pose2& map_to_world, int x, int y);
+
 /// Scores a map (its cells in the map frame) placed in the world by map_to_world.
 MapScore score_map(const MapTruth& truth, const mapping::CellStateGrid& map,
                    const Pose2& map_to_world);
