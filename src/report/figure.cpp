@@ -224,6 +224,11 @@ void Figure::cells(const Grid<std::uint8_t>& grid, Vec2 origin, double res, Colo
   cairo_restore(cr_);
 }
 
+void Figure::legend_outside(double width_px) {
+  legend_outside_ = true;
+  right_ = width_px + 24;
+}
+
 void Figure::legend(const std::string& label, Color c, LegendKind kind) {
   legend_.push_back({label, c, kind});
 }
@@ -301,7 +306,9 @@ void Figure::draw_legend() {
   }
   const double row = 16, pad = 6, sw = 22;
   const double bw = w + sw + 3 * pad, bh = legend_.size() * row + pad;
-  const double x0 = (have_axes_ ? plot_x0_ + plot_w_ : width_) - bw - 6;
+  const double x0 = legend_outside_ && have_axes_
+                        ? plot_x0_ + plot_w_ + 12
+                        : (have_axes_ ? plot_x0_ + plot_w_ : width_) - bw - 6;
   const double y0 = (have_axes_ ? plot_y0_ : 0) + 6;
   set_color(colors::white.with_alpha(0.88));
   cairo_rectangle(cr_, x0, y0, bw, bh);

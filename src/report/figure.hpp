@@ -38,6 +38,17 @@ struct AxesSpec {
   bool grid_lines = true;
 };
 
+/// Where a figure's data coordinates land in its image (valid once the axes are set): for
+/// callers that annotate an image or check one (tests read pixels at data points).
+struct PixelMapping {
+  Vec2 origin_px;              ///< pixel of data point (0, 0) (may lie outside the image)
+  double px_per_unit_x = 1.0;  ///< pixels per data unit along x
+  double px_per_unit_y = 1.0;  ///< pixels per data unit along y (pixel y grows downward)
+  Vec2 to_px(Vec2 d) const {
+    return {origin_px.x + d.x * px_per_unit_x, origin_px.y - d.y * px_per_unit_y};
+  }
+};
+
 class Figure {
  public:
   Figure(int width_px, int height_px);
@@ -67,6 +78,9 @@ class Figure {
 
   /// Adds a legend entry (drawn in the top-right corner of the plot area when saved).
   void legend(const std::string& label, Color c, LegendKind kind = LegendKind::Line);
+  /// Draws the legend in a column `width_px` wide right of the axes instead of over the top-right
+  /// corner of the data (call before set_axes: the plot area shrinks to make room).
+  void legend_outside(double width_px);
   /// A note line under the title (smaller text), e.g. the metrics of a run.
   void subtitle(const std::string& s);
 
@@ -81,6 +95,8 @@ class Figure {
   Vec2 to_px(Vec2 data) const;
   /// Pixels per data unit along x.
   double px_per_unit() const { return sx_; }
+  /// The data-to-pixel mapping of the axes (valid after set_axes).
+  PixelMapping mapping() const { return {to_px({0, 0}), sx_, sy_}; }
 
  private:
   void draw_frame();
@@ -92,6 +108,7 @@ class Figure {
   cairo_t* cr_ = nullptr;
   AxesSpec axes_;
   bool have_axes_ = false;
+  bool legend_outside_ = false;
   std::string title_, subtitle_;
   double left_ = 72, right_ = 24, top_ = 46, bottom_ = 56;
   double plot_x0_ = 0, plot_y0_ = 0, plot_w_ = 0, plot_h_ = 0;  ///< plot area (px)
