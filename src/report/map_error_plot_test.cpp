@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "report/test_pixels.hpp"
@@ -76,6 +77,35 @@ TEST(MapErrorPlot, ColoursEachCellByTheScoringRuleAtItsWorldPlace) {
   EXPECT_TRUE(has_colour(png, px.to_px({0.3 - 0.03, 0.25}), mc::correct_free));
   std::filesystem::copy_file(path, "/tmp/p/map_errors.png",
                              std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::remove(path);
+}
+
+// A map whose frame is turned a quarter turn in the world: map point p lies at world
+// (0.3 - p.y, 0.2 + p.x). Truth cell (3, 2) (centre (0.35, 0.25), a wall) is map point
+// (0.05, -0.05), map cell (5, 4); truth cell (1, 1) (centre (0.15, 0.15), free) is map point
+// (-0.05, 0.15), map cell (4, 6). Both held Free: one false free, one correct free, where the
+// world frame puts them.
+TEST(MapErrorPlot, PlacesARotatedMapByItsPose) {
+  const eval::MapTruth t = eval::make_map_truth(pocket_world(), 0.1, {0.15, 0.15});
+  mapping::CellStateGrid m;
+  m.geometry = {{-0.5, -0.5}, 0.1, 10, 10};
+  m.cells = Grid<CellState>(10, 10, CellState::Unknown);
+  m.cells(5, 4) = CellState::Free;
+  m.cells(4, 6) = CellState::Free;
+  const Pose2 map_to_world(0.3, 0.2, M_PI / 2);
+  const auto path =
+      (std::filesystem::temp_directory_path() / "swarmmap_map_error_rot_test.png").string();
+  const MapErrorPlot plot = plot_map_errors(t, m, map_to_world, "robot1", path);
+  EXPECT_EQ(plot.counts.false_free, 1);
+  EXPECT_EQ(plot.counts.correct_free, 1);
+  EXPECT_EQ(plot.counts.unknown, 28);
+  EXPECT_EQ(eval::score_map(t, m, map_to_world).false_free_cells, 1);
+  PngPixels png(path);
+  ASSERT_TRUE(png.ok());
+  namespace mc = map_error_colors;
+  EXPECT_TRUE(has_colour(png, plot.pixels.to_px({0.35, 0.25}), mc::false_free));
+  EXPECT_TRUE(has_colour(png, plot.pixels.to_px({0.15, 0.15}), mc::correct_free));
+  EXPECT_TRUE(has_colour(png, plot.pixels.to_px({0.25, 0.15}), mc::unknown_free));
   std::filesystem::remove(path);
 }
 
