@@ -49,6 +49,7 @@ struct RunResult {
   double odometry_rpe = 0, ekf_rpe = 0, gyro_ekf_rpe = 0;
   double ekf_sigma_m = 0;  ///< sqrt of the trace of the EKF's position covariance at the end
   std::vector<report::EstimateSample> ekf_track, gyro_ekf_track;  ///< every 0.1 s
+  world::World arena;  ///< the empty arena driven in (for the plots)
 };
 
 // One square, driven on wheel odometry: straight legs with a heading and cross-track hold,
@@ -101,7 +102,7 @@ RunResult drive_square(const RobotDescription& d, const Options& o, bool clockwi
       for (auto* f : {&ekf, &gyro_ekf}) {
         const Eigen::Matrix3d P = f->covariance();
         (f == &ekf ? ekf_track : gyro_ekf_track)
-            .push_back({sim.true_pose(0), f->pose(), P(0, 0), P(0, 1), P(1, 1)});
+            .push_back({sim.time_s(), sim.true_pose(0), f->pose(), {P(0, 0), P(0, 1), P(1, 1)}});
       }
     }
   };
@@ -162,6 +163,7 @@ RunResult drive_square(const RobotDescription& d, const Options& o, bool clockwi
   const Eigen::Matrix3d P = ekf.covariance();
   out.ekf_sigma_m = std::sqrt(P(0, 0) + P(1, 1));
   out.ekf_track = std::move(ekf_track);
+  out.arena = w;
   out.gyro_ekf_track = std::move(gyro_ekf_track);
   return out;
 }
@@ -194,14 +196,13 @@ int run(const Options& o) {
           r.ekf_sigma_m, r.gyro_ekf_error.x, r.gyro_ekf_error.y);
       if (k == 0 && !o.plot_dir.empty()) {
         const char* way = cw ? "cw" : "ccw";
-        report::write_estimate_plot(
-            r.ekf_track, 100, fmt::format("UMBmark {} run 1: EKF (odometry + gyro + compass)", way),
-            fmt::format("return error {:.4f} m; ellipses 95 % every 10 s", r.ekf_error.norm()),
-            fmt::format("{}/umbmark_{}_ekf.png", o.plot_dir, way));
-        report::write_estimate_plot(
-            r.gyro_ekf_track, 100, fmt::format("UMBmark {} run 1: EKF (odometry + gyro)", way),
-            fmt::format("return error {:.4f} m; ellipses 95 % every 10 s", r.gyro_ekf_error.norm()),
-            fmt::format("{}/umbmark_{}_gyro_ekf.png", o.plot_dir, way));
+        // Ellipses every 10 s of the 0.1 s samples.
+        report::plot_estimate(r.arena, r.ekf_track, report::EllipseSpacing{100, 0.0},
+                              fmt::format("UMBmark {} run 1, EKF (odometry + gyro + compass)", way),
+                              fmt::format("{}/umbmark_{}_ekf.png", o.plot_dir, way));
+        report::plot_estimate(r.arena, r.gyro_ekf_track, report::EllipseSpacing{100, 0.0},
+                              fmt::format("UMBmark {} run 1, EKF (odometry + gyro)", way),
+                              fmt::format("{}/umbmark_{}_gyro_ekf.png", o.plot_dir, way));
       }
       cg_gyro = cg_gyro + r.gyro_ekf_error / o.runs;
       rpe_gyro += r.gyro_ekf_rpe / o.runs;
