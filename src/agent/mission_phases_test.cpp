@@ -53,7 +53,7 @@ TEST(ExplorePhase, DrivesToTheExplorersGoalAndEndsWhenItSaysSo) {
   int k = 0;
   for (; k < 20000 && !finished; ++k) {
     room.sense(k * dt);
-    s.estimator->predict({k * dt, room.frame.wheel_angle_rad, s.straight});
+    s.estimator->predict({k * dt, room.frame.wheel_angle_rad, s.straight, {}});
     s.estimator->update_heading({kPi / 2, true});
     const StepInput in{room.frame, inbox, outbox, k * dt, k > 0 ? dt : 0.0, kPi / 2, true};
     finished = h.finished(s, in);

@@ -20,13 +20,13 @@ TEST(ThesisEstimator, IsTheThesisDeadReckoningPerSegment) {
   ThesisEstimator e(kR, DeadReckoningMode::Segment);
   e.reset(Pose2(0, 0, 0), {0.0, 0.0});
   for (int k = 1; k <= 50; ++k) {
-    e.predict({0.0, {double(k), double(k)}, true});
+    e.predict({0.0, {double(k), double(k)}, true, {}});
     e.update_heading({0.0, true});
   }
   EXPECT_NEAR(e.pose().x(), 1.0, 1e-12);  // the segment in progress is in the pose
   EXPECT_NEAR(e.end_segment(), 1.0, 1e-12);
   for (int k = 1; k <= 25; ++k) {
-    e.predict({0.0, {50.0 + k, 50.0 + k}, true});
+    e.predict({0.0, {50.0 + k, 50.0 + k}, true, {}});
     e.update_heading({kPi / 2, true});
   }
   e.end_segment();
@@ -38,11 +38,11 @@ TEST(ThesisEstimator, IsTheThesisDeadReckoningPerSegment) {
 TEST(ThesisEstimator, FreeMotionContinuesEveryStepFromTheLastNode) {
   ThesisEstimator e(kR, DeadReckoningMode::Segment);
   e.reset(Pose2(0, 0, 0), {0.0, 0.0});
-  e.predict({0.0, {10.0, 10.0}, true});
+  e.predict({0.0, {10.0, 10.0}, true, {}});
   e.update_heading({0.0, true});
   e.begin_free_motion();
   // Not straight (a route follower's curve), heading north: still applied, every step.
-  e.predict({0.0, {20.0, 20.0}, false});
+  e.predict({0.0, {20.0, 20.0}, false, {}});
   e.update_heading({kPi / 2, true});
   EXPECT_NEAR(e.pose().x(), 0.2, 1e-12);
   EXPECT_NEAR(e.pose().y(), 0.2, 1e-12);
@@ -55,12 +55,12 @@ TEST(WheelOdometryEstimator, IntegratesTheWheelsAndIgnoresTheCompass) {
   // Right wheel faster: a quarter turn on the spot would need r * dphi / axle = pi / 2.
   const double dphi = (kPi / 2) * axle / (2 * kR);
   for (int k = 1; k <= 100; ++k) {
-    e.predict({0.0, {-dphi * k / 100, dphi * k / 100}, false});
+    e.predict({0.0, {-dphi * k / 100, dphi * k / 100}, false, {}});
     e.update_heading({1.0, true});  // ignored
   }
   EXPECT_NEAR(e.pose().yaw, kPi / 2, 1e-9);
   EXPECT_NEAR(e.pose().x(), 0.0, 1e-12);
-  e.predict({0.0, {-dphi + 10, dphi + 10}, false});  // 0.2 m ahead, north
+  e.predict({0.0, {-dphi + 10, dphi + 10}, false, {}});  // 0.2 m ahead, north
   EXPECT_NEAR(e.pose().y(), 0.2, 1e-9);
   EXPECT_NEAR(e.end_segment(), 0.2, 1e-9);
 }
@@ -131,7 +131,7 @@ TEST(EkfEstimator, APoseUpdatePullsTheEstimateByTheKalmanGain) {
   c.kind = "ekf";
   const auto e = make_estimator(ekf_robot(), c);
   e->reset(Pose2(0, 0, 0), {0.0, 0.0});
-  for (int k = 1; k <= 50; ++k) e->predict({0.02 * k, {double(k), double(k)}, true});
+  for (int k = 1; k <= 50; ++k) e->predict({0.02 * k, {double(k), double(k)}, true, {}});
   const double px = (*e->covariance())[0];
   // A measurement 1 cm further east with the same variance as the prediction: halfway.
   Covariance3 r{px, 0, 0, 0, 1.0, 0, 0, 0, 1.0};
