@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -114,6 +116,19 @@ BENCHMARK(BM_FrontierChoice)
     ->ArgNames({"known_m", "near", "full"})
     ->Unit(benchmark::kMillisecond);
 
+// FNV-1a over every decision's action, goal and route, bit for bit: two explorer builds that
+// print the same hash made the same decisions along the same loop.
+void hash_decision(const explore::FrontierDecision& d, std::uint64_t* h) {
+  auto mix = [h](double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int i = 0; i < 8; ++i) *h = (*h ^ ((bits >> (8 * i)) & 0xffu)) * 0x100000001b3ull;
+  };
+  mix(static_cast<double>(d.action));
+  mix(d.goal_m.x), mix(d.goal_m.y);
+  for (const Vec2& p : d.path_m) mix(p.x), mix(p.y);
+}
+
 // A small closed loop on the same kind of world (range(0) cells a side): the robot reveals a 1.2 m
 // disc around itself (no line of sight: a bench, not a sensor), the explorer updates once per
 // simulated second, and the robot moves 0.25 m (one second at 0.25 m/s) along the route it was
@@ -132,6 +147,7 @@ void BM_FrontierExploreLoop(benchmark::State& state) {
   std::size_t next = 0;
   double t = 0.0, cpu = 0.0;
   long long updates = 0, full = 0, ends = 0;
+  std::uint64_t decisions = 0xcbf29ce484222325ull;
   for (auto _ : state) {
     state.PauseTiming();
     if (ex->done()) {
@@ -150,6 +166,7 @@ void BM_FrontierExploreLoop(benchmark::State& state) {
     state.PauseTiming();
     ++updates;
     full += ex->stats().searches != searches;
+    hash_decision(d, &decisions);
     if (d.action == explore::FrontierDecision::Action::Goal) {
       if (!d.path_m.empty()) route = d.path_m, next = 0;
       for (int k = 0; k < 10 && next < route.size(); ++k) robot.position = route[next++];
@@ -160,6 +177,8 @@ void BM_FrontierExploreLoop(benchmark::State& state) {
   state.counters["us_per_update"] = cpu / static_cast<double>(updates);
   state.counters["full_choice_share"] = static_cast<double>(full) / static_cast<double>(updates);
   state.counters["runs_ended"] = static_cast<double>(ends);
+  // 48 bits, so the double holds it exactly; equal across builds = the same decisions.
+  state.counters["decision_hash"] = static_cast<double>(decisions >> 16);
   kN = 800;
 }
 // 208 cells: a 5.2 m world (thesis map 1's size); 800: 20 m.
