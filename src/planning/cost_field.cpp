@@ -10,7 +10,7 @@ bool CostField::compute(Cell start, const CostFieldOptions& options) {
   const GridMap& m = *map_;
   const std::size_t n = m.padded_size();
   if (node_.size() != n || generation_ >= 0xFFFFFFF0u) {
-    node_.assign(n, Node{0.0, 0, 0});
+    node_.assign(n, Node{0, 0, 0});
     generation_ = 0;
   }
   generation_ += 2;
@@ -18,10 +18,7 @@ bool CostField::compute(Cell start, const CostFieldOptions& options) {
   exhausted_ = false;
   if (!m.passable(start)) return false;
   const bool eight = options.connectivity == Connectivity::Eight;
-  if (!m.weighted() && (straight_.size() != n)) {
-    straight_.resize(n);
-    diagonal_.resize(n);
-  }
+  weighted_ = m.weighted();
   // Buckets: a step costs at most sqrt2 * the largest factor, so live costs span fewer than
   // that + 2 buckets; a power of two of them makes the circular index a mask.
   const double max_step = (eight ? std::numbers::sqrt2 : 1.0) * double(m.max_cost_factor());
@@ -51,14 +48,11 @@ void CostField::run(std::uint32_t s, bool cut, double bound) {
   const float* F = kWeighted ? m.cost_factors().data() : nullptr;
   const std::uint32_t W = static_cast<std::uint32_t>(m.stride());
   Node* node = node_.data();
-  std::uint32_t* straight = kWeighted ? nullptr : straight_.data();
-  std::uint32_t* diagonal = kWeighted ? nullptr : diagonal_.data();
   const std::uint32_t seen = generation_, closed = generation_ + 1;
   const std::size_t mask = buckets_.size() - 1;
   std::vector<std::uint32_t>* buckets = buckets_.data();
 
-  node[s] = {0.0, s, seen};
-  if constexpr (!kWeighted) straight[s] = diagonal[s] = 0;
+  node[s] = {kWeighted ? std::bit_cast<std::uint64_t>(0.0) : 0u, s, seen};
   buckets[0].push_back(s);
   std::size_t pending = 1;
   std::uint64_t reached = 0;
@@ -71,24 +65,24 @@ void CostField::run(std::uint32_t s, bool cut, double bound) {
       if (node[c].stamp == closed) continue;  // a stale entry
       node[c].stamp = closed;
       ++reached;
-      const double gc = node[c].g;
-      std::uint32_t cs = 0, cd = 0;
-      if constexpr (!kWeighted) cs = straight[c], cd = diagonal[c];
+      const std::uint64_t pc = node[c].payload;
+      const double gc = kWeighted ? std::bit_cast<double>(pc) : 0.0;
       // The same operations as GraphSearch::run, so the costs are the same doubles.
       auto relax = [&](std::uint32_t nb, bool diag) {
         double ng;
-        std::uint32_t ns = 0, nd = 0;
+        std::uint64_t np;
         if constexpr (kWeighted) {
           ng = gc + (diag ? std::numbers::sqrt2 : 1.0) * F[nb];
+          np = std::bit_cast<std::uint64_t>(ng);
         } else {
-          ns = cs + (diag ? 0 : 1), nd = cd + (diag ? 1 : 0);
-          ng = double(ns) + std::numbers::sqrt2 * double(nd);
+          np = pc + (diag ? 1u : std::uint64_t{1} << 32);
+          ng = counts_cost(np);
         }
         Node& x = node[nb];
         // A closed neighbour costs less than k + 1 <= ng, so it never passes the test.
-        if (x.stamp < seen || ng < x.g) {
-          x = {ng, c, seen};
-          if constexpr (!kWeighted) straight[nb] = ns, diagonal[nb] = nd;
+        if (x.stamp < seen ||
+            ng < (kWeighted ? std::bit_cast<double>(x.payload) : counts_cost(x.payload))) {
+          x = {np, c, seen};
           buckets[static_cast<std::size_t>(ng) & mask].push_back(nb);
           ++pending;
         }

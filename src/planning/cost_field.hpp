@@ -24,8 +24,10 @@
 // allocation once warm on a map of the same size.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "planning/grid_map.hpp"
@@ -52,7 +54,7 @@ class CostField {
   /// Padded indices (GridMap::index). True when the last compute finalised this cell.
   bool reached(std::uint32_t i) const { return node_[i].stamp == generation_ + 1; }
   /// Path cost to cell i (cells of cost, costmap-weighted), or -1 when not reached.
-  double cost(std::uint32_t i) const { return reached(i) ? node_[i].g : -1.0; }
+  double cost(std::uint32_t i) const { return reached(i) ? g_of(node_[i]) : -1.0; }
   double cost(Cell c) const { return map_->in_bounds(c) ? cost(map_->index(c)) : -1.0; }
   /// Predecessor on an optimal path (the start is its own parent); valid when reached.
   std::uint32_t parent(std::uint32_t i) const { return node_[i].parent; }
@@ -69,14 +71,22 @@ class CostField {
   void run(std::uint32_t s, bool cut, double bound);
 
   const GridMap* map_;
-  // One 16-byte record per cell, so a relaxation touches one cache line.
+  // One 16-byte record per cell, so a relaxation touches one cache line. payload: the cost's
+  // bits on a weighted map; on an unweighted one the move counts (straight << 32 | diagonal),
+  // the cost being straight + sqrt2 * diagonal computed afresh (as GraphSearch does).
   struct Node {
-    double g;
+    std::uint64_t payload;
     std::uint32_t parent;
     std::uint32_t stamp;
   };
+  static double counts_cost(std::uint64_t p) {
+    return double(p >> 32) + std::numbers::sqrt2 * double(p & 0xFFFFFFFFu);
+  }
+  double g_of(const Node& n) const {
+    return weighted_ ? std::bit_cast<double>(n.payload) : counts_cost(n.payload);
+  }
   std::vector<Node> node_;
-  std::vector<std::uint32_t> straight_, diagonal_;  ///< move counts (unweighted maps)
+  bool weighted_ = false;  ///< of the last compute
   std::vector<std::vector<std::uint32_t>> buckets_;
   std::uint32_t generation_ = 0;  ///< even; seen = generation_, reached = generation_ + 1
   std::uint64_t reached_count_ = 0;
