@@ -11,17 +11,18 @@
 // the smallest step, the exact case of Meyer & Sanders' delta-stepping, 2003). Relaxations use
 // the same floating-point operations as GraphSearch, and the costs are the unique fixpoint of
 // g(n) = min over neighbours c of g(c) (+) step(c, n), so they are identical; buckets are
-// circular (largest step + 2 of them), plain vectors of cell indices: O(1) per push and pop,
-// no heap. A cell pushed again with a lower cost leaves a stale entry, skipped when closed.
-// Unweighted octile costs are s + sqrt2 d with integer counts; sqrt2 d stays more than 1e-7 from
-// an integer for d < 10^6, so rounding never moves a cost across a bucket edge.
+// circular (largest step + 2 of them, rounded up to a power of two), plain vectors of cell indices:
+// O(1) per push and pop, no heap. A cell pushed again with a lower cost leaves a stale entry,
+// skipped when closed. Unweighted octile costs are s + sqrt2 d with integer counts; sqrt2 d stays
+// more than 1e-7 from an integer for d < 10^6, so rounding never moves a cost across a bucket edge.
 //
 // Parents: the first predecessor that gave a cell its final cost, in this search's order. Among
 // predecessors of equal cost this may differ from GraphSearch's (whose order depends on its
 // heap): paths are optimal and deterministic, not necessarily GraphSearch's.
 //
 // Buffers (per-cell cost, parent and generation stamp; the buckets) are kept across calls: no
-// allocation once warm on a map of the same size.
+// allocation once warm on a map of the same size (a bucket grows only past its largest size
+// so far).
 #pragma once
 
 #include <bit>
