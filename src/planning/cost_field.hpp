@@ -11,21 +11,24 @@
 // the smallest step, the exact case of Meyer & Sanders' delta-stepping, 2003). Relaxations use
 // the same floating-point operations as GraphSearch, and the costs are the unique fixpoint of
 // g(n) = min over neighbours c of g(c) (+) step(c, n), so they are identical; buckets are
-// circular (largest step + 2 of them), plain vectors of cell indices: O(1) per push and pop,
-// no heap. A cell pushed again with a lower cost leaves a stale entry, skipped when closed.
-// Unweighted octile costs are s + sqrt2 d with integer counts; sqrt2 d stays more than 1e-7 from
-// an integer for d < 10^6, so rounding never moves a cost across a bucket edge.
+// circular (largest step + 2 of them, rounded up to a power of two), plain vectors of cell indices:
+// O(1) per push and pop, no heap. A cell pushed again with a lower cost leaves a stale entry,
+// skipped when closed. Unweighted octile costs are s + sqrt2 d with integer counts; sqrt2 d stays
+// more than 1e-7 from an integer for d < 10^6, so rounding never moves a cost across a bucket edge.
 //
 // Parents: the first predecessor that gave a cell its final cost, in this search's order. Among
 // predecessors of equal cost this may differ from GraphSearch's (whose order depends on its
 // heap): paths are optimal and deterministic, not necessarily GraphSearch's.
 //
 // Buffers (per-cell cost, parent and generation stamp; the buckets) are kept across calls: no
-// allocation once warm on a map of the same size.
+// allocation once warm on a map of the same size (a bucket grows only past its largest size
+// so far).
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "planning/grid_map.hpp"
@@ -52,7 +55,7 @@ class CostField {
   /// Padded indices (GridMap::index). True when the last compute finalised this cell.
   bool reached(std::uint32_t i) const { return node_[i].stamp == generation_ + 1; }
   /// Path cost to cell i (cells of cost, costmap-weighted), or -1 when not reached.
-  double cost(std::uint32_t i) const { return reached(i) ? node_[i].g : -1.0; }
+  double cost(std::uint32_t i) const { return reached(i) ? g_of(node_[i]) : -1.0; }
   double cost(Cell c) const { return map_->in_bounds(c) ? cost(map_->index(c)) : -1.0; }
   /// Predecessor on an optimal path (the start is its own parent); valid when reached.
   std::uint32_t parent(std::uint32_t i) const { return node_[i].parent; }
@@ -69,14 +72,22 @@ class CostField {
   void run(std::uint32_t s, bool cut, double bound);
 
   const GridMap* map_;
-  // One 16-byte record per cell, so a relaxation touches one cache line.
+  // One 16-byte record per cell, so a relaxation touches one cache line. payload: the cost's
+  // bits on a weighted map; on an unweighted one the move counts (straight << 32 | diagonal),
+  // the cost being straight + sqrt2 * diagonal computed afresh (as GraphSearch does).
   struct Node {
-    double g;
+    std::uint64_t payload;
     std::uint32_t parent;
     std::uint32_t stamp;
   };
+  static double counts_cost(std::uint64_t p) {
+    return double(p >> 32) + std::numbers::sqrt2 * double(p & 0xFFFFFFFFu);
+  }
+  double g_of(const Node& n) const {
+    return weighted_ ? std::bit_cast<double>(n.payload) : counts_cost(n.payload);
+  }
   std::vector<Node> node_;
-  std::vector<std::uint32_t> straight_, diagonal_;  ///< move counts (unweighted maps)
+  bool weighted_ = false;  ///< of the last compute
   std::vector<std::vector<std::uint32_t>> buckets_;
   std::uint32_t generation_ = 0;  ///< even; seen = generation_, reached = generation_ + 1
   std::uint64_t reached_count_ = 0;
