@@ -54,9 +54,15 @@ AgentConfig read_agent_config(ConfigNode node, double duration_s) {
   node.require_map();
   c.mission = {{MissionPhase::Explore, duration_s}};
   if (auto m = node.find("mission")) c.mission = read_mission(*m, duration_s);
-  if (auto e = node.find("explorer")) c.explorer = explore::read_explorer_config(*e);
+  auto explorer_node = node.find("explorer");
+  if (explorer_node) c.explorer = explore::read_explorer_config(*explorer_node);
   if (auto e = node.find("estimation")) c.estimation = estimation::read_estimation_config(*e);
   if (auto m = node.find("mapping")) c.mapping = mapping::read_map_config(*m);
+  // The frontier explorer reads free space, which only the occupancy grid keeps.
+  if (c.explorer.kind == "frontier" && c.mapping.kind != "occupancy_grid")
+    throw explorer_node->error(
+        "explorer kind 'frontier' needs behaviour.mapping.kind: occupancy_grid (got '" +
+        c.mapping.kind + "')");
   if (auto n = node.find("navigation")) c.navigation = read_navigator_config(*n);
   if (auto g = node.find("goal")) c.goal = read_goal_spec(*g);
   node.finish();

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <string_view>
+
 namespace swarmmap::agent {
 
 namespace {
@@ -26,6 +28,15 @@ class ExplorePhase final : public PhaseHandler {
   bool explores() const override { return true; }
   bool finished(AgentState& s, const StepInput&) const override {
     return s.exploration_end.has_value();
+  }
+  // An explorer that ends by itself gets `time_up` when the phase's time runs out first. The
+  // thesis explorer never ends (its runs stop at their time, and their outputs stay as they were).
+  void timed_out(AgentState& s, const StepInput& in) const override {
+    if (s.exploration_end || std::string_view(s.explorer->kind()) == "thesis") return;
+    s.exploration_end = explore::ExplorationEnd{
+        "time_up", fmt::format("the explore phase's time ran out at {:.1f} s", in.t_s)};
+    s.event(AgentEventKind::ExplorationEnd,
+            s.exploration_end->reason + ": " + s.exploration_end->detail);
   }
   WheelCommand step(AgentState& s, const StepInput& in) const override {
     const explore::ExplorerOutput out =

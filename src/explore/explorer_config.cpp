@@ -1,5 +1,7 @@
 #include "explore/explorer_config.hpp"
 
+#include <fmt/format.h>
+
 #include <limits>
 
 #include "core/config_table.hpp"
@@ -83,6 +85,21 @@ void write_thesis_explorer_keys(const ExplorerConfig& c, YAML::Node& n) {
 }
 std::string thesis_explorer_keys_markdown() {
   return thesis_table().markdown(ThesisExplorerConfig{}, "explorer.");
+}
+
+void read_frontier_explorer_keys(ConfigNode& n, ExplorerConfig& c) {
+  c.frontier = read_frontier_explorer_config(n);
+}
+void write_frontier_explorer_keys(const ExplorerConfig& c, YAML::Node& n) {
+  const YAML::Node f = write_frontier_explorer_config(c.frontier);
+  for (const auto& kv : f)
+    if (kv.first.as<std::string>() != "kind") n[kv.first.as<std::string>()] = kv.second;
+}
+std::string frontier_explorer_keys_markdown() {
+  std::string md = "| key | default | values | meaning |\n|---|---|---|---|\n";
+  for (const FrontierConfigKey& k : frontier_explorer_config_keys())
+    md += fmt::format("| `explorer.{}` | {} | {} | {} |\n", k.key, k.default_value, k.range, k.doc);
+  return md;
 }
 
 ExplorerConfig read_explorer_config(ConfigNode n) {

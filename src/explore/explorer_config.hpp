@@ -8,13 +8,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/config.hpp"
+#include "explore/frontier_explorer_config.hpp"
 #include "explore/thesis_explorer_config.hpp"
 
 namespace swarmmap::explore {
 
 struct ExplorerConfig {
-  std::string kind = "thesis";  ///< a name of explorer_kinds()
-  ThesisExplorerConfig thesis;  ///< kind thesis (prototypes 1 and 2)
+  std::string kind = "thesis";      ///< a name of explorer_kinds()
+  ThesisExplorerConfig thesis;      ///< kind thesis (prototypes 1 and 2)
+  FrontierExplorerConfig frontier;  ///< kind frontier
 };
 
 /// Reads a `behaviour.explorer` map strictly: unknown kinds, keys and values are Errors at
@@ -29,5 +31,10 @@ std::string explorer_keys_markdown();
 void read_thesis_explorer_keys(ConfigNode& node, ExplorerConfig& c);
 void write_thesis_explorer_keys(const ExplorerConfig& c, YAML::Node& node);
 std::string thesis_explorer_keys_markdown();
+
+/// The frontier explorer's keys (kind frontier, read_frontier_explorer_config), into c.frontier.
+void read_frontier_explorer_keys(ConfigNode& node, ExplorerConfig& c);
+void write_frontier_explorer_keys(const ExplorerConfig& c, YAML::Node& node);
+std::string frontier_explorer_keys_markdown();
 
 }  // namespace swarmmap::explore

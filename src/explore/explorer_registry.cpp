@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "explore/frontier_explorer_agent.hpp"
 #include "explore/thesis_explorer.hpp"
 
 namespace swarmmap::explore {
@@ -16,6 +17,14 @@ const std::vector<ExplorerKind>& explorer_kinds() {
        [](const RobotDescription& d, const ExplorerConfig& c,
           const Rng& rng) -> std::unique_ptr<Explorer> {
          return std::make_unique<ThesisExplorer>(d, c.thesis, rng.derive("thesis_explorer"));
+       }},
+      {"frontier",
+       "frontier exploration (Yamauchi 1997) on the robot's occupancy grid: goals chosen by "
+       "gain against path cost, driven to by the navigator; ends explored, time_up or stuck",
+       read_frontier_explorer_keys, write_frontier_explorer_keys, frontier_explorer_keys_markdown,
+       [](const RobotDescription&, const ExplorerConfig& c,
+          const Rng&) -> std::unique_ptr<Explorer> {
+         return std::make_unique<FrontierExplorerAgent>(c.frontier);
        }},
   };
   return kinds;

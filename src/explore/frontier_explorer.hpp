@@ -65,7 +65,7 @@ struct FrontierSummary {
   FrontierStatus status = FrontierStatus::Unreachable;
 };
 
-struct ExplorationEnd {
+struct FrontierEnd {
   EndReason reason = EndReason::None;
   double t_s = 0.0;
   Vec2 where_m;     ///< the robot's position, or for a given-up goal that goal (m)
@@ -136,7 +136,7 @@ class FrontierExplorer {
   void report_goal_failed(double t_s, const std::string& why);
 
   bool done() const { return end_.reason != EndReason::None; }
-  const ExplorationEnd& end() const { return end_; }
+  const FrontierEnd& end() const { return end_; }
   const FrontierExplorerStats& stats() const { return stats_; }
   /// The frontiers of the last choice (statuses set; cells in the map's cells, see detect()),
   /// for plots, tests and team allocation.
@@ -233,7 +233,7 @@ class FrontierExplorer {
   double next_expiry_s_ = 1e300;  ///< waiting on the blacklist: choose again at this time
   std::vector<BlacklistEntry> blacklist_;
   FrontierExplorerStats stats_;
-  ExplorationEnd end_;
+  FrontierEnd end_;
   FrontierDecision decision_;  ///< what update() hands back
   std::vector<Vec2> team_targets_m_;
   double team_radius_m_ = 1.0;

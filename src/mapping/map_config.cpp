@@ -1,5 +1,7 @@
 #include "mapping/map_config.hpp"
 
+#include <fmt/format.h>
+
 #include "core/config_table.hpp"
 #include "mapping/map_registry.hpp"
 
@@ -35,6 +37,21 @@ const ConfigTable<MapConfig>& table() {
     x.number(
         "cell_m", [](auto& c) -> auto& { return c.cell_m; }, 1e-3, 10.0,
         "the thesis workspace matrix's cell (m)");
+    x.custom(
+        "grid_cell_m", "> 0, <= 1",
+        "kind occupancy_grid: the log-odds grid's cell edge (m; 0.025 for the 3pi+)",
+        [](ConfigNode& n, MapConfig& c) {
+          if (!n.has("grid_cell_m")) return;
+          const ConfigNode v = n.at("grid_cell_m");
+          const double d = v.as<double>();
+          if (!(d > 0.0) || d > 1.0)
+            throw v.error(fmt::format("grid_cell_m must be > 0 and <= 1 m, got {}", d));
+          c.grid_cell_m = d;
+        },
+        [](const MapConfig& c, YAML::Node& n) { n["grid_cell_m"] = c.grid_cell_m; });
+    x.flag(
+        "footprint_free", [](auto& c) -> auto& { return c.footprint_free; },
+        "kind occupancy_grid: the cells under the robot's body are marked free every step");
     return x;
   }();
   return t;

@@ -18,6 +18,9 @@ struct MapConfig {
   ObstaclePointConfig points;      ///< .sensors is filled from `sensors` when read
   int every_steps = 1;             ///< insert readings every N control steps
   double cell_m = 0.1;             ///< the thesis workspace matrix's cell (m, run outputs)
+  /// Kind occupancy_grid: the grid's cell edge (m) and whether the body's own disc is cleared.
+  double grid_cell_m = 0.025;
+  bool footprint_free = true;
 };
 
 /// Reads a `behaviour.mapping` map strictly (Errors at their line).

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "eval/recorder.hpp"
+#include "runner/map_coverage.hpp"
 #include "runner/navigation_tracker.hpp"
 #include "runner/run_assembly.hpp"
 #include "runner/run_writer.hpp"
@@ -60,7 +61,7 @@ class MissionDriver final : public StepDriver {
  public:
   MissionDriver(const Scenario& s, RunAssembly& run, TeamNetwork& net, eval::Recorder& rec,
                 std::vector<NavigationTracker>& trackers, RunWriter& writer, const RunOptions& opt,
-                std::int64_t steps)
+                std::int64_t steps, MapCoverage& coverage)
       : run_(run),
         net_(net),
         rec_(rec),
@@ -68,6 +69,7 @@ class MissionDriver final : public StepDriver {
         writer_(writer),
         opt_(opt),
         steps_(steps),
+        coverage_(coverage),
         report_every_(std::max<std::int64_t>(1, steps / 200)) {
     // A mission that plans ends the run when every robot is done (duration_s is then a limit);
     // an exploring run lasts its duration, as the thesis's timed runs did.
@@ -116,6 +118,7 @@ class MissionDriver final : public StepDriver {
   }
 
   void stepped(std::int64_t k) override {
+    coverage_.sample(run_.sim.time_s(), run_);
     for (const sim::CollisionEvent& c : run_.sim.collisions_this_step()) {
       rec_.record_collision(c.robot, c.time_s, contact_name(c.kind), c.point);
       trackers_[c.robot].contact(*run_.agents[c.robot], c.kind);
@@ -134,7 +137,9 @@ class MissionDriver final : public StepDriver {
   std::vector<NavigationTracker>& trackers_;
   RunWriter& writer_;
   const RunOptions& opt_;
-  std::int64_t steps_, report_every_;
+  std::int64_t steps_;
+  MapCoverage& coverage_;
+  std::int64_t report_every_;
   bool stop_when_done_ = false;
   agent::Outbox outbox_;
 };
@@ -158,10 +163,12 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   writer.open_lines();
 
   const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.dt_s));
-  MissionDriver driver(s, *run, net, rec, trackers, writer, opt, steps);
+  MapCoverage coverage(*run);  // robots with an occupancy grid only
+  MissionDriver driver(s, *run, net, rec, trackers, writer, opt, steps, coverage);
   const std::int64_t steps_run = run_steps(run->sim, steps, driver);
   writer.drain(rec, run->names);
   writer.flush();
+  coverage.finish(run->sim.time_s(), *run);
 
   RunResult result;
   result.steps = steps_run;
@@ -175,7 +182,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.metrics.wall_time_s = wall;
   result.metrics.real_time_factor = wall > 0 ? result.metrics.sim_time_s / wall : 0.0;
-  writer.finish(s, *run, rec, result.metrics, trackers, net);
+  writer.finish(s, *run, rec, result.metrics, trackers, net, coverage);
   return result;
 }
 

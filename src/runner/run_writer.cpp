@@ -11,7 +11,9 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "mapping/occupancy_grid_map.hpp"
 #include "mapping/workspace_csv.hpp"
+#include "report/ros_map_export.hpp"
 #include "runner/run_report.hpp"
 #include "world/ros_map_writer.hpp"
 
@@ -150,7 +152,8 @@ void RunWriter::drain(eval::Recorder& rec, const std::vector<std::string>& names
 
 void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Recorder& rec,
                        const eval::RunMetrics& metrics,
-                       const std::vector<NavigationTracker>& trackers, const TeamNetwork& net) {
+                       const std::vector<NavigationTracker>& trackers, const TeamNetwork& net,
+                       const MapCoverage& coverage) {
   if (dir_.empty()) return;
   const int n = run.robots();
   const world::World& w = run.world();
@@ -184,13 +187,30 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
     write_file_atomic(path("route_" + names[i] + ".csv"), csv);
   }
   if (s.outputs.maps) {
-    for (int i = 0; i < n; ++i)
-      write_point_map(path("map_" + names[i] + ".yaml"), points_world[i], w, s.outputs.map_cell_m);
+    for (int i = 0; i < n; ++i) {
+      const std::string yaml = path("map_" + names[i] + ".yaml");
+      if (const auto* g = dynamic_cast<const mapping::OccupancyGridMap*>(&run.agents[i]->map()))
+        report::write_cell_state_map(yaml, g->known_snapshot(0), run.offsets[i]);
+      else
+        write_point_map(yaml, points_world[i], w, s.outputs.map_cell_m);
+    }
     if (merged)
       write_point_map(path("map_team.yaml"), fusion->merged().points, w, s.outputs.map_cell_m);
   }
   if (merged) write_file_atomic(path("merged_points.csv"), points_csv(fusion->merged().points));
-  write_file_atomic(path("metrics.json"), to_json(metrics).dump(2) + "\n");
+  nlohmann::json mj = to_json(metrics);
+  // Occupancy-grid robots: the map's score against the truth, and why exploring ended.
+  for (const MapCoverage::Robot& r : coverage.robots()) {
+    nlohmann::json& jr = mj["robots"][r.index];
+    jr["map"] = eval::to_json(r.last, r.coverage);
+    const agent::Agent& a = *run.agents[r.index];
+    if (const auto& e = a.exploration_end())
+      jr["exploration_end"] = {{"reason", e->reason}, {"detail", e->detail}};
+    else
+      jr["exploration_end"] = {{"reason", "time_up"}, {"detail", "the run ended while exploring"}};
+  }
+  if (!coverage.empty()) write_file_atomic(path("coverage.csv"), coverage.csv());
+  write_file_atomic(path("metrics.json"), mj.dump(2) + "\n");
   if (!s.outputs.plots && !s.outputs.report) return;
   std::vector<RobotRunArtifacts> art;
   for (int i = 0; i < n; ++i) {

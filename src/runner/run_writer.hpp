@@ -9,6 +9,8 @@
 //   workspace_<robot>.csv   the brain's thesis 0/1 matrix (north-most row first)
 //   route_<robot>.csv       the first and the last route (missions that plan)
 //   map_<robot>.yaml/.pgm   the brain's map as a ROS map over the world; map_team, merged_points
+//                           (an occupancy grid: its trinary belief at its own cells, world frame)
+//   coverage.csv            occupancy-grid runs: each map's score over time (MapCoverage)
 //   plots/, report.html     runner/run_report.hpp
 // The brain's frame is moved into the world frame with its start offset (the first GPS
 // reading, as the thesis did); only the evaluation does this, the brain never sees it.
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "eval/recorder.hpp"
+#include "runner/map_coverage.hpp"
 #include "runner/navigation_tracker.hpp"
 #include "runner/run_assembly.hpp"
 #include "runner/team_network.hpp"
@@ -42,7 +45,7 @@ class RunWriter {
   /// Everything written at the end.
   void finish(const Scenario& scenario, const RunAssembly& run, const eval::Recorder& recorder,
               const eval::RunMetrics& metrics, const std::vector<NavigationTracker>& trackers,
-              const TeamNetwork& network);
+              const TeamNetwork& network, const MapCoverage& coverage);
 
  private:
   std::string path(const std::string& file) const;

@@ -1,0 +1,105 @@
+#include "mapping/occupancy_grid_map.hpp"
+
+#include <cmath>
+
+namespace swarmmap::mapping {
+
+OccupancyGridMap::OccupancyGridMap(const RobotDescription& d, OccupancyGridConfig grid,
+                                   InverseModelConfig model, double footprint_free_radius_m)
+    : grid_(grid), model_(d, model), footprint_r_(footprint_free_radius_m) {}
+
+void OccupancyGridMap::add_footprint(const Pose2& pose) {
+  // One free chord per cell row across the disc: every cell the chords cross is a miss. The
+  // chords stop half a cell inside the radius so that a wall cell touching the body keeps its hit.
+  const double c = grid_.cell_m();
+  const double r = footprint_r_ - 0.5 * c;
+  if (r <= 0) return;
+  const Vec2 p = pose.position;
+  for (double dy = -std::floor(r / c) * c; dy <= r + 1e-12; dy += c) {
+    const double half = std::sqrt(std::max(0.0, r * r - dy * dy));
+    scan_.free.push_back({{p.x - half, p.y + dy}, {p.x + half, p.y + dy}});
+  }
+}
+
+void OccupancyGridMap::commit() {
+  if (scan_.empty()) return;
+  const std::uint64_t before = grid_.version();
+  grid_.insert(scan_);
+  if (grid_.version() == before) return;
+  const CellBox d = grid_.dirty_box();
+  grid_.mark_clean();
+  if (d.empty()) return;
+  known_ = known_.united(d);
+  const double c = grid_.cell_m();
+  MapBox b;
+  b.add(Vec2{d.x0 * c, d.y0 * c});
+  b.add(Vec2{d.x1 * c, d.y1 * c});
+  log_.record(b);
+}
+
+void OccupancyGridMap::insert(const Pose2& pose, const SensorFrame& frame) {
+  scan_.clear();
+  model_.add_frame(scan_, pose, frame, grid_.cell_m());
+  if (footprint_r_ > 0) add_footprint(pose);
+  commit();
+}
+
+CellState OccupancyGridMap::state_at(Vec2 p) const {
+  return grid_.state(grid_.cell_index(p.x), grid_.cell_index(p.y));
+}
+
+CellStateGrid OccupancyGridMap::snapshot(const MapGeometry& window) const {
+  CellStateGrid g{window, Grid<CellState>(window.width, window.height, CellState::Unknown)};
+  for (int y = 0; y < window.height; ++y)
+    for (int x = 0; x < window.width; ++x) g.cells(x, y) = state_at(window.center(x, y));
+  return g;
+}
+
+MapBox OccupancyGridMap::extent() const {
+  MapBox b;
+  if (known_.empty()) return b;
+  const double c = grid_.cell_m();
+  b.add(Vec2{known_.x0 * c, known_.y0 * c});
+  b.add(Vec2{known_.x1 * c, known_.y1 * c});
+  return b;
+}
+
+void OccupancyGridMap::occupancy(const MapGeometry& window, Grid<std::uint8_t>& out) const {
+  if (out.width() != window.width || out.height() != window.height)
+    out = Grid<std::uint8_t>(window.width, window.height, 0);
+  for (int y = 0; y < window.height; ++y)
+    for (int x = 0; x < window.width; ++x)
+      out(x, y) = state_at(window.center(x, y)) == CellState::Occupied ? 1 : 0;
+}
+
+void OccupancyGridMap::assign_obstacle_points(const std::vector<Vec2>& points) {
+  // A team's merged point map: obstacles only, so the grid restarts with a hit at each point.
+  MapBox changed = extent();
+  grid_ = OccupancyGrid(grid_.config());
+  known_ = {};
+  scan_.clear();
+  scan_.hits = points;
+  if (!scan_.empty()) {
+    grid_.insert(scan_);
+    known_ = grid_.dirty_box();
+    grid_.mark_clean();
+  }
+  changed.add(extent());
+  log_.record(changed);
+}
+
+CellStateGrid OccupancyGridMap::known_snapshot(int pad) const {
+  const CellBox b{known_.x0 - pad, known_.y0 - pad, known_.x1 + pad, known_.y1 + pad};
+  return grid_.snapshot(known_.empty() ? CellBox{} : b);
+}
+
+std::vector<Vec2> OccupancyGridMap::obstacle_points() const {
+  std::vector<Vec2> pts;
+  const double c = grid_.cell_m();
+  for (int y = known_.y0; y < known_.y1; ++y)
+    for (int x = known_.x0; x < known_.x1; ++x)
+      if (grid_.state(x, y) == CellState::Occupied) pts.push_back({(x + 0.5) * c, (y + 0.5) * c});
+  return pts;
+}
+
+}  // namespace swarmmap::mapping

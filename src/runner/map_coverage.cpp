@@ -1,0 +1,52 @@
+#include "runner/map_coverage.hpp"
+
+#include "mapping/occupancy_grid_map.hpp"
+
+namespace swarmmap::runner {
+
+namespace {
+const mapping::OccupancyGridMap* grid_of(const agent::Agent& a) {
+  return dynamic_cast<const mapping::OccupancyGridMap*>(&a.map());
+}
+}  // namespace
+
+MapCoverage::MapCoverage(const RunAssembly& run, double period_s) : period_s_(period_s) {
+  for (int i = 0; i < run.robots(); ++i) {
+    const mapping::OccupancyGridMap* g = grid_of(*run.agents[i]);
+    if (!g) continue;
+    Robot r;
+    r.index = i;
+    r.truth = eval::make_map_truth(run.world(), g->cell_m(), run.sim.true_pose(i).position);
+    r.coverage = eval::CoverageTracker(run.names[i]);
+    robots_.push_back(std::move(r));
+  }
+}
+
+void MapCoverage::score(double t_s, const RunAssembly& run) {
+  if (t_s <= last_s_) return;
+  last_s_ = t_s;
+  for (Robot& r : robots_) {
+    const mapping::OccupancyGridMap* g = grid_of(*run.agents[r.index]);
+    const Pose2 map_to_world(run.offsets[r.index].x, run.offsets[r.index].y, 0.0);
+    r.last = eval::score_map(r.truth, g->known_snapshot(1), map_to_world);
+    r.coverage.record(t_s, r.last);
+  }
+}
+
+void MapCoverage::sample(double t_s, const RunAssembly& run) {
+  if (robots_.empty() || t_s < next_s_) return;
+  next_s_ = t_s + period_s_;
+  score(t_s, run);
+}
+
+void MapCoverage::finish(double t_s, const RunAssembly& run) {
+  score(t_s, run);
+}
+
+std::string MapCoverage::csv() const {
+  std::string s = std::string(eval::CoverageTracker::csv_header()) + "\n";
+  for (const Robot& r : robots_) s += r.coverage.csv_rows();
+  return s;
+}
+
+}  // namespace swarmmap::runner

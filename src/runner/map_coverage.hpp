@@ -1,0 +1,47 @@
+// The evaluator's view of the robots' occupancy grids during a run: for each robot whose map is
+// an occupancy grid, the truth (the world rasterised at the grid's cell, flood-filled from the
+// robot's TRUE start) and the score of its map over time (eval::score_map, eval::CoverageTracker),
+// sampled every period_s of simulated time and once at the end. The map is placed in the world by
+// the robot's start offset (yaw 0), as every other run output. Ground truth stays here (runner/
+// and eval/); the brain never sees it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "eval/map_score.hpp"
+#include "runner/run_assembly.hpp"
+
+namespace swarmmap::runner {
+
+class MapCoverage {
+ public:
+  /// Call before the first step (the simulator's poses are the true starts).
+  MapCoverage(const RunAssembly& run, double period_s = 1.0);
+
+  /// Scores every grid robot's map when period_s has passed since the last sample (cheap
+  /// otherwise).
+  void sample(double t_s, const RunAssembly& run);
+  /// The last sample, at the run's end time.
+  void finish(double t_s, const RunAssembly& run);
+
+  struct Robot {
+    int index = 0;
+    eval::MapTruth truth;
+    eval::CoverageTracker coverage{""};
+    eval::MapScore last;
+  };
+  const std::vector<Robot>& robots() const { return robots_; }
+  bool empty() const { return robots_.empty(); }
+  /// coverage.csv: CoverageTracker::csv_header() and every robot's rows.
+  std::string csv() const;
+
+ private:
+  void score(double t_s, const RunAssembly& run);
+  double period_s_;
+  double next_s_ = 0.0;
+  double last_s_ = -1.0;
+  std::vector<Robot> robots_;
+};
+
+}  // namespace swarmmap::runner
