@@ -22,4 +22,4 @@ behaviour:
     sensor_range_m: 3.0
   estimation: {kind: thesis, dead_reckoning: continuous}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
-  navigation: {controller: lqr, robot_radius_m: 0.07}
+  navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}

@@ -16,8 +16,13 @@ namespace {
 control::DriveLimits drive_limits(const RobotDescription& d, const AgentConfig& c) {
   // What the brain believes of its drive; it cruises no faster than the explorer's wheel speed
   // (the thesis's 8 rad/s), whatever the motors could do.
+  // behaviour.navigation.cruise_wheel_speed_rad_s, when set, replaces that limit (a frontier
+  // explorer has no base speed of its own).
+  const double cruise = c.navigation.cruise_wheel_speed_rad_s > 0
+                            ? c.navigation.cruise_wheel_speed_rad_s
+                            : c.explorer.thesis.base_wheel_speed_rad_s;
   return {d.wheel_radius_m, estimation::believed_axle_m(d),
-          std::min(d.max_wheel_speed_rad_s, c.explorer.thesis.base_wheel_speed_rad_s)};
+          std::min(d.max_wheel_speed_rad_s, cruise)};
 }
 // The swept corridor ahead: the body itself. It must stay narrower than the clearance the
 // route planner keeps (robot radius plus half a cell), or an obstacle the route passes at that

@@ -32,6 +32,8 @@ struct NavigatorConfig {
   double wait_s = 3.0;
   double backoff_s = 0.6;  ///< reverse this long before replanning
   double backoff_speed_rad_s = 2.0;
+  /// Cruise wheel speed limit of routes (rad/s); 0 = the thesis explorer's base wheel speed.
+  double cruise_wheel_speed_rad_s = 0.0;
 };
 
 enum class NavigationState { Idle, Following, Waiting, BackingOff, Reached, Failed };

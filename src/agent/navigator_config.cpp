@@ -19,6 +19,8 @@ NavigatorConfig read_navigator_config(ConfigNode n) {
   c.wait_s = n.get_in_range("wait_s", c.wait_s, 0.0, 3600.0);
   c.backoff_s = n.get_in_range("backoff_s", c.backoff_s, 0.0, 60.0);
   c.backoff_speed_rad_s = n.get_in_range("backoff_speed_rad_s", c.backoff_speed_rad_s, 0.0, 1e3);
+  c.cruise_wheel_speed_rad_s =
+      n.get_in_range("cruise_wheel_speed_rad_s", c.cruise_wheel_speed_rad_s, 0.0, 1e3);
   RoutePlanningConfig& p = c.planning;
   p.cell_m = n.get_in_range("cell_m", p.cell_m, 1e-3, 10.0);
   if (auto a = n.find("algorithm")) {
@@ -54,6 +56,7 @@ YAML::Node to_yaml(const NavigatorConfig& c) {
   n["wait_s"] = c.wait_s;
   n["backoff_s"] = c.backoff_s;
   n["backoff_speed_rad_s"] = c.backoff_speed_rad_s;
+  n["cruise_wheel_speed_rad_s"] = c.cruise_wheel_speed_rad_s;
   const RoutePlanningConfig& p = c.planning;
   n["cell_m"] = p.cell_m;
   n["algorithm"] = planning::to_string(p.algorithm);
