@@ -27,14 +27,14 @@ TEST(FrontierRun, ExploresWritesItsGridAndEndsForAReason) {
   const auto m = read_metrics(a);
   const auto& r0 = m["robots"][0];
   ASSERT_TRUE(r0.contains("map"));
-  // Measured 0.196 (seed 1): in 30 s the lidar robot maps the section-1 corridor and what it
-  // sees of the sections beyond; the reachable free space of map 1 is several times that. The
-  // range is wide enough for a changed controller and narrow enough to catch an empty map
-  // (0) or one scored in the wrong frame (false free space, not explored space).
+  // Measured 0.109 (seed 1, wheel odometry): in 30 s the lidar robot maps part of the section-1
+  // corridor and what it sees beyond; the reachable free space of map 1 is about nine times that.
+  // The range allows a changed controller or explorer setting and still catches an empty map (0)
+  // or one scored in the wrong frame (which loses explored cells to false free ones).
   const double explored = r0["map"]["explored_fraction"].get<double>();
-  EXPECT_GT(explored, 0.10);
-  EXPECT_LT(explored, 0.35);
-  EXPECT_GT(r0["map"]["map_accuracy"].get<double>(), 0.5);
+  EXPECT_GT(explored, 0.05);
+  EXPECT_LT(explored, 0.30);
+  EXPECT_GT(r0["map"]["map_accuracy"].get<double>(), 0.6);  // measured 0.81
   // The explore phase ran out before the map was explored: time_up, in metrics and events.
   EXPECT_EQ(r0["exploration_end"]["reason"], "time_up");
   EXPECT_NE(slurp(a + "/events.jsonl").find("\"kind\":\"exploration_end\""), std::string::npos);
