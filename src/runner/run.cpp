@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "eval/recorder.hpp"
+#include "runner/map_coverage.hpp"
 #include "runner/navigation_tracker.hpp"
 #include "runner/run_assembly.hpp"
 #include "runner/run_writer.hpp"
@@ -64,7 +65,8 @@ class MissionDriver final : public StepDriver {
  public:
   MissionDriver(const Scenario& s, RunAssembly& run, TeamNetwork& net, eval::Recorder& rec,
                 std::vector<NavigationTracker>& trackers, RunWriter& writer,
-                ViewerRecording& viewer, const RunOptions& opt, std::int64_t steps)
+                ViewerRecording& viewer, const RunOptions& opt, std::int64_t steps,
+                MapCoverage& coverage)
       : run_(run),
         net_(net),
         rec_(rec),
@@ -73,6 +75,7 @@ class MissionDriver final : public StepDriver {
         viewer_(viewer),
         opt_(opt),
         steps_(steps),
+        coverage_(coverage),
         report_every_(std::max<std::int64_t>(1, steps / 200)) {
     // A mission that plans ends the run when every robot is done (duration_s is then a limit);
     // an exploring run lasts its duration, as the thesis's timed runs did.
@@ -122,6 +125,7 @@ class MissionDriver final : public StepDriver {
   }
 
   void stepped(std::int64_t k) override {
+    coverage_.sample(run_.sim.time_s(), run_);
     for (const sim::CollisionEvent& c : run_.sim.collisions_this_step()) {
       rec_.record_collision(c.robot, c.time_s, contact_name(c.kind), c.point);
       trackers_[c.robot].contact(*run_.agents[c.robot], c.kind);
@@ -141,7 +145,9 @@ class MissionDriver final : public StepDriver {
   RunWriter& writer_;
   ViewerRecording& viewer_;
   const RunOptions& opt_;
-  std::int64_t steps_, report_every_;
+  std::int64_t steps_;
+  MapCoverage& coverage_;
+  std::int64_t report_every_;
   bool stop_when_done_ = false;
   agent::Outbox outbox_;
 };
@@ -168,11 +174,13 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   ViewerRecording viewer(
       opt.out_dir.empty() ? std::string() : (fs::path(opt.out_dir) / "viewer.jsonl").string(),
       run->names, run->offsets, s.dt_s);
-  MissionDriver driver(s, *run, net, rec, trackers, writer, viewer, opt, steps);
+  MapCoverage coverage(*run);  // robots with an occupancy grid only
+  MissionDriver driver(s, *run, net, rec, trackers, writer, viewer, opt, steps, coverage);
   const std::int64_t steps_run = run_steps(run->sim, steps, driver);
   writer.drain(rec, run->names);
   writer.flush();
   viewer.finish(run->sim.time_s(), run->agents);
+  coverage.finish(run->sim.time_s(), *run);
 
   RunResult result;
   result.steps = steps_run;
@@ -186,7 +194,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.metrics.wall_time_s = wall;
   result.metrics.real_time_factor = wall > 0 ? result.metrics.sim_time_s / wall : 0.0;
-  writer.finish(s, *run, rec, result.metrics, trackers, net);
+  writer.finish(s, *run, rec, result.metrics, trackers, net, coverage);
   return result;
 }
 

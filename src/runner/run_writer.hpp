@@ -9,6 +9,8 @@
 //   workspace_<robot>.csv   the brain's thesis 0/1 matrix (north-most row first)
 //   route_<robot>.csv       the first and the last route (missions that plan)
 //   map_<robot>.yaml/.pgm   the brain's map as a ROS map over the world; map_team, merged_points
+//                           (an occupancy grid: its trinary belief at its own cells, world frame)
+//   coverage.csv            occupancy-grid runs: each map's score over time (MapCoverage)
 //   viewer.jsonl            rays and obstacle points over time, for `swarmmap serve` (docs/viewer.md)
 //   plots/, report.html     runner/run_report.hpp
 // The brain's frame is moved into the world frame with its start offset (the first GPS
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "eval/recorder.hpp"
+#include "runner/map_coverage.hpp"
 #include "runner/navigation_tracker.hpp"
 #include "runner/run_assembly.hpp"
 #include "runner/team_network.hpp"
@@ -43,7 +46,7 @@ class RunWriter {
   /// Everything written at the end.
   void finish(const Scenario& scenario, const RunAssembly& run, const eval::Recorder& recorder,
               const eval::RunMetrics& metrics, const std::vector<NavigationTracker>& trackers,
-              const TeamNetwork& network);
+              const TeamNetwork& network, const MapCoverage& coverage);
 
  private:
   std::string path(const std::string& file) const;
