@@ -48,6 +48,11 @@ CellState OccupancyGridMap::state_at(Vec2 p) const {
   return grid_.state(grid_.cell_index(p.x), grid_.cell_index(p.y));
 }
 
+double OccupancyGridMap::occupied_probability(Vec2 p) const {
+  // Cells never updated hold log-odds 0, probability 0.5: nothing known.
+  return grid_.probability(grid_.cell_index(p.x), grid_.cell_index(p.y));
+}
+
 CellStateGrid OccupancyGridMap::snapshot(const MapGeometry& window) const {
   CellStateGrid g{window, Grid<CellState>(window.width, window.height, CellState::Unknown)};
   for (int y = 0; y < window.height; ++y)

@@ -29,6 +29,7 @@ class OccupancyGridMap final : public Map {
 
   void insert(const Pose2& pose, const SensorFrame& frame) override;
   CellState state_at(Vec2 p) const override;
+  double occupied_probability(Vec2 p) const override;
   CellStateGrid snapshot(const MapGeometry& window) const override;
   std::uint64_t version() const override { return log_.version(); }
   MapBox changed_since(std::uint64_t version) const override { return log_.since(version); }

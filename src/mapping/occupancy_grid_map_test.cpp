@@ -28,6 +28,11 @@ TEST(OccupancyGridMap, ALaserReadingMarksItsHitOccupiedAndTheRayFree) {
   EXPECT_EQ(m->state_at({0.585, 0.01}), CellState::Occupied);
   EXPECT_EQ(m->state_at({0.30, 0.01}), CellState::Free);     // on the ray, before the hit
   EXPECT_EQ(m->state_at({0.70, 0.01}), CellState::Unknown);  // beyond the hit
+  // One hit (OctoMap's 0.7), one miss (0.4), and nothing known (0.5), to the grid's
+  // hundredths of log-odds.
+  EXPECT_NEAR(m->occupied_probability({0.585, 0.01}), 0.7, 0.005);
+  EXPECT_NEAR(m->occupied_probability({0.30, 0.01}), 0.4, 0.005);
+  EXPECT_DOUBLE_EQ(m->occupied_probability({0.70, 0.01}), 0.5);
   // Route planning sees the hit cell as an obstacle and the ray as free.
   const MapGeometry w{{0.5, 0.0}, 0.025, 8, 1};  // cells 20 .. 27, row 0
   Grid<std::uint8_t> occ;
