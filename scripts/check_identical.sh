@@ -16,6 +16,8 @@
 #                        whose default changed behaviour shows up in every other file anyway.
 #   stdout of `run`      the "simulated in ... real time" line and the run directory line are
 #                        dropped.
+#   a file only the new binary writes (a new output, such as viewer.jsonl) is listed, not
+#                        failed; STRICT_NEW=1 fails it. A file only the baseline wrote fails.
 #
 # Durations (to keep the whole check to a few minutes on a loaded 2-core machine): a scenario
 # longer than CAP_S (default 60 s) is run with --duration CAP_S, except the missions below, whose
@@ -143,6 +145,15 @@ for s in "${SCENARIOS[@]}"; do
   for rel in $files ./run.stdout; do
     nfiles=$((nfiles + 1))
     if [[ "$rel" == ./run.stdout ]]; then bf="$b.stdout" nf="$n.stdout"; else bf="$b/$rel" nf="$n/$rel"; fi
+    if [[ -f "$nf" && ! -f "$bf" && "${STRICT_NEW:-0}" != 1 ]]; then
+      # An output only the new binary writes (a new feature's file): listed, not failed, as
+      # new settings are; STRICT_NEW=1 fails it too.
+      if [[ -z "${added_seen[file:${rel#./}]:-}" ]]; then
+        added_seen[file:${rel#./}]=1
+        echo "note: new output file ${rel#./} (from $s on)"
+      fi
+      continue
+    fi
     if [[ ! -f "$bf" || ! -f "$nf" ]]; then
       echo "FAIL $s: ${rel#./} only in $([[ -f "$bf" ]] && echo base || echo new)"
       fail=1
