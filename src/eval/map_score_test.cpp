@@ -4,6 +4,7 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "eval/pocket_world_fixture.hpp"
 #include "world/ros_map.hpp"
 
 namespace swarmmap::eval {
@@ -11,21 +12,6 @@ namespace {
 
 using mapping::CellState;
 using mapping::CellStateGrid;
-
-// A 6 x 5 world of 0.1 m cells (rows from the south). The start is in cell (1, 1); cells (4, 2)
-// and (4, 3) are free but walled off. Reachable: (1..3, 1), (1..2, 2), (1..2, 3) = 7 cells.
-// Surface (occupied with a reachable 8-neighbour): row 0 x 0..4, (0, 1), (4, 1), (0, 2), (3, 2),
-// (0, 3), (3, 3), row 4 x 0..3 = 15 cells.
-world::World pocket_world() {
-  const char* rows[5] = {"111111", "100011", "100101", "100101", "111111"};  // south first
-  world::SourceGrid g;
-  g.occupied = Grid<std::uint8_t>(6, 5, 0);
-  for (int y = 0; y < 5; ++y)
-    for (int x = 0; x < 6; ++x) g.occupied(x, y) = rows[y][x] == '1';
-  g.resolution_m = 0.1;
-  g.origin = {0, 0};
-  return world::world_from_grid(g, 0.0, 0.5);
-}
 
 TEST(MapScore, TruthIsRasterisedAndFloodFilledFromTheStart) {
   const MapTruth t = make_map_truth(pocket_world(), 0.1, {0.15, 0.15});

@@ -5,27 +5,17 @@
 #include <cmath>
 #include <filesystem>
 
+#include "eval/pocket_world_fixture.hpp"
 #include "report/test_pixels.hpp"
 #include "world/ros_map.hpp"
 
 namespace swarmmap::report {
 namespace {
 
+using eval::pocket_world;
 using mapping::CellState;
 using testing::colour_distance;
 using testing::PngPixels;
-
-// The 6 x 5 pocket world of eval's map_score_test (0.1 m cells, rows from the south).
-world::World pocket_world() {
-  const char* rows[5] = {"111111", "100011", "100101", "100101", "111111"};
-  world::SourceGrid g;
-  g.occupied = Grid<std::uint8_t>(6, 5, 0);
-  for (int y = 0; y < 5; ++y)
-    for (int x = 0; x < 6; ++x) g.occupied(x, y) = rows[y][x] == '1';
-  g.resolution_m = 0.1;
-  g.origin = {0, 0};
-  return world::world_from_grid(g, 0.0, 0.5);
-}
 
 bool has_colour(const PngPixels& png, Vec2 px, Color c) {
   return colour_distance(png.at(px), c.r, c.g, c.b) <= 3;

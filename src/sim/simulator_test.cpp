@@ -7,20 +7,11 @@
 #include "core/angle.hpp"
 #include "core/error.hpp"
 #include "sim/robot_profile.hpp"
+#include "sim/sim_test_fixtures.hpp"
 #include "sim/thesis_map1_fixture.hpp"
 
 namespace swarmmap::sim {
 namespace {
-
-RobotDescription profile(const std::string& name) {
-  return load_robot_profile(std::string(SWARMMAP_ROOT) + "/profiles/" + name + ".yaml").description;
-}
-
-world::World square_arena(double half) {
-  world::World w;
-  w.arena = world::Arena{{0, 0}, 2 * half, 2 * half, 0.1, 0.1};
-  return w;
-}
 
 TEST(Simulator, ThesisRobotAtTheSection1StartReadsTheCorridor) {
   const world::World w = thesis_map1_world();
