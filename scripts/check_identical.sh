@@ -7,7 +7,13 @@
 #
 # What is not compared byte for byte, and why:
 #   metrics.json         wall_time_s and real_time_factor are deleted (jq) before the diff;
-#   report.html          the "wall time" and "real-time factor" rows are deleted (sed), and the
+#                        a key only the new binary writes (a new metric: metrics.json's keys
+#                        are only ever added, docs/metrics.md) is listed, not failed, and left
+#                        out of the diff; STRICT_NEW=1 fails it. Every baseline key must be there
+#                        with the same value;
+#   report.html          the "wall time" and "real-time factor" rows are deleted (sed), so are
+#                        the per-robot table's rows of metrics keys only the new binary writes
+#                        (above), and the
 #                        "Scenario (resolved)" section, which is the text of
 #                        scenario.resolved.yaml, is compared through that file (below);
 #   scenario.resolved.yaml  compared as YAML: every setting of the baseline must be present in
@@ -128,8 +134,33 @@ sys.exit(1 if bad else 0)
 EOF
 }
 
+# metrics.json: prints the added key paths (one per line, as "robots.0.rpe_m_per_m") and writes
+# the new file without them to $3, so that the diff compares the baseline's keys only.
+json_added() {
+  python3 - "$1" "$2" "$3" <<'EOF2'
+import json, sys
+base = json.load(open(sys.argv[1]))
+new = json.load(open(sys.argv[2]))
+added = []
+def prune(b, n, path):
+    if isinstance(b, dict) and isinstance(n, dict):
+        for k in list(n):
+            if k not in b:
+                added.append(f"{path}{k}")
+                del n[k]
+            else:
+                prune(b[k], n[k], f"{path}{k}.")
+    elif isinstance(b, list) and isinstance(n, list) and len(b) == len(n):
+        for i, (x, y) in enumerate(zip(b, n)): prune(x, y, f"{path}{i}.")
+prune(base, new, "")
+json.dump(new, open(sys.argv[3], "w"))
+for a in added: print(a)
+EOF2
+}
+
 fail=0
 declare -A added_seen=()
+declare -A added_keys=()
 for s in "${SCENARIOS[@]}"; do
   b="$WORK/base/${s%.yaml}" n="$WORK/new/${s%.yaml}"
   before=$fail
@@ -142,6 +173,7 @@ for s in "${SCENARIOS[@]}"; do
   done
   files=$( (cd "$b" 2>/dev/null && find . -type f; cd "$n" 2>/dev/null && find . -type f) | sort -u)
   nfiles=0
+  added_keys=()
   for rel in $files ./run.stdout; do
     nfiles=$((nfiles + 1))
     if [[ "$rel" == ./run.stdout ]]; then bf="$b.stdout" nf="$n.stdout"; else bf="$b/$rel" nf="$n/$rel"; fi
@@ -171,8 +203,24 @@ for s in "${SCENARIOS[@]}"; do
       fi
       continue
     fi
-    normalise "$bf" "$rel" "$WORK/a"
-    normalise "$nf" "$rel" "$WORK/b"
+    if [[ "$(basename "$rel")" == metrics.json && "${STRICT_NEW:-0}" != 1 ]]; then
+      added=$(json_added "$bf" "$nf" "$WORK/pruned.json")
+      if [[ -n "$added" && -z "${added_seen[metrics:$added]:-}" ]]; then
+        added_seen[metrics:$added]=1
+        echo "note: new metrics keys (from $s on): $(echo "$added" | tr '\n' ' ')"
+      fi
+      added_keys["$(dirname "$rel")"]=$(echo "$added" | sed 's/.*\.//' | sort -u | tr '\n' ' ')
+      normalise "$bf" "$rel" "$WORK/a"
+      normalise "$WORK/pruned.json" "$rel" "$WORK/b"
+    else
+      normalise "$bf" "$rel" "$WORK/a"
+      normalise "$nf" "$rel" "$WORK/b"
+    fi
+    if [[ "$(basename "$rel")" == report.html ]]; then
+      for k in ${added_keys["$(dirname "$rel")"]:-}; do
+        sed -i "/^<tr><th>$k<\/th>/d" "$WORK/b"
+      done
+    fi
     if ! cmp -s "$WORK/a" "$WORK/b"; then
       echo "FAIL $s: ${rel#./} differs"
       diff <(head -c 200000 "$WORK/a") <(head -c 200000 "$WORK/b") | head -6 | sed 's/^/    /' || true

@@ -13,23 +13,33 @@ namespace swarmmap::eval {
 using mapping::CellState;
 
 MapTruth make_map_truth(const world::World& world, double cell_m, Vec2 start_world) {
+  return make_map_truth(world, cell_m, std::vector<Vec2>{start_world});
+}
+
+MapTruth make_map_truth(const world::World& world, double cell_m,
+                        const std::vector<Vec2>& starts_world) {
+  if (starts_world.empty()) throw Error("map scoring: no start to flood-fill from");
   if (!(cell_m > 0) || !std::isfinite(cell_m))
     throw Error(fmt::format("map scoring: cell size must be > 0, got {}", cell_m));
   MapTruth t;
   t.occupied = world::rasterize(world, cell_m);
   const Grid<std::uint8_t>& occ = t.occupied.occupied;
   const int w = occ.width(), h = occ.height();
-  const int sx = static_cast<int>(std::floor((start_world.x - t.occupied.origin.x) / cell_m));
-  const int sy = static_cast<int>(std::floor((start_world.y - t.occupied.origin.y) / cell_m));
-  if (!occ.in_bounds(sx, sy))
-    throw Error(fmt::format("map scoring: start ({}, {}) lies outside the world's raster",
-                            start_world.x, start_world.y));
-  if (occ(sx, sy))
-    throw Error(fmt::format("map scoring: start ({}, {}) lies in an occupied cell", start_world.x,
-                            start_world.y));
   t.reachable = Grid<std::uint8_t>(w, h, 0);
-  std::vector<int> stack{sy * w + sx};
-  t.reachable[static_cast<std::size_t>(sy) * w + sx] = 1;
+  std::vector<int> stack;
+  for (const Vec2& start_world : starts_world) {
+    const int sx = static_cast<int>(std::floor((start_world.x - t.occupied.origin.x) / cell_m));
+    const int sy = static_cast<int>(std::floor((start_world.y - t.occupied.origin.y) / cell_m));
+    if (!occ.in_bounds(sx, sy))
+      throw Error(fmt::format("map scoring: start ({}, {}) lies outside the world's raster",
+                              start_world.x, start_world.y));
+    if (occ(sx, sy))
+      throw Error(fmt::format("map scoring: start ({}, {}) lies in an occupied cell", start_world.x,
+                              start_world.y));
+    if (t.reachable(sx, sy)) continue;  // two starts in one cell, or already reached
+    t.reachable(sx, sy) = 1;
+    stack.push_back(sy * w + sx);
+  }
   while (!stack.empty()) {
     const int i = stack.back();
     stack.pop_back();

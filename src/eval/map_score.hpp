@@ -39,6 +39,10 @@ struct MapTruth {
 /// from start_world (world frame, m). Errors when cell_m <= 0 or the start lies outside the
 /// raster or in an occupied cell.
 MapTruth make_map_truth(const world::World& world, double cell_m, Vec2 start_world);
+/// The same from several starts (a team): a free cell is reachable when 4-connected to any of
+/// them. Error also when `starts_world` is empty.
+MapTruth make_map_truth(const world::World& world, double cell_m,
+                        const std::vector<Vec2>& starts_world);
 
 struct MapScore {
   std::int64_t known_cells = 0;     ///< truth cells the map knows (Free or Occupied)

@@ -23,6 +23,21 @@ TEST(MapScore, TruthIsRasterisedAndFloodFilledFromTheStart) {
   EXPECT_EQ(t.surface(4, 1), 1);
 }
 
+TEST(MapScore, ATeamsTruthIsReachableFromAnyStart) {
+  // A second start inside the walled-off pocket (4, 2): its two cells join the seven, and the
+  // walls around it become surface: (5, 1), (5, 2), (5, 3), (5, 4) and (4, 4), 15 + 5 = 20.
+  const MapTruth t =
+      make_map_truth(pocket_world(), 0.1, std::vector<Vec2>{{0.15, 0.15}, {0.45, 0.25}});
+  EXPECT_EQ(t.reachable_cells, 9);
+  EXPECT_EQ(t.surface_cells, 20);
+  EXPECT_EQ(t.reachable(4, 3), 1);
+  // Two starts in one cell count it once.
+  EXPECT_EQ(make_map_truth(pocket_world(), 0.1, std::vector<Vec2>{{0.15, 0.15}, {0.16, 0.14}})
+                .reachable_cells,
+            7);
+  EXPECT_THROW(make_map_truth(pocket_world(), 0.1, std::vector<Vec2>{}), Error);
+}
+
 TEST(MapScore, BadTruthInputIsAnError) {
   EXPECT_THROW(make_map_truth(pocket_world(), 0.0, {0.15, 0.15}), Error);
   EXPECT_THROW(make_map_truth(pocket_world(), 0.1, {0.35, 0.25}), Error);  // in the wall (3, 2)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "eval/relative_pose_error.hpp"
 #include "eval/thesis_error.hpp"
 
 namespace swarmmap::eval {
@@ -122,6 +123,16 @@ RunMetrics Recorder::metrics(double sim_time_s) const {
     rm.position_error_m_final = r.error_last;
     rm.drift_pct = r.travelled_m > 0 ? r.error_last / r.travelled_m * 100.0 : 0.0;
     rm.ate_rmse_m = r.samples ? std::sqrt(r.sq_error_sum / r.samples) : 0.0;
+    // RPE over the kept trajectory samples (every trajectory_every_steps steps): segments start
+    // at kept samples and their true length is measured along kept samples.
+    std::vector<PoseSample> samples;
+    for (const TrajectorySample& t : trajectory_)
+      if (t.robot == static_cast<int>(i)) samples.push_back({t.truth, t.estimate});
+    const RelativePoseError rpe = relative_pose_error(samples, kRpeSegmentM);
+    if (rpe.segments > 0) {
+      rm.rpe_m_per_m = rpe.rpe_m_per_m;
+      rm.rpe_rad_per_m = rpe.rpe_rad_per_m;
+    }
     rm.node_series = r.nodes;
     m.robots.push_back(std::move(rm));
   }

@@ -16,6 +16,10 @@
 
 namespace swarmmap::eval {
 
+/// The segment length of rpe_m_per_m (m of true path): a 3pi+ crosses a thesis map's section
+/// (about 1 m) in one segment, so the RPE measures the drift over one room-scale move.
+inline constexpr double kRpeSegmentM = 1.0;
+
 struct RecorderConfig {
   int trajectory_every_steps = 10;  ///< keep one trajectory sample every N steps (>= 1)
   /// Contact begins closer than this (s) to the previous one of the same robot belong to the

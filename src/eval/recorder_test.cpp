@@ -30,6 +30,17 @@ world::World square_world() {
   return w;
 }
 
+TEST(Recorder, RpeIsEmptyWhenThePathIsShorterThanOneSegment) {
+  const world::World w = square_world();
+  Recorder rec(w, {"r0"}, {});
+  // 0.5 m of true path (< kRpeSegmentM): no segment, no RPE (null in metrics.json).
+  for (int k = 0; k <= 50; ++k)
+    rec.record_step(0, k, k * 0.01, Pose2(-1.0 + 0.01 * k, -1.0, 0), Pose2(0.02 * k, 0, 0), {});
+  const RobotMetrics r = rec.metrics(0.5).robots[0];
+  EXPECT_FALSE(r.rpe_m_per_m);
+  EXPECT_TRUE(to_json(rec.metrics(0.5))["robots"][0]["rpe_m_per_m"].is_null());
+}
+
 TEST(Recorder, NodeAndRunMetricsOnAKnownPath) {
   const world::World w = square_world();
   Recorder rec(w, {"r0"}, {});
@@ -76,6 +87,11 @@ TEST(Recorder, NodeAndRunMetricsOnAKnownPath) {
   // One trajectory sample every 10 steps: steps 0, 10, ..., 200.
   EXPECT_EQ(rec.trajectory().size(), 21u);
   EXPECT_NEAR(rec.trajectory().back().estimate.x(), 1.02, 1e-12);
+  // RPE over 1 m segments of the kept samples: every segment's estimated motion is 1.01 times
+  // the true one along the same line, so 0.01 m of error per metre and no heading error.
+  ASSERT_TRUE(r.rpe_m_per_m && r.rpe_rad_per_m);
+  EXPECT_NEAR(*r.rpe_m_per_m, 0.01, 1e-9);
+  EXPECT_NEAR(*r.rpe_rad_per_m, 0.0, 1e-12);
   // Events: two section entries, one node, three contacts; taken once.
   EXPECT_EQ(rec.take_new_events().size(), 6u);
   EXPECT_TRUE(rec.take_new_events().empty());

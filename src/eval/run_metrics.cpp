@@ -24,6 +24,9 @@ nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
     jr["position_error_m_final"] = r.position_error_m_final;
     jr["drift_pct"] = r.drift_pct;
     jr["ate_rmse_m"] = r.ate_rmse_m;
+    jr["rpe_m_per_m"] = r.rpe_m_per_m ? nlohmann::json(*r.rpe_m_per_m) : nlohmann::json(nullptr);
+    jr["rpe_rad_per_m"] =
+        r.rpe_rad_per_m ? nlohmann::json(*r.rpe_rad_per_m) : nlohmann::json(nullptr);
     if (r.navigation) {
       const NavigationMetrics& n = *r.navigation;
       jr["goal_reached"] = n.goal_reached;

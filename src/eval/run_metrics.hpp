@@ -58,6 +58,10 @@ struct RobotMetrics {
   double position_error_m_final = 0.0;
   double drift_pct = 0.0;
   double ate_rmse_m = 0.0;
+  /// Relative pose error per metre of true path over segments of kRpeSegmentM (recorder.hpp,
+  /// eval/relative_pose_error.hpp); empty when the true path is shorter than one segment.
+  std::optional<double> rpe_m_per_m;
+  std::optional<double> rpe_rad_per_m;  ///< the same for the heading (rad per m)
   std::vector<NodeMetrics> node_series;
   std::optional<NavigationMetrics> navigation;
 };

@@ -1,5 +1,6 @@
 #include "runner/map_coverage.hpp"
 
+#include "mapping/grid_merge.hpp"
 #include "mapping/occupancy_grid_map.hpp"
 
 namespace swarmmap::runner {
@@ -20,6 +21,13 @@ MapCoverage::MapCoverage(const RunAssembly& run, double period_s) : period_s_(pe
     r.coverage = eval::CoverageTracker(run.names[i]);
     robots_.push_back(std::move(r));
   }
+  if (robots_.size() >= 2) {
+    std::vector<Vec2> starts;
+    for (const Robot& r : robots_) starts.push_back(run.sim.true_pose(r.index).position);
+    team_.emplace();
+    team_->truth =
+        eval::make_map_truth(run.world(), grid_of(*run.agents[robots_[0].index])->cell_m(), starts);
+  }
 }
 
 void MapCoverage::score(double t_s, const RunAssembly& run) {
@@ -30,6 +38,17 @@ void MapCoverage::score(double t_s, const RunAssembly& run) {
     const Pose2 map_to_world(run.offsets[r.index].x, run.offsets[r.index].y, 0.0);
     r.last = eval::score_map(r.truth, g->known_snapshot(1), map_to_world);
     r.coverage.record(t_s, r.last);
+  }
+  if (team_) {
+    std::vector<mapping::GridInFrame> grids;
+    for (const Robot& r : robots_) {
+      const mapping::OccupancyGridMap* g = grid_of(*run.agents[r.index]);
+      grids.push_back(
+          {&g->grid(), g->known_box(), Pose2(run.offsets[r.index].x, run.offsets[r.index].y, 0.0)});
+    }
+    team_->map = mapping::merge_grids(grids);
+    team_->last = eval::score_map(team_->truth, team_->map, Pose2());
+    team_->coverage.record(t_s, team_->last);
   }
 }
 
@@ -46,6 +65,7 @@ void MapCoverage::finish(double t_s, const RunAssembly& run) {
 std::string MapCoverage::csv() const {
   std::string s = std::string(eval::CoverageTracker::csv_header()) + "\n";
   for (const Robot& r : robots_) s += r.coverage.csv_rows();
+  if (team_) s += team_->coverage.csv_rows();
   return s;
 }
 

@@ -1,11 +1,15 @@
 // The evaluator's view of the robots' occupancy grids during a run: for each robot whose map is
 // an occupancy grid, the truth (the world rasterised at the grid's cell, flood-filled from the
 // robot's TRUE start) and the score of its map over time (eval::score_map, eval::CoverageTracker),
-// sampled every period_s of simulated time and once at the end. The map is placed in the world by
+// sampled every period_s of simulated time and once at the end. With two or more such robots,
+// also the team's: their grids merged in the world frame (mapping::merge_grids, log-odds summed,
+// each placed by its start offset) and scored against the truth reachable from any of their true
+// starts, as map "team". The map is placed in the world by
 // the robot's start offset (yaw 0), as every other run output. Ground truth stays here (runner/
 // and eval/); the brain never sees it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,9 +35,17 @@ class MapCoverage {
     eval::CoverageTracker coverage{""};
     eval::MapScore last;
   };
+  /// The team's merged map (two or more grid robots).
+  struct Team {
+    eval::MapTruth truth;
+    eval::CoverageTracker coverage{"team"};
+    eval::MapScore last;
+    mapping::CellStateGrid map;  ///< the last merged map, world frame
+  };
   const std::vector<Robot>& robots() const { return robots_; }
+  const std::optional<Team>& team() const { return team_; }
   bool empty() const { return robots_.empty(); }
-  /// coverage.csv: CoverageTracker::csv_header() and every robot's rows.
+  /// coverage.csv: CoverageTracker::csv_header(), every robot's rows, then the team's.
   std::string csv() const;
 
  private:
@@ -42,6 +54,7 @@ class MapCoverage {
   double next_s_ = 0.0;
   double last_s_ = -1.0;
   std::vector<Robot> robots_;
+  std::optional<Team> team_;
 };
 
 }  // namespace swarmmap::runner

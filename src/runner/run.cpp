@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "eval/recorder.hpp"
+#include "runner/estimate_track.hpp"
 #include "runner/map_coverage.hpp"
 #include "runner/navigation_tracker.hpp"
 #include "runner/run_assembly.hpp"
@@ -66,7 +67,7 @@ class MissionDriver final : public StepDriver {
   MissionDriver(const Scenario& s, RunAssembly& run, TeamNetwork& net, eval::Recorder& rec,
                 std::vector<NavigationTracker>& trackers, RunWriter& writer,
                 ViewerRecording& viewer, const RunOptions& opt, std::int64_t steps,
-                MapCoverage& coverage)
+                MapCoverage& coverage, EstimateTrack& estimates)
       : run_(run),
         net_(net),
         rec_(rec),
@@ -76,6 +77,7 @@ class MissionDriver final : public StepDriver {
         opt_(opt),
         steps_(steps),
         coverage_(coverage),
+        estimates_(estimates),
         report_every_(std::max<std::int64_t>(1, steps / 200)) {
     // A mission that plans ends the run when every robot is done (duration_s is then a limit);
     // an exploring run lasts its duration, as the thesis's timed runs did.
@@ -101,6 +103,7 @@ class MissionDriver final : public StepDriver {
       const Pose2 truth = sim.true_pose(i);
       const auto gps = sim.gps(i);
       rec_.record_step(i, k, t, truth, a.estimate(), gps);
+      estimates_.record(i, k, t, truth, a);
       trackers_[i].observe(a, truth);
       for (const agent::AgentEvent& e : a.events()) {
         if (e.thesis_node)
@@ -147,6 +150,7 @@ class MissionDriver final : public StepDriver {
   const RunOptions& opt_;
   std::int64_t steps_;
   MapCoverage& coverage_;
+  EstimateTrack& estimates_;
   std::int64_t report_every_;
   bool stop_when_done_ = false;
   agent::Outbox outbox_;
@@ -175,7 +179,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       opt.out_dir.empty() ? std::string() : (fs::path(opt.out_dir) / "viewer.jsonl").string(),
       run->names, run->offsets, s.dt_s);
   MapCoverage coverage(*run);  // robots with an occupancy grid only
-  MissionDriver driver(s, *run, net, rec, trackers, writer, viewer, opt, steps, coverage);
+  // Robots whose estimator keeps a covariance (the EKF), at the trajectory's sampling.
+  EstimateTrack estimates(run->offsets, s.outputs.trajectory_every_steps);
+  MissionDriver driver(s, *run, net, rec, trackers, writer, viewer, opt, steps, coverage,
+                       estimates);
   const std::int64_t steps_run = run_steps(run->sim, steps, driver);
   writer.drain(rec, run->names);
   writer.flush();
@@ -194,7 +201,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.metrics.wall_time_s = wall;
   result.metrics.real_time_factor = wall > 0 ? result.metrics.sim_time_s / wall : 0.0;
-  writer.finish(s, *run, rec, result.metrics, trackers, net, coverage);
+  writer.finish(s, *run, rec, result.metrics, trackers, net, coverage, estimates);
   return result;
 }
 

@@ -5,7 +5,10 @@
 #include <filesystem>
 
 #include "core/config.hpp"
+#include "report/coverage_plot.hpp"
+#include "report/estimate_plot.hpp"
 #include "report/html_report.hpp"
+#include "report/map_error_plot.hpp"
 #include "report/run_plots.hpp"
 
 namespace swarmmap::runner {
@@ -15,7 +18,7 @@ namespace fs = std::filesystem;
 void write_run_report(const std::string& out_dir, const Scenario& s, const world::World& w,
                       const eval::Recorder& rec, const eval::RunMetrics& metrics,
                       const std::vector<RobotRunArtifacts>& robots,
-                      const std::optional<TeamRunArtifacts>& team) {
+                      const std::optional<TeamRunArtifacts>& team, const MapRunArtifacts& maps) {
   report::HtmlReport page;
   page.title = fmt::format("swarmmap run: {}", s.name);
   page.subtitle = fmt::format("world {}, seed {}, {} robot(s)",
@@ -48,8 +51,32 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
                              "team: the merged map, every robot's route (dashed) and driven path "
                              "(solid), and the goal"});
     }
+    if (!maps.coverage.empty()) {
+      report::plot_coverage(maps.coverage, fmt::format("Explored fraction: {}", s.name),
+                            (fs::path(out_dir) / "plots/coverage.png").string());
+      page.images.push_back({"plots/coverage.png",
+                             "explored fraction of the reachable free space over time, per map "
+                             "(coverage.csv), with t50 and t90"});
+    }
+    for (const auto& m : maps.maps) {
+      const std::string f = fmt::format("plots/map_errors_{}.png", m.name);
+      const report::MapErrorPlot p = report::plot_map_errors(
+          *m.truth, m.map, m.map_to_world, m.name, (fs::path(out_dir) / f).string());
+      page.images.push_back(
+          {f, fmt::format("{}: the map against the truth ({} false free, {} false occupied cells)",
+                          m.name == "team" ? "team's merged map" : m.name, p.counts.false_free,
+                          p.counts.false_occupied)});
+    }
     for (std::size_t i = 0; i < robots.size(); ++i) {
       const auto& r = robots[i];
+      if (!r.estimate.empty()) {
+        const std::string f = fmt::format("plots/estimate_{}.png", r.name);
+        // An ellipse every half metre of true path: a few dozen on a thesis map's run.
+        report::plot_estimate(w, r.estimate, {0, 0.5}, r.name, (fs::path(out_dir) / f).string());
+        page.images.push_back(
+            {f, fmt::format("{}: estimate against truth, 95 % covariance ellipses every 0.5 m",
+                            r.name)});
+      }
       const auto file = [&](const std::string& kind) {
         return fmt::format("plots/{}_{}.png", kind, r.name);
       };

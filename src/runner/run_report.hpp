@@ -1,15 +1,21 @@
 // The plots and report.html of a finished run (the run directory of DESIGN.md): per robot the
 // trajectory against GPS, the node errors, the obstacle points and the workspace matrix, on one
-// page with the metrics and the resolved scenario.
+// page with the metrics and the resolved scenario. Occupancy-grid runs add the coverage plot and
+// each scored map's error plot; robots whose estimator keeps a covariance (the EKF) add the
+// estimate-vs-truth plot with 95 % ellipses (docs/metrics.md, "Plots").
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "eval/map_score.hpp"
 #include "eval/recorder.hpp"
 #include "eval/run_metrics.hpp"
+#include "mapping/map_geometry.hpp"
 #include "mapping/workspace_matrix.hpp"
+#include "report/coverage_plot.hpp"
+#include "report/estimate_plot.hpp"
 #include "report/navigation_plots.hpp"
 #include "runner/scenario.hpp"
 #include "world/world.hpp"
@@ -24,6 +30,21 @@ struct RobotRunArtifacts {
   std::optional<report::RobotNavigationView> navigation;
   std::vector<Vec2> navigation_map_world;
   report::GoalDiscView goal;
+  /// The estimate with its covariance (world frame), when the estimator keeps one.
+  std::vector<report::EstimateSample> estimate;
+};
+
+/// The occupancy-grid maps scored against the truth (empty for point-map runs).
+struct MapRunArtifacts {
+  /// explored_fraction over time: each grid robot's map, then the team's merged map.
+  std::vector<report::CoverageCurve> coverage;
+  struct Scored {
+    std::string name;  ///< the robot's name, or "team"
+    const eval::MapTruth* truth = nullptr;
+    mapping::CellStateGrid map;  ///< the final map in its own frame
+    Pose2 map_to_world;
+  };
+  std::vector<Scored> maps;
 };
 
 /// A team mission's merged map and goal (world frame).
@@ -36,6 +57,7 @@ struct TeamRunArtifacts {
 void write_run_report(const std::string& out_dir, const Scenario& s, const world::World& w,
                       const eval::Recorder& rec, const eval::RunMetrics& metrics,
                       const std::vector<RobotRunArtifacts>& robots,
-                      const std::optional<TeamRunArtifacts>& team = std::nullopt);
+                      const std::optional<TeamRunArtifacts>& team = std::nullopt,
+                      const MapRunArtifacts& maps = {});
 
 }  // namespace swarmmap::runner

@@ -153,7 +153,7 @@ void RunWriter::drain(eval::Recorder& rec, const std::vector<std::string>& names
 void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Recorder& rec,
                        const eval::RunMetrics& metrics,
                        const std::vector<NavigationTracker>& trackers, const TeamNetwork& net,
-                       const MapCoverage& coverage) {
+                       const MapCoverage& coverage, const EstimateTrack& estimates) {
   if (dir_.empty()) return;
   const int n = run.robots();
   const world::World& w = run.world();
@@ -196,6 +196,8 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
     }
     if (merged)
       write_point_map(path("map_team.yaml"), fusion->merged().points, w, s.outputs.map_cell_m);
+    if (coverage.team())
+      report::write_cell_state_map(path("map_team_grid.yaml"), coverage.team()->map);
   }
   if (merged) write_file_atomic(path("merged_points.csv"), points_csv(fusion->merged().points));
   nlohmann::json mj = to_json(metrics);
@@ -209,6 +211,8 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
     else
       jr["exploration_end"] = {{"reason", "time_up"}, {"detail", "the run ended while exploring"}};
   }
+  if (const auto& team = coverage.team())
+    mj["team"]["map"] = eval::to_json(team->last, team->coverage);
   if (!coverage.empty()) write_file_atomic(path("coverage.csv"), coverage.csv());
   write_file_atomic(path("metrics.json"), mj.dump(2) + "\n");
   if (!s.outputs.plots && !s.outputs.report) return;
@@ -230,13 +234,25 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
       a.navigation_map_world = trackers[i].to_world(ag.navigation_points());
       a.goal = {ag.goal() + run.offsets[i], ag.goal_radius_m()};
     }
+    a.estimate = estimates.samples(i);
     art.push_back(std::move(a));
+  }
+  MapRunArtifacts map_art;
+  for (const MapCoverage::Robot& r : coverage.robots()) {
+    map_art.coverage.push_back(report::coverage_curve(r.coverage));
+    const auto& g = dynamic_cast<const mapping::OccupancyGridMap&>(run.agents[r.index]->map());
+    map_art.maps.push_back({names[r.index], &r.truth, g.known_snapshot(1),
+                            Pose2(run.offsets[r.index].x, run.offsets[r.index].y, 0.0)});
+  }
+  if (const auto& team = coverage.team()) {
+    map_art.coverage.push_back(report::coverage_curve(team->coverage));
+    map_art.maps.push_back({"team", &team->truth, team->map, Pose2()});
   }
   std::optional<TeamRunArtifacts> team_art;
   if (merged)
     team_art = TeamRunArtifacts{fusion->merged().points,
                                 {fusion->merged().goal.center, fusion->merged().goal.radius_m}};
-  write_run_report(dir_, s, w, rec, metrics, art, team_art);
+  write_run_report(dir_, s, w, rec, metrics, art, team_art, map_art);
 }
 
 }  // namespace swarmmap::runner

@@ -10,9 +10,11 @@
 //   route_<robot>.csv       the first and the last route (missions that plan)
 //   map_<robot>.yaml/.pgm   the brain's map as a ROS map over the world; map_team, merged_points
 //                           (an occupancy grid: its trinary belief at its own cells, world frame)
+//   map_team_grid.yaml/.pgm two or more grid robots: their grids merged in the world frame
+//                           (MapCoverage::Team), trinary
 //   coverage.csv            occupancy-grid runs: each map's score over time (MapCoverage)
-//   viewer.jsonl            rays and obstacle points over time, for `swarmmap serve` (docs/viewer.md)
-//   plots/, report.html     runner/run_report.hpp
+//   viewer.jsonl            rays and obstacle points over time, for `swarmmap serve`
+//   (docs/viewer.md) plots/, report.html     runner/run_report.hpp
 // The brain's frame is moved into the world frame with its start offset (the first GPS
 // reading, as the thesis did); only the evaluation does this, the brain never sees it.
 #pragma once
@@ -22,6 +24,7 @@
 #include <vector>
 
 #include "eval/recorder.hpp"
+#include "runner/estimate_track.hpp"
 #include "runner/map_coverage.hpp"
 #include "runner/navigation_tracker.hpp"
 #include "runner/run_assembly.hpp"
@@ -46,7 +49,8 @@ class RunWriter {
   /// Everything written at the end.
   void finish(const Scenario& scenario, const RunAssembly& run, const eval::Recorder& recorder,
               const eval::RunMetrics& metrics, const std::vector<NavigationTracker>& trackers,
-              const TeamNetwork& network, const MapCoverage& coverage);
+              const TeamNetwork& network, const MapCoverage& coverage,
+              const EstimateTrack& estimates);
 
  private:
   std::string path(const std::string& file) const;
