@@ -25,6 +25,9 @@ const ConfigTable<EstimationConfig>& table() {
       x.custom(
           key, fmt::format("[{}, {}]", lo, hi), meaning,
           [key, member, lo, hi](ConfigNode& n, EstimationConfig& c) {
+            // Read strictly: an EKF setting on another kind would be silently ignored.
+            if (n.has(key) && c.kind != "ekf")
+              throw n.at(key).error(fmt::format("applies to kind ekf only (kind is '{}')", c.kind));
             c.*member = n.get_in_range(key, c.*member, lo, hi);
           },
           [key, member](const EstimationConfig& c, YAML::Node& n) {

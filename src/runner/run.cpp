@@ -161,7 +161,8 @@ class MissionDriver final : public StepDriver {
 RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   world::LoadedWorld loaded = world::load_world(s.world);
-  RunWriter writer(opt.out_dir, s);
+  // Everything that can reject the scenario (the world, the starts, the goal, the brains, the
+  // map truth) comes before the run directory exists: bad input leaves nothing half-written.
   const std::unique_ptr<RunAssembly> run = assemble_run(s, std::move(loaded));
   const int n = run->robots();
   eval::Recorder rec(run->world(), run->names,
@@ -172,15 +173,16 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
     trackers.emplace_back(run->offsets[i]);
   }
   TeamNetwork net(s, *run);
+  MapCoverage coverage(*run);  // robots with an occupancy grid only
+  // Robots whose estimator keeps a covariance (the EKF), at the trajectory's sampling.
+  EstimateTrack estimates(run->offsets, s.outputs.trajectory_every_steps);
+  RunWriter writer(opt.out_dir, s);
   writer.open_lines();
 
   const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.dt_s));
   ViewerRecording viewer(
       opt.out_dir.empty() ? std::string() : (fs::path(opt.out_dir) / "viewer.jsonl").string(),
       run->names, run->offsets, s.dt_s);
-  MapCoverage coverage(*run);  // robots with an occupancy grid only
-  // Robots whose estimator keeps a covariance (the EKF), at the trajectory's sampling.
-  EstimateTrack estimates(run->offsets, s.outputs.trajectory_every_steps);
   MissionDriver driver(s, *run, net, rec, trackers, writer, viewer, opt, steps, coverage,
                        estimates);
   const std::int64_t steps_run = run_steps(run->sim, steps, driver);

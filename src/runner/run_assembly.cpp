@@ -18,12 +18,12 @@ Pose2 start_pose(const Scenario& s, const ScenarioRobot& r, const world::World& 
     std::vector<std::string> list;
     for (const auto& st : w.starts) list.push_back(st.name);
     const std::string names = fmt::format("{}", fmt::join(list, ", "));
-    throw Error(s.path, 0,
+    throw Error(s.path, r.start_line,
                 fmt::format("robot '{}': world '{}' has no start '{}' (it has: {})", r.name,
                             s.world, r.start, names.empty() ? "none" : names));
   }
   if (r.start_index >= static_cast<int>(set->poses.size()))
-    throw Error(s.path, 0,
+    throw Error(s.path, r.start_line,
                 fmt::format("robot '{}': start '{}' has {} poses, start_index {} is out of range",
                             r.name, r.start, set->poses.size(), r.start_index));
   return set->poses[r.start_index];
@@ -77,7 +77,7 @@ std::unique_ptr<RunAssembly> assemble_run(const Scenario& s, world::LoadedWorld 
     try {
       a->sim.add_robot(r.loaded.description, p);
     } catch (const Error& e) {
-      throw Error(s.path, 0, "robot '" + r.name + "': " + e.message());
+      throw Error(s.path, r.start_line, "robot '" + r.name + "': " + e.message());
     }
     a->names.push_back(r.name);
   }

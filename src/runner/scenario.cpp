@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <limits>
 
@@ -42,6 +44,7 @@ ScenarioRobot read_robot(ConfigNode n, std::size_t index, const std::string& bas
   // The realistic motion model, switched or tuned per robot over what its profile says.
   if (auto m = n.find("motion_model")) sim::read_motion_model(*m, r.loaded.description.motion);
   ConfigNode start = n.at("start");
+  r.start_line = start.line();
   if (start.is_scalar()) {
     r.start = start.as<std::string>();
   } else {
@@ -74,6 +77,18 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   s.source = tree;
   s.name = root.get<std::string>("name", fs::path(name).stem().string());
   s.world = resolve_path(base_dir, root.get<std::string>("world"));
+  {
+    // A Stage-style bitmap has no size in metres, and a scenario has no key for one: say so at
+    // the scenario's line rather than from the world loader without it.
+    std::string ext = std::filesystem::path(s.world).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return std::tolower(ch); });
+    if (ext == ".png" || ext == ".pgm")
+      throw root.at("world").error(fmt::format(
+          "'{}' is a bitmap without a size in metres; give a ROS map YAML (image, resolution, "
+          "origin) or a world YAML, e.g. from `swarmmap world {} --size WxH --yaml OUT.yaml`",
+          s.world, s.world));
+  }
   const auto seed = root.get<long long>("seed", 1);
   if (seed < 0) throw root.at("seed").error("seed must be >= 0");
   s.seed = static_cast<std::uint64_t>(seed);

@@ -26,6 +26,7 @@ struct ScenarioRobot {
   std::string start;                ///< a start name of the world, or "" when given as a pose
   int start_index = 0;              ///< which pose of a multi-pose start set
   std::optional<Pose2> start_pose;  ///< explicit [x, y, yaw_rad]
+  int start_line = 0;               ///< the scenario line of its `start` (for errors)
 };
 
 struct ScenarioOutputs {
