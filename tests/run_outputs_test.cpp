@@ -79,6 +79,11 @@ TEST(RunOutputs, TeamGridRunScoresTheMergedMapAndDrawsEveryPlot) {
   EXPECT_NEAR(team["t50_s"].get<double>(), first_at(0.5), 1e-6);
   EXPECT_NEAR(team["t90_s"].get<double>(), first_at(0.9), 1e-6);
   EXPECT_NEAR(team["explored_fraction"].get<double>(), tr.back().second, 1e-6);
+  // The same seed again: the same merged map and scores, bit for bit.
+  const std::string again = make_temp_dir("teamgrid-again");
+  ASSERT_EQ(run_cli({"run", "scenarios/team-map1-grid.yaml", "--out", again, "--quiet"}).exit_code,
+            0);
+  expect_identical_runs(out, again, {"coverage.csv", "map_team_grid.pgm", "map_team_grid.yaml"});
 }
 
 TEST(RunOutputs, ThesisRunHasRpeButNoGridOrEstimateFiles) {
