@@ -165,9 +165,9 @@ TEST(BadInput, WorldAndStartsNameTheScenarioLine) {
   const std::string robots = "robots:\n  - {name: r0, profile: thesis-webots, start: section1}\n";
   // A Stage bitmap has no size in metres in a scenario.
   expect_rejected("duration_s: 1\nworld: /somewhere/cave.png\n" + robots, 2,
-                  "world: '/somewhere/cave.png' is a bitmap without a size in metres");
+                  "world: a bitmap world needs its size in metres");
   expect_rejected("duration_s: 1\nworld: /somewhere/ROOMS.PGM\n" + robots, 2,
-                  "world: '/somewhere/ROOMS.PGM' is a bitmap");
+                  "world: a bitmap world needs its size in metres");
   // Starts the world does not have: the robot's start line, and no directory half-written
   // (these are found while assembling the run).
   const std::string world = "world: " + repo_root() + "/worlds/thesis-map1.yaml\nduration_s: 1\n";

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <limits>
@@ -78,16 +77,15 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   s.name = root.get<std::string>("name", fs::path(name).stem().string());
   s.world = resolve_path(base_dir, root.get<std::string>("world"));
   {
-    // A Stage-style bitmap has no size in metres, and a scenario has no key for one: say so at
-    // the scenario's line rather than from the world loader without it.
+    // A Stage-style bitmap has no size in metres: say so at the scenario's line rather than from
+    // the world loader without it. (The study branch adds a world_bitmap key that gives the size
+    // and keeps this same message for a bitmap without it.)
     std::string ext = std::filesystem::path(s.world).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char ch) { return std::tolower(ch); });
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (ext == ".png" || ext == ".pgm")
-      throw root.at("world").error(fmt::format(
-          "'{}' is a bitmap without a size in metres; give a ROS map YAML (image, resolution, "
-          "origin) or a world YAML, e.g. from `swarmmap world {} --size WxH --yaml OUT.yaml`",
-          s.world, s.world));
+      throw root.at("world").error(
+          "a bitmap world needs its size in metres; convert it with `swarmmap world FILE --size "
+          "WxH --yaml OUT.yaml` and use the YAML");
   }
   const auto seed = root.get<long long>("seed", 1);
   if (seed < 0) throw root.at("seed").error("seed must be >= 0");
