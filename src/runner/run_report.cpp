@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/config.hpp"
@@ -38,6 +39,18 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
                              nav->time_to_goal_s.value_or(0.0), nav->driven_length_m, nav->replans)
                : fmt::format("did not reach the goal: {} ({:.2f} m from its centre)",
                              nav->end_reason, nav->final_goal_distance_m)});
+  // Each scored map's outcome (docs/metrics.md, "Maps scored against the truth").
+  const auto when = [](const std::optional<double>& t) {
+    return t ? fmt::format("{:.0f} s", *t) : std::string("not reached");
+  };
+  for (const auto& m : maps.maps)
+    page.summary.push_back(
+        {m.name == "team" ? "team's merged map" : fmt::format("map of {}", m.name),
+         fmt::format("explored {:.1f} % (t50 {}, t90 {}), accuracy {:.3f}, {} false free and {} "
+                     "false occupied cells",
+                     100 * m.score.explored_fraction, when(m.t50_s), when(m.t90_s),
+                     m.score.map_accuracy, m.score.false_free_cells,
+                     m.score.false_occupied_cells)});
   if (s.outputs.plots) {
     fs::create_directories(fs::path(out_dir) / "plots");
     const Vec2 corner = rec.arena_corner();
@@ -73,9 +86,14 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
         const std::string f = fmt::format("plots/estimate_{}.png", r.name);
         // An ellipse every half metre of true path: a few dozen on a thesis map's run.
         report::plot_estimate(w, r.estimate, {0, 0.5}, r.name, (fs::path(out_dir) / f).string());
+        // The ellipses are drawn to scale; on a 5 m map a centimetre is a dot, so say how big.
+        double largest = 0;
+        for (const auto& e : r.estimate)
+          largest = std::max(largest, report::covariance_ellipse(e.cov).semi_major_m);
         page.images.push_back(
-            {f, fmt::format("{}: estimate against truth, 95 % covariance ellipses every 0.5 m",
-                            r.name)});
+            {f, fmt::format("{}: estimate against truth, 95 % covariance ellipses every 0.5 m "
+                            "(to scale; the largest semi-axis {:.1f} cm)",
+                            r.name, 100 * largest)});
       }
       const auto file = [&](const std::string& kind) {
         return fmt::format("plots/{}_{}.png", kind, r.name);

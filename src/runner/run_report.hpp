@@ -43,6 +43,8 @@ struct MapRunArtifacts {
     const eval::MapTruth* truth = nullptr;
     mapping::CellStateGrid map;  ///< the final map in its own frame
     Pose2 map_to_world;
+    eval::MapScore score;  ///< the final score (metrics.json's map keys)
+    std::optional<double> t50_s, t90_s;
   };
   std::vector<Scored> maps;
 };

@@ -242,11 +242,13 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
     map_art.coverage.push_back(report::coverage_curve(r.coverage));
     const auto& g = dynamic_cast<const mapping::OccupancyGridMap&>(run.agents[r.index]->map());
     map_art.maps.push_back({names[r.index], &r.truth, g.known_snapshot(1),
-                            Pose2(run.offsets[r.index].x, run.offsets[r.index].y, 0.0)});
+                            Pose2(run.offsets[r.index].x, run.offsets[r.index].y, 0.0), r.last,
+                            r.coverage.t50_s(), r.coverage.t90_s()});
   }
   if (const auto& team = coverage.team()) {
     map_art.coverage.push_back(report::coverage_curve(team->coverage));
-    map_art.maps.push_back({"team", &team->truth, team->map, Pose2()});
+    map_art.maps.push_back({"team", &team->truth, team->map, Pose2(), team->last,
+                            team->coverage.t50_s(), team->coverage.t90_s()});
   }
   std::optional<TeamRunArtifacts> team_art;
   if (merged)
