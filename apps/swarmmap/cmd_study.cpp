@@ -1,11 +1,12 @@
-// `swarmmap study thesis|controllers`: experiment matrices run in parallel with a progress bar,
-// written as study.md and study.csv.
+// `swarmmap study thesis|controllers|explore`: experiment matrices run in parallel with a progress
+// bar, written as study.md and study.csv.
 #include <fmt/format.h>
 
 #include <memory>
 
 #include "command_registry.hpp"
 #include "runner/controller_study.hpp"
+#include "runner/explore_study.hpp"
 #include "runner/thesis_study.hpp"
 
 namespace swarmmap::cli {
@@ -46,8 +47,17 @@ int study_controllers(const StudyArgs& a) {
   return 0;
 }
 
+int study_explore(const runner::ExploreStudyOptions& o) {
+  const runner::ExploreStudyResult r = runner::run_explore_study(o);
+  double sim = 0;
+  for (const auto& run : r.runs) sim += run.sim_time_s;
+  fmt::print("study explore: {} runs, {:.0f} simulated minutes in {:.1f} s with {} jobs\n{}\n{}\n",
+             r.runs.size(), sim / 60, r.wall_time_s, r.jobs, r.markdown_path, r.csv_path);
+  return 0;
+}
+
 const CommandRegistration reg{
-    {"study", "Run an experiment matrix in parallel (thesis, controllers)", 20,
+    {"study", "Run an experiment matrix in parallel (thesis, controllers, explore)", 20,
      [](CLI::App& app) -> CommandRunner {
        app.require_subcommand(1);
        auto args = std::make_shared<StudyArgs>();
@@ -68,9 +78,51 @@ const CommandRegistration reg{
            ->check(CLI::Range(1, 256));
        ctl->add_option("--robot", args->profile, "Robot profile (default thesis-webots)");
        ctl->add_flag("--quiet", args->quiet, "No progress bar");
-       return [args, thesis, ctl]() -> int {
+       auto ex = std::make_shared<runner::ExploreStudyOptions>();
+       CLI::App* exp = app.add_subcommand(
+           "explore",
+           "Thesis explorer against frontier exploration: explorers x profiles x worlds x seeds, "
+           "mapped on occupancy grids and scored against the truth");
+       exp->add_option("--out", ex->out_dir, "Output directory (default runs/study-explore)");
+       exp->add_option("--jobs", ex->jobs, "Parallel runs (default: the core count)")
+           ->check(CLI::Range(1, 256));
+       exp->add_flag("--full", ex->full,
+                     "The full grid: every world (Stage's too) and 3 seeds (default: thesis maps "
+                     "1-5, 1 seed)");
+       exp->add_option("--seeds", ex->seeds, "Seeds 1..N (default 1, or 3 with --full)")
+           ->check(CLI::Range(1, 1000));
+       exp->add_option("--worlds", ex->worlds,
+                       "Only these worlds: thesis-map1..thesis-map5, cave, simple_rooms")
+           ->delimiter(',');
+       exp->add_option("--profiles", ex->profiles,
+                       "Only these profiles: thesis-webots, pololu-3pi-plus, pololu-3pi-plus-lidar")
+           ->delimiter(',');
+       exp->add_option("--explorers", ex->explorers, "Only these explorers: thesis-p2, frontier")
+           ->delimiter(',');
+       exp->add_option("--time-limit-lidar", ex->time_limit_lidar_s,
+                       "Simulated seconds per lidar run (default 300)")
+           ->check(CLI::Range(1e-3, 1e6));
+       exp->add_option("--time-limit-ranging", ex->time_limit_ranging_s,
+                       "Simulated seconds per ToF-ring or thesis-laser run (default 600)")
+           ->check(CLI::Range(1e-3, 1e6));
+       exp->add_option("--bitmap-size", ex->bitmap_sizes,
+                       "A Stage bitmap's size, NAME=WxH in m (simple_rooms has none stated; "
+                       "repeatable)");
+       exp->add_option(
+           "--stage-dir", ex->stage_dir,
+           "Folder of cave.png and simple_rooms.png (default ../shared/datasets/stage)");
+       exp->add_option("--set", ex->overrides,
+                       "Override a key in every run's scenario: KEY=VALUE (repeatable)");
+       exp->add_flag("--keep-runs", ex->keep_runs,
+                     "Write every run's directory (metrics, plots, report) under OUT/runs/");
+       exp->add_flag("--quiet", args->quiet, "No progress bar");
+       return [args, thesis, ctl, exp, ex]() -> int {
          if (thesis->parsed()) return study_thesis(*args);
          if (ctl->parsed()) return study_controllers(*args);
+         if (exp->parsed()) {
+           ex->progress = !args->quiet;
+           return study_explore(*ex);
+         }
          return 2;
        };
      }}};

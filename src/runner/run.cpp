@@ -80,8 +80,8 @@ class MissionDriver final : public StepDriver {
     // A mission that plans ends the run when every robot is done (duration_s is then a limit);
     // an exploring run lasts its duration, as the thesis's timed runs did.
     const agent::Mission mission(s.behaviour.mission);
-    stop_when_done_ =
-        mission.has(agent::MissionPhase::Plan) || mission.has(agent::MissionPhase::Follow);
+    stop_when_done_ = opt.stop_when_done || mission.has(agent::MissionPhase::Plan) ||
+                      mission.has(agent::MissionPhase::Follow);
   }
 
   bool drive(std::int64_t k, double t) override {
@@ -156,7 +156,7 @@ class MissionDriver final : public StepDriver {
 
 RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
-  world::LoadedWorld loaded = world::load_world(s.world);
+  world::LoadedWorld loaded = world::load_world(s.world, s.world_load);
   RunWriter writer(opt.out_dir, s);
   const std::unique_ptr<RunAssembly> run = assemble_run(s, std::move(loaded));
   const int n = run->robots();
@@ -194,6 +194,20 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.metrics.wall_time_s = wall;
   result.metrics.real_time_factor = wall > 0 ? result.metrics.sim_time_s / wall : 0.0;
+  for (const MapCoverage::Robot& r : coverage.robots()) {
+    RobotMapResult m;
+    m.robot = r.index;
+    m.score = r.last;
+    m.coverage = r.coverage;
+    if (const auto& e = run->agents[r.index]->exploration_end()) {
+      m.end_reason = e->reason;
+      m.end_detail = e->detail;
+    } else {
+      m.end_reason = "time_up";
+      m.end_detail = "the run ended while exploring";
+    }
+    result.maps.push_back(std::move(m));
+  }
   writer.finish(s, *run, rec, result.metrics, trackers, net, coverage);
   return result;
 }

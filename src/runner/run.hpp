@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "eval/map_score.hpp"
 #include "eval/run_metrics.hpp"
 #include "runner/scenario.hpp"
 
@@ -18,12 +20,26 @@ struct RunOptions {
   std::string out_dir;  ///< "" = write nothing (tests, studies that only need metrics)
   /// Called now and then with the fraction of the run done (0..1).
   std::function<void(double)> progress;
+  /// End the run as soon as every robot's mission is done, whatever the mission (an exploring
+  /// mission otherwise lasts its duration_s, as the thesis's timed runs did). For studies.
+  bool stop_when_done = false;
+};
+
+/// One occupancy-grid robot's map against the truth (runner/map_coverage.hpp), and why its
+/// exploration ended: what metrics.json holds as robots[i].map and robots[i].exploration_end.
+struct RobotMapResult {
+  int robot = 0;                       ///< index into metrics.robots
+  eval::MapScore score;                ///< at the run's end
+  eval::CoverageTracker coverage{""};  ///< every sample (coverage.csv), t50/t90
+  std::string end_reason;  ///< "explored", "time_up", "stuck" (time_up when the run ended)
+  std::string end_detail;
 };
 
 struct RunResult {
   eval::RunMetrics metrics;
   std::uint64_t state_hash = 0;  ///< the simulator's final state hash (determinism checks)
   std::int64_t steps = 0;
+  std::vector<RobotMapResult> maps;  ///< robots whose map is an occupancy grid
 };
 
 /// Runs the scenario. Errors (bad world, robot overlapping geometry, unknown start) are

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 
@@ -54,6 +56,37 @@ ScenarioRobot read_robot(ConfigNode n, std::size_t index, const std::string& bas
   return r;
 }
 
+bool is_bitmap_path(const std::string& p) {
+  std::string ext = fs::path(p).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".png" || ext == ".pgm";
+}
+
+// A Stage-style bitmap has no size of its own: the scenario gives it (and, as Stage's floorplan
+// `boundary 1`, optionally a wall around it).
+void read_world_bitmap(ConfigNode& root, Scenario& s) {
+  const bool bitmap = is_bitmap_path(s.world);
+  auto b = root.find("world_bitmap");
+  if (!b) {
+    if (bitmap)
+      throw root.at("world").error(
+          "a bitmap world needs its size in metres: add world_bitmap: {size_m: [W, H]}");
+    return;
+  }
+  if (!bitmap) throw b->error("world_bitmap applies to .png/.pgm worlds only");
+  b->require_map();
+  ConfigNode size = b->at("size_m");
+  size.require_sequence(2, 2);
+  const auto v = size.as_vector<double>();
+  for (double x : v)
+    if (!(x > 0) || !std::isfinite(x) || x > 1e5)
+      throw size.error("size_m: each side must be > 0 and <= 1e5 m");
+  s.world_load.bitmap_width_m = v[0];
+  s.world_load.bitmap_height_m = v[1];
+  s.world_load.bitmap_boundary = b->get<bool>("boundary", false);
+  b->finish();
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& name,
@@ -74,6 +107,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   s.source = tree;
   s.name = root.get<std::string>("name", fs::path(name).stem().string());
   s.world = resolve_path(base_dir, root.get<std::string>("world"));
+  read_world_bitmap(root, s);
   const auto seed = root.get<long long>("seed", 1);
   if (seed < 0) throw root.at("seed").error("seed must be >= 0");
   s.seed = static_cast<std::uint64_t>(seed);
@@ -152,6 +186,14 @@ YAML::Node resolved_yaml(const Scenario& s) {
   YAML::Node n;
   n["name"] = s.name;
   n["world"] = s.world;
+  if (is_bitmap_path(s.world)) {  // only for bitmaps: other resolved files stay as they were
+    YAML::Node size;
+    size.SetStyle(YAML::EmitterStyle::Flow);
+    size.push_back(s.world_load.bitmap_width_m);
+    size.push_back(s.world_load.bitmap_height_m);
+    n["world_bitmap"]["size_m"] = size;
+    n["world_bitmap"]["boundary"] = s.world_load.bitmap_boundary;
+  }
   n["seed"] = s.seed;
   n["duration_s"] = s.duration_s;
   n["dt_s"] = s.dt_s;

@@ -16,6 +16,7 @@
 #include "core/pose2.hpp"
 #include "sim/radio_medium.hpp"
 #include "sim/robot_profile.hpp"
+#include "world/load_world.hpp"
 
 namespace swarmmap::runner {
 
@@ -60,6 +61,9 @@ struct Scenario {
   std::string path;  ///< the file read ("" for text)
   std::string name;
   std::string world;  ///< resolved world path
+  /// How the world is loaded: a .png/.pgm bitmap's size and boundary come from the scenario's
+  /// `world_bitmap: {size_m: [W, H], boundary: false}` (required for a bitmap, refused otherwise).
+  world::LoadOptions world_load;
   std::uint64_t seed = 1;
   double duration_s = 300.0;
   double dt_s = 0.0;  ///< 0 = the first robot's profile step, else 0.003 s

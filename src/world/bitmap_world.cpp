@@ -31,6 +31,15 @@ World load_bitmap_world(const std::string& path, const BitmapOptions& opt) {
       if (!img.transparent(x, row) && img.value(x, row) < opt.dark_threshold)
         grid.occupied(x, img.height - 1 - row) = 1;
   World w = world_from_grid(std::move(grid), 0.0, opt.obstacle_height_m);
+  if (opt.boundary) {
+    Arena a;
+    a.center = {0.0, 0.0};
+    a.size_x = img.width * rx;
+    a.size_y = img.height * rx;
+    a.wall_thickness = rx;
+    a.wall_height = opt.obstacle_height_m;
+    w.arena = a;
+  }
   w.source_path = path;
   w.name = std::filesystem::path(path).stem().string();
   return w;

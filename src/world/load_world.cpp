@@ -43,6 +43,7 @@ LoadedWorld load_world(const std::string& path, const LoadOptions& opt) {
     bo.width_m = opt.bitmap_width_m;
     bo.height_m = opt.bitmap_height_m;
     bo.obstacle_height_m = opt.obstacle_height_m;
+    bo.boundary = opt.bitmap_boundary;
     out.world = load_bitmap_world(path, bo);
   } else if (ext == ".map") {
     if (!(opt.cell_size_m > 0) || !std::isfinite(opt.cell_size_m))

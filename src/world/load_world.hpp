@@ -17,6 +17,7 @@ namespace swarmmap::world {
 struct LoadOptions {
   double bitmap_width_m = 0.0;  ///< .png/.pgm bitmaps: size of the picture (m)
   double bitmap_height_m = 0.0;
+  bool bitmap_boundary = false;    ///< .png/.pgm: a wall around the picture (BitmapOptions)
   double cell_size_m = 1.0;        ///< Moving AI .map: size of one cell (m)
   double obstacle_height_m = 0.5;  ///< height of boxes made from bitmap and grid cells (m)
 };
