@@ -70,7 +70,9 @@ std::vector<std::string> case_overrides(const ExploreStudyCase& c, const Explore
   o.push_back("robots.0.start=" + (w.start_pose ? fmt_pose(*w.start_pose) : w.start_name));
   o.push_back("robots.0.motion_model.enabled=true");
   o.push_back(fmt::format("seed={}", c.seed));
-  o.push_back(fmt::format("duration_s={}", c.time_limit_s));
+  // The run lasts a second past the explore phase, so that the phase's own end (its explorer's
+  // reason, or time_up when its time runs out) is what ends the run (stop_when_done).
+  o.push_back(fmt::format("duration_s={}", c.time_limit_s + 1.0));
   o.push_back(
       fmt::format("behaviour.mission=[{{phase: explore, duration_s: {}}}]", c.time_limit_s));
   // The EKF: odometry with the gyro where the profile has one, and the compass.
@@ -274,7 +276,10 @@ std::vector<ExploreStudyWorld> explore_study_worlds(const std::vector<std::strin
   rooms.name = "simple_rooms";
   rooms.bitmap = true;
   rooms.start_pose = Pose2(-2.0, 0.0, 0.0);
-  rooms.source = "../shared/datasets/stage/simple_rooms.png, size given with --bitmap-size";
+  rooms.source =
+      "../shared/datasets/stage/simple_rooms.png: ../shared/datasets/README.md states no size; "
+      "a Stage world that loads it says `size [12.000 9.000 0.800]` (400 x 300 pixels at 33.33 "
+      "pixels per metre) and puts its robot at [-2 0 0 0]: give --bitmap-size simple_rooms=12x9";
   all.push_back(rooms);
 
   for (const std::string& b : bitmap_sizes) {
@@ -358,15 +363,16 @@ std::vector<ExploreStudyCase> explore_study_cases(const ExploreStudyOptions& opt
 ExploreStudyResult run_explore_study(const ExploreStudyOptions& opt) {
   ExploreStudyResult res;
   res.options = opt;
-  // The default set leaves out the Stage worlds (see docs/study-explore.md); --full and --worlds
-  // take them. A bitmap without a size is left out with a note (its size is not assumed).
-  std::vector<std::string> only = opt.worlds;
-  if (only.empty() && !opt.full)
-    for (int m = 1; m <= 5; ++m) only.push_back(fmt::format("thesis-map{}", m));
-  res.worlds = explore_study_worlds(only, opt.stage_dir, opt.bitmap_sizes);
+  // Every world whose size is known; a bitmap without one (simple_rooms unless --bitmap-size
+  // gives it) is left out with a note in study.md: its size is not assumed.
+  res.worlds = explore_study_worlds(opt.worlds, opt.stage_dir, opt.bitmap_sizes);
   std::vector<ExploreStudyWorld> runnable;
-  for (const ExploreStudyWorld& w : res.worlds)
-    if (!w.bitmap || (w.width_m > 0 && w.height_m > 0)) runnable.push_back(w);
+  for (const ExploreStudyWorld& w : res.worlds) {
+    if (!w.bitmap || (w.width_m > 0 && w.height_m > 0))
+      runnable.push_back(w);
+    else if (!opt.worlds.empty())  // asked for by name: say what is missing
+      throw Error(fmt::format("study explore: world '{}' has no size: {}", w.name, w.source));
+  }
   const auto cases = explore_study_cases(opt, runnable);
   if (cases.empty()) throw Error("study explore: the options select no run");
   const auto world_of = [&](const std::string& name) -> const ExploreStudyWorld& {

@@ -66,7 +66,7 @@ struct ExploreStudyOptions {
   std::string out_dir = "runs/study-explore";
   int jobs = 0;  ///< 0 = the core count
   bool progress = true;
-  /// The full grid: every world, profile and explorer, 3 seeds. Off: the default set (below).
+  /// The full grid: 3 seeds of every run. Off: the default set, 1 seed (docs/study-explore.md).
   bool full = false;
   int seeds = 0;                                         ///< 0 = 3 with full, else 1 (seeds 1..N)
   std::vector<std::string> worlds, profiles, explorers;  ///< empty = all

@@ -203,8 +203,11 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       m.end_reason = e->reason;
       m.end_detail = e->detail;
     } else {
+      // The thesis explorer reports no end of its own: its phase ends by its time.
       m.end_reason = "time_up";
-      m.end_detail = "the run ended while exploring";
+      m.end_detail = run->agents[r.index]->phase() == agent::MissionPhase::Explore
+                         ? "the run ended while exploring"
+                         : "the explore phase ended by its time (the explorer reports no end)";
     }
     result.maps.push_back(std::move(m));
   }
