@@ -230,6 +230,15 @@ Ratio ratio_of(const Group* thesis, const Group* frontier) {
   return r;
 }
 
+// A legend entry short enough for the plot's legend column: "frontier 3pi+ lidar".
+std::string curve_name(const std::string& explorer, const std::string& profile) {
+  const char* e = explorer == "thesis-p2" ? "thesis" : "frontier";
+  const char* p = profile == "thesis-webots" ? "webots"
+                  : profile == kLidarProfile ? "3pi+ lidar"
+                                             : "3pi+";
+  return fmt::format("{} {}", e, p);
+}
+
 std::string plot_name(const std::string& world) {
   return "plots/coverage_" + world + ".png";
 }
@@ -461,7 +470,7 @@ ExploreStudyResult run_explore_study(const ExploreStudyOptions& opt) {
         const std::size_t n = v.size();
         pts.emplace_back(t, n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2);
       }
-      curves.push_back(report::coverage_curve(g.explorer + ", " + g.profile, pts));
+      curves.push_back(report::coverage_curve(curve_name(g.explorer, g.profile), pts));
     }
     if (curves.empty()) continue;
     const std::string path = (fs::path(opt.out_dir) / plot_name(w.name)).string();
@@ -596,7 +605,11 @@ std::string explore_study_markdown(const ExploreStudyResult& r) {
         g.world, g.profile, g.explorer, g.runs.size(), time_text(g.t50), time_text(g.t90),
         g.reached90, g.runs.size(), g.explored, g.accuracy, g.false_free, g.collisions, g.ate,
         g.ends);
-  m += "\n## Coverage curves\n\n";
+  m += "\n## Coverage curves\n\n"
+       "Per world, the median over seeds of the explored fraction each second (a run that ended "
+       "early keeps its final map), one curve per explorer and profile (legend: thesis = "
+       "thesis-p2; webots = thesis-webots, 3pi+ = pololu-3pi-plus, 3pi+ lidar = "
+       "pololu-3pi-plus-lidar).\n\n";
   for (const auto& w : worlds_seen) m += fmt::format("- {}: `{}`\n", w, plot_name(w));
   m += "\n## Every run\n\n"
        "| world | profile | explorer | seed | T50 s | T90 s | explored | map accuracy | false free "
