@@ -86,7 +86,9 @@ const CommandRegistration reg{
        exp->add_option("--out", ex->out_dir, "Output directory (default runs/study-explore)");
        exp->add_option("--jobs", ex->jobs, "Parallel runs (default: the core count)")
            ->check(CLI::Range(1, 256));
-       exp->add_flag("--full", ex->full, "The full grid: 3 seeds (default: 1 seed)");
+       exp->add_flag("--full", ex->full,
+                     "The full grid: every world (Stage's too) and 3 seeds (default: thesis maps "
+                     "1-5, 1 seed)");
        exp->add_option("--seeds", ex->seeds, "Seeds 1..N (default 1, or 3 with --full)")
            ->check(CLI::Range(1, 1000));
        exp->add_option("--worlds", ex->worlds,

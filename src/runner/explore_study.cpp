@@ -372,9 +372,14 @@ std::vector<ExploreStudyCase> explore_study_cases(const ExploreStudyOptions& opt
 ExploreStudyResult run_explore_study(const ExploreStudyOptions& opt) {
   ExploreStudyResult res;
   res.options = opt;
-  // Every world whose size is known; a bitmap without one (simple_rooms unless --bitmap-size
-  // gives it) is left out with a note in study.md: its size is not assumed.
-  res.worlds = explore_study_worlds(opt.worlds, opt.stage_dir, opt.bitmap_sizes);
+  // The default set: the thesis maps (the 16 m cave alone costs about as much CPU as they do;
+  // docs/study-explore.md). --full: every world whose size is known; a bitmap without one
+  // (simple_rooms unless --bitmap-size gives it) is left out with a note in study.md: its size
+  // is not assumed.
+  std::vector<std::string> only = opt.worlds;
+  if (only.empty() && !opt.full)
+    for (int m = 1; m <= 5; ++m) only.push_back(fmt::format("thesis-map{}", m));
+  res.worlds = explore_study_worlds(only, opt.stage_dir, opt.bitmap_sizes);
   std::vector<ExploreStudyWorld> runnable;
   for (const ExploreStudyWorld& w : res.worlds) {
     if (!w.bitmap || (w.width_m > 0 && w.height_m > 0))
@@ -486,6 +491,14 @@ ExploreStudyResult run_explore_study(const ExploreStudyOptions& opt) {
   res.summary_path = (fs::path(opt.out_dir) / "summary.csv").string();
   res.coverage_path = (fs::path(opt.out_dir) / "coverage.csv").string();
   res.markdown_path = (fs::path(opt.out_dir) / "study.md").string();
+  // Wall times: the one file that differs between studies of the same options.
+  std::string timing = fmt::format(
+      "# {} jobs, {:.1f} s wall for the study\nrun,sim_time_s,wall_time_s,real_time_factor\n",
+      res.jobs, res.wall_time_s);
+  for (const ExploreStudyRun& x : res.runs)
+    timing += fmt::format("{},{:.2f},{:.3f},{:.1f}\n", case_label(x.c), x.sim_time_s, x.wall_time_s,
+                          x.wall_time_s > 0 ? x.sim_time_s / x.wall_time_s : 0.0);
+  write_file_atomic((fs::path(opt.out_dir) / "timing.csv").string(), timing);
   write_file_atomic(res.coverage_path, explore_study_coverage_csv(res));
   write_file_atomic(res.summary_path, explore_study_summary_csv(res));
   write_file_atomic(res.csv_path, explore_study_csv(res));
@@ -588,7 +601,7 @@ std::string explore_study_markdown(const ExploreStudyResult& r) {
         ++known;
         met += q.met;
       }
-      m += " " + (q.known ? q.text + (q.met ? " (met)" : " (not met)") : std::string("-")) + " |";
+      m += q.known ? fmt::format(" {} ({}) |", q.text, q.met ? "met" : "not met") : " - |";
     }
     m += "\n";
   }
@@ -623,7 +636,8 @@ std::string explore_study_markdown(const ExploreStudyResult& r) {
         x.t90_s ? fmt::format("{:.0f}", *x.t90_s) : "-", x.explored_fraction, x.map_accuracy,
         x.false_free_cells, x.collisions, x.ate_rmse_m, x.end_reason, x.sim_time_s);
   m += "\nFiles: study.csv (every run), summary.csv (the medians), coverage.csv (every run's "
-       "explored fraction over time), plots/coverage_<world>.png.\n";
+       "explored fraction over time), plots/coverage_<world>.png; timing.csv (wall times: the "
+       "only file that changes between studies of the same options).\n";
   return m;
 }
 

@@ -66,7 +66,8 @@ struct ExploreStudyOptions {
   std::string out_dir = "runs/study-explore";
   int jobs = 0;  ///< 0 = the core count
   bool progress = true;
-  /// The full grid: 3 seeds of every run. Off: the default set, 1 seed (docs/study-explore.md).
+  /// The full grid: every world (Stage's too) and 3 seeds. Off: the default set, thesis maps 1-5
+  /// and 1 seed (docs/study-explore.md). `worlds` and `seeds` override either.
   bool full = false;
   int seeds = 0;                                         ///< 0 = 3 with full, else 1 (seeds 1..N)
   std::vector<std::string> worlds, profiles, explorers;  ///< empty = all
