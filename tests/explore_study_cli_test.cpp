@@ -202,6 +202,36 @@ TEST(StudyExplore, BadOptionsAreOneLineAndExit2) {
   }
 }
 
+// --full takes the Stage worlds: the cave at the 16 m the dataset README states, simple_rooms only
+// with a size given (the README states none), otherwise left out with a note.
+TEST(StudyExplore, FullGridTakesTheCaveAndLeavesOutSimpleRoomsWithoutASize) {
+  if (!shared_present()) GTEST_SKIP() << "../shared is not present";
+  const std::string out = make_temp_dir("explore_full");
+  auto r =
+      run_cli({"study", "explore", "--full", "--profiles", "pololu-3pi-plus", "--explorers",
+               "thesis-p2", "--seeds", "1", "--time-limit-ranging", "2", "--out", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto csv = lines_of(slurp(out + "/study.csv"));
+  ASSERT_EQ(csv.size(), 1u + 6);  // maps 1-5 and the cave
+  EXPECT_EQ(fields(csv.back())[2], "cave");
+  std::string md = slurp(out + "/study.md");
+  EXPECT_NE(md.find("**cave**: ../shared/datasets/stage/cave.png, 16 m x 16 m"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("give --bitmap-size simple_rooms=12x9 (**left out**: no size given)"),
+            std::string::npos)
+      << md;
+  EXPECT_TRUE(fs::exists(out + "/plots/coverage_cave.png"));
+  r = run_cli({"study", "explore", "--worlds", "simple_rooms", "--bitmap-size", "simple_rooms=12x9",
+               "--profiles", "pololu-3pi-plus", "--explorers", "thesis-p2", "--time-limit-ranging",
+               "2", "--out", out, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  csv = lines_of(slurp(out + "/study.csv"));
+  ASSERT_EQ(csv.size(), 2u);
+  EXPECT_EQ(fields(csv[1])[2], "simple_rooms");
+  EXPECT_GT(std::stod(fields(csv[1])[8]), 0.0);  // it maps from the corridor start
+  fs::remove_all(out);
+}
+
 // A scenario on a Stage bitmap gives its size with world_bitmap; without it, or with it on a
 // world that is no bitmap, or with a bad size, the run is refused naming file, line and key.
 TEST(StudyExplore, ScenarioWorldBitmapKeyIsReadStrictly) {
