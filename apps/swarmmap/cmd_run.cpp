@@ -1,16 +1,34 @@
 // `swarmmap run SCENARIO [--out DIR] [--seed N] [--duration S] [--set KEY=VALUE ...]`: runs one
 // scenario (docs/scenarios.md) and writes its run directory (src/runner/run.hpp); prints a short
 // summary and the directory on stdout.
+//
+// `--serve [--port P] [--bind ADDR] [--pace X|max] [--web DIR]` serves the run live while it
+// goes (docs/viewer.md): the simulation runs on its own thread, paced to X times real time
+// (default 1; `max`: as fast as it can), and hands the viewer its frames through a bounded queue
+// that never blocks it (viewer/live_feed.hpp), so the run directory is what it is without
+// --serve. Once the run has ended, the finished run is served as a replay until Ctrl-C. Ctrl-C
+// during the run stops serving and pacing; the run then finishes at full speed, so its
+// directory is complete.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <atomic>
+#include <boost/asio/ip/address.hpp>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
+#include "agent/mission.hpp"
 #include "command_registry.hpp"
+#include "core/data_path.hpp"
+#include "core/error.hpp"
 #include "runner/run.hpp"
 #include "runner/scenario.hpp"
+#include "viewer/live_feed.hpp"
+#include "viewer/run_topics.hpp"
+#include "viewer/server.hpp"
 
 namespace swarmmap::cli {
 namespace {
@@ -22,7 +40,120 @@ struct RunArgs {
   double duration_s = -1;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool serve = false;
+  int port = 8765;
+  std::string bind = "127.0.0.1";
+  std::string pace = "1";
+  std::string web;
 };
+
+void print_summary(const runner::Scenario& s, const runner::RunResult& r, const std::string& out);
+
+// --serve: the run on its own thread, the server on this one (docs/viewer.md, "Live").
+int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions opt) {
+  boost::system::error_code ec;
+  const auto addr = boost::asio::ip::make_address(a.bind, ec);
+  if (ec) throw Error(fmt::format("--bind: '{}' is not an IP address", a.bind));
+  double pace = 0.0;
+  if (a.pace != "max") {
+    try {
+      std::size_t used = 0;
+      pace = std::stod(a.pace, &used);
+      if (used != a.pace.size() || !(pace > 0)) throw std::invalid_argument("pace");
+    } catch (const std::exception&) {
+      throw Error(fmt::format("--pace: '{}' is neither a positive number nor max", a.pace));
+    }
+  }
+  std::string web = a.web;
+  if (web.empty()) {
+    const auto found = find_data_path("web/dist/index.html");
+    if (!found) throw Error("the viewer page web/dist is not built: run `make` (npm ci + build)");
+    web = std::filesystem::path(*found).parent_path().string();
+  }
+  if (!addr.is_loopback())
+    std::fprintf(stderr,
+                 "swarmmap run: WARNING: listening on %s, not loopback: anyone who can reach "
+                 "this address can watch the run and read the run directory\n",
+                 a.bind.c_str());
+
+  // The topics, known before the run starts.
+  viewer::LiveSetup setup;
+  setup.name = s.name;
+  for (const auto& rb : s.robots) {
+    setup.robots.push_back(rb.name);
+    setup.frontiers.push_back(s.behaviour.explorer.kind == "frontier");
+  }
+  if (!s.robots.empty()) setup.robot_radius_m = s.robots[0].loaded.description.body_radius_m;
+  try {
+    setup.world = viewer::world_grid(s.world, s.outputs.map_cell_m);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "swarmmap run: no ground-truth map for the viewer: %s\n", e.what());
+  }
+  setup.team = agent::Mission(s.behaviour.mission).has(agent::MissionPhase::Share);
+  setup.topology = s.robots.size() + (setup.team ? 1 : 0) > 1;
+  viewer::RunTopics topics = viewer::RunTopics::live(setup);
+
+  viewer::LiveFeed feed;
+  std::atomic<bool> unpace{false};
+  opt.pace = pace;
+  opt.unpace = &unpace;
+  opt.live = [&feed](runner::ViewerFrame&& f) { return feed.offer(f.t_s, std::move(f.lines)); };
+  std::filesystem::create_directories(opt.out_dir);
+
+  runner::RunResult result;
+  std::exception_ptr failure;
+  std::thread sim([&] {
+    try {
+      result = runner::run_scenario(s, opt);
+      feed.finish(true);
+    } catch (...) {
+      failure = std::current_exception();
+      feed.finish(false);
+    }
+  });
+  viewer::ServerOptions so;
+  so.bind = a.bind;
+  so.port = a.port;
+  so.web_root = web;
+  so.run_dir = opt.out_dir;
+  so.on_listening = [&](int port) {
+    const std::string host = addr.is_v6() ? "[" + a.bind + "]" : a.bind;
+    fmt::print("swarmmap run: {} live ({}) at http://{}:{}/ (Foxglove: ws://{}:{})\n", s.name,
+               pace > 0 ? fmt::format("{}x", pace) : std::string("max pace"), host, port, host,
+               port);
+    std::fflush(stdout);
+  };
+  bool summarised = false;
+  so.on_replay = [&] {  // the run has returned: `result` is set (feed.finish came after it)
+    if (!a.quiet) std::fprintf(stderr, "\r100.0 %%\n");
+    print_summary(s, result, opt.out_dir);
+    std::fflush(stdout);
+    summarised = true;
+    std::fprintf(stderr,
+                 "swarmmap run: the run has ended; serving it as a replay (Ctrl-C stops)\n");
+  };
+  try {
+    viewer::serve_live(topics, feed, so);
+  } catch (...) {
+    unpace = true;
+    sim.join();
+    throw;
+  }
+  if (!feed.finished())
+    std::fprintf(stderr, "\nswarmmap run: stopped serving; finishing the run at full speed\n");
+  unpace = true;
+  sim.join();
+  if (failure) std::rethrow_exception(failure);
+  if (feed.dropped() > 0)
+    std::fprintf(stderr,
+                 "swarmmap run: %lld of %lld live frames dropped (the viewer fell behind)\n",
+                 static_cast<long long>(feed.dropped()), static_cast<long long>(feed.offered()));
+  if (!summarised) {
+    if (!a.quiet) std::fprintf(stderr, "\r100.0 %%\n");
+    print_summary(s, result, opt.out_dir);
+  }
+  return 0;
+}
 
 int run_command(const RunArgs& a) {
   std::vector<std::string> overrides = a.sets;
@@ -33,8 +164,14 @@ int run_command(const RunArgs& a) {
   runner::RunOptions opt;
   opt.out_dir = out;
   if (!a.quiet) opt.progress = [](double f) { std::fprintf(stderr, "\r%5.1f %%", 100.0 * f); };
+  if (a.serve) return serve_run(a, s, opt);
   const runner::RunResult r = runner::run_scenario(s, opt);
   if (!a.quiet) std::fprintf(stderr, "\r100.0 %%\n");
+  print_summary(s, r, out);
+  return 0;
+}
+
+void print_summary(const runner::Scenario& s, const runner::RunResult& r, const std::string& out) {
   const auto& m = r.metrics;
   fmt::print("{}: {:.0f} s simulated in {:.2f} s ({:.0f}x real time)\n", s.name, m.sim_time_s,
              m.wall_time_s, m.real_time_factor);
@@ -60,7 +197,6 @@ int run_command(const RunArgs& a) {
     }
   }
   fmt::print("{}\n", out);
-  return 0;
 }
 
 const CommandRegistration reg{
@@ -74,6 +210,20 @@ const CommandRegistration reg{
            ->check(CLI::NonNegativeNumber);
        app.add_option("--set", args->sets, "Override a scenario key: KEY=VALUE (repeatable)");
        app.add_flag("--quiet", args->quiet, "No progress on stderr");
+       CLI::Option* serve =
+           app.add_flag("--serve", args->serve,
+                        "Serve the run live to the browser page and Foxglove (docs/viewer.md)");
+       app.add_option("--port", args->port, "--serve: TCP port (0 = any free port; default 8765)")
+           ->check(CLI::Range(0, 65535))
+           ->needs(serve);
+       app.add_option("--bind", args->bind,
+                      "--serve: address to listen on (default 127.0.0.1; anything else warns)")
+           ->needs(serve);
+       app.add_option("--pace", args->pace,
+                      "--serve: simulated seconds per second (default 1), or max")
+           ->needs(serve);
+       app.add_option("--web", args->web, "--serve: folder of the built page (default web/dist)")
+           ->needs(serve);
        return [args] { return run_command(*args); };
      }}};
 

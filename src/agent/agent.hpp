@@ -60,6 +60,9 @@ class Agent {
   /// Thesis explorer nodes so far.
   std::int64_t nodes() const { return s_.nodes; }
   const AgentConfig& config() const { return s_.config; }
+  /// The explorer (behaviour.explorer.kind), read-only: the viewer draws a frontier
+  /// explorer's frontiers and goal.
+  const explore::Explorer* explorer() const { return s_.explorer.get(); }
 
  private:
   double heading(const SensorFrame& frame) const;

@@ -139,6 +139,8 @@ class FrontierExplorer {
   bool done() const { return end_.reason != EndReason::None; }
   const FrontierEnd& end() const { return end_; }
   const FrontierExplorerStats& stats() const { return stats_; }
+  /// The map geometry of the last choice: frontiers()'s cells are cells of it.
+  const mapping::MapGeometry& geometry() const { return geometry_; }
   /// The frontiers of the last choice (statuses set; cells in the map's cells, see detect()),
   /// for plots, tests and team allocation.
   std::vector<Frontier> frontiers() const;

@@ -76,7 +76,8 @@ class MissionDriver final : public StepDriver {
         opt_(opt),
         steps_(steps),
         coverage_(coverage),
-        report_every_(std::max<std::int64_t>(1, steps / 200)) {
+        report_every_(std::max<std::int64_t>(1, steps / 200)),
+        pacer_(opt.pace, opt.unpace) {
     // A mission that plans ends the run when every robot is done (duration_s is then a limit);
     // an exploring run lasts its duration, as the thesis's timed runs did.
     const agent::Mission mission(s.behaviour.mission);
@@ -85,6 +86,7 @@ class MissionDriver final : public StepDriver {
   }
 
   bool drive(std::int64_t k, double t) override {
+    pacer_.wait(t);
     if (stop_when_done_ && std::all_of(run_.agents.begin(), run_.agents.end(), [](const auto& a) {
           return a->phase() == agent::MissionPhase::Done;
         }))
@@ -119,8 +121,9 @@ class MissionDriver final : public StepDriver {
             i, t, "fusion",
             fmt::format("merged {} points from {} robots", m.points.size(), m.contributors),
             net_.fusion_position());
+      viewer_.merged(t, m.points);
     }
-    viewer_.step(k, t, sim, run_.agents);
+    viewer_.step(k, t, sim, run_.agents, rec_);
     return true;
   }
 
@@ -150,6 +153,7 @@ class MissionDriver final : public StepDriver {
   std::int64_t report_every_;
   bool stop_when_done_ = false;
   agent::Outbox outbox_;
+  Pacer pacer_;
 };
 
 }  // namespace
@@ -173,13 +177,15 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.dt_s));
   ViewerRecording viewer(
       opt.out_dir.empty() ? std::string() : (fs::path(opt.out_dir) / "viewer.jsonl").string(),
-      run->names, run->offsets, s.dt_s);
+      run->names, run->offsets, s.dt_s,
+      {s.team.radio.range_m, run->team, net.fusion_position(), n + (run->team ? 1 : 0) > 1},
+      opt.live);
   MapCoverage coverage(*run);  // robots with an occupancy grid only
   MissionDriver driver(s, *run, net, rec, trackers, writer, viewer, opt, steps, coverage);
   const std::int64_t steps_run = run_steps(run->sim, steps, driver);
   writer.drain(rec, run->names);
   writer.flush();
-  viewer.finish(run->sim.time_s(), run->agents);
+  viewer.finish(run->sim.time_s(), run->agents, rec);
   coverage.finish(run->sim.time_s(), *run);
 
   RunResult result;

@@ -5,12 +5,14 @@
 // the thesis did; only the evaluation does this, the brain never sees it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
 
 #include "eval/run_metrics.hpp"
 #include "runner/scenario.hpp"
+#include "runner/viewer_recording.hpp"
 
 namespace swarmmap::runner {
 
@@ -18,6 +20,14 @@ struct RunOptions {
   std::string out_dir;  ///< "" = write nothing (tests, studies that only need metrics)
   /// Called now and then with the fraction of the run done (0..1).
   std::function<void(double)> progress;
+  /// Live viewing (`swarmmap run --serve`): every viewer period's frame goes here
+  /// (viewer_recording.hpp); it must not block. Empty: none.
+  LiveOut live;
+  /// Simulated seconds per wall second (1 = real time); 0 = as fast as possible. Pacing only
+  /// sleeps between steps (step_loop.hpp Pacer): it never changes what the run computes.
+  double pace = 0.0;
+  /// Set (from another thread) to stop pacing and finish as fast as possible.
+  const std::atomic<bool>* unpace = nullptr;
 };
 
 struct RunResult {

@@ -4,6 +4,8 @@
 // driver does in between (brains, radio, recording, a follower fed the truth) is its own.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 
 #include "sim/simulator.hpp"
@@ -18,6 +20,24 @@ class StepDriver {
   virtual bool drive(std::int64_t k, double t_s) = 0;
   /// After the simulator advanced through step k.
   virtual void stepped(std::int64_t k) = 0;
+};
+
+/// Paces a run against the wall clock: wait(t) sleeps until simulated time t_s is due at
+/// `speed` times real time (steady clock, from the first call). It only ever sleeps: the
+/// simulated step never changes, so a paced run computes exactly what an unpaced one does.
+/// speed <= 0 (as fast as possible) never sleeps, nor once *unpace is set (e.g. by Ctrl-C).
+class Pacer {
+ public:
+  explicit Pacer(double speed = 0.0, const std::atomic<bool>* unpace = nullptr)
+      : speed_(speed), unpace_(unpace) {}
+  void wait(double t_s);
+
+ private:
+  double speed_;
+  const std::atomic<bool>* unpace_;
+  bool started_ = false;
+  std::chrono::steady_clock::time_point start_;
+  double t0_s_ = 0.0;
 };
 
 /// Runs up to max_steps steps; returns how many the simulator advanced.

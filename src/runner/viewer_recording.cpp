@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "explore/frontier_explorer_agent.hpp"
 
 namespace swarmmap::runner {
 
@@ -17,6 +19,14 @@ void num(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
+void xy(std::string& out, double x, double y) {
+  out += '[';
+  num(out, x);
+  out += ',';
+  num(out, y);
+  out += ']';
+}
+
 void head(std::string& out, double t_s, const std::string& robot, const char* kind) {
   out = "{\"t_s\":";
   num(out, t_s);
@@ -27,15 +37,42 @@ void head(std::string& out, double t_s, const std::string& robot, const char* ki
   out += '"';
 }
 
+const char* status_name(explore::FrontierStatus s) {
+  switch (s) {
+    case explore::FrontierStatus::Candidate:
+      return "candidate";
+    case explore::FrontierStatus::Chosen:
+      return "chosen";
+    case explore::FrontierStatus::Unreachable:
+      return "unreachable";
+    case explore::FrontierStatus::Beyond:
+      return "beyond";
+    case explore::FrontierStatus::Blacklisted:
+      return "blacklisted";
+    case explore::FrontierStatus::GivenUp:
+      return "given_up";
+  }
+  return "?";
+}
+
 }  // namespace
 
 ViewerRecording::ViewerRecording(const std::string& path, std::vector<std::string> names,
-                                 std::vector<Vec2> offsets, double dt_s)
+                                 std::vector<Vec2> offsets, double dt_s, TopologyNodes topology,
+                                 LiveOut live)
     : names_(std::move(names)),
       offsets_(std::move(offsets)),
       every_(std::max(1, static_cast<int>(std::lround(kPeriodS / dt_s)))),
+      topo_(topology),
+      live_(std::move(live)),
       points_sent_(names_.size(), 0),
-      last_point_(names_.size()) {
+      last_point_(names_.size()),
+      frontier_choice_(names_.size(), -1),
+      route_seen_(names_.size()),
+      live_points_(names_.size(), 0),
+      live_last_(names_.size()),
+      live_last_now_(names_.size()),
+      live_state_(2 * names_.size() + 2) {
   if (path.empty()) return;
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) throw Error(path, 0, "cannot write");
@@ -45,9 +82,19 @@ ViewerRecording::~ViewerRecording() {
   if (f_) std::fclose(f_);
 }
 
+void ViewerRecording::emit(std::string& line) {
+  if (f_) {
+    line += '\n';
+    std::fputs(line.c_str(), f_);
+    line.pop_back();
+  }
+  if (live_) frame_.lines.push_back(line);
+}
+
 void ViewerRecording::step(std::int64_t k, double t_s, const sim::Simulator& sim,
-                           const std::vector<std::unique_ptr<agent::Agent>>& agents) {
-  if (!f_ || k % every_ != 0) return;
+                           const std::vector<std::unique_ptr<agent::Agent>>& agents,
+                           const eval::Recorder& rec) {
+  if ((!f_ && !live_) || k % every_ != 0) return;
   for (std::size_t i = 0; i < names_.size(); ++i) {
     const int r = static_cast<int>(i);
     const Pose2 body = sim.true_pose(r);
@@ -76,11 +123,15 @@ void ViewerRecording::step(std::int64_t k, double t_s, const sim::Simulator& sim
         num(line_, oy + std::sin(yaw) * d);
         line_ += hit ? ",1]" : ",0]";
       }
-      line_ += "]}\n";
-      std::fputs(line_.c_str(), f_);
+      line_ += "]}";
+      emit(line_);
     }
-    write_points(i, t_s, *agents[i]);
+    if (f_) write_points(i, t_s, *agents[i]);
+    write_frontiers(i, t_s, *agents[i]);
+    write_route(i, t_s, *agents[i]);
   }
+  if (topo_.record) write_topology(t_s, sim);
+  if (live_) send_live(t_s, agents, rec);
 }
 
 void ViewerRecording::write_points(std::size_t i, double t_s, const agent::Agent& agent) {
@@ -97,11 +148,7 @@ void ViewerRecording::write_points(std::size_t i, double t_s, const agent::Agent
   line_ += ",\"points\":[";
   for (std::size_t p = from; p < pts.size(); ++p) {
     if (p > from) line_ += ',';
-    line_ += '[';
-    num(line_, pts[p].x + offsets_[i].x);
-    line_ += ',';
-    num(line_, pts[p].y + offsets_[i].y);
-    line_ += ']';
+    xy(line_, pts[p].x + offsets_[i].x, pts[p].y + offsets_[i].y);
   }
   line_ += "]}\n";
   std::fputs(line_.c_str(), f_);
@@ -109,10 +156,211 @@ void ViewerRecording::write_points(std::size_t i, double t_s, const agent::Agent
   last_point_[i] = pts.back();
 }
 
-void ViewerRecording::finish(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents) {
-  if (!f_) return;
-  for (std::size_t i = 0; i < names_.size(); ++i) write_points(i, t_s, *agents[i]);
-  std::fflush(f_);
+// A frontier explorer's frontiers of its last choice and its goal, in the world frame, written
+// when it made a new choice (or ended).
+void ViewerRecording::write_frontiers(std::size_t i, double t_s, const agent::Agent& agent) {
+  const auto* fa = dynamic_cast<const explore::FrontierExplorerAgent*>(agent.explorer());
+  if (!fa) return;
+  const explore::FrontierExplorer& fe = fa->frontier_explorer();
+  const int choices = fe.stats().choices + (fe.done() ? 1 : 0);
+  if (choices == frontier_choice_[i]) return;
+  frontier_choice_[i] = choices;
+  const Vec2 o = offsets_[i];
+  const mapping::MapGeometry& g = fe.geometry();
+  head(line_, t_s, names_[i], "frontiers");
+  line_ += ",\"cell_m\":";
+  num(line_, g.cell_m);
+  line_ += ",\"goal\":";
+  const std::vector<explore::Frontier> fs = fe.frontiers();
+  const auto chosen = std::find_if(fs.begin(), fs.end(), [](const explore::Frontier& f) {
+    return f.status == explore::FrontierStatus::Chosen;
+  });
+  if (chosen != fs.end() && chosen->has_goal && !fe.done())
+    xy(line_, chosen->goal_m.x + o.x, chosen->goal_m.y + o.y);
+  else
+    line_ += "null";
+  line_ += ",\"frontiers\":[";
+  for (std::size_t f = 0; f < fs.size(); ++f) {
+    if (f) line_ += ',';
+    line_ += "{\"status\":\"";
+    line_ += status_name(fs[f].status);
+    line_ += "\",\"centroid\":";
+    xy(line_, fs[f].centroid_m.x + o.x, fs[f].centroid_m.y + o.y);
+    line_ += ",\"cells\":[";
+    for (std::size_t c = 0; c < fs[f].cells.size(); ++c) {
+      if (c) line_ += ',';
+      const Vec2 p = g.center(fs[f].cells[c].x, fs[f].cells[c].y);
+      xy(line_, p.x + o.x, p.y + o.y);
+    }
+    line_ += "]}";
+  }
+  line_ += "]}";
+  emit(line_);
+  if (live_) live_state_[i] = line_;
+}
+
+// The first route planned and the route followed now (world frame), written when either changes.
+void ViewerRecording::write_route(std::size_t i, double t_s, const agent::Agent& agent) {
+  const std::vector<Vec2>& first = agent.first_route().waypoints;
+  const std::vector<Vec2>& now = agent.route();
+  if (first.empty() && now.empty()) return;
+  RouteSeen seen{first.size(), now.size(), now.empty() ? Vec2{} : now.front(),
+                 now.empty() ? Vec2{} : now.back()};
+  if (seen == route_seen_[i]) return;
+  route_seen_[i] = seen;
+  const Vec2 o = offsets_[i];
+  auto list = [&](const std::vector<Vec2>& pts) {
+    line_ += '[';
+    for (std::size_t p = 0; p < pts.size(); ++p) {
+      if (p) line_ += ',';
+      xy(line_, pts[p].x + o.x, pts[p].y + o.y);
+    }
+    line_ += ']';
+  };
+  head(line_, t_s, names_[i], "route");
+  line_ += ",\"first\":";
+  list(first);
+  line_ += ",\"route\":";
+  list(now);
+  line_ += '}';
+  emit(line_);
+  if (live_) live_state_[names_.size() + i] = line_;
+}
+
+// Who can talk to whom: the pairs of nodes (robots at their true positions, then the fusion
+// node) within the radio's range, written when the set changes.
+void ViewerRecording::write_topology(double t_s, const sim::Simulator& sim) {
+  const std::size_t n = names_.size() + (topo_.fusion ? 1 : 0);
+  auto at = [&](std::size_t a) {
+    return a < names_.size() ? sim.true_pose(static_cast<int>(a)).position
+                             : topo_.fusion_position_m;
+  };
+  std::vector<std::uint8_t> links(n * n, 0);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b) {
+      const Vec2 d = at(a) - at(b);
+      links[a * n + b] = std::hypot(d.x, d.y) <= topo_.range_m ? 1 : 0;
+    }
+  if (have_links_ && links == links_) return;
+  have_links_ = true;
+  links_ = std::move(links);
+  head(line_, t_s, "", "topology");
+  line_ += ",\"nodes\":[";
+  for (std::size_t a = 0; a < n; ++a) {
+    if (a) line_ += ',';
+    line_ += '"';
+    line_ += a < names_.size() ? names_[a] : std::string("fusion");
+    line_ += '"';
+  }
+  line_ += "],\"fusion\":";
+  if (topo_.fusion)
+    xy(line_, topo_.fusion_position_m.x, topo_.fusion_position_m.y);
+  else
+    line_ += "null";
+  line_ += ",\"links\":[";
+  bool first = true;
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      if (links_[a * n + b]) {
+        if (!first) line_ += ',';
+        first = false;
+        line_ += '[' + std::to_string(a) + ',' + std::to_string(b) + ']';
+      }
+  line_ += "]}";
+  emit(line_);
+  if (live_) live_state_[2 * names_.size()] = line_;
+}
+
+void ViewerRecording::merged(double t_s, const std::vector<Vec2>& points) {
+  if (!f_ && !live_) return;
+  head(line_, t_s, "", "merged");
+  line_ += ",\"points\":[";
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    if (p) line_ += ',';
+    xy(line_, points[p].x, points[p].y);
+  }
+  line_ += "]}";
+  emit(line_);
+  if (live_) live_state_[2 * names_.size() + 1] = line_;
+}
+
+// The frame of this period: the records above, the points the live viewer lacks (deltas against
+// what it has, so a dropped frame loses none), the recorder's trajectory samples and events
+// since the last frame taken. After a drop, the whole state again.
+void ViewerRecording::send_live(double t_s,
+                                const std::vector<std::unique_ptr<agent::Agent>>& agents,
+                                const eval::Recorder& rec) {
+  frame_.t_s = t_s;
+  if (live_resync_)
+    for (const std::string& s : live_state_)
+      if (!s.empty()) frame_.lines.push_back(s);
+  std::vector<std::size_t> points_now(names_.size());
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    const std::vector<Vec2> pts = agents[i]->obstacle_points();
+    points_now[i] = pts.size();
+    std::size_t from = live_points_[i];
+    if (live_resync_ || pts.size() < from ||
+        (from > 0 && (pts[from - 1].x != live_last_[i].x || pts[from - 1].y != live_last_[i].y)))
+      from = 0;
+    if (!pts.empty()) live_last_now_[i] = pts.back();
+    if (pts.size() == from) continue;
+    head(line_, t_s, names_[i], "points");
+    line_ += ",\"from\":" + std::to_string(from) + ",\"points\":[";
+    for (std::size_t p = from; p < pts.size(); ++p) {
+      if (p > from) line_ += ',';
+      xy(line_, pts[p].x + offsets_[i].x, pts[p].y + offsets_[i].y);
+    }
+    line_ += "]}";
+    frame_.lines.push_back(line_);
+  }
+  const auto& traj = rec.trajectory();
+  for (std::size_t p = live_poses_; p < traj.size(); ++p) {
+    const eval::TrajectorySample& x = traj[p];
+    head(line_, x.time_s, names_[x.robot], "pose");
+    line_ += ",\"pose\":[";
+    num(line_, x.truth.x());
+    line_ += ',';
+    num(line_, x.truth.y());
+    line_ += ',';
+    num(line_, x.truth.yaw);
+    line_ += ',';
+    num(line_, x.estimate.x());
+    line_ += ',';
+    num(line_, x.estimate.y());
+    line_ += ',';
+    num(line_, x.estimate.yaw);
+    line_ += "]}";
+    frame_.lines.push_back(line_);
+  }
+  const auto& events = rec.events();
+  for (std::size_t e = live_events_; e < events.size(); ++e) {
+    const eval::RecordedEvent& ev = events[e];
+    // As events.jsonl writes it (run_writer.cpp), plus its line there.
+    const nlohmann::json j{{"t_s", ev.time_s},  {"robot", names_[ev.robot]}, {"kind", "event"},
+                           {"event", ev.kind},  {"detail", ev.detail},       {"line", e + 1},
+                           {"x_m", ev.where.x}, {"y_m", ev.where.y}};
+    frame_.lines.push_back(j.dump());
+  }
+  if (live_(std::move(frame_))) {
+    live_points_ = points_now;
+    live_last_ = live_last_now_;
+    live_poses_ = traj.size();
+    live_events_ = events.size();
+    live_resync_ = false;
+  } else {
+    ++live_dropped_;
+    live_resync_ = true;
+  }
+  frame_ = ViewerFrame{};
+}
+
+void ViewerRecording::finish(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents,
+                             const eval::Recorder& rec) {
+  if (f_) {
+    for (std::size_t i = 0; i < names_.size(); ++i) write_points(i, t_s, *agents[i]);
+    std::fflush(f_);
+  }
+  if (live_) send_live(t_s, agents, rec);
 }
 
 }  // namespace swarmmap::runner

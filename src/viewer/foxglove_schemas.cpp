@@ -103,13 +103,16 @@ json scene_update_schema() {
                             {"colors", {{"type", "array"}, {"items", color()}}},
                             {"indices", {{"type", "array"}, {"items", {{"type", "integer"}}}}}},
                            {"type", "pose", "thickness", "scale_invariant", "points", "color"});
+  const json cube = object({{"pose", pose()}, {"size", vector3()}, {"color", color()}},
+                           {"pose", "size", "color"});
   const json entity = object({{"timestamp", time()},
                               {"frame_id", {{"type", "string"}}},
                               {"id", {{"type", "string"}}},
                               {"lifetime", time()},
                               {"frame_locked", {{"type", "boolean"}}},
                               {"metadata", {{"type", "array"}}},
-                              {"lines", {{"type", "array"}, {"items", line}}}},
+                              {"lines", {{"type", "array"}, {"items", line}}},
+                              {"cubes", {{"type", "array"}, {"items", cube}}}},
                              {"timestamp", "frame_id", "id", "lines"});
   const json deletion = object({{"timestamp", time()},
                                 {"type", {{"type", "integer"}, {"minimum", 0}, {"maximum", 1}}},

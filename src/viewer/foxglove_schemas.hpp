@@ -1,6 +1,6 @@
 // JSON Schemas (draft-07) of the Foxglove message types the viewer publishes, written for
 // swarmmap from the field lists of Foxglove's schema documentation: foxglove.Grid,
-// foxglove.FrameTransform, foxglove.PoseInFrame, foxglove.SceneUpdate (line primitives only),
+// foxglove.FrameTransform, foxglove.PoseInFrame, foxglove.SceneUpdate (line and cube primitives),
 // foxglove.LaserScan and foxglove.Log. Each schema lists the fields swarmmap always sends as
 // required, so a validator catches a message that lost one. Times are {sec, nsec}; lengths in m.
 #pragma once

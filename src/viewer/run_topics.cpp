@@ -98,11 +98,6 @@ std::string ros_map_grid(const fs::path& yaml_path, std::int64_t t_ns) {
   return g.dump();
 }
 
-struct GridGeometry {
-  double x0 = 0, y0 = 0, cell = 0.05;
-  int width = 0, height = 0;
-};
-
 GridGeometry ros_map_geometry(const fs::path& yaml_path) {
   const YAML::Node y = YAML::LoadFile(yaml_path.string());
   const world::GrayImage img =
@@ -134,10 +129,86 @@ std::string points_grid(const std::vector<std::array<double, 2>>& pts, const Gri
   return m.dump();
 }
 
-// What viewer.jsonl recorded for one robot.
-struct Recorded {
-  std::vector<TimedMessage> rays;  // SceneUpdate line lists
-};
+json rgba(double r, double g, double b, double a) {
+  return {{"r", r}, {"g", g}, {"b", b}, {"a", a}};
+}
+
+json xyz(double x, double y) {
+  return {{"x", x}, {"y", y}, {"z", 0.0}};
+}
+
+// A SceneUpdate line primitive (0 strip, 1 loop, 2 list) in the world frame.
+json line_prim(int type, json points, double thickness, json color) {
+  return {{"type", type},
+          {"pose", pose_json(0, 0, 0)},
+          {"thickness", thickness},
+          {"scale_invariant", false},
+          {"points", std::move(points)},
+          {"color", std::move(color)},
+          {"colors", json::array()},
+          {"indices", json::array()}};
+}
+
+json entity(std::int64_t t_ns, const std::string& id, json lines, json cubes = json::array(),
+            json metadata = json::array()) {
+  return {
+      {"timestamp", stamp(t_ns)},  {"frame_id", "world"},      {"id", id},
+      {"lifetime", stamp(0)},      {"frame_locked", false},    {"metadata", std::move(metadata)},
+      {"lines", std::move(lines)}, {"cubes", std::move(cubes)}};
+}
+
+// A whole SceneUpdate; delete_all first removes what this topic drew before (Foxglove keeps
+// entities by id until deleted), for topics whose entities come and go (frontiers).
+std::string scene(std::int64_t t_ns, json entities, bool delete_all = false) {
+  json del = json::array();
+  if (delete_all) del.push_back({{"timestamp", stamp(t_ns)}, {"type", 1}, {"id", ""}});
+  return json{{"deletions", std::move(del)}, {"entities", std::move(entities)}}.dump();
+}
+
+std::string grid_message(const std::string& cells, const GridGeometry& g, std::int64_t t_ns) {
+  const json m{{"timestamp", stamp(t_ns)},
+               {"frame_id", "world"},
+               {"pose", pose_json(g.x0, g.y0, 0.0)},
+               {"column_count", g.width},
+               {"cell_size", {{"x", g.cell}, {"y", g.cell}}},
+               {"row_stride", g.width},
+               {"cell_stride", 1},
+               {"fields", json::array({{{"name", "occupancy"}, {"offset", 0}, {"type", 2}}})},
+               {"data", base64(cells)}};
+  return m.dump();
+}
+
+std::string log_message(std::int64_t t_ns, const std::string& kind, const std::string& robot,
+                        const std::string& detail, int line_no) {
+  const bool warn = kind == "collision" || kind == "emergency_brake";
+  const json m{{"timestamp", stamp(t_ns)},
+               {"level", warn ? 3 : 2},
+               {"message", detail.empty() ? kind : kind + ": " + detail},
+               {"name", robot},
+               {"file", "events.jsonl"},
+               {"line", line_no}};
+  return m.dump();
+}
+
+// The route message: the first route planned (grey, dashed in the page) and the one followed now
+// (orange), each a line strip of world points.
+std::string route_message(const std::string& robot, std::int64_t t_ns, json first, json last) {
+  return scene(t_ns,
+               json::array({entity(
+                   t_ns, robot + "/route",
+                   json::array({line_prim(0, std::move(first), 0.02, rgba(0.6, 0.6, 0.6, 1.0)),
+                                line_prim(0, std::move(last), 0.02, rgba(0.9, 0.4, 0.1, 1.0))}))}));
+}
+
+json points_xyz(const json& pts, const std::string& where, int line_no) {
+  json out = json::array();
+  for (const json& q : pts) {
+    if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
+      throw Error(where, line_no, "a point is [x, y]");
+    out.push_back(xyz(q[0].get<double>(), q[1].get<double>()));
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -167,20 +238,281 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
+WorldGrid world_grid(const std::string& world_path, double cell_m) {
+  const world::LoadedWorld lw = world::load_world(world_path);
+  const world::SourceGrid g = world::rasterize(lw.world, cell_m);
+  std::string cells(static_cast<std::size_t>(g.occupied.width()) * g.occupied.height(), '\0');
+  for (int y = 0; y < g.occupied.height(); ++y)
+    for (int x = 0; x < g.occupied.width(); ++x)
+      cells[static_cast<std::size_t>(y) * g.occupied.width() + x] =
+          static_cast<char>(g.occupied(x, y) ? 100 : 0);
+  WorldGrid w;
+  w.geometry = {g.origin.x, g.origin.y, g.resolution_m, g.occupied.width(), g.occupied.height()};
+  w.message = grid_message(cells, w.geometry, 0);
+  return w;
+}
+
+// The records of viewer.jsonl (and a live run's pose and event lines) turned into messages, in
+// the order they come: replay (load) and live mode go through this one path, so replay shows
+// what live showed. Messages go to `out` by topic; poses and the topology into the RunTopics.
+struct RunTopics::Ingest {
+  std::map<std::string, int> robot;          // name -> index
+  std::map<std::string, GridGeometry> grid;  // a robot's map grid (else default_grid)
+  std::optional<GridGeometry> default_grid;  // the world's bounds
+  std::optional<GridGeometry> team_grid;     // the merged map's grid (else default_grid)
+  struct Points {
+    std::vector<std::array<double, 2>> points;
+    double map_second = -1;  // floor(t) of the last map message
+    bool pending = false;    // points changed since it
+    double pending_t = 0;
+  };
+  std::map<std::string, Points> points;
+  std::map<std::string, std::vector<TimedMessage>> out;  // by topic
+  std::map<std::string, int> topic_ids;                  // live: topic -> channel id
+
+  const GridGeometry* grid_of(const std::string& r) const {
+    const auto it = grid.find(r);
+    if (it != grid.end()) return &it->second;
+    return default_grid ? &*default_grid : nullptr;
+  }
+
+  void map_message(const std::string& r, Points& p, double t) {
+    p.pending = false;
+    p.map_second = std::floor(t);
+    if (const GridGeometry* g = grid_of(r))
+      out["/" + r + "/map"].push_back(
+          {to_ns(t), std::make_shared<const std::string>(points_grid(p.points, *g, to_ns(t)))});
+  }
+
+  void flush() {
+    for (auto& [r, p] : points)
+      if (p.pending) map_message(r, p, p.pending_t);
+  }
+
+  void record(RunTopics& rt, const std::string& line, const std::string& where, int line_no) {
+    const json r = json::parse(line, nullptr, false);
+    if (r.is_discarded() || !r.is_object() || !r.contains("t_s") || !r["t_s"].is_number() ||
+        !r.contains("robot") || !r["robot"].is_string() || !r.contains("kind") ||
+        !r["kind"].is_string())
+      throw Error(where, line_no, "not a viewer record (t_s, robot, kind)");
+    const double t = r["t_s"].get<double>();
+    const std::int64_t tn = to_ns(t);
+    const std::string name = r["robot"].get<std::string>();
+    const std::string kind = r["kind"].get<std::string>();
+    rt.end_ns_ = std::max(rt.end_ns_, tn);
+    try {
+      if (kind == "rays") {
+        json pts = json::array();
+        for (const json& ray : r.at("rays")) {
+          if (!ray.is_array() || ray.size() != 5)
+            throw Error(where, line_no, "a ray is [x0,y0,x1,y1,hit]");
+          pts.push_back(xyz(ray[0].get<double>(), ray[1].get<double>()));
+          pts.push_back(xyz(ray[2].get<double>(), ray[3].get<double>()));
+        }
+        out["/" + name + "/rays"].push_back(
+            {tn,
+             std::make_shared<const std::string>(scene(
+                 tn, json::array({entity(tn, name + "/rays",
+                                         json::array({line_prim(2, std::move(pts), 0.005,
+                                                                rgba(1.0, 0.55, 0.0, 0.8))}))})))});
+      } else if (kind == "points") {
+        Points& p = points[name];
+        const std::size_t from = r.at("from").get<std::size_t>();
+        if (from > p.points.size())
+          throw Error(where, line_no, "points from beyond those recorded");
+        p.points.resize(from);
+        for (const json& q : r.at("points"))
+          p.points.push_back({q.at(0).get<double>(), q.at(1).get<double>()});
+        // A map message at most once per simulated second: the first change in each second
+        // goes out at once, later ones wait for the next second (or the end).
+        if (std::floor(t) != p.map_second) {
+          map_message(name, p, t);
+        } else {
+          p.pending = true;
+          p.pending_t = t;
+        }
+      } else if (kind == "route") {
+        out["/" + name + "/route"].push_back(
+            {tn, std::make_shared<const std::string>(
+                     route_message(name, tn, points_xyz(r.at("first"), where, line_no),
+                                   points_xyz(r.at("route"), where, line_no)))});
+      } else if (kind == "frontiers") {
+        const double cell = r.at("cell_m").get<double>();
+        json ents = json::array();
+        int k = 0;
+        for (const json& f : r.at("frontiers")) {
+          const std::string status = f.at("status").get<std::string>();
+          const json col = status == "chosen"      ? rgba(0.1, 0.8, 0.2, 0.9)
+                           : status == "candidate" ? rgba(0.0, 0.7, 0.9, 0.8)
+                                                   : rgba(0.5, 0.5, 0.5, 0.6);
+          json cubes = json::array();
+          for (const json& c : f.at("cells"))
+            cubes.push_back({{"pose", pose_json(c.at(0).get<double>(), c.at(1).get<double>(), 0)},
+                             {"size", {{"x", cell}, {"y", cell}, {"z", 0.01}}},
+                             {"color", col}});
+          ents.push_back(entity(tn, fmt::format("{}/frontier/{}", name, k++), json::array(),
+                                std::move(cubes),
+                                json::array({{{"key", "status"}, {"value", status}}})));
+        }
+        const json& goal = r.at("goal");
+        if (!goal.is_null()) {
+          const double gx = goal.at(0).get<double>(), gy = goal.at(1).get<double>();
+          json ring = json::array();
+          for (int i = 0; i < 16; ++i) {
+            const double a = 2 * std::numbers::pi * i / 16;
+            ring.push_back(xyz(gx + 0.06 * std::cos(a), gy + 0.06 * std::sin(a)));
+          }
+          ents.push_back(
+              entity(tn, name + "/goal",
+                     json::array({line_prim(1, std::move(ring), 0.015, rgba(0.9, 0.1, 0.7, 1.0))}),
+                     json::array(), json::array({{{"key", "goal"}, {"value", "1"}}})));
+        }
+        out["/" + name + "/frontiers"].push_back(
+            {tn, std::make_shared<const std::string>(scene(tn, std::move(ents), true))});
+      } else if (kind == "topology") {
+        TopologyState s;
+        s.t_ns = tn;
+        for (const json& n : r.at("nodes")) s.nodes.push_back(n.get<std::string>());
+        if (!r.at("fusion").is_null())
+          s.fusion = std::array<double, 2>{r["fusion"].at(0).get<double>(),
+                                           r["fusion"].at(1).get<double>()};
+        for (const json& l : r.at("links")) {
+          const int a = l.at(0).get<int>(), b = l.at(1).get<int>();
+          const int n = static_cast<int>(s.nodes.size());
+          if (a < 0 || b < 0 || a >= n || b >= n) throw Error(where, line_no, "a link's node");
+          s.links.push_back({a, b});
+        }
+        rt.topology_.push_back(std::move(s));
+      } else if (kind == "merged") {
+        const GridGeometry* g = team_grid ? &*team_grid : default_grid ? &*default_grid : nullptr;
+        std::vector<std::array<double, 2>> pts;
+        for (const json& q : r.at("points"))
+          pts.push_back({q.at(0).get<double>(), q.at(1).get<double>()});
+        if (g)
+          out["/team/map"].push_back(
+              {tn, std::make_shared<const std::string>(points_grid(pts, *g, tn))});
+      } else if (kind == "pose") {
+        const auto it = robot.find(name);
+        const json& v = r.at("pose");
+        if (it == robot.end() || !v.is_array() || v.size() != 6)
+          throw Error(where, line_no, "a pose of a known robot: [x, y, yaw, est x, y, yaw]");
+        PoseSample p;
+        p.t_s = t;
+        p.true_x = v[0].get<double>(), p.true_y = v[1].get<double>();
+        p.true_yaw = v[2].get<double>();
+        p.est_x = v[3].get<double>(), p.est_y = v[4].get<double>();
+        p.est_yaw = v[5].get<double>();
+        rt.poses_[it->second].push_back(p);
+      } else if (kind == "event") {
+        out["/events"].push_back({tn, std::make_shared<const std::string>(log_message(
+                                          tn, r.at("event").get<std::string>(), name,
+                                          r.value("detail", ""), r.at("line").get<int>()))});
+      }
+      // Other kinds: from a newer swarmmap; skipped.
+    } catch (const json::exception& e) {
+      throw Error(where, line_no, fmt::format("malformed {} record: {}", kind, e.what()));
+    }
+  }
+};
+
+RunTopics::RunTopics() = default;
+RunTopics::~RunTopics() = default;
+RunTopics::RunTopics(RunTopics&&) noexcept = default;
+RunTopics& RunTopics::operator=(RunTopics&&) noexcept = default;
+
+void RunTopics::add_channel(std::string topic, std::string schema, ChannelKind kind, int robot,
+                            std::vector<TimedMessage> msgs, bool every) {
+  Channel c;
+  c.id = static_cast<int>(channels_.size()) + 1;
+  c.topic = std::move(topic);
+  c.schema_name = std::move(schema);
+  c.kind = kind;
+  c.robot = robot;
+  c.every_message = every;
+  channels_.push_back(std::move(c));
+  timed_.resize(channels_.size() + 1);
+  timed_[channels_.back().id] = std::move(msgs);
+}
+
+RunTopics RunTopics::live(const LiveSetup& setup) {
+  RunTopics rt;
+  rt.live_ = true;
+  rt.ingest_ = std::make_unique<Ingest>();
+  rt.name_ = setup.name;
+  rt.robots_ = setup.robots;
+  rt.poses_.resize(rt.robots_.size());
+  rt.robot_radius_m_ = setup.robot_radius_m;
+  Ingest& in = *rt.ingest_;
+  for (int r = 0; r < static_cast<int>(rt.robots_.size()); ++r) in.robot[rt.robots_[r]] = r;
+  if (setup.world) {
+    in.default_grid = setup.world->geometry;
+    rt.add_channel("/world/map", "foxglove.Grid", ChannelKind::Timed, -1,
+                   {{0, std::make_shared<const std::string>(setup.world->message)}});
+  }
+  if (setup.team) rt.add_channel("/team/map", "foxglove.Grid", ChannelKind::Timed, -1);
+  if (setup.topology)
+    rt.add_channel("/team/topology", "foxglove.SceneUpdate", ChannelKind::Topology, -1);
+  rt.add_channel("/events", "foxglove.Log", ChannelKind::Timed, -1, {}, true);
+  for (int r = 0; r < static_cast<int>(rt.robots_.size()); ++r) {
+    const std::string& n = rt.robots_[r];
+    rt.add_channel("/" + n + "/tf", "foxglove.FrameTransform", ChannelKind::TrueTransform, r);
+    rt.add_channel("/" + n + "/true_pose", "foxglove.PoseInFrame", ChannelKind::TruePose, r);
+    rt.add_channel("/" + n + "/estimated_pose", "foxglove.PoseInFrame", ChannelKind::EstimatedPose,
+                   r);
+    if (setup.world) rt.add_channel("/" + n + "/map", "foxglove.Grid", ChannelKind::Timed, r);
+    rt.add_channel("/" + n + "/route", "foxglove.SceneUpdate", ChannelKind::Timed, r);
+    rt.add_channel("/" + n + "/rays", "foxglove.SceneUpdate", ChannelKind::Timed, r);
+    if (r < static_cast<int>(setup.frontiers.size()) && setup.frontiers[r])
+      rt.add_channel("/" + n + "/frontiers", "foxglove.SceneUpdate", ChannelKind::Timed, r);
+  }
+  for (const Channel& c : rt.channels_) in.topic_ids[c.topic] = c.id;
+  return rt;
+}
+
+void RunTopics::ingest(const std::string& line, const std::string& where) {
+  if (!ingest_) throw Error(where, 0, "not a live run");
+  ingest_->record(*this, line, where, 0);
+  drain_ingested();
+}
+
+void RunTopics::flush() {
+  if (!ingest_) return;
+  ingest_->flush();
+  drain_ingested();
+}
+
+void RunTopics::drain_ingested() {
+  for (auto& [topic, msgs] : ingest_->out) {
+    const auto id = ingest_->topic_ids.find(topic);
+    if (id != ingest_->topic_ids.end()) {
+      auto& v = timed_[id->second];
+      for (TimedMessage& m : msgs) {
+        // Each list stays in time order (records come in time order; this only guards it).
+        if (!v.empty() && m.t_ns < v.back().t_ns) m.t_ns = v.back().t_ns;
+        v.push_back(std::move(m));
+      }
+    }
+    msgs.clear();
+  }
+}
+
 RunTopics RunTopics::load(const std::string& run_dir) {
   RunTopics rt;
   const fs::path dir(run_dir);
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw Error(run_dir, 0, "not a run directory");
 
-  // The resolved scenario: name, world, robot profiles (for the body radius).
+  // The resolved scenario: name, world, robot profiles (for the body radius), the map cell.
   std::string world_path;
+  double cell_m = 0.05;
   const fs::path resolved = dir / "scenario.resolved.yaml";
   if (fs::exists(resolved, ec)) {
     try {
       const YAML::Node s = YAML::LoadFile(resolved.string());
       if (s["name"]) rt.name_ = s["name"].as<std::string>();
       if (s["world"]) world_path = s["world"].as<std::string>();
+      if (s["outputs"] && s["outputs"]["map_cell_m"])
+        cell_m = s["outputs"]["map_cell_m"].as<double>();
       if (s["robots"] && s["robots"].size() > 0 && s["robots"][0]["profile"]) {
         try {
           rt.robot_radius_m_ =
@@ -255,103 +587,18 @@ RunTopics RunTopics::load(const std::string& run_dir) {
     const double t = e["t_s"].get<double>();
     const std::string kind = e.value("kind", "");
     const std::string robot = e.value("robot", "");
-    const std::string detail = e.value("detail", "");
     if (kind == "share") first_share.try_emplace(robot, t);
     if (kind == "route") first_route.try_emplace(robot, t);
     if (kind == "fusion" && !fusion_t) fusion_t = t;
-    const bool warn = kind == "collision" || kind == "emergency_brake";
-    const json m{{"timestamp", stamp(to_ns(t))},
-                 {"level", warn ? 3 : 2},
-                 {"message", detail.empty() ? kind : kind + ": " + detail},
-                 {"name", robot},
-                 {"file", "events.jsonl"},
-                 {"line", line_no}};
-    log.push_back({to_ns(t), std::make_shared<const std::string>(m.dump())});
+    log.push_back({to_ns(t), std::make_shared<const std::string>(log_message(
+                                 to_ns(t), kind, robot, e.value("detail", ""), line_no))});
     rt.end_ns_ = std::max(rt.end_ns_, to_ns(t));
   }
   std::stable_sort(log.begin(), log.end(),
                    [](const TimedMessage& a, const TimedMessage& b) { return a.t_ns < b.t_ns; });
 
-  // viewer.jsonl (runner/viewer_recording.hpp): rays and growing obstacle points per robot.
-  std::map<std::string, Recorded> recorded;
-  std::map<std::string, std::vector<std::array<double, 2>>> points;
-  // Per robot, its points after each simulated second that added some (t, points).
-  std::map<std::string, std::vector<std::pair<double, std::vector<std::array<double, 2>>>>>
-      snapshots;
-  const std::string vj = (dir / "viewer.jsonl").string();
-  std::ifstream vin(vj);
-  line_no = 0;
-  while (vin && std::getline(vin, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    const json r = json::parse(line, nullptr, false);
-    if (r.is_discarded() || !r.is_object() || !r.contains("t_s") || !r["t_s"].is_number() ||
-        !r.contains("robot") || !r["robot"].is_string() || !r.contains("kind"))
-      throw Error(vj, line_no, "not a viewer record (t_s, robot, kind)");
-    const double t = r["t_s"].get<double>();
-    const std::string robot = r["robot"].get<std::string>();
-    const std::string kind = r["kind"].get<std::string>();
-    rt.end_ns_ = std::max(rt.end_ns_, to_ns(t));
-    if (kind == "rays") {
-      json pts = json::array();
-      for (const json& ray : r.at("rays")) {
-        if (!ray.is_array() || ray.size() != 5)
-          throw Error(vj, line_no, "a ray is [x0,y0,x1,y1,hit]");
-        pts.push_back({{"x", ray[0]}, {"y", ray[1]}, {"z", 0.0}});
-        pts.push_back({{"x", ray[2]}, {"y", ray[3]}, {"z", 0.0}});
-      }
-      const json line_list{{"type", 2},
-                           {"pose", pose_json(0, 0, 0)},
-                           {"thickness", 0.005},
-                           {"scale_invariant", false},
-                           {"points", pts},
-                           {"color", {{"r", 1.0}, {"g", 0.55}, {"b", 0.0}, {"a", 0.8}}},
-                           {"colors", json::array()},
-                           {"indices", json::array()}};
-      const json m{{"deletions", json::array()},
-                   {"entities", json::array({{{"timestamp", stamp(to_ns(t))},
-                                              {"frame_id", "world"},
-                                              {"id", robot + "/rays"},
-                                              {"lifetime", stamp(0)},
-                                              {"frame_locked", false},
-                                              {"metadata", json::array()},
-                                              {"lines", json::array({line_list})}}})}};
-      recorded[robot].rays.push_back({to_ns(t), std::make_shared<const std::string>(m.dump())});
-    } else if (kind == "points") {
-      auto& p = points[robot];
-      const std::size_t from = r.at("from").get<std::size_t>();
-      if (from > p.size()) throw Error(vj, line_no, "points from beyond those recorded");
-      p.resize(from);
-      for (const json& q : r.at("points"))
-        p.push_back({q.at(0).get<double>(), q.at(1).get<double>()});
-      auto& snaps = snapshots[robot];
-      if (!snaps.empty() && std::floor(snaps.back().first) == std::floor(t))
-        snaps.back() = {t, p};
-      else
-        snaps.push_back({t, p});
-    }
-  }
-  auto add = [&](std::string topic, std::string schema, ChannelKind kind, int robot,
-                 std::vector<TimedMessage> msgs = {}, bool every = false) {
-    Channel c;
-    c.id = static_cast<int>(rt.channels_.size()) + 1;
-    c.topic = std::move(topic);
-    c.schema_name = std::move(schema);
-    c.kind = kind;
-    c.robot = robot;
-    c.every_message = every;
-    rt.channels_.push_back(std::move(c));
-    rt.timed_.resize(rt.channels_.size() + 1);
-    rt.timed_[rt.channels_.back().id] = std::move(msgs);
-  };
-
   // Ground truth from the run's world, on the run's map cell.
-  double cell_m = 0.05;
-  if (fs::exists(resolved, ec)) {
-    const YAML::Node s = YAML::LoadFile(resolved.string());
-    if (s["outputs"] && s["outputs"]["map_cell_m"])
-      cell_m = s["outputs"]["map_cell_m"].as<double>();
-  }
+  std::optional<WorldGrid> truth;
   if (!world_path.empty()) {
     try {
       // A relative world path is relative to where `swarmmap run` ran: try the current folder,
@@ -363,58 +610,71 @@ RunTopics RunTopics::load(const std::string& run_dir) {
         else if (const auto found = find_data_path(world_path))
           wp = *found;
       }
-      const world::LoadedWorld lw = world::load_world(wp);
-      const world::SourceGrid g = world::rasterize(lw.world, cell_m);
-      std::string cells(static_cast<std::size_t>(g.occupied.width()) * g.occupied.height(), '\0');
-      for (int y = 0; y < g.occupied.height(); ++y)
-        for (int x = 0; x < g.occupied.width(); ++x)
-          cells[static_cast<std::size_t>(y) * g.occupied.width() + x] =
-              static_cast<char>(g.occupied(x, y) ? 100 : 0);
-      const json m{{"timestamp", stamp(0)},
-                   {"frame_id", "world"},
-                   {"pose", pose_json(g.origin.x, g.origin.y, 0.0)},
-                   {"column_count", g.occupied.width()},
-                   {"cell_size", {{"x", g.resolution_m}, {"y", g.resolution_m}}},
-                   {"row_stride", g.occupied.width()},
-                   {"cell_stride", 1},
-                   {"fields", json::array({{{"name", "occupancy"}, {"offset", 0}, {"type", 2}}})},
-                   {"data", base64(cells)}};
-      add("/world/map", "foxglove.Grid", ChannelKind::Timed, -1,
-          {{0, std::make_shared<const std::string>(m.dump())}});
+      truth = world_grid(wp, cell_m);
     } catch (const Error& e) {
       rt.warnings_.push_back(std::string("no ground-truth map: ") + e.what());
     }
   }
+
+  // viewer.jsonl (runner/viewer_recording.hpp): what the viewer records, through the path live
+  // mode takes. The robots' maps are drawn on the grids of their map files (else the world's).
+  Ingest ing;
+  for (int r = 0; r < static_cast<int>(rt.robots_.size()); ++r) {
+    ing.robot[rt.robots_[r]] = r;
+    const fs::path map = dir / ("map_" + rt.robots_[r] + ".yaml");
+    if (fs::exists(map, ec)) ing.grid[rt.robots_[r]] = ros_map_geometry(map);
+  }
+  if (truth) ing.default_grid = truth->geometry;
   if (fs::exists(dir / "map_team.yaml", ec))
-    add("/team/map", "foxglove.Grid", ChannelKind::Timed, -1,
-        {{to_ns(fusion_t.value_or(last_t)),
-          std::make_shared<const std::string>(
-              ros_map_grid(dir / "map_team.yaml", to_ns(fusion_t.value_or(last_t))))}});
-  add("/events", "foxglove.Log", ChannelKind::Timed, -1, std::move(log), true);
+    ing.team_grid = ros_map_geometry(dir / "map_team.yaml");
+  const std::string vj = (dir / "viewer.jsonl").string();
+  std::ifstream vin(vj);
+  line_no = 0;
+  while (vin && std::getline(vin, line)) {
+    ++line_no;
+    if (!line.empty()) ing.record(rt, line, vj, line_no);
+  }
+  ing.flush();
+  auto take = [&](const std::string& topic) {
+    auto it = ing.out.find(topic);
+    return it == ing.out.end() ? std::vector<TimedMessage>{} : std::move(it->second);
+  };
+
+  if (truth)
+    rt.add_channel("/world/map", "foxglove.Grid", ChannelKind::Timed, -1,
+                   {{0, std::make_shared<const std::string>(truth->message)}});
+  if (auto merged = take("/team/map"); !merged.empty())
+    rt.add_channel("/team/map", "foxglove.Grid", ChannelKind::Timed, -1, std::move(merged));
+  else if (fs::exists(dir / "map_team.yaml", ec))
+    rt.add_channel("/team/map", "foxglove.Grid", ChannelKind::Timed, -1,
+                   {{to_ns(fusion_t.value_or(last_t)),
+                     std::make_shared<const std::string>(
+                         ros_map_grid(dir / "map_team.yaml", to_ns(fusion_t.value_or(last_t))))}});
+  if (!rt.topology_.empty())
+    rt.add_channel("/team/topology", "foxglove.SceneUpdate", ChannelKind::Topology, -1);
+  rt.add_channel("/events", "foxglove.Log", ChannelKind::Timed, -1, std::move(log), true);
 
   for (int r = 0; r < static_cast<int>(rt.robots_.size()); ++r) {
     const std::string& n = rt.robots_[r];
-    add("/" + n + "/tf", "foxglove.FrameTransform", ChannelKind::TrueTransform, r);
-    add("/" + n + "/true_pose", "foxglove.PoseInFrame", ChannelKind::TruePose, r);
-    add("/" + n + "/estimated_pose", "foxglove.PoseInFrame", ChannelKind::EstimatedPose, r);
+    rt.add_channel("/" + n + "/tf", "foxglove.FrameTransform", ChannelKind::TrueTransform, r);
+    rt.add_channel("/" + n + "/true_pose", "foxglove.PoseInFrame", ChannelKind::TruePose, r);
+    rt.add_channel("/" + n + "/estimated_pose", "foxglove.PoseInFrame", ChannelKind::EstimatedPose,
+                   r);
     const fs::path map = dir / ("map_" + n + ".yaml");
-    const auto snaps = snapshots.find(n);
-    if (snaps != snapshots.end() && fs::exists(map, ec)) {
-      // The map as it grew: the grid geometry of map_<robot>.yaml, the points of viewer.jsonl.
-      const GridGeometry g = ros_map_geometry(map);
-      std::vector<TimedMessage> msgs;
-      for (const auto& [t, pts] : snaps->second)
-        msgs.push_back(
-            {to_ns(t), std::make_shared<const std::string>(points_grid(pts, g, to_ns(t)))});
-      add("/" + n + "/map", "foxglove.Grid", ChannelKind::Timed, r, std::move(msgs));
+    if (auto maps = take("/" + n + "/map"); !maps.empty()) {
+      rt.add_channel("/" + n + "/map", "foxglove.Grid", ChannelKind::Timed, r, std::move(maps));
     } else if (fs::exists(map, ec)) {
       const auto share = first_share.find(n);
       const std::int64_t t = to_ns(share != first_share.end() ? share->second : last_t);
-      add("/" + n + "/map", "foxglove.Grid", ChannelKind::Timed, r,
-          {{t, std::make_shared<const std::string>(ros_map_grid(map, t))}});
+      rt.add_channel("/" + n + "/map", "foxglove.Grid", ChannelKind::Timed, r,
+                     {{t, std::make_shared<const std::string>(ros_map_grid(map, t))}});
     }
     const fs::path route = dir / ("route_" + n + ".csv");
-    if (fs::exists(route, ec)) {
+    if (auto routes = take("/" + n + "/route"); !routes.empty()) {
+      rt.add_channel("/" + n + "/route", "foxglove.SceneUpdate", ChannelKind::Timed, r,
+                     std::move(routes));
+    } else if (fs::exists(route, ec)) {
+      // Runs recorded before viewer.jsonl held routes: the first and last routes of the file.
       std::ifstream rin(route);
       json first = json::array(), last = json::array();
       int ln = 0;
@@ -422,42 +682,21 @@ RunTopics RunTopics::load(const std::string& run_dir) {
         if (++ln == 1 || line.empty()) continue;
         const std::vector<std::string> f = split_csv(line);
         if (f.size() != 3) throw Error(route.string(), ln, "expected route,x_m,y_m");
-        const json p{{"x", parse_double(f[1], route.string(), ln)},
-                     {"y", parse_double(f[2], route.string(), ln)},
-                     {"z", 0.0}};
-        (f[0] == "first" ? first : last).push_back(p);
+        (f[0] == "first" ? first : last)
+            .push_back(xyz(parse_double(f[1], route.string(), ln),
+                           parse_double(f[2], route.string(), ln)));
       }
       const auto at = first_route.find(n);
       const std::int64_t t = to_ns(at != first_route.end() ? at->second : 0.0);
-      auto strip = [&](const json& pts, double r_, double g_, double b_) {
-        return json{{"type", 0},
-                    {"pose", pose_json(0, 0, 0)},
-                    {"thickness", 0.02},
-                    {"scale_invariant", false},
-                    {"points", pts},
-                    {"color", {{"r", r_}, {"g", g_}, {"b", b_}, {"a", 1.0}}},
-                    {"colors", json::array()},
-                    {"indices", json::array()}};
-      };
-      const json m{
-          {"deletions", json::array()},
-          {"entities", json::array({{{"timestamp", stamp(t)},
-                                     {"frame_id", "world"},
-                                     {"id", n + "/route"},
-                                     {"lifetime", stamp(0)},
-                                     {"frame_locked", false},
-                                     {"metadata", json::array()},
-                                     {"lines", json::array({strip(first, 0.6, 0.6, 0.6),
-                                                            strip(last, 0.9, 0.4, 0.1)})}}})}};
-      add("/" + n + "/route", "foxglove.SceneUpdate", ChannelKind::Timed, r,
-          {{t, std::make_shared<const std::string>(m.dump())}});
+      rt.add_channel("/" + n + "/route", "foxglove.SceneUpdate", ChannelKind::Timed, r,
+                     {{t, std::make_shared<const std::string>(route_message(n, t, first, last))}});
     }
-  }
-  for (int r = 0; r < static_cast<int>(rt.robots_.size()); ++r) {
-    auto it = recorded.find(rt.robots_[r]);
-    if (it != recorded.end() && !it->second.rays.empty())
-      add("/" + rt.robots_[r] + "/rays", "foxglove.SceneUpdate", ChannelKind::Timed, r,
-          std::move(it->second.rays));
+    if (auto rays = take("/" + n + "/rays"); !rays.empty())
+      rt.add_channel("/" + n + "/rays", "foxglove.SceneUpdate", ChannelKind::Timed, r,
+                     std::move(rays));
+    if (auto fr = take("/" + n + "/frontiers"); !fr.empty())
+      rt.add_channel("/" + n + "/frontiers", "foxglove.SceneUpdate", ChannelKind::Timed, r,
+                     std::move(fr));
   }
   return rt;
 }
@@ -498,6 +737,7 @@ std::shared_ptr<const std::string> RunTopics::state_at(int channel, std::int64_t
     if (it == v.begin()) return nullptr;
     return (it - 1)->json;
   }
+  if (c.kind == ChannelKind::Topology) return topology_at(t_ns);
   const PoseSample p = pose_at(c.robot, static_cast<double>(t_ns) * 1e-9);
   json m;
   if (c.kind == ChannelKind::TrueTransform) {
@@ -514,6 +754,41 @@ std::shared_ptr<const std::string> RunTopics::state_at(int channel, std::int64_t
                         : pose_json(p.est_x, p.est_y, p.est_yaw)}};
   }
   return std::make_shared<const std::string>(m.dump());
+}
+
+// The links in force at t, drawn between where their nodes are at t (robots: the true pose
+// interpolated at t; the fusion node: where it stands).
+std::shared_ptr<const std::string> RunTopics::topology_at(std::int64_t t_ns) const {
+  auto it = std::upper_bound(topology_.begin(), topology_.end(), t_ns,
+                             [](std::int64_t t, const TopologyState& s) { return t < s.t_ns; });
+  if (it == topology_.begin()) return nullptr;
+  const TopologyState& s = *(it - 1);
+  const double t_s = static_cast<double>(t_ns) * 1e-9;
+  std::vector<std::optional<std::array<double, 2>>> at(s.nodes.size());
+  for (std::size_t n = 0; n < s.nodes.size(); ++n) {
+    if (s.nodes[n] == "fusion" && s.fusion) {
+      at[n] = s.fusion;
+      continue;
+    }
+    const auto r = std::find(robots_.begin(), robots_.end(), s.nodes[n]);
+    if (r != robots_.end()) {
+      const PoseSample p = pose_at(static_cast<int>(r - robots_.begin()), t_s);
+      at[n] = std::array<double, 2>{p.true_x, p.true_y};
+    }
+  }
+  json pts = json::array();
+  std::string names;
+  for (const auto& [a, b] : s.links) {
+    if (!at[a] || !at[b]) continue;
+    pts.push_back(xyz((*at[a])[0], (*at[a])[1]));
+    pts.push_back(xyz((*at[b])[0], (*at[b])[1]));
+    names += (names.empty() ? "" : " ") + s.nodes[a] + "-" + s.nodes[b];
+  }
+  return std::make_shared<const std::string>(scene(
+      t_ns, json::array(
+                {entity(t_ns, "team/topology",
+                        json::array({line_prim(2, std::move(pts), 0.01, rgba(0.3, 0.5, 1.0, 0.7))}),
+                        json::array(), json::array({{{"key", "links"}, {"value", names}}}))})));
 }
 
 std::vector<const TimedMessage*> RunTopics::between(int channel, std::int64_t from_ns,

@@ -7,14 +7,24 @@
 //   /<robot>/estimated_pose  foxglove.PoseInFrame     trajectory.csv est_*, frame "world"
 //   /<robot>/map             foxglove.Grid   map_<robot>.yaml (int8: -1 unknown, 0 free, 100
 //                                            occupied), at its first `share` event, else the end
-//   /<robot>/route           foxglove.SceneUpdate     route_<robot>.csv, at its first `route` event
+//   /<robot>/route           foxglove.SceneUpdate     viewer.jsonl `route` records (else
+//                                            route_<robot>.csv, at its first `route` event)
+//   /<robot>/rays            foxglove.SceneUpdate     viewer.jsonl `rays`, 10 Hz
+//   /<robot>/frontiers       foxglove.SceneUpdate     viewer.jsonl `frontiers` (frontier explorer)
+//   /team/topology           foxglove.SceneUpdate     viewer.jsonl `topology`: the radio links
+//                                            drawn between the nodes' true positions at t
+// Live mode (`swarmmap run --serve`) builds the same topics as the run goes from the same
+// records (RunTopics::live, ingest), plus `pose` and `event` lines in place of trajectory.csv
+// and events.jsonl; docs/viewer.md has the formats.
 // Poses are state: at any time t the pose is interpolated linearly between the two recorded
 // samples around t (yaw along the shorter arc), so replay moves smoothly at any speed and a
 // time that is a sample's gives exactly that sample. Times are simulated seconds from 0 as
 // nanoseconds.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,6 +36,7 @@ enum class ChannelKind {
   TrueTransform,  ///< FrameTransform of a robot's true pose
   TruePose,       ///< PoseInFrame, true pose
   EstimatedPose,  ///< PoseInFrame, the brain's estimate moved into the world frame
+  Topology,       ///< SceneUpdate, the radio links at t between the nodes' positions at t
   Timed,          ///< a list of whole messages, each with its time
 };
 
@@ -50,8 +61,55 @@ struct PoseSample {
   double est_x = 0, est_y = 0, est_yaw = 0;     ///< m, m, rad
 };
 
+/// A grid's cells over the world (m): cell (0, 0)'s south-west corner at (x0, y0).
+struct GridGeometry {
+  double x0 = 0, y0 = 0, cell = 0.05;
+  int width = 0, height = 0;
+};
+
+/// The world's ground truth rasterised at cell_m: its /world/map message and geometry. Error
+/// when the world cannot be loaded.
+struct WorldGrid {
+  std::string message;  ///< foxglove.Grid JSON at t = 0
+  GridGeometry geometry;
+};
+WorldGrid world_grid(const std::string& world_path, double cell_m);
+
+/// What a live run's topics are, known before it starts.
+struct LiveSetup {
+  std::string name;
+  std::vector<std::string> robots;
+  double robot_radius_m = 0.0485;
+  std::optional<WorldGrid> world;  ///< /world/map; its geometry is also the live maps' grid
+  bool team = false;               ///< /team/map (the merged map, once made)
+  bool topology = false;           ///< /team/topology
+  std::vector<bool> frontiers;     ///< per robot: /<robot>/frontiers (frontier explorer)
+};
+
+/// The radio links at a time: nodes (robots by name, or "fusion"), links between node indices.
+struct TopologyState {
+  std::int64_t t_ns = 0;
+  std::vector<std::string> nodes;
+  std::optional<std::array<double, 2>> fusion;  ///< the fusion node's position (m)
+  std::vector<std::array<int, 2>> links;
+};
+
 class RunTopics {
  public:
+  RunTopics();
+  ~RunTopics();
+  RunTopics(RunTopics&&) noexcept;
+  RunTopics& operator=(RunTopics&&) noexcept;
+
+  /// A live run's topics, empty until records are ingested.
+  static RunTopics live(const LiveSetup& setup);
+  /// Live: one record (a viewer.jsonl line, or a `pose` or `event` line); records come in time
+  /// order. Error naming `where` for a malformed one.
+  void ingest(const std::string& line, const std::string& where = "live");
+  /// Live: the maps changed since their last message go out now (at the end of the run).
+  void flush();
+  bool is_live() const { return live_; }
+
   /// Reads the run directory. Error naming the file and line for a missing trajectory.csv, a
   /// malformed line or map; a world that cannot be loaded only leaves out /world/map (warning).
   static RunTopics load(const std::string& run_dir);
@@ -75,13 +133,23 @@ class RunTopics {
   PoseSample pose_at(int robot, double t_s) const;
 
  private:
+  struct Ingest;
+  friend struct Ingest;
   std::string name_;
+  bool live_ = false;
+  std::unique_ptr<Ingest> ingest_;  ///< record state (points, maps pending), for live runs
+  std::vector<TopologyState> topology_;
   std::vector<std::string> robots_;
   std::vector<Channel> channels_;
   std::vector<std::vector<TimedMessage>> timed_;  ///< per channel id (Timed channels)
   std::vector<std::vector<PoseSample>> poses_;    ///< per robot, in time order
   std::vector<std::string> warnings_;
   std::int64_t end_ns_ = 0;
+
+  void add_channel(std::string topic, std::string schema, ChannelKind kind, int robot,
+                   std::vector<TimedMessage> msgs = {}, bool every = false);
+  void drain_ingested();
+  std::shared_ptr<const std::string> topology_at(std::int64_t t_ns) const;
   double robot_radius_m_ = 0.0485;
 };
 

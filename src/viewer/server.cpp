@@ -38,11 +38,14 @@ constexpr const char* kSubprotocol = "foxglove.websocket.v1";
 constexpr int kMaxHttpConnections = 64;
 constexpr std::size_t kMaxSubscriptions = 1024;
 constexpr std::size_t kLogBacklog = 50;  // every-message channels: sent on subscribe and seek
+// A client with more than this waiting to be written skips ticks (drops frames).
+constexpr std::size_t kBusyMessages = 256;
+constexpr std::size_t kBusyBytes = 4u << 20;
 
 class WsSession;
 
 struct Shared {
-  const RunTopics& topics;
+  const RunTopics* topics;  // the live run's (growing), then the finished run's
   const ServerOptions& opt;
   fs::path web_root;  // canonical
   fs::path run_root;  // canonical
@@ -52,6 +55,14 @@ struct Shared {
   int ws_clients = 0;
   int http_connections = 0;
   std::uint64_t next_client = 1;
+  int id_base = 0;            // channel ids on the wire are id_base + the topics' ids
+  bool live_running = false;  // a live run is still going
+
+  const Channel* channel(std::int64_t wire_id) const {
+    const std::int64_t i = wire_id - id_base;
+    if (i < 1 || i > static_cast<std::int64_t>(topics->channels().size())) return nullptr;
+    return &topics->channels()[static_cast<std::size_t>(i - 1)];
+  }
 
   void log(const std::string& s) const {
     if (opt.log)
@@ -89,7 +100,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   WsSession(tcp::socket&& socket, Shared& sh)
       : ws_(std::move(socket)), sh_(sh), id_(sh.next_client++) {
     ++sh_.ws_clients;
-    playing_ = sh_.opt.autoplay;
+    playing_ = sh_.opt.autoplay || sh_.live_running;
+    follow_ = sh_.live_running;  // a live client starts at the live edge
   }
   ~WsSession() { --sh_.ws_clients; }
   WsSession(const WsSession&) = delete;
@@ -106,30 +118,50 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     ws_.async_accept(req, beast::bind_front_handler(&WsSession::on_accept, shared_from_this()));
   }
 
-  // Advances this client's clock and sends what it passed.
+  // Advances this client's clock and sends what it passed. Live: a client that follows stays at
+  // the newest time received; one that plays and reaches it follows from then on.
   void tick(Clock::time_point now) {
     if (dead_ || !open_) return;
-    const auto end = static_cast<double>(sh_.topics.end_ns());
+    const auto end = static_cast<double>(sh_.topics->end_ns());
     if (playing_) {
-      t_ns_ += speed_ * std::chrono::duration<double, std::nano>(now - last_tick_).count();
+      if (follow_) {
+        t_ns_ = end;
+      } else {
+        t_ns_ += speed_ * std::chrono::duration<double, std::nano>(now - last_tick_).count();
+      }
       if (t_ns_ >= end) {
         t_ns_ = end;
-        playing_ = false;
-        send_playback_state(false, "");
+        if (sh_.live_running) {
+          if (!follow_) {
+            follow_ = true;
+            send_playback_state(false, "");
+          }
+        } else {
+          playing_ = false;
+          follow_ = false;
+          send_playback_state(false, "");
+        }
       }
     }
     last_tick_ = now;
     const auto cur = static_cast<std::int64_t>(std::llround(t_ns_));
     if (cur == sent_until_ns_) return;
+    // A client that has not read what it was sent skips this tick: it gets the state of a
+    // later one (every event still, as nothing is marked sent), so a slow viewer drops frames
+    // rather than piling them up.
+    if (queue_.size() > kBusyMessages || queued_bytes_ > kBusyBytes) {
+      ++skipped_ticks_;
+      return;
+    }
     send_time(cur);
     for (auto& [sub, s] : subs_) {
       const int ch = s.channel;
-      const Channel& c = sh_.topics.channels()[ch - 1];
+      const Channel& c = sh_.topics->channels()[ch - 1];
       if (c.kind != ChannelKind::Timed) {
-        if (auto m = sh_.topics.state_at(ch, cur)) send_data(sub, cur, *m);
+        if (auto m = sh_.topics->state_at(ch, cur)) send_data(sub, cur, *m);
         continue;
       }
-      const auto msgs = sh_.topics.between(ch, s.until_ns, cur);  // empty going back
+      const auto msgs = sh_.topics->between(ch, s.until_ns, cur);  // empty going back
       s.until_ns = cur;
       if (c.every_message) {
         for (const TimedMessage* m : msgs) send_data(sub, m->t_ns, *m->json);
@@ -141,6 +173,22 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   }
 
   bool dead() const { return dead_; }
+
+  // The live run ended: its channels go, the finished run's come (new ids); the client, which
+  // resubscribes on advertise, is then served the replay, paused where it was.
+  void switch_to_replay(const std::vector<int>& old_wire_ids) {
+    if (dead_ || !open_) return;
+    enqueue(std::make_shared<const std::string>(
+                json{{"op", "unadvertise"}, {"channelIds", old_wire_ids}}.dump()),
+            false);
+    subs_.clear();
+    enqueue(std::make_shared<const std::string>(sh_.advertise), false);
+    t_ns_ = std::min(t_ns_, static_cast<double>(sh_.topics->end_ns()));
+    playing_ = false;
+    follow_ = false;
+    sent_until_ns_ = -1;
+    send_playback_state(false, "");
+  }
 
  private:
   struct Out {
@@ -202,11 +250,13 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
           return close_with(websocket::close_code::policy_error,
                             "a subscription needs an unsigned 32-bit id and a channelId");
         const auto sub = s["id"].get<std::uint32_t>();
-        const auto ch = s["channelId"].get<std::int64_t>();
-        if (ch < 1 || ch > static_cast<std::int64_t>(sh_.topics.channels().size())) {
-          send_status(2, fmt::format("no channel {}", ch));
+        const auto wire = s["channelId"].get<std::int64_t>();
+        const Channel* chan = sh_.channel(wire);
+        if (!chan) {
+          send_status(2, fmt::format("no channel {}", wire));
           continue;
         }
+        const int ch = chan->id;
         if (subs_.count(sub)) {
           send_status(2, fmt::format("subscription id {} is in use", sub));
           continue;
@@ -215,7 +265,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
           send_status(2, "too many subscriptions");
           continue;
         }
-        subs_[sub] = {static_cast<int>(ch), -1};
+        subs_[sub] = {ch, -1};
         send_current(sub, subs_[sub]);
       }
       return true;
@@ -258,14 +308,28 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       if (!msg["seekTime"].is_number())
         return close_with(websocket::close_code::policy_error, "seekTime is a number (ns)");
       const double t = msg["seekTime"].get<double>();
-      t_ns_ = std::clamp(t, 0.0, static_cast<double>(sh_.topics.end_ns()));
+      t_ns_ = std::clamp(t, 0.0, static_cast<double>(sh_.topics->end_ns()));
       seeked = true;
+      follow_ = false;
     }
     if (msg.contains("playing")) {
       if (!msg["playing"].is_boolean())
         return close_with(websocket::close_code::policy_error, "playing is a boolean");
       playing_ = msg["playing"].get<bool>();
-      if (playing_ && t_ns_ >= static_cast<double>(sh_.topics.end_ns())) t_ns_ = 0;  // restart
+      if (!playing_) follow_ = false;
+      if (playing_ && !sh_.live_running && t_ns_ >= static_cast<double>(sh_.topics->end_ns()))
+        t_ns_ = 0;  // restart
+    }
+    if (msg.contains("live")) {
+      // Back to the live edge (while the run goes on; afterwards it is the end of the replay).
+      if (!msg["live"].is_boolean())
+        return close_with(websocket::close_code::policy_error, "live is a boolean");
+      if (msg["live"].get<bool>()) {
+        playing_ = sh_.live_running;
+        follow_ = sh_.live_running;
+        t_ns_ = static_cast<double>(sh_.topics->end_ns());
+        seeked = true;
+      }
     }
     last_tick_ = Clock::now();
     if (seeked) {
@@ -282,15 +346,15 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   // last few messages of an every-message channel.
   void send_current(std::uint32_t sub, Subscription& s) {
     const int ch = s.channel;
-    const Channel& c = sh_.topics.channels()[ch - 1];
+    const Channel& c = sh_.topics->channels()[ch - 1];
     const auto cur = static_cast<std::int64_t>(std::llround(t_ns_));
     s.until_ns = cur;
     if (c.every_message) {
-      const auto msgs = sh_.topics.between(ch, -1, cur);
+      const auto msgs = sh_.topics->between(ch, -1, cur);
       const std::size_t from = msgs.size() > kLogBacklog ? msgs.size() - kLogBacklog : 0;
       for (std::size_t i = from; i < msgs.size(); ++i)
         send_data(sub, msgs[i]->t_ns, *msgs[i]->json);
-    } else if (auto m = sh_.topics.state_at(ch, cur)) {
+    } else if (auto m = sh_.topics->state_at(ch, cur)) {
       send_data(sub, c.kind == ChannelKind::Timed ? -1 : cur, *m);
     }
   }
@@ -324,10 +388,12 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
            {"playing", playing_},
            {"speed", speed_},
            {"currentTime", static_cast<std::int64_t>(std::llround(t_ns_))},
-           {"startTime", sh_.topics.start_ns()},
-           {"endTime", sh_.topics.end_ns()},
+           {"startTime", sh_.topics->start_ns()},
+           {"endTime", sh_.topics->end_ns()},
            {"didSeek", did_seek},
-           {"ended", t_ns_ >= static_cast<double>(sh_.topics.end_ns())}};
+           {"ended", !sh_.live_running && t_ns_ >= static_cast<double>(sh_.topics->end_ns())},
+           {"live", sh_.live_running},
+           {"following", follow_}};
     if (!request_id.empty()) s["requestId"] = request_id;
     enqueue(std::make_shared<const std::string>(s.dump()), false);
   }
@@ -399,6 +465,8 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   std::map<std::uint32_t, Subscription> subs_;  // by subscription id
   double t_ns_ = 0;
   bool playing_ = false;
+  bool follow_ = false;  ///< live: the clock stays at the newest time received
+  std::int64_t skipped_ticks_ = 0;
   double speed_ = 1.0;
   Clock::time_point last_tick_;
   std::int64_t sent_until_ns_ = -1;
@@ -544,7 +612,7 @@ std::string make_server_info(const RunTopics& t) {
   for (const auto& r : t.robots()) robots += (robots.empty() ? "" : ",") + r;
   const json j{
       {"op", "serverInfo"},
-      {"name", "swarmmap replay: " + t.name()},
+      {"name", (t.is_live() ? "swarmmap live: " : "swarmmap replay: ") + t.name()},
       {"capabilities", json::array({"time"})},
       {"supportedEncodings", json::array()},
       {"metadata",
@@ -553,15 +621,16 @@ std::string make_server_info(const RunTopics& t) {
         {"robotRadius", fmt::format("{}", t.robot_radius_m())},
         {"startTime", std::to_string(t.start_ns())},
         {"endTime", std::to_string(t.end_ns())},
+        {"live", t.is_live() ? "true" : "false"},
         {"playbackControl", "swarmmap.playbackControl.v1"}}},
       {"sessionId", std::to_string(std::chrono::system_clock::now().time_since_epoch().count())}};
   return j.dump();
 }
 
-std::string make_advertise(const RunTopics& t) {
+std::string make_advertise(const RunTopics& t, int id_base) {
   json channels = json::array();
   for (const Channel& c : t.channels())
-    channels.push_back({{"id", c.id},
+    channels.push_back({{"id", id_base + c.id},
                         {"topic", c.topic},
                         {"encoding", "json"},
                         {"schemaName", c.schema_name},
@@ -570,9 +639,58 @@ std::string make_advertise(const RunTopics& t) {
   return json{{"op", "advertise"}, {"channels", channels}}.dump();
 }
 
-}  // namespace
+// Live: what the run handed over since the last tick goes into the live topics; once the run
+// has ended, the finished run directory is loaded and every client switched to it.
+struct LiveState {
+  RunTopics* topics = nullptr;
+  LiveFeed* feed = nullptr;
+  std::optional<RunTopics> replay;
+  bool done = false;
+};
 
-int serve(const RunTopics& topics, const ServerOptions& opt) {
+void poll_live(LiveState& live, Shared& sh, net::io_context& ioc) {
+  if (live.done) return;
+  const bool finished = live.feed->finished();  // before consuming: no frame comes after it
+  live.feed->consume([&](const LiveFeed::Frame& f) {
+    for (const std::string& line : f.lines) {
+      try {
+        live.topics->ingest(line);
+      } catch (const Error& e) {
+        sh.log(std::string("live record skipped: ") + e.what());
+      }
+    }
+  });
+  if (!finished) return;
+  live.done = true;
+  sh.live_running = false;
+  if (!live.feed->ok()) {
+    sh.log("the run failed: stopping");
+    ioc.stop();
+    return;
+  }
+  live.topics->flush();
+  std::vector<int> old_ids;
+  for (const Channel& c : live.topics->channels()) old_ids.push_back(sh.id_base + c.id);
+  try {
+    live.replay.emplace(RunTopics::load(sh.opt.run_dir));
+  } catch (const Error& e) {
+    // Keep serving what the live view received, as a replay.
+    sh.log(std::string("cannot load the finished run, serving what was received live: ") +
+           e.what());
+    for (const auto& w : sh.sessions)
+      if (auto s = w.lock()) s->tick(Clock::now());
+    return;
+  }
+  sh.id_base += static_cast<int>(live.topics->channels().size());
+  sh.topics = &*live.replay;
+  sh.advertise = make_advertise(*live.replay, sh.id_base);
+  sh.server_info = make_server_info(*live.replay);
+  if (sh.opt.on_replay) sh.opt.on_replay();
+  for (const auto& w : sh.sessions)
+    if (auto s = w.lock()) s->switch_to_replay(old_ids);
+}
+
+int serve_impl(const RunTopics& topics, LiveState* live, const ServerOptions& opt) {
   std::error_code fec;
   const fs::path web_root = fs::canonical(opt.web_root, fec);
   if (fec || !fs::is_directory(web_root))
@@ -580,8 +698,9 @@ int serve(const RunTopics& topics, const ServerOptions& opt) {
   const fs::path run_root = fs::canonical(opt.run_dir, fec);
   if (fec || !fs::is_directory(run_root)) throw Error(opt.run_dir, 0, "not a directory");
 
-  Shared sh{topics, opt, web_root, run_root, make_server_info(topics), make_advertise(topics),
-            {},     0,   0,        1};
+  Shared sh{&topics, opt, web_root, run_root, make_server_info(topics), make_advertise(topics, 0),
+            {},      0,   0,        1};
+  sh.live_running = live != nullptr;
   net::io_context ioc{1};
   tcp::acceptor acceptor(ioc);
   try {
@@ -617,6 +736,7 @@ int serve(const RunTopics& topics, const ServerOptions& opt) {
     timer.expires_after(period);
     timer.async_wait([&](beast::error_code ec) {
       if (ec) return;
+      if (live) poll_live(*live, sh, ioc);
       const auto now = Clock::now();
       std::erase_if(sh.sessions, [](const std::weak_ptr<WsSession>& w) { return w.expired(); });
       for (const auto& w : sh.sessions)
@@ -630,6 +750,19 @@ int serve(const RunTopics& topics, const ServerOptions& opt) {
   signals.async_wait([&](beast::error_code, int) { ioc.stop(); });
   ioc.run();
   return 0;
+}
+
+}  // namespace
+
+int serve(const RunTopics& topics, const ServerOptions& opt) {
+  return serve_impl(topics, nullptr, opt);
+}
+
+int serve_live(RunTopics& topics, LiveFeed& feed, const ServerOptions& opt) {
+  LiveState live;
+  live.topics = &topics;
+  live.feed = &feed;
+  return serve_impl(topics, &live, opt);
 }
 
 }  // namespace swarmmap::viewer

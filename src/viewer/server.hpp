@@ -3,6 +3,10 @@
 // thread, asynchronous. Read-only: GET and HEAD only, files under the page folder or under
 // /run/ from the run directory (viewer/static_files.hpp decides), never a listing.
 //
+// Live (serve_live): the same, over topics that grow as the run hands its frames over; a
+// client follows the newest time unless it pauses or seeks back. A client that has not read
+// what it was sent skips ticks (drops frames) instead of queueing more.
+//
 // Replay: each WebSocket client has its own playback clock (play, pause, seek, speed) driven by
 // `playbackControl` JSON messages (swarmmap's documented equivalent of playback control); the
 // server sends `time` binary messages (capability "time") and, per subscription, the messages
@@ -21,6 +25,7 @@
 #include <memory>
 #include <string>
 
+#include "viewer/live_feed.hpp"
 #include "viewer/run_topics.hpp"
 
 namespace swarmmap::viewer {
@@ -38,11 +43,19 @@ struct ServerOptions {
   bool autoplay = false;     ///< new clients start playing at 1x (for Foxglove)
   /// Called once the port is open, with the port.
   std::function<void(int)> on_listening;
+  /// Live: called once the finished run is being served as a replay.
+  std::function<void()> on_replay;
   /// One line per notable thing (a client dropped, a bad request); stderr when empty.
   std::function<void(const std::string&)> log;
 };
 
 /// Serves `topics` until SIGINT or SIGTERM; returns 0. Error when the address cannot be bound.
 int serve(const RunTopics& topics, const ServerOptions& options);
+
+/// Live mode: serves `topics` (RunTopics::live) as `feed` fills them, clients following the
+/// newest time; once the run has ended (feed.finish(true)), loads options.run_dir and serves it
+/// as a replay (every client gets `unadvertise` of the live channels and `advertise` of the
+/// replay's, with new ids). Until SIGINT or SIGTERM, or a failed run (feed.finish(false)).
+int serve_live(RunTopics& topics, LiveFeed& feed, const ServerOptions& options);
 
 }  // namespace swarmmap::viewer
