@@ -133,8 +133,9 @@ if(NPM AND NODE)
   add_dependencies(swarmmap web)
   if(SWARMMAP_TESTS)
     # Node's test runner: the protocol and security tests, and the browser tests in Debian's
-    # Chromium driven by playwright-core. Each starts `swarmmap serve` on a free loopback port.
-    foreach(t protocol browser)
+    # Chromium driven by playwright-core; live mode (`swarmmap run --serve`). Each starts its
+    # server on a free loopback port.
+    foreach(t protocol live browser)
       add_test(NAME viewer_${t} COMMAND ${NODE} --test --test-reporter=spec test/${t}.test.mjs
                WORKING_DIRECTORY ${web_dir})
       set_tests_properties(viewer_${t} PROPERTIES LABELS "viewer" TIMEOUT 300

@@ -41,6 +41,7 @@ constexpr std::size_t kLogBacklog = 50;  // every-message channels: sent on subs
 // A client with more than this waiting to be written skips ticks (drops frames).
 constexpr std::size_t kBusyMessages = 256;
 constexpr std::size_t kBusyBytes = 4u << 20;
+constexpr std::chrono::seconds kStuck{30};
 
 class WsSession;
 
@@ -150,7 +151,9 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     // later one (every event still, as nothing is marked sent), so a slow viewer drops frames
     // rather than piling them up.
     if (queue_.size() > kBusyMessages || queued_bytes_ > kBusyBytes) {
-      ++skipped_ticks_;
+      // ... but one that reads nothing at all for kStuck is dropped.
+      if (writing_ && now - last_write_done_ > kStuck)
+        drop(fmt::format("nothing read for {} s: dropped", kStuck.count()));
       return;
     }
     send_time(cur);
@@ -411,6 +414,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   }
 
   void do_write() {
+    if (!writing_) last_write_done_ = Clock::now();  // the wait starts now
     writing_ = true;
     ws_.binary(queue_.front().binary);
     ws_.async_write(net::buffer(*queue_.front().data),
@@ -419,6 +423,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
 
   void on_write(beast::error_code ec, std::size_t) {
     writing_ = false;
+    last_write_done_ = Clock::now();
     if (ec || dead_) {
       dead_ = true;
       return;
@@ -466,7 +471,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   double t_ns_ = 0;
   bool playing_ = false;
   bool follow_ = false;  ///< live: the clock stays at the newest time received
-  std::int64_t skipped_ticks_ = 0;
+  Clock::time_point last_write_done_ = Clock::now();
   double speed_ = 1.0;
   Clock::time_point last_tick_;
   std::int64_t sent_until_ns_ = -1;

@@ -55,7 +55,7 @@ test('serverInfo and advertise describe the run', async () => {
   assert.ok(c.info.capabilities.includes('time'));
   assert.equal(c.info.metadata.robots, 'r0,r1,r2');
   const topics = c.channels.map((ch) => ch.topic).sort();
-  const expected = ['/events', '/team/map', '/world/map'];
+  const expected = ['/events', '/team/map', '/team/topology', '/world/map'];
   for (const r of ['r0', 'r1', 'r2'])
     for (const t of ['tf', 'true_pose', 'estimated_pose', 'map', 'route', 'rays']) expected.push(`/${r}/${t}`);
   assert.deepEqual(topics, expected.sort());
