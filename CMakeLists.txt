@@ -135,7 +135,7 @@ if(NPM AND NODE)
     # Node's test runner: the protocol and security tests, and the browser tests in Debian's
     # Chromium driven by playwright-core; live mode (`swarmmap run --serve`). Each starts its
     # server on a free loopback port.
-    foreach(t protocol live browser)
+    foreach(t protocol live browser browser_live)
       add_test(NAME viewer_${t} COMMAND ${NODE} --test --test-reporter=spec test/${t}.test.mjs
                WORKING_DIRECTORY ${web_dir})
       set_tests_properties(viewer_${t} PROPERTIES LABELS "viewer" TIMEOUT 300

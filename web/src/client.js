@@ -1,7 +1,8 @@
 // A small client of the Foxglove WebSocket protocol (subprotocol foxglove.websocket.v1), JSON
 // encoding only: serverInfo, advertise, subscribe, binary message data (opcode 0x01: uint32
 // subscription id, uint64 timestamp in ns, little-endian, then the payload) and time (0x02).
-// Playback uses swarmmap's playbackControl / playbackState messages (docs/viewer.md).
+// Playback uses swarmmap's playbackControl / playbackState messages (docs/viewer.md); a live
+// server's unadvertise (when its run ends) drops those channels' subscriptions.
 
 export const SUBPROTOCOL = 'foxglove.websocket.v1';
 
@@ -22,6 +23,12 @@ export class FoxgloveClient {
   receive(data) {
     if (typeof data === 'string') {
       const msg = JSON.parse(data);
+      if (msg.op === 'unadvertise') {
+        // Live mode's end: the live channels go (the finished run's are advertised next).
+        const gone = new Set(msg.channelIds);
+        for (const id of gone) this.channels.delete(id);
+        for (const [sub, c] of this.subs) if (gone.has(c.id)) this.subs.delete(sub);
+      }
       if (msg.op === 'advertise') {
         const fresh = [];
         for (const c of msg.channels) {

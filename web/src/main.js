@@ -20,16 +20,21 @@ const state = {
   routes: new Map(), // robot -> [line, line]
   routesVersion: 0,
   rays: new Map(), // robot -> [[x0, y0, x1, y1], ...]
+  frontiers: new Map(), // robot -> {frontiers: [{status, cells: [[x, y], ...], cell}], goal: [x, y] | null}
+  topology: [], // [[x0, y0, x1, y1], ...] radio links
+  live: false, // the server runs the simulation now
+  following: false,
   trails: new Map(), // robot -> [[x, y], ...] true positions since the last seek
   log: [],
   metrics: null,
-  layers: { truth: true, maps: true, team: true, bodies: true, estimates: true, routes: true, trails: true, rays: true },
+  layers: { truth: true, maps: true, team: true, bodies: true, estimates: true, routes: true, trails: true, rays: true, frontiers: true, topology: true },
   dirty: true,
 };
 
 const LAYER_NAMES = {
   truth: 'truth map', maps: 'robot maps', team: 'merged map', bodies: 'bodies',
-  estimates: 'estimates', routes: 'routes', trails: 'trails', rays: 'rays',
+  estimates: 'estimates', routes: 'routes', trails: 'trails', rays: 'rays', frontiers: 'frontiers',
+  topology: 'radio links',
 };
 
 const view2d = new View2D($('map2d'), state);
@@ -58,6 +63,16 @@ function onMessage(channel, msg) {
   if (topic === '/world/map') state.grids.set('world', decodeGrid(msg));
   else if (topic === '/team/map') state.grids.set('team', decodeGrid(msg));
   else if (topic === '/events') addLog(msg);
+  else if (topic === '/team/topology') {
+    const segs = [];
+    for (const e of msg.entities)
+      for (const line of e.lines)
+        for (let i = 0; i + 1 < line.points.length; i += 2) {
+          const [a, b] = [line.points[i], line.points[i + 1]];
+          segs.push([a.x, a.y, b.x, b.y]);
+        }
+    state.topology = segs;
+  }
   else {
     const [robot, kind] = robotOf(topic);
     if (!robot) return;
@@ -75,6 +90,23 @@ function onMessage(channel, msg) {
     } else if (kind === 'route') {
       state.routes.set(robot, msg.entities.flatMap((e) => e.lines));
       state.routesVersion++;
+    } else if (kind === 'frontiers') {
+      // One entity per frontier (cells as cubes, its status in the metadata), one for the goal.
+      const f = { frontiers: [], goal: null };
+      for (const e of msg.entities) {
+        const meta = Object.fromEntries((e.metadata ?? []).map((kv) => [kv.key, kv.value]));
+        if (meta.goal) {
+          const pts = e.lines[0]?.points ?? [];
+          if (pts.length) f.goal = [pts.reduce((a, p) => a + p.x, 0) / pts.length, pts.reduce((a, p) => a + p.y, 0) / pts.length];
+        } else {
+          f.frontiers.push({
+            status: meta.status ?? 'candidate',
+            cell: e.cubes?.[0]?.size.x ?? 0.05,
+            cells: (e.cubes ?? []).map((c) => [c.pose.position.x, c.pose.position.y]),
+          });
+        }
+      }
+      state.frontiers.set(robot, f);
     } else if (kind === 'rays') {
       // A SceneUpdate line list: sensor origin, end of the ray, pair after pair (world frame).
       const segs = [];
@@ -147,6 +179,9 @@ function updateClock() {
   $('clock').textContent = `${t.toFixed(1)} s / ${((state.end - state.start) * 1e-9).toFixed(1)} s`;
   if (!state.sliding) $('slider').value = String(Math.round(((state.time - state.start) / Math.max(1, state.end - state.start)) * 1000));
   $('play').textContent = state.playing ? 'Pause' : 'Play';
+  $('golive').hidden = !state.live;
+  $('golive').classList.toggle('on', state.following);
+  if (state.live) $('status').textContent = state.following ? 'live' : 'live (behind)';
 }
 
 // Seek clears what depends on history; the server then sends the state at the new time.
@@ -155,6 +190,8 @@ function seek(tNs) {
   state.trails.clear();
   state.log = [];
   state.rays.clear();
+  state.frontiers.clear();
+  state.topology = [];
   for (const k of [...state.grids.keys()]) if (k !== 'world') state.grids.delete(k);
   state.routes.clear();
   state.routesVersion++;
@@ -168,7 +205,6 @@ const wsUrl = params.get('ws') ?? `ws://${location.host}/`;
 const client = new FoxgloveClient(wsUrl, {
   open: () => {
     $('status').textContent = 'connected';
-    client.control({ playing: params.get('autoplay') === '1', seekTime: 0, requestId: 'init' });
   },
   close: () => {
     $('status').textContent = 'disconnected';
@@ -182,6 +218,23 @@ const client = new FoxgloveClient(wsUrl, {
     state.end = Number(md.endTime ?? 1);
     $('robot').replaceChildren(...state.robots.map((r) => new Option(r, r)));
     if (state.robots.length) select(state.robots[0]);
+    state.live = md.live === 'true';
+    // Live: follow the run as it goes; replay: start paused at 0 (or playing with ?autoplay=1).
+    if (state.live) client.control({ live: true, requestId: 'init' });
+    else client.control({ playing: params.get('autoplay') === '1', seekTime: 0, requestId: 'init' });
+    updateClock();
+  },
+  unadvertise: () => {
+    // The live run has ended: the finished run is advertised next; start over from its state.
+    state.trails.clear();
+    state.rays.clear();
+    state.frontiers.clear();
+    state.topology = [];
+    state.routes.clear();
+    state.routesVersion++;
+    state.log = [];
+    state.logDirty = true;
+    fetchMetrics();
   },
   playbackState: (s) => {
     state.playing = s.playing;
@@ -190,19 +243,28 @@ const client = new FoxgloveClient(wsUrl, {
     state.start = s.startTime;
     state.end = s.endTime;
     if (s.requestId) state.lastRequest = s.requestId;
+    if (state.live && s.live === false) {
+      state.live = false;
+      $('status').textContent = 'connected: the run has ended (replay)';
+    }
+    state.following = !!s.following;
     updateClock();
   },
   time: (t) => {
     state.time = t;
+    if (state.live && t > state.end) state.end = t; // a live run grows
     updateClock();
   },
   message: onMessage,
 });
 
-fetch('/run/metrics.json').then((r) => (r.ok ? r.json() : null)).then((m) => {
-  state.metrics = m;
-  renderMetrics();
-}).catch(() => {});
+function fetchMetrics() {
+  fetch('/run/metrics.json').then((r) => (r.ok ? r.json() : null)).then((m) => {
+    state.metrics = m;
+    renderMetrics();
+  }).catch(() => {});
+}
+fetchMetrics(); // a live run has none until it ends
 
 for (const [key, label] of Object.entries(LAYER_NAMES)) {
   const l = document.createElement('label');
@@ -214,6 +276,7 @@ for (const [key, label] of Object.entries(LAYER_NAMES)) {
   $('layers').append(l);
 }
 $('play').onclick = () => client.control({ playing: !state.playing, speed: state.speed });
+$('golive').onclick = () => client.control({ live: true, requestId: 'golive' });
 $('step').onclick = () => seek(state.time + 0.5e9);
 $('back').onclick = () => seek(state.time - 0.5e9);
 $('speed').onchange = (e) => client.control({ speed: Number(e.target.value) });

@@ -1,4 +1,5 @@
-// The 2D view: grids as images, routes, trails, bodies, estimates, on one canvas. World x east,
+// The 2D view: grids as images, radio links, frontiers and goals, routes, trails, bodies,
+// estimates, on one canvas. World x east,
 // y north (up on screen); the view fits the world's bounds, or follows the selected robot.
 
 const BACKGROUND = '#f3f1ec';
@@ -27,6 +28,11 @@ function gridImage(grid, occupied, free) {
   }
   ctx.putImageData(img, 0, 0);
   return c;
+}
+
+function hexCss(hex, a) {
+  const [r, g, b] = hexRgba(hex, 0);
+  return `rgba(${r}, ${g}, ${b}, ${a})`;
 }
 
 function hexRgba(hex, a) {
@@ -139,6 +145,44 @@ export class View2D {
         }
         ctx.stroke();
         ctx.globalAlpha = 1;
+      });
+    if (L.topology && state.topology.length) {
+      ctx.strokeStyle = 'rgba(70, 110, 230, 0.55)';
+      ctx.lineWidth = 1.5;
+      ctx.setLineDash([6, 4]);
+      ctx.beginPath();
+      for (const [x0, y0, x1, y1] of state.topology) {
+        ctx.moveTo(...this.toCanvas(x0, y0));
+        ctx.lineTo(...this.toCanvas(x1, y1));
+      }
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+    if (L.frontiers)
+      state.robots.forEach((name, i) => {
+        const f = state.frontiers.get(name);
+        if (!f) return;
+        for (const fr of f.frontiers) {
+          ctx.fillStyle = fr.status === 'chosen' ? 'rgba(20, 180, 60, 0.85)'
+            : fr.status === 'candidate' ? hexCss(robotColor(i), 0.55) : 'rgba(128, 128, 128, 0.45)';
+          const s = Math.max(2, fr.cell * this.scale);
+          for (const [x, y] of fr.cells) {
+            const [px, py] = this.toCanvas(x, y);
+            ctx.fillRect(px - s / 2, py - s / 2, s, s);
+          }
+        }
+        if (f.goal) {
+          const [gx, gy] = this.toCanvas(f.goal[0], f.goal[1]);
+          ctx.strokeStyle = '#d0109a';
+          ctx.lineWidth = 2;
+          ctx.beginPath();
+          ctx.arc(gx, gy, Math.max(5, 0.06 * this.scale), 0, 2 * Math.PI);
+          ctx.moveTo(gx - 4, gy);
+          ctx.lineTo(gx + 4, gy);
+          ctx.moveTo(gx, gy - 4);
+          ctx.lineTo(gx, gy + 4);
+          ctx.stroke();
+        }
       });
     if (L.routes)
       state.robots.forEach((name, i) => {

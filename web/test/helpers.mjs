@@ -1,7 +1,7 @@
 // Shared by the viewer tests: a swarmmap run to serve, `swarmmap serve` on a free loopback
 // port, Debian's Chromium through playwright-core, and a Foxglove protocol client.
 import { spawn, execFileSync } from 'node:child_process';
-import { existsSync, mkdirSync } from 'node:fs';
+import { existsSync, mkdirSync, rmSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import WebSocket from 'ws';
@@ -102,3 +102,30 @@ export function connect(url, options = {}) {
     };
   });
 }
+
+/// Starts `swarmmap run SCENARIO --serve --port 0 ...`; resolves once it prints its address.
+export function startLive(scenario, out, extra) {
+  rmSync(out, { recursive: true, force: true });
+  return new Promise((resolve, reject) => {
+    const proc = spawn(cli, ['run', scenario, '--out', out, '--quiet', '--serve', '--port', '0', ...extra],
+      { stdio: ['ignore', 'pipe', 'pipe'] });
+    let stdout = '';
+    let stderr = '';
+    const exited = new Promise((r) => proc.once('exit', (code, signal) => r({ code, signal })));
+    const timer = setTimeout(() => reject(new Error(`no address: ${stdout} ${stderr}`)), 20000);
+    proc.stdout.on('data', (d) => {
+      stdout += d;
+      const m = /live \(([^)]*)\) at http:\/\/127\.0\.0\.1:(\d+)\//.exec(stdout);
+      if (m && !proc.started) {
+        proc.started = true;
+        clearTimeout(timer);
+        const port = Number(m[2]);
+        resolve({ proc, port, ws: `ws://127.0.0.1:${port}/`, pace: m[1], exited,
+          stdout: () => stdout, stderr: () => stderr });
+      }
+    });
+    proc.stderr.on('data', (d) => { stderr += d; });
+    proc.once('exit', (code) => { clearTimeout(timer); if (!proc.started) reject(new Error(`run exited ${code}: ${stderr}`)); });
+  });
+}
+

@@ -6,41 +6,15 @@
 // a viewer that never reads at the fastest pace.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn, execFileSync } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { readFileSync, readdirSync, statSync, existsSync, rmSync } from 'node:fs';
 import path from 'node:path';
 import Ajv from 'ajv';
-import { repo, cli, outDir, connect } from './helpers.mjs';
+import { repo, cli, outDir, connect, startLive } from './helpers.mjs';
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const team = path.join(repo, 'scenarios', 'team-map1.yaml');
 const frontier = path.join(repo, 'scenarios', 'explore-frontier-lidar-map1.yaml');
-
-/// Starts `swarmmap run SCENARIO --serve --port 0 ...`; resolves once it prints its address.
-function startLive(scenario, out, extra) {
-  rmSync(out, { recursive: true, force: true });
-  return new Promise((resolve, reject) => {
-    const proc = spawn(cli, ['run', scenario, '--out', out, '--quiet', '--serve', '--port', '0', ...extra],
-      { stdio: ['ignore', 'pipe', 'pipe'] });
-    let stdout = '';
-    let stderr = '';
-    const exited = new Promise((r) => proc.once('exit', (code, signal) => r({ code, signal })));
-    const timer = setTimeout(() => reject(new Error(`no address: ${stdout} ${stderr}`)), 20000);
-    proc.stdout.on('data', (d) => {
-      stdout += d;
-      const m = /live \(([^)]*)\) at http:\/\/127\.0\.0\.1:(\d+)\//.exec(stdout);
-      if (m && !proc.started) {
-        proc.started = true;
-        clearTimeout(timer);
-        const port = Number(m[2]);
-        resolve({ proc, port, ws: `ws://127.0.0.1:${port}/`, pace: m[1], exited,
-          stdout: () => stdout, stderr: () => stderr });
-      }
-    });
-    proc.stderr.on('data', (d) => { stderr += d; });
-    proc.once('exit', (code) => { clearTimeout(timer); if (!proc.started) reject(new Error(`run exited ${code}: ${stderr}`)); });
-  });
-}
 
 /// Every file of a run directory, relative paths.
 function files(dir, rel = '') {

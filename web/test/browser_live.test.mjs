@@ -1,0 +1,74 @@
+// The page on a live run (`swarmmap run --serve`) in Debian's Chromium: it follows the run (the
+// robot moves while the page watches), draws the frontier explorer's frontiers and goal with a
+// layer that switches them off and on, pauses and goes back to live, and shows the finished run
+// as a replay once the run ends. Screenshots go to the test's output folder.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { repo, outDir, launchChromium, startLive } from './helpers.mjs';
+
+let live;
+let ctx;
+let page;
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+before(async () => {
+  const scenario = path.join(repo, 'scenarios', 'explore-frontier-lidar-map1.yaml');
+  live = await startLive(scenario, path.join(outDir, `browser-live-${process.pid}`), ['--duration', '40', '--pace', '4']);
+  ctx = await launchChromium('browser-live');
+  page = await ctx.newPage();
+  page.on('pageerror', (e) => console.error('page error:', e.message));
+  await page.goto(`http://127.0.0.1:${live.port}/?3d=0`);
+  await page.waitForFunction(() => window.viewer?.state.live && window.viewer.state.poses.get('r0')?.truth);
+});
+
+after(async () => {
+  await ctx?.close();
+  live?.proc.kill('SIGINT');
+  if (live) await live.exited;
+});
+
+const pose = () => page.evaluate(() => ({ ...window.viewer.state.poses.get('r0').truth, t: window.viewer.state.time }));
+
+test('the page follows the live run and draws its frontiers; the layer toggles', async () => {
+  const a = await pose();
+  await sleep(1500);
+  const b = await pose();
+  assert.ok(b.t > a.t, `live time ${a.t} then ${b.t}`);
+  await page.waitForFunction(() => (window.viewer.state.frontiers.get('r0')?.frontiers.length ?? 0) > 0 && window.viewer.state.frontiers.get('r0').goal, null, { timeout: 20000 });
+  assert.equal(await page.textContent('#status'), 'live');
+  // Pause: the clock stops; the frontiers stay; a chosen frontier cell is drawn green.
+  await page.click('#play');
+  await page.waitForFunction(() => !window.viewer.state.playing && !window.viewer.state.following);
+  await sleep(300);
+  const cell = await page.evaluate(() => {
+    const f = window.viewer.state.frontiers.get('r0');
+    const c = (f.frontiers.find((x) => x.status === 'chosen') ?? f.frontiers[0]).cells[0];
+    return window.viewer.toCanvas(c[0], c[1]);
+  });
+  const rgb = () => page.evaluate(([x, y]) => [...document.getElementById('map2d').getContext('2d').getImageData(Math.round(x), Math.round(y), 1, 1).data].slice(0, 3), cell);
+  const on = await rgb();
+  await page.screenshot({ path: path.join(outDir, 'live-frontiers.png') });
+  await page.click('input[data-layer="frontiers"]');
+  await sleep(200);
+  const off = await rgb();
+  await page.click('input[data-layer="frontiers"]');
+  await sleep(200);
+  assert.notDeepEqual(on, off, 'the frontier cell changes when its layer is switched off');
+  assert.deepEqual(await rgb(), on, 'and comes back');
+  // Back to live: the clock runs again.
+  const paused = await pose();
+  await page.click('#golive');
+  await page.waitForFunction((t) => window.viewer.state.following && window.viewer.state.time > t, paused.t);
+});
+
+test('once the run ends the page shows it as a replay', async () => {
+  await page.waitForFunction(() => !window.viewer.state.live, null, { timeout: 60000 });
+  await page.waitForFunction(() => /replay/.test(document.getElementById('status').textContent));
+  // The replay plays: seek to 20 s, the pose is the one recorded there.
+  await page.evaluate(() => window.viewer.seek(20e9));
+  await page.waitForFunction(() => window.viewer.state.lastRequest === 'seek-20000000000' && window.viewer.state.poses.get('r0')?.truth);
+  await page.screenshot({ path: path.join(outDir, 'live-replay.png') });
+  const end = await page.evaluate(() => window.viewer.state.end);
+  assert.ok(end > 39e9 && end <= 40e9, String(end));
+});
