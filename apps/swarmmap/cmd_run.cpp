@@ -20,6 +20,8 @@
 #include <memory>
 #include <thread>
 
+#include <sys/resource.h>
+
 #include "agent/mission.hpp"
 #include "command_registry.hpp"
 #include "core/data_path.hpp"
@@ -102,9 +104,18 @@ int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions op
 
   runner::RunResult result;
   std::exception_ptr failure;
+  double sim_cpu_s = 0.0;  // the simulation thread's CPU time (user + system): what live
+                           // viewing costs the run is measured on it (docs/viewer.md)
+  auto thread_cpu_s = [] {
+    rusage u{};
+    getrusage(RUSAGE_THREAD, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  };
   std::thread sim([&] {
     try {
       result = runner::run_scenario(s, opt);
+      sim_cpu_s = thread_cpu_s();
       feed.finish(true);
     } catch (...) {
       failure = std::current_exception();
@@ -144,10 +155,11 @@ int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions op
   unpace = true;
   sim.join();
   if (failure) std::rethrow_exception(failure);
-  if (feed.dropped() > 0)
-    std::fprintf(stderr,
-                 "swarmmap run: %lld of %lld live frames dropped (the viewer fell behind)\n",
-                 static_cast<long long>(feed.dropped()), static_cast<long long>(feed.offered()));
+  std::fprintf(stderr,
+               "swarmmap run: simulation thread CPU %.3f s, server thread CPU %.3f s; %lld live "
+               "frames, %lld dropped\n",
+               sim_cpu_s, thread_cpu_s(), static_cast<long long>(feed.offered()),
+               static_cast<long long>(feed.dropped()));
   if (!summarised) {
     if (!a.quiet) std::fprintf(stderr, "\r100.0 %%\n");
     print_summary(s, result, opt.out_dir);

@@ -15,7 +15,9 @@ void Pacer::wait(double t_s) {
   }
   const auto due = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                 std::chrono::duration<double>((t_s - t0_s_) / speed_));
-  if (due > now) std::this_thread::sleep_until(due);
+  // Sleep only when well ahead, then until due: a few dozen sleeps a second instead of one a
+  // step (each wake-up costs the run a system call and cold caches).
+  if (due - now > kSlack) std::this_thread::sleep_until(due);
 }
 
 std::int64_t run_steps(sim::Simulator& sim, std::int64_t max_steps, StepDriver& driver) {

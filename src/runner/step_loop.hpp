@@ -26,8 +26,11 @@ class StepDriver {
 /// `speed` times real time (steady clock, from the first call). It only ever sleeps: the
 /// simulated step never changes, so a paced run computes exactly what an unpaced one does.
 /// speed <= 0 (as fast as possible) never sleeps, nor once *unpace is set (e.g. by Ctrl-C).
+/// The run may be up to kSlack of wall time ahead of its pace (it sleeps once that far ahead).
 class Pacer {
  public:
+  static constexpr std::chrono::milliseconds kSlack{20};
+
   explicit Pacer(double speed = 0.0, const std::atomic<bool>* unpace = nullptr)
       : speed_(speed), unpace_(unpace) {}
   void wait(double t_s);

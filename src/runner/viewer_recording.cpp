@@ -69,6 +69,7 @@ ViewerRecording::ViewerRecording(const std::string& path, std::vector<std::strin
       last_point_(names_.size()),
       frontier_choice_(names_.size(), -1),
       route_seen_(names_.size()),
+      points_now_(names_.size()),
       live_points_(names_.size(), 0),
       live_last_(names_.size()),
       live_last_now_(names_.size()),
@@ -126,16 +127,16 @@ void ViewerRecording::step(std::int64_t k, double t_s, const sim::Simulator& sim
       line_ += "]}";
       emit(line_);
     }
-    if (f_) write_points(i, t_s, *agents[i]);
+    points_now_[i] = agents[i]->obstacle_points();  // one copy per period, file and live
+    if (f_) write_points(i, t_s, points_now_[i]);
     write_frontiers(i, t_s, *agents[i]);
     write_route(i, t_s, *agents[i]);
   }
   if (topo_.record) write_topology(t_s, sim);
-  if (live_) send_live(t_s, agents, rec);
+  if (live_) send_live(t_s, rec);
 }
 
-void ViewerRecording::write_points(std::size_t i, double t_s, const agent::Agent& agent) {
-  const std::vector<Vec2>& pts = agent.obstacle_points();
+void ViewerRecording::write_points(std::size_t i, double t_s, const std::vector<Vec2>& pts) {
   std::size_t from = points_sent_[i];
   // The list normally only grows; if it was rebuilt, record it whole again.
   if (pts.size() < from ||
@@ -287,16 +288,14 @@ void ViewerRecording::merged(double t_s, const std::vector<Vec2>& points) {
 // The frame of this period: the records above, the points the live viewer lacks (deltas against
 // what it has, so a dropped frame loses none), the recorder's trajectory samples and events
 // since the last frame taken. After a drop, the whole state again.
-void ViewerRecording::send_live(double t_s,
-                                const std::vector<std::unique_ptr<agent::Agent>>& agents,
-                                const eval::Recorder& rec) {
+void ViewerRecording::send_live(double t_s, const eval::Recorder& rec) {
   frame_.t_s = t_s;
   if (live_resync_)
     for (const std::string& s : live_state_)
       if (!s.empty()) frame_.lines.push_back(s);
   std::vector<std::size_t> points_now(names_.size());
   for (std::size_t i = 0; i < names_.size(); ++i) {
-    const std::vector<Vec2> pts = agents[i]->obstacle_points();
+    const std::vector<Vec2>& pts = points_now_[i];
     points_now[i] = pts.size();
     std::size_t from = live_points_[i];
     if (live_resync_ || pts.size() < from ||
@@ -356,11 +355,12 @@ void ViewerRecording::send_live(double t_s,
 
 void ViewerRecording::finish(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents,
                              const eval::Recorder& rec) {
-  if (f_) {
-    for (std::size_t i = 0; i < names_.size(); ++i) write_points(i, t_s, *agents[i]);
-    std::fflush(f_);
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    points_now_[i] = agents[i]->obstacle_points();
+    if (f_) write_points(i, t_s, points_now_[i]);
   }
-  if (live_) send_live(t_s, agents, rec);
+  if (f_) std::fflush(f_);
+  if (live_) send_live(t_s, rec);
 }
 
 }  // namespace swarmmap::runner

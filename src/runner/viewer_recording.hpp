@@ -93,6 +93,7 @@ class ViewerRecording {
   std::vector<std::uint8_t> links_;    ///< the last recorded topology (pairs, row-major)
   bool have_links_ = false;
   std::string line_;
+  std::vector<std::vector<Vec2>> points_now_;  ///< per robot, its points at this record (brain)
   // Live: what the last frame taken carried.
   ViewerFrame frame_;
   std::vector<std::size_t> live_points_;         ///< per robot, points the live viewer has
@@ -104,12 +105,11 @@ class ViewerRecording {
   std::int64_t live_dropped_ = 0;
 
   void emit(std::string& line);  ///< to the file and the live frame
-  void write_points(std::size_t robot, double t_s, const agent::Agent& agent);
+  void write_points(std::size_t robot, double t_s, const std::vector<Vec2>& points);
   void write_frontiers(std::size_t robot, double t_s, const agent::Agent& agent);
   void write_route(std::size_t robot, double t_s, const agent::Agent& agent);
   void write_topology(double t_s, const sim::Simulator& sim);
-  void send_live(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents,
-                 const eval::Recorder& rec);
+  void send_live(double t_s, const eval::Recorder& rec);
 };
 
 }  // namespace swarmmap::runner
