@@ -73,6 +73,73 @@ TEST(RunTopics, MalformedFilesNameTheFileAndLine) {
   EXPECT_THROW((void)RunTopics::load(e.path("missing")), Error);
 }
 
+// Live mode: records in, the same topics out as replay makes them; the topology is drawn
+// between where the robots are at the clock's time.
+TEST(RunTopics, LiveIngestBuildsTopicsAsRecordsCome) {
+  LiveSetup setup;
+  setup.name = "live";
+  setup.robots = {"a", "b"};
+  setup.topology = true;
+  setup.team = true;
+  setup.frontiers = {true, false};
+  RunTopics t = RunTopics::live(setup);
+  EXPECT_TRUE(t.is_live());
+  std::vector<std::string> topics;
+  for (const Channel& c : t.channels()) topics.push_back(c.topic);
+  EXPECT_EQ(topics, (std::vector<std::string>{"/team/map", "/team/topology", "/events", "/a/tf",
+                                              "/a/true_pose", "/a/estimated_pose", "/a/route",
+                                              "/a/rays", "/a/frontiers", "/b/tf", "/b/true_pose",
+                                              "/b/estimated_pose", "/b/route", "/b/rays"}));
+  auto id = [&](const std::string& topic) {
+    for (const Channel& c : t.channels())
+      if (c.topic == topic) return c.id;
+    return -1;
+  };
+  EXPECT_EQ(t.state_at(id("/team/topology"), 0), nullptr);  // nothing received yet
+  t.ingest(R"({"t_s":0.0,"robot":"","kind":"topology","nodes":["a","b","fusion"],)"
+           R"("fusion":[1.0,1.0],"links":[[0,1],[1,2]]})");
+  t.ingest(R"({"t_s":0.0,"robot":"a","kind":"pose","pose":[0,0,0,0,0,0]})");
+  t.ingest(R"({"t_s":0.0,"robot":"b","kind":"pose","pose":[2,0,0,2,0,0]})");
+  t.ingest(R"({"t_s":1.0,"robot":"a","kind":"pose","pose":[0,2,1,0.1,2,1]})");
+  t.ingest(R"({"t_s":1.0,"robot":"b","kind":"pose","pose":[2,2,0,2,2,0]})");
+  t.ingest(R"({"t_s":1.0,"robot":"a","kind":"event","event":"collision","detail":"wall",)"
+           R"("line":7,"x_m":0,"y_m":0})");
+  t.ingest(
+      R"({"t_s":1.0,"robot":"a","kind":"frontiers","cell_m":0.05,"goal":[0.5,0.5],)"
+      R"("frontiers":[{"status":"chosen","centroid":[0.5,0.5],"cells":[[0.5,0.5],[0.55,0.5]]},)"
+      R"({"status":"unreachable","centroid":[3,3],"cells":[[3,3]]}]})");
+  EXPECT_EQ(t.end_ns(), 1000000000);
+  // At 0.5 s: a halfway between (0, 0) and (0, 2), b between (2, 0) and (2, 2); links a-b and
+  // b-fusion.
+  const auto topo = nlohmann::json::parse(*t.state_at(id("/team/topology"), 500000000));
+  const auto& pts = topo["entities"][0]["lines"][0]["points"];
+  ASSERT_EQ(pts.size(), 4u);
+  EXPECT_DOUBLE_EQ(pts[0]["x"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(pts[0]["y"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(pts[1]["x"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(pts[3]["x"].get<double>(), 1.0);  // the fusion node
+  EXPECT_EQ(topo["entities"][0]["metadata"][0]["value"], "a-b b-fusion");
+  EXPECT_DOUBLE_EQ(t.pose_at(0, 0.5).est_x, 0.05);
+  const auto log = t.between(id("/events"), -1, t.end_ns());
+  ASSERT_EQ(log.size(), 1u);
+  const auto ev = nlohmann::json::parse(*log[0]->json);
+  EXPECT_EQ(ev["message"], "collision: wall");
+  EXPECT_EQ(ev["line"], 7);
+  EXPECT_EQ(ev["level"], 3);
+  // Frontiers: delete all, one entity per frontier (cells as cubes), and the goal.
+  const auto fr = nlohmann::json::parse(*t.state_at(id("/a/frontiers"), t.end_ns()));
+  EXPECT_EQ(fr["deletions"][0]["type"], 1);
+  ASSERT_EQ(fr["entities"].size(), 3u);
+  EXPECT_EQ(fr["entities"][0]["cubes"].size(), 2u);
+  EXPECT_DOUBLE_EQ(fr["entities"][0]["cubes"][1]["pose"]["position"]["x"].get<double>(), 0.55);
+  EXPECT_EQ(fr["entities"][0]["metadata"][0]["value"], "chosen");
+  EXPECT_EQ(fr["entities"][1]["metadata"][0]["value"], "unreachable");
+  EXPECT_EQ(fr["entities"][2]["id"], "a/goal");
+  // A malformed record names where it came from.
+  EXPECT_THROW(t.ingest(R"({"t_s":1.0,"robot":"zz","kind":"pose","pose":[0,0,0,0,0,0]})"), Error);
+  EXPECT_THROW(t.ingest("not json"), Error);
+}
+
 TEST(Base64, KnownVectors) {
   EXPECT_EQ(base64(""), "");
   EXPECT_EQ(base64("f"), "Zg==");

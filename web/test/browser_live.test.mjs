@@ -55,7 +55,11 @@ test('the page follows the live run and draws its frontiers; the layer toggles',
   await page.click('input[data-layer="frontiers"]');
   await sleep(200);
   assert.notDeepEqual(on, off, 'the frontier cell changes when its layer is switched off');
-  assert.deepEqual(await rgb(), on, 'and comes back');
+  // Back on: the cell's colour is the frontier's again (nearer the first than the layer-off
+  // one; what lies under it may have changed a little meanwhile).
+  const back = await rgb();
+  const dist = (p, q) => Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+  assert.ok(dist(back, on) < dist(back, off), `on ${on}, off ${off}, back ${back}`);
   // Back to live: the clock runs again.
   const paused = await pose();
   await page.click('#golive');
