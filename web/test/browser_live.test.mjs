@@ -41,11 +41,25 @@ test('the page follows the live run and draws its frontiers; the layer toggles',
   await page.click('#play');
   await page.waitForFunction(() => !window.viewer.state.playing && !window.viewer.state.following);
   await sleep(300);
+  // A frontier cell on the canvas and away from the robot's body, its estimate and the goal ring
+  // (the chosen frontier's cells first).
   const cell = await page.evaluate(() => {
-    const f = window.viewer.state.frontiers.get('r0');
-    const c = (f.frontiers.find((x) => x.status === 'chosen') ?? f.frontiers[0]).cells[0];
-    return window.viewer.toCanvas(c[0], c[1]);
+    const st = window.viewer.state;
+    const f = st.frontiers.get('r0');
+    const p = st.poses.get('r0');
+    const canvas = document.getElementById('map2d');
+    const far = (x, y, q) => !q || Math.hypot(x - q.x, y - q.y) > 4 * st.robotRadius;
+    const order = [...f.frontiers].sort((a, b) => (b.status === 'chosen') - (a.status === 'chosen'));
+    for (const fr of order)
+      for (const [x, y] of fr.cells) {
+        const [px, py] = window.viewer.toCanvas(x, y);
+        const awayFromGoal = !f.goal || Math.hypot(x - f.goal[0], y - f.goal[1]) > 0.15;
+        if (px > 2 && py > 2 && px < canvas.width - 2 && py < canvas.height - 2 && far(x, y, p.truth) && far(x, y, p.est) && awayFromGoal)
+          return [px, py];
+      }
+    return null;
   });
+  assert.ok(cell, 'a frontier cell clear of the robot');
   const rgb = () => page.evaluate(([x, y]) => [...document.getElementById('map2d').getContext('2d').getImageData(Math.round(x), Math.round(y), 1, 1).data].slice(0, 3), cell);
   const on = await rgb();
   await page.screenshot({ path: path.join(outDir, 'live-frontiers.png') });
