@@ -5,6 +5,7 @@
 // the thesis did; only the evaluation does this, the brain never sees it.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "eval/map_score.hpp"
 #include "eval/run_metrics.hpp"
 #include "runner/scenario.hpp"
+#include "runner/viewer_recording.hpp"
 
 namespace swarmmap::runner {
 
@@ -23,6 +25,14 @@ struct RunOptions {
   /// End the run as soon as every robot's mission is done, whatever the mission (an exploring
   /// mission otherwise lasts its duration_s, as the thesis's timed runs did). For studies.
   bool stop_when_done = false;
+  /// Live viewing (`swarmmap run --serve`): every viewer period's frame goes here
+  /// (viewer_recording.hpp); it must not block. Empty: none.
+  LiveOut live;
+  /// Simulated seconds per wall second (1 = real time); 0 = as fast as possible. Pacing only
+  /// sleeps between steps (step_loop.hpp Pacer): it never changes what the run computes.
+  double pace = 0.0;
+  /// Set (from another thread) to stop pacing and finish as fast as possible.
+  const std::atomic<bool>* unpace = nullptr;
 };
 
 /// One occupancy-grid robot's map against the truth (runner/map_coverage.hpp), and why its
