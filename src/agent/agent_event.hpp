@@ -8,18 +8,21 @@
 #include <optional>
 #include <string>
 
+#include "core/event_data.hpp"
 #include "core/pose2.hpp"
 
 namespace swarmmap::agent {
 
 enum class AgentEventKind {
-  Node,            ///< the thesis explorer's node (payload: thesis_node)
-  EmergencyBrake,  ///< the thesis prototype 2's brake
-  MissionPhase,    ///< a new mission phase (detail: its name)
-  Route,           ///< a route planned or replanned
-  Navigation,      ///< the plan-and-follow part ended (detail: why)
-  Share,           ///< team map sharing
-  ExplorationEnd,  ///< the explorer said exploring is over (detail: reason and what)
+  Node,             ///< the thesis explorer's node (payload: thesis_node)
+  EmergencyBrake,   ///< the thesis prototype 2's brake
+  MissionPhase,     ///< a new mission phase (detail: its name)
+  Route,            ///< a route planned or replanned
+  Navigation,       ///< the plan-and-follow part ended (detail: why)
+  Share,            ///< team map sharing
+  ExplorationEnd,   ///< the explorer said exploring is over (detail: reason and what)
+  ExplorationGoal,  ///< the explorer chose a new goal (data: the choice's figures)
+  ExplorationWait,  ///< the explorer waits (data: why)
 };
 
 /// The thesis explorer's node (FACTS.md 3): the segment closed there and the turn decided.
@@ -36,6 +39,7 @@ struct AgentEvent {
   Pose2 estimate;      ///< the estimate after the event (robot frame, m, rad)
   std::string detail;  ///< what happened (Node: the turn rule that decided)
   std::optional<ThesisNodePayload> thesis_node;  ///< Node events only
+  EventData data;  ///< a generic payload (events.jsonl `data`), empty for the thesis's events
 };
 
 }  // namespace swarmmap::agent

@@ -47,11 +47,12 @@ AgentState::AgentState(const RobotDescription& description, AgentConfig cfg, con
       goal(d.goal_world - d.start_offset_m),
       goal_radius(d.goal_radius_m) {}
 
-void AgentState::event(AgentEventKind kind, std::string detail) {
+void AgentState::event(AgentEventKind kind, std::string detail, EventData data) {
   AgentEvent e;
   e.kind = kind;
   e.estimate = estimate();
   e.detail = std::move(detail);
+  e.data = std::move(data);
   events.push_back(std::move(e));
 }
 

@@ -86,7 +86,7 @@ struct AgentState {
   static constexpr double kShareResendS = 5.0;  // s between sends while no merged map came
 
   Pose2 estimate() const { return estimator->pose(); }
-  void event(AgentEventKind kind, std::string detail);
+  void event(AgentEventKind kind, std::string detail, EventData data = {});
   /// Exploring is over: the estimator closes its segment and estimates every step from here
   /// on; routes are planned on a copy of the robot's map.
   void end_exploration();

@@ -33,10 +33,17 @@ class ExplorePhase final : public PhaseHandler {
   // thesis explorer never ends (its runs stop at their time, and their outputs stay as they were).
   void timed_out(AgentState& s, const StepInput& in) const override {
     if (s.exploration_end || std::string_view(s.explorer->kind()) == "thesis") return;
+    const Pose2 p = s.estimate();
+    EventData data;
+    data.text("reason", "time_up")
+        .text("why", "the explore phase's time ran out")
+        .num("t_s", in.t_s)
+        .num("where_x_m", p.position.x)
+        .num("where_y_m", p.position.y);
     s.exploration_end = explore::ExplorationEnd{
-        "time_up", fmt::format("the explore phase's time ran out at {:.1f} s", in.t_s)};
+        "time_up", fmt::format("the explore phase's time ran out at {:.1f} s", in.t_s), data};
     s.event(AgentEventKind::ExplorationEnd,
-            s.exploration_end->reason + ": " + s.exploration_end->detail);
+            s.exploration_end->reason + ": " + s.exploration_end->detail, std::move(data));
   }
   WheelCommand step(AgentState& s, const StepInput& in) const override {
     const explore::ExplorerOutput out =
@@ -56,9 +63,14 @@ class ExplorePhase final : public PhaseHandler {
       }
     }
     s.straight = out.straight;
+    for (const explore::ExplorerEvent& e : out.events)
+      s.event(e.kind == explore::ExplorerEvent::Kind::Goal ? AgentEventKind::ExplorationGoal
+                                                           : AgentEventKind::ExplorationWait,
+              e.detail, e.data);
     if (out.end && !s.exploration_end) {
       s.exploration_end = out.end;
-      s.event(AgentEventKind::ExplorationEnd, out.end->reason + ": " + out.end->detail);
+      s.event(AgentEventKind::ExplorationEnd, out.end->reason + ": " + out.end->detail,
+              out.end->data);
     }
     WheelCommand cmd = out.command;
     if (out.goal) cmd = drive_to(s, in, *out.goal);

@@ -57,7 +57,7 @@ void Recorder::record_step(int robot, std::int64_t step, double time_s, const Po
       r.entered[s] = true;
       r.sections.push_back({world_.sections[s].name, time_s});
       events_.push_back(
-          {time_s, robot, "section_entered", world_.sections[s].name, truth.position});
+          {time_s, robot, "section_entered", world_.sections[s].name, truth.position, {}});
     }
   }
   if (step % config_.trajectory_every_steps == 0)
@@ -79,7 +79,7 @@ void Recorder::record_node(int robot, double time_s, std::int64_t node, const Po
   n.travelled_m = r.travelled_m;
   n.drift_pct = r.travelled_m > 0 ? n.position_error_m / r.travelled_m * 100.0 : 0.0;
   r.nodes.push_back(n);
-  events_.push_back({time_s, robot, "node", detail, truth.position});
+  events_.push_back({time_s, robot, "node", detail, truth.position, {}});
 }
 
 void Recorder::record_collision(int robot, double time_s, const std::string& with, Vec2 point) {
@@ -88,12 +88,12 @@ void Recorder::record_collision(int robot, double time_s, const std::string& wit
   if (!r.last_contact_s || time_s - *r.last_contact_s >= config_.collision_episode_gap_s)
     ++r.collisions;
   r.last_contact_s = time_s;
-  events_.push_back({time_s, robot, "collision", with, point});
+  events_.push_back({time_s, robot, "collision", with, point, {}});
 }
 
 void Recorder::record_event(int robot, double time_s, const std::string& kind,
-                            const std::string& detail, Vec2 where) {
-  events_.push_back({time_s, robot, kind, detail, where});
+                            const std::string& detail, Vec2 where, EventData data) {
+  events_.push_back({time_s, robot, kind, detail, where, std::move(data)});
 }
 
 std::vector<RecordedEvent> Recorder::take_new_events() {

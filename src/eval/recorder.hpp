@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/event_data.hpp"
 #include "core/pose2.hpp"
 #include "eval/run_metrics.hpp"
 #include "world/world.hpp"
@@ -36,7 +37,8 @@ struct RecordedEvent {
   int robot = 0;
   std::string kind;  ///< "collision", "node", "emergency_brake", "mission_phase"
   std::string detail;
-  Vec2 where;  ///< true position (m), or the contact point for collisions
+  Vec2 where;      ///< true position (m), or the contact point for collisions
+  EventData data;  ///< the brain's generic payload (events.jsonl `data`); empty: none
 };
 
 class Recorder {
@@ -59,7 +61,7 @@ class Recorder {
   void record_collision(int robot, double time_s, const std::string& with, Vec2 point);
   /// Any other event.
   void record_event(int robot, double time_s, const std::string& kind, const std::string& detail,
-                    Vec2 where);
+                    Vec2 where, EventData data = {});
 
   /// The run's metrics so far (wall_time_s left 0: the runner sets it).
   RunMetrics metrics(double sim_time_s) const;

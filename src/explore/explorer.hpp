@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "core/event_data.hpp"
 #include "core/pose2.hpp"
 #include "core/sensor_frame.hpp"
 #include "mapping/map.hpp"
@@ -37,6 +39,18 @@ struct ExplorerInput {
 struct ExplorationEnd {
   std::string reason;  ///< one word: "explored", "time_up", "stuck" (issue 10 section 5)
   std::string detail;  ///< what and where, for people
+  EventData data;      ///< the figures behind it (events.jsonl `data`); may be empty
+};
+
+/// Something an explorer decided that the run should record (events.jsonl), beside its command.
+struct ExplorerEvent {
+  enum class Kind {
+    Goal,  ///< a new goal chosen (`exploration_goal`)
+    Wait,  ///< waiting, and why (`exploration_wait`)
+  };
+  Kind kind = Kind::Goal;
+  std::string detail;  ///< one line for people
+  EventData data;      ///< the figures (robot frame, m, s)
 };
 
 /// The thesis explorer's node: a stop between straight segments and the turn decided there.
@@ -57,6 +71,7 @@ struct ExplorerOutput {
   bool emergency_brake = false;           ///< the thesis prototype 2's brake fired
   std::optional<ThesisNode> thesis_node;  ///< the thesis explorer's node, with segment_end
   std::optional<ExplorationEnd> end;      ///< set once: exploring is over (the mission moves on)
+  std::vector<ExplorerEvent> events;      ///< decided this step (usually none)
 };
 
 class Explorer {

@@ -353,9 +353,15 @@ bool FrontierExplorer::keep_goal(const Pose2& pose, double t_s, FrontierDecision
       const double d = (geometry_.center(c.x, c.y) - goal_m_).norm();
       if (d <= nd) nd = d, near = &f;
     }
-  if (!near) return false;  // the goal's frontier is gone: a full choice
+  if (!near) {  // the goal's frontier is gone: a full choice
+    choice_reason_ = "frontier_gone";
+    return false;
+  }
   Cell start;
-  if (!find_start(pose.position, &start)) return false;
+  if (!find_start(pose.position, &start)) {
+    choice_reason_ = "no_start";
+    return false;
+  }
   const int W = geometry_.width, H = geometry_.height;
   const Cell g = goal_cell_;
   const int margin = std::max(static_cast<int>(std::ceil(1.0 / cell)),
@@ -372,7 +378,10 @@ bool FrontierExplorer::keep_goal(const Pose2& pose, double t_s, FrontierDecision
   q.timed = false;
   search_valid_ = false;
   const planning::PlanResult res = search_.solve(q, planning::Heuristic::Matching);
-  if (res.status != planning::PlanStatus::Exact) return false;  // blocked now: a full choice
+  if (res.status != planning::PlanStatus::Exact) {  // blocked now: a full choice
+    choice_reason_ = "route_blocked";
+    return false;
+  }
   goal_path_m_.clear();
   for (const Cell& c : res.path) goal_path_m_.push_back(geometry_.center(c.x + x0, c.y + y0));
   ++stats_.route_refreshes;
@@ -449,6 +458,29 @@ void FrontierExplorer::finish(EndReason reason, double t_s, const Vec2& where,
   has_goal_ = false;
 }
 
+void FrontierExplorer::note_wait(const Pose2& pose, double t_s, const char* reason) {
+  if (wait_why_ == last_wait_why_) return;
+  last_wait_why_ = wait_why_;
+  FrontierEvent e;
+  e.kind = FrontierEvent::Kind::Wait;
+  e.t_s = t_s;
+  e.robot_m = pose.position;
+  e.reason = reason;
+  e.why = wait_why_;
+  e.previous_goal_id = goal_id_;
+  for (const Frontier& o : frontiers_) {
+    ++e.frontiers;
+    e.candidates += o.status == FrontierStatus::Candidate;
+    e.blacklisted += o.status == FrontierStatus::Blacklisted;
+    e.unreachable += o.status == FrontierStatus::Unreachable;
+    e.beyond += o.status == FrontierStatus::Beyond;
+    e.given_up += o.status == FrontierStatus::GivenUp;
+  }
+  events_.push_back(std::move(e));
+  choice_reason_ = "wait_over";
+  choice_why_.clear();
+}
+
 FrontierDecision FrontierExplorer::current_decision() const {
   FrontierDecision d;
   if (done()) {
@@ -484,10 +516,14 @@ bool FrontierExplorer::wants_map(const Pose2& pose, double t_s) const {
 
 void FrontierExplorer::fail_goal(double t_s, bool stalled) {
   add_blacklist(goal_m_, t_s, true);
-  if (stalled)
+  if (stalled) {
     ++stats_.stalls;
-  else
+    choice_reason_ = "stalled";
+    choice_why_ = fmt::format("no progress for {} s", config_.stall_timeout_s);
+  } else {
     ++stats_.navigator_failures;
+    choice_reason_ = "navigator_failed";
+  }
   ++consecutive_failures_;
   has_goal_ = false;
 }
@@ -503,6 +539,7 @@ void FrontierExplorer::report_goal_failed(double t_s, const std::string& why) {
   if (!has_goal_ || done()) return;
   wait_why_ = "goal failed: " + why;
   fail_goal(t_s, false);
+  choice_why_ = why;
   last_choice_t_s_ = -1e300;  // choose at the next update
 }
 
@@ -535,6 +572,8 @@ const FrontierDecision& FrontierExplorer::update(const mapping::CellStateGrid& m
       reached_goal_m_ = goal_m_;
       has_goal_ = false;
       ++stats_.goals_reached;
+      choice_reason_ = "reached";
+      choice_why_.clear();
       consecutive_failures_ = 0;
     }
   }
@@ -560,6 +599,33 @@ void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s
   goal_m_ = f.goal_m;
   goal_path_m_ = trace(grid_map_.index({f.goal_cell.x - win_x0_, f.goal_cell.y - win_y0_}));
   if (!same_frontier) {
+    FrontierEvent e;
+    e.kind = FrontierEvent::Kind::Goal;
+    e.t_s = t_s;
+    e.robot_m = pose.position;
+    e.reason = choice_reason_;
+    e.why = choice_why_;
+    e.previous_goal_id = goal_id_;
+    e.goal_id = goal_id_ + 1;
+    e.goal_m = f.goal_m;
+    e.goal_cell = {f.goal_cell.x - 1, f.goal_cell.y - 1};
+    e.centroid_m = f.centroid_m;
+    e.size_cells = f.size_cells;
+    e.path_cost_m = f.path_cost_m;
+    e.gain = f.gain;
+    e.utility = f.utility;
+    e.score = f.score;
+    for (const Frontier& o : frontiers_) {
+      ++e.frontiers;
+      e.candidates += o.status == FrontierStatus::Candidate || o.status == FrontierStatus::Chosen;
+      e.blacklisted += o.status == FrontierStatus::Blacklisted;
+      e.unreachable += o.status == FrontierStatus::Unreachable;
+      e.beyond += o.status == FrontierStatus::Beyond;
+      e.given_up += o.status == FrontierStatus::GivenUp;
+    }
+    events_.push_back(std::move(e));
+    choice_why_.clear();
+    last_wait_why_.clear();
     ++goal_id_;
     ++stats_.goals_chosen;
     best_goal_dist_m_ = (pose.position - goal_m_).norm();
@@ -568,6 +634,7 @@ void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s
   } else if (!(old == goal_m_)) {
     best_goal_dist_m_ = std::min(best_goal_dist_m_, (pose.position - goal_m_).norm());
   }
+  choice_reason_ = "periodic";  // the next new goal's reason is set by what ends this one
   *out = current_decision();
   out->new_goal = !same_frontier;
 }
@@ -630,6 +697,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
   if (changed || frontiers_.empty()) detect_frontiers();
   const bool forced = force_full_choice_;
   force_full_choice_ = false;
+  if (forced && has_goal_) choice_reason_ = "team_targets";
   if (has_goal_ && !goal_reached_ && !forced && keep_goal(pose, t_s, out)) return;
   const double cell = geometry_.cell_m;
   Cell start;
@@ -689,6 +757,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
         if (f.has_goal && (f.goal_m - reached_goal_m_).norm() <= config_.blacklist_radius_m) {
           add_blacklist(reached_goal_m_, t_s, false);
           ++stats_.reached_not_cleared;
+          choice_reason_ = "reached_not_cleared";
           break;
         }
     }
@@ -762,6 +831,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
              where + fmt::format(" for {} s", config_.stall_timeout_s));
     } else {
       wait_why_ = where;
+      note_wait(pose, t_s, "no_start");
     }
     *out = current_decision();
     return;
@@ -773,6 +843,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     wait_why_ = fmt::format("{} reachable frontiers all blacklisted; first entry expires at {} s",
                             n, next_expiry);
     next_expiry_s_ = next_expiry;
+    note_wait(pose, t_s, "blacklisted");
     *out = current_decision();
     return;
   }

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/grid.hpp"
@@ -90,6 +91,35 @@ struct FrontierExplorerStats {
   int blacklist_entries = 0;    ///< entries made (repeats at one place counted)
 };
 
+/// Something the explorer decided, for events.jsonl (take_events): a new goal, a wait, the end.
+struct FrontierEvent {
+  enum class Kind {
+    Goal,  ///< a new goal was chosen (a goal kept, or moved along its frontier, is not an event)
+    Wait,  ///< the explorer began to wait (or waits for another reason than before)
+  };
+  Kind kind = Kind::Goal;
+  double t_s = 0.0;
+  Vec2 robot_m;  ///< the estimated position (m, map frame)
+  /// Goal: why a new choice was made: start, reached, reached_not_cleared, stalled,
+  /// navigator_failed, frontier_gone, route_blocked, no_start, team_targets, wait_over.
+  /// Wait: blacklisted (every reachable frontier) or no_start.
+  std::string reason;
+  std::string why;  ///< one line for people (the navigator's reason, the wait's)
+  // Goal only: the chosen frontier and the choice's figures.
+  int goal_id = 0;
+  int previous_goal_id = 0;  ///< 0: none
+  Vec2 goal_m;
+  planning::Cell goal_cell;  ///< in the snapshot's cells
+  Vec2 centroid_m;
+  int size_cells = 0;
+  double path_cost_m = 0.0;
+  double gain = 0.0;
+  double utility = 1.0;
+  double score = 0.0;
+  // Every frontier of this choice by status (the chosen one counted as candidate).
+  int frontiers = 0, candidates = 0, blacklisted = 0, unreachable = 0, beyond = 0, given_up = 0;
+};
+
 /// What the robot should do now.
 struct FrontierDecision {
   enum class Action {
@@ -135,6 +165,10 @@ class FrontierExplorer {
   /// The navigator could not follow the route to the current goal: blacklist it and choose
   /// anew at the next update.
   void report_goal_failed(double t_s, const std::string& why);
+
+  /// The events since the last call (oldest first), and clears them.
+  std::vector<FrontierEvent> take_events() { return std::exchange(events_, {}); }
+  bool has_events() const { return !events_.empty(); }
 
   bool done() const { return end_.reason != EndReason::None; }
   const FrontierEnd& end() const { return end_; }
@@ -240,6 +274,12 @@ class FrontierExplorer {
   std::vector<Vec2> team_targets_m_;
   double team_radius_m_ = 1.0;
   bool force_full_choice_ = false;
+  // Events.
+  std::vector<FrontierEvent> events_;
+  std::string choice_reason_ = "start";  ///< why the next new goal is chosen
+  std::string choice_why_;
+  std::string last_wait_why_;  ///< the wait last reported ("" while not waiting)
+  void note_wait(const Pose2& pose, double t_s, const char* reason);
 };
 
 }  // namespace swarmmap::explore

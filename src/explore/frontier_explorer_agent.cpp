@@ -6,6 +6,53 @@
 
 namespace swarmmap::explore {
 
+namespace {
+
+void put_counts(EventData& d, const FrontierEvent& e) {
+  d.integer("frontiers", e.frontiers)
+      .integer("candidates", e.candidates)
+      .integer("blacklisted", e.blacklisted)
+      .integer("unreachable", e.unreachable)
+      .integer("beyond", e.beyond)
+      .integer("given_up", e.given_up);
+}
+
+ExplorerEvent to_explorer_event(const FrontierEvent& e) {
+  ExplorerEvent out;
+  EventData& d = out.data;
+  if (e.kind == FrontierEvent::Kind::Goal) {
+    out.kind = ExplorerEvent::Kind::Goal;
+    out.detail = fmt::format(
+        "goal {} ({}) at ({:.2f}, {:.2f}) m: frontier of {} cells, cost {:.2f} m, gain {:.3f}, "
+        "score {:.3f}",
+        e.goal_id, e.reason, e.goal_m.x, e.goal_m.y, e.size_cells, e.path_cost_m, e.gain, e.score);
+    d.text("reason", e.reason);
+    if (!e.why.empty()) d.text("why", e.why);
+    d.integer("goal_id", e.goal_id)
+        .integer("previous_goal_id", e.previous_goal_id)
+        .num("goal_x_m", e.goal_m.x)
+        .num("goal_y_m", e.goal_m.y)
+        .integer("goal_cell_x", e.goal_cell.x)
+        .integer("goal_cell_y", e.goal_cell.y)
+        .num("centroid_x_m", e.centroid_m.x)
+        .num("centroid_y_m", e.centroid_m.y)
+        .integer("size_cells", e.size_cells)
+        .num("path_cost_m", e.path_cost_m)
+        .num("gain", e.gain)
+        .num("utility", e.utility)
+        .num("score", e.score);
+  } else {
+    out.kind = ExplorerEvent::Kind::Wait;
+    out.detail = fmt::format("wait ({}): {}", e.reason, e.why);
+    d.text("reason", e.reason).text("why", e.why);
+  }
+  d.num("robot_x_m", e.robot_m.x).num("robot_y_m", e.robot_m.y);
+  put_counts(d, e);
+  return out;
+}
+
+}  // namespace
+
 ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
   ExplorerOutput out;
   if (ended_) return out;
@@ -13,9 +60,11 @@ ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
   const auto* grid = dynamic_cast<const mapping::OccupancyGridMap*>(&in.map);
   if (!grid) {
     ended_ = true;
-    out.end = ExplorationEnd{"stuck", fmt::format("the frontier explorer needs the occupancy_grid "
-                                                  "map, not '{}'",
-                                                  in.map.kind())};
+    out.end = ExplorationEnd{"stuck",
+                             fmt::format("the frontier explorer needs the occupancy_grid "
+                                         "map, not '{}'",
+                                         in.map.kind()),
+                             {}};
     return out;
   }
   // The navigator gave up on the goal being driven to: tell the explorer once.
@@ -29,6 +78,8 @@ ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
     have_snapshot_ = true;
   }
   const FrontierDecision& d = fe_.update(snapshot_, in.estimate, t, snapshot_version_);
+  if (fe_.has_events())
+    for (const FrontierEvent& e : fe_.take_events()) out.events.push_back(to_explorer_event(e));
   switch (d.action) {
     case FrontierDecision::Action::Goal:
       goal_id_ = d.goal_id;
@@ -48,7 +99,25 @@ ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
         fmt::format("{} at ({:.2f}, {:.2f}) m, t {:.1f} s; {} goals, {} frontiers left ({} "
                     "unreachable, {} given up)",
                     e.why, e.where_m.x, e.where_m.y, e.t_s, fe_.stats().goals_chosen,
-                    e.frontiers_left.size(), e.unreachable_frontiers, e.given_up_frontiers)};
+                    e.frontiers_left.size(), e.unreachable_frontiers, e.given_up_frontiers),
+        {}};
+    const FrontierExplorerStats& st = fe_.stats();
+    out.end->data.text("reason", to_string(e.reason))
+        .text("why", e.why)
+        .num("t_s", e.t_s)
+        .num("where_x_m", e.where_m.x)
+        .num("where_y_m", e.where_m.y)
+        .num("robot_x_m", in.estimate.position.x)
+        .num("robot_y_m", in.estimate.position.y)
+        .integer("frontiers_left", static_cast<std::int64_t>(e.frontiers_left.size()))
+        .integer("unreachable", e.unreachable_frontiers)
+        .integer("given_up", e.given_up_frontiers)
+        .integer("goals_chosen", st.goals_chosen)
+        .integer("goals_reached", st.goals_reached)
+        .integer("reached_not_cleared", st.reached_not_cleared)
+        .integer("stalls", st.stalls)
+        .integer("navigator_failures", st.navigator_failures)
+        .integer("blacklist_entries", st.blacklist_entries);
   }
   return out;
 }

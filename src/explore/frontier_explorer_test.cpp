@@ -284,6 +284,92 @@ TEST(FrontierBlacklist, FailedGoalIsBlacklistedAndExpires) {
   EXPECT_EQ(ex.stats().goals_chosen, 3);
 }
 
+TEST(FrontierEvents, EveryNewGoalAndWaitIsAnEventWithItsReasonAndFigures) {
+  // The run of FailedGoalIsBlacklistedAndExpires, as events.jsonl sees it.
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 0.5;
+  c.blacklist_time_s = 10.0;
+  c.stall_timeout_s = 100.0;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  const Pose2 pose(centre(map, 4, 3), 0.0);
+  ex.update(map, pose, 0.0);
+  auto ev = ex.take_events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].kind, FrontierEvent::Kind::Goal);
+  EXPECT_EQ(ev[0].reason, "start");
+  EXPECT_EQ(ev[0].goal_id, 1);
+  EXPECT_EQ(ev[0].previous_goal_id, 0);
+  EXPECT_EQ(ev[0].goal_cell, (Cell{2, 3}));
+  EXPECT_NEAR(ev[0].goal_m.x, 0.25, 1e-12);
+  EXPECT_NEAR(ev[0].goal_m.y, 0.35, 1e-12);
+  EXPECT_NEAR(ev[0].centroid_m.x, 0.15, 1e-12);
+  EXPECT_EQ(ev[0].size_cells, 1);
+  EXPECT_NEAR(ev[0].path_cost_m, 0.2, 1e-12);
+  EXPECT_NEAR(ev[0].gain, 0.1, 1e-12);
+  EXPECT_NEAR(ev[0].score, -0.15, 1e-12);
+  EXPECT_EQ(ev[0].frontiers, 2);
+  EXPECT_EQ(ev[0].candidates, 2);
+  EXPECT_FALSE(ex.has_events());
+  ex.update(map, pose, 0.5);  // the goal is kept: no event
+  EXPECT_FALSE(ex.has_events());
+
+  ex.report_goal_failed(1.0, "blocked");
+  ex.update(map, pose, 1.0);
+  ev = ex.take_events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].reason, "navigator_failed");
+  EXPECT_EQ(ev[0].why, "blocked");
+  EXPECT_EQ(ev[0].previous_goal_id, 1);
+  EXPECT_EQ(ev[0].goal_id, 2);
+  EXPECT_NEAR(ev[0].goal_m.x, 1.05, 1e-12);
+  EXPECT_EQ(ev[0].candidates, 1);
+  EXPECT_EQ(ev[0].blacklisted, 1);
+
+  ex.report_goal_failed(2.0, "blocked");
+  ex.update(map, pose, 2.0);
+  ev = ex.take_events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].kind, FrontierEvent::Kind::Wait);
+  EXPECT_EQ(ev[0].reason, "blacklisted");
+  EXPECT_EQ(ev[0].blacklisted, 2);
+  EXPECT_NE(ev[0].why.find("expires at 11 s"), std::string::npos);
+  ex.update(map, pose, 5.0);  // still waiting for the same reason: no second event
+  EXPECT_FALSE(ex.has_events());
+  ex.update(map, pose, 11.0);
+  ev = ex.take_events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].reason, "wait_over");
+  EXPECT_EQ(ev[0].goal_id, 3);
+  EXPECT_NEAR(ev[0].goal_m.x, 0.25, 1e-12);
+}
+
+TEST(FrontierEvents, AReachedGoalSaysSoAndAStalledOneToo) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 0.5;
+  c.stall_timeout_s = 5.0;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kCorridor);
+  Pose2 pose(centre(map, 4, 3), 0.0);
+  auto d = ex.update(map, pose, 0.0);
+  ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  ex.take_events();
+  pose.position = d.goal_m;  // there, and the frontier is still there (the map never changes)
+  ex.update(map, pose, 1.0);
+  auto ev = ex.take_events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].reason, "reached_not_cleared");
+  EXPECT_EQ(ev[0].blacklisted, 1);
+  // The robot stays at the west end: no progress towards the east goal for 5 s.
+  for (double t = 2.0; t <= 6.0; t += 1.0) ex.update(map, pose, t);
+  ev = ex.take_events();
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].kind, FrontierEvent::Kind::Wait);  // both blacklisted now
+  EXPECT_EQ(ex.stats().stalls, 1);
+}
+
 TEST(FrontierBlacklist, AGoalThatAlwaysFailsEndsStuckNotInALoop) {
   FrontierExplorerConfig c = exact_config();
   c.max_goal_attempts = 2;

@@ -54,6 +54,10 @@ const char* event_kind(agent::AgentEventKind k) {
       return "share";
     case agent::AgentEventKind::ExplorationEnd:
       return "exploration_end";
+    case agent::AgentEventKind::ExplorationGoal:
+      return "exploration_goal";
+    case agent::AgentEventKind::ExplorationWait:
+      return "exploration_wait";
   }
   return "?";
 }
@@ -109,7 +113,7 @@ class MissionDriver final : public StepDriver {
               fmt::format("turn {} deg ({}) ds_cm [{:.1f}]", 45 * e.thesis_node->turn_steps_45,
                           e.detail, fmt::join(e.thesis_node->readings_cm, ", ")));
         else
-          rec_.record_event(i, t, event_kind(e.kind), e.detail, truth.position);
+          rec_.record_event(i, t, event_kind(e.kind), e.detail, truth.position, e.data);
       }
     }
     if (net_.step_fusion(t)) {

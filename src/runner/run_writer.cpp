@@ -144,8 +144,22 @@ void RunWriter::drain(eval::Recorder& rec, const std::vector<std::string>& names
     line(trajectory_, line_);
   }
   for (const eval::RecordedEvent& e : rec.take_new_events()) {
-    const nlohmann::json j{{"t_s", e.time_s},    {"robot", names[e.robot]}, {"kind", e.kind},
-                           {"detail", e.detail}, {"x_m", e.where.x},        {"y_m", e.where.y}};
+    nlohmann::json j{{"t_s", e.time_s},    {"robot", names[e.robot]}, {"kind", e.kind},
+                     {"detail", e.detail}, {"x_m", e.where.x},        {"y_m", e.where.y}};
+    // A generic payload, in its own object (keys sorted as the line's): absent when empty, so
+    // the lines of events without one (every thesis event) stay as they were.
+    if (!e.data.empty()) {
+      nlohmann::json& d = j["data"];
+      d = nlohmann::json::object();
+      for (const EventValue& v : e.data.values) {
+        if (v.type == EventValue::Type::Text)
+          d[v.key] = v.text;
+        else if (v.type == EventValue::Type::Integer)
+          d[v.key] = v.integer;
+        else
+          d[v.key] = v.number;
+      }
+    }
     line(events_, j.dump());
   }
 }
