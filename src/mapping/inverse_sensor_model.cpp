@@ -89,7 +89,8 @@ double lidar_sigma_m(const LidarSpec& spec, double r) {
 }
 
 void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan& lidar,
-                    const LidarSpec& spec, const InverseModelConfig& config) {
+                    const LidarSpec& spec, const InverseModelConfig& config,
+                    const std::vector<Pose2>* beam_poses) {
   const auto& r = lidar.ranges_m;
   const int n = static_cast<int>(r.size());
   if (n == 0) return;
@@ -97,15 +98,19 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
   const double clear_m =
       std::max(0.0, max_range - config.nothing_seen_sigmas * lidar_sigma_m(spec, max_range));
   const double open_m = config.lidar_open_fraction * max_range;
-  const Vec2 o = sensor_pose.position;
+  const bool per_beam = beam_poses && static_cast<int>(beam_poses->size()) == n;
+  auto origin = [&](int k) {
+    return per_beam ? (*beam_poses)[static_cast<std::size_t>(k)].position : sensor_pose.position;
+  };
   auto angle = [&](int k) {
-    return sensor_pose.yaw + lidar.angle_min_rad + k * lidar.angle_increment_rad;
+    const double yaw = per_beam ? (*beam_poses)[static_cast<std::size_t>(k)].yaw : sensor_pose.yaw;
+    return yaw + lidar.angle_min_rad + k * lidar.angle_increment_rad;
   };
   auto finite = [&](int k) { return std::isfinite(r[k]) && r[k] >= 0; };
 
   for (int k = 0; k < n; ++k)
     if (finite(k))
-      add_ray_reading(scan, o, angle(k), r[k], false,
+      add_ray_reading(scan, origin(k), angle(k), r[k], false,
                       config.free_stop_sigmas * lidar_sigma_m(spec, r[k]));
 
   // Runs of beams with no return, in scan order; a full turn wraps round.
@@ -115,7 +120,7 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
   for (int k = 0; k < n && first_finite < 0; ++k)
     if (finite(k)) first_finite = k;
   if (first_finite < 0) {
-    for (int k = 0; k < n; ++k) add_ray_reading(scan, o, angle(k), clear_m, true, 0.0);
+    for (int k = 0; k < n; ++k) add_ray_reading(scan, origin(k), angle(k), clear_m, true, 0.0);
     return;
   }
   auto open = [&](int k) { return finite(k) && r[k] >= open_m; };
@@ -138,7 +143,7 @@ void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan&
         (!has_before || open(((before % n) + n) % n)) && (!has_after || open(after % n));
     if (open_run)
       for (int j = 0; j < len; ++j)
-        add_ray_reading(scan, o, angle((k + j) % n), clear_m, true, 0.0);
+        add_ray_reading(scan, origin((k + j) % n), angle((k + j) % n), clear_m, true, 0.0);
     i += len;
   }
 }
@@ -159,8 +164,36 @@ RobotInverseModel::RobotInverseModel(const RobotDescription& description, Invers
   }
 }
 
+Pose2 RobotInverseModel::pose_at(double t) const {
+  // Linear between the two poses around t (the yaw along the shorter arc); clamped at the ends.
+  if (history_.empty()) return {};
+  if (t <= history_.front().first) return history_.front().second;
+  for (std::size_t i = 1; i < history_.size(); ++i) {
+    const auto& [t1, p1] = history_[i];
+    if (t > t1) continue;
+    const auto& [t0, p0] = history_[i - 1];
+    const double a = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+    return Pose2(p0.position + (p1.position - p0.position) * a,
+                 wrap_angle(p0.yaw + a * wrap_angle(p1.yaw - p0.yaw)));
+  }
+  return history_.back().second;
+}
+
 void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
                                   const SensorFrame& frame, double cell_m) {
+  if (config_.lidar_deskew && !lidars_.empty()) {
+    // Keep the poses of the longest scan turn (plus a step); older ones are not needed.
+    double keep_s = 0.0;
+    for (const LidarSpec& l : lidars_)
+      keep_s = std::max(keep_s, l.rate_hz > 0 ? 1.0 / l.rate_hz : 0.0);
+    if (!history_.empty() && frame.time_s < history_.back().first) history_.clear();
+    history_.emplace_back(frame.time_s, robot_pose);
+    std::size_t drop = 0;
+    while (drop + 2 < history_.size() && history_[drop + 1].first < frame.time_s - keep_s - 0.05)
+      ++drop;
+    if (drop > 0)
+      history_.erase(history_.begin(), history_.begin() + static_cast<std::ptrdiff_t>(drop));
+  }
   const int n = !lidars_.empty() && !config_.distance_sensors_with_lidar
                     ? 0
                     : std::min<int>(static_cast<int>(sensors_.size()),
@@ -192,8 +225,20 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
       std::min<int>(static_cast<int>(lidars_.size()), static_cast<int>(frame.lidar_scans.size()));
   for (int i = 0; i < nl; ++i) {
     if (i >= static_cast<int>(frame.lidar_fresh.size()) || !frame.lidar_fresh[i]) continue;
-    add_lidar_scan(scan, robot_pose.compose(lidars_[i].mount), frame.lidar_scans[i], lidars_[i],
-                   config_);
+    const LidarSpec& spec = lidars_[i];
+    const LidarScan& ls = frame.lidar_scans[i];
+    const int beams = static_cast<int>(ls.ranges_m.size());
+    if (config_.lidar_deskew && beams > 1 && spec.rate_hz > 0 && history_.size() > 1) {
+      // Beam k was taken (beams - 1 - k) beam periods before the stamp (the last beam's time).
+      const double period = 1.0 / (spec.rate_hz * beams);
+      beam_poses_.resize(static_cast<std::size_t>(beams));
+      for (int k = 0; k < beams; ++k)
+        beam_poses_[static_cast<std::size_t>(k)] =
+            pose_at(ls.stamp_s - (beams - 1 - k) * period).compose(spec.mount);
+      add_lidar_scan(scan, robot_pose.compose(spec.mount), ls, spec, config_, &beam_poses_);
+    } else {
+      add_lidar_scan(scan, robot_pose.compose(spec.mount), ls, spec, config_);
+    }
   }
 }
 

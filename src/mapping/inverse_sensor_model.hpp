@@ -9,6 +9,7 @@
 // return) clears free space out to the range less a margin and marks nothing occupied.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "core/pose2.hpp"
@@ -60,6 +61,12 @@ struct InverseModelConfig {
   /// Whether a robot with a lidar also maps with its distance sensors. Off by default: on thesis
   /// map 1 the VL53L0X cones' errors cost the lidar's map more than they add (docs/mapping.md).
   bool distance_sensors_with_lidar = false;
+  /// Motion compensation of lidar scans: each beam is cast from the robot's pose at the time
+  /// it was taken (the beam's time from the scan's stamp, rate_hz and points_per_scan; the pose
+  /// interpolated between the poses add_frame was given), not all from the pose at the scan's
+  /// end. An RPLidar turn lasts 0.18 s; a 3pi+ turning at 5 rad/s meanwhile turns 52 deg, and a
+  /// scan cast from one pose then lays its walls across open space (docs/exploration.md).
+  bool lidar_deskew = true;
 };
 
 /// Sigma (m) of a distance sensor's reading at distance d (m): the table's relative noise times
@@ -78,8 +85,11 @@ double lidar_sigma_m(const LidarSpec& spec, double r);
 /// Finite ranges are hits. A run of beams with no return is cleared to max_range - 3 sigma
 /// (config.nothing_seen_sigmas) when the beams bounding it returned at least
 /// lidar_open_fraction x max_range (or when no beam returned at all), else left alone.
+/// `beam_poses`, when given (one per range), are the sensor poses at each beam's time (motion
+/// compensation); sensor_pose is then unused.
 void add_lidar_scan(ScanUpdate& scan, const Pose2& sensor_pose, const LidarScan& lidar,
-                    const LidarSpec& spec, const InverseModelConfig& config = {});
+                    const LidarSpec& spec, const InverseModelConfig& config = {},
+                    const std::vector<Pose2>* beam_poses = nullptr);
 
 /// The inverse models of a robot's sensors, from its RobotDescription: each distance sensor by
 /// its type (a laser, or one ray, as a ray; a sonar or a generic/infra-red sensor with several
@@ -115,6 +125,10 @@ class RobotInverseModel {
   std::vector<Sensor> sensors_;
   std::vector<LidarSpec> lidars_;
   ScanUpdate scratch_;
+  // Recent (time, robot pose) pairs given to add_frame, oldest first, for motion compensation.
+  std::vector<std::pair<double, Pose2>> history_;
+  std::vector<Pose2> beam_poses_;
+  Pose2 pose_at(double t_s) const;
 };
 
 }  // namespace swarmmap::mapping

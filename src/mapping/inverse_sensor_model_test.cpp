@@ -304,5 +304,45 @@ TEST(InverseSensorModel, LidarWithNoReturnAtAllClearsTheTurn) {
   EXPECT_EQ(state_at(g, {0.0125, 0.0125 + 11.0}), CellState::Free);
 }
 
+// A robot turning at 2 rad/s during a 4-beam scan (5 Hz: a beam every 0.05 s): each beam is cast
+// from the pose at its own time. Beam k (angle k 90 deg in the sensor frame) was taken at
+// t = 0.2 - (3 - k) 0.05 s, when the yaw was 2 t; its hit at 1 m lies at that heading.
+TEST(InverseSensorModel, ALidarScanIsCastFromThePoseAtEachBeamsTime) {
+  RobotDescription d;
+  LidarSpec spec;
+  spec.rate_hz = 5.0;
+  spec.points_per_scan = 4;
+  spec.min_range_m = 0.0;
+  d.lidars.push_back(spec);
+  LidarScan scan;
+  scan.angle_min_rad = 0.0;
+  scan.angle_increment_rad = kPi / 2;
+  scan.max_range_m = spec.max_range_m;
+  scan.ranges_m.assign(4, 1.0f);
+  scan.stamp_s = 0.2;
+  const double w = 2.0;
+  for (bool deskew : {true, false}) {
+    InverseModelConfig c;
+    c.lidar_deskew = deskew;
+    RobotInverseModel model(d, c);
+    ScanUpdate u;
+    for (int step = 0; step <= 20; ++step) {
+      SensorFrame f;
+      f.time_s = step * 0.01;
+      const bool last = step == 20;
+      f.lidar_scans.push_back(scan);
+      f.lidar_fresh.push_back(last);
+      model.add_frame(u, Pose2(0.0, 0.0, w * f.time_s), f, 0.025);
+    }
+    ASSERT_EQ(u.hits.size(), 4u);
+    for (int k = 0; k < 4; ++k) {
+      const double t = deskew ? 0.2 - (3 - k) * 0.05 : 0.2;
+      const double a = w * t + k * kPi / 2;
+      EXPECT_NEAR(u.hits[k].x, std::cos(a), 1e-5) << "beam " << k << " deskew " << deskew;
+      EXPECT_NEAR(u.hits[k].y, std::sin(a), 1e-5) << "beam " << k << " deskew " << deskew;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace swarmmap::mapping
