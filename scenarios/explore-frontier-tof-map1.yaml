@@ -20,6 +20,6 @@ behaviour:
     kind: frontier
     robot_radius_m: 0.085
     sensor_range_m: 1.2
-  estimation: {kind: wheel_odometry}
+  estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
   navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/angle.hpp"
 #include "planning/costmap.hpp"
 #include "planning/search_common.hpp"
 
@@ -77,6 +78,7 @@ void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
     blocked_ = Grid<std::uint8_t>(W, H, 1);
     row_unknown_ = Grid<std::int32_t>(W + 1, H, 0);
     label_ = Grid<std::int32_t>(W, H, 0);
+    looks_ = Grid<std::uint8_t>(W, H, 0);
     known_cells_ = 0;
     fx0_ = W, fy0_ = H, fx1_ = 0, fy1_ = 0;
     for (int y = 0; y < H; ++y) {
@@ -155,6 +157,7 @@ bool FrontierExplorer::shift_into(const mapping::MapGeometry& g) {
   move(occupied_, std::uint8_t{0});
   move(blocked_, std::uint8_t{1});
   move(costmap_, std::uint8_t{0});
+  move(looks_, std::uint8_t{0});
   label_ = Grid<std::int32_t>(W, H, 0);
   row_unknown_ = Grid<std::int32_t>(W + 1, H, 0);
   known_cells_ = 0;
@@ -196,10 +199,69 @@ void FrontierExplorer::rebuild_costs(int x0, int y0, int x1, int y1) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Retiring cells that cannot be observed. A frontier cell the robot has had in view, near and
+// with nothing known in between but free space, from several viewpoints, and that the map still
+// does not know, is one the sensors do not resolve (a wall's surface between its free and
+// occupied cells, a cell under the minimum range, a gap in a ring of narrow cones): driving to it
+// again would reveal nothing, and it would keep the exploration from ending. Retired for good,
+// so it cannot come back and loop.
+
+bool FrontierExplorer::line_of_sight(int x0, int y0, int x1, int y1) const {
+  // The cells strictly between (Bresenham) must not be occupied, and at most two unknown: a
+  // line at a slant to a wall runs along the band of unresolved cells in front of it (the free
+  // space of a range reading stops short of its hit), which hides nothing.
+  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
+  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
+  int err = dx + dy, x = x0, y = y0, unknown = 0;
+  if (x0 == x1 && y0 == y1) return true;
+  for (;;) {
+    const int e2 = 2 * err;
+    if (e2 >= dy) err += dy, x += sx;
+    if (e2 <= dx) err += dx, y += sy;
+    if (x == x1 && y == y1) return true;
+    const CellState c = cells_(x, y);
+    if (c == CellState::Occupied || (c == CellState::Unknown && ++unknown > 2)) return false;
+  }
+}
+
+bool FrontierExplorer::sees_frontier(int x, int y, const Frontier& f) const {
+  for (const Cell& c : f.cells)
+    if (line_of_sight(x, y, c.x, c.y)) return true;
+  return false;
+}
+
+void FrontierExplorer::look(const Pose2& pose) {
+  if (config_.retire_radius_m <= 0) return;
+  // (1e-9: a move of exactly the spacing counts, whatever the rounding of the positions)
+  if (have_look_ &&
+      (pose.position - last_look_.position).norm() < config_.retire_look_spacing_m - 1e-9 &&
+      std::abs(wrap_angle(pose.yaw - last_look_.yaw)) < config_.retire_look_turn_rad - 1e-9)
+    return;
+  const int W = geometry_.width, H = geometry_.height;
+  const int rx = geometry_.cell_x(pose.position.x), ry = geometry_.cell_y(pose.position.y);
+  if (rx < 0 || ry < 0 || rx >= W || ry >= H || cells_(rx, ry) != CellState::Free) return;
+  have_look_ = true;
+  last_look_ = pose;
+  ++stats_.looks;
+  const double rc = config_.retire_radius_m / geometry_.cell_m;
+  const int r = static_cast<int>(std::floor(rc));
+  for (int y = std::max(0, ry - r); y <= std::min(H - 1, ry + r); ++y)
+    for (int x = std::max(0, rx - r); x <= std::min(W - 1, rx + r); ++x) {
+      if ((x - rx) * (x - rx) + (y - ry) * (y - ry) > rc * rc) continue;
+      if (!is_frontier(x, y) || !line_of_sight(rx, ry, x, y)) continue;
+      if (++looks_(x, y) >= config_.retire_looks) {
+        ++stats_.retired_cells;
+        map_changed_ = true;  // the frontiers change: detect again at the next choice
+      }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Detection.
 
 bool FrontierExplorer::is_frontier(int x, int y) const {
   if (cells_(x, y) != CellState::Unknown) return false;
+  if (config_.retire_radius_m > 0 && looks_(x, y) >= config_.retire_looks) return false;
   const int W = geometry_.width, H = geometry_.height;
   return (x > 0 && cells_(x - 1, y) == CellState::Free) ||
          (x + 1 < W && cells_(x + 1, y) == CellState::Free) ||
@@ -427,16 +489,30 @@ const FrontierExplorer::BlacklistEntry* FrontierExplorer::blacklist_hit(const Ve
   return nullptr;
 }
 
-void FrontierExplorer::add_blacklist(const Vec2& p, double t_s, bool failed_to_reach) {
+void FrontierExplorer::add_blacklist(const Vec2& p, double t_s, bool failed_to_reach,
+                                     bool count_attempt) {
   ++stats_.blacklist_entries;
   for (BlacklistEntry& e : blacklist_)
     if ((e.position_m - p).norm() <= config_.blacklist_radius_m) {
       e.until_s = t_s + config_.blacklist_time_s;
-      ++e.attempts;
+      e.attempts += count_attempt;
       e.failed_to_reach = failed_to_reach;
       return;
     }
   blacklist_.push_back({p, t_s + config_.blacklist_time_s, 1, failed_to_reach});
+}
+
+void FrontierExplorer::count_visit(const Vec2& p) {
+  // Every arrival at a place counts as an attempt there, cleared or not: a frontier that comes
+  // back where the robot has already stood max_goal_attempts times (the map flickering at a
+  // wall, a frontier beyond it) is given up, so arrivals cannot shuttle between two places.
+  for (BlacklistEntry& e : blacklist_)
+    if ((e.position_m - p).norm() <= config_.blacklist_radius_m) {
+      ++e.attempts;
+      e.failed_to_reach = false;
+      return;
+    }
+  blacklist_.push_back({p, -1e300, 1, false});  // counted, not active
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -572,13 +648,20 @@ const FrontierDecision& FrontierExplorer::update(const mapping::CellStateGrid& m
       reached_goal_m_ = goal_m_;
       has_goal_ = false;
       ++stats_.goals_reached;
+      count_visit(goal_m_);
       choice_reason_ = "reached";
       choice_why_.clear();
       consecutive_failures_ = 0;
     }
   }
-  if (!choice_due(pose, t_s)) return decision_;
+  // Looks between choices use the map as last read: a cell that became known since is no
+  // frontier cell at the next read anyway.
+  if (!choice_due(pose, t_s)) {
+    if (have_map_) look(pose);
+    return decision_;
+  }
   sync_map(map, map_version);
+  look(pose);
   if (known_cells_ >= progress_known_cells_ + config_.progress_min_cells) {
     progress_known_cells_ = known_cells_;
     last_progress_t_s_ = t_s;
@@ -653,11 +736,15 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
     const double cx = (f.centroid_m.x - geometry_.origin_m.x) / cell - 0.5;
     const double cy = (f.centroid_m.y - geometry_.origin_m.y) / cell - 0.5;
     double best_d2 = std::numeric_limits<double>::infinity(), best_g = best_d2;
-    auto consider = [&](int x, int y) {
+    auto consider = [&](int x, int y, bool fallback = false) {
       const double g = closed_cost(x, y);
       if (g < 0 || (!exhaustive && g > bound_cells)) return;
       const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
-      if (d2 < best_d2 || (d2 == best_d2 && g < best_g)) {
+      if (!(d2 < best_d2 || (d2 == best_d2 && g < best_g))) return;
+      // A fallback goal must see its frontier: one behind a wall (free cells a beam put beyond
+      // it) is not reached by standing on the wall's near side, and would never clear.
+      if (fallback && !sees_frontier(x, y, f)) return;
+      {
         best_d2 = d2, best_g = g;
         f.goal_cell = {x, y};
         f.has_goal = true;
@@ -671,7 +758,7 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
       const int icx = static_cast<int>(std::lround(cx)), icy = static_cast<int>(std::lround(cy));
       for (int y = std::max(0, icy - r); y <= std::min(H - 1, icy + r); ++y)
         for (int x = std::max(0, icx - r); x <= std::min(W - 1, icx + r); ++x)
-          if ((x - icx) * (x - icx) + (y - icy) * (y - icy) <= r * r) consider(x, y);
+          if ((x - icx) * (x - icx) + (y - icy) * (y - icy) <= r * r) consider(x, y, true);
     }
     if (!f.has_goal) continue;
     f.goal_m = geometry_.center(f.goal_cell.x, f.goal_cell.y);
@@ -755,7 +842,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
       goal_reached_ = false;
       for (const Frontier& f : frontiers_)
         if (f.has_goal && (f.goal_m - reached_goal_m_).norm() <= config_.blacklist_radius_m) {
-          add_blacklist(reached_goal_m_, t_s, false);
+          add_blacklist(reached_goal_m_, t_s, false, false);  // the arrival was counted
           ++stats_.reached_not_cleared;
           choice_reason_ = "reached_not_cleared";
           break;

@@ -89,6 +89,8 @@ struct FrontierExplorerStats {
   int stalls = 0;               ///< goals failed by the stall rule
   int navigator_failures = 0;   ///< goals failed by report_goal_failed
   int blacklist_entries = 0;    ///< entries made (repeats at one place counted)
+  int looks = 0;          ///< viewpoints at which frontier cells near the robot were looked at
+  int retired_cells = 0;  ///< frontier cells retired: looked at retire_looks times, unknown
 };
 
 /// Something the explorer decided, for events.jsonl (take_events): a new goal, a wait, the end.
@@ -205,7 +207,8 @@ class FrontierExplorer {
   double closed_cost(int x, int y) const;  ///< cells of cost, or -1 when not reached
   void choose(const Pose2& pose, double t_s, FrontierDecision* out);
   void evaluate(bool have_start, bool exhaustive, double bound_cells);
-  void add_blacklist(const Vec2& p, double t_s, bool failed_to_reach);
+  void add_blacklist(const Vec2& p, double t_s, bool failed_to_reach, bool count_attempt = true);
+  void count_visit(const Vec2& p);
   const BlacklistEntry* blacklist_hit(const Vec2& p) const;
   void finish(EndReason reason, double t_s, const Vec2& where, const std::string& why);
   void set_goal(const Frontier& f, const Pose2& pose, double t_s, bool same_frontier,
@@ -248,6 +251,12 @@ class FrontierExplorer {
   bool search_valid_ = false;
   std::vector<Frontier> frontiers_;
   Grid<std::int32_t> label_;  ///< frontier label + 1 per cell, 0 = none (reset after use)
+  Grid<std::uint8_t> looks_;  ///< times each unknown cell was looked at (retired at retire_looks)
+  bool have_look_ = false;
+  Pose2 last_look_;
+  void look(const Pose2& pose);
+  bool line_of_sight(int x0, int y0, int x1, int y1) const;
+  bool sees_frontier(int x, int y, const Frontier& f) const;
   std::vector<std::uint32_t> stack_;
   // Goal state.
   bool has_goal_ = false;

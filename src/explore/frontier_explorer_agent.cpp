@@ -117,7 +117,9 @@ ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
         .integer("reached_not_cleared", st.reached_not_cleared)
         .integer("stalls", st.stalls)
         .integer("navigator_failures", st.navigator_failures)
-        .integer("blacklist_entries", st.blacklist_entries);
+        .integer("blacklist_entries", st.blacklist_entries)
+        .integer("looks", st.looks)
+        .integer("retired_cells", st.retired_cells);
   }
   return out;
 }

@@ -59,6 +59,13 @@ const RealKey kReal[] = {
     {"replan_period_s", &C::replan_period_s, 1e-6, 1e9,
      "the map is read and the frontier chosen at most this often, absent events (s)"},
     {"time_limit_s", &C::time_limit_s, 0.0, 1e9, "the run ends `time_up` after this (s); 0 = none"},
+    {"retire_radius_m", &C::retire_radius_m, 0.0, 100.0,
+     "a frontier cell this close to the robot on a line of sight over free cells is looked at; "
+     "0 = never retire (m)"},
+    {"retire_look_spacing_m", &C::retire_look_spacing_m, 1e-6, 100.0,
+     "a new look needs the robot this far from the previous look's position (m), or"},
+    {"retire_look_turn_rad", &C::retire_look_turn_rad, 1e-6, 10.0,
+     "this much turned from the previous look's heading (rad)"},
 };
 const IntKey kInt[] = {
     {"max_goal_attempts", &C::max_goal_attempts, 1, 1000,
@@ -67,6 +74,8 @@ const IntKey kInt[] = {
      "this many goals in a row not reached and the run ends `stuck`"},
     {"progress_min_cells", &C::progress_min_cells, 1, 100000000,
      "this many newly known cells is progress"},
+    {"retire_looks", &C::retire_looks, 1, 255,
+     "a frontier cell looked at this often and still unknown is retired (no frontier cell again)"},
 };
 
 const char* gain_name(FrontierGain g) {

@@ -45,6 +45,15 @@ struct FrontierExplorerConfig {
   int progress_min_cells = 10;       ///< newly known cells that count as progress
   double replan_period_s = 1.0;      ///< map read and choice at most this often, absent events (s)
   double time_limit_s = 0.0;         ///< `time_up` after this long (s); 0 = no limit
+  // Retiring frontier cells the sensors cannot observe (surface cells, cells behind thin walls,
+  // under the sensor's minimum range): a frontier cell within retire_radius_m of the robot, on a
+  // line of sight over known-free cells, looked at from retire_looks viewpoints (each at least
+  // retire_look_spacing_m or retire_look_turn_rad from the previous) and still unknown, stops
+  // being a frontier cell for good. retire_radius_m = 0 turns it off.
+  double retire_radius_m = 0.3;
+  int retire_looks = 3;
+  double retire_look_spacing_m = 0.1;
+  double retire_look_turn_rad = 0.5;
 };
 
 /// Range and cross-key checks; an Error naming the setting otherwise.

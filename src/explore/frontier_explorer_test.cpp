@@ -370,6 +370,97 @@ TEST(FrontierEvents, AReachedGoalSaysSoAndAStalledOneToo) {
   EXPECT_EQ(ex.stats().stalls, 1);
 }
 
+// A room behind a thin wall whose one unknown cell (4, 2) the sensor cannot resolve (a wall's
+// surface between a free and an occupied cell): the only frontier, a single cell.
+const std::vector<std::string> kThinWall = {
+    "#########",  // y = 4
+    "#???????#",  // y = 3
+    "####?####",  // y = 2
+    "#.......#",  // y = 1
+    "#########",  // y = 0
+};
+
+struct RetireRun {
+  EndReason reason = EndReason::None;
+  double t_end_s = 0.0;
+  int goals = 0;
+  FrontierExplorerStats stats;
+  FrontierEnd end;
+};
+
+// The robot starts at (1, 1) and steps one cell (0.1 m) per second along each route; the map
+// never changes.
+RetireRun run_thin_wall(const FrontierExplorerConfig& c) {
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kThinWall);
+  Pose2 pose(centre(map, 1, 1), 0.0);
+  std::vector<Vec2> route;
+  std::size_t next = 0;
+  RetireRun r;
+  double t = 0.0;
+  for (; t < 1000.0 && !ex.done(); t += 1.0) {
+    const auto& d = ex.update(map, pose, t);
+    if (d.action != Action::Goal) continue;
+    if (d.new_goal) {
+      ++r.goals;
+      route = d.path_m;
+      next = 0;
+    }
+    while (next < route.size() && (route[next] - pose.position).norm() < 1e-9) ++next;
+    if (next < route.size()) pose.position = route[next++];
+  }
+  r.reason = ex.end().reason;
+  r.t_end_s = ex.end().t_s;
+  r.stats = ex.stats();
+  r.end = ex.end();
+  return r;
+}
+
+TEST(FrontierRetire, AFrontierCellBehindAThinWallIsRetiredAndTheRunEndsExplored) {
+  FrontierExplorerConfig c = exact_config();
+  c.retire_radius_m = 0.3;  // 3 cells
+  c.retire_looks = 2;
+  c.retire_look_spacing_m = 0.1;
+  c.blacklist_time_s = 60.0;
+  const RetireRun on = run_thin_wall(c);
+  // One goal, (4, 1), three cells east. Viewpoints (1, 1), (2, 1), (3, 1), (4, 1): (1, 1) is
+  // sqrt(10) cells away, the line from (2, 1) crosses the wall cell (3, 2); from (3, 1) and
+  // (4, 1) it is in sight: retired on arrival, and nothing is left.
+  EXPECT_EQ(on.reason, EndReason::Explored);
+  EXPECT_EQ(on.goals, 1);
+  EXPECT_EQ(on.stats.retired_cells, 1);
+  EXPECT_EQ(on.stats.looks, 4);
+  EXPECT_EQ(on.stats.reached_not_cleared, 0);
+  EXPECT_TRUE(on.end.frontiers_left.empty());
+  EXPECT_EQ(on.t_end_s, 3.0);
+
+  // Without retiring, the same run needs the blacklist: reached, not cleared, three times, one
+  // blacklist time apart, before the place is given up.
+  c.retire_radius_m = 0.0;
+  const RetireRun off = run_thin_wall(c);
+  EXPECT_EQ(off.reason, EndReason::Explored);
+  EXPECT_EQ(off.stats.reached_not_cleared, 3);
+  EXPECT_EQ(off.end.given_up_frontiers, 1);
+  EXPECT_EQ(off.stats.retired_cells, 0);
+  EXPECT_GE(off.t_end_s, 3.0 + 2 * 60.0);
+}
+
+TEST(FrontierRetire, AStandingRobotLooksOnceATurningOneLooksAgain) {
+  FrontierExplorerConfig c = exact_config();
+  c.retire_radius_m = 0.5;
+  c.retire_looks = 2;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kThinWall);
+  // Standing still (and turning less than retire_look_turn_rad): one look however long.
+  for (double t = 0.0; t < 10.0; t += 1.0) ex.update(map, Pose2(centre(map, 4, 1), 0.04 * t), t);
+  EXPECT_EQ(ex.stats().looks, 1);
+  EXPECT_EQ(ex.stats().retired_cells, 0);
+  // Turning by more than retire_look_turn_rad is a new viewpoint.
+  ex.update(map, Pose2(centre(map, 4, 1), 2.0), 10.0);
+  EXPECT_EQ(ex.stats().looks, 2);
+  EXPECT_EQ(ex.stats().retired_cells, 1);
+}
+
 TEST(FrontierBlacklist, AGoalThatAlwaysFailsEndsStuckNotInALoop) {
   FrontierExplorerConfig c = exact_config();
   c.max_goal_attempts = 2;
