@@ -27,7 +27,8 @@ TEST(FrontierRun, ExploresWritesItsGridAndEndsForAReason) {
   const auto m = read_metrics(a);
   const auto& r0 = m["robots"][0];
   ASSERT_TRUE(r0.contains("map"));
-  // Measured 0.109 (seed 1, wheel odometry): in 30 s the lidar robot maps part of the section-1
+  // Measured 0.173 (seed 1, EKF; 0.109 on wheel odometry): in 30 s the lidar robot maps part of
+  // the section-1
   // corridor and what it sees beyond; the reachable free space of map 1 is about nine times that.
   // The range allows a changed controller or explorer setting and still catches an empty map (0)
   // or one scored in the wrong frame (which loses explored cells to false free ones).
@@ -38,6 +39,30 @@ TEST(FrontierRun, ExploresWritesItsGridAndEndsForAReason) {
   // The explore phase ran out before the map was explored: time_up, in metrics and events.
   EXPECT_EQ(r0["exploration_end"]["reason"], "time_up");
   EXPECT_NE(slurp(a + "/events.jsonl").find("\"kind\":\"exploration_end\""), std::string::npos);
+  // Every new goal is an event with its figures; the first is chosen once the start is known.
+  int goals = 0, ends = 0;
+  std::istringstream ev(slurp(a + "/events.jsonl"));
+  for (std::string line; std::getline(ev, line);) {
+    const auto e = nlohmann::json::parse(line);
+    if (e["kind"] == "exploration_goal") {
+      ++goals;
+      const auto& d = e["data"];
+      EXPECT_EQ(d["goal_id"].get<int>(), goals);
+      EXPECT_EQ(d["previous_goal_id"].get<int>(), goals - 1);
+      for (const char* k : {"goal_x_m", "goal_y_m", "path_cost_m", "gain", "score", "robot_x_m"})
+        EXPECT_TRUE(d[k].is_number()) << k;
+      EXPECT_GE(d["size_cells"].get<int>(), 4);  // min_frontier_length_m 0.1 at 0.025 m cells
+      EXPECT_GE(d["candidates"].get<int>(), 1);
+      EXPECT_FALSE(d["reason"].get<std::string>().empty());
+    }
+    if (e["kind"] == "exploration_end") {
+      ++ends;
+      EXPECT_EQ(e["data"]["reason"], "time_up");
+      EXPECT_NEAR(e["data"]["t_s"].get<double>(), 30.0, 0.02);
+    }
+  }
+  EXPECT_GE(goals, 2);
+  EXPECT_EQ(ends, 1);
   // coverage.csv: one row about every simulated second.
   std::istringstream cov(slurp(a + "/coverage.csv"));
   int rows = 0;
