@@ -206,7 +206,7 @@ void FrontierExplorer::rebuild_costs(int x0, int y0, int x1, int y1) {
 // again would reveal nothing, and it would keep the exploration from ending. Retired for good,
 // so it cannot come back and loop.
 
-bool FrontierExplorer::line_of_sight(int x0, int y0, int x1, int y1) const {
+bool FrontierExplorer::line_of_sight(int x0, int y0, int x1, int y1, int wall_cells) const {
   // The cells strictly between (Bresenham) must not be occupied, and at most two unknown: a
   // line at a slant to a wall runs along the band of unresolved cells in front of it (the free
   // space of a range reading stops short of its hit), which hides nothing.
@@ -220,15 +220,25 @@ bool FrontierExplorer::line_of_sight(int x0, int y0, int x1, int y1) const {
     if (e2 <= dx) err += dx, y += sy;
     if (x == x1 && y == y1) return true;
     const CellState c = cells_(x, y);
-    if (c == CellState::Occupied || (c == CellState::Unknown && ++unknown > 2)) return false;
+    if (c == CellState::Occupied) {
+      if (std::max(std::abs(x - x1), std::abs(y - y1)) > wall_cells) return false;
+    } else if (c == CellState::Unknown && ++unknown > 2) {
+      return false;
+    }
   }
 }
 
 bool FrontierExplorer::sees_frontier(int x, int y, const Frontier& f) const {
   for (const Cell& c : f.cells)
-    if (line_of_sight(x, y, c.x, c.y)) return true;
+    if (line_of_sight(x, y, c.x, c.y, 0)) return true;
   return false;
 }
+
+// A frontier cell inside a wall's thickness (a free cell in the wall's face, a flicker of the
+// noisy surface, opens it to the free space) is hidden from the robot by the wall cells right
+// next to it, and no viewpoint ever shows it: occupied cells within this many cells of the
+// looked-at cell do not block the look. A true opening is in sight without them.
+constexpr int kWallCells = 2;
 
 void FrontierExplorer::look(const Pose2& pose) {
   if (config_.retire_radius_m <= 0) return;
@@ -248,7 +258,7 @@ void FrontierExplorer::look(const Pose2& pose) {
   for (int y = std::max(0, ry - r); y <= std::min(H - 1, ry + r); ++y)
     for (int x = std::max(0, rx - r); x <= std::min(W - 1, rx + r); ++x) {
       if ((x - rx) * (x - rx) + (y - ry) * (y - ry) > rc * rc) continue;
-      if (!is_frontier(x, y) || !line_of_sight(rx, ry, x, y)) continue;
+      if (!is_frontier(x, y) || !line_of_sight(rx, ry, x, y, kWallCells)) continue;
       if (++looks_(x, y) >= config_.retire_looks) {
         ++stats_.retired_cells;
         map_changed_ = true;  // the frontiers change: detect again at the next choice

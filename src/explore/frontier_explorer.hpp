@@ -255,7 +255,9 @@ class FrontierExplorer {
   bool have_look_ = false;
   Pose2 last_look_;
   void look(const Pose2& pose);
-  bool line_of_sight(int x0, int y0, int x1, int y1) const;
+  /// The cells between (x0, y0) and (x1, y1) hide nothing: no Occupied cell farther than
+  /// wall_cells (Chebyshev) from (x1, y1), at most two Unknown ones.
+  bool line_of_sight(int x0, int y0, int x1, int y1, int wall_cells) const;
   bool sees_frontier(int x, int y, const Frontier& f) const;
   std::vector<std::uint32_t> stack_;
   // Goal state.

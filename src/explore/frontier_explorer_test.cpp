@@ -419,13 +419,14 @@ RetireRun run_thin_wall(const FrontierExplorerConfig& c) {
 TEST(FrontierRetire, AFrontierCellBehindAThinWallIsRetiredAndTheRunEndsExplored) {
   FrontierExplorerConfig c = exact_config();
   c.retire_radius_m = 0.3;  // 3 cells
-  c.retire_looks = 2;
+  c.retire_looks = 3;
   c.retire_look_spacing_m = 0.1;
   c.blacklist_time_s = 60.0;
   const RetireRun on = run_thin_wall(c);
   // One goal, (4, 1), three cells east. Viewpoints (1, 1), (2, 1), (3, 1), (4, 1): (1, 1) is
-  // sqrt(10) cells away, the line from (2, 1) crosses the wall cell (3, 2); from (3, 1) and
-  // (4, 1) it is in sight: retired on arrival, and nothing is left.
+  // sqrt(10) cells away; the line from (2, 1) crosses the wall cell (3, 2), one cell from the
+  // looked-at cell (the wall it sits in: no hiding); from (3, 1) and (4, 1) it is in sight.
+  // The third look, on arrival, retires it, and nothing is left.
   EXPECT_EQ(on.reason, EndReason::Explored);
   EXPECT_EQ(on.goals, 1);
   EXPECT_EQ(on.stats.retired_cells, 1);
