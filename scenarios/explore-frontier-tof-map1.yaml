@@ -1,6 +1,6 @@
 # Frontier exploration (issue 10 section 5) of thesis map 1 from section 1 with the
 # pololu-3pi-plus profile, on the robot's own log-odds occupancy grid (2.5 cm cells), for at most
-# 600 s; the explorer ends the phase with its reason (explored / time_up / stuck), then the robot
+# 600 s, on the gyro + compass EKF; the explorer ends the phase with its reason (explored / time_up / stuck), then the robot
 # plans back to its start on the grid and follows the route. metrics.json: robots[0].map
 # (explored_fraction, map_accuracy, false_free_cells, t50_s, t90_s) and
 # robots[0].exploration_end; coverage.csv over time; map_r0.pgm/yaml trinary.

@@ -50,7 +50,10 @@ struct FrontierExplorerConfig {
   // line of sight over known-free cells, looked at from retire_looks viewpoints (each at least
   // retire_look_spacing_m or retire_look_turn_rad from the previous) and still unknown, stops
   // being a frontier cell for good. retire_radius_m = 0 turns it off.
-  double retire_radius_m = 0.3;
+  // Off by default: it assumes a sensor that sees all around (a lidar); with a ring of six 25 deg
+  // ToF cones the cells between the cones stay unknown near the robot, and retiring them ended a
+  // map 1 run `explored` at 88 s with 2.5 % explored (docs/exploration.md).
+  double retire_radius_m = 0.0;
   int retire_looks = 3;
   double retire_look_spacing_m = 0.1;
   double retire_look_turn_rad = 0.5;
