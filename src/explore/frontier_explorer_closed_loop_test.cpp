@@ -24,6 +24,7 @@ struct LoopResult {
   int truth_occupied_visits = 0;  ///< route cells that are walls in the truth (collisions)
   double t_end_s = 0.0;
   int unreachable = 0;
+  int retired_cells = 0;
   double reachable_m2 = 0.0;  ///< area of the free truth cells connected to the start
   double free_area_m2 = 0.0;  ///< world::free_area of the world
 };
@@ -92,12 +93,14 @@ class TruthWorld {
   mapping::CellStateGrid map_;
 };
 
-LoopResult explore_world(const std::string& world_path, Vec2 start, double sensor_range_m) {
+LoopResult explore_world(const std::string& world_path, Vec2 start, double sensor_range_m,
+                         double retire_radius_m = 0.0) {
   const double cell = 0.025, speed_m_s = 0.25;
   const double dt = cell / speed_m_s;  // one cell per step
   TruthWorld world(world_path, cell);
   FrontierExplorerConfig c;
   c.sensor_range_m = sensor_range_m;
+  c.retire_radius_m = retire_radius_m;
   FrontierExplorer ex(c);
   Vec2 pose = start;
   std::vector<Vec2> route;
@@ -125,6 +128,7 @@ LoopResult explore_world(const std::string& world_path, Vec2 start, double senso
   r.t_end_s = t;
   r.goals_chosen = ex.stats().goals_chosen;
   r.unreachable = ex.end().unreachable_frontiers;
+  r.retired_cells = ex.stats().retired_cells;
   r.explored_fraction = world.explored_fraction(start);
   r.reachable_m2 = static_cast<double>(world.reachable_cells) * cell * cell;
   r.free_area_m2 = world.free_area_m2;
@@ -163,6 +167,18 @@ TEST(FrontierClosedLoop, ThesisMap1TofLikeRangeEndsExplored) {
   EXPECT_EQ(r.reason, EndReason::Explored);
   EXPECT_GE(r.explored_fraction, 0.95);
   EXPECT_GT(r.goals_chosen, 1);
+  EXPECT_EQ(r.truth_occupied_visits, 0);
+}
+
+// Retiring on, with a sensor that resolves every cell in sight: nothing in sight stays unknown,
+// so nothing the perfect sensor could reveal is retired early; the run still ends explored with
+// the whole reachable space known.
+TEST(FrontierClosedLoop, ThesisMap1LidarLikeRangeWithRetiringStillExploresEverything) {
+  const LoopResult r = explore_world(std::string(SWARMMAP_ROOT) + "/worlds/thesis-map1.yaml",
+                                     kSection1Start, 3.5, 0.3);
+  report("lidar_3.5m_retire", r);
+  EXPECT_EQ(r.reason, EndReason::Explored);
+  EXPECT_GE(r.explored_fraction, 0.95);
   EXPECT_EQ(r.truth_occupied_visits, 0);
 }
 
