@@ -39,7 +39,7 @@ struct ExplorerInput {
 struct ExplorationEnd {
   std::string reason;  ///< one word: "explored", "time_up", "stuck" (issue 10 section 5)
   std::string detail;  ///< what and where, for people
-  EventData data;      ///< the figures behind it (events.jsonl `data`); may be empty
+  EventData data = {};  ///< the figures behind it (events.jsonl `data`); may be empty
 };
 
 /// Something an explorer decided that the run should record (events.jsonl), beside its command.
