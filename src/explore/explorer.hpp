@@ -37,8 +37,8 @@ struct ExplorerInput {
 
 /// Why exploring ended (an `exploration_end` event in events.jsonl).
 struct ExplorationEnd {
-  std::string reason;  ///< one word: "explored", "time_up", "stuck" (issue 10 section 5)
-  std::string detail;  ///< what and where, for people
+  std::string reason;   ///< one word: "explored", "time_up", "stuck" (issue 10 section 5)
+  std::string detail;   ///< what and where, for people
   EventData data = {};  ///< the figures behind it (events.jsonl `data`); may be empty
 };
 
