@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/angle.hpp"
 #include "planning/costmap.hpp"
 #include "planning/search_common.hpp"
 
@@ -77,6 +78,7 @@ void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
     blocked_ = Grid<std::uint8_t>(W, H, 1);
     row_unknown_ = Grid<std::int32_t>(W + 1, H, 0);
     label_ = Grid<std::int32_t>(W, H, 0);
+    looks_ = Grid<std::uint8_t>(W, H, 0);
     known_cells_ = 0;
     fx0_ = W, fy0_ = H, fx1_ = 0, fy1_ = 0;
     for (int y = 0; y < H; ++y) {
@@ -155,6 +157,7 @@ bool FrontierExplorer::shift_into(const mapping::MapGeometry& g) {
   move(occupied_, std::uint8_t{0});
   move(blocked_, std::uint8_t{1});
   move(costmap_, std::uint8_t{0});
+  move(looks_, std::uint8_t{0});
   label_ = Grid<std::int32_t>(W, H, 0);
   row_unknown_ = Grid<std::int32_t>(W + 1, H, 0);
   known_cells_ = 0;
@@ -196,10 +199,79 @@ void FrontierExplorer::rebuild_costs(int x0, int y0, int x1, int y1) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Retiring cells that cannot be observed. A frontier cell the robot has had in view, near and
+// with nothing known in between but free space, from several viewpoints, and that the map still
+// does not know, is one the sensors do not resolve (a wall's surface between its free and
+// occupied cells, a cell under the minimum range, a gap in a ring of narrow cones): driving to it
+// again would reveal nothing, and it would keep the exploration from ending. Retired for good,
+// so it cannot come back and loop.
+
+bool FrontierExplorer::line_of_sight(int x0, int y0, int x1, int y1, int wall_cells) const {
+  // The cells strictly between (Bresenham) must not be occupied, and at most two unknown: a
+  // line at a slant to a wall runs along the band of unresolved cells in front of it (the free
+  // space of a range reading stops short of its hit), which hides nothing.
+  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
+  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
+  int err = dx + dy, x = x0, y = y0, unknown = 0;
+  if (x0 == x1 && y0 == y1) return true;
+  for (;;) {
+    const int e2 = 2 * err;
+    if (e2 >= dy) err += dy, x += sx;
+    if (e2 <= dx) err += dx, y += sy;
+    if (x == x1 && y == y1) return true;
+    const CellState c = cells_(x, y);
+    if (c == CellState::Occupied) {
+      if (std::max(std::abs(x - x1), std::abs(y - y1)) > wall_cells) return false;
+    } else if (c == CellState::Unknown && ++unknown > 2) {
+      return false;
+    }
+  }
+}
+
+bool FrontierExplorer::sees_frontier(int x, int y, const Frontier& f) const {
+  for (const Cell& c : f.cells)
+    if (line_of_sight(x, y, c.x, c.y, 0)) return true;
+  return false;
+}
+
+// A frontier cell inside a wall's thickness (a free cell in the wall's face, a flicker of the
+// noisy surface, opens it to the free space) is hidden from the robot by the wall cells right
+// next to it, and no viewpoint ever shows it: occupied cells within this many cells of the
+// looked-at cell do not block the look. A true opening is in sight without them.
+constexpr int kWallCells = 2;
+
+void FrontierExplorer::look(const Pose2& pose) {
+  if (config_.retire_radius_m <= 0) return;
+  // (1e-9: a move of exactly the spacing counts, whatever the rounding of the positions)
+  if (have_look_ &&
+      (pose.position - last_look_.position).norm() < config_.retire_look_spacing_m - 1e-9 &&
+      std::abs(wrap_angle(pose.yaw - last_look_.yaw)) < config_.retire_look_turn_rad - 1e-9)
+    return;
+  const int W = geometry_.width, H = geometry_.height;
+  const int rx = geometry_.cell_x(pose.position.x), ry = geometry_.cell_y(pose.position.y);
+  if (rx < 0 || ry < 0 || rx >= W || ry >= H || cells_(rx, ry) != CellState::Free) return;
+  have_look_ = true;
+  last_look_ = pose;
+  ++stats_.looks;
+  const double rc = config_.retire_radius_m / geometry_.cell_m;
+  const int r = static_cast<int>(std::floor(rc));
+  for (int y = std::max(0, ry - r); y <= std::min(H - 1, ry + r); ++y)
+    for (int x = std::max(0, rx - r); x <= std::min(W - 1, rx + r); ++x) {
+      if ((x - rx) * (x - rx) + (y - ry) * (y - ry) > rc * rc) continue;
+      if (!is_frontier(x, y) || !line_of_sight(rx, ry, x, y, kWallCells)) continue;
+      if (++looks_(x, y) >= config_.retire_looks) {
+        ++stats_.retired_cells;
+        map_changed_ = true;  // the frontiers change: detect again at the next choice
+      }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Detection.
 
 bool FrontierExplorer::is_frontier(int x, int y) const {
   if (cells_(x, y) != CellState::Unknown) return false;
+  if (config_.retire_radius_m > 0 && looks_(x, y) >= config_.retire_looks) return false;
   const int W = geometry_.width, H = geometry_.height;
   return (x > 0 && cells_(x - 1, y) == CellState::Free) ||
          (x + 1 < W && cells_(x + 1, y) == CellState::Free) ||
@@ -353,9 +425,15 @@ bool FrontierExplorer::keep_goal(const Pose2& pose, double t_s, FrontierDecision
       const double d = (geometry_.center(c.x, c.y) - goal_m_).norm();
       if (d <= nd) nd = d, near = &f;
     }
-  if (!near) return false;  // the goal's frontier is gone: a full choice
+  if (!near) {  // the goal's frontier is gone: a full choice
+    choice_reason_ = "frontier_gone";
+    return false;
+  }
   Cell start;
-  if (!find_start(pose.position, &start)) return false;
+  if (!find_start(pose.position, &start)) {
+    choice_reason_ = "no_start";
+    return false;
+  }
   const int W = geometry_.width, H = geometry_.height;
   const Cell g = goal_cell_;
   const int margin = std::max(static_cast<int>(std::ceil(1.0 / cell)),
@@ -372,7 +450,10 @@ bool FrontierExplorer::keep_goal(const Pose2& pose, double t_s, FrontierDecision
   q.timed = false;
   search_valid_ = false;
   const planning::PlanResult res = search_.solve(q, planning::Heuristic::Matching);
-  if (res.status != planning::PlanStatus::Exact) return false;  // blocked now: a full choice
+  if (res.status != planning::PlanStatus::Exact) {  // blocked now: a full choice
+    choice_reason_ = "route_blocked";
+    return false;
+  }
   goal_path_m_.clear();
   for (const Cell& c : res.path) goal_path_m_.push_back(geometry_.center(c.x + x0, c.y + y0));
   ++stats_.route_refreshes;
@@ -418,16 +499,30 @@ const FrontierExplorer::BlacklistEntry* FrontierExplorer::blacklist_hit(const Ve
   return nullptr;
 }
 
-void FrontierExplorer::add_blacklist(const Vec2& p, double t_s, bool failed_to_reach) {
+void FrontierExplorer::add_blacklist(const Vec2& p, double t_s, bool failed_to_reach,
+                                     bool count_attempt) {
   ++stats_.blacklist_entries;
   for (BlacklistEntry& e : blacklist_)
     if ((e.position_m - p).norm() <= config_.blacklist_radius_m) {
       e.until_s = t_s + config_.blacklist_time_s;
-      ++e.attempts;
+      e.attempts += count_attempt;
       e.failed_to_reach = failed_to_reach;
       return;
     }
   blacklist_.push_back({p, t_s + config_.blacklist_time_s, 1, failed_to_reach});
+}
+
+void FrontierExplorer::count_visit(const Vec2& p) {
+  // Every arrival at a place counts as an attempt there, cleared or not: a frontier that comes
+  // back where the robot has already stood max_goal_attempts times (the map flickering at a
+  // wall, a frontier beyond it) is given up, so arrivals cannot shuttle between two places.
+  for (BlacklistEntry& e : blacklist_)
+    if ((e.position_m - p).norm() <= config_.blacklist_radius_m) {
+      ++e.attempts;
+      e.failed_to_reach = false;
+      return;
+    }
+  blacklist_.push_back({p, -1e300, 1, false});  // counted, not active
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -447,6 +542,29 @@ void FrontierExplorer::finish(EndReason reason, double t_s, const Vec2& where,
     end_.given_up_frontiers += f.status == FrontierStatus::GivenUp;
   }
   has_goal_ = false;
+}
+
+void FrontierExplorer::note_wait(const Pose2& pose, double t_s, const char* reason) {
+  if (wait_why_ == last_wait_why_) return;
+  last_wait_why_ = wait_why_;
+  FrontierEvent e;
+  e.kind = FrontierEvent::Kind::Wait;
+  e.t_s = t_s;
+  e.robot_m = pose.position;
+  e.reason = reason;
+  e.why = wait_why_;
+  e.previous_goal_id = goal_id_;
+  for (const Frontier& o : frontiers_) {
+    ++e.frontiers;
+    e.candidates += o.status == FrontierStatus::Candidate;
+    e.blacklisted += o.status == FrontierStatus::Blacklisted;
+    e.unreachable += o.status == FrontierStatus::Unreachable;
+    e.beyond += o.status == FrontierStatus::Beyond;
+    e.given_up += o.status == FrontierStatus::GivenUp;
+  }
+  events_.push_back(std::move(e));
+  choice_reason_ = "wait_over";
+  choice_why_.clear();
 }
 
 FrontierDecision FrontierExplorer::current_decision() const {
@@ -484,10 +602,14 @@ bool FrontierExplorer::wants_map(const Pose2& pose, double t_s) const {
 
 void FrontierExplorer::fail_goal(double t_s, bool stalled) {
   add_blacklist(goal_m_, t_s, true);
-  if (stalled)
+  if (stalled) {
     ++stats_.stalls;
-  else
+    choice_reason_ = "stalled";
+    choice_why_ = fmt::format("no progress for {} s", config_.stall_timeout_s);
+  } else {
     ++stats_.navigator_failures;
+    choice_reason_ = "navigator_failed";
+  }
   ++consecutive_failures_;
   has_goal_ = false;
 }
@@ -503,6 +625,7 @@ void FrontierExplorer::report_goal_failed(double t_s, const std::string& why) {
   if (!has_goal_ || done()) return;
   wait_why_ = "goal failed: " + why;
   fail_goal(t_s, false);
+  choice_why_ = why;
   last_choice_t_s_ = -1e300;  // choose at the next update
 }
 
@@ -535,11 +658,20 @@ const FrontierDecision& FrontierExplorer::update(const mapping::CellStateGrid& m
       reached_goal_m_ = goal_m_;
       has_goal_ = false;
       ++stats_.goals_reached;
+      count_visit(goal_m_);
+      choice_reason_ = "reached";
+      choice_why_.clear();
       consecutive_failures_ = 0;
     }
   }
-  if (!choice_due(pose, t_s)) return decision_;
+  // Looks between choices use the map as last read: a cell that became known since is no
+  // frontier cell at the next read anyway.
+  if (!choice_due(pose, t_s)) {
+    if (have_map_) look(pose);
+    return decision_;
+  }
   sync_map(map, map_version);
+  look(pose);
   if (known_cells_ >= progress_known_cells_ + config_.progress_min_cells) {
     progress_known_cells_ = known_cells_;
     last_progress_t_s_ = t_s;
@@ -560,6 +692,33 @@ void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s
   goal_m_ = f.goal_m;
   goal_path_m_ = trace(grid_map_.index({f.goal_cell.x - win_x0_, f.goal_cell.y - win_y0_}));
   if (!same_frontier) {
+    FrontierEvent e;
+    e.kind = FrontierEvent::Kind::Goal;
+    e.t_s = t_s;
+    e.robot_m = pose.position;
+    e.reason = choice_reason_;
+    e.why = choice_why_;
+    e.previous_goal_id = goal_id_;
+    e.goal_id = goal_id_ + 1;
+    e.goal_m = f.goal_m;
+    e.goal_cell = {f.goal_cell.x - 1, f.goal_cell.y - 1};
+    e.centroid_m = f.centroid_m;
+    e.size_cells = f.size_cells;
+    e.path_cost_m = f.path_cost_m;
+    e.gain = f.gain;
+    e.utility = f.utility;
+    e.score = f.score;
+    for (const Frontier& o : frontiers_) {
+      ++e.frontiers;
+      e.candidates += o.status == FrontierStatus::Candidate || o.status == FrontierStatus::Chosen;
+      e.blacklisted += o.status == FrontierStatus::Blacklisted;
+      e.unreachable += o.status == FrontierStatus::Unreachable;
+      e.beyond += o.status == FrontierStatus::Beyond;
+      e.given_up += o.status == FrontierStatus::GivenUp;
+    }
+    events_.push_back(std::move(e));
+    choice_why_.clear();
+    last_wait_why_.clear();
     ++goal_id_;
     ++stats_.goals_chosen;
     best_goal_dist_m_ = (pose.position - goal_m_).norm();
@@ -568,6 +727,7 @@ void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s
   } else if (!(old == goal_m_)) {
     best_goal_dist_m_ = std::min(best_goal_dist_m_, (pose.position - goal_m_).norm());
   }
+  choice_reason_ = "periodic";  // the next new goal's reason is set by what ends this one
   *out = current_decision();
   out->new_goal = !same_frontier;
 }
@@ -586,11 +746,15 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
     const double cx = (f.centroid_m.x - geometry_.origin_m.x) / cell - 0.5;
     const double cy = (f.centroid_m.y - geometry_.origin_m.y) / cell - 0.5;
     double best_d2 = std::numeric_limits<double>::infinity(), best_g = best_d2;
-    auto consider = [&](int x, int y) {
+    auto consider = [&](int x, int y, bool fallback = false) {
       const double g = closed_cost(x, y);
       if (g < 0 || (!exhaustive && g > bound_cells)) return;
       const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
-      if (d2 < best_d2 || (d2 == best_d2 && g < best_g)) {
+      if (!(d2 < best_d2 || (d2 == best_d2 && g < best_g))) return;
+      // A fallback goal must see its frontier: one behind a wall (free cells a beam put beyond
+      // it) is not reached by standing on the wall's near side, and would never clear.
+      if (fallback && !sees_frontier(x, y, f)) return;
+      {
         best_d2 = d2, best_g = g;
         f.goal_cell = {x, y};
         f.has_goal = true;
@@ -604,7 +768,7 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
       const int icx = static_cast<int>(std::lround(cx)), icy = static_cast<int>(std::lround(cy));
       for (int y = std::max(0, icy - r); y <= std::min(H - 1, icy + r); ++y)
         for (int x = std::max(0, icx - r); x <= std::min(W - 1, icx + r); ++x)
-          if ((x - icx) * (x - icx) + (y - icy) * (y - icy) <= r * r) consider(x, y);
+          if ((x - icx) * (x - icx) + (y - icy) * (y - icy) <= r * r) consider(x, y, true);
     }
     if (!f.has_goal) continue;
     f.goal_m = geometry_.center(f.goal_cell.x, f.goal_cell.y);
@@ -630,6 +794,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
   if (changed || frontiers_.empty()) detect_frontiers();
   const bool forced = force_full_choice_;
   force_full_choice_ = false;
+  if (forced && has_goal_) choice_reason_ = "team_targets";
   if (has_goal_ && !goal_reached_ && !forced && keep_goal(pose, t_s, out)) return;
   const double cell = geometry_.cell_m;
   Cell start;
@@ -687,8 +852,9 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
       goal_reached_ = false;
       for (const Frontier& f : frontiers_)
         if (f.has_goal && (f.goal_m - reached_goal_m_).norm() <= config_.blacklist_radius_m) {
-          add_blacklist(reached_goal_m_, t_s, false);
+          add_blacklist(reached_goal_m_, t_s, false, false);  // the arrival was counted
           ++stats_.reached_not_cleared;
+          choice_reason_ = "reached_not_cleared";
           break;
         }
     }
@@ -762,6 +928,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
              where + fmt::format(" for {} s", config_.stall_timeout_s));
     } else {
       wait_why_ = where;
+      note_wait(pose, t_s, "no_start");
     }
     *out = current_decision();
     return;
@@ -773,6 +940,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     wait_why_ = fmt::format("{} reachable frontiers all blacklisted; first entry expires at {} s",
                             n, next_expiry);
     next_expiry_s_ = next_expiry;
+    note_wait(pose, t_s, "blacklisted");
     *out = current_decision();
     return;
   }

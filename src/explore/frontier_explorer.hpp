@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/grid.hpp"
@@ -88,6 +89,37 @@ struct FrontierExplorerStats {
   int stalls = 0;               ///< goals failed by the stall rule
   int navigator_failures = 0;   ///< goals failed by report_goal_failed
   int blacklist_entries = 0;    ///< entries made (repeats at one place counted)
+  int looks = 0;          ///< viewpoints at which frontier cells near the robot were looked at
+  int retired_cells = 0;  ///< frontier cells retired: looked at retire_looks times, unknown
+};
+
+/// Something the explorer decided, for events.jsonl (take_events): a new goal, a wait, the end.
+struct FrontierEvent {
+  enum class Kind {
+    Goal,  ///< a new goal was chosen (a goal kept, or moved along its frontier, is not an event)
+    Wait,  ///< the explorer began to wait (or waits for another reason than before)
+  };
+  Kind kind = Kind::Goal;
+  double t_s = 0.0;
+  Vec2 robot_m;  ///< the estimated position (m, map frame)
+  /// Goal: why a new choice was made: start, reached, reached_not_cleared, stalled,
+  /// navigator_failed, frontier_gone, route_blocked, no_start, team_targets, wait_over.
+  /// Wait: blacklisted (every reachable frontier) or no_start.
+  std::string reason;
+  std::string why;  ///< one line for people (the navigator's reason, the wait's)
+  // Goal only: the chosen frontier and the choice's figures.
+  int goal_id = 0;
+  int previous_goal_id = 0;  ///< 0: none
+  Vec2 goal_m;
+  planning::Cell goal_cell;  ///< in the snapshot's cells
+  Vec2 centroid_m;
+  int size_cells = 0;
+  double path_cost_m = 0.0;
+  double gain = 0.0;
+  double utility = 1.0;
+  double score = 0.0;
+  // Every frontier of this choice by status (the chosen one counted as candidate).
+  int frontiers = 0, candidates = 0, blacklisted = 0, unreachable = 0, beyond = 0, given_up = 0;
 };
 
 /// What the robot should do now.
@@ -136,6 +168,10 @@ class FrontierExplorer {
   /// anew at the next update.
   void report_goal_failed(double t_s, const std::string& why);
 
+  /// The events since the last call (oldest first), and clears them.
+  std::vector<FrontierEvent> take_events() { return std::exchange(events_, {}); }
+  bool has_events() const { return !events_.empty(); }
+
   bool done() const { return end_.reason != EndReason::None; }
   const FrontierEnd& end() const { return end_; }
   const FrontierExplorerStats& stats() const { return stats_; }
@@ -173,7 +209,8 @@ class FrontierExplorer {
   double closed_cost(int x, int y) const;  ///< cells of cost, or -1 when not reached
   void choose(const Pose2& pose, double t_s, FrontierDecision* out);
   void evaluate(bool have_start, bool exhaustive, double bound_cells);
-  void add_blacklist(const Vec2& p, double t_s, bool failed_to_reach);
+  void add_blacklist(const Vec2& p, double t_s, bool failed_to_reach, bool count_attempt = true);
+  void count_visit(const Vec2& p);
   const BlacklistEntry* blacklist_hit(const Vec2& p) const;
   void finish(EndReason reason, double t_s, const Vec2& where, const std::string& why);
   void set_goal(const Frontier& f, const Pose2& pose, double t_s, bool same_frontier,
@@ -216,6 +253,14 @@ class FrontierExplorer {
   bool search_valid_ = false;
   std::vector<Frontier> frontiers_;
   Grid<std::int32_t> label_;  ///< frontier label + 1 per cell, 0 = none (reset after use)
+  Grid<std::uint8_t> looks_;  ///< times each unknown cell was looked at (retired at retire_looks)
+  bool have_look_ = false;
+  Pose2 last_look_;
+  void look(const Pose2& pose);
+  /// The cells between (x0, y0) and (x1, y1) hide nothing: no Occupied cell farther than
+  /// wall_cells (Chebyshev) from (x1, y1), at most two Unknown ones.
+  bool line_of_sight(int x0, int y0, int x1, int y1, int wall_cells) const;
+  bool sees_frontier(int x, int y, const Frontier& f) const;
   std::vector<std::uint32_t> stack_;
   // Goal state.
   bool has_goal_ = false;
@@ -242,6 +287,12 @@ class FrontierExplorer {
   std::vector<Vec2> team_targets_m_;
   double team_radius_m_ = 1.0;
   bool force_full_choice_ = false;
+  // Events.
+  std::vector<FrontierEvent> events_;
+  std::string choice_reason_ = "start";  ///< why the next new goal is chosen
+  std::string choice_why_;
+  std::string last_wait_why_;  ///< the wait last reported ("" while not waiting)
+  void note_wait(const Pose2& pose, double t_s, const char* reason);
 };
 
 }  // namespace swarmmap::explore
