@@ -28,7 +28,9 @@ const char* to_string(NavigationState s) {
 }
 
 Navigator::Navigator(control::DriveLimits drive, NavigatorConfig config)
-    : drive_(drive), cfg_(std::move(config)) {
+    : drive_(drive),
+      cfg_(std::move(config)),
+      planner_(std::make_unique<RoutePlanner>(cfg_.planning)) {
   follower_ = control::make_follower(cfg_.controller, drive_);
   if (cfg_.final_pose_approach) approach_ = control::make_follower("pose", drive_);
 }
@@ -71,7 +73,7 @@ void cut_at_disc(PlannedRoute& r, Vec2 centre, double reach_m, double inside_m) 
 }  // namespace
 
 bool Navigator::plan(const mapping::Map& map, const Pose2& est) {
-  route_ = plan_route(map, est.position, goal_, cfg_.planning);
+  planner_->plan(map, est.position, goal_, route_);
   if (goal_radius_ > 0 && route_.status != planning::PlanStatus::NoPath)
     cut_at_disc(route_, goal_, reach_radius(), kDiscInsideM);
   if (route_.waypoints.size() < 2 && !at_goal(est)) {

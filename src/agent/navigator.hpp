@@ -2,7 +2,8 @@
 // follows it with a PathFollower on the estimated pose, and when the follower reports it cannot
 // progress (bumper, stall) or something stands close ahead for too long, backs off, adds what it
 // has sensed since, and replans from the current estimate, up to a bound. It always says why it
-// ended (end_reason), never pushes on silently.
+// ended (end_reason), never pushes on silently. Its RoutePlanner stays warm across goals and
+// replans (costmap updated where the map changed, grid and planner rebuilt in place).
 #pragma once
 
 #include <memory>
@@ -60,6 +61,8 @@ class Navigator {
   const std::vector<Vec2>& route() const { return route_.waypoints; }
   const PlannedRoute& first_route() const { return first_route_; }
   const PlannedRoute& current_plan() const { return route_; }
+  /// The route planner (its warm costmap and counters).
+  const RoutePlanner& route_planner() const { return *planner_; }
 
  private:
   bool plan(const mapping::Map& map, const Pose2& estimate);
@@ -76,6 +79,7 @@ class Navigator {
   NavigationState state_ = NavigationState::Idle;
   Vec2 goal_;
   double goal_radius_ = 0.0;
+  std::unique_ptr<RoutePlanner> planner_;  ///< warm from one replan to the next
   PlannedRoute route_, first_route_;
   int replans_ = 0;
   double timer_s_ = 0.0;

@@ -4,14 +4,25 @@
 // planner query from the current estimate to the goal, then smoothing and waypoints in metres.
 // The thesis mode (FACTS.md 1.6: 0.1 m cells, 4-connected Dijkstra, start shift, no inflation)
 // is one setting of this; the default keeps the robot body clear of every mapped point.
+//
+// A RoutePlanner keeps its state warm from one replan to the next: the costmap
+// (planning::IncrementalCostmap, on the lattice of planning cells anchored at the frame origin)
+// is re-inflated only around the cells whose occupancy changed since the last plan, and the
+// planner's grid and search buffers are rebuilt in place, so that a replan on a map of the same
+// size allocates nothing but the route it returns. Its routes are those of a fresh plan: the
+// window and the costmap over it are the same cell for cell (incremental_costmap_test), so is
+// every route (scripts/check_identical.sh).
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/grid.hpp"
 #include "core/vec2.hpp"
 #include "mapping/map.hpp"
 #include "mapping/workspace_matrix.hpp"
+#include "planning/incremental_costmap.hpp"
 #include "planning/path_smoothing.hpp"
 #include "planning/planner.hpp"
 
@@ -46,6 +57,42 @@ struct PlannedRoute {
   bool start_moved = false;            ///< the start cell was inside the inflation: moved out
 };
 
+/// Plans again and again with one configuration, keeping the costmap, grid and planner warm.
+/// Not copyable or movable (the planner points into its grid); hold it by pointer.
+class RoutePlanner {
+ public:
+  explicit RoutePlanner(RoutePlanningConfig config);
+  RoutePlanner(const RoutePlanner&) = delete;
+  RoutePlanner& operator=(const RoutePlanner&) = delete;
+
+  /// Plans from `from` to `to` (the map's frame) around the map's obstacles (Map::occupancy over
+  /// a window covering the map's extent, the start and the goal, plus the margin) into `out`,
+  /// every field set afresh, its buffers reused.
+  void plan(const mapping::Map& map, Vec2 from, Vec2 to, PlannedRoute& out);
+  /// The same around bare obstacle points (the frame of the points).
+  void plan(const std::vector<Vec2>& obstacle_points, Vec2 from, Vec2 to, PlannedRoute& out);
+
+  const RoutePlanningConfig& config() const { return cfg_; }
+  /// The warm costmap (null before the first plan, and when planning for a point robot).
+  const planning::IncrementalCostmap* costmap() const { return costmap_.get(); }
+  int plans() const { return plans_; }
+
+ private:
+  template <typename Occupancy>
+  void plan_over(const mapping::MapBox& extent, const Occupancy& occupancy, Vec2 from, Vec2 to,
+                 PlannedRoute& out);
+  std::optional<planning::Cell> nearest_free(planning::Cell c);
+
+  RoutePlanningConfig cfg_;
+  std::unique_ptr<planning::IncrementalCostmap> costmap_;
+  planning::GridMap grid_;
+  planning::Planner planner_{grid_};
+  std::vector<std::uint8_t> seen_;
+  std::vector<planning::Cell> queue_;
+  int plans_ = 0;
+};
+
+/// One-shot forms (a RoutePlanner used once).
 /// Plans from `from` to `to` (the map's frame) around the map's obstacles (Map::occupancy over
 /// a window covering the map's extent, the start and the goal, plus the margin).
 PlannedRoute plan_route(const mapping::Map& map, Vec2 from, Vec2 to,

@@ -33,6 +33,14 @@ class Grid {
   const T& operator[](std::size_t i) const { return cells_[i]; }
 
   void fill(T v) { std::fill(cells_.begin(), cells_.end(), v); }
+  /// Reshapes to width x height, every cell `fill`; keeps the storage when it is large enough
+  /// (a buffer reused from call to call allocates only when it must grow).
+  void assign(int width, int height, T fill = T{}) {
+    assert(width >= 0 && height >= 0);
+    width_ = width;
+    height_ = height;
+    cells_.assign(static_cast<std::size_t>(width) * height, fill);
+  }
   T* data() { return cells_.data(); }
   const T* data() const { return cells_.data(); }
   const std::vector<T>& cells() const { return cells_; }

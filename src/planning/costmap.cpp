@@ -7,29 +7,40 @@
 
 namespace swarmmap::planning {
 
-Grid<std::uint8_t> inflate(const Grid<std::uint8_t>& occupancy, const InflationParams& p) {
+void check_inflation_params(const InflationParams& p) {
   if (!(p.cell_size_m > 0)) throw Error("costmap: cell_size_m must be positive");
   if (!(p.inscribed_radius_m >= 0)) throw Error("costmap: inscribed_radius_m must be >= 0");
   if (!(p.inflation_radius_m >= p.inscribed_radius_m))
     throw Error("costmap: inflation_radius_m must be >= inscribed_radius_m");
   if (!(p.cost_scaling_factor >= 0)) throw Error("costmap: cost_scaling_factor must be >= 0");
-  const Grid<double> d2 = squared_distance_to_occupied(occupancy);
-  Grid<std::uint8_t> cost(occupancy.width(), occupancy.height(), 0);
-  for (std::size_t i = 0; i < cost.size(); ++i) {
-    if (d2[i] == 0) {
-      cost[i] = kLethalCost;
-      continue;
-    }
-    const double d = std::sqrt(d2[i]) * p.cell_size_m;
-    if (d <= p.inscribed_radius_m) {
-      cost[i] = kInscribedCost;
-    } else if (d <= p.inflation_radius_m) {
-      const double c =
-          kMaxNonLethalCost * std::exp(-p.cost_scaling_factor * (d - p.inscribed_radius_m));
-      cost[i] = static_cast<std::uint8_t>(std::lround(c));
-    }
+}
+
+std::uint8_t inflation_cost(double d2, const InflationParams& p) {
+  if (d2 == 0) return kLethalCost;
+  const double d = std::sqrt(d2) * p.cell_size_m;
+  if (d <= p.inscribed_radius_m) return kInscribedCost;
+  if (d <= p.inflation_radius_m) {
+    const double c =
+        kMaxNonLethalCost * std::exp(-p.cost_scaling_factor * (d - p.inscribed_radius_m));
+    return static_cast<std::uint8_t>(std::lround(c));
   }
+  return 0;
+}
+
+Grid<std::uint8_t> inflate(const Grid<std::uint8_t>& occupancy, const InflationParams& p) {
+  Grid<std::uint8_t> cost;
+  InflationScratch scratch;
+  inflate_into(occupancy, p, cost, scratch);
   return cost;
+}
+
+void inflate_into(const Grid<std::uint8_t>& occupancy, const InflationParams& p,
+                  Grid<std::uint8_t>& cost, InflationScratch& scratch) {
+  check_inflation_params(p);
+  squared_distance_to_occupied(occupancy, scratch.squared_distance, scratch.transform);
+  const Grid<double>& d2 = scratch.squared_distance;
+  cost.assign(occupancy.width(), occupancy.height(), 0);
+  for (std::size_t i = 0; i < cost.size(); ++i) cost[i] = inflation_cost(d2[i], p);
 }
 
 Grid<std::uint8_t> inflated_occupancy(const Grid<std::uint8_t>& costmap) {

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "core/grid.hpp"
+#include "planning/distance_transform.hpp"
 
 namespace swarmmap::planning {
 
@@ -25,6 +26,20 @@ struct InflationParams {
 
 /// The inflated costmap of `occupancy` (nonzero = obstacle). Error on invalid parameters.
 Grid<std::uint8_t> inflate(const Grid<std::uint8_t>& occupancy, const InflationParams& params);
+
+/// Working buffers of inflate_into, kept by callers that inflate often.
+struct InflationScratch {
+  Grid<double> squared_distance;
+  DistanceTransformScratch transform;
+};
+/// The same into `cost` (reshaped to the occupancy's size), reusing `scratch`: no allocation
+/// once the buffers have held a grid this large.
+void inflate_into(const Grid<std::uint8_t>& occupancy, const InflationParams& params,
+                  Grid<std::uint8_t>& cost, InflationScratch& scratch);
+/// Error unless the parameters are valid (as inflate checks them).
+void check_inflation_params(const InflationParams& params);
+/// The cost of a cell at squared distance d2 (cells^2) from the nearest obstacle centre.
+std::uint8_t inflation_cost(double squared_distance_cells, const InflationParams& params);
 
 /// Occupancy with every cell of cost >= kInscribedCost marked 1 (the grid a point robot of that
 /// radius may plan on).

@@ -1,5 +1,6 @@
 #include "planning/distance_transform.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -42,28 +43,34 @@ void transform_1d(const std::vector<double>& f, std::vector<double>& d, std::vec
 }  // namespace
 
 Grid<double> squared_distance_to_occupied(const Grid<std::uint8_t>& occupancy) {
-  const int w = occupancy.width(), h = occupancy.height();
-  Grid<double> out(w, h, kInf);
-  const int n = std::max(w, h);
-  std::vector<double> f, d;
-  std::vector<int> v(n + 1);
-  std::vector<double> z(n + 2);
-  // Columns first, then rows.
-  f.resize(h);
-  d.resize(h);
-  for (int x = 0; x < w; ++x) {
-    for (int y = 0; y < h; ++y) f[y] = occupancy(x, y) ? 0.0 : kInf;
-    transform_1d(f, d, v, z);
-    for (int y = 0; y < h; ++y) out(x, y) = d[y];
-  }
-  f.resize(w);
-  d.resize(w);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) f[x] = out(x, y);
-    transform_1d(f, d, v, z);
-    for (int x = 0; x < w; ++x) out(x, y) = d[x];
-  }
+  Grid<double> out;
+  DistanceTransformScratch scratch;
+  squared_distance_to_occupied(occupancy, out, scratch);
   return out;
+}
+
+void squared_distance_to_occupied(const Grid<std::uint8_t>& occupancy, Grid<double>& out,
+                                  DistanceTransformScratch& s) {
+  const int w = occupancy.width(), h = occupancy.height();
+  out.assign(w, h, kInf);
+  const int n = std::max(w, h);
+  if (s.v.size() < static_cast<std::size_t>(n + 1)) s.v.resize(n + 1);
+  if (s.z.size() < static_cast<std::size_t>(n + 2)) s.z.resize(n + 2);
+  // Columns first, then rows.
+  s.f.resize(h);
+  s.d.resize(h);
+  for (int x = 0; x < w; ++x) {
+    for (int y = 0; y < h; ++y) s.f[y] = occupancy(x, y) ? 0.0 : kInf;
+    transform_1d(s.f, s.d, s.v, s.z);
+    for (int y = 0; y < h; ++y) out(x, y) = s.d[y];
+  }
+  s.f.resize(w);
+  s.d.resize(w);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) s.f[x] = out(x, y);
+    transform_1d(s.f, s.d, s.v, s.z);
+    for (int x = 0; x < w; ++x) out(x, y) = s.d[x];
+  }
 }
 
 }  // namespace swarmmap::planning

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "core/grid.hpp"
 
@@ -13,5 +14,15 @@ namespace swarmmap::planning {
 /// Squared distance (cells^2) from each cell to the nearest nonzero cell of `occupancy`;
 /// +infinity everywhere when there is none.
 Grid<double> squared_distance_to_occupied(const Grid<std::uint8_t>& occupancy);
+
+/// Working rows of the transform, kept by callers that run it often.
+struct DistanceTransformScratch {
+  std::vector<double> f, d, z;
+  std::vector<int> v;
+};
+/// The same into `out` (reshaped to the occupancy's size), reusing `scratch`: no allocation once
+/// the buffers have held a grid this large.
+void squared_distance_to_occupied(const Grid<std::uint8_t>& occupancy, Grid<double>& out,
+                                  DistanceTransformScratch& scratch);
 
 }  // namespace swarmmap::planning

@@ -1,6 +1,7 @@
 // The planners' view of a grid: passability in a flat array padded with one blocked cell on
 // every side, so neighbour and jump loops need no bounds checks, plus an optional traversal
-// cost multiplier per cell taken from a costmap. Built once per map; queries reuse it.
+// cost multiplier per cell taken from a costmap. Built once per map (or rebuilt in place, assign);
+// queries reuse it.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,13 @@ class GridMap {
   /// blocked, and entering a cell of cost c costs (1 + cost_weight * c / 252) times the step.
   GridMap(const Grid<std::uint8_t>& occupancy, const Grid<std::uint8_t>& costmap,
           double cost_weight, double cell_size_m = 1.0);
+
+  /// Rebuilds in place from new grids (as the constructors), keeping the storage: a map rebuilt
+  /// for every replan allocates only when it grows. Planners bound to it must be told
+  /// (Planner::map_changed).
+  void assign(const Grid<std::uint8_t>& occupancy, double cell_size_m = 1.0);
+  void assign(const Grid<std::uint8_t>& occupancy, const Grid<std::uint8_t>& costmap,
+              double cost_weight, double cell_size_m = 1.0);
 
   int width() const { return width_; }
   int height() const { return height_; }

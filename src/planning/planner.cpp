@@ -34,6 +34,10 @@ PlanResult Planner::solve(const PlanProblem& pr, const Termination& term) {
     case Algorithm::AStar:
       return search_.solve(pr.query, Heuristic::Matching, term);
     case Algorithm::Jps:
+      if (jps_stale_) {
+        jps_ = JumpPointSearch(*map_);
+        jps_stale_ = false;
+      }
       return jps_.solve(pr.query, term);
     case Algorithm::ThetaStar:
       return theta_.solve(pr.query, term);

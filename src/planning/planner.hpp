@@ -37,11 +37,15 @@ class Planner {
   explicit Planner(const GridMap& map) : map_(&map), search_(map), jps_(map), theta_(map) {}
   PlanResult solve(const PlanProblem& problem, const Termination& termination = {});
   const GridMap& map() const { return *map_; }
+  /// The map was rebuilt in place (GridMap::assign): what JPS derived from it is rebuilt at its
+  /// next query; the searches' buffers are kept (they resize only when the map grows).
+  void map_changed() { jps_stale_ = true; }
 
  private:
   const GridMap* map_;
   GraphSearch search_;
   JumpPointSearch jps_;
+  bool jps_stale_ = false;
   ThetaStar theta_;
 };
 
