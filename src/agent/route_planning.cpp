@@ -34,19 +34,22 @@ std::optional<planning::Cell> RoutePlanner::nearest_free(planning::Cell c) {
   return std::nullopt;
 }
 
+planning::InflationParams RoutePlanner::inflation() const {
+  planning::InflationParams ip;
+  ip.cell_size_m = cfg_.cell_m;
+  ip.inscribed_radius_m = cfg_.robot_radius_m + cfg_.cell_m / 2;
+  ip.inflation_radius_m = std::max(cfg_.inflation_radius_m, ip.inscribed_radius_m);
+  ip.cost_scaling_factor = cfg_.cost_scaling;
+  return ip;
+}
+
 // Plans over the obstacles that `occupancy` puts into a window covering `extent`, the start and
-// the goal.
+// the goal; with avoid_unknown and a map (`known`), first over everything not known as free.
 template <typename Occupancy>
-void RoutePlanner::plan_over(const mapping::MapBox& extent, const Occupancy& occupancy, Vec2 from,
-                             Vec2 to, PlannedRoute& out) {
+void RoutePlanner::plan_over(const mapping::MapBox& extent, const Occupancy& occupancy,
+                             const mapping::Map* known, Vec2 from, Vec2 to, PlannedRoute& out) {
   ++plans_;
   const RoutePlanningConfig& cfg = cfg_;
-  out.status = planning::PlanStatus::NoPath;
-  out.waypoints.clear();
-  out.length_m = 0.0;
-  out.expansions = 0;
-  out.cells.clear();
-  out.start_moved = false;
   // The grid covers the obstacles, the start and the goal, plus a margin.
   Vec2 lo = from, hi = from;
   auto grow = [&](Vec2 p) {
@@ -71,23 +74,44 @@ void RoutePlanner::plan_over(const mapping::MapBox& extent, const Occupancy& occ
   out.workspace.dropped_points = 0;
   occupancy(window, out.workspace.cells);
   out.frame = {origin, cfg.cell_m, out.workspace.cells.height(), false};
+  const int ix = static_cast<int>(kx), iy = static_cast<int>(ky);
 
   if (cfg.robot_radius_m > 0) {
-    if (!costmap_) {
-      planning::InflationParams ip;
-      ip.cell_size_m = cfg.cell_m;
-      ip.inscribed_radius_m = cfg.robot_radius_m + cfg.cell_m / 2;
-      ip.inflation_radius_m = std::max(cfg.inflation_radius_m, ip.inscribed_radius_m);
-      ip.cost_scaling_factor = cfg.cost_scaling;
-      costmap_ = std::make_unique<planning::IncrementalCostmap>(ip);
-    }
-    costmap_->update(static_cast<int>(kx), static_cast<int>(ky), out.workspace.cells);
+    if (!costmap_) costmap_ = std::make_unique<planning::IncrementalCostmap>(inflation());
+    costmap_->update(ix, iy, out.workspace.cells);
     costmap_->window_costs(out.costmap);
-    grid_.assign(out.workspace.cells, out.costmap, cfg.cost_weight, cfg.cell_m);
   } else {
     out.costmap = out.workspace.cells;
-    grid_.assign(out.workspace.cells, cfg.cell_m);
   }
+  if (cfg.avoid_unknown && known) {
+    // Cells not known free are blocked (not inflated: a corridor the robot drove through stays
+    // open even where the sensors left its edges unknown); walls keep their inflation.
+    const mapping::CellStateGrid snap = known->snapshot(window);
+    if (not_free_.width() != window.width || not_free_.height() != window.height)
+      not_free_.assign(window.width, window.height, 0);
+    for (std::size_t i = 0; i < not_free_.size(); ++i)
+      not_free_[i] = snap.cells[i] != mapping::CellState::Free || out.workspace.cells[i] ? 1 : 0;
+    solve_on(not_free_, from, to, out);
+    out.known_free_only = true;
+    if (out.status == planning::PlanStatus::Exact) return;
+  }
+  solve_on(out.workspace.cells, from, to, out);
+  out.known_free_only = false;
+}
+
+void RoutePlanner::solve_on(const Grid<std::uint8_t>& blocked, Vec2 from, Vec2 to,
+                            PlannedRoute& out) {
+  const RoutePlanningConfig& cfg = cfg_;
+  out.status = planning::PlanStatus::NoPath;
+  out.waypoints.clear();
+  out.length_m = 0.0;
+  out.expansions = 0;
+  out.cells.clear();
+  out.start_moved = false;
+  if (cfg.robot_radius_m > 0)
+    grid_.assign(blocked, out.costmap, cfg.cost_weight, cfg.cell_m);
+  else
+    grid_.assign(blocked, cfg.cell_m);
   planner_.map_changed();
 
   planning::PlanProblem prob;
@@ -129,7 +153,7 @@ void RoutePlanner::plan(const mapping::Map& map, Vec2 from, Vec2 to, PlannedRout
   plan_over(
       map.extent(),
       [&](const mapping::MapGeometry& g, Grid<std::uint8_t>& cells) { map.occupancy(g, cells); },
-      from, to, out);
+      &map, from, to, out);
 }
 
 void RoutePlanner::plan(const std::vector<Vec2>& points, Vec2 from, Vec2 to, PlannedRoute& out) {
@@ -140,7 +164,7 @@ void RoutePlanner::plan(const std::vector<Vec2>& points, Vec2 from, Vec2 to, Pla
       [&](const mapping::MapGeometry& g, Grid<std::uint8_t>& cells) {
         mapping::point_occupancy(points, g, cells);
       },
-      from, to, out);
+      nullptr, from, to, out);
 }
 
 PlannedRoute plan_route(const mapping::Map& map, Vec2 from, Vec2 to,

@@ -43,6 +43,11 @@ struct RoutePlanningConfig {
   double cost_weight = 2.0;          ///< how much the decaying cost lengthens a step
   bool smooth = true;                ///< line-of-sight shortcutting on the inflated grid
   double margin_m = 0.3;             ///< grid extends this far beyond points, start, goal
+  /// Plan through space the map knows as free first: cells the map does not know as Free
+  /// (Map::snapshot) are blocked (not inflated; walls keep their inflation); only when that
+  /// gives no exact route is the plan made with unknown as free (the default rule). For maps
+  /// with free space (the occupancy grid); a map without it (the point map) always falls back.
+  bool avoid_unknown = false;
 };
 
 struct PlannedRoute {
@@ -55,6 +60,9 @@ struct PlannedRoute {
   planning::GridFrame frame;           ///< how its cells sit in the world
   std::vector<planning::Cell> cells;   ///< the planner's cell path
   bool start_moved = false;            ///< the start cell was inside the inflation: moved out
+  /// avoid_unknown: the route keeps to known-free space;
+  /// false when it fell back to unknown-as-free.
+  bool known_free_only = false;
 };
 
 /// Plans again and again with one configuration, keeping the costmap, grid and planner warm.
@@ -79,12 +87,16 @@ class RoutePlanner {
 
  private:
   template <typename Occupancy>
-  void plan_over(const mapping::MapBox& extent, const Occupancy& occupancy, Vec2 from, Vec2 to,
-                 PlannedRoute& out);
+  void plan_over(const mapping::MapBox& extent, const Occupancy& occupancy,
+                 const mapping::Map* known, Vec2 from, Vec2 to, PlannedRoute& out);
+  // One query on the grid built from `blocked` and out.costmap.
+  void solve_on(const Grid<std::uint8_t>& blocked, Vec2 from, Vec2 to, PlannedRoute& out);
   std::optional<planning::Cell> nearest_free(planning::Cell c);
+  planning::InflationParams inflation() const;
 
   RoutePlanningConfig cfg_;
   std::unique_ptr<planning::IncrementalCostmap> costmap_;
+  Grid<std::uint8_t> not_free_;  ///< avoid_unknown: cells not known free
   planning::GridMap grid_;
   planning::Planner planner_{grid_};
   std::vector<std::uint8_t> seen_;

@@ -396,17 +396,7 @@ std::vector<Vec2> FrontierExplorer::trace(std::uint32_t target) const {
 }
 
 int FrontierExplorer::unknown_in_disc(int cx, int cy, double rc) const {
-  const int W = geometry_.width, H = geometry_.height;
-  const int r = static_cast<int>(std::floor(rc));
-  int n = 0;
-  for (int dy = -r; dy <= r; ++dy) {
-    const int y = cy + dy;
-    if (y < 0 || y >= H) continue;
-    const int hw = static_cast<int>(std::floor(std::sqrt(std::max(0.0, rc * rc - dy * dy))));
-    const int a = std::max(0, cx - hw), b = std::min(W, cx + hw + 1);
-    if (a < b) n += row_unknown_(b, y) - row_unknown_(a, y);
-  }
-  return n;
+  return disc_spans_.count(row_unknown_, cx, cy, rc);  // row half-widths computed once per rc
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -85,11 +85,6 @@ MapGeometry OccupancyGrid::geometry() const {
           window_.y1 - window_.y0};
 }
 
-std::int16_t OccupancyGrid::log_odds(int x, int y) const {
-  if (!window_.contains(x, y)) return 0;
-  return cells_[static_cast<std::size_t>(y - window_.y0) * stride_ + (x - window_.x0)].log_odds;
-}
-
 CellState OccupancyGrid::state_of(std::int16_t l) const {
   if (l == 0) return CellState::Unknown;
   if (l >= occupied_l_) return CellState::Occupied;

@@ -94,7 +94,10 @@ class OccupancyGrid {
   MapGeometry geometry() const;
 
   // --- Queries (global cell indices; outside the window a cell reads as never seen) ---
-  std::int16_t log_odds(int x, int y) const;
+  std::int16_t log_odds(int x, int y) const {
+    if (!window_.contains(x, y)) return 0;
+    return cells_[static_cast<std::size_t>(y - window_.y0) * stride_ + (x - window_.x0)].log_odds;
+  }
   double probability(int x, int y) const { return probability_of(log_odds(x, y)); }
   CellState state(int x, int y) const { return state_of(log_odds(x, y)); }
   CellState state_of(std::int16_t log_odds) const;

@@ -71,10 +71,18 @@ MapBox OccupancyGridMap::extent() const {
 
 void OccupancyGridMap::occupancy(const MapGeometry& window, Grid<std::uint8_t>& out) const {
   if (out.width() != window.width || out.height() != window.height)
-    out = Grid<std::uint8_t>(window.width, window.height, 0);
-  for (int y = 0; y < window.height; ++y)
+    out.assign(window.width, window.height, 0);
+  // state_at(window.center(x, y)) == Occupied, with the grid cell of each column and row found
+  // once: the same cells, without a floor per cell.
+  columns_.resize(static_cast<std::size_t>(window.width));
+  for (int x = 0; x < window.width; ++x) columns_[x] = grid_.cell_index(window.center(x, 0).x);
+  const std::int16_t occupied = grid_.occupied_log_odds();
+  for (int y = 0; y < window.height; ++y) {
+    const int gy = grid_.cell_index(window.center(0, y).y);
+    std::uint8_t* row = &out(0, y);
     for (int x = 0; x < window.width; ++x)
-      out(x, y) = state_at(window.center(x, y)) == CellState::Occupied ? 1 : 0;
+      row[x] = grid_.log_odds(columns_[x], gy) >= occupied ? 1 : 0;
+  }
 }
 
 void OccupancyGridMap::assign_obstacle_points(const std::vector<Vec2>& points) {

@@ -57,6 +57,7 @@ class OccupancyGridMap final : public Map {
   ScanUpdate scan_;
   CellBox known_;
   MapChangeLog log_;
+  mutable std::vector<int> columns_;  ///< occupancy(): the grid column of each window column
 };
 
 }  // namespace swarmmap::mapping
