@@ -40,7 +40,11 @@ void inflate_into(const Grid<std::uint8_t>& occupancy, const InflationParams& p,
   squared_distance_to_occupied(occupancy, scratch.squared_distance, scratch.transform);
   const Grid<double>& d2 = scratch.squared_distance;
   cost.assign(occupancy.width(), occupancy.height(), 0);
-  for (std::size_t i = 0; i < cost.size(); ++i) cost[i] = inflation_cost(d2[i], p);
+  // Beyond (ceil(r_inflation / cell) + 1) cells the cost is 0 for certain: no square root there.
+  const double far = std::ceil(p.inflation_radius_m / p.cell_size_m) + 1;
+  const double far2 = far * far;
+  for (std::size_t i = 0; i < cost.size(); ++i)
+    if (d2[i] <= far2) cost[i] = inflation_cost(d2[i], p);
 }
 
 Grid<std::uint8_t> inflated_occupancy(const Grid<std::uint8_t>& costmap) {
