@@ -3,6 +3,7 @@
 // the topology is the radio's, the merged map is the fusion event's, the routes the route files'.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -124,6 +125,65 @@ TEST(ViewerRecording, DeterministicAndConsistentWithTheRunFiles) {
       EXPECT_NEAR(got[i][1], want[i][1], 1e-9) << robot << " point " << i;
     }
   }
+}
+
+// An occupancy-grid robot (the lidar frontier explorer): `grid` records at most once per
+// simulated second, and the last one, decoded, is the robot's final grid: map_r0.pgm/.yaml cell
+// by cell (254 free, 0 occupied, 205 unknown; the PGM's first row is the north one).
+TEST(ViewerRecording, GridRecordsEndAsTheRobotsFinalGrid) {
+  const std::string a = make_temp_dir("viewer-grid");
+  ASSERT_EQ(run_cli({"run", "scenarios/explore-frontier-lidar-map1.yaml", "--duration", "20",
+                     "--out", a, "--quiet"})
+                .exit_code,
+            0);
+  std::istringstream in(slurp(a + "/viewer.jsonl"));
+  std::string line;
+  std::vector<nlohmann::json> grids;
+  while (std::getline(in, line)) {
+    if (line.find("\"kind\":\"grid\"") == std::string::npos) continue;
+    grids.push_back(nlohmann::json::parse(line));
+  }
+  ASSERT_GE(grids.size(), 10u);  // 20 s of mapping: a changed grid nearly every second
+  for (std::size_t g = 1; g + 1 < grids.size(); ++g) {
+    const double t = grids[g]["t_s"].get<double>();
+    EXPECT_NEAR(t, std::round(t), 1e-6) << "grid " << g;  // on whole seconds, but the last
+    EXPECT_GE(t - grids[g - 1]["t_s"].get<double>(), 1.0 - 1e-6);
+  }
+  const nlohmann::json& last = grids.back();
+  EXPECT_EQ(last["robot"], "r0");
+  const int w = last["width"], h = last["height"];
+  const std::string rle = last["rle"];
+  std::vector<char> cells;
+  for (std::size_t p = 0; p < rle.size();) {
+    std::size_t q = p + 1;
+    while (q < rle.size() && std::isdigit(static_cast<unsigned char>(rle[q]))) ++q;
+    cells.insert(cells.end(), std::stoul(rle.substr(p + 1, q - p - 1)), rle[p]);
+    p = q;
+  }
+  ASSERT_EQ(cells.size(), static_cast<std::size_t>(w) * h);
+
+  const std::string yaml = slurp(a + "/map_r0.yaml");
+  const auto o = yaml.find("origin: [");
+  ASSERT_NE(o, std::string::npos);
+  const double ox = std::stod(yaml.substr(o + 9));
+  const double oy = std::stod(yaml.substr(yaml.find(',', o) + 1));
+  EXPECT_NEAR(last["origin"][0].get<double>(), ox, 1e-5);
+  EXPECT_NEAR(last["origin"][1].get<double>(), oy, 1e-5);
+  EXPECT_NEAR(last["cell_m"].get<double>(), 0.025, 1e-12);
+  const std::string pgm = slurp(a + "/map_r0.pgm");
+  const std::string header = "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+  ASSERT_EQ(pgm.substr(0, header.size()), header);
+  ASSERT_EQ(pgm.size(), header.size() + cells.size());
+  int counts[3] = {0, 0, 0};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const auto v = static_cast<unsigned char>(pgm[header.size() + (h - 1 - y) * w + x]);
+      const char c = cells[static_cast<std::size_t>(y) * w + x];
+      ASSERT_EQ(v, c == 'f' ? 254 : c == 'o' ? 0 : 205) << x << "," << y;
+      ++counts[c == 'f' ? 0 : c == 'o' ? 1 : 2];
+    }
+  EXPECT_GT(counts[0], 1000);  // the lidar has cleared free floor
+  EXPECT_GT(counts[1], 50);    // and seen walls
 }
 
 }  // namespace

@@ -84,6 +84,7 @@ int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions op
   for (const auto& rb : s.robots) {
     setup.robots.push_back(rb.name);
     setup.frontiers.push_back(s.behaviour.explorer.kind == "frontier");
+    setup.grids.push_back(s.behaviour.mapping.kind == "occupancy_grid");
   }
   if (!s.robots.empty()) setup.robot_radius_m = s.robots[0].loaded.description.body_radius_m;
   try {

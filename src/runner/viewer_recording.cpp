@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "explore/frontier_explorer_agent.hpp"
+#include "mapping/occupancy_grid_map.hpp"
 
 namespace swarmmap::runner {
 
@@ -63,17 +64,21 @@ ViewerRecording::ViewerRecording(const std::string& path, std::vector<std::strin
     : names_(std::move(names)),
       offsets_(std::move(offsets)),
       every_(std::max(1, static_cast<int>(std::lround(kPeriodS / dt_s)))),
+      every_grid_(every_ *
+                  std::max(1, static_cast<int>(std::lround(kGridPeriodS / (every_ * dt_s))))),
       topo_(topology),
       live_(std::move(live)),
       points_sent_(names_.size(), 0),
       last_point_(names_.size()),
       frontier_choice_(names_.size(), -1),
+      grid_version_(names_.size(), 0),
+      grid_seen_(names_.size(), false),
       route_seen_(names_.size()),
       points_now_(names_.size()),
       live_points_(names_.size(), 0),
       live_last_(names_.size()),
       live_last_now_(names_.size()),
-      live_state_(2 * names_.size() + 2) {
+      live_state_(3 * names_.size() + 2) {
   if (path.empty()) return;
   f_ = std::fopen(path.c_str(), "w");
   if (!f_) throw Error(path, 0, "cannot write");
@@ -131,6 +136,7 @@ void ViewerRecording::step(std::int64_t k, double t_s, const sim::Simulator& sim
     if (f_) write_points(i, t_s, points_now_[i]);
     write_frontiers(i, t_s, *agents[i]);
     write_route(i, t_s, *agents[i]);
+    if (k % every_grid_ == 0) write_grid(i, t_s, *agents[i]);
   }
   if (topo_.record) write_topology(t_s, sim);
   if (live_) send_live(t_s, rec);
@@ -226,6 +232,42 @@ void ViewerRecording::write_route(std::size_t i, double t_s, const agent::Agent&
   line_ += '}';
   emit(line_);
   if (live_) live_state_[names_.size() + i] = line_;
+}
+
+// An occupancy-grid robot's belief over every cell it ever updated (the cells of
+// map_<robot>.pgm), world frame, written when the grid changed since the last record. Cells row
+// by row from the south-west, run-length encoded: "u" unknown, "f" free, "o" occupied, each
+// followed by its run's length ("u12f3o1").
+void ViewerRecording::write_grid(std::size_t i, double t_s, const agent::Agent& agent) {
+  const auto* g = dynamic_cast<const mapping::OccupancyGridMap*>(&agent.map());
+  if (!g || g->known_box().empty()) return;
+  const std::uint64_t v = g->version();
+  if (grid_seen_[i] && v == grid_version_[i]) return;
+  grid_seen_[i] = true;
+  grid_version_[i] = v;
+  const mapping::CellStateGrid snap = g->known_snapshot(0);
+  const mapping::MapGeometry& geo = snap.geometry;
+  head(line_, t_s, names_[i], "grid");
+  line_ += ",\"cell_m\":";
+  num(line_, geo.cell_m);
+  line_ += ",\"origin\":";
+  xy(line_, geo.origin_m.x + offsets_[i].x, geo.origin_m.y + offsets_[i].y);
+  line_ += ",\"width\":" + std::to_string(geo.width) + ",\"height\":" + std::to_string(geo.height) +
+           ",\"rle\":\"";
+  const std::size_t n = static_cast<std::size_t>(geo.width) * geo.height;
+  const mapping::CellState* c = snap.cells.data();
+  for (std::size_t p = 0; p < n;) {
+    std::size_t q = p + 1;
+    while (q < n && c[q] == c[p]) ++q;
+    line_ += c[p] == mapping::CellState::Free       ? 'f'
+             : c[p] == mapping::CellState::Occupied ? 'o'
+                                                    : 'u';
+    line_ += std::to_string(q - p);
+    p = q;
+  }
+  line_ += "\"}";
+  emit(line_);
+  if (live_) live_state_[2 * names_.size() + 2 + i] = line_;
 }
 
 // Who can talk to whom: the pairs of nodes (robots at their true positions, then the fusion
@@ -358,6 +400,7 @@ void ViewerRecording::finish(double t_s, const std::vector<std::unique_ptr<agent
   for (std::size_t i = 0; i < names_.size(); ++i) {
     points_now_[i] = agents[i]->obstacle_points();
     if (f_) write_points(i, t_s, points_now_[i]);
+    if (f_ || live_) write_grid(i, t_s, *agents[i]);
   }
   if (f_) std::fflush(f_);
   if (live_) send_live(t_s, rec);

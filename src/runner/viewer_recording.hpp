@@ -4,7 +4,9 @@
 // to the hit point, or to the sensor's range when nothing was seen), its obstacle points in the
 // world frame as they grow (a delta: the points from index `from` on), a frontier explorer's
 // frontiers and goal (when they change), the team's radio topology (who is in range of whom,
-// when it changes) and the fusion node's merged map (when it is made).
+// when it changes) and the fusion node's merged map (when it is made). A robot mapping on the
+// log-odds occupancy grid (mapping.kind occupancy_grid) also has its whole trinary grid recorded
+// every kGridPeriodS when it changed (run-length encoded, world frame), and at the run's end.
 //
 // Live viewing (`swarmmap run --serve`): the same records, plus the trajectory samples and events
 // the eval::Recorder holds, go every period to a `LiveOut` that must never block (it hands them
@@ -48,6 +50,8 @@ struct TopologyNodes {
 class ViewerRecording {
  public:
   static constexpr double kPeriodS = 0.1;  ///< 10 Hz: smooth at 1x, a bounded file
+  /// Occupancy grids: at most once per simulated second (a whole grid is kilobytes).
+  static constexpr double kGridPeriodS = 1.0;
 
   /// path "" disables the file. offsets: each robot's brain-to-world offset (m), as the
   /// evaluator's; dt_s: the simulation step (s).
@@ -76,6 +80,7 @@ class ViewerRecording {
   std::vector<std::string> names_;
   std::vector<Vec2> offsets_;
   int every_;
+  int every_grid_;  ///< steps between grid records (a multiple of every_)
   TopologyNodes topo_;
   LiveOut live_;
   std::vector<std::size_t> points_sent_;  ///< per robot, how many points are recorded
@@ -89,8 +94,10 @@ class ViewerRecording {
              back.x == o.back.x && back.y == o.back.y;
     }
   };
-  std::vector<RouteSeen> route_seen_;  ///< per robot, the routes at the last record
-  std::vector<std::uint8_t> links_;    ///< the last recorded topology (pairs, row-major)
+  std::vector<std::uint64_t> grid_version_;  ///< per robot, its map's version at the last grid
+  std::vector<bool> grid_seen_;              ///< per robot, a grid record was written
+  std::vector<RouteSeen> route_seen_;        ///< per robot, the routes at the last record
+  std::vector<std::uint8_t> links_;          ///< the last recorded topology (pairs, row-major)
   bool have_links_ = false;
   std::string line_;
   std::vector<std::vector<Vec2>> points_now_;  ///< per robot, its points at this record (brain)
@@ -98,7 +105,8 @@ class ViewerRecording {
   ViewerFrame frame_;
   std::vector<std::size_t> live_points_;         ///< per robot, points the live viewer has
   std::vector<Vec2> live_last_, live_last_now_;  ///< per robot, the last of them (brain frame)
-  /// The last state records: frontiers per robot, routes per robot, topology, merged.
+  /// The last state records: frontiers per robot, routes per robot, topology, merged, grids
+  /// per robot.
   std::vector<std::string> live_state_;
   std::size_t live_poses_ = 0, live_events_ = 0;
   bool live_resync_ = false;  ///< a frame was dropped: resend the whole state
@@ -108,6 +116,7 @@ class ViewerRecording {
   void write_points(std::size_t robot, double t_s, const std::vector<Vec2>& points);
   void write_frontiers(std::size_t robot, double t_s, const agent::Agent& agent);
   void write_route(std::size_t robot, double t_s, const agent::Agent& agent);
+  void write_grid(std::size_t robot, double t_s, const agent::Agent& agent);
   void write_topology(double t_s, const sim::Simulator& sim);
   void send_live(double t_s, const eval::Recorder& rec);
 };

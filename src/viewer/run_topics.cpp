@@ -369,6 +369,33 @@ struct RunTopics::Ingest {
         }
         out["/" + name + "/frontiers"].push_back(
             {tn, std::make_shared<const std::string>(scene(tn, std::move(ents), true))});
+      } else if (kind == "grid") {
+        // Run-length cells ("u12f3o1", row 0 the south one) to Grid.data's int8 cells.
+        GridGeometry g;
+        g.cell = r.at("cell_m").get<double>();
+        g.x0 = r.at("origin").at(0).get<double>();
+        g.y0 = r.at("origin").at(1).get<double>();
+        g.width = r.at("width").get<int>();
+        g.height = r.at("height").get<int>();
+        if (g.width < 0 || g.height < 0 || !(g.cell > 0))
+          throw Error(where, line_no, "a grid's width, height and cell_m");
+        const std::string rle = r.at("rle").get<std::string>();
+        const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
+        std::string cells;
+        cells.reserve(n);
+        for (std::size_t p = 0; p < rle.size();) {
+          const char s = rle[p];
+          const char v = s == 'f' ? 0 : s == 'o' ? 100 : s == 'u' ? -1 : 1;
+          std::size_t count = 0;
+          const auto res = std::from_chars(rle.data() + p + 1, rle.data() + rle.size(), count);
+          if (v == 1 || res.ec != std::errc() || count == 0 || count > n - cells.size())
+            throw Error(where, line_no, "a grid's rle is runs of u, f or o and a length");
+          cells.append(count, v);
+          p = static_cast<std::size_t>(res.ptr - rle.data());
+        }
+        if (cells.size() != n) throw Error(where, line_no, "a grid's rle is not width x height");
+        out["/" + name + "/grid"].push_back(
+            {tn, std::make_shared<const std::string>(grid_message(cells, g, tn))});
       } else if (kind == "topology") {
         TopologyState s;
         s.t_ns = tn;
@@ -460,6 +487,8 @@ RunTopics RunTopics::live(const LiveSetup& setup) {
     rt.add_channel("/" + n + "/estimated_pose", "foxglove.PoseInFrame", ChannelKind::EstimatedPose,
                    r);
     if (setup.world) rt.add_channel("/" + n + "/map", "foxglove.Grid", ChannelKind::Timed, r);
+    if (r < static_cast<int>(setup.grids.size()) && setup.grids[r])
+      rt.add_channel("/" + n + "/grid", "foxglove.Grid", ChannelKind::Timed, r);
     rt.add_channel("/" + n + "/route", "foxglove.SceneUpdate", ChannelKind::Timed, r);
     rt.add_channel("/" + n + "/rays", "foxglove.SceneUpdate", ChannelKind::Timed, r);
     if (r < static_cast<int>(setup.frontiers.size()) && setup.frontiers[r])
@@ -669,6 +698,8 @@ RunTopics RunTopics::load(const std::string& run_dir) {
       rt.add_channel("/" + n + "/map", "foxglove.Grid", ChannelKind::Timed, r,
                      {{t, std::make_shared<const std::string>(ros_map_grid(map, t))}});
     }
+    if (auto grids = take("/" + n + "/grid"); !grids.empty())
+      rt.add_channel("/" + n + "/grid", "foxglove.Grid", ChannelKind::Timed, r, std::move(grids));
     const fs::path route = dir / ("route_" + n + ".csv");
     if (auto routes = take("/" + n + "/route"); !routes.empty()) {
       rt.add_channel("/" + n + "/route", "foxglove.SceneUpdate", ChannelKind::Timed, r,

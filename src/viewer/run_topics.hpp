@@ -7,6 +7,8 @@
 //   /<robot>/estimated_pose  foxglove.PoseInFrame     trajectory.csv est_*, frame "world"
 //   /<robot>/map             foxglove.Grid   map_<robot>.yaml (int8: -1 unknown, 0 free, 100
 //                                            occupied), at its first `share` event, else the end
+//   /<robot>/grid            foxglove.Grid   viewer.jsonl `grid` (occupancy-grid robots): the
+//                                            robot's trinary belief (int8 -1/0/100), <= 1 Hz
 //   /<robot>/route           foxglove.SceneUpdate     viewer.jsonl `route` records (else
 //                                            route_<robot>.csv, at its first `route` event)
 //   /<robot>/rays            foxglove.SceneUpdate     viewer.jsonl `rays`, 10 Hz
@@ -84,6 +86,7 @@ struct LiveSetup {
   bool team = false;               ///< /team/map (the merged map, once made)
   bool topology = false;           ///< /team/topology
   std::vector<bool> frontiers;     ///< per robot: /<robot>/frontiers (frontier explorer)
+  std::vector<bool> grids;         ///< per robot: /<robot>/grid (mapping.kind occupancy_grid)
 };
 
 /// The radio links at a time: nodes (robots by name, or "fusion"), links between node indices.
