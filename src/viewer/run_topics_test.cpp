@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "viewer/foxglove_schemas.hpp"
 #include "world/scratch_dir.hpp"
 
 namespace swarmmap::viewer {
@@ -138,6 +139,114 @@ TEST(RunTopics, LiveIngestBuildsTopicsAsRecordsCome) {
   // A malformed record names where it came from.
   EXPECT_THROW(t.ingest(R"({"t_s":1.0,"robot":"zz","kind":"pose","pose":[0,0,0,0,0,0]})"), Error);
   EXPECT_THROW(t.ingest("not json"), Error);
+}
+
+// The JSON Schema keywords foxglove_schemas.cpp uses (type, properties, required, items,
+// minimum, maximum): every failure, with its path.
+void validate(const nlohmann::json& schema, const nlohmann::json& v, const std::string& at,
+              std::vector<std::string>& errors) {
+  if (schema.contains("type")) {
+    const std::string t = schema["type"];
+    const bool ok = t == "object"    ? v.is_object()
+                    : t == "array"   ? v.is_array()
+                    : t == "string"  ? v.is_string()
+                    : t == "integer" ? v.is_number_integer()
+                    : t == "number"  ? v.is_number()
+                    : t == "boolean" ? v.is_boolean()
+                                     : false;
+    if (!ok) {
+      errors.push_back(at + ": not " + t);
+      return;
+    }
+  }
+  if (schema.contains("minimum") && v.get<double>() < schema["minimum"].get<double>())
+    errors.push_back(at + ": below its minimum");
+  if (schema.contains("maximum") && v.get<double>() > schema["maximum"].get<double>())
+    errors.push_back(at + ": above its maximum");
+  if (schema.contains("required"))
+    for (const auto& k : schema["required"])
+      if (!v.contains(k.get<std::string>())) errors.push_back(at + ": no " + k.get<std::string>());
+  if (schema.contains("properties"))
+    for (const auto& [k, sub] : schema["properties"].items())
+      if (v.contains(k)) validate(sub, v[k], at + "." + k, errors);
+  if (schema.contains("items"))
+    for (std::size_t i = 0; i < v.size(); ++i)
+      validate(schema["items"], v[i], at + "[" + std::to_string(i) + "]", errors);
+}
+
+std::string unbase64(const std::string& s) {
+  static const std::string kAlphabet =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  unsigned v = 0;
+  int bits = 0;
+  for (const char c : s) {
+    if (c == '=') break;
+    v = (v << 6) | static_cast<unsigned>(kAlphabet.find(c));
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out += static_cast<char>((v >> bits) & 0xff);
+    }
+  }
+  return out;
+}
+
+// An occupancy-grid robot's `grid` record: /<robot>/grid, a foxglove.Grid that validates, with
+// the record's cells as int8 (-1 unknown, 0 free, 100 occupied), live and from a run directory.
+TEST(RunTopics, GridRecordsBecomeAValidFoxgloveGrid) {
+  const std::string rec =
+      R"({"t_s":2.0,"robot":"a","kind":"grid","cell_m":0.025,"origin":[-1.0,0.5],)"
+      R"("width":3,"height":2,"rle":"u2f3o1"})";
+  auto check = [](const RunTopics& t) {
+    int id = -1;
+    for (const Channel& c : t.channels())
+      if (c.topic == "/a/grid") {
+        id = c.id;
+        EXPECT_EQ(c.schema_name, "foxglove.Grid");
+      }
+    ASSERT_NE(id, -1);
+    EXPECT_EQ(t.state_at(id, 1999999999), nullptr);
+    const auto m = nlohmann::json::parse(*t.state_at(id, 2000000000));
+    std::vector<std::string> errors;
+    validate(grid_schema(), m, "grid", errors);
+    EXPECT_TRUE(errors.empty()) << errors.front();
+    auto broken = m;  // the validator does catch a grid that lost a field or has a bad one
+    broken.erase("data");
+    broken["column_count"] = -3;
+    validate(grid_schema(), broken, "grid", errors);
+    EXPECT_EQ(errors,
+              (std::vector<std::string>{"grid: no data", "grid.column_count: below its minimum"}));
+    EXPECT_EQ(m["column_count"], 3);
+    EXPECT_EQ(m["row_stride"], 3);
+    EXPECT_EQ(m["frame_id"], "world");
+    EXPECT_DOUBLE_EQ(m["cell_size"]["x"].get<double>(), 0.025);
+    EXPECT_DOUBLE_EQ(m["pose"]["position"]["x"].get<double>(), -1.0);
+    EXPECT_DOUBLE_EQ(m["pose"]["position"]["y"].get<double>(), 0.5);
+    EXPECT_EQ(m["fields"][0]["type"], 2);  // INT8
+    EXPECT_EQ(unbase64(m["data"]), std::string("\xff\xff\x00\x00\x00\x64", 6));
+  };
+  LiveSetup setup;
+  setup.robots = {"a", "b"};
+  setup.grids = {true, false};
+  RunTopics live = RunTopics::live(setup);
+  int grids = 0;
+  for (const Channel& c : live.channels()) grids += c.topic.ends_with("/grid");
+  EXPECT_EQ(grids, 1);
+  live.ingest(rec);
+  check(live);
+
+  world::ScratchDir d("viewer-grid");
+  d.write("trajectory.csv", std::string(kHeader) + "0.0,a,0,0,0,0,0,0,,\n2.0,a,1,0,0,1,0,0,,\n");
+  d.write("viewer.jsonl", rec + "\n");
+  check(RunTopics::load(d.path("")));
+
+  // Runs that do not add up to width x height, or other letters, are errors.
+  for (const char* bad : {"u2f3", "u2f3o2", "u2x3o1", "u0f5o1", "f"}) {
+    std::string b = rec;
+    b.replace(b.find("u2f3o1"), 6, bad);
+    EXPECT_THROW(live.ingest(b), Error) << bad;
+  }
 }
 
 TEST(Base64, KnownVectors) {
