@@ -27,12 +27,12 @@ const state = {
   trails: new Map(), // robot -> [[x, y], ...] true positions since the last seek
   log: [],
   metrics: null,
-  layers: { truth: true, maps: true, team: true, bodies: true, estimates: true, routes: true, trails: true, rays: true, frontiers: true, topology: true },
+  layers: { truth: true, grid: true, maps: true, team: true, bodies: true, estimates: true, routes: true, trails: true, rays: true, frontiers: true, topology: true },
   dirty: true,
 };
 
 const LAYER_NAMES = {
-  truth: 'truth map', maps: 'robot maps', team: 'merged map', bodies: 'bodies',
+  truth: 'truth map', grid: 'robot grids', maps: 'robot maps', team: 'merged map', bodies: 'bodies',
   estimates: 'estimates', routes: 'routes', trails: 'trails', rays: 'rays', frontiers: 'frontiers',
   topology: 'radio links',
 };
@@ -87,6 +87,8 @@ function onMessage(channel, msg) {
       p.est = { x: msg.pose.position.x, y: msg.pose.position.y, yaw: yawOf(msg.pose.orientation) };
     } else if (kind === 'map') {
       state.grids.set(robot, decodeGrid(msg));
+    } else if (kind === 'grid') {
+      state.grids.set(`grid:${robot}`, decodeGrid(msg)); // an occupancy-grid robot's belief
     } else if (kind === 'route') {
       state.routes.set(robot, msg.entities.flatMap((e) => e.lines));
       state.routesVersion++;

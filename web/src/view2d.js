@@ -1,4 +1,4 @@
-// The 2D view: grids as images, radio links, frontiers and goals, routes, trails, bodies,
+// The 2D view: grids as images (truth, the robots' occupancy grids, point maps), radio links, frontiers and goals, routes, trails, bodies,
 // estimates, on one canvas. World x east,
 // y north (up on screen); the view fits the world's bounds, or follows the selected robot.
 
@@ -110,6 +110,17 @@ export class View2D {
     ctx.fillRect(0, 0, canvas.width, canvas.height);
     const world = state.grids.get('world');
     if (L.truth && world) this.drawGrid('world', world, [40, 40, 40, 255], [255, 255, 255, 255]);
+    // Occupancy-grid robots' beliefs: free light, occupied dark (in the robot's hue), unknown
+    // transparent; under the point maps, routes and bodies.
+    if (L.grid)
+      state.robots.forEach((name, i) => {
+        const g = state.grids.get(`grid:${name}`);
+        if (!g) return;
+        const [r, gr, b] = hexRgba(robotColor(i), 0);
+        const light = (v) => Math.round(v + (255 - v) * 0.75);
+        this.drawGrid(`grid:${name}`, g, [Math.round(r * 0.35), Math.round(gr * 0.35), Math.round(b * 0.35), 235],
+          [light(r), light(gr), light(b), 150]);
+      });
     if (L.team && state.grids.get('team'))
       this.drawGrid('team', state.grids.get('team'), [120, 60, 170, 200], null);
     if (L.maps)

@@ -91,3 +91,46 @@ test('once the run ends the page shows it as a replay', async () => {
   const end = await page.evaluate(() => window.viewer.state.end);
   assert.ok(end > 59e9 && end <= 60e9, String(end));
 });
+
+// The robot's occupancy grid (/r0/grid): free cells drawn light, occupied dark, and its layer
+// toggles them. Truth and point maps off, so the grid lies on the plain background.
+test('the replay draws the robot grid: free light, occupied dark; the layer toggles', async () => {
+  await page.waitForFunction(() => window.viewer.state.grids.get('grid:r0'));
+  for (const l of ['truth', 'maps', 'frontiers', 'routes', 'rays', 'trails']) await page.setChecked(`input[data-layer="${l}"]`, false);
+  await sleep(200);
+  // Cells whose 3 x 3 neighbourhood has one state, on the canvas and away from the robot.
+  const probes = await page.evaluate(() => {
+    const st = window.viewer.state;
+    const g = st.grids.get('grid:r0');
+    const p = st.poses.get('r0');
+    const canvas = document.getElementById('map2d');
+    const out = { free: [], occupied: [] };
+    for (let y = 1; y < g.height - 1; y++)
+      for (let x = 1; x < g.width - 1; x++) {
+        const v = g.cells[y * g.width + x];
+        if (v !== 0 && v !== 100) continue;
+        let same = true;
+        for (let dy = -1; dy <= 1 && same; dy++) for (let dx = -1; dx <= 1 && same; dx++) same = g.cells[(y + dy) * g.width + x + dx] === v;
+        const wx = g.x0 + (x + 0.5) * g.cell;
+        const wy = g.y0 + (y + 0.5) * g.cell;
+        const [px, py] = window.viewer.toCanvas(wx, wy);
+        const far = [p.truth, p.est].every((q) => !q || Math.hypot(wx - q.x, wy - q.y) > 4 * st.robotRadius);
+        if (same && far && px > 2 && py > 2 && px < canvas.width - 2 && py < canvas.height - 2) (v === 0 ? out.free : out.occupied).push([px, py]);
+      }
+    const pick = (a) => a.filter((_, i) => i % Math.max(1, Math.floor(a.length / 10)) === 0).slice(0, 10);
+    return { free: pick(out.free), occupied: pick(out.occupied) };
+  });
+  assert.ok(probes.free.length >= 5 && probes.occupied.length >= 1, `${probes.free.length} free, ${probes.occupied.length} occupied probes`);
+  const rgbs = (pts) => page.evaluate((ps) => ps.map(([x, y]) => [...document.getElementById('map2d').getContext('2d').getImageData(Math.round(x), Math.round(y), 1, 1).data].slice(0, 3)), pts);
+  const sum = (c) => c[0] + c[1] + c[2];
+  for (const c of await rgbs(probes.free)) assert.ok(sum(c) > 600, `free drawn light: ${c}`);
+  for (const c of await rgbs(probes.occupied)) assert.ok(sum(c) < 300, `occupied drawn dark: ${c}`);
+  await page.screenshot({ path: path.join(outDir, 'live-replay-grid.png') });
+  const before = await rgbs([...probes.free, ...probes.occupied]);
+  await page.setChecked('input[data-layer="grid"]', false);
+  await sleep(200);
+  const off = await rgbs([...probes.free, ...probes.occupied]);
+  off.forEach((c, i) => assert.notDeepEqual(c, before[i], `probe ${i} changes with the grid layer off`));
+  for (const c of off.slice(probes.free.length)) assert.ok(sum(c) > 600, `no grid: background ${c}`);
+  await page.setChecked('input[data-layer="grid"]', true);
+});
