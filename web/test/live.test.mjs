@@ -155,7 +155,10 @@ test('live: a frontier explorer\'s frontiers and goal, recorded for the replay',
   const c = await connect(live.ws);
   const ch = c.channels.find((x) => x.topic === '/r0/frontiers');
   assert.ok(ch, 'advertised');
-  c.send({ op: 'subscribe', subscriptions: [{ id: 1, channelId: ch.id }] });
+  const gridCh = c.channels.find((x) => x.topic === '/r0/grid'); // an occupancy-grid robot
+  assert.ok(gridCh, '/r0/grid advertised');
+  assert.equal(gridCh.schemaName, 'foxglove.Grid');
+  c.send({ op: 'subscribe', subscriptions: [{ id: 1, channelId: ch.id }, { id: 2, channelId: gridCh.id }] });
   await c.waitFor(() => /12 s simulated/.test(live.stdout()), 60000);
   live.proc.kill('SIGINT');
   assert.equal((await live.exited).code, 0, live.stderr());
@@ -175,4 +178,17 @@ test('live: a frontier explorer\'s frontiers and goal, recorded for the replay',
   }
   const last = msgs[msgs.length - 1];
   assert.equal(last.deletions[0].type, 1); // each message replaces the previous frontiers
+  // The grid: valid foxglove.Grid messages, at most one a simulated second (and the end), the
+  // last one the cells of viewer.jsonl's last `grid` record.
+  const validateGrid = new Ajv({ strict: false }).compile(JSON.parse(gridCh.schema));
+  const grids = c.data.filter((d) => d.sub === 2).map((d) => JSON.parse(d.payload));
+  assert.ok(grids.length >= 5 && grids.length <= 14, `${grids.length} grid messages in 12 s`);
+  for (const g of grids) assert.ok(validateGrid(g), JSON.stringify(validateGrid.errors));
+  const rec = readFileSync(path.join(out, 'viewer.jsonl'), 'utf8').trim().split('\n').map((l) => JSON.parse(l))
+    .filter((r) => r.kind === 'grid').pop();
+  const want = [];
+  for (const [, s, n] of rec.rle.matchAll(/([ufo])(\d+)/g)) for (let i = 0; i < Number(n); i++) want.push(s === 'f' ? 0 : s === 'o' ? 100 : -1);
+  const lastGrid = grids[grids.length - 1];
+  assert.equal(lastGrid.column_count, rec.width);
+  assert.deepEqual([...new Int8Array(Buffer.from(lastGrid.data, 'base64'))], want);
 });
