@@ -50,7 +50,7 @@ struct TopologyNodes {
 class ViewerRecording {
  public:
   static constexpr double kPeriodS = 0.1;  ///< 10 Hz: smooth at 1x, a bounded file
-  /// Occupancy grids: at most once per simulated second (a whole grid is kilobytes).
+  /// Occupancy grids: every 10th record (1 s; 0.99 s at a 3 ms step), a whole grid is kilobytes.
   static constexpr double kGridPeriodS = 1.0;
 
   /// path "" disables the file. offsets: each robot's brain-to-world offset (m), as the
