@@ -132,14 +132,22 @@ void ViewerRecording::step(std::int64_t k, double t_s, const sim::Simulator& sim
       line_ += "]}";
       emit(line_);
     }
-    points_now_[i] = agents[i]->obstacle_points();  // one copy per period, file and live
-    if (f_) write_points(i, t_s, points_now_[i]);
+    // A grid robot's map is its `grid` record (occupied cells included): its obstacle list,
+    // rebuilt in scan order, would be recorded whole almost every period (tens of MB a minute).
+    if (!has_grid(*agents[i])) {
+      points_now_[i] = agents[i]->obstacle_points();  // one copy per period, file and live
+      if (f_) write_points(i, t_s, points_now_[i]);
+    }
     write_frontiers(i, t_s, *agents[i]);
     write_route(i, t_s, *agents[i]);
     if (k % every_grid_ == 0) write_grid(i, t_s, *agents[i]);
   }
   if (topo_.record) write_topology(t_s, sim);
   if (live_) send_live(t_s, rec);
+}
+
+bool ViewerRecording::has_grid(const agent::Agent& agent) {
+  return dynamic_cast<const mapping::OccupancyGridMap*>(&agent.map()) != nullptr;
 }
 
 void ViewerRecording::write_points(std::size_t i, double t_s, const std::vector<Vec2>& pts) {
@@ -398,8 +406,10 @@ void ViewerRecording::send_live(double t_s, const eval::Recorder& rec) {
 void ViewerRecording::finish(double t_s, const std::vector<std::unique_ptr<agent::Agent>>& agents,
                              const eval::Recorder& rec) {
   for (std::size_t i = 0; i < names_.size(); ++i) {
-    points_now_[i] = agents[i]->obstacle_points();
-    if (f_) write_points(i, t_s, points_now_[i]);
+    if (!has_grid(*agents[i])) {
+      points_now_[i] = agents[i]->obstacle_points();
+      if (f_) write_points(i, t_s, points_now_[i]);
+    }
     if (f_ || live_) write_grid(i, t_s, *agents[i]);
   }
   if (f_) std::fflush(f_);

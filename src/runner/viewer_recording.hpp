@@ -113,6 +113,8 @@ class ViewerRecording {
   std::int64_t live_dropped_ = 0;
 
   void emit(std::string& line);  ///< to the file and the live frame
+  /// The robot maps on an occupancy grid: its map is recorded as `grid` records, not points.
+  static bool has_grid(const agent::Agent& agent);
   void write_points(std::size_t robot, double t_s, const std::vector<Vec2>& points);
   void write_frontiers(std::size_t robot, double t_s, const agent::Agent& agent);
   void write_route(std::size_t robot, double t_s, const agent::Agent& agent);

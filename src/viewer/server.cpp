@@ -354,6 +354,9 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     s.until_ns = cur;
     if (c.every_message) {
       const auto msgs = sh_.topics->between(ch, -1, cur);
+      // Live, before the run's first frame: its messages at t = 0 are still to come, and the
+      // next tick's (until, cur] would skip them.
+      if (msgs.empty() && sh_.live_running) s.until_ns = -1;
       const std::size_t from = msgs.size() > kLogBacklog ? msgs.size() - kLogBacklog : 0;
       for (std::size_t i = from; i < msgs.size(); ++i)
         send_data(sub, msgs[i]->t_ns, *msgs[i]->json);
