@@ -44,24 +44,28 @@ void add_ray_reading(ScanUpdate& scan, Vec2 origin, double angle_rad, double ran
 
 void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double aperture_rad,
                       double range_m, bool nothing_seen, double free_stop_m, double cell_m,
-                      double free_fraction) {
+                      double free_fraction, double hit_fraction) {
   if (!std::isfinite(range_m) || range_m < 0) return;
   // Ends at most half a cell apart along the arc: every cell the arc crosses gets a ray end.
   const int n =
       std::max(2, static_cast<int>(std::ceil(aperture_rad * range_m / (0.5 * cell_m))) + 1);
   const double step = aperture_rad / (n - 1);
   const double free_half = 0.5 * aperture_rad * free_fraction + 1e-12;
+  const double hit_half = 0.5 * aperture_rad * hit_fraction + 1e-12;
   const double free_m = nothing_seen ? range_m : range_m - free_stop_m;
   for (int i = 0; i < n; ++i) {
     const double off = -0.5 * aperture_rad + i * step;
     const Vec2 dir = Vec2::from_angle(axis_rad + off);
-    if (!nothing_seen) scan.hits.push_back(origin + dir * (range_m + kHitBeyondSurfaceM));
+    if (!nothing_seen && std::abs(off) <= hit_half)
+      scan.hits.push_back(origin + dir * (range_m + kHitBeyondSurfaceM));
     if (std::abs(off) <= free_half && free_m > 0)
       scan.free.push_back({origin, origin + dir * free_m});
   }
   // The axis always clears (with an even ray count no fanned ray lies on it).
   if (free_fraction < 1.0 && free_m > 0)
     scan.free.push_back({origin, origin + Vec2::from_angle(axis_rad) * free_m});
+  if (hit_fraction < 1.0 && !nothing_seen)
+    scan.hits.push_back(origin + Vec2::from_angle(axis_rad) * (range_m + kHitBeyondSurfaceM));
 }
 
 double distance_sigma_m(const DistanceSensorSpec& spec, double d) {
@@ -152,10 +156,11 @@ RobotInverseModel::RobotInverseModel(const RobotDescription& description, Invers
     : config_(config), lidars_(description.lidars) {
   if (!(config_.free_stop_sigmas >= 0) || !(config_.nothing_seen_sigmas >= 0) ||
       !(config_.lidar_open_fraction >= 0 && config_.lidar_open_fraction <= 1) ||
-      !(config_.cone_free_fraction >= 0 && config_.cone_free_fraction <= 1))
+      !(config_.cone_free_fraction >= 0 && config_.cone_free_fraction <= 1) ||
+      !(config_.mean_cone_hit_fraction >= 0 && config_.mean_cone_hit_fraction <= 1))
     throw Error(
         "inverse sensor model: free_stop_sigmas and nothing_seen_sigmas must be >= 0, "
-        "cone_free_fraction and lidar_open_fraction in [0, 1]");
+        "cone_free_fraction, mean_cone_hit_fraction and lidar_open_fraction in [0, 1]");
   for (const DistanceSensorSpec& spec : description.distance_sensors) {
     Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1};
     s.cone = spec.type != DistanceSensorType::Laser && spec.number_of_rays > 1;
@@ -216,8 +221,10 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
     if (nothing && s.spec.type == DistanceSensorType::Sonar && !config_.sonar_clears_nothing_seen)
       continue;
     if (s.cone)
-      add_cone_reading(scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop,
-                       cell_m, config_.cone_free_fraction);
+      add_cone_reading(
+          scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop, cell_m,
+          config_.cone_free_fraction,
+          s.spec.type == DistanceSensorType::Sonar ? 1.0 : config_.mean_cone_hit_fraction);
     else
       add_ray_reading(scan, sensor.position, sensor.yaw, d, nothing, stop);
   }

@@ -31,10 +31,11 @@ void add_ray_reading(ScanUpdate& scan, Vec2 origin, double angle_rad, double ran
 /// fanned over the aperture so that their ends lie at most half a cell apart at range_m; each
 /// ray's end is a hit (together: the occupied arc), and the rays within free_fraction of the
 /// aperture (plus the axis) are free up to range_m - free_stop_m. nothing_seen: the same rays
-/// free to range_m, no hit.
+/// free to range_m, no hit. hit_fraction: only the rays within that share of the aperture (and
+/// the axis) put a hit: the occupied arc narrows to where the reading places the surface.
 void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double aperture_rad,
                       double range_m, bool nothing_seen, double free_stop_m, double cell_m,
-                      double free_fraction = 1.0);
+                      double free_fraction = 1.0, double hit_fraction = 1.0);
 
 struct InverseModelConfig {
   /// Free space ends this many sigma of the range noise before a reading (Thrun et al.'s alpha/2):
@@ -54,6 +55,14 @@ struct InverseModelConfig {
   /// the reading at the cone's edge is possible; clearing only the middle half keeps the cone
   /// from erasing it (docs/mapping.md has the measured effect).
   double cone_free_fraction = 0.5;
+  /// Share of a mean-reading cone's aperture (a generic or infra-red sensor with several rays,
+  /// the VL53L0X ring; not a sonar) whose ray ends are the occupied arc. Such a sensor's reading
+  /// is the Gaussian-weighted mean of its rays' distances, so it places a surface at the reading
+  /// only near the axis; at the cone's edges the surface may lie anywhere nearer or farther (a
+  /// wall seen at a slant, a corner), and a full 25 deg arc lays walls across open space (a
+  /// 0.33 m corridor's free band pinched shut for the explorer). The same middle share as the
+  /// free space keeps the two consistent. A sonar (nearest echo within 22.5 deg) keeps its arc.
+  double mean_cone_hit_fraction = 0.5;
   /// Whether a sonar's "nothing seen" clears its cone. Off by default: a sonar whose echo is lost
   /// (incidence above 22.5 deg, docs/sensors.md) reads exactly what "nothing there" reads, so
   /// clearing on it erases every wall seen obliquely.
