@@ -41,7 +41,6 @@ NavigatorConfig read_navigator_config(ConfigNode n) {
   p.cost_weight = n.get_in_range("cost_weight", p.cost_weight, 0.0, inf);
   p.smooth = n.get<bool>("smooth", p.smooth);
   p.margin_m = n.get_in_range("margin_m", p.margin_m, 0.0, 100.0);
-  p.unknown_cost = n.get_int_in_range("unknown_cost", p.unknown_cost, 0, 252);
   n.finish();
   return c;
 }
@@ -69,8 +68,6 @@ YAML::Node to_yaml(const NavigatorConfig& c) {
   n["cost_weight"] = p.cost_weight;
   n["smooth"] = p.smooth;
   n["margin_m"] = p.margin_m;
-  if (p.unknown_cost > 0)
-    n["unknown_cost"] = p.unknown_cost;  // absent = 0: older runs stay byte-identical
   return n;
 }
 

@@ -36,10 +36,9 @@ std::optional<planning::Cell> nearest_free(const planning::GridMap& map, plannin
 
 // Plans over the obstacles that `occupancy` puts into a window covering `extent`, the start and
 // the goal.
-// `unknown(window, costmap)` raises the cost of the cells the map does not know (or does nothing).
-template <typename Occupancy, typename Unknown>
-PlannedRoute plan_over(const mapping::MapBox& extent, const Occupancy& occupancy,
-                       const Unknown& unknown, Vec2 from, Vec2 to, const RoutePlanningConfig& cfg) {
+template <typename Occupancy>
+PlannedRoute plan_over(const mapping::MapBox& extent, const Occupancy& occupancy, Vec2 from,
+                       Vec2 to, const RoutePlanningConfig& cfg) {
   PlannedRoute out;
   // The grid covers the obstacles, the start and the goal, plus a margin.
   Vec2 lo = from, hi = from;
@@ -70,7 +69,6 @@ PlannedRoute plan_over(const mapping::MapBox& extent, const Occupancy& occupancy
     ip.inflation_radius_m = std::max(cfg.inflation_radius_m, ip.inscribed_radius_m);
     ip.cost_scaling_factor = cfg.cost_scaling;
     out.costmap = planning::inflate(out.workspace.cells, ip);
-    if (cfg.unknown_cost > 0) unknown(window, out.costmap);
     map = planning::GridMap(out.workspace.cells, out.costmap, cfg.cost_weight, cfg.cell_m);
   } else {
     out.costmap = out.workspace.cells;
@@ -119,15 +117,8 @@ PlannedRoute plan_route(const mapping::Map& map, Vec2 from, Vec2 to,
                         const RoutePlanningConfig& cfg) {
   return plan_over(
       map.extent(),
-      [&](const mapping::MapGeometry& g, Grid<std::uint8_t>& out) { map.occupancy(g, out); },
-      [&](const mapping::MapGeometry& g, Grid<std::uint8_t>& cost) {
-        const mapping::CellStateGrid known = map.snapshot(g);
-        const auto c = static_cast<std::uint8_t>(std::clamp(cfg.unknown_cost, 0, 252));
-        for (int y = 0; y < g.height; ++y)
-          for (int x = 0; x < g.width; ++x)
-            if (known.at(x, y) == mapping::CellState::Unknown) cost(x, y) = std::max(cost(x, y), c);
-      },
-      from, to, cfg);
+      [&](const mapping::MapGeometry& g, Grid<std::uint8_t>& out) { map.occupancy(g, out); }, from,
+      to, cfg);
 }
 
 PlannedRoute plan_route(const std::vector<Vec2>& points, Vec2 from, Vec2 to,
@@ -139,7 +130,6 @@ PlannedRoute plan_route(const std::vector<Vec2>& points, Vec2 from, Vec2 to,
       [&](const mapping::MapGeometry& g, Grid<std::uint8_t>& out) {
         mapping::point_occupancy(points, g, out);
       },
-      [](const mapping::MapGeometry&, Grid<std::uint8_t>&) {},  // points know no free space
       from, to, cfg);
 }
 

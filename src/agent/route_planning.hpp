@@ -32,12 +32,6 @@ struct RoutePlanningConfig {
   double cost_weight = 2.0;          ///< how much the decaying cost lengthens a step
   bool smooth = true;                ///< line-of-sight shortcutting on the inflated grid
   double margin_m = 0.3;             ///< grid extends this far beyond points, start, goal
-  /// Costmap cost (0-252, as the inflation's) of a cell the map does not know (neither free nor
-  /// occupied); a cell keeps the larger of this and its inflation cost. 0 = unknown plans as free
-  /// (Nav2's allow_unknown). A short-range sensor (the VL53L0X ring) learns of a wall in unknown
-  /// space only 0.1-0.3 m before reaching it, so a route that prefers known free cells meets
-  /// fewer walls late: with cost_weight 2 a cost of 252 makes an unknown cell three times as long.
-  int unknown_cost = 0;
 };
 
 struct PlannedRoute {
