@@ -179,7 +179,75 @@ TEST(InverseSensorModel, RobotModelTreatsANoisyFarToFReadingAsNothingSeen) {
   f.distance_values = {500.0};
   model.insert_frame(fresh, Pose2(0.0125, 0.0125, 0.0), f);
   EXPECT_EQ(state_at(fresh, {0.0125 + 0.045 + 0.5, 0.0125}), CellState::Occupied);
-  EXPECT_GT(count_state(fresh, CellState::Occupied), 8);  // the arc: 0.5 m x 25 deg = 0.22 m
+  // The arc: the middle half of 25 deg (mean_cone_hit_fraction) at 0.5 m, 0.109 m: 4 to 10 cells.
+  EXPECT_GE(count_state(fresh, CellState::Occupied), 4);
+  EXPECT_LE(count_state(fresh, CellState::Occupied), 10);
+}
+
+// hit_fraction 0.5 of a 30 deg cone at 1 m: the occupied arc is the middle 15 deg (0.262 m, 11
+// to 22 cells of 0.025 m), the cone's edges at the reading stay unknown.
+TEST(InverseSensorModel, ConeMarksOnlyItsHitFractionOccupied) {
+  OccupancyGrid g;
+  ScanUpdate s;
+  const Vec2 o{0.0125, 0.0125};
+  const double half = deg2rad(15);
+  add_cone_reading(s, o, 0.0, 2 * half, 1.0, false, 0.0, g.cell_m(), 0.5, 0.5);
+  g.insert(s);
+  const CellStateGrid snap = g.snapshot();
+  int occupied = 0;
+  for (int y = 0; y < snap.geometry.height; ++y)
+    for (int x = 0; x < snap.geometry.width; ++x) {
+      if (snap.cells(x, y) != CellState::Occupied) continue;
+      ++occupied;
+      const Vec2 c = snap.geometry.center(x, y) - o;
+      EXPECT_NEAR(c.norm(), 1.0, 0.025 * 0.7072) << x << "," << y;
+      EXPECT_LE(std::abs(c.angle()), 0.5 * half + 0.025) << x << "," << y;
+    }
+  EXPECT_GE(occupied, 11);
+  EXPECT_LE(occupied, 22);
+  EXPECT_EQ(state_at(g, o + Vec2{1.0, 0.0}), CellState::Occupied);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(0.5 * half - 0.01) * 1.0), CellState::Occupied);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(half - 0.01) * 1.0), CellState::Unknown);
+  EXPECT_EQ(state_at(g, o + Vec2::from_angle(-half + 0.01) * 1.0), CellState::Unknown);
+  // hit_fraction 0: the axis alone is hit.
+  OccupancyGrid axis;
+  ScanUpdate a;
+  add_cone_reading(a, o, 0.0, 2 * half, 1.0, false, 0.0, axis.cell_m(), 0.5, 0.0);
+  axis.insert(a);
+  EXPECT_EQ(count_state(axis, CellState::Occupied), 1);
+  EXPECT_EQ(state_at(axis, o + Vec2{1.0, 0.0}), CellState::Occupied);
+}
+
+// The robot model narrows the arc of a mean-reading cone (the VL53L0X) and keeps a sonar's whole:
+// both 25 deg at 0.8 m, the sonar's arc 0.35 m (14+ cells), the ToF's half of it.
+TEST(InverseSensorModel, OnlyAMeanReadingConeNarrowsItsOccupiedArc) {
+  auto occupied_after = [](DistanceSensorSpec spec, double value, InverseModelConfig c) {
+    RobotDescription d;
+    spec.name = "ds_0";
+    d.distance_sensors.push_back(spec);
+    OccupancyGrid g;
+    SensorFrame f;
+    f.distance_values = {value};
+    RobotInverseModel(d, c).insert_frame(g, Pose2(0.0125, 0.0125, 0.0), f);
+    return count_state(g, CellState::Occupied);
+  };
+  DistanceSensorSpec sonar;
+  sonar.type = DistanceSensorType::Sonar;
+  sonar.lookup_table = {{0, 0, 0}, {2, 2000, 0}};
+  sonar.number_of_rays = 5;
+  sonar.aperture_rad = vl53l0x().aperture_rad;
+  const int tof = occupied_after(vl53l0x(), 800.0, {});
+  const int son = occupied_after(sonar, 800.0, {});
+  InverseModelConfig whole;
+  whole.mean_cone_hit_fraction = 1.0;
+  const int tof_whole = occupied_after(vl53l0x(), 800.0, whole);
+  EXPECT_GE(son, 14);
+  EXPECT_EQ(tof_whole, son);  // same aperture and range: the same arc when not narrowed
+  EXPECT_GE(tof, 7);
+  EXPECT_LE(tof, (son + 1) / 2 + 3);
+  InverseModelConfig bad;
+  bad.mean_cone_hit_fraction = -0.1;
+  EXPECT_THROW(RobotInverseModel(testing::thesis_robot(), bad), Error);
 }
 
 // The thesis robot: ds_0 reads 200 (nothing seen: free out to 0.08 + 2 m), ds_2 (east... -90 deg:
