@@ -60,9 +60,10 @@ struct InverseModelConfig {
   /// is the Gaussian-weighted mean of its rays' distances, so it places a surface at the reading
   /// only near the axis; at the cone's edges the surface may lie anywhere nearer or farther (a
   /// wall seen at a slant, a corner), and a full 25 deg arc lays walls across open space (a
-  /// 0.33 m corridor's free band pinched shut for the explorer). The same middle share as the
-  /// free space keeps the two consistent. A sonar (nearest echo within 22.5 deg) keeps its arc.
-  double mean_cone_hit_fraction = 0.5;
+  /// 0.33 m corridor's free band pinched shut for the explorer). 0.25 is the central ray's share
+  /// of the VL53L0X profile's fan (5 rays, 4 gaps: the rays half a gap either side of the axis).
+  /// A sonar (nearest echo within 22.5 deg) keeps its arc.
+  double mean_cone_hit_fraction = 0.25;
   /// Whether a sonar's "nothing seen" clears its cone. Off by default: a sonar whose echo is lost
   /// (incidence above 22.5 deg, docs/sensors.md) reads exactly what "nothing there" reads, so
   /// clearing on it erases every wall seen obliquely.

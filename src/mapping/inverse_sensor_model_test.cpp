@@ -179,9 +179,10 @@ TEST(InverseSensorModel, RobotModelTreatsANoisyFarToFReadingAsNothingSeen) {
   f.distance_values = {500.0};
   model.insert_frame(fresh, Pose2(0.0125, 0.0125, 0.0), f);
   EXPECT_EQ(state_at(fresh, {0.0125 + 0.045 + 0.5, 0.0125}), CellState::Occupied);
-  // The arc: the middle half of 25 deg (mean_cone_hit_fraction) at 0.5 m, 0.109 m: 4 to 10 cells.
-  EXPECT_GE(count_state(fresh, CellState::Occupied), 4);
-  EXPECT_LE(count_state(fresh, CellState::Occupied), 10);
+  // The arc: the middle quarter of 25 deg (mean_cone_hit_fraction) at 0.5 m, 0.055 m: 2 to 6
+  // cells.
+  EXPECT_GE(count_state(fresh, CellState::Occupied), 2);
+  EXPECT_LE(count_state(fresh, CellState::Occupied), 6);
 }
 
 // hit_fraction 0.5 of a 30 deg cone at 1 m: the occupied arc is the middle 15 deg (0.262 m, 11
@@ -219,7 +220,7 @@ TEST(InverseSensorModel, ConeMarksOnlyItsHitFractionOccupied) {
 }
 
 // The robot model narrows the arc of a mean-reading cone (the VL53L0X) and keeps a sonar's whole:
-// both 25 deg at 0.8 m, the sonar's arc 0.35 m (14+ cells), the ToF's half of it.
+// both 25 deg at 0.8 m, the sonar's arc 0.35 m (14+ cells), the ToF's quarter of it (0.087 m).
 TEST(InverseSensorModel, OnlyAMeanReadingConeNarrowsItsOccupiedArc) {
   auto occupied_after = [](DistanceSensorSpec spec, double value, InverseModelConfig c) {
     RobotDescription d;
@@ -243,8 +244,8 @@ TEST(InverseSensorModel, OnlyAMeanReadingConeNarrowsItsOccupiedArc) {
   const int tof_whole = occupied_after(vl53l0x(), 800.0, whole);
   EXPECT_GE(son, 14);
   EXPECT_EQ(tof_whole, son);  // same aperture and range: the same arc when not narrowed
-  EXPECT_GE(tof, 7);
-  EXPECT_LE(tof, (son + 1) / 2 + 3);
+  EXPECT_GE(tof, 3);
+  EXPECT_LE(tof, son / 4 + 4);
   InverseModelConfig bad;
   bad.mean_cone_hit_fraction = -0.1;
   EXPECT_THROW(RobotInverseModel(testing::thesis_robot(), bad), Error);
