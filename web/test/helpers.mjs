@@ -3,6 +3,7 @@
 import { spawn, execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, rmSync } from 'node:fs';
 import path from 'node:path';
+import { after } from 'node:test';
 import { fileURLToPath } from 'node:url';
 import WebSocket from 'ws';
 
@@ -103,12 +104,20 @@ export function connect(url, options = {}) {
   });
 }
 
+// Live runs serve until Ctrl-C: a test that fails before it sends one must not leave the
+// server running (its open pipes would keep the test process alive until ctest's timeout).
+const liveProcs = [];
+after(() => {
+  for (const p of liveProcs) if (p.exitCode === null && p.signalCode === null) p.kill('SIGKILL');
+});
+
 /// Starts `swarmmap run SCENARIO --serve --port 0 ...`; resolves once it prints its address.
 export function startLive(scenario, out, extra) {
   rmSync(out, { recursive: true, force: true });
   return new Promise((resolve, reject) => {
     const proc = spawn(cli, ['run', scenario, '--out', out, '--quiet', '--serve', '--port', '0', ...extra],
       { stdio: ['ignore', 'pipe', 'pipe'] });
+    liveProcs.push(proc);
     let stdout = '';
     let stderr = '';
     const exited = new Promise((r) => proc.once('exit', (code, signal) => r({ code, signal })));

@@ -73,6 +73,9 @@ test('live: topics, growing times, schemas, then the finished run as a replay; C
   c.ws.on('message', (d, bin) => { if (!bin) ops.push(JSON.parse(d.toString())); });
   await c.waitFor(() => ops.some((m) => m.op === 'unadvertise'), 30000);
   await c.waitFor(() => ops.some((m) => m.op === 'advertise'), 5000);
+  // The replay's playback state follows its advertise (possibly in a later message).
+  await c.waitFor(() => ops.some((m, i) => m.op === 'playbackState' &&
+    i > ops.findIndex((a) => a.op === 'advertise')), 5000);
   const liveData = c.data.filter((d) => liveChannels.has(d.sub));
 
   // Times grow: the clock messages never go back, and end near the run's 60 s.
