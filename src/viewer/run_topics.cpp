@@ -106,6 +106,20 @@ GridGeometry ros_map_geometry(const fs::path& yaml_path) {
           img.width, img.height};
 }
 
+// A foxglove.Grid of int8 occupancy cells (-1 unknown, 0 free, 100 occupied) over `g`.
+std::string grid_message(const std::string& cells, const GridGeometry& g, std::int64_t t_ns) {
+  const json m{{"timestamp", stamp(t_ns)},
+               {"frame_id", "world"},
+               {"pose", pose_json(g.x0, g.y0, 0.0)},
+               {"column_count", g.width},
+               {"cell_size", {{"x", g.cell}, {"y", g.cell}}},
+               {"row_stride", g.width},
+               {"cell_stride", 1},
+               {"fields", json::array({{{"name", "occupancy"}, {"offset", 0}, {"type", 2}}})},
+               {"data", base64(cells)}};
+  return m.dump();
+}
+
 // Obstacle points (world frame) as a Grid over `g`: a cell holding a point is occupied (100),
 // every other cell unknown (-1), as the runner's map_<robot> files are made.
 std::string points_grid(const std::vector<std::array<double, 2>>& pts, const GridGeometry& g,
@@ -117,16 +131,7 @@ std::string points_grid(const std::vector<std::array<double, 2>>& pts, const Gri
     if (x >= 0 && y >= 0 && x < g.width && y < g.height)
       cells[static_cast<std::size_t>(y) * g.width + x] = static_cast<char>(100);
   }
-  const json m{{"timestamp", stamp(t_ns)},
-               {"frame_id", "world"},
-               {"pose", pose_json(g.x0, g.y0, 0.0)},
-               {"column_count", g.width},
-               {"cell_size", {{"x", g.cell}, {"y", g.cell}}},
-               {"row_stride", g.width},
-               {"cell_stride", 1},
-               {"fields", json::array({{{"name", "occupancy"}, {"offset", 0}, {"type", 2}}})},
-               {"data", base64(cells)}};
-  return m.dump();
+  return grid_message(cells, g, t_ns);
 }
 
 json rgba(double r, double g, double b, double a) {
@@ -165,18 +170,6 @@ std::string scene(std::int64_t t_ns, json entities, bool delete_all = false) {
   return json{{"deletions", std::move(del)}, {"entities", std::move(entities)}}.dump();
 }
 
-std::string grid_message(const std::string& cells, const GridGeometry& g, std::int64_t t_ns) {
-  const json m{{"timestamp", stamp(t_ns)},
-               {"frame_id", "world"},
-               {"pose", pose_json(g.x0, g.y0, 0.0)},
-               {"column_count", g.width},
-               {"cell_size", {{"x", g.cell}, {"y", g.cell}}},
-               {"row_stride", g.width},
-               {"cell_stride", 1},
-               {"fields", json::array({{{"name", "occupancy"}, {"offset", 0}, {"type", 2}}})},
-               {"data", base64(cells)}};
-  return m.dump();
-}
 
 std::string log_message(std::int64_t t_ns, const std::string& kind, const std::string& robot,
                         const std::string& detail, int line_no) {
