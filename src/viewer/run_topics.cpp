@@ -170,7 +170,6 @@ std::string scene(std::int64_t t_ns, json entities, bool delete_all = false) {
   return json{{"deletions", std::move(del)}, {"entities", std::move(entities)}}.dump();
 }
 
-
 std::string log_message(std::int64_t t_ns, const std::string& kind, const std::string& robot,
                         const std::string& detail, int line_no) {
   const bool warn = kind == "collision" || kind == "emergency_brake";
