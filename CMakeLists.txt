@@ -91,7 +91,7 @@ if(TARGET explore_tests)
 endif()
 swarmmap_module(team DEPS swarmmap_core swarmmap_mapping)
 swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping swarmmap_planning
-                swarmmap_control swarmmap_explore swarmmap_team)
+                swarmmap_control swarmmap_explore swarmmap_team swarmmap_slam)
 swarmmap_module(eval DEPS swarmmap_core swarmmap_world)
 swarmmap_module(report DEPS swarmmap_eval swarmmap_mapping swarmmap_world swarmmap_planning PkgConfig::CAIRO)
 swarmmap_module(slam DEPS swarmmap_core Eigen3::Eigen Ceres::ceres BZip2::BZip2 fmt::fmt)

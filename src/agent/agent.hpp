@@ -32,6 +32,10 @@ class Agent {
   /// The estimator's pose (robot frame: starts at (0, 0)).
   Pose2 estimate() const { return s_.estimate(); }
   const estimation::Estimator& estimator() const { return *s_.estimator; }
+  /// The scan-to-map updates' counts (behaviour.estimation.scan_to_map), when enabled.
+  const ScanToMapStats* scan_to_map_stats() const {
+    return s_.scan_to_map ? &s_.scan_to_map->stats() : nullptr;
+  }
   /// Plain wheel odometry, for comparison (robot frame).
   const Pose2& odometry() const { return s_.odometry.pose(); }
   /// Events of the last step.

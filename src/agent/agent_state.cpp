@@ -45,7 +45,11 @@ AgentState::AgentState(const RobotDescription& description, AgentConfig cfg, con
       explore_navigator(drive_limits(description, config), config.navigation),
       front(description, corridor_half_width(description)),
       goal(d.goal_world - d.start_offset_m),
-      goal_radius(d.goal_radius_m) {}
+      goal_radius(d.goal_radius_m) {
+  if (config.estimation.scan_to_map.enabled)
+    scan_to_map = std::make_unique<ScanToMap>(description, config.estimation.scan_to_map,
+                                              config.mapping.grid_cell_m);
+}
 
 void AgentState::event(AgentEventKind kind, std::string detail, EventData data) {
   AgentEvent e;

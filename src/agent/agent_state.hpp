@@ -15,6 +15,7 @@
 #include "agent/front_clearance.hpp"
 #include "agent/mailbox.hpp"
 #include "agent/navigator.hpp"
+#include "agent/scan_to_map.hpp"
 #include "core/rng.hpp"
 #include "core/robot_description.hpp"
 #include "estimation/estimator.hpp"
@@ -66,6 +67,8 @@ struct AgentState {
   AgentDeployment deployment;
   std::unique_ptr<estimation::Estimator> estimator;
   estimation::WheelOdometry odometry;  ///< beside the estimator, for comparison and no-compass
+  /// behaviour.estimation.scan_to_map: pose updates from the range readings against the map.
+  std::unique_ptr<ScanToMap> scan_to_map;
   std::unique_ptr<explore::Explorer> explorer;
   std::unique_ptr<mapping::Map> map;      ///< the robot's own
   std::unique_ptr<mapping::Map> nav_map;  ///< what routes are planned on (own or team's + own)

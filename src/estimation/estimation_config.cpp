@@ -7,6 +7,39 @@
 namespace swarmmap::estimation {
 
 namespace {
+const ConfigTable<ScanToMapConfig>& scan_table() {
+  static const ConfigTable<ScanToMapConfig> t = [] {
+    ConfigTable<ScanToMapConfig> x;
+    x.flag(
+        "enabled", [](auto& c) -> auto& { return c.enabled; },
+        "match the recent range readings against the robot's own map and fuse the pose");
+    x.number(
+        "window_s", [](auto& c) -> auto& { return c.window_s; }, 0.05, 10.0,
+        "readings gathered (odometry frame) into one local scan, matched once per window (s)");
+    x.integer(
+        "min_returns", [](auto& c) -> auto& { return c.min_returns; }, 3, 100000,
+        "a window with fewer returns is not matched");
+    x.number(
+        "search_linear_m", [](auto& c) -> auto& { return c.search_linear_m; }, 0.0, 2.0,
+        "half-width of the correlative search in x and y (m)");
+    x.number(
+        "search_angular_rad", [](auto& c) -> auto& { return c.search_angular_rad; }, 0.0, 1.0,
+        "half-width of the correlative search in yaw (rad)");
+    x.number(
+        "min_score", [](auto& c) -> auto& { return c.min_score; }, 0.0, 1.0,
+        "least mean likelihood of the returns at the refined match");
+    x.number(
+        "max_std_m", [](auto& c) -> auto& { return c.max_std_m; }, 1e-4, 10.0,
+        "a pose direction is constrained when the match's sigma along it is at most this (m; "
+        "yaw scaled by the returns' RMS range); the others are left to the EKF");
+    x.flag(
+        "fuse", [](auto& c) -> auto& { return c.fuse; },
+        "false: matches are made and counted (metrics.json) but not fused into the EKF");
+    return x;
+  }();
+  return t;
+}
+
 const ConfigTable<EstimationConfig>& table() {
   static const ConfigTable<EstimationConfig> t = [] {
     ConfigTable<EstimationConfig> x;
@@ -41,6 +74,20 @@ const ConfigTable<EstimationConfig>& table() {
     ekf_number("ekf_compass_sigma_rad", &EstimationConfig::ekf_compass_sigma_rad, 0.0, 3.2,
                "kind ekf: the compass heading's sigma (rad); 0 = the profile's compass noise, "
                "at least 0.0087 rad");
+    x.custom(
+        "scan_to_map", "a map (keys below)",
+        "kind ekf: pose updates from matching the recent range readings against the robot's map "
+        "(docs/estimation.md)",
+        [](ConfigNode& n, EstimationConfig& c) {
+          if (!n.has("scan_to_map")) return;
+          ConfigNode s = n.at("scan_to_map");
+          if (c.kind != "ekf")
+            throw s.error(fmt::format("applies to kind ekf only (kind is '{}')", c.kind));
+          c.scan_to_map = scan_table().read_map(s, c.scan_to_map);
+        },
+        [](const EstimationConfig& c, YAML::Node& n) {
+          if (c.kind == "ekf") n["scan_to_map"] = scan_table().to_yaml(c.scan_to_map);
+        });
     return x;
   }();
   return t;
@@ -61,6 +108,10 @@ std::string estimation_keys_markdown() {
   for (const EstimatorKind& k : estimator_kinds())
     md += fmt::format("- `{}`: {}\n", k.name, k.meaning);
   return md;
+}
+
+std::string scan_to_map_keys_markdown() {
+  return scan_table().markdown(ScanToMapConfig{}, "estimation.scan_to_map.");
 }
 
 }  // namespace swarmmap::estimation

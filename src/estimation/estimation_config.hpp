@@ -12,6 +12,32 @@
 
 namespace swarmmap::estimation {
 
+/// kind ekf: pose updates from matching the robot's recent range readings against its own map
+/// (behaviour.estimation.scan_to_map; agent/scan_to_map.hpp, docs/estimation.md). The readings of
+/// window_s seconds are gathered in the odometry frame into one local scan, matched once per
+/// window, and the match fused as a pose with the covariance its score's curvature gives.
+struct ScanToMapConfig {
+  bool enabled = false;
+  /// Readings gathered into one local scan (s); each window is matched once, so windows do not
+  /// share readings (two matches are two independent measurements).
+  double window_s = 1.0;
+  /// A window with fewer returns (readings that saw something) is not matched.
+  int min_returns = 30;
+  /// Half-widths of the correlative search around the prediction (m, rad): a few sigma of the
+  /// EKF's drift over a window, well under the spacing of repeated structure.
+  double search_linear_m = 0.1;
+  double search_angular_rad = 0.1;
+  /// A match whose returns' mean likelihood after refinement is below this is rejected.
+  double min_score = 0.5;
+  /// A direction of the pose (m; the yaw scaled by the returns' RMS range) is constrained when
+  /// the match's sigma along it is at most this; along other directions (a corridor's length)
+  /// the match carries no information. A match with no constrained direction is rejected.
+  double max_std_m = 0.05;
+  /// false: matches are made and counted (metrics.json scan_to_map) but not fused, to measure
+  /// them against an estimator they do not change.
+  bool fuse = true;
+};
+
 struct EstimationConfig {
   std::string kind = "thesis";  ///< a name of estimator_kinds()
   /// kind thesis: when the dead reckoning applies its equations while exploring.
@@ -22,6 +48,7 @@ struct EstimationConfig {
   /// kind ekf: the compass heading's sigma (rad); 0 = the profile's compass noise, at least
   /// kEkfCompassSigmaFloorRad.
   double ekf_compass_sigma_rad = 0.0;
+  ScanToMapConfig scan_to_map;  ///< kind ekf
 };
 
 /// The least compass sigma the EKF assumes (rad, 0.5 deg): a magnetometer is never exact.
@@ -33,5 +60,7 @@ EstimationConfig read_estimation_config(ConfigNode node);
 YAML::Node to_yaml(const EstimationConfig& config);
 /// The keys as a markdown table (docs/behaviour.md).
 std::string estimation_keys_markdown();
+/// The scan_to_map keys as a markdown table (docs/estimation.md).
+std::string scan_to_map_keys_markdown();
 
 }  // namespace swarmmap::estimation

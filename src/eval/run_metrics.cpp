@@ -43,6 +43,19 @@ nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
       jr["final_goal_distance_m"] = n.final_goal_distance_m;
       jr["merged_map"] = n.merged_map;
     }
+    if (r.scan_to_map) {
+      const ScanToMapMetrics& s = *r.scan_to_map;
+      jr["scan_to_map"] = {{"windows", s.windows},
+                           {"accepted", s.accepted},
+                           {"few_returns", s.few_returns},
+                           {"no_map", s.no_map},
+                           {"poor_score", s.poor_score},
+                           {"degenerate", s.degenerate},
+                           {"gated", s.gated},
+                           {"mean_returns", s.mean_returns},
+                           {"mean_constrained", s.mean_constrained},
+                           {"mean_innovation_m", s.mean_innovation_m}};
+    }
     if (with_nodes) {
       jr["node_series"] = nlohmann::json::array();
       for (const NodeMetrics& n : r.node_series) {

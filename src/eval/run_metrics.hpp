@@ -46,6 +46,18 @@ struct NavigationMetrics {
   bool merged_map = false;             ///< planned on the team's merged map
 };
 
+/// Scan-to-map pose updates over a run (behaviour.estimation.scan_to_map; docs/metrics.md):
+/// windows closed, matches fused, and why the others were not.
+struct ScanToMapMetrics {
+  std::int64_t windows = 0, accepted = 0;
+  std::int64_t few_returns = 0, no_map = 0, poor_score = 0, degenerate = 0, gated = 0;
+  double mean_returns = 0.0;      ///< returns per window
+  double mean_constrained = 0.0;  ///< constrained directions (of 3) per accepted match
+  /// |measured - predicted position| of the matches that reached the gate (m): with the EKF
+  /// much better than the matches, this is about the matches' own error.
+  double mean_innovation_m = 0.0;
+};
+
 struct RobotMetrics {
   std::string name;
   double distance_m = 0.0;
@@ -64,6 +76,7 @@ struct RobotMetrics {
   std::optional<double> rpe_rad_per_m;  ///< the same for the heading (rad per m)
   std::vector<NodeMetrics> node_series;
   std::optional<NavigationMetrics> navigation;
+  std::optional<ScanToMapMetrics> scan_to_map;  ///< when enabled
 };
 
 /// The radio's counts over the run (team missions).

@@ -208,6 +208,21 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   for (int i = 0; i < n; ++i)
     result.metrics.robots[i].navigation =
         trackers[i].finish(*run->agents[i], run->sim.true_pose(i));
+  for (int i = 0; i < n; ++i)
+    if (const agent::ScanToMapStats* st = run->agents[i]->scan_to_map_stats()) {
+      eval::ScanToMapMetrics& m = result.metrics.robots[i].scan_to_map.emplace();
+      m.windows = st->windows;
+      m.accepted = st->accepted;
+      m.few_returns = st->few_returns;
+      m.no_map = st->no_map;
+      m.poor_score = st->poor_score;
+      m.degenerate = st->degenerate;
+      m.gated = st->gated;
+      m.mean_returns = st->windows > 0 ? double(st->returns) / double(st->windows) : 0.0;
+      m.mean_constrained = st->accepted > 0 ? double(st->constrained) / double(st->accepted) : 0.0;
+      m.mean_innovation_m =
+          st->gate_tests > 0 ? st->innovation_m_sum / double(st->gate_tests) : 0.0;
+    }
   result.metrics.radio = net.metrics();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
