@@ -6,6 +6,7 @@
 
 #include "command_registry.hpp"
 #include "runner/controller_study.hpp"
+#include "runner/estimator_study.hpp"
 #include "runner/explore_study.hpp"
 #include "runner/thesis_study.hpp"
 
@@ -56,8 +57,49 @@ int study_explore(const runner::ExploreStudyOptions& o) {
   return 0;
 }
 
+int study_slam(const runner::EstimatorStudyOptions& o) {
+  const runner::EstimatorStudyResult r = runner::run_estimator_study(o);
+  double sim = 0;
+  int ran = 0;
+  for (const auto& run : r.runs) {
+    sim += run.sim_time_s;
+    ran += run.ran;
+  }
+  fmt::print(
+      "study slam: {} runs ({} not run), {:.0f} simulated minutes in {:.1f} s with {} "
+      "jobs\n{}\n{}\n",
+      ran, r.runs.size() - ran, sim / 60, r.wall_time_s, r.jobs, r.markdown_path, r.csv_path);
+  return 0;
+}
+
+// `study slam`'s options (its own function: the explore subcommand's are long enough).
+CLI::App* add_study_slam(CLI::App& app, runner::EstimatorStudyOptions& o) {
+  CLI::App* s = app.add_subcommand(
+      "slam",
+      "The pose estimators side by side (odometry, EKF, EKF + scan-to-map, every other "
+      "registered kind) x profiles x seeds on frontier exploration, scored on ATE, RPE and the "
+      "map");
+  s->add_option("--out", o.out_dir, "Output directory (default runs/study-slam)");
+  s->add_option("--jobs", o.jobs, "Parallel runs (default: the core count)")
+      ->check(CLI::Range(1, 256));
+  s->add_option("--seeds", o.seeds, "Seeds 1..N (default 1)")->check(CLI::Range(1, 1000));
+  s->add_option("--estimators", o.estimators,
+                "Only these estimators: odometry, ekf, ekf+scan_to_map, or a registered kind")
+      ->delimiter(',');
+  s->add_option("--profiles", o.profiles,
+                "Only these profiles: pololu-3pi-plus, pololu-3pi-plus-lidar")
+      ->delimiter(',');
+  s->add_option("--worlds", o.worlds, "Worlds: thesis-map1..thesis-map5 (default thesis-map1)")
+      ->delimiter(',');
+  s->add_option("--time-limit", o.time_limit_s, "Simulated seconds of exploring (default 600)")
+      ->check(CLI::Range(1e-3, 1e6));
+  s->add_option("--set", o.overrides,
+                "Override a key in every run's scenario: KEY=VALUE (repeatable)");
+  return s;
+}
+
 const CommandRegistration reg{
-    {"study", "Run an experiment matrix in parallel (thesis, controllers, explore)", 20,
+    {"study", "Run an experiment matrix in parallel (thesis, controllers, explore, slam)", 20,
      [](CLI::App& app) -> CommandRunner {
        app.require_subcommand(1);
        auto args = std::make_shared<StudyArgs>();
@@ -116,12 +158,19 @@ const CommandRegistration reg{
        exp->add_flag("--keep-runs", ex->keep_runs,
                      "Write every run's directory (metrics, plots, report) under OUT/runs/");
        exp->add_flag("--quiet", args->quiet, "No progress bar");
-       return [args, thesis, ctl, exp, ex]() -> int {
+       auto sl = std::make_shared<runner::EstimatorStudyOptions>();
+       CLI::App* slam = add_study_slam(app, *sl);
+       slam->add_flag("--quiet", args->quiet, "No progress bar");
+       return [args, thesis, ctl, exp, ex, slam, sl]() -> int {
          if (thesis->parsed()) return study_thesis(*args);
          if (ctl->parsed()) return study_controllers(*args);
          if (exp->parsed()) {
            ex->progress = !args->quiet;
            return study_explore(*ex);
+         }
+         if (slam->parsed()) {
+           sl->progress = !args->quiet;
+           return study_slam(*sl);
          }
          return 2;
        };
