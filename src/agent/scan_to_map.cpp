@@ -195,12 +195,13 @@ ScanMatch ScanToMap::match(const std::vector<Vec2>& points, const std::vector<do
 
   // Support and score at the refined pose.
   int supported = 0;
-  double score = 0.0;
+  double score = 0.0, d2_sum = 0.0;
   for (const Vec2& p : kept) {
     const double m = field.interpolate(x0.transform(p));
     if (m > m_min) {
       ++supported;
       score += m;
+      d2_sum += -2.0 * s * s * std::log(m);
     }
   }
   if (supported < config_.min_returns) {
@@ -248,7 +249,12 @@ ScanMatch ScanToMap::match(const std::vector<Vec2>& points, const std::vector<do
   info /= factor;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(info);
   const double lambda_min = 1.0 / (config_.max_std_m * config_.max_std_m);
-  const double lambda_max = 12.0 / (cell_m_ * cell_m_);  // sigma >= cell / sqrt(12)
+  // No direction is known better than the cell (cell / sqrt 12), nor better than the returns'
+  // RMS distance from the map's walls at the match: the returns' misfits are not independent
+  // (a wall the map holds a cell off, the cone's width on a slanted wall move many returns
+  // alike), and a misfit shared by all of them would move the match by that much.
+  const double rms_d2 = d2_sum / supported;
+  const double lambda_max = 1.0 / std::max(cell_m_ * cell_m_ / 12.0, rms_d2);
   Eigen::Vector3d var;
   Eigen::Matrix3d constrained_projector = Eigen::Matrix3d::Zero();
   int constrained = 0;
