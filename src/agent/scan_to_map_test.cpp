@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "agent/square_room_fixture.hpp"
 #include "core/angle.hpp"
 #include "mapping/occupancy_grid_map.hpp"
 
@@ -176,6 +177,76 @@ TEST(ScanToMap, RejectsWhatTheMapDoesNotSupport) {
                       Pose2(truth.x() + 0.06, truth.y(), truth.yaw), tight, map)
                 .verdict,
             ScanMatch::Verdict::Gated);
+}
+
+// An estimator that reports what it is told and records the pose updates it is given.
+class RecordingEstimator final : public estimation::Estimator {
+ public:
+  Pose2 p;
+  std::vector<Pose2> measured;
+  std::vector<estimation::Covariance3> covariances;
+  void reset(const Pose2&, const std::array<double, 2>&) override {}
+  void predict(const estimation::MotionInput&) override {}
+  void update_heading(const estimation::HeadingReading&) override {}
+  bool update_pose(const Pose2& z, const estimation::Covariance3& c) override {
+    measured.push_back(z);
+    covariances.push_back(c);
+    return true;
+  }
+  double end_segment() override { return 0.0; }
+  Pose2 pose() const override { return p; }
+  std::optional<estimation::Covariance3> covariance() const override {
+    return estimation::Covariance3{0.0025, 0, 0, 0, 0.0025, 0, 0, 0, 0.0027};
+  }
+  const char* kind() const override { return "recording"; }
+};
+
+TEST(ScanToMap, StepGathersAMovingWindowInTheOdometryFrameAndCorrectsTheEstimate) {
+  // The 3 m square room of the fixture, the thesis's six exact lasers (2 m). The map's frame is
+  // the world's shifted by half a cell, so that the walls (x, y = 0 and 3 m) run through cell
+  // centres. The estimate is the truth moved rigidly (E o truth: rotated 1.7 deg about the start
+  // and shifted 4 cm, -3 cm), so its step-to-step motion is the true motion.
+  testing::Room room;
+  const Vec2 half(0.5 * kCell, 0.5 * kCell);
+  std::vector<Vec2> walls;
+  wall(walls, half, Vec2(3, 0) + half);
+  wall(walls, Vec2(0, 3) + half, Vec2(3, 3) + half);
+  wall(walls, half, Vec2(0, 3) + half);
+  wall(walls, Vec2(3, 0) + half, Vec2(3, 3) + half);
+  mapping::OccupancyGridConfig g;
+  g.cell_m = kCell;
+  mapping::OccupancyGridMap map(room.desc, g);
+  map.assign_obstacle_points(walls);
+
+  const Vec2 c = room.pose.position + half;
+  const double theta = 0.03;
+  const Pose2 E(c - c.rotated(theta) + Vec2(0.04, -0.03), theta);
+  const auto truth_map = [&] { return Pose2(room.pose.position + half, room.pose.yaw); };
+
+  estimation::ScanToMapConfig cfg = config();
+  cfg.window_s = 1.0;
+  ScanToMap s2m(room.desc, cfg, kCell);
+  RecordingEstimator est;
+  const double dt = 0.01;
+  // Forward 0.14 m/s while turning 0.5 rad/s: the window's returns are taken from poses up to
+  // 14 cm and 29 deg apart.
+  for (int k = 0; k <= 100; ++k) {
+    if (k > 0) room.move({3.0, 5.0}, dt);
+    room.sense(k * dt);
+    est.p = E.compose(truth_map());
+    s2m.step(room.frame, est, map);
+  }
+  ASSERT_EQ(est.measured.size(), 1u);  // one window, closed at 1.0 s
+  EXPECT_EQ(s2m.stats().windows, 1);
+  EXPECT_EQ(s2m.stats().accepted, 1);
+  const Pose2 truth = truth_map();
+  EXPECT_LT((est.measured[0].position - truth.position).norm(), 0.01);
+  EXPECT_LT(std::abs(wrap_angle(est.measured[0].yaw - truth.yaw)), deg2rad(0.5));
+  // The estimate was almost 5 cm off; the match says so.
+  EXPECT_GT((est.p.position - truth.position).norm(), 0.045);
+  // Six exact lasers, one reading each per 10 ms step, those under 2 m: hundreds of returns.
+  EXPECT_GT(s2m.stats().returns, 300);
+  EXPECT_LE(s2m.stats().returns, 6 * 101);
 }
 
 }  // namespace
