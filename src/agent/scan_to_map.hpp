@@ -8,19 +8,24 @@
 // is accounted for and a correction does not tear the window apart. Once per window_s the
 // window's returns, expressed in the robot frame of now, are one local scan. It is matched
 // against a likelihood field (slam::LikelihoodGrid, Olson 2009) stamped from the occupied cells
-// of the robot's own map around the estimate: the correlative search (slam::match_correlative)
-// then Gauss-Newton refinement (slam::refine), both the slam/ code the CARMEN replay uses.
+// of the robot's own map around the estimate, the map as it was when the window opened (so its
+// own readings are not in it): the correlative search (slam::match_correlative) then
+// Gauss-Newton refinement (slam::refine), both the slam/ code the CARMEN replay uses. Returns
+// more than 3 field sigmas from every occupied cell at the prediction (walls the map does not
+// hold yet) take no part.
 //
 // Covariance: from the curvature of the match's negative log-likelihood,
 //   L(x) = 1/2 sum_i d_i(x)^2 / sigma_i^2,  d_i^2 = -2 s^2 ln M(T_x p_i)
 // (d_i: the return's distance to the nearest occupied cell, read back from the Gaussian field M
 // of std s; sigma_i: the sensor's range sigma at that range, with the cell's quantisation), by
-// central differences at the refined pose: information I = Hessian of L, covariance I^-1. In
+// central differences at the refined pose: information I = Hessian of L divided by the
+// a-posteriori variance factor chi^2 / (n - 3) when above 1, covariance I^-1. In
 // the coordinates (x, y, L yaw) (L = the returns' RMS range, so all three are metres) each
 // eigen-direction whose sigma exceeds max_std_m is unconstrained (a corridor's length, a single
 // wall): the measured pose keeps the prediction along it and its variance is made huge, so the
 // EKF learns only what the match knows. A direction can be no better known than the map's cell
-// (sigma >= cell / sqrt(12)): returns on one wall share that wall's error in the map.
+// (cell / sqrt(12)) nor than the returns' RMS misfit at the match: their errors are shared
+// (returns on one wall share that wall's error in the map), not independent.
 //
 // Accepted only with at least min_returns returns, a score (mean likelihood) of at least
 // min_score, one constrained direction, and an innovation within the chi-square gate of the
