@@ -188,12 +188,14 @@ void FrontierExplorer::rebuild_costs(int x0, int y0, int x1, int y1) {
   const int ix1 = std::min(W, x1 + r), iy1 = std::min(H, y1 + r);
   const int sx0 = std::max(0, ix0 - r), sy0 = std::max(0, iy0 - r);
   const int sx1 = std::min(W, ix1 + r), sy1 = std::min(H, iy1 + r);
-  Grid<std::uint8_t> window(sx1 - sx0, sy1 - sy0, 0);
+  Grid<std::uint8_t>& window = inflate_in_;  // kept buffers: no allocation once warm
+  window.assign(sx1 - sx0, sy1 - sy0, 0);
   for (int y = sy0; y < sy1; ++y)
     std::memcpy(&window(0, y - sy0), &occupied_(sx0, y), static_cast<std::size_t>(sx1 - sx0));
   planning::InflationParams ip{geometry_.cell_m, config_.robot_radius_m, config_.inflation_radius_m,
                                config_.cost_scaling_factor};
-  const Grid<std::uint8_t> cost = planning::inflate(window, ip);
+  Grid<std::uint8_t>& cost = inflate_out_;
+  planning::inflate_into(window, ip, cost, inflate_scratch_);
   for (int y = iy0; y < iy1; ++y)
     std::memcpy(&costmap_(ix0, y), &cost(ix0 - sx0, y - sy0), static_cast<std::size_t>(ix1 - ix0));
 }

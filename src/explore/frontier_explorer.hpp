@@ -27,6 +27,7 @@
 #include "explore/frontier_explorer_config.hpp"
 #include "mapping/map_geometry.hpp"
 #include "planning/cost_field.hpp"
+#include "planning/costmap.hpp"
 #include "planning/graph_search.hpp"
 #include "planning/grid_map.hpp"
 #include "planning/plan_types.hpp"
@@ -239,8 +240,10 @@ class FrontierExplorer {
     fx0_ = std::min(fx0_, x), fy0_ = std::min(fy0_, y);
     fx1_ = std::max(fx1_, x + 1), fy1_ = std::max(fy1_, y + 1);
   }
-  Grid<std::uint8_t> occupied_;     ///< 1 = Occupied (the inflation's input)
-  Grid<std::uint8_t> costmap_;      ///< planning::inflate of occupied_, kept up to date by windows
+  Grid<std::uint8_t> occupied_;  ///< 1 = Occupied (the inflation's input)
+  Grid<std::uint8_t> costmap_;   ///< planning::inflate of occupied_, kept up to date by windows
+  Grid<std::uint8_t> inflate_in_, inflate_out_;  ///< rebuild_costs' window and its costs
+  planning::InflationScratch inflate_scratch_;
   Grid<std::uint8_t> blocked_;      ///< 1 = not Free (unknown is never traversable)
   Grid<std::int32_t> row_unknown_;  ///< per row, unknown cells in [0, x) (width + 1 per row)
   DiscSpans disc_spans_;            ///< unknown_in_disc's row half-widths

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "core/grid.hpp"
 #include "planning/distance_transform.hpp"
@@ -29,11 +30,19 @@ Grid<std::uint8_t> inflate(const Grid<std::uint8_t>& occupancy, const InflationP
 
 /// Working buffers of inflate_into, kept by callers that inflate often.
 struct InflationScratch {
-  Grid<double> squared_distance;
+  Grid<double> squared_distance;  ///< the exact transform (reach too large for the bounded one)
   DistanceTransformScratch transform;
+  // The bounded transform (costmap.cpp): per cell the column distance (cells) to the nearest
+  // obstacle, capped; one padded row of its squares; per row, obstacles within reach.
+  std::vector<std::int32_t> column, padded;
+  std::vector<std::uint8_t> row_near;
+  std::vector<std::uint8_t> table;  ///< inflation_cost of each squared distance 0 .. far^2
+  InflationParams table_params;     ///< what `table` was built for (empty table: none yet)
 };
 /// The same into `cost` (reshaped to the occupancy's size), reusing `scratch`: no allocation
-/// once the buffers have held a grid this large.
+/// once the buffers have held a grid this large. Cell for cell equal to inflation_cost of the
+/// exact distance transform (squared_distance_to_occupied) wherever it is within reach, 0
+/// elsewhere; computed by a transform bounded to the reach (costmap.cpp), which is exact there.
 void inflate_into(const Grid<std::uint8_t>& occupancy, const InflationParams& params,
                   Grid<std::uint8_t>& cost, InflationScratch& scratch);
 /// Error unless the parameters are valid (as inflate checks them).
