@@ -240,10 +240,8 @@ class FrontierExplorer {
     fx0_ = std::min(fx0_, x), fy0_ = std::min(fy0_, y);
     fx1_ = std::max(fx1_, x + 1), fy1_ = std::max(fy1_, y + 1);
   }
-  Grid<std::uint8_t> occupied_;  ///< 1 = Occupied (the inflation's input)
-  Grid<std::uint8_t> costmap_;   ///< planning::inflate of occupied_, kept up to date by windows
-  Grid<std::uint8_t> inflate_in_, inflate_out_;  ///< rebuild_costs' window and its costs
-  planning::InflationScratch inflate_scratch_;
+  Grid<std::uint8_t> occupied_;     ///< 1 = Occupied (the inflation's input)
+  Grid<std::uint8_t> costmap_;      ///< planning::inflate of occupied_, kept up to date by windows
   Grid<std::uint8_t> blocked_;      ///< 1 = not Free (unknown is never traversable)
   Grid<std::int32_t> row_unknown_;  ///< per row, unknown cells in [0, x) (width + 1 per row)
   DiscSpans disc_spans_;            ///< unknown_in_disc's row half-widths
@@ -298,6 +296,10 @@ class FrontierExplorer {
   std::string choice_why_;
   std::string last_wait_why_;  ///< the wait last reported ("" while not waiting)
   void note_wait(const Pose2& pose, double t_s, const char* reason);
+
+  // Working buffers of the internals (speed only: no state of the exploration).
+  Grid<std::uint8_t> inflate_in_, inflate_out_;  ///< rebuild_costs' window and its costs
+  planning::InflationScratch inflate_scratch_;
 };
 
 }  // namespace swarmmap::explore
