@@ -97,6 +97,8 @@ void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
     planning::InflationParams ip{g.cell_m, config_.robot_radius_m, config_.inflation_radius_m,
                                  config_.cost_scaling_factor};
     costmap_ = planning::inflate(occupied_, ip);
+    frontier_.assign(W, H, 0);
+    refresh_frontier(0, 0, W, H);
     have_map_ = true;
     map_changed_ = true;
     version_ = version;
@@ -107,17 +109,20 @@ void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
   // Changed rows and the columns they changed in, by comparing with the last snapshot.
   int x0 = W, x1 = -1, y0 = H, y1 = -1;      // any change
   int ox0 = W, ox1 = -1, oy0 = H, oy1 = -1;  // occupancy changes (the costmap's input)
+  changed_rows_.clear();
   for (int y = 0; y < mg.height; ++y) {
     const CellState* src = &map.cells(0, y);
     CellState* dst = &cells_(1, y + 1);
     if (std::memcmp(src, dst, static_cast<std::size_t>(mg.width)) == 0) continue;
     const int iy = y + 1;
     std::int32_t unknown = 0;
+    int rx0 = W, rx1 = -1;
     for (int x = 0; x < W; ++x) {
       if (x >= 1 && x <= mg.width && src[x - 1] != dst[x - 1]) {
         const CellState was = dst[x - 1], now = src[x - 1];
         dst[x - 1] = now;
         x0 = std::min(x0, x), x1 = std::max(x1, x);
+        rx0 = std::min(rx0, x), rx1 = std::max(rx1, x);
         if ((was == CellState::Occupied) != (now == CellState::Occupied)) {
           occupied_(x, iy) = now == CellState::Occupied;
           ox0 = std::min(ox0, x), ox1 = std::max(ox1, x);
@@ -132,8 +137,14 @@ void FrontierExplorer::sync_map(const mapping::CellStateGrid& map,
     known_cells_ += (W - unknown) - (W - row_unknown_(W, iy));
     row_unknown_(W, iy) = unknown;
     y0 = std::min(y0, iy), y1 = std::max(y1, iy);
+    if (rx1 >= 0) changed_rows_.push_back({iy, rx0, rx1});
   }
   if (y1 < 0) return;
+  // A cell's frontier flag depends on it and its 4-neighbours: redo the changed cells of each
+  // row and their neighbours (every cell is up to date by now).
+  for (const ChangedRow& r : changed_rows_)
+    refresh_frontier(std::max(0, r.x0 - 1), std::max(0, r.y - 1), std::min(W, r.x1 + 2),
+                     std::min(H, r.y + 2));
   map_changed_ = true;
   if (oy1 >= 0) rebuild_costs(ox0, oy0, ox1 + 1, oy1 + 1);
 }
@@ -172,6 +183,8 @@ bool FrontierExplorer::shift_into(const mapping::MapGeometry& g) {
   }
   if (fx1_ > fx0_) fx0_ += dx, fx1_ += dx, fy0_ += dy, fy1_ += dy;
   geometry_ = g;
+  frontier_.assign(W, H, 0);  // (after geometry_: the rule reads the new bounds)
+  refresh_frontier(0, 0, W, H);
   frontiers_.clear();  // their cells were in the old frame
   goal_cell_ = {goal_cell_.x + dx, goal_cell_.y + dy};
   map_changed_ = true;
@@ -262,6 +275,7 @@ void FrontierExplorer::look(const Pose2& pose) {
       if ((x - rx) * (x - rx) + (y - ry) * (y - ry) > rc * rc) continue;
       if (!is_frontier(x, y) || !line_of_sight(rx, ry, x, y, kWallCells)) continue;
       if (++looks_(x, y) >= config_.retire_looks) {
+        frontier_(x, y) = 0;  // retired: no frontier cell any more (frontier_rule)
         ++stats_.retired_cells;
         map_changed_ = true;  // the frontiers change: detect again at the next choice
       }
@@ -271,7 +285,7 @@ void FrontierExplorer::look(const Pose2& pose) {
 // ---------------------------------------------------------------------------------------------
 // Detection.
 
-bool FrontierExplorer::is_frontier(int x, int y) const {
+bool FrontierExplorer::frontier_rule(int x, int y) const {
   if (cells_(x, y) != CellState::Unknown) return false;
   if (config_.retire_radius_m > 0 && looks_(x, y) >= config_.retire_looks) return false;
   const int W = geometry_.width, H = geometry_.height;
@@ -279,6 +293,19 @@ bool FrontierExplorer::is_frontier(int x, int y) const {
          (x + 1 < W && cells_(x + 1, y) == CellState::Free) ||
          (y > 0 && cells_(x, y - 1) == CellState::Free) ||
          (y + 1 < H && cells_(x, y + 1) == CellState::Free);
+}
+
+void FrontierExplorer::refresh_frontier(int x0, int y0, int x1, int y1) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) frontier_(x, y) = frontier_rule(x, y) ? 1 : 0;
+}
+
+long long FrontierExplorer::frontier_cache_mismatches() const {
+  long long n = 0;
+  if (frontier_.width() != geometry_.width || frontier_.height() != geometry_.height) return -1;
+  for (int y = 0; y < geometry_.height; ++y)
+    for (int x = 0; x < geometry_.width; ++x) n += (frontier_(x, y) != 0) != frontier_rule(x, y);
+  return n;
 }
 
 void FrontierExplorer::detect_frontiers() {
@@ -290,9 +317,20 @@ void FrontierExplorer::detect_frontiers() {
   std::vector<Cell> dropped;  // labelled cells of groups too small, to reset
   int label = 0;
   // Frontier cells touch free cells: the box of free cells plus one holds them all.
+  const int sx0 = std::max(0, fx0_ - 1), sx1 = std::min(W, fx1_ + 1);
   for (int y = std::max(0, fy0_ - 1); y < std::min(H, fy1_ + 1); ++y) {
-    for (int x = std::max(0, fx0_ - 1); x < std::min(W, fx1_ + 1); ++x) {
-      if (label_(x, y) != 0 || !is_frontier(x, y)) continue;
+    const std::uint8_t* row = &frontier_(0, y);
+    for (int x = sx0; x < sx1; ++x) {
+      // Most cells are no frontier cells: skip them eight at a time.
+      if (x + 8 <= sx1) {
+        std::uint64_t word;
+        std::memcpy(&word, row + x, sizeof word);
+        if (word == 0) {
+          x += 7;
+          continue;
+        }
+      }
+      if (!row[x] || label_(x, y) != 0) continue;
       // Flood fill over 8-connected frontier cells.
       ++label;
       Frontier f;

@@ -195,6 +195,10 @@ class FrontierExplorer {
   /// choice sees them (minimum size applied). For tests and the benchmark.
   std::vector<Frontier> detect(const mapping::CellStateGrid& map);
 
+  /// For tests: cells whose cached frontier flag differs from the rule recomputed from the map
+  /// as last read (0 when the cache is right; -1 when its shape is wrong).
+  long long frontier_cache_mismatches() const;
+
   /// Frontier cells are given in the map's cells; a free cell on the map's border has its
   /// frontier cell just outside (x = -1 or width, y = -1 or height): the map ends there, so
   /// what lies beyond is unknown.
@@ -222,7 +226,9 @@ class FrontierExplorer {
   void fail_goal(double t_s, bool stalled);
   /// Unknown cells whose centres lie within rc cells of cell (cx, cy)'s centre.
   int unknown_in_disc(int cx, int cy, double rc) const;
-  bool is_frontier(int x, int y) const;
+  /// frontier_rule, as cached in frontier_ (kept up to date where the map or looks change).
+  bool is_frontier(int x, int y) const { return frontier_(x, y) != 0; }
+  bool frontier_rule(int x, int y) const;
   std::vector<Vec2> trace(std::uint32_t target) const;
 
   FrontierExplorerConfig config_;
@@ -300,6 +306,13 @@ class FrontierExplorer {
   // Working buffers of the internals (speed only: no state of the exploration).
   Grid<std::uint8_t> inflate_in_, inflate_out_;  ///< rebuild_costs' window and its costs
   planning::InflationScratch inflate_scratch_;
+  // is_frontier's cache: 1 where frontier_rule holds; refreshed around every changed cell.
+  Grid<std::uint8_t> frontier_;
+  void refresh_frontier(int x0, int y0, int x1, int y1);  ///< cells [x0, x1) x [y0, y1)
+  struct ChangedRow {
+    int y, x0, x1;  ///< working row and its changed columns [x0, x1]
+  };
+  std::vector<ChangedRow> changed_rows_;  ///< sync_map's, kept for its capacity
 };
 
 }  // namespace swarmmap::explore
