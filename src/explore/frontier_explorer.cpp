@@ -449,7 +449,7 @@ void FrontierExplorer::build_window(int x0, int y0, int x1, int y1) {
   // routes as they were.
   win_blocked_(0, 0) = 1;
   win_x0_ = x0, win_y0_ = y0;
-  grid_map_ = planning::GridMap(win_blocked_, win_cost_, config_.cost_weight, geometry_.cell_m);
+  grid_map_.assign(win_blocked_, win_cost_, config_.cost_weight, geometry_.cell_m);  // in place
 }
 
 bool FrontierExplorer::keep_goal(const Pose2& pose, double t_s, FrontierDecision* out) {

@@ -9,9 +9,14 @@ namespace swarmmap::planning {
 bool CostField::compute(Cell start, const CostFieldOptions& options) {
   const GridMap& m = *map_;
   const std::size_t n = m.padded_size();
-  if (node_.size() != n || generation_ >= 0xFFFFFFF0u) {
-    node_.assign(n, Node{0, 0, 0});
+  // Grown only: a cell whose stamp is from an older generation reads as unreached, so a smaller
+  // grid can use the front of the buffer, and a grid that changes size allocates (and faults in
+  // fresh pages) only when it is larger than any before.
+  if (generation_ >= 0xFFFFFFF0u) {
+    node_.assign(std::max(n, node_.size()), Node{0, 0, 0});
     generation_ = 0;
+  } else if (node_.size() < n) {
+    node_.resize(n, Node{0, 0, 0});
   }
   generation_ += 2;
   reached_count_ = 0;

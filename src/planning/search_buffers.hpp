@@ -11,6 +11,7 @@
 // stack is last-in first-out, so the deepest tied node comes first, as the tie-break wants.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -91,10 +92,14 @@ class OpenList {
 class SearchBuffers {
  public:
   /// Prepares for a new query on a padded grid of `size` cells.
+  /// Grown only: a cell stamped by an older query reads as unseen, so a smaller grid uses the
+  /// front of the buffer, and one that changes size allocates only when larger than any before.
   void begin(std::size_t size) {
-    if (state.size() != size || stamp_ >= 0xFFFFFFF0u) {
-      state.assign(size, CellState{0.0, 0, 0, 0, 0});
+    if (stamp_ >= 0xFFFFFFF0u) {
+      state.assign(std::max(size, state.size()), CellState{0.0, 0, 0, 0, 0});
       stamp_ = 0;
+    } else if (state.size() < size) {
+      state.resize(size, CellState{0.0, 0, 0, 0, 0});
     }
     stamp_ += 2;
     open.clear();
