@@ -222,31 +222,68 @@ void OccupancyGrid::insert(const ScanUpdate& scan) {
 
   // The inner loop: no bounds test (reserve() stored the box, and the walk ends in the end
   // point's cell), no branch on the direction (conditional moves), and one store per cell.
+  // Two segments are walked side by side: each walk's next cell depends on its last (a chain of
+  // compare, select, add), so two independent chains keep the core busy. The result does not
+  // depend on the order in which cells are visited: every cell crossed gets one miss per scan,
+  // whichever segment reaches it first (the stamp), and none if a hit came first.
   Cell* const base = cells_.data();
   const std::ptrdiff_t stride = static_cast<std::ptrdiff_t>(stride_);
   const double ox = window_.x0, oy = window_.y0;
   const int miss = miss_l_, lmin = min_l_;
-  for (const auto& seg : scan.free) {
+  auto apply = [&](std::ptrdiff_t i) {
+    Cell& c = base[i];
+    const int l = c.log_odds;
+    const int nl = std::max(l + miss, lmin);
+    c.log_odds = static_cast<std::int16_t>(c.stamp == s ? l : nl);
+    c.stamp = s;
+  };
+  struct Walk {
+    std::ptrdiff_t idx, sx, sy;
+    std::int64_t err, ex, ey;
+    int steps;
+  };
+  auto start = [&](const ScanUpdate::Segment& seg) {
     const RayWalk w = prepare_ray_walk({seg.from.x * inv_cell_ - ox, seg.from.y * inv_cell_ - oy},
                                        {seg.to.x * inv_cell_ - ox, seg.to.y * inv_cell_ - oy});
-    std::ptrdiff_t idx = static_cast<std::ptrdiff_t>(w.j0) * stride + w.i0;
-    const std::ptrdiff_t sx = w.step_x, sy = w.step_y * stride;
-    std::int64_t err = w.err;
-    const std::int64_t ex = w.err_x, ey = w.err_y;
-    auto apply = [&](std::ptrdiff_t i) {
-      Cell& c = base[i];
-      const int l = c.log_odds;
-      const int nl = std::max(l + miss, lmin);
-      c.log_odds = static_cast<std::int16_t>(c.stamp == s ? l : nl);
-      c.stamp = s;
-    };
-    apply(idx);
-    for (int k = 0; k < w.steps; ++k) {
-      const bool xs = err > 0;
-      idx += xs ? sx : sy;
-      err += xs ? -ex : ey;
-      apply(idx);
+    return Walk{static_cast<std::ptrdiff_t>(w.j0) * stride + w.i0,
+                w.step_x,
+                w.step_y * stride,
+                w.err,
+                w.err_x,
+                w.err_y,
+                w.steps};
+  };
+  auto advance = [](Walk& w) {
+    const bool xs = w.err > 0;
+    w.idx += xs ? w.sx : w.sy;
+    w.err += xs ? -w.ex : w.ey;
+  };
+  auto finish = [&](Walk& w, int from_step) {
+    for (int k = from_step; k < w.steps; ++k) {
+      advance(w);
+      apply(w.idx);
     }
+  };
+  const std::size_t nseg = scan.free.size();
+  std::size_t i = 0;
+  for (; i + 1 < nseg; i += 2) {
+    Walk a = start(scan.free[i]), b = start(scan.free[i + 1]);
+    apply(a.idx);
+    apply(b.idx);
+    const int both = std::min(a.steps, b.steps);
+    for (int k = 0; k < both; ++k) {
+      advance(a);
+      advance(b);
+      apply(a.idx);
+      apply(b.idx);
+    }
+    finish(a, both);
+    finish(b, both);
+  }
+  if (i < nseg) {
+    Walk a = start(scan.free[i]);
+    apply(a.idx);
+    finish(a, 0);
   }
   ++version_;
   mark_changed(box);
