@@ -104,10 +104,20 @@ CellStateGrid OccupancyGrid::snapshot(const CellBox& box) const {
                 box.y1 - box.y0};
   s.cells = Grid<CellState>(s.geometry.width, s.geometry.height, CellState::Unknown);
   const CellBox in = box.intersected(window_);
+  // state_of per cell, on row pointers with selects (no branches, no index arithmetic per cell).
+  const int occ = occupied_l_, fr = free_l_;
+  const int n = in.x1 - in.x0;
   for (int y = in.y0; y < in.y1; ++y) {
-    const Cell* row = &cells_[static_cast<std::size_t>(y - window_.y0) * stride_];
-    for (int x = in.x0; x < in.x1; ++x)
-      s.cells(x - box.x0, y - box.y0) = state_of(row[x - window_.x0].log_odds);
+    const Cell* src =
+        &cells_[static_cast<std::size_t>(y - window_.y0) * stride_ + (in.x0 - window_.x0)];
+    CellState* out = &s.cells(in.x0 - box.x0, y - box.y0);
+    for (int i = 0; i < n; ++i) {
+      const int l = src[i].log_odds;
+      out[i] = l == 0     ? CellState::Unknown
+               : l >= occ ? CellState::Occupied
+               : l <= fr  ? CellState::Free
+                          : CellState::Unknown;
+    }
   }
   return s;
 }

@@ -65,5 +65,37 @@ TEST(OccupancyGridWalk, InsertEqualsReferenceOverRandomScans) {
   EXPECT_EQ(differing, 0);
 }
 
+TEST(OccupancyGridWalk, SnapshotEqualsStatePerCell) {
+  // Random hits and misses give every state (contested cells too); the snapshot box reaches
+  // beyond the stored window on every side.
+  OccupancyGrid grid;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-1.0, 1.0), ang(-3.2, 3.2), len(0.0, 0.8);
+  for (int k = 0; k < 300; ++k) {
+    ScanUpdate scan;
+    const Vec2 o{pos(rng), pos(rng)};
+    scan.free.push_back({o, o + Vec2::from_angle(ang(rng)) * len(rng)});
+    scan.hits.push_back({pos(rng), pos(rng)});
+    grid.insert(scan);
+  }
+  const CellBox w = grid.window();
+  const CellBox box{w.x0 - 5, w.y0 - 3, w.x1 + 4, w.y1 + 6};
+  const CellStateGrid snap = grid.snapshot(box);
+  int counts[3] = {0, 0, 0};
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x) {
+      const CellState st = snap.cells(x - box.x0, y - box.y0);
+      ASSERT_EQ(st, grid.state(x, y)) << x << "," << y;
+      ++counts[static_cast<int>(st)];
+    }
+  EXPECT_GT(counts[static_cast<int>(CellState::Free)], 100);
+  EXPECT_GT(counts[static_cast<int>(CellState::Occupied)], 100);
+  int contested = 0;  // known but neither free nor occupied: read as unknown
+  for (int y = w.y0; y < w.y1; ++y)
+    for (int x = w.x0; x < w.x1; ++x)
+      contested += grid.log_odds(x, y) != 0 && grid.state(x, y) == CellState::Unknown;
+  EXPECT_GT(contested, 0);
+}
+
 }  // namespace
 }  // namespace swarmmap::mapping
