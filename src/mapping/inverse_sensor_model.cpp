@@ -157,10 +157,12 @@ RobotInverseModel::RobotInverseModel(const RobotDescription& description, Invers
   if (!(config_.free_stop_sigmas >= 0) || !(config_.nothing_seen_sigmas >= 0) ||
       !(config_.lidar_open_fraction >= 0 && config_.lidar_open_fraction <= 1) ||
       !(config_.cone_free_fraction >= 0 && config_.cone_free_fraction <= 1) ||
-      !(config_.mean_cone_hit_fraction >= 0 && config_.mean_cone_hit_fraction <= 1))
+      !(config_.mean_cone_hit_fraction >= 0 && config_.mean_cone_hit_fraction <= 1) ||
+      !(config_.sonar_hit_fraction >= 0 && config_.sonar_hit_fraction <= 1))
     throw Error(
         "inverse sensor model: free_stop_sigmas and nothing_seen_sigmas must be >= 0, "
-        "cone_free_fraction, mean_cone_hit_fraction and lidar_open_fraction in [0, 1]");
+        "cone_free_fraction, mean_cone_hit_fraction, sonar_hit_fraction and "
+        "lidar_open_fraction in [0, 1]");
   for (const DistanceSensorSpec& spec : description.distance_sensors) {
     Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1};
     s.cone = spec.type != DistanceSensorType::Laser && spec.number_of_rays > 1;
@@ -220,11 +222,11 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
     const double stop = nothing ? 0.0 : config_.free_stop_sigmas * distance_sigma_m(s.spec, d);
     if (nothing && s.spec.type == DistanceSensorType::Sonar && !config_.sonar_clears_nothing_seen)
       continue;
+    const bool sonar = s.spec.type == DistanceSensorType::Sonar;
     if (s.cone)
-      add_cone_reading(
-          scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop, cell_m,
-          config_.cone_free_fraction,
-          s.spec.type == DistanceSensorType::Sonar ? 1.0 : config_.mean_cone_hit_fraction);
+      add_cone_reading(scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop,
+                       cell_m, config_.cone_free_fraction,
+                       sonar ? config_.sonar_hit_fraction : config_.mean_cone_hit_fraction);
     else
       add_ray_reading(scan, sensor.position, sensor.yaw, d, nothing, stop);
   }

@@ -62,12 +62,19 @@ struct InverseModelConfig {
   /// wall seen at a slant, a corner), and a full 25 deg arc lays walls across open space (a
   /// 0.33 m corridor's free band pinched shut for the explorer). 0.25 is the central ray's share
   /// of the VL53L0X profile's fan (5 rays, 4 gaps: the rays half a gap either side of the axis).
-  /// A sonar (nearest echo within 22.5 deg) keeps its arc.
+  /// A sonar's arc is sonar_hit_fraction.
   double mean_cone_hit_fraction = 0.25;
   /// Whether a sonar's "nothing seen" clears its cone. Off by default: a sonar whose echo is lost
   /// (incidence above 22.5 deg, docs/sensors.md) reads exactly what "nothing there" reads, so
   /// clearing on it erases every wall seen obliquely.
   bool sonar_clears_nothing_seen = false;
+  /// Share of a sonar cone's aperture whose ray ends are its occupied arc (1 = the whole arc).
+  /// A sonar reads the nearest echo within 22.5 deg of incidence, so its surface touches the
+  /// arc at one ray; the whole 15 deg arc lays hits sideways into free space wherever the cone
+  /// sweeps past a wall's end or a box corner (streaks that close the way back to the start:
+  /// docs/mapping.md, "The sonar return to start"). 0.25 is the central ray's share of a 5-ray
+  /// fan, the same rule as mean_cone_hit_fraction.
+  double sonar_hit_fraction = 0.25;
   /// Whether a robot with a lidar also maps with its distance sensors. Off by default: on thesis
   /// map 1 the VL53L0X cones' errors cost the lidar's map more than they add (docs/mapping.md).
   bool distance_sensors_with_lidar = false;

@@ -219,9 +219,12 @@ TEST(InverseSensorModel, ConeMarksOnlyItsHitFractionOccupied) {
   EXPECT_EQ(state_at(axis, o + Vec2{1.0, 0.0}), CellState::Occupied);
 }
 
-// The robot model narrows the arc of a mean-reading cone (the VL53L0X) and keeps a sonar's whole:
-// both 25 deg at 0.8 m, the sonar's arc 0.35 m (14+ cells), the ToF's quarter of it (0.087 m).
-TEST(InverseSensorModel, OnlyAMeanReadingConeNarrowsItsOccupiedArc) {
+// The robot model narrows the occupied arc of every cone to the central ray's share: a
+// mean-reading cone (the VL53L0X) by mean_cone_hit_fraction, a sonar by sonar_hit_fraction (its
+// echo touches the arc at one ray; the whole arc laid streaks into free space past wall ends and
+// box corners, which closed the sonar's way back to the start). Both 25 deg at 0.8 m: the whole
+// arc is 0.35 m (14+ cells), a quarter of it 0.087 m.
+TEST(InverseSensorModel, ConesNarrowTheirOccupiedArcToTheCentralRaysShare) {
   auto occupied_after = [](DistanceSensorSpec spec, double value, InverseModelConfig c) {
     RobotDescription d;
     spec.name = "ds_0";
@@ -241,14 +244,20 @@ TEST(InverseSensorModel, OnlyAMeanReadingConeNarrowsItsOccupiedArc) {
   const int son = occupied_after(sonar, 800.0, {});
   InverseModelConfig whole;
   whole.mean_cone_hit_fraction = 1.0;
+  whole.sonar_hit_fraction = 1.0;
   const int tof_whole = occupied_after(vl53l0x(), 800.0, whole);
-  EXPECT_GE(son, 14);
-  EXPECT_EQ(tof_whole, son);  // same aperture and range: the same arc when not narrowed
+  const int son_whole = occupied_after(sonar, 800.0, whole);
+  EXPECT_GE(son_whole, 14);
+  EXPECT_EQ(tof_whole, son_whole);  // same aperture and range: the same arc when not narrowed
+  EXPECT_EQ(son, tof);              // and the same quarter when narrowed
   EXPECT_GE(tof, 3);
-  EXPECT_LE(tof, son / 4 + 4);
+  EXPECT_LE(tof, son_whole / 4 + 4);
   InverseModelConfig bad;
   bad.mean_cone_hit_fraction = -0.1;
   EXPECT_THROW(RobotInverseModel(testing::thesis_robot(), bad), Error);
+  InverseModelConfig bad_sonar;
+  bad_sonar.sonar_hit_fraction = 1.5;
+  EXPECT_THROW(RobotInverseModel(testing::thesis_robot(), bad_sonar), Error);
 }
 
 // The thesis robot: ds_0 reads 200 (nothing seen: free out to 0.08 + 2 m), ds_2 (east... -90 deg:
