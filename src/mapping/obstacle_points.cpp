@@ -1,8 +1,10 @@
 #include "mapping/obstacle_points.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
+#include "mapping/inverse_sensor_model.hpp"
 
 namespace swarmmap::mapping {
 
@@ -33,8 +35,17 @@ ObstaclePointExtractor::ObstaclePointExtractor(const RobotDescription& descripti
       selected_.push_back(k);
     }
   }
-  if (config_.ring_radius_m < 0 || config_.correction_m < 0 || config_.nothing_seen_margin_m < 0)
-    throw Error("obstacle points: ring radius, correction and margin must be >= 0");
+  if (config_.ring_radius_m < 0 || config_.correction_m < 0 || config_.nothing_seen_margin_m < 0 ||
+      !(config_.nothing_seen_sigmas >= 0))
+    throw Error("obstacle points: ring radius, correction, margin and sigmas must be >= 0");
+  for (const auto& spec : description.distance_sensors) {
+    const bool mean_reading =
+        spec.type == DistanceSensorType::Generic || spec.type == DistanceSensorType::InfraRed;
+    margins_m_.push_back(
+        mean_reading ? std::max(config_.nothing_seen_margin_m,
+                                mapping::nothing_seen_margin_m(spec, config_.nothing_seen_sigmas))
+                     : config_.nothing_seen_margin_m);
+  }
 }
 
 double ObstaclePointExtractor::centre_distance_m(int k, double value) const {
@@ -48,8 +59,7 @@ int ObstaclePointExtractor::append(const Pose2& pose, const std::vector<double>&
     if (k >= static_cast<int>(values.size())) continue;
     const double v = values[k];
     if (!std::isfinite(v)) continue;
-    if (config_.skip_nothing_seen && models_[k].nothing_seen(v, config_.nothing_seen_margin_m))
-      continue;
+    if (config_.skip_nothing_seen && models_[k].nothing_seen(v, margins_m_[k])) continue;
     const double d = centre_distance_m(k, v);
     const double a = pose.yaw + angles_rad_[k];
     out.emplace_back(pose.x() + d * std::cos(a), pose.y() + d * std::sin(a));

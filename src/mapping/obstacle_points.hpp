@@ -21,6 +21,12 @@ struct ObstaclePointConfig {
   double correction_m = 0.04;           ///< subtracted from each distance (thesis: 4 cm); 0 = off
   bool skip_nothing_seen = true;        ///< the 199 cm rule
   double nothing_seen_margin_m = 0.01;  ///< "nothing seen" = distance >= table max - margin (m)
+  /// A generic or infra-red sensor (the VL53L0X class: its "nothing there" is the table's far
+  /// value with the table's noise on it) uses at least this many sigma of its table's noise at
+  /// the far end, plus one value quantum (mapping::nothing_seen_margin_m; issue 14 item 10): the
+  /// VL53L0X's 2 m at 5 % gives 0.301 m, where 0.01 m turned about half of its "nothing there"
+  /// readings into points. Lasers and sonars keep nothing_seen_margin_m (the thesis's rule).
+  double nothing_seen_sigmas = 3.0;
   /// Indices of the sensors that make points (empty = every sensor).
   std::vector<int> sensors;
 };
@@ -38,6 +44,8 @@ class ObstaclePointExtractor {
   /// description's sensor order). Returns how many were appended.
   int append(const Pose2& pose, const std::vector<double>& values, std::vector<Vec2>& out) const;
 
+  /// The "nothing seen" margin of sensor k (m).
+  double nothing_seen_margin_m(int k) const { return margins_m_[k]; }
   /// The distance (m) from the robot centre used for sensor k's value (before the skip rule).
   double centre_distance_m(int k, double value) const;
 
@@ -48,6 +56,7 @@ class ObstaclePointExtractor {
   std::vector<int> selected_;
   std::vector<DistanceSensorModel> models_;
   std::vector<double> angles_rad_;
+  std::vector<double> margins_m_;  ///< per sensor, see nothing_seen_sigmas
 };
 
 }  // namespace swarmmap::mapping

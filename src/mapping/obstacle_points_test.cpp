@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
+#include "core/rng.hpp"
 #include "mapping/mapping_test_robot.hpp"
 
 namespace swarmmap::mapping {
@@ -84,6 +87,46 @@ TEST(ObstaclePoints, FrontFiveSkipsTheRearSensor) {
   std::vector<Vec2> pts;
   EXPECT_EQ(ex.append(Pose2(0, 0, 0), {50, 50, 50, 50, 50, 50}, pts), 5);
   for (const Vec2& p : pts) EXPECT_GT(p.x, -1e-12);  // nothing behind the robot
+}
+
+// Issue 14 item 10: the pololu-3pi-plus ring's VL53L0X (generic, 5 rays, table to 2 m with 5 %
+// noise there) reads "nothing there" as 2000 mm x (1 + 0.05 N(0, 1)), rounded to 1 mm, as the
+// simulator draws it. With the old fixed 0.01 m margin about half of these readings became
+// obstacle points around the robot in open space; the margin from the table (3 sigma + 1 mm =
+// 0.301 m) leaves only the draws below 1,699 mm (3 sigma low: about 0.13 %). The thesis lasers
+// keep their 199 cm rule.
+TEST(ObstaclePoints, NothingSeenOnANoisyToFMakesNoPoints) {
+  RobotDescription d;
+  DistanceSensorSpec tof;
+  tof.name = "ds_0";
+  tof.lookup_table = {{0, 0, 0}, {0.03, 30, 0.03}, {1.2, 1200, 0.03}, {2, 2000, 0.05}};
+  tof.type = DistanceSensorType::Generic;
+  tof.number_of_rays = 5;
+  tof.aperture_rad = 0.4363;
+  tof.resolution = 1;
+  d.distance_sensors.push_back(tof);
+  ObstaclePointConfig cfg;
+  cfg.correction_m = 0.0;
+  const ObstaclePointExtractor ex(d, cfg);
+  EXPECT_NEAR(ex.nothing_seen_margin_m(0), 0.301, 1e-12);
+  Rng rng(7);
+  std::vector<Vec2> pts;
+  int below = 0, halfway = 0;
+  constexpr int kDraws = 20000;
+  for (int i = 0; i < kDraws; ++i) {
+    const double v = std::round(2000.0 * (1.0 + 0.05 * rng.normal()));
+    below += v < 1699.0;
+    halfway += v < 1990.0;
+    ex.append(Pose2(0, 0, 0), {v}, pts);
+  }
+  EXPECT_EQ(static_cast<int>(pts.size()), below);
+  EXPECT_LT(below, kDraws / 200);  // under 0.5 % (expected 0.13 %)
+  EXPECT_GT(halfway, kDraws / 3);  // what the old 0.01 m margin let through: about 46 %
+  // The thesis lasers: the key's margin (0.01 m) as before.
+  const ObstaclePointExtractor thesis(testing::thesis_robot(), ObstaclePointConfig{});
+  EXPECT_DOUBLE_EQ(thesis.nothing_seen_margin_m(0), 0.01);
+  std::vector<Vec2> tp;
+  EXPECT_EQ(thesis.append(Pose2(0, 0, 0), {199.0, 198.9}, tp), 1);
 }
 
 }  // namespace
