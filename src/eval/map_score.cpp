@@ -16,13 +16,14 @@ MapTruth make_map_truth(const world::World& world, double cell_m, Vec2 start_wor
   return make_map_truth(world, cell_m, std::vector<Vec2>{start_world});
 }
 
-MapTruth make_map_truth(const world::World& world, double cell_m,
-                        const std::vector<Vec2>& starts_world) {
+namespace {
+MapTruth make_truth(const world::World& world, double cell_m, const std::vector<Vec2>& starts_world,
+                    const Vec2* anchor) {
   if (starts_world.empty()) throw Error("map scoring: no start to flood-fill from");
   if (!(cell_m > 0) || !std::isfinite(cell_m))
     throw Error(fmt::format("map scoring: cell size must be > 0, got {}", cell_m));
   MapTruth t;
-  t.occupied = world::rasterize(world, cell_m);
+  t.occupied = anchor ? world::rasterize(world, cell_m, *anchor) : world::rasterize(world, cell_m);
   const Grid<std::uint8_t>& occ = t.occupied.occupied;
   const int w = occ.width(), h = occ.height();
   t.reachable = Grid<std::uint8_t>(w, h, 0);
@@ -64,7 +65,58 @@ MapTruth make_map_truth(const world::World& world, double cell_m,
       t.surface(x, y) = seen;
       t.surface_cells += seen;
     }
+  // Mixed cells: occupied ones that a surface crosses (part obstacle, part floor), found on a
+  // raster kSub times finer on the same lattice: some but not all of a cell's kSub^2 sub-cells
+  // overlap an obstacle. A bitmap world at its own resolution has none (its cells are exact).
+  t.mixed = Grid<std::uint8_t>(w, h, 0);
+  const bool exact =
+      world.source_grid && std::abs(world.source_grid->resolution_m - cell_m) <= 1e-9 * cell_m;
+  if (!exact) {
+    constexpr int kSub = 4;
+    const world::SourceGrid fine = world::rasterize(world, cell_m / kSub, t.occupied.origin);
+    const int ox =
+        static_cast<int>(std::lround((fine.origin.x - t.occupied.origin.x) / fine.resolution_m));
+    const int oy =
+        static_cast<int>(std::lround((fine.origin.y - t.occupied.origin.y) / fine.resolution_m));
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (!occ(x, y)) continue;
+        int n = 0;
+        for (int sy = 0; sy < kSub; ++sy)
+          for (int sx = 0; sx < kSub; ++sx) {
+            const int fx = x * kSub + sx - ox, fy = y * kSub + sy - oy;
+            n += fine.occupied.in_bounds(fx, fy) && fine.occupied(fx, fy) != 0;
+          }
+        t.mixed(x, y) = n < kSub * kSub ? 2 : 0;  // 2: mixed, not yet known to face a solid
+      }
+    // Only a face of an obstacle thicker than a cell is lenient: the mixed cell must touch a
+    // wholly occupied cell (8-neighbours). A wall thinner than a cell is all mixed cells, and a
+    // map that erased it must still count false free.
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (t.mixed(x, y) != 2) continue;
+        bool solid = false;
+        for (int dy = -1; dy <= 1 && !solid; ++dy)
+          for (int dx = -1; dx <= 1 && !solid; ++dx)
+            solid = occ.in_bounds(x + dx, y + dy) && occ(x + dx, y + dy) &&
+                    t.mixed(x + dx, y + dy) == 0;
+        t.mixed(x, y) = solid ? 1 : 3;  // 3: mixed but strict, cleared below
+        t.mixed_cells += solid;
+      }
+    for (auto& c : t.mixed.cells()) c = c == 1 ? 1 : 0;
+  }
   return t;
+}
+}  // namespace
+
+MapTruth make_map_truth(const world::World& world, double cell_m,
+                        const std::vector<Vec2>& starts_world) {
+  return make_truth(world, cell_m, starts_world, nullptr);
+}
+
+MapTruth make_map_truth(const world::World& world, double cell_m,
+                        const std::vector<Vec2>& starts_world, Vec2 lattice_anchor) {
+  return make_truth(world, cell_m, starts_world, &lattice_anchor);
 }
 
 CellAgreement compare_cell(const MapTruth& truth, const mapping::CellStateGrid& map,
@@ -76,6 +128,9 @@ CellAgreement compare_cell(const MapTruth& truth, const mapping::CellStateGrid& 
   const CellState m = map.at(map.geometry.cell_x(p.x), map.geometry.cell_y(p.y));
   if (m == CellState::Unknown) return CellAgreement::Unknown;
   const bool wall = truth.occupied.occupied(x, y) != 0;
+  // A cell a surface crosses is both floor and obstacle: either answer is right.
+  if (wall && truth.mixed.in_bounds(x, y) && truth.mixed(x, y))
+    return m == CellState::Occupied ? CellAgreement::CorrectOccupied : CellAgreement::CorrectFree;
   if (m == CellState::Occupied)
     return wall ? CellAgreement::CorrectOccupied : CellAgreement::FalseOccupied;
   return wall ? CellAgreement::FalseFree : CellAgreement::CorrectFree;

@@ -31,6 +31,13 @@ struct MapTruth {
   world::SourceGrid occupied;    ///< the world rasterised at the map's cell size (1 = obstacle)
   Grid<std::uint8_t> reachable;  ///< 1 = free and 4-connected to the start cell
   Grid<std::uint8_t> surface;    ///< 1 = occupied with a reachable 8-neighbour (what can be seen)
+  /// 1 = occupied but only in part (a surface crosses the cell, part of it is floor) and beside a
+  /// wholly occupied cell: the face of an obstacle thicker than a cell. Scored as right whether
+  /// the map holds it Free or Occupied (docs/mapping.md, "Map accuracy with the motion model
+  /// off"). A wall thinner than a cell has no such cells. All 0 for a bitmap world at its own
+  /// resolution (its cells are exact).
+  Grid<std::uint8_t> mixed;
+  std::int64_t mixed_cells = 0;
   std::int64_t reachable_cells = 0;
   std::int64_t surface_cells = 0;
 };
@@ -43,6 +50,13 @@ MapTruth make_map_truth(const world::World& world, double cell_m, Vec2 start_wor
 /// them. Error also when `starts_world` is empty.
 MapTruth make_map_truth(const world::World& world, double cell_m,
                         const std::vector<Vec2>& starts_world);
+/// The same with the truth's cells on the lattice through lattice_anchor (world frame): pass the
+/// map's own cell corner in the world (a robot's grid: its frame's origin, the start offset) and
+/// each map cell is compared with the truth cell covering the same square. On the world's
+/// lattice a map offset by a fraction of a cell compares every surface cell with a truth cell
+/// half wall, half floor (docs/mapping.md, "Map accuracy with the motion model off").
+MapTruth make_map_truth(const world::World& world, double cell_m,
+                        const std::vector<Vec2>& starts_world, Vec2 lattice_anchor);
 
 struct MapScore {
   std::int64_t known_cells = 0;     ///< truth cells the map knows (Free or Occupied)

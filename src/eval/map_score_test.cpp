@@ -5,6 +5,7 @@
 #include "core/angle.hpp"
 #include "core/error.hpp"
 #include "eval/pocket_world_fixture.hpp"
+#include "world/rasterize.hpp"
 #include "world/ros_map.hpp"
 
 namespace swarmmap::eval {
@@ -72,6 +73,86 @@ TEST(MapScore, HandBuiltMapHasTheHandCountedScores) {
   // Placed one cell further east, the same map no longer lines up: scores change.
   const MapScore off = score_map(t, m, Pose2(0.4, 0.2, 0.0));
   EXPECT_NE(off.agreeing_cells, 13);
+}
+
+// A robot's grid is anchored at its start, not at the world's corner. A 1 m arena (outer faces
+// at +-0.51 m) with a 1 cm wall at x in [-0.005, 0.005], y in [-0.3, 0.3], mapped perfectly on
+// 0.1 m cells anchored at the world origin (the robot's frame origin): the cells that overlap an
+// obstacle Occupied, the others Free. On the world's lattice (edges at -0.51 + k 0.1) the wall
+// overlaps one truth cell a row, [-0.01, 0.09), but two map cells, [-0.1, 0) and [0, 0.1): the
+// truth cell [-0.11, -0.01), floor, compares with map cell [-0.1, 0), half wall, and counts false
+// occupied in each of the wall's 6 rows. On the map's own lattice every cell agrees.
+TEST(MapScore, TheTruthOnTheMapsLatticeScoresAPerfectMapPerfect) {
+  world::World w;
+  w.arena = world::Arena{{0, 0}, 1.0, 1.0, 0.01, 0.1};
+  world::OrientedBox wall;
+  wall.center = {0, 0};
+  wall.yaw = kPi / 2;
+  wall.length = 0.6;
+  wall.thickness = 0.01;
+  w.walls.push_back(wall);
+  const Vec2 frame_origin{0.0, 0.0};
+  const world::SourceGrid own = world::rasterize(w, 0.1, frame_origin);
+  EXPECT_NEAR(own.origin.x, -0.6, 1e-12);  // the last lattice edge at or below -0.51
+  CellStateGrid m;
+  m.geometry = {own.origin - frame_origin, 0.1, own.occupied.width(), own.occupied.height()};
+  m.cells = Grid<CellState>(m.geometry.width, m.geometry.height, CellState::Free);
+  for (int y = 0; y < m.geometry.height; ++y)
+    for (int x = 0; x < m.geometry.width; ++x)
+      if (own.occupied(x, y)) m.cells(x, y) = CellState::Occupied;
+  const Pose2 map_to_world(frame_origin.x, frame_origin.y, 0.0);
+  const Vec2 start{0.25, 0.25};
+  const MapScore aligned =
+      score_map(make_map_truth(w, 0.1, std::vector<Vec2>{start}, frame_origin), m, map_to_world);
+  EXPECT_EQ(aligned.false_free_cells, 0);
+  EXPECT_EQ(aligned.false_occupied_cells, 0);
+  EXPECT_DOUBLE_EQ(aligned.map_accuracy, 1.0);
+  const MapScore corner = score_map(make_map_truth(w, 0.1, start), m, map_to_world);
+  EXPECT_EQ(corner.false_occupied_cells, 6);
+  EXPECT_LT(corner.map_accuracy, 1.0);
+}
+
+// Cells a surface crosses are part floor, part obstacle. A 0.25 m thick wall at x in [-0.05,
+// 0.2], y in [-0.3, 0.3] on 0.1 m cells anchored at 0: column [-0.1, 0) is mixed (and beside the
+// solid column [0, 0.1)); a map that holds the mixed column Free and the rest right is right
+// (a lidar ray may pass through the floor half). A 1 cm wall is mixed cells only: a map that
+// erased it counts its 2 x 6 cells false free.
+TEST(MapScore, FacesOfThickObstaclesAreRightEitherWayThinWallsAreNot) {
+  auto world_with = [](double x0, double x1) {
+    world::World w;
+    w.arena = world::Arena{{0, 0}, 1.0, 1.0, 0.01, 0.1};
+    world::OrientedBox wall;
+    wall.center = {0.5 * (x0 + x1), 0};
+    wall.yaw = kPi / 2;
+    wall.length = 0.6;
+    wall.thickness = x1 - x0;
+    w.walls.push_back(wall);
+    return w;
+  };
+  // The map holds the wall's columns 5 and 6 ([-0.1, 0.1)) Free where they are mixed (thick
+  // wall) or wherever the wall is (thin wall, erase_wall; rows 1-10, inside the arena ring), every
+  // other occupied cell Occupied.
+  auto score_with_wall_free = [](const world::World& w, bool erase_wall) {
+    const MapTruth t = make_map_truth(w, 0.1, std::vector<Vec2>{{0.35, 0.35}}, Vec2{0, 0});
+    CellStateGrid m;
+    m.geometry = {t.occupied.origin, 0.1, t.occupied.occupied.width(),
+                  t.occupied.occupied.height()};
+    m.cells = Grid<CellState>(m.geometry.width, m.geometry.height, CellState::Free);
+    for (int y = 0; y < m.geometry.height; ++y)
+      for (int x = 0; x < m.geometry.width; ++x) {
+        const bool erased = t.mixed(x, y) || (erase_wall && (x == 5 || x == 6) && y > 0 && y < 11);
+        if (t.occupied.occupied(x, y) && !erased) m.cells(x, y) = CellState::Occupied;
+      }
+    return std::pair{t, score_map(t, m, Pose2())};
+  };
+  const auto [thick_t, thick] = score_with_wall_free(world_with(-0.05, 0.2), false);
+  EXPECT_EQ(thick_t.mixed(5, 5), 1);  // cell [-0.1, 0) x [-0.1, 0) (origin -0.6)
+  EXPECT_EQ(thick_t.mixed(6, 5), 0);  // solid
+  EXPECT_EQ(thick.false_free_cells, 0);
+  EXPECT_DOUBLE_EQ(thick.map_accuracy, 1.0);
+  const auto [thin_t, thin] = score_with_wall_free(world_with(-0.005, 0.005), true);
+  EXPECT_EQ(thin_t.mixed(5, 5), 0);
+  EXPECT_EQ(thin.false_free_cells, 12);
 }
 
 TEST(MapScore, AnEmptyMapKnowsNothing) {

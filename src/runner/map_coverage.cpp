@@ -17,7 +17,10 @@ MapCoverage::MapCoverage(const RunAssembly& run, double period_s) : period_s_(pe
     if (!g) continue;
     Robot r;
     r.index = i;
-    r.truth = eval::make_map_truth(run.world(), g->cell_m(), run.sim.true_pose(i).position);
+    // The truth on the grid's own lattice: its cells are anchored at the robot's frame origin,
+    // which lies at the start offset in the world (the map_to_world of score()).
+    r.truth = eval::make_map_truth(run.world(), g->cell_m(), {run.sim.true_pose(i).position},
+                                   run.offsets[i]);
     r.coverage = eval::CoverageTracker(run.names[i]);
     robots_.push_back(std::move(r));
   }

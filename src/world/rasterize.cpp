@@ -52,18 +52,24 @@ void poly_bbox(const std::vector<Vec2>& p, Vec2& mn, Vec2& mx) {
 
 }  // namespace
 
-SourceGrid rasterize(const World& world, double res) {
+namespace {
+SourceGrid rasterize_from(const World& world, double res, const Vec2* anchor) {
   if (!(res > 0) || !std::isfinite(res)) throw Error("rasterize: resolution must be positive");
   if (world.source_grid && std::abs(world.source_grid->resolution_m - res) <= 1e-9 * res)
     return *world.source_grid;
+  if (anchor && !(std::isfinite(anchor->x) && std::isfinite(anchor->y)))
+    throw Error("rasterize: the lattice anchor is not finite");
   const Bounds b = world.bounds();
-  const double cells = std::ceil(b.width() / res) * std::ceil(b.height() / res);
-  if (cells > 4e8) throw Error("rasterize: resolution too fine for the world's size");
   SourceGrid g;
   g.resolution_m = res;
-  g.origin = b.min;
-  const int W = std::max(1, static_cast<int>(std::ceil(b.width() / res - 1e-9)));
-  const int H = std::max(1, static_cast<int>(std::ceil(b.height() / res - 1e-9)));
+  g.origin = anchor ? Vec2{anchor->x + res * std::floor((b.min.x - anchor->x) / res),
+                           anchor->y + res * std::floor((b.min.y - anchor->y) / res)}
+                    : b.min;
+  const double span_x = b.max.x - g.origin.x, span_y = b.max.y - g.origin.y;
+  const double cells = std::ceil(span_x / res) * std::ceil(span_y / res);
+  if (cells > 4e8) throw Error("rasterize: resolution too fine for the world's size");
+  const int W = std::max(1, static_cast<int>(std::ceil(span_x / res - 1e-9)));
+  const int H = std::max(1, static_cast<int>(std::ceil(span_y / res - 1e-9)));
   g.occupied = Grid<std::uint8_t>(W, H, 0);
   const double eps = 1e-6 * res;  // touching is not overlapping, whatever the rounding
   const Footprints f = footprints(world);
@@ -91,6 +97,15 @@ SourceGrid rasterize(const World& world, double res) {
       }
   }
   return g;
+}
+}  // namespace
+
+SourceGrid rasterize(const World& world, double res) {
+  return rasterize_from(world, res, nullptr);
+}
+
+SourceGrid rasterize(const World& world, double res, Vec2 anchor) {
+  return rasterize_from(world, res, &anchor);
 }
 
 double free_area(const World& world) {

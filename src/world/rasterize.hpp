@@ -11,6 +11,12 @@ namespace swarmmap::world {
 /// World::bounds() from its lower-left corner. When the world has a source_grid of the same
 /// resolution that grid is returned unchanged (its exact cells).
 SourceGrid rasterize(const World& world, double resolution_m);
+/// The same on the lattice through `anchor` (world frame, m): cell edges at anchor + k
+/// resolution_m, the grid covering World::bounds() from the last edge at or below its corner.
+/// For scoring a map whose cells are anchored elsewhere than the world's corner (a robot's grid
+/// is anchored at its start): its cells and the truth's then cover the same squares. A world
+/// with a source_grid of the same resolution still returns that grid unchanged.
+SourceGrid rasterize(const World& world, double resolution_m, Vec2 anchor);
 
 /// Free area (m^2): the arena interior (or, without an arena, the source grid's extent, or the
 /// world bounds) minus the area covered by obstacles. For a source-grid world the exact count of
