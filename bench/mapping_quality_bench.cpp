@@ -38,6 +38,9 @@ int main() {
     for (int frames : {200, 2000}) {
       mapping::InverseModelConfig mc;
       mc.distance_sensors_with_lidar = with_tof;
+      // Independent random poses, each scan taken at one pose: nothing to compensate. With
+      // deskew on, every scan (stamp 0) was cast from the first frame's pose.
+      mc.lidar_deskew = false;
       mapping::RobotInverseModel model(d, mc);
       mapping::OccupancyGrid grid;
       Rng rng(1);
@@ -72,7 +75,9 @@ int main() {
         model.insert_frame(grid, Pose2(p - start, pose.yaw), f);
         ++n;
       }
-      const eval::MapTruth truth = eval::make_map_truth(w, grid.cell_m(), start);
+      // The truth on the grid's lattice (anchored at the frame origin, `start` in the world).
+      const eval::MapTruth truth =
+          eval::make_map_truth(w, grid.cell_m(), std::vector<Vec2>{start}, start);
       const eval::MapScore s = eval::score_map(truth, grid.snapshot(), Pose2(start, 0.0));
       std::printf("%-26s %6d %8.4f %9.3f %7.3f %8.3f %10lld %10lld\n", prof.c_str(), frames,
                   s.map_accuracy, s.occupied_precision, s.occupied_recall, s.explored_fraction,
