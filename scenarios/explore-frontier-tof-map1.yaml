@@ -20,6 +20,12 @@ behaviour:
     kind: frontier
     robot_radius_m: 0.085
     sensor_range_m: 1.2
+    # The navigator follows the explorer's own routes (known-free, 0.085 m off walls) and a route
+    # the ring finds blocked ahead fails and plugs the explorer's map there: thin walls the
+    # cones' grazing rays clear no longer lure the robot through them (docs/exploration.md,
+    # "The ToF ring": collisions 22 -> 2 over seeds 1-5).
+    follow_route: 1
+    retire_radius_m: 0.3       # retire frontier cells the cones cannot resolve
   estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
   navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}

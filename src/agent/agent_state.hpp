@@ -72,6 +72,7 @@ struct AgentState {
   Navigator navigator;                    ///< plan and follow phases
   Navigator explore_navigator;            ///< goals an explorer asks for
   std::optional<Vec2> explore_goal;
+  int explore_route_id = 0;  ///< the explorer route being followed (ExplorerOutput::route_id)
   explore::GoalFeedback explore_feedback;
   std::optional<explore::ExplorationEnd> exploration_end;
   FrontClearance front;

@@ -73,7 +73,7 @@ class ExplorePhase final : public PhaseHandler {
               out.end->data);
     }
     WheelCommand cmd = out.command;
-    if (out.goal) cmd = drive_to(s, in, *out.goal);
+    if (out.goal) cmd = drive_to(s, in, *out.goal, out.route, out.route_id);
     // Thesis: obstacle points at every step while driving and turning.
     if (in.take_points) s.map->insert(s.estimate(), in.frame);
     return cmd;
@@ -81,9 +81,17 @@ class ExplorePhase final : public PhaseHandler {
 
  private:
   // A goal of the explorer: planned on the robot's own map, replanned when the goal moves.
-  static WheelCommand drive_to(AgentState& s, const StepInput& in, Vec2 goal) {
+  // A route of the explorer's own (its costmap) is followed as given, anew when it changes.
+  static WheelCommand drive_to(AgentState& s, const StepInput& in, Vec2 goal,
+                               const std::vector<Vec2>* route, int route_id) {
     Navigator& nav = s.explore_navigator;
-    if (!s.explore_goal || !(*s.explore_goal == goal)) {
+    if (route) {
+      if (!s.explore_goal || !(*s.explore_goal == goal) || s.explore_route_id != route_id) {
+        s.explore_goal = goal;
+        s.explore_route_id = route_id;
+        nav.follow(*route, s.estimate(), goal);
+      }
+    } else if (!s.explore_goal || !(*s.explore_goal == goal)) {
       s.explore_goal = goal;
       nav.start(*s.map, s.estimate(), goal);
     }
@@ -91,7 +99,7 @@ class ExplorePhase final : public PhaseHandler {
     if (!nav.done())
       cmd = nav.step(*s.map, s.estimate(), in.dt_s, in.frame.bumper[0] || in.frame.bumper[1],
                      s.front(in.frame));
-    s.explore_feedback = {goal_state(nav), nav.end_reason()};
+    s.explore_feedback = {goal_state(nav), nav.end_reason(), nav.blocked_at()};
     return cmd;
   }
 };

@@ -15,6 +15,8 @@ const char* to_string(NavigationState s) {
       return "idle";
     case NavigationState::Following:
       return "following";
+    case NavigationState::Rotating:
+      return "rotating";
     case NavigationState::Waiting:
       return "waiting";
     case NavigationState::BackingOff:
@@ -73,6 +75,7 @@ void cut_at_disc(PlannedRoute& r, Vec2 centre, double reach_m, double inside_m) 
 }  // namespace
 
 bool Navigator::plan(const mapping::Map& map, const Pose2& est) {
+  given_route_ = false;
   planner_->plan(map, est.position, goal_, route_);
   if (goal_radius_ > 0 && route_.status != planning::PlanStatus::NoPath)
     cut_at_disc(route_, goal_, reach_radius(), kDiscInsideM);
@@ -84,6 +87,10 @@ bool Navigator::plan(const mapping::Map& map, const Pose2& est) {
   follower_->set_route(route_.waypoints);
   approaching_ = false;
   state_ = NavigationState::Following;
+  if (cfg_.rotate_in_place_rad > 0) {
+    geometry_ = control::RouteGeometry(route_.waypoints);
+    route_s_ = 0.0;
+  }
   return true;
 }
 
@@ -92,6 +99,8 @@ void Navigator::start(const mapping::Map& map, const Pose2& est, Vec2 goal, doub
   goal_radius_ = goal_radius_m;
   replans_ = 0;
   end_reason_.clear();
+  blocked_at_.reset();
+  last_obstacle_.reset();
   if (at_goal(est)) {
     state_ = NavigationState::Reached;
     end_reason_ = "reached";
@@ -103,6 +112,48 @@ void Navigator::start(const mapping::Map& map, const Pose2& est, Vec2 goal, doub
     first_route_ = route_;
 }
 
+void Navigator::follow(const std::vector<Vec2>& route, const Pose2& est, Vec2 goal) {
+  goal_ = goal;
+  goal_radius_ = 0.0;
+  replans_ = 0;
+  end_reason_.clear();
+  blocked_at_.reset();
+  last_obstacle_.reset();
+  given_route_ = true;
+  route_.status = planning::PlanStatus::Exact;
+  route_.waypoints = route;
+  route_.length_m = 0;
+  for (std::size_t i = 1; i < route.size(); ++i)
+    route_.length_m += distance(route[i - 1], route[i]);
+  if (at_goal(est)) {
+    state_ = NavigationState::Reached;
+    end_reason_ = "reached";
+    return;
+  }
+  if (route.size() < 2) {
+    state_ = NavigationState::Failed;
+    end_reason_ = "no route: the route given has fewer than 2 points";
+    return;
+  }
+  follower_->set_route(route_.waypoints);
+  approaching_ = false;
+  state_ = NavigationState::Following;
+  if (cfg_.rotate_in_place_rad > 0) {
+    geometry_ = control::RouteGeometry(route_.waypoints);
+    route_s_ = 0.0;
+  }
+}
+
+double Navigator::route_heading_error(const Pose2& est) {
+  if (geometry_.empty() || geometry_.length() <= 0) return 0.0;
+  route_s_ = geometry_.project(est.position, route_s_, 0.1, 0.3);
+  const double s = std::min(route_s_ + cfg_.rotate_lookahead_m, geometry_.length());
+  const Vec2 d = geometry_.point_at(s) - est.position;
+  // Closer than a centimetre the direction means nothing (the route's end under the robot).
+  if (d.norm() < 0.01) return 0.0;
+  return wrap_angle(std::atan2(d.y, d.x) - est.yaw);
+}
+
 WheelCommand Navigator::step(const mapping::Map& map, const Pose2& est, double dt, bool bumper,
                              std::optional<double> front_clearance) {
   if (done() || state_ == NavigationState::Idle) return {};
@@ -112,6 +163,12 @@ WheelCommand Navigator::step(const mapping::Map& map, const Pose2& est, double d
     return {};
   }
   auto replan_or_fail = [&](const std::string& why) -> WheelCommand {
+    if (given_route_) {  // the route's owner replans, with what was sensed meanwhile
+      state_ = NavigationState::Failed;
+      blocked_at_ = last_obstacle_;
+      end_reason_ = fmt::format("the route given cannot be followed: {}", why);
+      return {};
+    }
     if (replans_ >= cfg_.max_replans) {
       state_ = NavigationState::Failed;
       end_reason_ = fmt::format("gave up after {} replans: {}", replans_, why);
@@ -126,6 +183,18 @@ WheelCommand Navigator::step(const mapping::Map& map, const Pose2& est, double d
       timer_s_ += dt;
       if (timer_s_ < cfg_.backoff_s) return {-cfg_.backoff_speed_rad_s, -cfg_.backoff_speed_rad_s};
       return replan_or_fail("blocked");
+    }
+    case NavigationState::Rotating: {
+      const double err = route_heading_error(est);
+      if (std::abs(err) <= cfg_.rotate_done_rad) {
+        state_ = NavigationState::Following;
+        break;
+      }
+      // Full speed down to half a radian, then in proportion (no overshoot at 100 Hz), at
+      // least a sixth of it (the wheels' static friction).
+      const double w = cfg_.rotate_wheel_speed_rad_s *
+                       std::clamp(std::abs(err) / 0.5, 1.0 / 6.0, 1.0) * (err > 0 ? 1.0 : -1.0);
+      return {-w, w};
     }
     case NavigationState::Waiting: {
       timer_s_ += dt;
@@ -143,11 +212,18 @@ WheelCommand Navigator::step(const mapping::Map& map, const Pose2& est, double d
     default:
       break;
   }
+  if (cfg_.rotate_in_place_rad > 0 && !approaching_ &&
+      std::abs(route_heading_error(est)) > cfg_.rotate_in_place_rad) {
+    state_ = NavigationState::Rotating;
+    ++rotations_;
+    return {};
+  }
   control::PathFollower& f = approaching_ ? *approach_ : *follower_;
   const control::FollowOutput out = f.update({est, dt, bumper, front_clearance});
   // Something close ahead while driving forward: stop and wait (it may be another robot).
   const bool forward = out.command.left_rad_s + out.command.right_rad_s > 0.1;
   if (forward && front_clearance && *front_clearance < cfg_.stop_distance_m) {
+    last_obstacle_ = est.position + est.heading() * *front_clearance;
     state_ = NavigationState::Waiting;
     timer_s_ = 0.0;
     return {};

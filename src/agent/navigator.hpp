@@ -13,6 +13,7 @@
 
 #include "agent/route_planning.hpp"
 #include "control/path_follower.hpp"
+#include "control/route_geometry.hpp"
 
 namespace swarmmap::agent {
 
@@ -35,9 +36,19 @@ struct NavigatorConfig {
   double backoff_speed_rad_s = 2.0;
   /// Cruise wheel speed limit of routes (rad/s); 0 = the thesis explorer's base wheel speed.
   double cruise_wheel_speed_rad_s = 0.0;
+  /// Rotate in place first (Nav2's rotation shim): when the route `rotate_lookahead_m` ahead of
+  /// the robot's projection on it lies more than this off the heading (rad), the robot turns on
+  /// the spot until it is within rotate_done_rad, then the follower takes over again. A path
+  /// follower left to itself meets a route behind it with a reversing arc (the LQR's control
+  /// point) or a wide swing around a sharp corner, with the body's blind side first; a round
+  /// robot turning on the spot sweeps nothing. 0 = off (the thesis and the default).
+  double rotate_in_place_rad = 0.0;
+  double rotate_done_rad = 0.15;
+  double rotate_lookahead_m = 0.1;
+  double rotate_wheel_speed_rad_s = 6.0;  ///< wheel speed of the turn (rad/s), slower near the end
 };
 
-enum class NavigationState { Idle, Following, Waiting, BackingOff, Reached, Failed };
+enum class NavigationState { Idle, Following, Rotating, Waiting, BackingOff, Reached, Failed };
 const char* to_string(NavigationState s);
 
 class Navigator {
@@ -46,6 +57,13 @@ class Navigator {
 
   /// Plans from the estimate to the goal (disc radius 0 = a point) and starts following.
   void start(const mapping::Map& map, const Pose2& estimate, Vec2 goal, double goal_radius_m = 0.0);
+  /// Follows a route planned elsewhere (the frontier explorer's, on its own costmap) to a point
+  /// goal, without planning. When the way ahead stays blocked, or the route ends short of the
+  /// goal, it fails (end_reason says which; blocked_at() where) instead of replanning: the
+  /// route's owner plans again, knowing more.
+  void follow(const std::vector<Vec2>& route, const Pose2& estimate, Vec2 goal);
+  /// Where the sensed obstacle that failed a followed route stood (m, map frame), if it did.
+  const std::optional<Vec2>& blocked_at() const { return blocked_at_; }
   /// One control step. map: the map now (it keeps growing while driving);
   /// front_clearance_m: nearest obstacle sensed ahead (from the robot centre), if any.
   WheelCommand step(const mapping::Map& map, const Pose2& estimate, double dt_s, bool bumper,
@@ -57,6 +75,8 @@ class Navigator {
   }
   const std::string& end_reason() const { return end_reason_; }
   int replans() const { return replans_; }
+  /// Turns on the spot started by rotate_in_place_rad.
+  int rotations() const { return rotations_; }
   /// The route being followed (m) and the first one planned.
   const std::vector<Vec2>& route() const { return route_.waypoints; }
   const PlannedRoute& first_route() const { return first_route_; }
@@ -70,6 +90,8 @@ class Navigator {
   /// How close to the goal point counts as there (m).
   double reach_radius() const;
   static constexpr double kDiscInsideM = 0.05;  // a cut route ends this far inside the reach
+  /// The heading error to the route ahead (rad), for the rotation shim.
+  double route_heading_error(const Pose2& estimate);
 
   control::DriveLimits drive_;
   NavigatorConfig cfg_;
@@ -82,7 +104,13 @@ class Navigator {
   std::unique_ptr<RoutePlanner> planner_;  ///< warm from one replan to the next
   PlannedRoute route_, first_route_;
   int replans_ = 0;
+  int rotations_ = 0;
+  bool given_route_ = false;  ///< following a route from follow(): never replans
+  std::optional<Vec2> blocked_at_;
+  std::optional<Vec2> last_obstacle_;  ///< the obstacle ahead that stopped the robot (m)
   double timer_s_ = 0.0;
+  control::RouteGeometry geometry_;  ///< the route's arc length (rotation shim only)
+  double route_s_ = 0.0;             ///< the robot's projection on it (m)
   std::string end_reason_;
 };
 

@@ -21,6 +21,13 @@ NavigatorConfig read_navigator_config(ConfigNode n) {
   c.backoff_speed_rad_s = n.get_in_range("backoff_speed_rad_s", c.backoff_speed_rad_s, 0.0, 1e3);
   c.cruise_wheel_speed_rad_s =
       n.get_in_range("cruise_wheel_speed_rad_s", c.cruise_wheel_speed_rad_s, 0.0, 1e3);
+  c.rotate_in_place_rad = n.get_in_range("rotate_in_place_rad", c.rotate_in_place_rad, 0.0, 3.2);
+  c.rotate_done_rad = n.get_in_range("rotate_done_rad", c.rotate_done_rad, 0.01, 3.2);
+  c.rotate_lookahead_m = n.get_in_range("rotate_lookahead_m", c.rotate_lookahead_m, 0.0, 10.0);
+  c.rotate_wheel_speed_rad_s =
+      n.get_in_range("rotate_wheel_speed_rad_s", c.rotate_wheel_speed_rad_s, 0.01, 1e3);
+  if (c.rotate_in_place_rad > 0 && c.rotate_done_rad >= c.rotate_in_place_rad)
+    throw n.error("rotate_done_rad must be below rotate_in_place_rad");
   RoutePlanningConfig& p = c.planning;
   p.cell_m = n.get_in_range("cell_m", p.cell_m, 1e-3, 10.0);
   if (auto a = n.find("algorithm")) {
@@ -58,6 +65,10 @@ YAML::Node to_yaml(const NavigatorConfig& c) {
   n["backoff_s"] = c.backoff_s;
   n["backoff_speed_rad_s"] = c.backoff_speed_rad_s;
   n["cruise_wheel_speed_rad_s"] = c.cruise_wheel_speed_rad_s;
+  n["rotate_in_place_rad"] = c.rotate_in_place_rad;
+  n["rotate_done_rad"] = c.rotate_done_rad;
+  n["rotate_lookahead_m"] = c.rotate_lookahead_m;
+  n["rotate_wheel_speed_rad_s"] = c.rotate_wheel_speed_rad_s;
   const RoutePlanningConfig& p = c.planning;
   n["cell_m"] = p.cell_m;
   n["algorithm"] = planning::to_string(p.algorithm);

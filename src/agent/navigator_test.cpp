@@ -92,5 +92,68 @@ TEST(Navigator, NoRouteIsReported) {
   EXPECT_FALSE(nav.end_reason().empty());
 }
 
+// A route given from elsewhere (the frontier explorer's) straight through a wall the map does
+// not hold (at x = 1): the sensors see the wall ahead, the robot stops short of it, and instead
+// of replanning on the map that lacks the wall (the same route again) the navigator fails and
+// says where the wall was seen, so that the route's owner can plan around it.
+TEST(Navigator, AGivenRouteBlockedAheadFailsAndSaysWhere) {
+  NavigatorConfig cfg;
+  cfg.controller = "lqr";
+  Navigator nav(kDrive, cfg);
+  const Pose2 start(0, 0, 0);
+  nav.follow({{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}}, start, {2.0, 0.0});
+  ASSERT_EQ(nav.state(), NavigationState::Following);
+  double max_x = 0.0;
+  const Pose2 end = run(nav, {}, start, 120.0, [&](const Pose2& p) -> std::optional<double> {
+    max_x = std::max(max_x, p.position.x);
+    const double d = 1.0 - p.position.x;  // the wall's face, straight ahead
+    return d < 0.5 ? std::optional<double>(d) : std::nullopt;
+  });
+  EXPECT_EQ(nav.state(), NavigationState::Failed);
+  EXPECT_EQ(nav.replans(), 0);
+  EXPECT_NE(nav.end_reason().find("cannot be followed"), std::string::npos) << nav.end_reason();
+  ASSERT_TRUE(nav.blocked_at().has_value());
+  // Stopped once the wall came within stop_distance_m (0.14 m) of the centre.
+  EXPECT_NEAR(nav.blocked_at()->x, 1.0, 0.01);
+  EXPECT_NEAR(nav.blocked_at()->y, 0.0, 0.01);
+  EXPECT_LT(max_x, 1.0 - 0.13);
+  EXPECT_LT(end.position.x, 1.0 - 0.13);
+}
+
+// The rotation shim: a route that starts behind the robot. Without it the LQR follower meets
+// the route by driving backwards (the body's back first, where a 3pi+ ring has no sensor); with
+// it the robot turns on the spot (the centre stays put) until it faces the route, then drives
+// forwards.
+TEST(Navigator, ARouteBehindIsMetByTurningOnTheSpot) {
+  const std::vector<Vec2> route{{0.0, 0.0}, {-1.0, 0.0}};
+  for (const double shim : {0.0, 1.0}) {
+    NavigatorConfig cfg;
+    cfg.controller = "lqr";
+    cfg.rotate_in_place_rad = shim;
+    Navigator nav(kDrive, cfg);
+    nav.follow(route, Pose2(0, 0, 0), {-1.0, 0.0});
+    double backwards_m = 0.0, max_off = 0.0;  // driven backwards; off the route's line (m)
+    Pose2 prev(0, 0, 0);
+    const Pose2 end = run(nav, {}, Pose2(0, 0, 0), 60.0, [&](const Pose2& p) {
+      backwards_m += std::max(0.0, -(p.position - prev.position).dot(prev.heading()));
+      max_off = std::max(max_off, std::abs(p.position.y));
+      prev = p;
+      return std::optional<double>();
+    });
+    EXPECT_EQ(nav.state(), NavigationState::Reached) << shim << ": " << nav.end_reason();
+    EXPECT_LT(distance(end.position, {-1.0, 0.0}), 0.031);
+    if (shim > 0) {
+      EXPECT_EQ(nav.rotations(), 1);
+      // About 1 cm: after the turn the LQR's control point (5 cm ahead) stands past the
+      // reference at the route's start, and is pulled back onto it.
+      EXPECT_LT(backwards_m, 0.02);
+      EXPECT_LT(max_off, 0.02);  // turned where it stood
+    } else {
+      EXPECT_EQ(nav.rotations(), 0);
+      EXPECT_GT(backwards_m, 0.9);  // most of the metre in reverse
+    }
+  }
+}
+
 }  // namespace
 }  // namespace swarmmap::agent

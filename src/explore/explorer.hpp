@@ -24,6 +24,9 @@ enum class GoalState { None, Driving, Reached, Failed };
 struct GoalFeedback {
   GoalState state = GoalState::None;
   std::string reason;  ///< Failed: why (the navigator's end reason)
+  /// Failed because something the robot sensed ahead kept it from going on: where that was
+  /// (robot frame, m), when the navigator knows (a followed explorer route, Navigator::follow).
+  std::optional<Vec2> blocked_at_m;
 };
 
 struct ExplorerInput {
@@ -64,6 +67,10 @@ struct ThesisNode {
 struct ExplorerOutput {
   WheelCommand command;      ///< used unless `goal` is set
   std::optional<Vec2> goal;  ///< drive there (robot frame, m) instead; a new value replans
+  /// With `goal`: the explorer's own route there (robot frame, m, robot first), to be followed
+  /// as given instead of planned anew; a new route_id is a new route. Valid for this step.
+  const std::vector<Vec2>* route = nullptr;
+  int route_id = 0;
   /// Straight-line motion since the previous step (the thesis dead reckoning's segments).
   bool straight = false;
   /// A stop between straight segments was completed: the estimator closes its segment.

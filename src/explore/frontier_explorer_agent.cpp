@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "mapping/occupancy_grid_map.hpp"
 
 namespace swarmmap::explore {
@@ -53,6 +56,15 @@ ExplorerEvent to_explorer_event(const FrontierEvent& e) {
 
 }  // namespace
 
+void FrontierExplorerAgent::plug(mapping::CellStateGrid& snap) const {
+  for (const Vec2& p : plugs_) {
+    const int cx = snap.geometry.cell_x(p.x), cy = snap.geometry.cell_y(p.y);
+    for (int y = cy - 1; y <= cy + 1; ++y)
+      for (int x = cx - 1; x <= cx + 1; ++x)
+        if (snap.geometry.in_bounds(x, y)) snap.cells(x, y) = mapping::CellState::Occupied;
+  }
+}
+
 ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
   ExplorerOutput out;
   if (ended_) return out;
@@ -70,20 +82,70 @@ ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
   // The navigator gave up on the goal being driven to: tell the explorer once.
   if (in.goal.state == GoalState::Failed && goal_id_ != 0 && failure_reported_id_ != goal_id_) {
     failure_reported_id_ = goal_id_;
+    if (fe_.config().follow_route && in.goal.blocked_at_m) plugs_.push_back(*in.goal.blocked_at_m);
     fe_.report_goal_failed(t, in.goal.reason);
+  }
+  // Arrival at the goal: turn to face its frontier before the explorer judges the arrival.
+  const FrontierExplorerConfig& cfg = fe_.config();
+  if (cfg.look_at_frontier_rad > 0 && goal_id_ != 0 && centroid_goal_id_ == goal_id_ &&
+      looked_id_ != goal_id_ && distance(in.estimate.position, goal_m_) <= cfg.goal_tolerance_m) {
+    looked_id_ = goal_id_;
+    const Vec2 d = centroid_m_ - in.estimate.position;
+    if (d.norm() > 1e-6 &&
+        std::abs(wrap_angle(std::atan2(d.y, d.x) - in.estimate.yaw)) > cfg.look_at_frontier_rad) {
+      looking_ = true;
+      look_start_s_ = t;
+      ++arrival_turns_;
+    }
+  }
+  if (looking_) {
+    const Vec2 d = centroid_m_ - in.estimate.position;
+    const double err = wrap_angle(std::atan2(d.y, d.x) - in.estimate.yaw);
+    // Done within a tenth of a radian (a cone is 0.44 rad wide), or at the time bound.
+    if (std::abs(err) <= 0.1 || t - look_start_s_ >= cfg.look_timeout_s) {
+      looking_ = false;
+    } else {
+      // Full speed down to half a radian, then in proportion, at least a sixth of it.
+      const double w = cfg.look_wheel_speed_rad_s * std::clamp(std::abs(err) / 0.5, 1.0 / 6.0, 1.0);
+      out.command = err > 0 ? WheelCommand{-w, w} : WheelCommand{w, -w};
+      return out;
+    }
   }
   if (!have_snapshot_ || fe_.wants_map(in.estimate, t)) {
     snapshot_ = grid->known_snapshot(2);
     snapshot_version_ = grid->version();
+    if (!plugs_.empty()) {
+      plug(snapshot_);
+      // A new plug is a change the grid's version does not count.
+      snapshot_version_ += static_cast<std::uint64_t>(plugs_.size()) << 40;
+    }
     have_snapshot_ = true;
   }
   const FrontierDecision& d = fe_.update(snapshot_, in.estimate, t, snapshot_version_);
   if (fe_.has_events())
-    for (const FrontierEvent& e : fe_.take_events()) out.events.push_back(to_explorer_event(e));
+    for (const FrontierEvent& e : fe_.take_events()) {
+      if (e.kind == FrontierEvent::Kind::Goal) {
+        centroid_m_ = e.centroid_m;
+        centroid_goal_id_ = e.goal_id;
+      }
+      out.events.push_back(to_explorer_event(e));
+    }
   switch (d.action) {
     case FrontierDecision::Action::Goal:
       goal_id_ = d.goal_id;
+      goal_m_ = d.goal_m;
       out.goal = d.goal_m;
+      if (fe_.config().follow_route && !d.path_m.empty()) {
+        if (fe_.stats().choices != route_choices_) {
+          route_choices_ = fe_.stats().choices;
+          if (d.path_m != route_) {
+            route_ = d.path_m;
+            ++route_id_;
+          }
+        }
+        out.route = &route_;
+        out.route_id = route_id_;
+      }
       break;
     case FrontierDecision::Action::Wait:
       out.command = {0.0, 0.0};
@@ -120,6 +182,7 @@ ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
         .integer("blacklist_entries", st.blacklist_entries)
         .integer("looks", st.looks)
         .integer("retired_cells", st.retired_cells);
+    if (cfg.look_at_frontier_rad > 0) out.end->data.integer("arrival_turns", arrival_turns_);
   }
   return out;
 }

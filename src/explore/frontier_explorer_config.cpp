@@ -66,6 +66,11 @@ const RealKey kReal[] = {
      "a new look needs the robot this far from the previous look's position (m), or"},
     {"retire_look_turn_rad", &C::retire_look_turn_rad, 1e-6, 10.0,
      "this much turned from the previous look's heading (rad)"},
+    {"look_at_frontier_rad", &C::look_at_frontier_rad, 0.0, 3.2,
+     "on arrival, a frontier centroid this far off the heading is turned to first; 0 = off (rad)"},
+    {"look_wheel_speed_rad_s", &C::look_wheel_speed_rad_s, 1e-3, 1e3,
+     "wheel speed of that turn on the spot (rad/s)"},
+    {"look_timeout_s", &C::look_timeout_s, 0.0, 1e3, "the turn ends after this at the latest (s)"},
 };
 const IntKey kInt[] = {
     {"max_goal_attempts", &C::max_goal_attempts, 1, 1000,
@@ -74,6 +79,8 @@ const IntKey kInt[] = {
      "this many goals in a row not reached and the run ends `stuck`"},
     {"progress_min_cells", &C::progress_min_cells, 1, 100000000,
      "this many newly known cells is progress"},
+    {"follow_route", &C::follow_route, 0, 1,
+     "1: the navigator follows the explorer's route; sensed blockages plug the explorer's map"},
     {"retire_looks", &C::retire_looks, 1, 255,
      "a frontier cell looked at this often and still unknown is retired (no frontier cell again)"},
 };

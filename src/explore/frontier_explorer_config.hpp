@@ -57,6 +57,21 @@ struct FrontierExplorerConfig {
   int retire_looks = 3;
   double retire_look_spacing_m = 0.1;
   double retire_look_turn_rad = 0.5;
+  // Looking at the frontier on arrival (FrontierExplorerAgent): a sensor ring of narrow cones
+  // sees a frontier only when a cone points at it, and a route's last heading need not. On
+  // reaching a goal whose frontier's centroid lies more than look_at_frontier_rad off the heading,
+  // the robot turns on the spot toward it (at look_wheel_speed_rad_s, for at most look_timeout_s)
+  // before the explorer judges the arrival (cleared, or reached without clearing). 0 = off.
+  double look_at_frontier_rad = 0.0;
+  double look_wheel_speed_rad_s = 5.0;
+  double look_timeout_s = 4.0;
+  // follow_route 1 (FrontierExplorerAgent): the agent's navigator follows the explorer's own route
+  // (known-free cells only, kept robot_radius_m off walls) instead of planning one of its own
+  // (which may cut through unknown space), and a route the robot's sensors find blocked ahead
+  // fails at once and plugs the explorer's map there (a cell and its neighbours Occupied for the
+  // rest of the run): a wall the map has as free (a thin wall a cone sensor's grazing rays
+  // cleared) is then closed for the frontier choice, instead of luring it back again and again.
+  int follow_route = 0;
 };
 
 /// Range and cross-key checks; an Error naming the setting otherwise.
