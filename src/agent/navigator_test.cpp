@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "agent/navigator_config.hpp"
+#include "core/error.hpp"
 #include "mapping/point_map.hpp"
 
 namespace swarmmap::agent {
@@ -153,6 +155,37 @@ TEST(Navigator, ARouteBehindIsMetByTurningOnTheSpot) {
       EXPECT_GT(backwards_m, 0.9);  // most of the metre in reverse
     }
   }
+}
+
+// The rotation shim's keys: read, written back, and bad values named with file, line and key.
+TEST(NavigatorConfig, RotationShimKeysAreReadStrictly) {
+  const NavigatorConfig c = read_navigator_config(
+      ConfigNode::parse("rotate_in_place_rad: 1.2\nrotate_done_rad: 0.2\nrotate_lookahead_m: 0.15\n"
+                        "rotate_wheel_speed_rad_s: 4\n",
+                        "nav.yaml"));
+  EXPECT_DOUBLE_EQ(c.rotate_in_place_rad, 1.2);
+  EXPECT_DOUBLE_EQ(c.rotate_done_rad, 0.2);
+  EXPECT_DOUBLE_EQ(c.rotate_lookahead_m, 0.15);
+  EXPECT_DOUBLE_EQ(c.rotate_wheel_speed_rad_s, 4.0);
+  EXPECT_DOUBLE_EQ(to_yaml(c)["rotate_in_place_rad"].as<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(read_navigator_config(ConfigNode::parse("{}", "nav.yaml")).rotate_in_place_rad,
+                   0.0);  // off by default: the thesis mode is unchanged
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      read_navigator_config(ConfigNode::parse(text, "nav.yaml"));
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string e = error_of("rotate_in_place_rad: -0.1\n");
+  EXPECT_NE(e.find("nav.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("rotate_in_place_rad"), std::string::npos) << e;
+  e = error_of("rotate_wheel_speed_rad_s: 0\n");
+  EXPECT_NE(e.find("rotate_wheel_speed_rad_s"), std::string::npos) << e;
+  e = error_of("rotate_in_place_rad: 0.5\nrotate_done_rad: 0.6\n");
+  EXPECT_NE(e.find("rotate_done_rad must be below rotate_in_place_rad"), std::string::npos) << e;
+  EXPECT_EQ(error_of("rotate_in_place_rad: 0\nrotate_done_rad: 0.6\n"), "");  // off: no rule
 }
 
 }  // namespace
