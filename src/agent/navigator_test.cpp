@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "agent/navigator_config.hpp"
+#include "core/error.hpp"
 #include "mapping/point_map.hpp"
 
 namespace swarmmap::agent {
@@ -90,6 +92,100 @@ TEST(Navigator, NoRouteIsReported) {
   run(nav, box, Pose2(0, 0, 0), 600.0);
   EXPECT_EQ(nav.state(), NavigationState::Failed);
   EXPECT_FALSE(nav.end_reason().empty());
+}
+
+// A route given from elsewhere (the frontier explorer's) straight through a wall the map does
+// not hold (at x = 1): the sensors see the wall ahead, the robot stops short of it, and instead
+// of replanning on the map that lacks the wall (the same route again) the navigator fails and
+// says where the wall was seen, so that the route's owner can plan around it.
+TEST(Navigator, AGivenRouteBlockedAheadFailsAndSaysWhere) {
+  NavigatorConfig cfg;
+  cfg.controller = "lqr";
+  Navigator nav(kDrive, cfg);
+  const Pose2 start(0, 0, 0);
+  nav.follow({{0.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}}, start, {2.0, 0.0});
+  ASSERT_EQ(nav.state(), NavigationState::Following);
+  double max_x = 0.0;
+  const Pose2 end = run(nav, {}, start, 120.0, [&](const Pose2& p) -> std::optional<double> {
+    max_x = std::max(max_x, p.position.x);
+    const double d = 1.0 - p.position.x;  // the wall's face, straight ahead
+    return d < 0.5 ? std::optional<double>(d) : std::nullopt;
+  });
+  EXPECT_EQ(nav.state(), NavigationState::Failed);
+  EXPECT_EQ(nav.replans(), 0);
+  EXPECT_NE(nav.end_reason().find("cannot be followed"), std::string::npos) << nav.end_reason();
+  ASSERT_TRUE(nav.blocked_at().has_value());
+  // Stopped once the wall came within stop_distance_m (0.14 m) of the centre.
+  EXPECT_NEAR(nav.blocked_at()->x, 1.0, 0.01);
+  EXPECT_NEAR(nav.blocked_at()->y, 0.0, 0.01);
+  EXPECT_LT(max_x, 1.0 - 0.13);
+  EXPECT_LT(end.position.x, 1.0 - 0.13);
+}
+
+// The rotation shim: a route that starts behind the robot. Without it the LQR follower meets
+// the route by driving backwards (the body's back first, where a 3pi+ ring has no sensor); with
+// it the robot turns on the spot (the centre stays put) until it faces the route, then drives
+// forwards.
+TEST(Navigator, ARouteBehindIsMetByTurningOnTheSpot) {
+  const std::vector<Vec2> route{{0.0, 0.0}, {-1.0, 0.0}};
+  for (const double shim : {0.0, 1.0}) {
+    NavigatorConfig cfg;
+    cfg.controller = "lqr";
+    cfg.rotate_in_place_rad = shim;
+    Navigator nav(kDrive, cfg);
+    nav.follow(route, Pose2(0, 0, 0), {-1.0, 0.0});
+    double backwards_m = 0.0, max_off = 0.0;  // driven backwards; off the route's line (m)
+    Pose2 prev(0, 0, 0);
+    const Pose2 end = run(nav, {}, Pose2(0, 0, 0), 60.0, [&](const Pose2& p) {
+      backwards_m += std::max(0.0, -(p.position - prev.position).dot(prev.heading()));
+      max_off = std::max(max_off, std::abs(p.position.y));
+      prev = p;
+      return std::optional<double>();
+    });
+    EXPECT_EQ(nav.state(), NavigationState::Reached) << shim << ": " << nav.end_reason();
+    EXPECT_LT(distance(end.position, {-1.0, 0.0}), 0.031);
+    if (shim > 0) {
+      EXPECT_EQ(nav.rotations(), 1);
+      // About 1 cm: after the turn the LQR's control point (5 cm ahead) stands past the
+      // reference at the route's start, and is pulled back onto it.
+      EXPECT_LT(backwards_m, 0.02);
+      EXPECT_LT(max_off, 0.02);  // turned where it stood
+    } else {
+      EXPECT_EQ(nav.rotations(), 0);
+      EXPECT_GT(backwards_m, 0.9);  // most of the metre in reverse
+    }
+  }
+}
+
+// The rotation shim's keys: read, written back, and bad values named with file, line and key.
+TEST(NavigatorConfig, RotationShimKeysAreReadStrictly) {
+  const NavigatorConfig c = read_navigator_config(
+      ConfigNode::parse("rotate_in_place_rad: 1.2\nrotate_done_rad: 0.2\nrotate_lookahead_m: 0.15\n"
+                        "rotate_wheel_speed_rad_s: 4\n",
+                        "nav.yaml"));
+  EXPECT_DOUBLE_EQ(c.rotate_in_place_rad, 1.2);
+  EXPECT_DOUBLE_EQ(c.rotate_done_rad, 0.2);
+  EXPECT_DOUBLE_EQ(c.rotate_lookahead_m, 0.15);
+  EXPECT_DOUBLE_EQ(c.rotate_wheel_speed_rad_s, 4.0);
+  EXPECT_DOUBLE_EQ(to_yaml(c)["rotate_in_place_rad"].as<double>(), 1.2);
+  EXPECT_DOUBLE_EQ(read_navigator_config(ConfigNode::parse("{}", "nav.yaml")).rotate_in_place_rad,
+                   0.0);  // off by default: the thesis mode is unchanged
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      read_navigator_config(ConfigNode::parse(text, "nav.yaml"));
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string e = error_of("rotate_in_place_rad: -0.1\n");
+  EXPECT_NE(e.find("nav.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("rotate_in_place_rad"), std::string::npos) << e;
+  e = error_of("rotate_wheel_speed_rad_s: 0\n");
+  EXPECT_NE(e.find("rotate_wheel_speed_rad_s"), std::string::npos) << e;
+  e = error_of("rotate_in_place_rad: 0.5\nrotate_done_rad: 0.6\n");
+  EXPECT_NE(e.find("rotate_done_rad must be below rotate_in_place_rad"), std::string::npos) << e;
+  EXPECT_EQ(error_of("rotate_in_place_rad: 0\nrotate_done_rad: 0.6\n"), "");  // off: no rule
 }
 
 }  // namespace
