@@ -34,6 +34,7 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& o
       {frame.time_s, frame.wheel_angle_rad, s_.straight,
        frame.has_gyro ? std::optional<double>(frame.gyro_z_rad_s) : std::nullopt});
   s_.estimator->update_heading({h, frame.has_compass});
+  s_.estimator->update_frame(frame);
 
   const StepInput in{
       frame, inbox, outbox, frame.time_s, dt, h, steps_ % s_.config.mapping.every_steps == 0};

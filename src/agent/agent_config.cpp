@@ -56,8 +56,14 @@ AgentConfig read_agent_config(ConfigNode node, double duration_s) {
   if (auto m = node.find("mission")) c.mission = read_mission(*m, duration_s);
   auto explorer_node = node.find("explorer");
   if (explorer_node) c.explorer = explore::read_explorer_config(*explorer_node);
-  if (auto e = node.find("estimation")) c.estimation = estimation::read_estimation_config(*e);
+  auto estimation_node = node.find("estimation");
+  if (estimation_node) c.estimation = estimation::read_estimation_config(*estimation_node);
   if (auto m = node.find("mapping")) c.mapping = mapping::read_map_config(*m);
+  // SLAM builds the robot's map from its keyframe scans, into the occupancy grid.
+  if (c.estimation.kind == "slam" && c.mapping.kind != "occupancy_grid")
+    throw estimation_node->error(
+        "estimation kind 'slam' needs behaviour.mapping.kind: occupancy_grid (got '" +
+        c.mapping.kind + "')");
   // The frontier explorer reads free space, which only the occupancy grid keeps.
   if (c.explorer.kind == "frontier" && c.mapping.kind != "occupancy_grid")
     throw explorer_node->error(

@@ -7,6 +7,7 @@
 #include "estimation/estimator_registry.hpp"
 #include "explore/explorer_registry.hpp"
 #include "mapping/map_registry.hpp"
+#include "mapping/occupancy_grid_map.hpp"
 #include "team/map_share.hpp"
 #include "team/wire.hpp"
 
@@ -61,6 +62,21 @@ void AgentState::end_exploration() {
   estimator->begin_free_motion();
   navigating = true;
   nav_map = map->clone();
+  nav_keyframe_map = keyframe_map;  // the clone holds the keyframes inserted so far
+}
+
+void AgentState::insert_readings(const SensorFrame& frame, bool also_nav) {
+  if (estimator->keyframe_scans()) {
+    // read_agent_config requires the occupancy grid for such estimators.
+    if (auto* g = dynamic_cast<mapping::OccupancyGridMap*>(map.get()))
+      keyframe_map.sync(*estimator, *g);
+    if (also_nav)
+      if (auto* g = dynamic_cast<mapping::OccupancyGridMap*>(nav_map.get()))
+        nav_keyframe_map.sync(*estimator, *g, !outcome.merged_map);
+    return;
+  }
+  map->insert(estimate(), frame);
+  if (also_nav) nav_map->insert(estimate(), frame);
 }
 
 void AgentState::end_navigation(double t, const std::string& reason, bool reached) {

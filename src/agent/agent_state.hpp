@@ -13,6 +13,7 @@
 #include "agent/agent_config.hpp"
 #include "agent/agent_event.hpp"
 #include "agent/front_clearance.hpp"
+#include "agent/keyframe_map.hpp"
 #include "agent/mailbox.hpp"
 #include "agent/navigator.hpp"
 #include "core/rng.hpp"
@@ -69,6 +70,8 @@ struct AgentState {
   std::unique_ptr<explore::Explorer> explorer;
   std::unique_ptr<mapping::Map> map;      ///< the robot's own
   std::unique_ptr<mapping::Map> nav_map;  ///< what routes are planned on (own or team's + own)
+  KeyframeMap keyframe_map;               ///< map from the estimator's keyframes (kind slam)
+  KeyframeMap nav_keyframe_map;           ///< the same for nav_map
   Navigator navigator;                    ///< plan and follow phases
   Navigator explore_navigator;            ///< goals an explorer asks for
   std::optional<Vec2> explore_goal;
@@ -90,6 +93,10 @@ struct AgentState {
   /// Exploring is over: the estimator closes its segment and estimates every step from here
   /// on; routes are planned on a copy of the robot's map.
   void end_exploration();
+  /// This step's readings into the robot's map (and nav_map when also_nav): at the estimate, or,
+  /// for an estimator that keeps keyframe scans (SLAM), its keyframes at their corrected poses
+  /// (KeyframeMap: the map rebuilt when the graph moved them).
+  void insert_readings(const SensorFrame& frame, bool also_nav);
   /// Plans the mission's route from the estimate (the plan phase, or follow without one).
   void plan(double t_s);
   void end_navigation(double t_s, const std::string& reason, bool reached);

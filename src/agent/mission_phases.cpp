@@ -75,7 +75,7 @@ class ExplorePhase final : public PhaseHandler {
     WheelCommand cmd = out.command;
     if (out.goal) cmd = drive_to(s, in, *out.goal);
     // Thesis: obstacle points at every step while driving and turning.
-    if (in.take_points) s.map->insert(s.estimate(), in.frame);
+    if (in.take_points) s.insert_readings(in.frame, false);
     return cmd;
   }
 
@@ -144,10 +144,7 @@ class FollowPhase final : public PhaseHandler {
     if (s.navigator.done()) return {};
     // Keep mapping on the way: what the robot senses now (another robot, a wall the shared
     // map missed) enters the map the next replan uses.
-    if (in.take_points) {
-      s.map->insert(s.estimate(), in.frame);
-      s.nav_map->insert(s.estimate(), in.frame);
-    }
+    if (in.take_points) s.insert_readings(in.frame, true);
     const WheelCommand cmd =
         s.navigator.step(*s.nav_map, s.estimate(), in.dt_s,
                          in.frame.bumper[0] || in.frame.bumper[1], s.front(in.frame));

@@ -41,6 +41,61 @@ const ConfigTable<EstimationConfig>& table() {
     ekf_number("ekf_compass_sigma_rad", &EstimationConfig::ekf_compass_sigma_rad, 0.0, 3.2,
                "kind ekf: the compass heading's sigma (rad); 0 = the profile's compass noise, "
                "at least 0.0087 rad");
+    // The SLAM settings, read strictly the same way, written back only for kind slam.
+    auto only_slam = [](ConfigNode& n, const EstimationConfig& c, const char* key) {
+      if (n.has(key) && c.kind != "slam")
+        throw n.at(key).error(fmt::format("applies to kind slam only (kind is '{}')", c.kind));
+    };
+    auto slam_number = [&x, only_slam](const char* key, double EstimationConfig::*member, double lo,
+                                       double hi, const char* meaning) {
+      x.custom(
+          key, fmt::format("[{}, {}]", lo, hi), meaning,
+          [key, member, lo, hi, only_slam](ConfigNode& n, EstimationConfig& c) {
+            only_slam(n, c, key);
+            c.*member = n.get_in_range(key, c.*member, lo, hi);
+          },
+          [key, member](const EstimationConfig& c, YAML::Node& n) {
+            if (c.kind == "slam") n[key] = c.*member;
+          });
+    };
+    auto slam_integer = [&x, only_slam](const char* key, int EstimationConfig::*member, int lo,
+                                        int hi, const char* meaning) {
+      x.custom(
+          key, fmt::format("{} .. {}", lo, hi), meaning,
+          [key, member, lo, hi, only_slam](ConfigNode& n, EstimationConfig& c) {
+            only_slam(n, c, key);
+            c.*member = n.get_int_in_range(key, c.*member, lo, hi);
+          },
+          [key, member](const EstimationConfig& c, YAML::Node& n) {
+            if (c.kind == "slam") n[key] = c.*member;
+          });
+    };
+    slam_number("slam_resolution_m", &EstimationConfig::slam_resolution_m, 0.005, 0.5,
+                "kind slam: cell of the submaps scans are matched against (m)");
+    slam_number("slam_voxel_m", &EstimationConfig::slam_voxel_m, 0.0, 0.5,
+                "kind slam: a scan's returns are averaged per square voxel of this edge before "
+                "matching (m); 0 = every return");
+    slam_number("slam_keyframe_distance_m", &EstimationConfig::slam_keyframe_distance_m, 0.01, 10.0,
+                "kind slam: a keyframe (graph node, map input) after this much travel (m)");
+    slam_number("slam_keyframe_angle_rad", &EstimationConfig::slam_keyframe_angle_rad, 0.01, 3.2,
+                "kind slam: ... or after this much turning (rad)");
+    slam_integer("slam_submap_keyframes", &EstimationConfig::slam_submap_keyframes, 2, 100000,
+                 "kind slam: keyframes per submap");
+    slam_integer("slam_optimize_every_n_nodes", &EstimationConfig::slam_optimize_every_n_nodes, 1,
+                 100000, "kind slam: the pose graph is optimised every this many keyframes");
+    x.custom(
+        "slam_loop_closure", "true | false",
+        "kind slam: search older submaps for loop closures (false: local SLAM and odometry)",
+        [only_slam](ConfigNode& n, EstimationConfig& c) {
+          only_slam(n, c, "slam_loop_closure");
+          c.slam_loop_closure = n.get<bool>("slam_loop_closure", c.slam_loop_closure);
+        },
+        [](const EstimationConfig& c, YAML::Node& n) {
+          if (c.kind == "slam") n["slam_loop_closure"] = c.slam_loop_closure;
+        });
+    slam_number("slam_map_tolerance_m", &EstimationConfig::slam_map_tolerance_m, 0.0, 1.0,
+                "kind slam: keyframes moved by more than this at their farthest return (m) make "
+                "the robot's map stale: it is rebuilt from the keyframes at their new poses");
     return x;
   }();
   return t;

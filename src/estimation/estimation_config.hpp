@@ -22,6 +22,18 @@ struct EstimationConfig {
   /// kind ekf: the compass heading's sigma (rad); 0 = the profile's compass noise, at least
   /// kEkfCompassSigmaFloorRad.
   double ekf_compass_sigma_rad = 0.0;
+
+  // kind slam (docs/slam.md "SLAM in the brain" argues each default from the RPLidar A1 and the
+  // 3pi+). The matcher's other settings are slam::SlamOptions' defaults, as in the replay.
+  double slam_resolution_m = 0.05;  ///< matching grid cell (m)
+  double slam_voxel_m = 0.05;       ///< a scan's returns averaged per voxel this big (m); 0 = all
+  double slam_keyframe_distance_m = 0.2;    ///< a keyframe after this much travel (m)
+  double slam_keyframe_angle_rad = 0.1745;  ///< ... or this much turning (rad)
+  int slam_submap_keyframes = 40;           ///< keyframes per submap
+  int slam_optimize_every_n_nodes = 20;  ///< the pose graph is optimised every this many keyframes
+  bool slam_loop_closure = true;         ///< false: local SLAM and odometry only (an ablation)
+  /// Keyframes moved by more than this (m, at their farthest return) make the map stale.
+  double slam_map_tolerance_m = 0.01;
 };
 
 /// The least compass sigma the EKF assumes (rad, 0.5 deg): a magnetometer is never exact.

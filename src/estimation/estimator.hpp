@@ -7,9 +7,12 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "core/pose2.hpp"
+#include "core/sensor_frame.hpp"
 
 namespace swarmmap::estimation {
 
@@ -35,6 +38,18 @@ struct HeadingReading {
   bool from_compass = true;
 };
 
+/// A lidar scan an estimator keeps the pose of (a SLAM keyframe), so that the brain's map can be
+/// built from it at the corrected pose. Robot frame, m, rad.
+struct KeyframeScan {
+  Pose2 pose;      ///< the robot at the scan's stamp (its last beam), at the current solution
+  int lidar = 0;   ///< index into RobotDescription::lidars
+  LidarScan scan;  ///< as taken
+  /// The robot's motion during the scan: its pose at kKeyframeKnots equally spaced times from the
+  /// first beam (knot 0) to the stamp (the last knot, the identity), in the frame of `pose`.
+  std::vector<Pose2> knots;
+};
+inline constexpr int kKeyframeKnots = 9;
+
 class Estimator {
  public:
   virtual ~Estimator() = default;
@@ -52,6 +67,18 @@ class Estimator {
   virtual bool update_pose(const Pose2& /*measured*/, const Covariance3& /*covariance*/) {
     return false;
   }
+
+  /// This step's sensor frame (called after update_heading, every step). Estimators that use the
+  /// lidar (SLAM) take its fresh scans; the others ignore it.
+  virtual void update_frame(const SensorFrame& /*frame*/) {}
+
+  /// Estimators that correct past poses (SLAM) keep their keyframe scans, poses at the current
+  /// solution, oldest first; nullptr for the others. The brain builds its map from these.
+  virtual const std::vector<KeyframeScan>* keyframe_scans() const { return nullptr; }
+  /// Bumped whenever the poses of keyframes already handed out moved (a loop closure, the
+  /// graph's optimisation) by more than the estimator's tolerance: a map built from them is
+  /// then stale and must be rebuilt from keyframe_scans().
+  virtual std::uint64_t keyframe_revision() const { return 0; }
 
   /// A stop between straight segments (the thesis explorer's node). Returns the distance
   /// travelled since the previous stop (m): the segment length D for the thesis dead reckoning.

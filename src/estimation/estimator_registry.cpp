@@ -2,6 +2,7 @@
 
 #include "core/kind_registry.hpp"
 #include "estimation/ekf_estimator.hpp"
+#include "estimation/slam_estimator.hpp"
 #include "estimation/thesis_estimator.hpp"
 #include "estimation/wheel_odometry_estimator.hpp"
 
@@ -24,6 +25,13 @@ const std::vector<EstimatorKind>& estimator_kinds() {
        "prediction, the compass as a heading update, the covariance kept (docs/estimation.md)",
        [](const RobotDescription& d, const EstimationConfig& c) -> std::unique_ptr<Estimator> {
          return std::make_unique<EkfEstimator>(d, c);
+       }},
+      {"slam",
+       "graph SLAM on the first lidar: the GraphSlam of `swarmmap replay` fed scan by scan, "
+       "wheels + gyro as odometry, the compass fixing the frame's heading; the robot's map is "
+       "built from its keyframes at their corrected poses (docs/slam.md)",
+       [](const RobotDescription& d, const EstimationConfig& c) -> std::unique_ptr<Estimator> {
+         return std::make_unique<SlamEstimator>(d, c);
        }},
   };
   return kinds;

@@ -1,12 +1,21 @@
 #include "mapping/occupancy_grid_map.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
+
+#include "core/error.hpp"
 
 namespace swarmmap::mapping {
 
 OccupancyGridMap::OccupancyGridMap(const RobotDescription& d, OccupancyGridConfig grid,
                                    InverseModelConfig model, double footprint_free_radius_m)
-    : grid_(grid), model_(d, model), footprint_r_(footprint_free_radius_m) {}
+    : grid_(grid),
+      model_(d, model),
+      lidars_(d.lidars),
+      model_config_(model),
+      footprint_r_(footprint_free_radius_m) {}
 
 void OccupancyGridMap::add_footprint(const Pose2& pose) {
   // One free chord per cell row across the disc: every cell the chords cross is a miss. The
@@ -42,6 +51,44 @@ void OccupancyGridMap::insert(const Pose2& pose, const SensorFrame& frame) {
   model_.add_frame(scan_, pose, frame, grid_.cell_m());
   if (footprint_r_ > 0) add_footprint(pose);
   commit();
+}
+
+void OccupancyGridMap::insert_lidar_scan(const Pose2& robot_pose, int lidar, const LidarScan& ls,
+                                         const std::vector<Pose2>& knots) {
+  if (lidar < 0 || lidar >= static_cast<int>(lidars_.size()))
+    throw Error(
+        fmt::format("insert_lidar_scan: no lidar {} (the profile has {})", lidar, lidars_.size()));
+  const LidarSpec& spec = lidars_[static_cast<std::size_t>(lidar)];
+  scan_.clear();
+  const int beams = static_cast<int>(ls.ranges_m.size());
+  if (knots.size() >= 2 && beams > 1 && model_config_.lidar_deskew) {
+    // Beam k at fraction k / (beams - 1) of the turn, between its two knots.
+    const int nk = static_cast<int>(knots.size());
+    beam_poses_.resize(static_cast<std::size_t>(beams));
+    for (int k = 0; k < beams; ++k) {
+      const double f = double(k) / (beams - 1) * (nk - 1);
+      const int j = std::min(nk - 2, static_cast<int>(f));
+      const Pose2& a = knots[static_cast<std::size_t>(j)];
+      const Pose2& b = knots[static_cast<std::size_t>(j + 1)];
+      const double t = f - j;
+      const Pose2 rel(a.position + (b.position - a.position) * t,
+                      wrap_angle(a.yaw + t * wrap_angle(b.yaw - a.yaw)));
+      beam_poses_[static_cast<std::size_t>(k)] = robot_pose.compose(rel).compose(spec.mount);
+    }
+    add_lidar_scan(scan_, robot_pose.compose(spec.mount), ls, spec, model_config_, &beam_poses_);
+  } else {
+    add_lidar_scan(scan_, robot_pose.compose(spec.mount), ls, spec, model_config_);
+  }
+  if (footprint_r_ > 0) add_footprint(robot_pose);
+  commit();
+}
+
+void OccupancyGridMap::clear() {
+  MapBox changed = extent();
+  grid_ = OccupancyGrid(grid_.config());
+  known_ = {};
+  scan_.clear();
+  log_.record(changed);
 }
 
 CellState OccupancyGridMap::state_at(Vec2 p) const {

@@ -28,6 +28,15 @@ class OccupancyGridMap final : public Map {
                    InverseModelConfig model = {}, double footprint_free_radius_m = 0.0);
 
   void insert(const Pose2& pose, const SensorFrame& frame) override;
+  /// One scan of the profile's lidar `lidar`, the robot at `robot_pose` at the scan's stamp and,
+  /// beam by beam, at the poses interpolated between `knots` (the robot's poses at equally
+  /// spaced times from the first beam to the stamp, in the frame of robot_pose; empty: every
+  /// beam from robot_pose). The footprint is cleared at robot_pose. A SLAM keyframe
+  /// (estimation::KeyframeScan) goes in this way, at its corrected pose.
+  void insert_lidar_scan(const Pose2& robot_pose, int lidar, const LidarScan& scan,
+                         const std::vector<Pose2>& knots);
+  /// Forgets every reading (the grid restarts unknown); the change is recorded.
+  void clear();
   CellState state_at(Vec2 p) const override;
   double occupied_probability(Vec2 p) const override;
   CellStateGrid snapshot(const MapGeometry& window) const override;
@@ -53,6 +62,9 @@ class OccupancyGridMap final : public Map {
 
   OccupancyGrid grid_;
   RobotInverseModel model_;
+  std::vector<LidarSpec> lidars_;
+  InverseModelConfig model_config_;
+  std::vector<Pose2> beam_poses_;
   double footprint_r_;
   ScanUpdate scan_;
   CellBox known_;

@@ -1,0 +1,217 @@
+#include "estimation/slam_estimator.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "estimation/wheel_odometry.hpp"
+#include "slam/graph_slam.hpp"
+
+namespace swarmmap::estimation {
+
+namespace {
+// Odometry kept for deskewing: a scan turn (0.18 s at 5.5 Hz) and the step it arrives in, with
+// room to spare.
+constexpr double kHistoryS = 0.5;
+
+Pose2 lerp(const Pose2& a, const Pose2& b, double t) {
+  return {a.position + (b.position - a.position) * t,
+          wrap_angle(a.yaw + t * wrap_angle(b.yaw - a.yaw))};
+}
+}  // namespace
+
+slam::SlamOptions slam_options_for(const EstimationConfig& c) {
+  slam::SlamOptions o;
+  o.resolution_m = c.slam_resolution_m;
+  o.keyframe_distance_m = c.slam_keyframe_distance_m;
+  o.keyframe_angle_rad = c.slam_keyframe_angle_rad;
+  o.submap_keyframes = c.slam_submap_keyframes;
+  o.optimize_every_n_nodes = c.slam_optimize_every_n_nodes;
+  o.loop_closure = c.slam_loop_closure;
+  return o;
+}
+
+SlamEstimator::SlamEstimator(const RobotDescription& d, const EstimationConfig& c)
+    : config_(c),
+      lidars_(d.lidars),
+      // The odometry's own belief of wheel travel noise; the compass is not fused in it.
+      odo_(ekf_config_for(d, c.ekf_wheel_travel_variance_m2_per_m)),
+      slam_(std::make_unique<slam::GraphSlam>(slam_options_for(c))),
+      wheel_radius_m_(d.wheel_radius_m) {
+  if (lidars_.empty())
+    throw Error(fmt::format("estimation kind slam needs a lidar; profile '{}' has none", d.name));
+  knots_.resize(kKeyframeKnots);
+}
+
+SlamEstimator::~SlamEstimator() = default;
+
+void SlamEstimator::reset(const Pose2& pose, const std::array<double, 2>& wheel_angle_rad) {
+  odo_.reset(pose, Eigen::Matrix3d::Zero(), wheel_angle_rad);
+  slam_ = std::make_unique<slam::GraphSlam>(slam_options_for(config_));
+  last_wheels_ = wheel_angle_rad;
+  last_time_s_ = -1.0;
+  travelled_m_ = at_stop_m_ = 0.0;
+  history_.clear();
+  have_scan_ = false;
+  sin_sum_ = cos_sum_ = delta_ = 0.0;
+  keyframes_.clear();
+  keyframe_scan_index_.clear();
+  reference_.clear();
+  reach_m_.clear();
+  ++revision_;
+}
+
+void SlamEstimator::predict(const MotionInput& m) {
+  const double dt = last_time_s_ < 0 ? 0.0 : m.time_s - last_time_s_;
+  last_time_s_ = m.time_s;
+  const double dl = (m.wheel_angle_rad[0] - last_wheels_[0]) * wheel_radius_m_;
+  const double dr = (m.wheel_angle_rad[1] - last_wheels_[1]) * wheel_radius_m_;
+  last_wheels_ = m.wheel_angle_rad;
+  travelled_m_ += std::abs(0.5 * (dl + dr));
+  odo_.predict(m.wheel_angle_rad, dt, dt > 0 ? m.gyro_z_rad_s : std::nullopt);
+  if (!history_.empty() && m.time_s < history_.back().first) history_.clear();
+  history_.emplace_back(m.time_s, odo_.pose());
+  std::size_t drop = 0;
+  while (drop + 2 < history_.size() && history_[drop + 1].first < m.time_s - kHistoryS) ++drop;
+  if (drop > 0)
+    history_.erase(history_.begin(), history_.begin() + static_cast<std::ptrdiff_t>(drop));
+}
+
+Pose2 SlamEstimator::odometry_at(double t) const {
+  if (history_.empty()) return odo_.pose();
+  if (t <= history_.front().first) return history_.front().second;
+  for (std::size_t i = 1; i < history_.size(); ++i) {
+    const auto& [t1, p1] = history_[i];
+    if (t > t1) continue;
+    const auto& [t0, p0] = history_[i - 1];
+    return lerp(p0, p1, t1 > t0 ? (t - t0) / (t1 - t0) : 1.0);
+  }
+  return history_.back().second;
+}
+
+Pose2 SlamEstimator::to_robot(const Pose2& g) const {
+  return Pose2(0.0, 0.0, delta_).compose(t0_.compose(g));
+}
+
+Pose2 SlamEstimator::undelta_pose() const {
+  return t0_.compose(graph_last_.compose(odo_last_scan_.inverse().compose(odo_.pose())));
+}
+
+Pose2 SlamEstimator::pose() const {
+  if (!have_scan_) return odo_.pose();
+  return Pose2(0.0, 0.0, delta_).compose(undelta_pose());
+}
+
+void SlamEstimator::update_heading(const HeadingReading& h) {
+  // A heading derived from odometry says nothing about the graph's frame.
+  if (!h.from_compass || !have_scan_) return;
+  const double offset = wrap_angle(h.heading_rad - undelta_pose().yaw);
+  sin_sum_ += std::sin(offset);
+  cos_sum_ += std::cos(offset);
+  delta_ = std::atan2(sin_sum_, cos_sum_);
+}
+
+void SlamEstimator::update_frame(const SensorFrame& frame) {
+  const int n =
+      std::min<int>(static_cast<int>(lidars_.size()), static_cast<int>(frame.lidar_scans.size()));
+  // The first lidar only: GraphSlam matches one sensor's scans.
+  if (n > 0 && !frame.lidar_fresh.empty() && frame.lidar_fresh[0]) {
+    add_scan(frame.lidar_scans[0], 0);
+    refresh_keyframes();
+  }
+}
+
+void SlamEstimator::add_scan(const LidarScan& scan, int lidar) {
+  const LidarSpec& spec = lidars_[static_cast<std::size_t>(lidar)];
+  const int beams = static_cast<int>(scan.ranges_m.size());
+  const double max_range = scan.max_range_m > 0 ? scan.max_range_m : spec.max_range_m;
+  // Robot poses at the knots (first beam ... stamp), in the frame of the pose at the stamp.
+  const double period = spec.rate_hz > 0 && beams > 0 ? 1.0 / (spec.rate_hz * beams) : 0.0;
+  const double turn_s = period * std::max(0, beams - 1);
+  const Pose2 at_stamp = odometry_at(scan.stamp_s);
+  const Pose2 inv = at_stamp.inverse();
+  for (int j = 0; j < kKeyframeKnots; ++j) {
+    const double t = scan.stamp_s - turn_s * (1.0 - double(j) / (kKeyframeKnots - 1));
+    knots_[static_cast<std::size_t>(j)] = inv.compose(odometry_at(t));
+  }
+  points_.clear();
+  double reach = 0.0;
+  for (int k = 0; k < beams; ++k) {
+    const double r = scan.ranges_m[static_cast<std::size_t>(k)];
+    if (!std::isfinite(r) || r < spec.min_range_m || r >= max_range) continue;
+    const double f = beams > 1 ? double(k) / (beams - 1) * (kKeyframeKnots - 1) : 0.0;
+    const int j = std::min(kKeyframeKnots - 2, static_cast<int>(f));
+    const Pose2 robot =
+        lerp(knots_[static_cast<std::size_t>(j)], knots_[static_cast<std::size_t>(j + 1)], f - j);
+    const Vec2 p = Vec2::from_angle(scan.angle_min_rad + k * scan.angle_increment_rad) * r;
+    points_.push_back(robot.compose(spec.mount).transform(p));
+    reach = std::max(reach, r);
+  }
+  // Voxel filter (the mean of the returns in each voxel, in voxel order): the 1450 returns of a
+  // turn lie millimetres apart near the robot; the matcher needs their shape, not their number.
+  if (config_.slam_voxel_m > 0 && !points_.empty()) {
+    const double v = config_.slam_voxel_m;
+    voxels_.clear();
+    for (const Vec2& p : points_) {
+      const std::int64_t ix = static_cast<std::int64_t>(std::floor(p.x / v));
+      const std::int64_t iy = static_cast<std::int64_t>(std::floor(p.y / v));
+      voxels_.emplace_back(ix * 2000003 + iy, p);
+    }
+    std::stable_sort(voxels_.begin(), voxels_.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    points_.clear();
+    for (std::size_t i = 0; i < voxels_.size();) {
+      std::size_t j = i;
+      Vec2 sum;
+      while (j < voxels_.size() && voxels_[j].first == voxels_[i].first) sum += voxels_[j++].second;
+      points_.push_back(sum / double(j - i));
+      i = j;
+    }
+  }
+  const long keyframes_before = slam_->stats().keyframes;
+  slam_->add_scan(at_stamp, points_);
+  if (!have_scan_) {
+    have_scan_ = true;
+    t0_ = at_stamp;
+  }
+  odo_last_scan_ = at_stamp;
+  graph_last_ = slam_->scan_pose(slam_->scans() - 1);
+  if (slam_->stats().keyframes > keyframes_before) {
+    KeyframeScan kf;
+    kf.pose = to_robot(graph_last_);
+    kf.lidar = lidar;
+    kf.scan = scan;
+    kf.knots = knots_;
+    keyframes_.push_back(std::move(kf));
+    keyframe_scan_index_.push_back(slam_->scans() - 1);
+    reference_.push_back(keyframes_.back().pose);
+    reach_m_.push_back(reach);
+  }
+}
+
+void SlamEstimator::refresh_keyframes() {
+  // Every keyframe at the current solution; the map is stale when one moved, at its farthest
+  // return, by more than the tolerance since the map was built.
+  double worst = 0.0;
+  for (std::size_t i = 0; i < keyframes_.size(); ++i) {
+    const Pose2 p = to_robot(slam_->scan_pose(keyframe_scan_index_[i]));
+    keyframes_[i].pose = p;
+    const double moved = (p.position - reference_[i].position).norm() +
+                         std::abs(wrap_angle(p.yaw - reference_[i].yaw)) * reach_m_[i];
+    worst = std::max(worst, moved);
+  }
+  if (worst > config_.slam_map_tolerance_m) {
+    ++revision_;
+    for (std::size_t i = 0; i < keyframes_.size(); ++i) reference_[i] = keyframes_[i].pose;
+  }
+}
+
+double SlamEstimator::end_segment() {
+  const double d = travelled_m_ - at_stop_m_;
+  at_stop_m_ = travelled_m_;
+  return d;
+}
+
+}  // namespace swarmmap::estimation
