@@ -79,10 +79,21 @@ const ConfigTable<EstimationConfig>& table() {
                 "kind slam: a keyframe (graph node, map input) after this much travel (m)");
     slam_number("slam_keyframe_angle_rad", &EstimationConfig::slam_keyframe_angle_rad, 0.01, 3.2,
                 "kind slam: ... or after this much turning (rad)");
+    slam_number("slam_search_window_m", &EstimationConfig::slam_search_window_m, 0.0, 2.0,
+                "kind slam: half-width in x and y of each scan's correlative search around the "
+                "odometry's prediction (m); 0 = refinement from the prediction only");
+    slam_number("slam_search_window_rad", &EstimationConfig::slam_search_window_rad, 0.0, 3.2,
+                "kind slam: ... and in yaw (rad)");
     slam_integer("slam_submap_keyframes", &EstimationConfig::slam_submap_keyframes, 2, 100000,
                  "kind slam: keyframes per submap");
     slam_integer("slam_optimize_every_n_nodes", &EstimationConfig::slam_optimize_every_n_nodes, 1,
                  100000, "kind slam: the pose graph is optimised every this many keyframes");
+    slam_number("slam_odometry_translation_noise",
+                &EstimationConfig::slam_odometry_translation_noise, 0.0, 1.0,
+                "kind slam: std of the odometry's travel per metre, a fraction (the graph's "
+                "odometry edges)");
+    slam_number("slam_odometry_rotation_noise", &EstimationConfig::slam_odometry_rotation_noise,
+                0.0, 1.0, "kind slam: std of the odometry's yaw per radian turned, a fraction");
     x.custom(
         "slam_loop_closure", "true | false",
         "kind slam: search older submaps for loop closures (false: local SLAM and odometry)",

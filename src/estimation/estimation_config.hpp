@@ -29,9 +29,13 @@ struct EstimationConfig {
   double slam_voxel_m = 0.05;       ///< a scan's returns averaged per voxel this big (m); 0 = all
   double slam_keyframe_distance_m = 0.2;    ///< a keyframe after this much travel (m)
   double slam_keyframe_angle_rad = 0.1745;  ///< ... or this much turning (rad)
+  double slam_search_window_m = 0.15;       ///< per-scan correlative search, half-width (m)
+  double slam_search_window_rad = 0.0873;   ///< ... in yaw (rad)
   int slam_submap_keyframes = 40;           ///< keyframes per submap
   int slam_optimize_every_n_nodes = 20;  ///< the pose graph is optimised every this many keyframes
-  bool slam_loop_closure = true;         ///< false: local SLAM and odometry only (an ablation)
+  double slam_odometry_translation_noise = 0.1;  ///< std of odometry travel per metre (fraction)
+  double slam_odometry_rotation_noise = 0.1;     ///< std of odometry yaw per radian (fraction)
+  bool slam_loop_closure = true;  ///< false: local SLAM and odometry only (an ablation)
   /// Keyframes moved by more than this (m, at their farthest return) make the map stale.
   double slam_map_tolerance_m = 0.01;
 };

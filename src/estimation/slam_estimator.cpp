@@ -30,6 +30,10 @@ slam::SlamOptions slam_options_for(const EstimationConfig& c) {
   o.submap_keyframes = c.slam_submap_keyframes;
   o.optimize_every_n_nodes = c.slam_optimize_every_n_nodes;
   o.loop_closure = c.slam_loop_closure;
+  o.local_window.linear_m = c.slam_search_window_m;
+  o.local_window.angular_rad = c.slam_search_window_rad;
+  o.odometry_translation_noise = c.slam_odometry_translation_noise;
+  o.odometry_rotation_noise = c.slam_odometry_rotation_noise;
   return o;
 }
 
