@@ -94,6 +94,32 @@ const ConfigTable<EstimationConfig>& table() {
                 "odometry edges)");
     slam_number("slam_odometry_rotation_noise", &EstimationConfig::slam_odometry_rotation_noise,
                 0.0, 1.0, "kind slam: std of the odometry's yaw per radian turned, a fraction");
+    slam_number(
+        "slam_max_scan_turn_rad", &EstimationConfig::slam_max_scan_turn_rad, 0.0, 7.0,
+        "kind slam: a scan during which the robot turned more than this (rad) is "
+        "neither matched nor kept; the odometry carries the pose across it; 0 = every scan");
+    x.custom(
+        "slam_odometry_prior", "true | false",
+        "kind slam: fuse each scan's match with the odometry's prediction by their information "
+        "(false: the match alone, as the replay)",
+        [only_slam](ConfigNode& n, EstimationConfig& c) {
+          only_slam(n, c, "slam_odometry_prior");
+          c.slam_odometry_prior = n.get<bool>("slam_odometry_prior", c.slam_odometry_prior);
+        },
+        [](const EstimationConfig& c, YAML::Node& n) {
+          if (c.kind == "slam") n["slam_odometry_prior"] = c.slam_odometry_prior;
+        });
+    x.custom(
+        "slam_odometry_compass", "true | false",
+        "kind slam: the odometry under the graph fuses the compass (an EKF as kind ekf); "
+        "false: wheels and gyro only",
+        [only_slam](ConfigNode& n, EstimationConfig& c) {
+          only_slam(n, c, "slam_odometry_compass");
+          c.slam_odometry_compass = n.get<bool>("slam_odometry_compass", c.slam_odometry_compass);
+        },
+        [](const EstimationConfig& c, YAML::Node& n) {
+          if (c.kind == "slam") n["slam_odometry_compass"] = c.slam_odometry_compass;
+        });
     x.custom(
         "slam_loop_closure", "true | false",
         "kind slam: search older submaps for loop closures (false: local SLAM and odometry)",

@@ -33,9 +33,14 @@ struct EstimationConfig {
   double slam_search_window_rad = 0.0873;   ///< ... in yaw (rad)
   int slam_submap_keyframes = 40;           ///< keyframes per submap
   int slam_optimize_every_n_nodes = 20;  ///< the pose graph is optimised every this many keyframes
-  double slam_odometry_translation_noise = 0.1;  ///< std of odometry travel per metre (fraction)
-  double slam_odometry_rotation_noise = 0.1;     ///< std of odometry yaw per radian (fraction)
-  bool slam_loop_closure = true;  ///< false: local SLAM and odometry only (an ablation)
+  double slam_odometry_translation_noise = 0.02;  ///< std of odometry travel per metre (fraction)
+  double slam_odometry_rotation_noise = 0.02;     ///< std of odometry yaw per radian (fraction)
+  /// Scans during which the robot turned more than this are not matched nor kept (rad); 0 = all.
+  double slam_max_scan_turn_rad = 0.0;
+  bool slam_odometry_prior = true;
+  bool slam_odometry_compass = true;  ///< the odometry fuses the compass (as kind ekf does)  ///<
+                                      ///< fuse each match with the odometry's prediction
+  bool slam_loop_closure = true;      ///< false: local SLAM and odometry only (an ablation)
   /// Keyframes moved by more than this (m, at their farthest return) make the map stale.
   double slam_map_tolerance_m = 0.01;
 };

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/pose2.hpp"
@@ -44,11 +45,12 @@ struct KeyframeScan {
   Pose2 pose;      ///< the robot at the scan's stamp (its last beam), at the current solution
   int lidar = 0;   ///< index into RobotDescription::lidars
   LidarScan scan;  ///< as taken
-  /// The robot's motion during the scan: its pose at kKeyframeKnots equally spaced times from the
-  /// first beam (knot 0) to the stamp (the last knot, the identity), in the frame of `pose`.
-  std::vector<Pose2> knots;
+  /// The robot's motion during the scan: (time s, robot pose in the frame of `pose`) at each
+  /// control step from the one that read the first beam to the one that read the last. A beam
+  /// was read, and is placed, at the first knot at or after its time (the beam's time from the
+  /// stamp, rate_hz and the number of beams).
+  std::vector<std::pair<double, Pose2>> knots;
 };
-inline constexpr int kKeyframeKnots = 9;
 
 class Estimator {
  public:

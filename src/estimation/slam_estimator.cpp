@@ -30,6 +30,7 @@ slam::SlamOptions slam_options_for(const EstimationConfig& c) {
   o.submap_keyframes = c.slam_submap_keyframes;
   o.optimize_every_n_nodes = c.slam_optimize_every_n_nodes;
   o.loop_closure = c.slam_loop_closure;
+  o.odometry_prior = c.slam_odometry_prior;
   o.local_window.linear_m = c.slam_search_window_m;
   o.local_window.angular_rad = c.slam_search_window_rad;
   o.odometry_translation_noise = c.slam_odometry_translation_noise;
@@ -43,10 +44,10 @@ SlamEstimator::SlamEstimator(const RobotDescription& d, const EstimationConfig& 
       // The odometry's own belief of wheel travel noise; the compass is not fused in it.
       odo_(ekf_config_for(d, c.ekf_wheel_travel_variance_m2_per_m)),
       slam_(std::make_unique<slam::GraphSlam>(slam_options_for(c))),
-      wheel_radius_m_(d.wheel_radius_m) {
+      wheel_radius_m_(d.wheel_radius_m),
+      compass_sigma_rad_(std::max(d.compass.noise, kEkfCompassSigmaFloorRad)) {
   if (lidars_.empty())
     throw Error(fmt::format("estimation kind slam needs a lidar; profile '{}' has none", d.name));
-  knots_.resize(kKeyframeKnots);
 }
 
 SlamEstimator::~SlamEstimator() = default;
@@ -110,7 +111,9 @@ Pose2 SlamEstimator::pose() const {
 
 void SlamEstimator::update_heading(const HeadingReading& h) {
   // A heading derived from odometry says nothing about the graph's frame.
-  if (!h.from_compass || !have_scan_) return;
+  if (!h.from_compass) return;
+  if (config_.slam_odometry_compass) odo_.update_compass(h.heading_rad, compass_sigma_rad_);
+  if (!have_scan_) return;
   const double offset = wrap_angle(h.heading_rad - undelta_pose().yaw);
   sin_sum_ += std::sin(offset);
   cos_sum_ += std::cos(offset);
@@ -131,26 +134,38 @@ void SlamEstimator::add_scan(const LidarScan& scan, int lidar) {
   const LidarSpec& spec = lidars_[static_cast<std::size_t>(lidar)];
   const int beams = static_cast<int>(scan.ranges_m.size());
   const double max_range = scan.max_range_m > 0 ? scan.max_range_m : spec.max_range_m;
-  // Robot poses at the knots (first beam ... stamp), in the frame of the pose at the stamp.
+  // The control steps that read the scan: from the first at or after the first beam's time to
+  // the first at or after the stamp. Their odometry, in the frame of the stamp's, are the knots.
   const double period = spec.rate_hz > 0 && beams > 0 ? 1.0 / (spec.rate_hz * beams) : 0.0;
-  const double turn_s = period * std::max(0, beams - 1);
-  const Pose2 at_stamp = odometry_at(scan.stamp_s);
+  const double t_first = scan.stamp_s - period * std::max(0, beams - 1);
+  constexpr double kEps = 1e-9;
+  std::size_t i0 = 0;
+  while (i0 + 1 < history_.size() && history_[i0].first < t_first - kEps) ++i0;
+  std::size_t i1 = i0;
+  while (i1 + 1 < history_.size() && history_[i1].first < scan.stamp_s - kEps) ++i1;
+  const Pose2 at_stamp = history_.empty() ? odo_.pose() : history_[i1].second;
   const Pose2 inv = at_stamp.inverse();
-  for (int j = 0; j < kKeyframeKnots; ++j) {
-    const double t = scan.stamp_s - turn_s * (1.0 - double(j) / (kKeyframeKnots - 1));
-    knots_[static_cast<std::size_t>(j)] = inv.compose(odometry_at(t));
+  knots_.clear();
+  for (std::size_t i = i0; i <= i1 && i < history_.size(); ++i)
+    knots_.emplace_back(history_[i].first, inv.compose(history_[i].second));
+  if (knots_.empty()) knots_.emplace_back(scan.stamp_s, Pose2{});
+  // A scan read during a fast turn (the 3pi+ turns on the spot at up to 7 rad/s: 1.2 rad in one
+  // 0.18 s turn of the lidar) is smeared by every error of its deskewing; skip it.
+  if (config_.slam_max_scan_turn_rad > 0 &&
+      std::abs(knots_.front().second.yaw) > config_.slam_max_scan_turn_rad) {
+    ++skipped_scans_;
+    return;
   }
   points_.clear();
   double reach = 0.0;
+  std::size_t j = 0;
   for (int k = 0; k < beams; ++k) {
     const double r = scan.ranges_m[static_cast<std::size_t>(k)];
+    const double tb = t_first + k * period;
+    while (j + 1 < knots_.size() && knots_[j].first < tb - kEps) ++j;
     if (!std::isfinite(r) || r < spec.min_range_m || r >= max_range) continue;
-    const double f = beams > 1 ? double(k) / (beams - 1) * (kKeyframeKnots - 1) : 0.0;
-    const int j = std::min(kKeyframeKnots - 2, static_cast<int>(f));
-    const Pose2 robot =
-        lerp(knots_[static_cast<std::size_t>(j)], knots_[static_cast<std::size_t>(j + 1)], f - j);
     const Vec2 p = Vec2::from_angle(scan.angle_min_rad + k * scan.angle_increment_rad) * r;
-    points_.push_back(robot.compose(spec.mount).transform(p));
+    points_.push_back(knots_[j].second.compose(spec.mount).transform(p));
     reach = std::max(reach, r);
   }
   // Voxel filter (the mean of the returns in each voxel, in voxel order): the 1450 returns of a

@@ -2,7 +2,8 @@
 // (slam/graph_slam.hpp), fed each fresh scan of the robot's first lidar inside the agent's step.
 //  - Odometry: an Ekf on the wheels and the gyro, without the compass (a purely relative motion
 //    estimate, as the graph's odometry edges want). Its poses over the last half second deskew
-//    each scan: beam k is placed from the robot's pose at its own time, not the scan's stamp.
+//    each scan: a beam is placed from the robot's pose at the control step that read it (the
+//    first step at or after the beam's time), not at the scan's stamp.
 //  - Scans: returns in [min_range, max_range), deskewed into the robot frame at the scan's stamp,
 //    averaged per voxel (slam_voxel_m), then GraphSlam::add_scan(odometry at the stamp, points).
 //  - Pose: the last scan's pose at the current graph solution, carried forward by the odometry
@@ -57,6 +58,8 @@ class SlamEstimator final : public Estimator {
   const slam::GraphSlam& graph_slam() const { return *slam_; }
   /// The rotation (rad) the compass puts between the graph's frame and the robot frame.
   double compass_rotation_rad() const { return delta_; }
+  /// Scans skipped for turning faster than slam_max_scan_turn_rad per scan.
+  long skipped_scans() const { return skipped_scans_; }
   /// The odometry alone (wheels + gyro), robot frame.
   Pose2 odometry() const { return odo_.pose(); }
 
@@ -72,6 +75,7 @@ class SlamEstimator final : public Estimator {
   Ekf odo_;
   std::unique_ptr<slam::GraphSlam> slam_;
   double wheel_radius_m_;
+  double compass_sigma_rad_;
   std::array<double, 2> last_wheels_{0.0, 0.0};
   double last_time_s_ = -1.0;
   double travelled_m_ = 0.0, at_stop_m_ = 0.0;
@@ -88,10 +92,11 @@ class SlamEstimator final : public Estimator {
   std::vector<Pose2> reference_;                  // pose of each keyframe in the current map
   std::vector<double> reach_m_;                   // farthest return of each keyframe
   std::uint64_t revision_ = 0;
+  long skipped_scans_ = 0;
 
   std::vector<Vec2> points_;
   std::vector<std::pair<std::int64_t, Vec2>> voxels_;
-  std::vector<Pose2> knots_;
+  std::vector<std::pair<double, Pose2>> knots_;
 };
 
 }  // namespace swarmmap::estimation

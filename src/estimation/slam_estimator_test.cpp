@@ -63,6 +63,9 @@ Drive drive(std::uint64_t seed, double noise_rel = 0.0) {
   const RobotDescription d = lidar_robot();
   EstimationConfig c;
   c.kind = "slam";
+  // The brain's belief must cover its odometry's error: these wheels turn 0.1 rad per metre
+  // wrong, so 10 % (the 3pi+ profile's default of 2 % would trust them too much).
+  c.slam_odometry_translation_noise = c.slam_odometry_rotation_noise = 0.1;
   SlamEstimator e(d, c);
   const auto walls = room();
   const LidarSpec& spec = d.lidars[0];
@@ -146,7 +149,7 @@ TEST(SlamEstimator, HoldsThePoseInASyntheticRoomWhereOdometryDrifts) {
   // Odometry alone: measured 1.38 m off after the 2 laps (12.6 m).
   EXPECT_GT(r.final_odometry_error_m, 1.0);
   ASSERT_GT(r.slam_error_m.size(), 250u);  // 5.5 scans a second for 50 s
-  // SLAM, 5 mm range noise: measured rms 3.5 mm, worst 9.8 mm, final 5.8 mm.
+  // SLAM, 5 mm range noise: measured rms 4.1 mm, worst 8.8 mm, final 6.1 mm.
   EXPECT_LT(rms(r.slam_error_m), 0.008);
   EXPECT_LT(worst(r.slam_error_m), 0.02);
   EXPECT_LT(r.final_slam_error_m, 0.012);
@@ -157,8 +160,9 @@ TEST(SlamEstimator, HoldsThePoseInASyntheticRoomWhereOdometryDrifts) {
 
 // The RPLidar A1 profile's noise has a 1 % relative part: 3 cm at 3 m. The likelihood field
 // keeps the maximum of the returns' Gaussians, so a noisy wall is a plateau as wide as its
-// noise and the match slides along it: measured rms 9.4 mm, worst 22.6 mm, final 14 mm (nearly
-// three times the 5 mm-noise figures). docs/slam.md "SLAM in the brain" has the consequence.
+// noise and the match slides along it: measured rms 9.8 mm, worst 22.5 mm, final 18.8 mm
+// (two to three times the 5 mm-noise figures). docs/slam.md "SLAM in the brain" has the
+// consequence.
 TEST(SlamEstimator, RelativeRangeNoiseCostsAccuracy) {
   const Drive r = drive(7, 0.01);
   EXPECT_LT(rms(r.slam_error_m), 0.015);

@@ -54,26 +54,23 @@ void OccupancyGridMap::insert(const Pose2& pose, const SensorFrame& frame) {
 }
 
 void OccupancyGridMap::insert_lidar_scan(const Pose2& robot_pose, int lidar, const LidarScan& ls,
-                                         const std::vector<Pose2>& knots) {
+                                         const std::vector<std::pair<double, Pose2>>& knots) {
   if (lidar < 0 || lidar >= static_cast<int>(lidars_.size()))
     throw Error(
         fmt::format("insert_lidar_scan: no lidar {} (the profile has {})", lidar, lidars_.size()));
   const LidarSpec& spec = lidars_[static_cast<std::size_t>(lidar)];
   scan_.clear();
   const int beams = static_cast<int>(ls.ranges_m.size());
-  if (knots.size() >= 2 && beams > 1 && model_config_.lidar_deskew) {
-    // Beam k at fraction k / (beams - 1) of the turn, between its two knots.
-    const int nk = static_cast<int>(knots.size());
+  if (!knots.empty() && beams > 1 && spec.rate_hz > 0 && model_config_.lidar_deskew) {
+    const double period = 1.0 / (spec.rate_hz * beams);
+    const double t_first = ls.stamp_s - (beams - 1) * period;
     beam_poses_.resize(static_cast<std::size_t>(beams));
+    std::size_t j = 0;
     for (int k = 0; k < beams; ++k) {
-      const double f = double(k) / (beams - 1) * (nk - 1);
-      const int j = std::min(nk - 2, static_cast<int>(f));
-      const Pose2& a = knots[static_cast<std::size_t>(j)];
-      const Pose2& b = knots[static_cast<std::size_t>(j + 1)];
-      const double t = f - j;
-      const Pose2 rel(a.position + (b.position - a.position) * t,
-                      wrap_angle(a.yaw + t * wrap_angle(b.yaw - a.yaw)));
-      beam_poses_[static_cast<std::size_t>(k)] = robot_pose.compose(rel).compose(spec.mount);
+      const double tb = t_first + k * period;
+      while (j + 1 < knots.size() && knots[j].first < tb - 1e-9) ++j;
+      beam_poses_[static_cast<std::size_t>(k)] =
+          robot_pose.compose(knots[j].second).compose(spec.mount);
     }
     add_lidar_scan(scan_, robot_pose.compose(spec.mount), ls, spec, model_config_, &beam_poses_);
   } else {

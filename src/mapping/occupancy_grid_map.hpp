@@ -10,6 +10,7 @@
 // a wall discovered on the way is replanned around (docs/mapping.md "The grid in the agent").
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "core/robot_description.hpp"
@@ -28,13 +29,14 @@ class OccupancyGridMap final : public Map {
                    InverseModelConfig model = {}, double footprint_free_radius_m = 0.0);
 
   void insert(const Pose2& pose, const SensorFrame& frame) override;
-  /// One scan of the profile's lidar `lidar`, the robot at `robot_pose` at the scan's stamp and,
-  /// beam by beam, at the poses interpolated between `knots` (the robot's poses at equally
-  /// spaced times from the first beam to the stamp, in the frame of robot_pose; empty: every
-  /// beam from robot_pose). The footprint is cleared at robot_pose. A SLAM keyframe
-  /// (estimation::KeyframeScan) goes in this way, at its corrected pose.
+  /// One scan of the profile's lidar `lidar`, the robot at `robot_pose` at the scan's stamp.
+  /// `knots`: (time s, robot pose in the frame of robot_pose) of the control steps that read
+  /// the scan, oldest first; beam k (its time from the stamp, rate_hz and the beam count) is cast
+  /// from the first knot at or after its time (empty: every beam from robot_pose). The footprint
+  /// is cleared at robot_pose. A SLAM keyframe (estimation::KeyframeScan) goes in this way, at
+  /// its corrected pose.
   void insert_lidar_scan(const Pose2& robot_pose, int lidar, const LidarScan& scan,
-                         const std::vector<Pose2>& knots);
+                         const std::vector<std::pair<double, Pose2>>& knots);
   /// Forgets every reading (the grid restarts unknown); the change is recorded.
   void clear();
   CellState state_at(Vec2 p) const override;

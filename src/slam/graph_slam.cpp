@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Dense>
+
 namespace swarmmap::slam {
 
 struct GraphSlam::Submap {
@@ -45,6 +47,25 @@ int pyramid_levels(const SlamOptions& o) {
   return l;
 }
 
+// The information matrix (x, y, yaw) of a match at `pose`: J^T J / s^2 of the residuals
+// 1 - M(T p), s^2 their variance at the optimum (Gauss-Newton's covariance estimate).
+Eigen::Matrix3d match_information(const LikelihoodGrid& grid, std::span<const Vec2> pts,
+                                  const Pose2& pose) {
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  double rr = 0;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  for (const Vec2& p : pts) {
+    Vec2 g;
+    const double m = grid.interpolate(pose.transform(p), &g);
+    const Eigen::Vector3d j(g.x, g.y, g.x * (-s * p.x - c * p.y) + g.y * (c * p.x - s * p.y));
+    h += j * j.transpose();
+    rr += (1 - m) * (1 - m);
+  }
+  const double n = static_cast<double>(pts.size());
+  const double var = n > 3 ? std::max(rr / (n - 3), 1e-4) : 1.0;
+  return h / var;
+}
+
 }  // namespace
 
 GraphSlam::GraphSlam(SlamOptions options) : o_(options) {
@@ -77,7 +98,26 @@ Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns) 
       const Pose2 in_submap = s.origin_local.inverse().compose(local);
       const MatchResult m = match_correlative(s.grid, returns, in_submap, w);
       const RefineResult r = refine(s.grid, returns, m.pose);
-      local = s.origin_local.compose(r.pose);
+      Pose2 fused = r.pose;
+      if (o_.odometry_prior && have_last_) {
+        // The prediction's information from the odometry step since the previous scan.
+        const Pose2 d = last_odometry_.inverse().compose(odometry);
+        const double sxy = o_.odometry_translation_noise * d.position.norm() + o_.prior_floor_m;
+        const double syaw = o_.odometry_rotation_noise * std::abs(d.yaw) +
+                            0.5 * o_.odometry_rotation_noise * d.position.norm() +
+                            o_.prior_floor_rad;
+        const Eigen::Vector3d hp(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw));
+        const Eigen::Matrix3d hm = match_information(s.grid, returns, r.pose);
+        const Eigen::Vector3d dm(r.pose.position.x - in_submap.position.x,
+                                 r.pose.position.y - in_submap.position.y,
+                                 wrap_angle(r.pose.yaw - in_submap.yaw));
+        const Eigen::Matrix3d total = hm + Eigen::Matrix3d(hp.asDiagonal());
+        const Eigen::Vector3d x = total.ldlt().solve(hm * dm);
+        if (x.allFinite())
+          fused = Pose2(in_submap.position.x + x(0), in_submap.position.y + x(1),
+                        wrap_angle(in_submap.yaw + x(2)));
+      }
+      local = s.origin_local.compose(fused);
       local_score_sum_ += r.score;
       ++local_matches_;
     }

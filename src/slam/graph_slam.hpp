@@ -39,6 +39,14 @@ struct SlamOptions {
   int optimize_every_n_nodes = 100;
   int loop_every_n_nodes = 3;  ///< a node in this many searches for closures
   bool loop_closure = true;    ///< false: local SLAM and odometry only (an ablation)
+  /// Fuse each scan's match with the odometry's prediction, weighting each by its information
+  /// (the match's from the Gauss-Newton Hessian, the odometry's from the noise figures above
+  /// over the step since the previous scan, plus prior_floor_*): along a corridor, where the
+  /// walls do not fix the position, the odometry keeps it. Off (the replay's default): the
+  /// match alone, as before.
+  bool odometry_prior = false;
+  double prior_floor_m = 0.001;    ///< least std of the prediction per scan (m)
+  double prior_floor_rad = 0.001;  ///< ... in yaw (rad)
 };
 
 struct SlamStats {
