@@ -22,9 +22,9 @@ TEST(SlamRun, SameSeedSameOutputs) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto m = read_metrics(a);
   const auto& r0 = m["robots"][0];
-  // The estimate follows the robot: measured ATE 0.016 m over these 30 s (seed 1).
+  // The estimate follows the robot: measured ATE 0.012 m over these 30 s (seed 1).
   EXPECT_LT(r0["ate_rmse_m"].get<double>(), 0.03);
-  EXPECT_GT(r0["map"]["explored_fraction"].get<double>(), 0.05);  // measured 0.070
+  EXPECT_GT(r0["map"]["explored_fraction"].get<double>(), 0.05);  // measured 0.071
   EXPECT_NE(slurp(a + "/scenario.resolved.yaml").find("slam_voxel_m"), std::string::npos);
   ASSERT_EQ(short_slam_run(b).exit_code, 0);
   expect_identical_runs(

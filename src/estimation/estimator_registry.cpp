@@ -28,8 +28,8 @@ const std::vector<EstimatorKind>& estimator_kinds() {
        }},
       {"slam",
        "graph SLAM on the first lidar: the GraphSlam of `swarmmap replay` fed scan by scan, "
-       "wheels + gyro as odometry, the compass fixing the frame's heading; the robot's map is "
-       "built from its keyframes at their corrected poses (docs/slam.md)",
+       "an EKF on wheels, gyro and compass as odometry, the compass fixing the frame's heading; "
+       "the robot's map is built from its keyframes at their corrected poses (docs/slam.md)",
        [](const RobotDescription& d, const EstimationConfig& c) -> std::unique_ptr<Estimator> {
          return std::make_unique<SlamEstimator>(d, c);
        }},

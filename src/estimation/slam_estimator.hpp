@@ -1,9 +1,9 @@
 // Graph SLAM behind the Estimator interface (kind `slam`): the GraphSlam of `swarmmap replay`
 // (slam/graph_slam.hpp), fed each fresh scan of the robot's first lidar inside the agent's step.
-//  - Odometry: an Ekf on the wheels and the gyro, without the compass (a purely relative motion
-//    estimate, as the graph's odometry edges want). Its poses over the last half second deskew
-//    each scan: a beam is placed from the robot's pose at the control step that read it (the
-//    first step at or after the beam's time), not at the scan's stamp.
+//  - Odometry: an Ekf on the wheels, the gyro and (slam_odometry_compass, the default) the
+//    compass, as kind ekf; without the compass a purely relative motion estimate. Its poses over
+//    the last half second deskew each scan: a beam is placed from the robot's pose at the control
+//    step that read it (the first step at or after the beam's time), not at the scan's stamp.
 //  - Scans: returns in [min_range, max_range), deskewed into the robot frame at the scan's stamp,
 //    averaged per voxel (slam_voxel_m), then GraphSlam::add_scan(odometry at the stamp, points).
 //  - Pose: the last scan's pose at the current graph solution, carried forward by the odometry
@@ -16,6 +16,8 @@
 //  - Keyframes: each keyframe's scan is kept with its pose at the current solution; when the
 //    graph (or delta) moves one by more than slam_map_tolerance_m at its farthest return,
 //    keyframe_revision() is bumped and the agent rebuilds its map from them (docs/slam.md).
+//  - Each match is fused with the odometry's prediction (SlamOptions::odometry_prior) unless
+//    slam_odometry_prior is false.
 // Robot frame; m, rad, s. It sees what the brain sees, never ground truth.
 #pragma once
 
