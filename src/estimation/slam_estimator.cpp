@@ -173,21 +173,23 @@ void SlamEstimator::add_scan(const LidarScan& scan, int lidar) {
   if (config_.slam_voxel_m > 0 && !points_.empty()) {
     const double v = config_.slam_voxel_m;
     voxels_.clear();
-    for (const Vec2& p : points_) {
-      const std::int64_t ix = static_cast<std::int64_t>(std::floor(p.x / v));
-      const std::int64_t iy = static_cast<std::int64_t>(std::floor(p.y / v));
-      voxels_.emplace_back(ix * 2000003 + iy, p);
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      const std::int64_t ix = static_cast<std::int64_t>(std::floor(points_[i].x / v));
+      const std::int64_t iy = static_cast<std::int64_t>(std::floor(points_[i].y / v));
+      voxels_.emplace_back(ix * 2000003 + iy, static_cast<std::int64_t>(i));
     }
-    std::stable_sort(voxels_.begin(), voxels_.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    points_.clear();
+    // By voxel, then by beam: the order a stable sort gives, without its buffer.
+    std::sort(voxels_.begin(), voxels_.end());
+    filtered_.clear();
     for (std::size_t i = 0; i < voxels_.size();) {
       std::size_t j = i;
       Vec2 sum;
-      while (j < voxels_.size() && voxels_[j].first == voxels_[i].first) sum += voxels_[j++].second;
-      points_.push_back(sum / double(j - i));
+      while (j < voxels_.size() && voxels_[j].first == voxels_[i].first)
+        sum += points_[static_cast<std::size_t>(voxels_[j++].second)];
+      filtered_.push_back(sum / double(j - i));
       i = j;
     }
+    points_.swap(filtered_);
   }
   const long keyframes_before = slam_->stats().keyframes;
   slam_->add_scan(at_stamp, points_);

@@ -97,7 +97,8 @@ class SlamEstimator final : public Estimator {
   long skipped_scans_ = 0;
 
   std::vector<Vec2> points_;
-  std::vector<std::pair<std::int64_t, Vec2>> voxels_;
+  std::vector<std::pair<std::int64_t, std::int64_t>> voxels_;  // (voxel key, return index)
+  std::vector<Vec2> filtered_;
   std::vector<std::pair<double, Pose2>> knots_;
 };
 
