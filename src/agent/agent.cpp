@@ -35,6 +35,7 @@ WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& o
        frame.has_gyro ? std::optional<double>(frame.gyro_z_rad_s) : std::nullopt});
   s_.estimator->update_heading({h, frame.has_compass});
   if (s_.scan_to_map) s_.scan_to_map->step(frame, *s_.estimator, *s_.map);
+  s_.estimator->update_frame(frame);
 
   const StepInput in{
       frame, inbox, outbox, frame.time_s, dt, h, steps_ % s_.config.mapping.every_steps == 0};

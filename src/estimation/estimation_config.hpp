@@ -49,6 +49,26 @@ struct EstimationConfig {
   /// kEkfCompassSigmaFloorRad.
   double ekf_compass_sigma_rad = 0.0;
   ScanToMapConfig scan_to_map;  ///< kind ekf
+
+  // kind slam (docs/slam.md "SLAM in the brain" argues each default from the RPLidar A1 and the
+  // 3pi+). The matcher's other settings are slam::SlamOptions' defaults, as in the replay.
+  double slam_resolution_m = 0.05;  ///< matching grid cell (m)
+  double slam_voxel_m = 0.05;       ///< a scan's returns averaged per voxel this big (m); 0 = all
+  double slam_keyframe_distance_m = 0.2;    ///< a keyframe after this much travel (m)
+  double slam_keyframe_angle_rad = 0.1745;  ///< ... or this much turning (rad)
+  double slam_search_window_m = 0.15;       ///< per-scan correlative search, half-width (m)
+  double slam_search_window_rad = 0.0873;   ///< ... in yaw (rad)
+  int slam_submap_keyframes = 40;           ///< keyframes per submap
+  int slam_optimize_every_n_nodes = 20;  ///< the pose graph is optimised every this many keyframes
+  double slam_odometry_translation_noise = 0.02;  ///< std of odometry travel per metre (fraction)
+  double slam_odometry_rotation_noise = 0.02;     ///< std of odometry yaw per radian (fraction)
+  /// Scans during which the robot turned more than this are not matched nor kept (rad); 0 = all.
+  double slam_max_scan_turn_rad = 0.0;
+  bool slam_odometry_prior = true;    ///< fuse each match with the odometry's prediction
+  bool slam_odometry_compass = true;  ///< the odometry fuses the compass (as kind ekf does)
+  bool slam_loop_closure = true;      ///< false: local SLAM and odometry only (an ablation)
+  /// Keyframes moved by more than this (m, at their farthest return) make the map stale.
+  double slam_map_tolerance_m = 0.01;
 };
 
 /// The least compass sigma the EKF assumes (rad, 0.5 deg): a magnetometer is never exact.

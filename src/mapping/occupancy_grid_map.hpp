@@ -10,6 +10,7 @@
 // a wall discovered on the way is replanned around (docs/mapping.md "The grid in the agent").
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "core/robot_description.hpp"
@@ -28,6 +29,16 @@ class OccupancyGridMap final : public Map {
                    InverseModelConfig model = {}, double footprint_free_radius_m = 0.0);
 
   void insert(const Pose2& pose, const SensorFrame& frame) override;
+  /// One scan of the profile's lidar `lidar`, the robot at `robot_pose` at the scan's stamp.
+  /// `knots`: (time s, robot pose in the frame of robot_pose) of the control steps that read
+  /// the scan, oldest first; beam k (its time from the stamp, rate_hz and the beam count) is cast
+  /// from the first knot at or after its time (empty: every beam from robot_pose). The footprint
+  /// is cleared at robot_pose. A SLAM keyframe (estimation::KeyframeScan) goes in this way, at
+  /// its corrected pose.
+  void insert_lidar_scan(const Pose2& robot_pose, int lidar, const LidarScan& scan,
+                         const std::vector<std::pair<double, Pose2>>& knots);
+  /// Forgets every reading (the grid restarts unknown); the change is recorded.
+  void clear();
   CellState state_at(Vec2 p) const override;
   double occupied_probability(Vec2 p) const override;
   CellStateGrid snapshot(const MapGeometry& window) const override;
@@ -53,6 +64,9 @@ class OccupancyGridMap final : public Map {
 
   OccupancyGrid grid_;
   RobotInverseModel model_;
+  std::vector<LidarSpec> lidars_;
+  InverseModelConfig model_config_;
+  std::vector<Pose2> beam_poses_;
   double footprint_r_;
   ScanUpdate scan_;
   CellBox known_;
