@@ -63,7 +63,6 @@ for case in sys.argv[2:]:
         return f"{at[max(keys)]:.3f}" if keys else "-"
     end = r.get("exploration_end") or {}
     reason = end.get("reason", "-") if isinstance(end, dict) else str(end)
-    t_end = end.get("t_s") if isinstance(end, dict) else None
     mp = r.get("map") or {}
     t90 = mp.get("t90_s")
     coll = r.get("collisions", 0)
