@@ -804,7 +804,8 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
     f.goal_m = geometry_.center(f.goal_cell.x, f.goal_cell.y);
     f.path_cost_m = best_g * cell;
     f.gain = config_.gain == FrontierGain::UnknownArea
-                 ? unknown_in_disc(f.goal_cell.x, f.goal_cell.y, config_.sensor_range_m / cell) *
+                 ? visible_.count_unknown(cells_, f.goal_cell.x, f.goal_cell.y,
+                                          config_.sensor_range_m / cell) *
                        cell * cell
                  : f.size_cells * cell;
     f.utility = 1.0;
@@ -840,7 +841,7 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     // Tighter, when it is cheap enough: a goal is an 8-neighbour of a frontier cell (within
     // sqrt 2 cells), so its disc lies in the disc of rc + 1.5 around that cell; a fallback goal
     // lies within goal_fallback_radius_m of the centroid. The largest such count bounds every
-    // frontier's gain.
+    // frontier's gain (which counts only the disc's Unknown cells in sight, fewer still).
     long long cells_total = 0;
     for (const Frontier& f : frontiers_) cells_total += f.size_cells;
     const double rc_cell = rc + 1.5;

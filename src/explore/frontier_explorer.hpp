@@ -25,6 +25,7 @@
 #include "core/vec2.hpp"
 #include "explore/disc_spans.hpp"
 #include "explore/frontier_explorer_config.hpp"
+#include "explore/visible_disc.hpp"
 #include "mapping/map_geometry.hpp"
 #include "planning/cost_field.hpp"
 #include "planning/costmap.hpp"
@@ -251,6 +252,7 @@ class FrontierExplorer {
   Grid<std::uint8_t> blocked_;      ///< 1 = not Free (unknown is never traversable)
   Grid<std::int32_t> row_unknown_;  ///< per row, unknown cells in [0, x) (width + 1 per row)
   DiscSpans disc_spans_;            ///< unknown_in_disc's row half-widths
+  VisibleDisc visible_;             ///< the gain's Unknown cells in sight of the goal
   // The Dijkstra runs on a window of the working grid around the robot (the whole grid when the
   // bound demands it); window cell (0, 0) is working cell (win_x0_, win_y0_).
   Grid<std::uint8_t> win_blocked_, win_cost_;

@@ -137,6 +137,62 @@ TEST(FrontierChoice, UnknownAreaGainCountsTheDiscAroundTheGoal) {
   EXPECT_NEAR(f[1].gain, 1 * 0.01, 1e-12);
 }
 
+// A room whose north wall is known, with unknown beyond it (outside the arena, say), and a
+// frontier on its east side (an unknown column before the east wall).
+const std::vector<std::string> kWalledRoom = {
+    "??????????",  // y = 6
+    "??????????",  // y = 5
+    "##########",  // y = 4
+    "#.......?#",  // y = 3
+    "#.......?#",  // y = 2
+    "#.......?#",  // y = 1
+    "##########",  // y = 0
+};
+
+TEST(FrontierChoice, UnknownAreaGainDoesNotCountUnknownBehindAKnownWall) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::UnknownArea;
+  c.sensor_range_m = 0.35;  // 3.5 cells: rows dy = 0, +-1, +-2, +-3 of half-width 3, 3, 2, 1
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kWalledRoom);
+  ex.update(map, Pose2(centre(map, 2, 2), 0.0), 0.0);
+  const auto f = ex.frontiers();
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].size_cells, 3);
+  ASSERT_EQ(f[0].goal_cell, (Cell{7, 2}));
+  // The disc around (7, 2) holds the Unknown cells (8, 1..3) in the room's east side and
+  // (6..8, 5) behind the north wall, and more past the map's drawn edge (a disc count gives 12).
+  // Only the first three are in sight.
+  EXPECT_NEAR(f[0].gain, 3 * 0.01, 1e-12);
+}
+
+// A wall drawn corner to corner (a diagonal, (1, 2) to (4, 5)) with unknown beyond it, and one
+// unknown cell (5, 2) in the room.
+const std::vector<std::string> kDiagonalWall = {
+    "#######",  // y = 6
+    "#???#.#",  // y = 5
+    "#??#..#",  // y = 4
+    "#?#..##",  // y = 3
+    "##...?#",  // y = 2
+    "#....##",  // y = 1
+    "#######",  // y = 0
+};
+
+TEST(FrontierChoice, UnknownAreaGainDoesNotSeeThroughADiagonalWall) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::UnknownArea;
+  c.sensor_range_m = 0.6;  // the whole room and the 6 cells beyond the wall
+  FrontierExplorer ex(c);
+  const auto map = draw_grid(kDiagonalWall);
+  ex.update(map, Pose2(centre(map, 2, 1), 0.0), 0.0);
+  const auto f = ex.frontiers();
+  ASSERT_EQ(f.size(), 1u);
+  ASSERT_EQ(f[0].goal_cell, (Cell{4, 2}));  // the one free 4-neighbour of (5, 2)
+  // Only (5, 2) is in sight: the ray up-left from (4, 2) steps from (3, 3) to (2, 4) between the
+  // wall cells (2, 3) and (3, 4), which a sensor's beam does not pass.
+  EXPECT_NEAR(f[0].gain, 1 * 0.01, 1e-12);
+}
+
 TEST(FrontierChoice, BiggerFrontierWinsWhenGainWeighsMore) {
   FrontierExplorerConfig c = exact_config();
   c.gain = FrontierGain::FrontierLength;
