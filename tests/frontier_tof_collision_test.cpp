@@ -44,20 +44,18 @@ TofRun tof_run(const std::string& tag, const std::vector<std::string>& extra) {
 
 // As shipped (follow_route: 1): the navigator follows the explorer's own routes (known-free
 // cells, 0.085 m off walls), and a route the ring finds blocked fails and plugs the explorer's
-// map: no contact. The same run with the navigator planning its own routes on the robot's map
-// (follow_route 0, what the scenario did before) touched wall 1 at 8.5 s (reversing onto the
-// route behind it) and at its north end at 86.6 s (cutting round it): 2 episodes, 3 contacts.
+// map: no contact. When this was added, the same run with the navigator planning its own routes
+// on the robot's map (follow_route 0) touched wall 1 at 8.5 s (reversing onto the route behind
+// it) and at its north end at 86.6 s (cutting round it): 2 episodes, 3 contacts. Since the
+// frontier gain counts only the unknown a goal can see, that variant no longer meets the wall in
+// these 100 s either, so the contrast is not asserted; the full-length figures per seed are in
+// docs/exploration.md (scripts/explore_targets.sh).
 TEST(FrontierTofRun, FollowingTheExplorersRoutesTheRingRobotTouchesNoWall) {
   const TofRun shipped = tof_run("tof_shipped", {});
   EXPECT_EQ(shipped.collisions, 0);
   EXPECT_EQ(shipped.collision_events, 0);
   EXPECT_GE(shipped.goals, 5);
-  EXPECT_GT(shipped.explored, 0.04);  // measured 0.062 (0.154 before): most of the corridor
-  const TofRun before =
-      tof_run("tof_own_routes", {"--set", "behaviour.explorer.follow_route=0", "--set",
-                                 "behaviour.explorer.retire_radius_m=0"});
-  EXPECT_GE(before.collisions, 1);  // measured 2
-  EXPECT_GE(before.collision_events, 1);
+  EXPECT_GT(shipped.explored, 0.04);  // most of the corridor
 }
 
 }  // namespace
