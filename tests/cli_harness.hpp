@@ -29,5 +29,9 @@ nlohmann::json read_metrics(const std::string& run_dir);
 /// each of `files` byte for byte (a gtest expectation).
 void expect_identical_runs(const std::string& a, const std::string& b,
                            const std::vector<std::string>& files);
+/// A text's lines, without their newlines.
+std::vector<std::string> lines_of(const std::string& text);
+/// The fields of one CSV line; "..." quoted fields may hold commas and "" quotes.
+std::vector<std::string> csv_fields(const std::string& line);
 
 }  // namespace swarmmap::test

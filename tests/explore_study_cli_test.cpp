@@ -16,38 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string l; std::getline(ss, l);) out.push_back(l);
-  return out;
-}
-
-// CSV fields of one line; "..." quoted fields may hold commas and "" quotes.
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (c == '"') {
-      if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else {
-        quoted = !quoted;
-      }
-    } else if (c == ',' && !quoted) {
-      f.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(cur);
-  return f;
-}
-
 const char* kHeader =
     "explorer,profile,world,seed,time_limit_s,estimator,t50_s,t90_s,explored_fraction,"
     "map_accuracy,false_free_cells,false_occupied_cells,occupied_precision,occupied_recall,"
@@ -86,7 +54,7 @@ TEST(StudyExplore, TinyStudyWritesConsistentNumbersAndTheSameFilesForAnyJobs) {
   ASSERT_GT(cov.size(), 6u);
   EXPECT_EQ(cov[0], "explorer,profile,world,seed,t_s,explored_fraction");
   for (std::size_t i = 1; i < cov.size(); ++i) {
-    const auto f = fields(cov[i]);
+    const auto f = csv_fields(cov[i]);
     ASSERT_EQ(f.size(), 6u) << cov[i];
     const double t = std::stod(f[4]), x = std::stod(f[5]);
     EXPECT_GE(t, 0.0);
@@ -97,7 +65,7 @@ TEST(StudyExplore, TinyStudyWritesConsistentNumbersAndTheSameFilesForAnyJobs) {
   }
   std::map<std::string, int> profiles;
   for (std::size_t i = 1; i < csv.size(); ++i) {
-    const auto f = fields(csv[i]);
+    const auto f = csv_fields(csv[i]);
     ASSERT_EQ(f.size(), 21u) << csv[i];
     EXPECT_TRUE(f[0] == "thesis-p2" || f[0] == "frontier") << csv[i];
     ++profiles[f[1]];
@@ -213,7 +181,7 @@ TEST(StudyExplore, FullGridTakesTheCaveAndLeavesOutSimpleRoomsWithoutASize) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto csv = lines_of(slurp(out + "/study.csv"));
   ASSERT_EQ(csv.size(), 1u + 6);  // maps 1-5 and the cave
-  EXPECT_EQ(fields(csv.back())[2], "cave");
+  EXPECT_EQ(csv_fields(csv.back())[2], "cave");
   std::string md = slurp(out + "/study.md");
   EXPECT_NE(md.find("**cave**: ../shared/datasets/stage/cave.png, 16 m x 16 m"), std::string::npos)
       << md;
@@ -227,8 +195,8 @@ TEST(StudyExplore, FullGridTakesTheCaveAndLeavesOutSimpleRoomsWithoutASize) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   csv = lines_of(slurp(out + "/study.csv"));
   ASSERT_EQ(csv.size(), 2u);
-  EXPECT_EQ(fields(csv[1])[2], "simple_rooms");
-  EXPECT_GT(std::stod(fields(csv[1])[8]), 0.0);  // it maps from the corridor start
+  EXPECT_EQ(csv_fields(csv[1])[2], "simple_rooms");
+  EXPECT_GT(std::stod(csv_fields(csv[1])[8]), 0.0);  // it maps from the corridor start
   fs::remove_all(out);
 }
 

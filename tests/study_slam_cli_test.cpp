@@ -17,38 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  for (std::string l; std::getline(ss, l);) out.push_back(l);
-  return out;
-}
-
-// CSV fields of one line ("..." fields may hold commas).
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> f;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (c == '"') {
-      if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else {
-        quoted = !quoted;
-      }
-    } else if (c == ',' && !quoted) {
-      f.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  f.push_back(cur);
-  return f;
-}
-
 // A ToF robot on map 1; the estimation block on line 6.
 std::string scenario(const std::string& estimation) {
   return "world: " + repo_root() +
@@ -140,11 +108,11 @@ TEST(StudySlam, SmallSetWritesOneRowPerEstimatorAndTheSameFilesForAnyJobs) {
   const auto csv = lines_of(slurp(a + "/study.csv"));
   ASSERT_GE(csv.size(), 4u);
   EXPECT_EQ(csv[0], kHeader);
-  const std::size_t columns = fields(kHeader).size();
+  const std::size_t columns = csv_fields(kHeader).size();
   // The first three rows: odometry, ekf, ekf+scan_to_map (registered kinds follow).
   const std::vector<std::string> first{"odometry", "ekf", "ekf+scan_to_map"};
   for (std::size_t i = 1; i < csv.size(); ++i) {
-    const auto f = fields(csv[i]);
+    const auto f = csv_fields(csv[i]);
     ASSERT_EQ(f.size(), columns) << csv[i];
     if (i <= 3) {
       EXPECT_EQ(f[0], first[i - 1]);
@@ -171,7 +139,7 @@ TEST(StudySlam, SmallSetWritesOneRowPerEstimatorAndTheSameFilesForAnyJobs) {
       EXPECT_EQ(f[15], "") << csv[i];
     }
   }
-  EXPECT_EQ(fields(csv[3])[5], "true");  // the ring's robot runs scan_to_map
+  EXPECT_EQ(csv_fields(csv[3])[5], "true");  // the ring's robot runs scan_to_map
   const std::string md = slurp(a + "/study.md");
   EXPECT_NE(md.find("## Scan-to-map on the ToF ring"), std::string::npos);
   EXPECT_NE(md.find("| thesis-map1 | pololu-3pi-plus | ekf+scan_to_map | 1 |"), std::string::npos);
@@ -184,7 +152,7 @@ TEST(StudySlam, ALidarRobotDoesNotRunTheRingsScanToMap) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto csv = lines_of(slurp(a + "/study.csv"));
   ASSERT_EQ(csv.size(), 2u);
-  const auto f = fields(csv[1]);
+  const auto f = csv_fields(csv[1]);
   EXPECT_EQ(f[5], "false");
   EXPECT_NE(f.back().find("lidar robot"), std::string::npos) << csv[1];
 }
