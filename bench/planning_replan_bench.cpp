@@ -193,19 +193,9 @@ const WindowSeq& windows() {
   return seq;
 }
 
-planning::InflationParams route_params() {
-  const agent::RoutePlanningConfig cfg;
-  planning::InflationParams ip;
-  ip.cell_size_m = cfg.cell_m;
-  ip.inscribed_radius_m = cfg.robot_radius_m + cfg.cell_m / 2;
-  ip.inflation_radius_m = std::max(cfg.inflation_radius_m, ip.inscribed_radius_m);
-  ip.cost_scaling_factor = cfg.cost_scaling;
-  return ip;
-}
-
 void BM_CostmapFull(benchmark::State& state) {
   const WindowSeq& s = windows();
-  const planning::InflationParams ip = route_params();
+  const planning::InflationParams ip = agent::route_inflation(agent::RoutePlanningConfig{});
   double cpu = 0.0;
   std::size_t k = 0;
   for (auto _ : state) {
@@ -220,7 +210,7 @@ BENCHMARK(BM_CostmapFull)->Iterations(kPass)->Unit(benchmark::kMicrosecond);
 
 void BM_CostmapIncremental(benchmark::State& state) {
   const WindowSeq& s = windows();
-  planning::IncrementalCostmap inc(route_params());
+  planning::IncrementalCostmap inc(agent::route_inflation(agent::RoutePlanningConfig{}));
   Grid<std::uint8_t> out;
   double cpu = 0.0;
   std::size_t k = 0;

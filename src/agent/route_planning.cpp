@@ -34,12 +34,12 @@ std::optional<planning::Cell> RoutePlanner::nearest_free(planning::Cell c) {
   return std::nullopt;
 }
 
-planning::InflationParams RoutePlanner::inflation() const {
+planning::InflationParams route_inflation(const RoutePlanningConfig& cfg) {
   planning::InflationParams ip;
-  ip.cell_size_m = cfg_.cell_m;
-  ip.inscribed_radius_m = cfg_.robot_radius_m + cfg_.cell_m / 2;
-  ip.inflation_radius_m = std::max(cfg_.inflation_radius_m, ip.inscribed_radius_m);
-  ip.cost_scaling_factor = cfg_.cost_scaling;
+  ip.cell_size_m = cfg.cell_m;
+  ip.inscribed_radius_m = cfg.robot_radius_m + cfg.cell_m / 2;
+  ip.inflation_radius_m = std::max(cfg.inflation_radius_m, ip.inscribed_radius_m);
+  ip.cost_scaling_factor = cfg.cost_scaling;
   return ip;
 }
 
@@ -77,7 +77,7 @@ void RoutePlanner::plan_over(const mapping::MapBox& extent, const Occupancy& occ
   const int ix = static_cast<int>(kx), iy = static_cast<int>(ky);
 
   if (cfg.robot_radius_m > 0) {
-    if (!costmap_) costmap_ = std::make_unique<planning::IncrementalCostmap>(inflation());
+    if (!costmap_) costmap_ = std::make_unique<planning::IncrementalCostmap>(route_inflation(cfg_));
     costmap_->update(ix, iy, out.workspace.cells);
     costmap_->window_costs(out.costmap);
   } else {

@@ -50,6 +50,11 @@ struct RoutePlanningConfig {
   bool avoid_unknown = false;
 };
 
+/// The costmap inflation a route planner with `cfg` uses: lethal out to the robot radius plus
+/// half a cell (so a cell centre in the band cannot hold the robot), decaying out to
+/// cfg.inflation_radius_m.
+planning::InflationParams route_inflation(const RoutePlanningConfig& cfg);
+
 struct PlannedRoute {
   planning::PlanStatus status = planning::PlanStatus::NoPath;
   std::vector<Vec2> waypoints;  ///< metres, start (current position) first
@@ -92,7 +97,6 @@ class RoutePlanner {
   // One query on the grid built from `blocked` and out.costmap.
   void solve_on(const Grid<std::uint8_t>& blocked, Vec2 from, Vec2 to, PlannedRoute& out);
   std::optional<planning::Cell> nearest_free(planning::Cell c);
-  planning::InflationParams inflation() const;
 
   RoutePlanningConfig cfg_;
   std::unique_ptr<planning::IncrementalCostmap> costmap_;

@@ -11,6 +11,7 @@
 #include "core/rng.hpp"
 #include "sim/box2d_world.hpp"
 #include "sim/thesis_map1_fixture.hpp"
+#include "world/polygon_ops.hpp"
 
 namespace swarmmap::sim {
 namespace {
@@ -172,7 +173,7 @@ TEST(RayCaster, DiscClearanceHintChangesNoAnswer) {
       ++blocked;
       ASSERT_GE(kept, 0);
       const Segment& s = g.segments()[kept];
-      EXPECT_LT(distance_to_segment(c, s.a, s.b), r + 1e-12);
+      EXPECT_LT(world::distance_to_segment(c, s.a, s.b), r + 1e-12);
     }
   }
   EXPECT_GT(blocked, 2000);

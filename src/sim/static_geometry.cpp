@@ -3,28 +3,9 @@
 #include <fmt/format.h>
 #include <algorithm>
 
+#include "world/polygon_ops.hpp"
+
 namespace swarmmap::sim {
-
-bool polygon_contains(const std::vector<Vec2>& poly, Vec2 p) {
-  bool inside = false;
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2 a = poly[i], b = poly[j];
-    if ((a.y > p.y) != (b.y > p.y)) {
-      const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-      if (p.x < x) inside = !inside;
-    }
-  }
-  return inside;
-}
-
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 e = b - a;
-  const double len2 = e.squared_norm();
-  double s = len2 > 0 ? (p - a).dot(e) / len2 : 0.0;
-  s = std::clamp(s, 0.0, 1.0);
-  return distance(p, a + e * s);
-}
 
 void StaticGeometry::add_outline(ObstacleKind kind, int index, std::string name,
                                  std::vector<Vec2> outline, const world::Surface& surface) {
@@ -94,11 +75,11 @@ StaticGeometry::StaticGeometry(const world::World& world) : arena_(world.arena) 
 
 std::optional<int> StaticGeometry::overlapping_obstacle(Vec2 c, double r) const {
   for (const Segment& s : segments_)
-    if (distance_to_segment(c, s.a, s.b) < r) return s.obstacle;
+    if (world::distance_to_segment(c, s.a, s.b) < r) return s.obstacle;
   for (const Circle& k : circles_)
     if (distance(c, k.center) < r + k.radius) return k.obstacle;
   for (std::size_t i = 0; i < obstacles_.size(); ++i)
-    if (!obstacles_[i].outline.empty() && polygon_contains(obstacles_[i].outline, c))
+    if (!obstacles_[i].outline.empty() && world::point_in_polygon(obstacles_[i].outline, c))
       return static_cast<int>(i);
   return std::nullopt;
 }

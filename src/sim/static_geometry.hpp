@@ -66,9 +66,4 @@ class StaticGeometry {
   std::optional<world::Arena> arena_;
 };
 
-/// Even-odd point-in-polygon test.
-bool polygon_contains(const std::vector<Vec2>& polygon, Vec2 p);
-/// Distance (m) from p to the segment ab.
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
-
 }  // namespace swarmmap::sim
