@@ -12,10 +12,21 @@ endif()
 option(SWARMMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SWARMMAP_BENCH "Build the benchmarks in bench/" ON)
 option(SWARMMAP_TESTS "Build the tests" ON)
+option(SWARMMAP_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; `make fuzz`)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SWARMMAP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SWARMMAP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SWARMMAP_FUZZ needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Everything instrumented for coverage and checked by ASan + UBSan; libFuzzer's main is linked
+  # only into the fuzz targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -161,6 +172,8 @@ if(SWARMMAP_TESTS)
                          WORKING_DIRECTORY ${SWARMMAP_ROOT})
   endif()
 endif()
+
+include(fuzz/fuzz.cmake)
 
 if(SWARMMAP_BENCH)
   find_package(benchmark REQUIRED)

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <vector>
 
 namespace swarmmap {
 
@@ -31,9 +32,47 @@ ConfigNode ConfigNode::load_file(const std::string& path) {
   return parse(ss.str(), path);
 }
 
+namespace {
+
+// Every reader takes a mapping's keys as names; a key that is itself a sequence or a mapping
+// ({[a, b]: 1}, `? [a]`) would make yaml-cpp throw from deep inside a reader, so it is refused
+// once, here, at its line. Iterative (an explicit stack), so that a deeply nested file cannot
+// exhaust the call stack; bounded, because aliases can make a small file a huge tree ("billion
+// laughs") that every reader would walk.
+constexpr std::size_t kMaxYamlNodes = 1'000'000;
+
+void check_keys_are_names(const YAML::Node& root, const std::string& name) {
+  std::vector<YAML::Node> stack{root};
+  std::size_t visited = 0;
+  while (!stack.empty()) {
+    if (++visited > kMaxYamlNodes)
+      throw Error(
+          name, 0,
+          fmt::format("more than {} YAML nodes (aliases that expand too far?)", kMaxYamlNodes));
+    const YAML::Node n = stack.back();
+    stack.pop_back();
+    if (n.IsMap()) {
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar()) {
+          const YAML::Mark m = kv.first.Mark();
+          throw Error(name, m.is_null() ? 0 : m.line + 1,
+                      "a key must be a plain name, not a list or a mapping");
+        }
+        stack.push_back(kv.second);
+      }
+    } else if (n.IsSequence()) {
+      for (const auto& item : n) stack.push_back(item);
+    }
+  }
+}
+
+}  // namespace
+
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& name) {
   try {
-    return ConfigNode(YAML::Load(text), std::make_shared<const std::string>(name), "");
+    YAML::Node root = YAML::Load(text);
+    check_keys_are_names(root, name);
+    return ConfigNode(std::move(root), std::make_shared<const std::string>(name), "");
   } catch (const YAML::Exception& e) {
     throw Error(name, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax error: " + e.msg);
   }

@@ -55,6 +55,38 @@ TEST(ConfigNode, SyntaxErrorHasLine) {
   }
 }
 
+TEST(ConfigNode, AKeyThatIsAListOrAMappingIsRefusedAtItsLine) {
+  // Found by fuzzing the world loader: `{name: a,  [2.4, 1]: 3}` made a reader's key conversion
+  // throw a yaml-cpp exception past every error handler (exit 1, "internal error").
+  for (const char* text : {"a: 1\nb: {name: w,  [2.4, 1]: 3}\n", "a: 1\n? {x: 1}\n: 2\n",
+                           "a:\n  - ok: 1\n  - ? [k]\n    : v\n"}) {
+    try {
+      ConfigNode::parse(text, "w.yaml");
+      FAIL() << "expected an Error for " << text;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.file(), "w.yaml");
+      EXPECT_GE(e.line(), 2) << text;
+      EXPECT_NE(std::string(e.what()).find("a key must be a plain name"), std::string::npos);
+    }
+  }
+}
+
+TEST(ConfigNode, AliasesThatExpandTooFarAreRefused) {
+  // 10 levels of 10 aliases each: a 600-byte file that is a tree of 10^10 nodes.
+  std::string text = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i <= 10; ++i) {
+    text += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) text += (k ? ", *l" : "*l") + std::to_string(i - 1);
+    text += "]\n";
+  }
+  try {
+    ConfigNode::parse(text, "bomb.yaml");
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("aliases"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ConfigNode, MissingFileIsAnError) {
   EXPECT_THROW(ConfigNode::load_file("/nonexistent/x.yaml"), Error);
 }

@@ -1,0 +1,26 @@
+# Frontier exploration (issue 10 section 5) of thesis map 1 from section 1 with the
+# pololu-3pi-plus-lidar profile, on the robot's own log-odds occupancy grid (2.5 cm cells), for at most
+# 300 s, on the gyro + compass EKF; the explorer ends the phase with its reason (explored / time_up / stuck), then the robot
+# plans back to its start on the grid and follows the route. metrics.json: robots[0].map
+# (explored_fraction, map_accuracy, false_free_cells, t50_s, t90_s) and
+# robots[0].exploration_end; coverage.csv over time; map_r0.pgm/yaml trinary.
+name: explore-frontier-lidar-map1
+world: ../worlds/thesis-map1.yaml
+seed: 1
+duration_s: 600
+robots:
+  - {name: r0, profile: pololu-3pi-plus-lidar, start: section1}
+behaviour:
+  mission:
+    - {phase: explore, duration_s: 300}
+    - {phase: plan}
+    - {phase: follow, duration_s: 300}
+  goal: {at: start, radius: 0.2}
+  explorer:
+    kind: frontier
+    robot_radius_m: 0.1        # the body's 0.0485 m plus 5 cm: goals and routes keep off walls
+    sensor_range_m: 3.0
+    retire_radius_m: 0.3       # retire frontier cells the lidar cannot resolve (docs/exploration.md)
+  estimation: {kind: ekf}
+  mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
+  navigation: {controller: lqr, robot_radius_m: 0.075, cruise_wheel_speed_rad_s: 20}

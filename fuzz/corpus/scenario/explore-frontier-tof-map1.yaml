@@ -1,0 +1,31 @@
+# Frontier exploration (issue 10 section 5) of thesis map 1 from section 1 with the
+# pololu-3pi-plus profile, on the robot's own log-odds occupancy grid (2.5 cm cells), for at most
+# 600 s, on the gyro + compass EKF; the explorer ends the phase with its reason (explored / time_up / stuck), then the robot
+# plans back to its start on the grid and follows the route. metrics.json: robots[0].map
+# (explored_fraction, map_accuracy, false_free_cells, t50_s, t90_s) and
+# robots[0].exploration_end; coverage.csv over time; map_r0.pgm/yaml trinary.
+name: explore-frontier-tof-map1
+world: ../worlds/thesis-map1.yaml
+seed: 1
+duration_s: 900
+robots:
+  - {name: r0, profile: pololu-3pi-plus, start: section1}
+behaviour:
+  mission:
+    - {phase: explore, duration_s: 600}
+    - {phase: plan}
+    - {phase: follow, duration_s: 300}
+  goal: {at: start, radius: 0.2}
+  explorer:
+    kind: frontier
+    robot_radius_m: 0.085
+    sensor_range_m: 1.2
+    # The navigator follows the explorer's own routes (known-free, 0.085 m off walls) and a route
+    # the ring finds blocked ahead fails and plugs the explorer's map there: thin walls the
+    # cones' grazing rays clear no longer lure the robot through them (docs/exploration.md,
+    # "The ToF ring": collisions 22 -> 2 over seeds 1-5).
+    follow_route: 1
+    retire_radius_m: 0.3       # retire frontier cells the cones cannot resolve
+  estimation: {kind: ekf}
+  mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
+  navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}
