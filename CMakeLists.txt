@@ -30,6 +30,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(BZip2 REQUIRED)
+find_package(ZLIB REQUIRED)  # team/: map deltas are deflated, packets carry a CRC-32
 find_package(Ceres REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only: Beast (HTTP + WebSocket) and Asio for the viewer
 if(SWARMMAP_TESTS)
@@ -89,7 +90,7 @@ swarmmap_module(explore DEPS swarmmap_core swarmmap_mapping swarmmap_planning)
 if(TARGET explore_tests)
   target_link_libraries(explore_tests PRIVATE swarmmap_world)
 endif()
-swarmmap_module(team DEPS swarmmap_core swarmmap_mapping)
+swarmmap_module(team DEPS swarmmap_core swarmmap_mapping ZLIB::ZLIB)
 swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping swarmmap_planning
                 swarmmap_control swarmmap_explore swarmmap_team swarmmap_slam)
 swarmmap_module(eval DEPS swarmmap_core swarmmap_world)

@@ -7,7 +7,7 @@ packages=(
   libbox2d-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libfmt-dev libspdlog-dev libcairo2-dev libpng-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libbz2-dev libceres-dev
+  libbz2-dev libceres-dev zlib1g-dev
   libboost-dev
   chromium
 )

@@ -16,6 +16,23 @@ namespace swarmmap::team {
 class WireWriter {
  public:
   void u8(std::uint8_t v) { bytes_.push_back(v); }
+  void u16(std::uint16_t v) {
+    bytes_.push_back(static_cast<std::uint8_t>(v));
+    bytes_.push_back(static_cast<std::uint8_t>(v >> 8));
+  }
+  void i16(std::int16_t v) { u16(static_cast<std::uint16_t>(v)); }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  /// Raw bytes, no length prefix (the caller writes the length when the reader needs one).
+  void bytes(const std::uint8_t* data, std::size_t n) {
+    bytes_.insert(bytes_.end(), data, data + n);
+  }
+  std::size_t size() const { return bytes_.size(); }
+  /// Overwrites 4 bytes at `at` (a length or checksum known only once the rest is written).
+  void patch_u32(std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes_[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+  }
   void u32(std::uint32_t v) {
     for (int i = 0; i < 4; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
   }
@@ -105,6 +122,59 @@ class WireReader {
   }
   const std::vector<std::uint8_t>& b_;
   std::size_t pos_ = 0;
+};
+
+/// A reader for bytes from the radio, which may be anything: it never throws and never reads
+/// past the end. A read past the end returns 0 and sets failed(), which stays set, so a decoder
+/// reads a whole record and checks failed() once (the receive path has no exceptions).
+class WireCursor {
+ public:
+  WireCursor(const std::uint8_t* data, std::size_t size) : p_(data), n_(size) {}
+  std::uint8_t u8() { return need(1) ? p_[pos_++] : 0; }
+  std::uint16_t u16() {
+    if (!need(2)) return 0;
+    const auto v = static_cast<std::uint16_t>(p_[pos_] | (p_[pos_ + 1] << 8));
+    pos_ += 2;
+    return v;
+  }
+  std::int16_t i16() { return static_cast<std::int16_t>(u16()); }
+  std::uint32_t u32() {
+    if (!need(4)) return 0;
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(p_[pos_++]) << (8 * i);
+    return v;
+  }
+  std::int32_t i32() { return static_cast<std::int32_t>(u32()); }
+  std::uint64_t u64() {
+    if (!need(8)) return 0;
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(p_[pos_++]) << (8 * i);
+    return v;
+  }
+  /// n raw bytes (a pointer into the buffer), or nullptr when fewer remain.
+  const std::uint8_t* bytes(std::size_t n) {
+    if (!need(n)) return nullptr;
+    const std::uint8_t* at = p_ + pos_;
+    pos_ += n;
+    return at;
+  }
+  std::size_t remaining() const { return n_ - pos_; }
+  bool failed() const { return failed_; }
+  /// Everything read, nothing left over, nothing missing.
+  bool done() const { return !failed_ && pos_ == n_; }
+
+ private:
+  bool need(std::size_t k) {
+    if (failed_ || n_ - pos_ < k) {
+      failed_ = true;
+      return false;
+    }
+    return true;
+  }
+  const std::uint8_t* p_;
+  std::size_t n_;
+  std::size_t pos_ = 0;
+  bool failed_ = false;
 };
 
 }  // namespace swarmmap::team

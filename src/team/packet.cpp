@@ -1,0 +1,239 @@
+#include "team/packet.hpp"
+
+#include <zlib.h>
+
+#include <type_traits>
+
+#include "team/wire.hpp"
+
+namespace swarmmap::team {
+
+namespace {
+
+constexpr std::size_t kCrcOffset = 10;      // header: version type sender seq length | crc
+constexpr std::size_t kMemberBytes = 4;     // id u16, address u16
+constexpr std::size_t kListFixedBytes = 8;  // term u32, master u16, count u16
+constexpr std::size_t kFragmentFixedBytes = 16;
+
+void write_members(WireWriter& w, const std::vector<Member>& members) {
+  w.u16(static_cast<std::uint16_t>(members.size()));
+  for (const Member& m : members) {
+    w.u16(m.id);
+    w.u16(m.address);
+  }
+}
+
+bool read_members(WireCursor& c, std::vector<Member>& out) {
+  const std::uint16_t n = c.u16();
+  if (c.failed() || c.remaining() != static_cast<std::size_t>(n) * kMemberBytes) return false;
+  out.resize(n);
+  for (Member& m : out) {
+    m.id = c.u16();
+    m.address = c.u16();
+  }
+  return !c.failed();
+}
+
+void write_payload(WireWriter& w, const Payload& p) {
+  std::visit(
+      [&w](const auto& m) {
+        using T = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, JoinRequest>) {
+          w.u16(m.address);
+        } else if constexpr (std::is_same_v<T, JoinAccept> || std::is_same_v<T, MemberList>) {
+          w.u32(m.term);
+          w.u16(m.master);
+          write_members(w, m.members);
+        } else if constexpr (std::is_same_v<T, Heartbeat>) {
+          w.u32(m.term);
+          w.u16(m.master);
+          w.u16(m.member_count);
+        } else if constexpr (std::is_same_v<T, Drop>) {
+          w.u32(m.term);
+          w.u16(m.master);
+          w.u16(m.dropped);
+        } else if constexpr (std::is_same_v<T, MasterAnnounce>) {
+          w.u32(m.term);
+          w.u16(m.master);
+          w.u16(m.previous_master);
+        } else if constexpr (std::is_same_v<T, MapFragment>) {
+          w.u32(m.delta_version);
+          w.u32(m.base_version);
+          w.u16(m.index);
+          w.u16(m.count);
+          w.u32(m.blob_bytes);
+          w.bytes(m.data.data(), m.data.size());
+        } else if constexpr (std::is_same_v<T, Ack>) {
+          w.u8(static_cast<std::uint8_t>(m.of));
+          w.u32(m.value);
+        }
+      },
+      p);
+}
+
+// The payload of a packet of type `type` (1 .. 8), or nullopt when it does not parse exactly.
+std::optional<Payload> read_payload(std::uint8_t type, const std::uint8_t* data, std::size_t n) {
+  WireCursor c(data, n);
+  switch (static_cast<PacketType>(type)) {
+    case PacketType::JoinRequest: {
+      JoinRequest m;
+      m.address = c.u16();
+      if (c.done()) return m;
+      return std::nullopt;
+    }
+    case PacketType::JoinAccept:
+    case PacketType::MemberList: {
+      JoinAccept m;
+      m.term = c.u32();
+      m.master = c.u16();
+      if (!read_members(c, m.members)) return std::nullopt;
+      if (type == static_cast<std::uint8_t>(PacketType::JoinAccept)) return m;
+      return MemberList{m.term, m.master, std::move(m.members)};
+    }
+    case PacketType::Heartbeat: {
+      Heartbeat m;
+      m.term = c.u32();
+      m.master = c.u16();
+      m.member_count = c.u16();
+      if (c.done()) return m;
+      return std::nullopt;
+    }
+    case PacketType::Drop: {
+      Drop m;
+      m.term = c.u32();
+      m.master = c.u16();
+      m.dropped = c.u16();
+      if (c.done()) return m;
+      return std::nullopt;
+    }
+    case PacketType::MasterAnnounce: {
+      MasterAnnounce m;
+      m.term = c.u32();
+      m.master = c.u16();
+      m.previous_master = c.u16();
+      if (c.done()) return m;
+      return std::nullopt;
+    }
+    case PacketType::MapFragment: {
+      MapFragment m;
+      m.delta_version = c.u32();
+      m.base_version = c.u32();
+      m.index = c.u16();
+      m.count = c.u16();
+      m.blob_bytes = c.u32();
+      if (c.failed() || m.count == 0 || m.index >= m.count || c.remaining() == 0 ||
+          c.remaining() > m.blob_bytes)
+        return std::nullopt;
+      const std::size_t k = c.remaining();
+      const std::uint8_t* d = c.bytes(k);
+      m.data.assign(d, d + k);
+      return m;
+    }
+    case PacketType::Ack: {
+      Ack m;
+      const std::uint8_t of = c.u8();
+      m.value = c.u32();
+      if (!c.done() || of < 1 || of > std::variant_size_v<Payload>) return std::nullopt;
+      m.of = static_cast<PacketType>(of);
+      return m;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::uint32_t crc32_of(const std::uint8_t* data, std::size_t size, std::uint32_t crc) {
+  // zlib's crc32 takes uInt lengths; packets are far below 4 GiB, larger ranges go in pieces.
+  uLong c = crc;
+  while (size > 0) {
+    const uInt piece = size > 0x40000000u ? 0x40000000u : static_cast<uInt>(size);
+    c = ::crc32(c, data, piece);
+    data += piece;
+    size -= piece;
+  }
+  return static_cast<std::uint32_t>(c);
+}
+
+std::vector<std::uint8_t> encode(const Packet& packet) {
+  WireWriter w;
+  w.u8(kWireVersion);
+  w.u8(static_cast<std::uint8_t>(packet.type()));
+  w.u16(packet.sender);
+  w.u32(packet.sequence);
+  w.u16(0);  // payload length, patched below
+  w.u32(0);  // CRC-32, patched below
+  write_payload(w, packet.payload);
+  std::vector<std::uint8_t> b = w.take();
+  const std::size_t len = b.size() - kHeaderBytes;
+  b[8] = static_cast<std::uint8_t>(len);
+  b[9] = static_cast<std::uint8_t>(len >> 8);
+  std::uint32_t crc = crc32_of(b.data(), kCrcOffset);
+  crc = crc32_of(b.data() + kHeaderBytes, len, crc);
+  for (int i = 0; i < 4; ++i) b[kCrcOffset + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+  return b;
+}
+
+std::size_t max_members(std::size_t packet_bytes) {
+  if (packet_bytes < kHeaderBytes + kListFixedBytes) return 0;
+  return std::min<std::size_t>((packet_bytes - kHeaderBytes - kListFixedBytes) / kMemberBytes,
+                               0xffff);
+}
+
+std::size_t max_fragment_data(std::size_t packet_bytes) {
+  if (packet_bytes <= kHeaderBytes + kFragmentFixedBytes) return 0;
+  return std::min<std::size_t>(packet_bytes - kHeaderBytes - kFragmentFixedBytes,
+                               0xffff - kFragmentFixedBytes);
+}
+
+std::optional<Packet> decode(const std::uint8_t* data, std::size_t size, std::size_t packet_bytes,
+                             DecodeStats& stats) noexcept {
+  if (size > packet_bytes) {
+    ++stats.oversized;
+    return std::nullopt;
+  }
+  // The version is checked before anything else: another version may lay its header out
+  // differently, so nothing after the first byte means anything until it matches.
+  if (size >= 1 && data[0] != kWireVersion) {
+    ++stats.unknown_version;
+    return std::nullopt;
+  }
+  if (size < kHeaderBytes) {
+    ++stats.truncated;
+    return std::nullopt;
+  }
+  WireCursor h(data, kHeaderBytes);
+  h.u8();
+  const std::uint8_t type = h.u8();
+  Packet p;
+  p.sender = h.u16();
+  p.sequence = h.u32();
+  const std::size_t len = h.u16();
+  const std::uint32_t crc = h.u32();
+  if (len > size - kHeaderBytes) {
+    ++stats.truncated;
+    return std::nullopt;
+  }
+  if (crc32_of(data + kHeaderBytes, len, crc32_of(data, kCrcOffset)) != crc) {
+    ++stats.bad_checksum;
+    return std::nullopt;
+  }
+  if (type < 1 || type > std::variant_size_v<Payload>) {
+    ++stats.unknown_type;
+    return std::nullopt;
+  }
+  if (len != size - kHeaderBytes) {  // bytes after the payload: not a packet this version wrote
+    ++stats.malformed;
+    return std::nullopt;
+  }
+  std::optional<Payload> body = read_payload(type, data + kHeaderBytes, len);
+  if (!body) {
+    ++stats.malformed;
+    return std::nullopt;
+  }
+  p.payload = std::move(*body);
+  ++stats.ok;
+  return p;
+}
+
+}  // namespace swarmmap::team
