@@ -10,9 +10,9 @@ namespace swarmmap::team {
 
 namespace {
 
-constexpr std::size_t kCrcOffset = 10;      // header: version type sender seq length | crc
-constexpr std::size_t kMemberBytes = 4;     // id u16, address u16
-constexpr std::size_t kListFixedBytes = 8;  // term u32, master u16, count u16
+constexpr std::size_t kCrcOffset = 10;       // header: version type sender seq length | crc
+constexpr std::size_t kMemberBytes = 4;      // id u16, address u16
+constexpr std::size_t kListFixedBytes = 10;  // term u32, master u16, version u16, count u16
 constexpr std::size_t kFragmentFixedBytes = 16;
 
 void write_members(WireWriter& w, const std::vector<Member>& members) {
@@ -43,11 +43,12 @@ void write_payload(WireWriter& w, const Payload& p) {
         } else if constexpr (std::is_same_v<T, JoinAccept> || std::is_same_v<T, MemberList>) {
           w.u32(m.term);
           w.u16(m.master);
+          w.u16(m.list_version);
           write_members(w, m.members);
         } else if constexpr (std::is_same_v<T, Heartbeat>) {
           w.u32(m.term);
           w.u16(m.master);
-          w.u16(m.member_count);
+          w.u16(m.list_version);
         } else if constexpr (std::is_same_v<T, Drop>) {
           w.u32(m.term);
           w.u16(m.master);
@@ -86,15 +87,16 @@ std::optional<Payload> read_payload(std::uint8_t type, const std::uint8_t* data,
       JoinAccept m;
       m.term = c.u32();
       m.master = c.u16();
+      m.list_version = c.u16();
       if (!read_members(c, m.members)) return std::nullopt;
       if (type == static_cast<std::uint8_t>(PacketType::JoinAccept)) return m;
-      return MemberList{m.term, m.master, std::move(m.members)};
+      return MemberList{m.term, m.master, m.list_version, std::move(m.members)};
     }
     case PacketType::Heartbeat: {
       Heartbeat m;
       m.term = c.u32();
       m.master = c.u16();
-      m.member_count = c.u16();
+      m.list_version = c.u16();
       if (c.done()) return m;
       return std::nullopt;
     }

@@ -48,20 +48,24 @@ struct JoinRequest {
 struct JoinAccept {
   std::uint32_t term = 0;  ///< the master's term (increases with every election)
   std::uint16_t master = 0;
-  std::vector<Member> members;  ///< master included, by id
+  std::uint16_t list_version = 0;  ///< +1 with every change of the master's list in this term
+  std::vector<Member> members;     ///< master included, by id
   bool operator==(const JoinAccept&) const = default;
 };
-/// "I am alive": the master broadcasts it, members send it to their master.
+/// "I am alive": the master broadcasts it, members send it to their master. (term,
+/// list_version) name the member list the sender holds, so a master can resend its list to a
+/// member whose copy is stale (a lost MemberList).
 struct Heartbeat {
-  std::uint32_t term = 0;
+  std::uint32_t term = 0;          ///< the term of the sender's list (0: it has none)
   std::uint16_t master = 0;        ///< the master the sender follows (itself for the master)
-  std::uint16_t member_count = 0;  ///< the size of the sender's member list
+  std::uint16_t list_version = 0;  ///< the version of the sender's member list
   bool operator==(const Heartbeat&) const = default;
 };
 /// The master's member list, broadcast when it changes.
 struct MemberList {
   std::uint32_t term = 0;
   std::uint16_t master = 0;
+  std::uint16_t list_version = 0;
   std::vector<Member> members;
   bool operator==(const MemberList&) const = default;
 };

@@ -12,9 +12,9 @@ std::vector<Packet> one_of_each() {
   MapFragment f{42, 40, 1, 3, 500, {1, 2, 3, 250, 0, 9}};
   return {
       {5, 1, JoinRequest{15}},
-      {0, 2, JoinAccept{4, 0, members}},
+      {0, 2, JoinAccept{4, 0, 9, members}},
       {3, 0xfffffffe, Heartbeat{4, 0, 3}},
-      {0, 3, MemberList{4, 0, members}},
+      {0, 3, MemberList{4, 0, 10, members}},
       {0, 4, Drop{4, 0, 7}},
       {3, 5, MasterAnnounce{5, 3, 0}},
       {2, 6, f},
@@ -199,10 +199,10 @@ TEST(Packet, RandomCorruptionOfValidPacketsIsNeverAccepted) {
 }
 
 TEST(Packet, MemberListsFitThePacketSize) {
-  EXPECT_EQ(max_members(250), 57u);  // (250 - 14 - 8) / 4
+  EXPECT_EQ(max_members(250), 56u);  // (250 - 14 - 10) / 4
   std::vector<Member> m;
-  for (std::uint16_t i = 0; i < 57; ++i) m.push_back({i, static_cast<std::uint16_t>(100 + i)});
-  const auto b = encode({0, 0, MemberList{1, 0, m}});
+  for (std::uint16_t i = 0; i < 56; ++i) m.push_back({i, static_cast<std::uint16_t>(100 + i)});
+  const auto b = encode({0, 0, MemberList{1, 0, 1, m}});
   EXPECT_LE(b.size(), 250u);
   DecodeStats st;
   const auto back = decode(b, 250, st);
