@@ -167,9 +167,11 @@ std::vector<MapFragment> fragment_delta(const MapDelta& delta, std::size_t packe
 
 std::optional<MapDelta> DeltaReassembler::add(int sender, const MapFragment& f, double now_s) {
   ++stats_.fragments;
-  const auto key = std::make_pair(sender, f.delta_version);
+  const Key key{sender, f.delta_version, f.base_version};
   if (auto done = completed_.find(sender);
-      done != completed_.end() && f.delta_version <= done->second) {
+      done != completed_.end() &&
+      (f.delta_version < done->second.first ||
+       (f.delta_version == done->second.first && f.base_version == done->second.second))) {
     ++stats_.duplicates;  // a late copy of a delta already delivered (or an older one)
     return std::nullopt;
   }
@@ -184,8 +186,8 @@ std::optional<MapDelta> DeltaReassembler::add(int sender, const MapFragment& f, 
     // Keep at most max_pending_per_sender deltas in progress: the oldest gives way.
     int held = 0;
     auto oldest = pending_.end();
-    for (auto p = pending_.lower_bound({sender, 0});
-         p != pending_.end() && p->first.first == sender; ++p) {
+    for (auto p = pending_.lower_bound(Key{sender, 0, 0});
+         p != pending_.end() && std::get<0>(p->first) == sender; ++p) {
       ++held;
       if (oldest == pending_.end() || p->second.first_s < oldest->second.first_s) oldest = p;
     }
@@ -227,7 +229,7 @@ std::optional<MapDelta> DeltaReassembler::add(int sender, const MapFragment& f, 
     return std::nullopt;
   }
   ++stats_.completed;
-  completed_[sender] = f.delta_version;
+  completed_[sender] = {f.delta_version, f.base_version};
   return d;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "mapping/occupancy_grid.hpp"
@@ -63,7 +64,7 @@ struct ReassemblyConfig {
 
 struct ReassemblyStats {
   std::int64_t fragments = 0;     ///< fragments offered
-  std::int64_t duplicates = 0;    ///< a fragment already held, or of a delta already delivered
+  std::int64_t duplicates = 0;    ///< a fragment already held, of a delta delivered, or older
   std::int64_t inconsistent = 0;  ///< count, base or length disagreeing with earlier fragments
   std::int64_t completed = 0;     ///< deltas reassembled, inflated and parsed
   std::int64_t corrupt = 0;       ///< complete but not inflating or parsing
@@ -89,8 +90,11 @@ class DeltaReassembler {
     std::vector<std::vector<std::uint8_t>> parts;  ///< by index; empty = not yet received
   };
   ReassemblyConfig cfg_;
-  std::map<std::pair<int, std::uint32_t>, Pending> pending_;  ///< by (sender, delta version)
-  std::map<int, std::uint32_t> completed_;  ///< by sender: the last delta version delivered
+  using Key = std::tuple<int, std::uint32_t, std::uint32_t>;  ///< sender, version, base
+  std::map<Key, Pending> pending_;
+  /// By sender: the last delta delivered (version, base). A resend of that version from another
+  /// base (the receiver could not use it) is a new delta.
+  std::map<int, std::pair<std::uint32_t, std::uint32_t>> completed_;
   ReassemblyStats stats_;
 };
 
