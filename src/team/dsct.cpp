@@ -6,12 +6,6 @@ namespace swarmmap::team {
 
 namespace {
 constexpr double kEps = 1e-9;  // times are sums of steps: compare with a tolerance
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 }  // namespace
 
 const ConfigTable<DsctConfig>& dsct_config_table() {
@@ -200,101 +194,92 @@ void DsctNode::receive(const Packet& p, int from_address, double now_s) {
   const int s = p.sender;
   if (s == id_) return;
   addresses_[s] = from_address;
-  std::visit(Overloaded{
-                 [&](const JoinRequest& m) {
-                   addresses_[s] = m.address;
-                   if (role_ == Role::Master) {
-                     if (!has_member(s)) {
-                       add_member(s, m.address);
-                       ++list_version_;
-                       event(DsctEvent::Kind::MemberJoined, now_s, s);
-                       send(-1, member_list());
-                     }
-                     last_heard_s_[s] = now_s;
-                     send(m.address, join_accept());
-                   } else if (role_ == Role::Searching) {
-                     last_heard_s_[s] = now_s;  // another searcher: a smaller one keeps us waiting
-                   }
-                 },
-                 [&](const JoinAccept& m) {
-                   if (m.master != s) return;
-                   on_master_heard(s, m.term, from_address, now_s);
-                   if (role_ == Role::Member && master_ == s) {
-                     members_ = m.members;
-                     list_term_ = m.term;
-                     list_version_ = m.list_version;
-                     if (has_member(id_) && !accepted_) {
-                       accepted_ = true;
-                       event(DsctEvent::Kind::Joined, now_s, s);
-                     }
-                   }
-                 },
-                 [&](const Heartbeat& m) {
-                   if (m.master == s) {
-                     on_master_heard(s, m.term, from_address, now_s);
-                   } else if (role_ == Role::Master && m.master == id_) {
-                     if (!has_member(s)) {  // dropped while it could not be heard; alive after all
-                       add_member(s, from_address);
-                       ++list_version_;
-                       event(DsctEvent::Kind::MemberJoined, now_s, s);
-                       send(-1, member_list());
-                     }
-                     // A member holding another list than ours (it missed a MemberList) gets ours.
-                     if (m.term != term_ || m.list_version != list_version_)
-                       send(from_address, join_accept());
-                     last_heard_s_[s] = now_s;
-                   }
-                 },
-                 [&](const MemberList& m) {
-                   if (m.master != s) return;
-                   on_master_heard(s, m.term, from_address, now_s);
-                   if (role_ == Role::Member && master_ == s) {
-                     members_ = m.members;
-                     list_term_ = m.term;
-                     list_version_ = m.list_version;
-                     const bool in = has_member(id_);
-                     if (in && !accepted_) event(DsctEvent::Kind::Joined, now_s, s);
-                     if (!in) next_join_s_ = std::min(next_join_s_, now_s);
-                     accepted_ = in;
-                   }
-                 },
-                 [&](const Drop& m) {
-                   if (m.master != s) return;
-                   on_master_heard(s, m.term, from_address, now_s);
-                   if (role_ == Role::Member && master_ == s) {
-                     remove_member(m.dropped);
-                     event(DsctEvent::Kind::MemberDropped, now_s, m.dropped);
-                     if (m.dropped == id_) {  // dropped while alive: join again at once
-                       accepted_ = false;
-                       next_join_s_ = now_s;
-                     }
-                   }
-                 },
-                 [&](const MasterAnnounce& m) {
-                   if (m.master == s) {
-                     // A new master replacing the one this robot follows takes over whatever its
-                     // id,
-                     // unless the old one was heard within a heartbeat period (then the newcomer
-                     // was wrong, and gives way when it hears the old master); any other is weighed
-                     // by on_master_heard.
-                     if (role_ == Role::Member && m.previous_master == master_ && master_ != s &&
-                         now_s - last_master_s_ > cfg_.heartbeat_period_s + kEps) {
-                       follow(s, now_s, true);
-                       term_ = m.term;
-                     } else {
-                       on_master_heard(s, m.term, from_address, now_s);
-                     }
-                   } else if (role_ == Role::Member && master_ == s && m.master != id_) {
-                     follow(m.master, now_s,
-                            false);  // our master stepped down and names its master
-                   } else if (role_ == Role::Member && master_ == s && m.master == id_) {
-                     become_master(now_s, s);
-                   }
-                 },
-                 [&](const MapFragment&) {},
-                 [&](const Ack&) {},
-             },
-             p.payload);
+  std::visit([&](const auto& m) { on(m, s, from_address, now_s); }, p.payload);
+}
+
+void DsctNode::on(const JoinRequest& m, int s, int /*from*/, double now_s) {
+  addresses_[s] = m.address;
+  if (role_ == Role::Master) {
+    if (!has_member(s)) {
+      add_member(s, m.address);
+      ++list_version_;
+      event(DsctEvent::Kind::MemberJoined, now_s, s);
+      send(-1, member_list());
+    }
+    last_heard_s_[s] = now_s;
+    send(m.address, join_accept());
+  } else if (role_ == Role::Searching) {
+    last_heard_s_[s] = now_s;  // another searcher: a smaller one keeps us waiting
+  }
+}
+
+void DsctNode::on(const JoinAccept& m, int s, int from, double now_s) {
+  on(MemberList{m.term, m.master, m.list_version, m.members}, s, from, now_s);
+}
+
+void DsctNode::on(const MemberList& m, int s, int from, double now_s) {
+  if (m.master != s) return;
+  on_master_heard(s, m.term, from, now_s);
+  if (role_ != Role::Member || master_ != s) return;
+  members_ = m.members;
+  list_term_ = m.term;
+  list_version_ = m.list_version;
+  const bool in = has_member(id_);
+  if (in && !accepted_) event(DsctEvent::Kind::Joined, now_s, s);
+  if (!in) next_join_s_ = std::min(next_join_s_, now_s);  // not (or no longer) in: ask
+  accepted_ = in;
+}
+
+void DsctNode::on(const Heartbeat& m, int s, int from, double now_s) {
+  if (m.master == s) {
+    on_master_heard(s, m.term, from, now_s);
+    return;
+  }
+  if (role_ != Role::Master || m.master != id_) return;
+  if (!has_member(s)) {  // dropped while it could not be heard; alive after all
+    add_member(s, from);
+    ++list_version_;
+    event(DsctEvent::Kind::MemberJoined, now_s, s);
+    send(-1, member_list());
+  }
+  // A member holding another list than ours (it missed a MemberList) gets ours.
+  if (m.term != term_ || m.list_version != list_version_) send(from, join_accept());
+  last_heard_s_[s] = now_s;
+}
+
+void DsctNode::on(const Drop& m, int s, int from, double now_s) {
+  if (m.master != s) return;
+  on_master_heard(s, m.term, from, now_s);
+  if (role_ != Role::Member || master_ != s) return;
+  remove_member(m.dropped);
+  event(DsctEvent::Kind::MemberDropped, now_s, m.dropped);
+  if (m.dropped == id_) {  // dropped while alive: join again at once
+    accepted_ = false;
+    next_join_s_ = now_s;
+  }
+}
+
+void DsctNode::on(const MasterAnnounce& m, int s, int from, double now_s) {
+  if (m.master == s) {
+    // A new master replacing the one this robot follows takes over whatever its id, unless the
+    // old one was heard within a heartbeat period (then the newcomer was wrong, and gives way
+    // when it hears the old master); any other is weighed by on_master_heard.
+    if (role_ == Role::Member && m.previous_master == master_ && master_ != s &&
+        now_s - last_master_s_ > cfg_.heartbeat_period_s + kEps) {
+      follow(s, now_s, true);
+      term_ = m.term;
+    } else {
+      on_master_heard(s, m.term, from, now_s);
+    }
+    return;
+  }
+  // Our master stepped down and names the master its star merges into.
+  if (role_ != Role::Member || master_ != s) return;
+  if (m.master == id_) {
+    become_master(now_s, s);
+  } else {
+    follow(m.master, now_s, false);
+  }
 }
 
 std::vector<Outgoing> DsctNode::step(double now_s) {

@@ -87,6 +87,15 @@ class DsctNode {
   bool accepted() const { return role_ == Role::Master || accepted_; }
 
  private:
+  // One handler per packet type: s = the sender's id, from = its transport address.
+  void on(const JoinRequest& m, int s, int from, double now_s);
+  void on(const JoinAccept& m, int s, int from, double now_s);
+  void on(const Heartbeat& m, int s, int from, double now_s);
+  void on(const MemberList& m, int s, int from, double now_s);
+  void on(const Drop& m, int s, int from, double now_s);
+  void on(const MasterAnnounce& m, int s, int from, double now_s);
+  void on(const MapFragment&, int, int, double) {}  // the map layer's (TeamLink routes them)
+  void on(const Ack&, int, int, double) {}
   void on_master_heard(int master, std::uint32_t term, int address, double now_s);
   void follow(int master, double now_s, bool confirmed);
   void become_master(double now_s, int previous);
