@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "core/error.hpp"
 #include "sim/static_geometry.hpp"
 #include "sim/thesis_map1_fixture.hpp"
@@ -216,6 +219,24 @@ TEST(RadioMedium, BandwidthQueuesPerSenderAndDropsPastTheBacklog) {
   radio.send(sized(0, 1, 100, 4), {0, 0}, 1.0);
   radio.deliver(1.1, at, in);
   EXPECT_EQ(radio.stats().delivered, 4);
+}
+
+TEST(RadioMedium, EveryKeyIsInTheDocs) {
+  std::ifstream in(std::string(SWARMMAP_ROOT) + "/docs/team.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  for (const auto& row : radio_config_table().rows())
+    EXPECT_NE(doc.find("| `" + row.key + "` |"), std::string::npos) << row.key;
+  std::istringstream rows(path_loss_config_table().markdown(PathLossConfig{}, "path_loss."));
+  std::string line;
+  int n = 0;
+  while (std::getline(rows, line))
+    if (++n > 2) {
+      EXPECT_NE(doc.find(line), std::string::npos) << line;
+    }
+  EXPECT_EQ(n, 8);
 }
 
 TEST(RadioMedium, ConfigTableReadsStrictlyAndWritesEveryKey) {

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "team/loopback_network.hpp"
@@ -222,8 +224,8 @@ TEST(Dsct, APartitionMakesTwoStarsThatMergeWhenItHealsSmallerIdWins) {
   const auto down = s.first(2, Kind::SteppedDown);
   ASSERT_TRUE(down);
   EXPECT_EQ(down->other, 0);
-  EXPECT_GE(down->time_s, 12.0);
-  EXPECT_LE(down->time_s, 12.0 + s.cfg.heartbeat_period_s + 2 * Swarm::dt);
+  // Master 0's heartbeats go every 0.5 s from 1.5 s: the one of 12.0 s is heard at 12.1 s.
+  EXPECT_NEAR(down->time_s, 12.1, 1e-9);
   s.expect_star({0, 1, 2, 3, 4}, 0, {0, 1, 2, 3, 4});
   EXPECT_EQ(s.count(Kind::SteppedDown), 1);
 }
@@ -291,6 +293,24 @@ TEST(Dsct, GarbageOnTheRadioIsCountedAndChangesNothing) {
     EXPECT_EQ(noisy.links[i]->decode_stats().ok, clean.links[i]->decode_stats().ok);
   }
   noisy.expect_star({0, 1, 2}, 0, {0, 1, 2});
+}
+
+TEST(Dsct, EveryKeyIsInTheDocs) {
+  std::ifstream in(std::string(SWARMMAP_ROOT) + "/docs/team.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const std::string table = dsct_config_table().markdown(DsctConfig{});
+  // Every row of the generated table (after the two header lines) appears as it is.
+  std::istringstream rows(table);
+  std::string row;
+  int n = 0;
+  while (std::getline(rows, row))
+    if (++n > 2) {
+      EXPECT_NE(doc.find(row), std::string::npos) << row;
+    }
+  EXPECT_EQ(n, 5);
 }
 
 TEST(Dsct, ConfigTableReadsStrictly) {
