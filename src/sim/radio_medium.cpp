@@ -58,6 +58,10 @@ const ConfigTable<RadioConfig>& radio_config_table() {
         .integer(
             "max_walls", [](auto& c) -> auto& { return c.max_walls; }, -1, 1000,
             "obstacles a link may cross on the line of sight; -1: any number")
+        .integer(
+            "packet_bytes", [](auto& c) -> auto& { return c.packet_bytes; }, 31, 65549,
+            "largest team packet (bytes): 14 of header and 16 of fragment fields, then data; "
+            "ESP-NOW carries 250")
         .custom(
             "path_loss", "map", "log-distance path loss (path_loss_config_table keys)",
             [](ConfigNode& n, RadioConfig& c) {

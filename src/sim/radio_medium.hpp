@@ -49,6 +49,9 @@ struct RadioConfig {
   double bandwidth_bytes_per_s = std::numeric_limits<double>::infinity();  ///< per sender
   double max_backlog_s = std::numeric_limits<double>::infinity();  ///< sender queue limit (s)
   int max_walls = -1;  ///< obstacles a link may cross; -1 = any number
+  /// The largest team packet (bytes; ESP-NOW: 250), for the team's transports: at least a
+  /// header and one byte of map fragment. The thesis's messages are not packets and not limited.
+  int packet_bytes = 250;
   PathLossConfig path_loss;
 };
 

@@ -253,6 +253,16 @@ TEST(RadioMedium, ConfigTableReadsStrictlyAndWritesEveryKey) {
   EXPECT_EQ(c.path_loss.wall_loss_db, 5.0);
   auto bad = ConfigNode::parse("radio: {path_loss: {exponant: 2}}\n", "r.yaml");
   EXPECT_THROW(radio_config_table().read_map(bad.at("radio")), Error);
+  // A packet size below the header and one fragment byte: an error naming the file and line.
+  auto tiny = ConfigNode::parse("radio:\n  range_m: 2\n  packet_bytes: 13\n", "r.yaml");
+  try {
+    radio_config_table().read_map(tiny.at("radio"));
+    ADD_FAILURE() << "packet_bytes 13 accepted";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("r.yaml:3"), std::string::npos) << what;
+    EXPECT_NE(what.find("packet_bytes"), std::string::npos) << what;
+  }
   auto neg = ConfigNode::parse("radio: {jitter_s: -1}\n", "r.yaml");
   EXPECT_THROW(radio_config_table().read_map(neg.at("radio")), Error);
   const YAML::Node y = radio_config_table().to_yaml(c);

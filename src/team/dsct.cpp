@@ -221,7 +221,13 @@ void DsctNode::on(const MemberList& m, int s, int from, double now_s) {
   if (m.master != s) return;
   on_master_heard(s, m.term, from, now_s);
   if (role_ != Role::Member || master_ != s) return;
+  // Sorted by id and without repeats whatever the packet held: the election takes the first.
   members_ = m.members;
+  std::sort(members_.begin(), members_.end(),
+            [](const Member& a, const Member& b) { return a.id < b.id; });
+  members_.erase(std::unique(members_.begin(), members_.end(),
+                             [](const Member& a, const Member& b) { return a.id == b.id; }),
+                 members_.end());
   list_term_ = m.term;
   list_version_ = m.list_version;
   const bool in = has_member(id_);
