@@ -4,6 +4,8 @@
 
 #include <memory>
 
+#include "sim/static_geometry.hpp"
+#include "sim/thesis_map1_fixture.hpp"
 #include "team/team_link.hpp"
 
 namespace swarmmap::runner {
@@ -62,6 +64,36 @@ TEST(RadioTransport, OutOfRangeRobotsMakeTheirOwnStars) {
   EXPECT_EQ(team.links[2]->node().master(), 2);
   EXPECT_EQ(team.links[2]->node().role(), team::Role::Master);
   EXPECT_GT(team.radio.stats().out_of_range, 0);
+}
+
+TEST(RadioTransport, AWallBetweenRoomsSplitsTheTeamWhenLinksCannotCrossWalls) {
+  // Thesis map 1: robots 0 and 1 in the corridor west of wall(1) (x = -2.13), robot 2 east of
+  // it, 0.6 to 0.9 m away. With no wall allowed on a link, robot 2 is alone; with path loss
+  // (5 dB a wall) the links still close and one star forms.
+  const sim::StaticGeometry geometry(sim::thesis_map1_world());
+  for (const bool walls_block : {true, false}) {
+    SCOPED_TRACE(walls_block ? "max_walls 0" : "path loss");
+    sim::RadioConfig cfg;
+    if (walls_block) {
+      cfg.max_walls = 0;
+    } else {
+      cfg.path_loss.enabled = true;
+    }
+    RadioTeam team(cfg);
+    team.radio.set_walls(geometry);
+    team.at = {{-2.4, 0.3}, {-2.4, 0.6}, {-1.5, 0.3}};
+    team.run_until(5.0);
+    EXPECT_EQ(team.links[1]->node().master(), 0);
+    if (walls_block) {
+      EXPECT_EQ(team.links[0]->node().member_ids(), (std::vector<int>{0, 1}));
+      EXPECT_EQ(team.links[2]->node().master(), 2);
+      EXPECT_GT(team.radio.stats().blocked, 0);
+    } else {
+      EXPECT_EQ(team.links[0]->node().member_ids(), (std::vector<int>{0, 1, 2}));
+      EXPECT_EQ(team.links[2]->node().master(), 0);
+      EXPECT_EQ(team.radio.stats().blocked, 0);
+    }
+  }
 }
 
 TEST(RadioTransport, OtherTopicsAndOversizedPacketsStayOut) {
