@@ -11,7 +11,8 @@ set(swarmmap_fuzz_targets
   movingai_scen:swarmmap_world
   image:swarmmap_world
   scenario:swarmmap_runner
-  profile:swarmmap_sim)
+  profile:swarmmap_sim
+  team_packet:swarmmap_team)
 set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 foreach(entry ${swarmmap_fuzz_targets})
   string(REPLACE ":" ";" parts ${entry})
