@@ -18,23 +18,16 @@ double compass_sigma(const RobotDescription& d, const EstimationConfig& c) {
 
 EkfEstimator::EkfEstimator(const RobotDescription& d, const EstimationConfig& c)
     : ekf_(ekf_config_for(d, c.ekf_wheel_travel_variance_m2_per_m)),
-      wheel_radius_m_(d.wheel_radius_m),
+      wheel_step_(d.wheel_radius_m),
       compass_sigma_rad_(compass_sigma(d, c)) {}
 
 void EkfEstimator::reset(const Pose2& pose, const std::array<double, 2>& wheel_angle_rad) {
   ekf_.reset(pose, Eigen::Matrix3d::Zero(), wheel_angle_rad);
-  last_wheels_ = wheel_angle_rad;
-  travelled_m_ = at_stop_m_ = 0.0;
-  last_time_s_ = -1.0;
+  wheel_step_.reset(wheel_angle_rad);
 }
 
 void EkfEstimator::predict(const MotionInput& m) {
-  const double dt = last_time_s_ < 0 ? 0.0 : m.time_s - last_time_s_;
-  last_time_s_ = m.time_s;
-  const double dl = (m.wheel_angle_rad[0] - last_wheels_[0]) * wheel_radius_m_;
-  const double dr = (m.wheel_angle_rad[1] - last_wheels_[1]) * wheel_radius_m_;
-  last_wheels_ = m.wheel_angle_rad;
-  travelled_m_ += std::abs(0.5 * (dl + dr));
+  const double dt = wheel_step_.step(m);
   // The gyro's rate is fused with the step it was measured over; a zero-length step (the
   // first frame) has nothing to fuse.
   ekf_.predict(m.wheel_angle_rad, dt, dt > 0 ? m.gyro_z_rad_s : std::nullopt);
@@ -54,9 +47,7 @@ bool EkfEstimator::update_pose(const Pose2& measured, const Covariance3& c) {
 }
 
 double EkfEstimator::end_segment() {
-  const double d = travelled_m_ - at_stop_m_;
-  at_stop_m_ = travelled_m_;
-  return d;
+  return wheel_step_.end_segment();
 }
 
 std::optional<Covariance3> EkfEstimator::covariance() const {

@@ -7,6 +7,7 @@
 #include "estimation/ekf.hpp"
 #include "estimation/estimation_config.hpp"
 #include "estimation/estimator.hpp"
+#include "estimation/wheel_step.hpp"
 
 namespace swarmmap::estimation {
 
@@ -26,12 +27,8 @@ class EkfEstimator final : public Estimator {
 
  private:
   Ekf ekf_;
-  double wheel_radius_m_;
+  WheelStep wheel_step_;
   double compass_sigma_rad_;
-  double last_time_s_ = 0.0;
-  std::array<double, 2> last_wheels_{0.0, 0.0};
-  double travelled_m_ = 0.0;  // path length of the wheel centre so far
-  double at_stop_m_ = 0.0;    // path length at the previous stop
 };
 
 }  // namespace swarmmap::estimation

@@ -44,7 +44,7 @@ SlamEstimator::SlamEstimator(const RobotDescription& d, const EstimationConfig& 
       // The odometry's own belief of wheel travel noise; the compass is not fused in it.
       odo_(ekf_config_for(d, c.ekf_wheel_travel_variance_m2_per_m)),
       slam_(std::make_unique<slam::GraphSlam>(slam_options_for(c))),
-      wheel_radius_m_(d.wheel_radius_m),
+      wheel_step_(d.wheel_radius_m),
       compass_sigma_rad_(std::max(d.compass.noise, kEkfCompassSigmaFloorRad)) {
   if (lidars_.empty())
     throw Error(fmt::format("estimation kind slam needs a lidar; profile '{}' has none", d.name));
@@ -55,9 +55,7 @@ SlamEstimator::~SlamEstimator() = default;
 void SlamEstimator::reset(const Pose2& pose, const std::array<double, 2>& wheel_angle_rad) {
   odo_.reset(pose, Eigen::Matrix3d::Zero(), wheel_angle_rad);
   slam_ = std::make_unique<slam::GraphSlam>(slam_options_for(config_));
-  last_wheels_ = wheel_angle_rad;
-  last_time_s_ = -1.0;
-  travelled_m_ = at_stop_m_ = 0.0;
+  wheel_step_.reset(wheel_angle_rad);
   history_.clear();
   have_scan_ = false;
   sin_sum_ = cos_sum_ = delta_ = 0.0;
@@ -69,12 +67,7 @@ void SlamEstimator::reset(const Pose2& pose, const std::array<double, 2>& wheel_
 }
 
 void SlamEstimator::predict(const MotionInput& m) {
-  const double dt = last_time_s_ < 0 ? 0.0 : m.time_s - last_time_s_;
-  last_time_s_ = m.time_s;
-  const double dl = (m.wheel_angle_rad[0] - last_wheels_[0]) * wheel_radius_m_;
-  const double dr = (m.wheel_angle_rad[1] - last_wheels_[1]) * wheel_radius_m_;
-  last_wheels_ = m.wheel_angle_rad;
-  travelled_m_ += std::abs(0.5 * (dl + dr));
+  const double dt = wheel_step_.step(m);
   odo_.predict(m.wheel_angle_rad, dt, dt > 0 ? m.gyro_z_rad_s : std::nullopt);
   if (!history_.empty() && m.time_s < history_.back().first) history_.clear();
   history_.emplace_back(m.time_s, odo_.pose());
@@ -230,9 +223,7 @@ void SlamEstimator::refresh_keyframes() {
 }
 
 double SlamEstimator::end_segment() {
-  const double d = travelled_m_ - at_stop_m_;
-  at_stop_m_ = travelled_m_;
-  return d;
+  return wheel_step_.end_segment();
 }
 
 }  // namespace swarmmap::estimation

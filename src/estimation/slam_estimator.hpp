@@ -29,6 +29,7 @@
 #include "estimation/ekf.hpp"
 #include "estimation/estimation_config.hpp"
 #include "estimation/estimator.hpp"
+#include "estimation/wheel_step.hpp"
 
 namespace swarmmap::slam {
 class GraphSlam;
@@ -76,11 +77,8 @@ class SlamEstimator final : public Estimator {
   std::vector<LidarSpec> lidars_;
   Ekf odo_;
   std::unique_ptr<slam::GraphSlam> slam_;
-  double wheel_radius_m_;
+  WheelStep wheel_step_;
   double compass_sigma_rad_;
-  std::array<double, 2> last_wheels_{0.0, 0.0};
-  double last_time_s_ = -1.0;
-  double travelled_m_ = 0.0, at_stop_m_ = 0.0;
   std::vector<std::pair<double, Pose2>> history_;  // (t, odometry), the last half second
 
   bool have_scan_ = false;
