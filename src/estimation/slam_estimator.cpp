@@ -22,8 +22,13 @@ Pose2 lerp(const Pose2& a, const Pose2& b, double t) {
 }
 }  // namespace
 
-slam::SlamOptions slam_options_for(const EstimationConfig& c) {
+slam::SlamOptions slam_options_for(const EstimationConfig& c, const LidarSpec* lidar) {
   slam::SlamOptions o;
+  if (lidar) {
+    // The laser's datasheet range noise bounds how well one match can place the robot.
+    o.match_floor_m = lidar->range_noise_m;
+    o.match_floor_rel = lidar->range_noise_rel;
+  }
   o.resolution_m = c.slam_resolution_m;
   o.keyframe_distance_m = c.slam_keyframe_distance_m;
   o.keyframe_angle_rad = c.slam_keyframe_angle_rad;
@@ -31,6 +36,7 @@ slam::SlamOptions slam_options_for(const EstimationConfig& c) {
   o.optimize_every_n_nodes = c.slam_optimize_every_n_nodes;
   o.loop_closure = c.slam_loop_closure;
   o.odometry_prior = c.slam_odometry_prior;
+  o.kalman_prior = true;
   o.local_window.linear_m = c.slam_search_window_m;
   o.local_window.angular_rad = c.slam_search_window_rad;
   o.odometry_translation_noise = c.slam_odometry_translation_noise;
@@ -43,7 +49,8 @@ SlamEstimator::SlamEstimator(const RobotDescription& d, const EstimationConfig& 
       lidars_(d.lidars),
       // The odometry's own belief of wheel travel noise; the compass is not fused in it.
       odo_(ekf_config_for(d, c.ekf_wheel_travel_variance_m2_per_m)),
-      slam_(std::make_unique<slam::GraphSlam>(slam_options_for(c))),
+      slam_(std::make_unique<slam::GraphSlam>(
+          slam_options_for(c, d.lidars.empty() ? nullptr : &d.lidars.front()))),
       wheel_step_(d.wheel_radius_m),
       compass_sigma_rad_(std::max(d.compass.noise, kEkfCompassSigmaFloorRad)) {
   if (lidars_.empty())
@@ -54,10 +61,11 @@ SlamEstimator::~SlamEstimator() = default;
 
 void SlamEstimator::reset(const Pose2& pose, const std::array<double, 2>& wheel_angle_rad) {
   odo_.reset(pose, Eigen::Matrix3d::Zero(), wheel_angle_rad);
-  slam_ = std::make_unique<slam::GraphSlam>(slam_options_for(config_));
+  slam_ = std::make_unique<slam::GraphSlam>(slam_options_for(config_, &lidars_.front()));
   wheel_step_.reset(wheel_angle_rad);
   history_.clear();
   have_scan_ = false;
+  compass_seen_ = false;
   sin_sum_ = cos_sum_ = delta_ = 0.0;
   keyframes_.clear();
   keyframe_scan_index_.clear();
@@ -105,7 +113,10 @@ Pose2 SlamEstimator::pose() const {
 void SlamEstimator::update_heading(const HeadingReading& h) {
   // A heading derived from odometry says nothing about the graph's frame.
   if (!h.from_compass) return;
-  if (config_.slam_odometry_compass) odo_.update_compass(h.heading_rad, compass_sigma_rad_);
+  if (config_.slam_odometry_compass) {
+    odo_.update_compass(h.heading_rad, compass_sigma_rad_);
+    compass_seen_ = true;
+  }
   if (!have_scan_) return;
   const double offset = wrap_angle(h.heading_rad - undelta_pose().yaw);
   sin_sum_ += std::sin(offset);
@@ -185,7 +196,10 @@ void SlamEstimator::add_scan(const LidarScan& scan, int lidar) {
     points_.swap(filtered_);
   }
   const long keyframes_before = slam_->stats().keyframes;
-  slam_->add_scan(at_stamp, points_);
+  // A compass-referenced odometry's yaw is absolute: the graph gets it as a prior per keyframe,
+  // with the odometry's own standard deviation.
+  const double yaw_sigma = compass_seen_ ? std::sqrt(std::max(odo_.covariance()(2, 2), 0.0)) : 0.0;
+  slam_->add_scan(at_stamp, points_, yaw_sigma);
   if (!have_scan_) {
     have_scan_ = true;
     t0_ = at_stamp;

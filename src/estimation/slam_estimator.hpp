@@ -17,7 +17,13 @@
 //    graph (or delta) moves one by more than slam_map_tolerance_m at its farthest return,
 //    keyframe_revision() is bumped and the agent rebuilds its map from them (docs/slam.md).
 //  - Each match is fused with the odometry's prediction (SlamOptions::odometry_prior) unless
-//    slam_odometry_prior is false.
+//    slam_odometry_prior is false, as a Kalman filter of the local pose (kalman_prior): the
+//    prediction's covariance accumulates the odometry's noise since the last match, and the
+//    match's covariance is Gauss-Newton's plus a floor of the lidar's datasheet range noise at
+//    the scan's mean range (range_noise_m + range_noise_rel r).
+//  - With the compass in the odometry, its yaw is absolute: each keyframe gets a yaw prior in
+//    the graph at the odometry's yaw (its sigma the odometry EKF's), and each scan's fusion
+//    takes that yaw too, so neither the local matches nor the graph let the heading wander.
 // Robot frame; m, rad, s. It sees what the brain sees, never ground truth.
 #pragma once
 
@@ -38,8 +44,10 @@ struct SlamOptions;
 
 namespace swarmmap::estimation {
 
-/// GraphSlam's options for the brain's settings (the rest are SlamOptions' defaults).
-slam::SlamOptions slam_options_for(const EstimationConfig& config);
+/// GraphSlam's options for the brain's settings (the rest are SlamOptions' defaults); with the
+/// lidar, the match's covariance floor from its datasheet range noise.
+slam::SlamOptions slam_options_for(const EstimationConfig& config,
+                                   const LidarSpec* lidar = nullptr);
 
 class SlamEstimator final : public Estimator {
  public:
@@ -82,9 +90,10 @@ class SlamEstimator final : public Estimator {
   std::vector<std::pair<double, Pose2>> history_;  // (t, odometry), the last half second
 
   bool have_scan_ = false;
-  Pose2 t0_;             // odometry at the first scan
-  Pose2 graph_last_;     // last scan's graph pose at the current solution
-  Pose2 odo_last_scan_;  // odometry at the last scan's stamp
+  bool compass_seen_ = false;  // the odometry has fused a compass reading: its yaw is absolute
+  Pose2 t0_;                   // odometry at the first scan
+  Pose2 graph_last_;           // last scan's graph pose at the current solution
+  Pose2 odo_last_scan_;        // odometry at the last scan's stamp
   double sin_sum_ = 0.0, cos_sum_ = 0.0, delta_ = 0.0;
 
   std::vector<KeyframeScan> keyframes_;

@@ -60,7 +60,10 @@ struct Drive {
 // 0.1 rad per metre too little. No compass, no gyro: only the lidar can correct it. Range
 // noise 5 mm.
 Drive drive(std::uint64_t seed, double noise_rel = 0.0) {
-  const RobotDescription d = lidar_robot();
+  RobotDescription d = lidar_robot();
+  // The datasheet noise the brain believes is the noise simulated below.
+  d.lidars[0].range_noise_m = 0.005;
+  d.lidars[0].range_noise_rel = noise_rel;
   EstimationConfig c;
   c.kind = "slam";
   // The brain's belief must cover its odometry's error: these wheels turn 0.1 rad per metre
@@ -149,7 +152,7 @@ TEST(SlamEstimator, HoldsThePoseInASyntheticRoomWhereOdometryDrifts) {
   // Odometry alone: measured 1.38 m off after the 2 laps (12.6 m).
   EXPECT_GT(r.final_odometry_error_m, 1.0);
   ASSERT_GT(r.slam_error_m.size(), 250u);  // 5.5 scans a second for 50 s
-  // SLAM, 5 mm range noise: measured rms 4.1 mm, worst 8.8 mm, final 6.1 mm.
+  // SLAM, 5 mm range noise: measured rms 5.2 mm, worst 10.1 mm, final 6.5 mm.
   EXPECT_LT(rms(r.slam_error_m), 0.008);
   EXPECT_LT(worst(r.slam_error_m), 0.02);
   EXPECT_LT(r.final_slam_error_m, 0.012);
@@ -158,17 +161,20 @@ TEST(SlamEstimator, HoldsThePoseInASyntheticRoomWhereOdometryDrifts) {
   EXPECT_LT(r.keyframes, 80u);
 }
 
-// The RPLidar A1 profile's noise has a 1 % relative part: 3 cm at 3 m. The likelihood field
-// keeps the maximum of the returns' Gaussians, so a noisy wall is a plateau as wide as its
-// noise and the match slides along it: measured rms 9.8 mm, worst 22.5 mm, final 18.8 mm
-// (two to three times the 5 mm-noise figures). docs/slam.md "SLAM in the brain" has the
-// consequence.
+// The RPLidar A1 profile's noise has a 1 % relative part: 3 cm at 3 m. A wall's returns then
+// make a ridge in the likelihood field as wide as their noise, and the brain (which believes
+// the datasheet's 1 %) floors each match's covariance at the range noise at the scan's mean
+// range (about 2 cm here): on these wheels, 1.5 % off with neither gyro nor compass, the
+// filtered pose then lags the odometry's drift between matches. Measured rms 34.9 mm, worst
+// 52.9 mm, final 32 mm, against 5.2 mm rms with 5 mm noise; the odometry alone is 1.38 m off.
 TEST(SlamEstimator, RelativeRangeNoiseCostsAccuracy) {
   const Drive r = drive(7, 0.01);
-  EXPECT_LT(rms(r.slam_error_m), 0.015);
-  EXPECT_GT(rms(r.slam_error_m), 0.006);
-  EXPECT_LT(worst(r.slam_error_m), 0.035);
+  const Drive quiet = drive(7);
+  EXPECT_LT(rms(r.slam_error_m), 0.045);
+  EXPECT_GT(rms(r.slam_error_m), 3 * rms(quiet.slam_error_m));
+  EXPECT_LT(worst(r.slam_error_m), 0.07);
   EXPECT_GT(r.final_odometry_error_m, 1.0);
+  EXPECT_LT(r.final_slam_error_m, 0.1 * r.final_odometry_error_m);
 }
 
 TEST(SlamEstimator, SameInputsSamePoses) {

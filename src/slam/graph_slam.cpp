@@ -83,8 +83,10 @@ Pose2 GraphSlam::global_from_local() const {
   return graph_.pose(n.vertex).compose(n.local.inverse());
 }
 
-Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns) {
+Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns,
+                          double odometry_yaw_sigma_rad) {
   ++stats_.scans;
+  if (!have_last_) first_odometry_yaw_ = odometry.yaw;
   Pose2 local =
       have_last_ ? last_local_.compose(last_odometry_.inverse().compose(odometry)) : Pose2{};
   const double r_mean = mean_range(returns);
@@ -106,16 +108,54 @@ Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns) 
         const double syaw = o_.odometry_rotation_noise * std::abs(d.yaw) +
                             0.5 * o_.odometry_rotation_noise * d.position.norm() +
                             o_.prior_floor_rad;
-        const Eigen::Vector3d hp(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw));
-        const Eigen::Matrix3d hm = match_information(s.grid, returns, r.pose);
+        const Eigen::Matrix3d q = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+        // The local frame's covariance in the submap's (a rotation by the submap's yaw).
+        Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
+        const double cs = std::cos(s.origin_local.yaw), sn = std::sin(s.origin_local.yaw);
+        t.topLeftCorner<2, 2>() << cs, -sn, sn, cs;
+        // The prediction's covariance: the step's, plus (kalman_prior) the previous estimate's.
+        const Eigen::Matrix3d p_pred =
+            o_.kalman_prior ? Eigen::Matrix3d(t.transpose() * local_cov_ * t + q) : q;
+        Eigen::Matrix3d info = p_pred.inverse();
+        Eigen::Vector3d rhs = Eigen::Vector3d::Zero();  // information-weighted corrections
+        // A heading-referenced odometry's yaw also holds in absolute terms: its yaw in the graph
+        // frame, brought into the submap's through the local frame's correction.
+        if (odometry_yaw_sigma_rad > 0) {
+          const double abs_yaw = wrap_angle(odometry.yaw - first_odometry_yaw_ -
+                                            global_from_local().yaw - s.origin_local.yaw);
+          const double ha = 1 / (odometry_yaw_sigma_rad * odometry_yaw_sigma_rad);
+          info(2, 2) += ha;
+          rhs(2) += ha * wrap_angle(abs_yaw - in_submap.yaw);
+        }
+        // The match's covariance: Gauss-Newton's (H^-1, the residuals' spread) plus a floor
+        // from the laser's range noise at the scan's mean range, sigma_r = match_floor_m +
+        // match_floor_rel r (and the yaw that moves the mean return by sigma_r). H^-1 treats
+        // the returns as independent, but a wall's returns blurred by sigma_r make a ridge as
+        // wide as sigma_r in the likelihood field, along which the match slides whatever the
+        // number of returns; along a corridor H^-1 stays the larger term.
+        Eigen::Matrix3d hm = match_information(s.grid, returns, r.pose);
+        const double floor_m = o_.match_floor_m + o_.match_floor_rel * r_mean;
+        if (floor_m > 0) {
+          const double fyaw = std::atan2(floor_m, r_mean);
+          const Eigen::Matrix3d floor =
+              Eigen::Vector3d(floor_m * floor_m, floor_m * floor_m, fyaw * fyaw).asDiagonal();
+          // (H^-1 + F)^-1 = (I + H F)^-1 H: defined for a singular H too (a blank corridor).
+          const Eigen::Matrix3d inf =
+              (Eigen::Matrix3d::Identity() + hm * floor).partialPivLu().solve(hm);
+          if (inf.allFinite()) hm = inf;
+        }
         const Eigen::Vector3d dm(r.pose.position.x - in_submap.position.x,
                                  r.pose.position.y - in_submap.position.y,
                                  wrap_angle(r.pose.yaw - in_submap.yaw));
-        const Eigen::Matrix3d total = hm + Eigen::Matrix3d(hp.asDiagonal());
-        const Eigen::Vector3d x = total.ldlt().solve(hm * dm);
-        if (x.allFinite())
+        info += hm;
+        rhs += hm * dm;
+        const Eigen::Vector3d x = info.ldlt().solve(rhs);
+        const Eigen::Matrix3d post = info.inverse();
+        if (x.allFinite() && post.allFinite()) {
           fused = Pose2(in_submap.position.x + x(0), in_submap.position.y + x(1),
                         wrap_angle(in_submap.yaw + x(2)));
+          local_cov_ = t * post * t.transpose();
+        }
       }
       local = s.origin_local.compose(fused);
       local_score_sum_ += r.score;
@@ -129,7 +169,8 @@ Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns) 
     keyframe =
         d.position.norm() >= o_.keyframe_distance_m || std::abs(d.yaw) >= o_.keyframe_angle_rad;
   }
-  if (keyframe && !returns.empty()) add_keyframe(local, odometry, returns, sigma_yaw);
+  if (keyframe && !returns.empty())
+    add_keyframe(local, odometry, returns, sigma_yaw, odometry_yaw_sigma_rad);
   if (nodes_.empty()) {
     // No returns yet: nothing to anchor; keep the odometry.
     scan_refs_.push_back({-1, local});
@@ -145,9 +186,13 @@ Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns) 
 }
 
 void GraphSlam::add_keyframe(const Pose2& local, const Pose2& odometry,
-                             std::span<const Vec2> returns, double sigma_yaw) {
+                             std::span<const Vec2> returns, double sigma_yaw,
+                             double odometry_yaw_sigma_rad) {
   const Pose2 g = global_from_local().compose(local);
   const int v = graph_.add_vertex(g);
+  if (odometry_yaw_sigma_rad > 0)
+    graph_.add_yaw_prior(
+        {v, wrap_angle(odometry.yaw - first_odometry_yaw_), odometry_yaw_sigma_rad});
   const int id = static_cast<int>(nodes_.size());
   if (!nodes_.empty()) {
     const Node& prev = nodes_.back();

@@ -17,6 +17,8 @@
 #include <span>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/pose2.hpp"
 #include "slam/likelihood_grid.hpp"
 #include "slam/pose_graph.hpp"
@@ -45,6 +47,14 @@ struct SlamOptions {
   /// walls do not fix the position, the odometry keeps it. Off (the replay's default): the
   /// match alone, as before.
   bool odometry_prior = false;
+  /// With odometry_prior, a Kalman filter of the local pose: the prediction's covariance is
+  /// the previous estimate's plus the step's. Off: the step's alone.
+  bool kalman_prior = false;
+  /// With odometry_prior: the match's covariance is Gauss-Newton's plus a floor of the laser's
+  /// range noise at the scan's mean range r, match_floor_m + match_floor_rel r (m), and in yaw
+  /// the angle that moves the mean return by it. Both 0: Gauss-Newton's alone.
+  double match_floor_m = 0;
+  double match_floor_rel = 0;
   double prior_floor_m = 0.001;    ///< least std of the prediction per scan (m)
   double prior_floor_rad = 0.001;  ///< ... in yaw (rad)
 };
@@ -69,7 +79,12 @@ class GraphSlam {
 
   /// One scan: the robot's wheel-odometry pose at the scan, the returns (m, robot frame; no
   /// "nothing seen" readings). Returns the scan's pose in the local (drifting) frame.
-  Pose2 add_scan(const Pose2& odometry, std::span<const Vec2> returns);
+  /// odometry_yaw_sigma_rad > 0: the odometry's yaw is absolute (referenced to a compass) with
+  /// that standard deviation; a keyframe made of this scan gets a yaw prior in the graph (its
+  /// odometry yaw less the first scan's), so the graph's heading cannot wander from it. 0: the
+  /// odometry is relative only (the replay's wheels).
+  Pose2 add_scan(const Pose2& odometry, std::span<const Vec2> returns,
+                 double odometry_yaw_sigma_rad = 0.0);
   /// Final loop-closure pass and optimisation.
   void finish();
 
@@ -83,7 +98,7 @@ class GraphSlam {
   struct Submap;
   struct Node;
   void add_keyframe(const Pose2& local, const Pose2& odometry, std::span<const Vec2> returns,
-                    double match_sigma_yaw);
+                    double match_sigma_yaw, double odometry_yaw_sigma_rad);
   void search_loops(int node);
   void optimize();
   Pose2 global_from_local() const;
@@ -100,6 +115,8 @@ class GraphSlam {
   std::vector<ScanRef> scan_refs_;
   bool have_last_ = false;
   Pose2 last_local_, last_odometry_;
+  double first_odometry_yaw_ = 0;  ///< the odometry's yaw at the first scan (the graph's 0)
+  Eigen::Matrix3d local_cov_ = Eigen::Matrix3d::Zero();  ///< of the local pose (kalman_prior)
   double local_score_sum_ = 0;
   long local_matches_ = 0;
   int nodes_since_optimize_ = 0;

@@ -124,8 +124,43 @@ TEST(GraphSlam, WithoutLoopClosureTheSecondLapDrifts) {
   const RingRun off = run_ring(o), on = run_ring({});
   EXPECT_EQ(off.stats.loop_closures, 0);
   EXPECT_EQ(off.stats.loop_searches, 0);
-  EXPECT_LT(off.slam_err, off.odo_err);  // local scan matching alone still beats the wheels
+  EXPECT_LT(off.slam_err, off.odo_err);      // local scan matching alone still beats the wheels
   EXPECT_GT(off.slam_err, 2 * on.slam_err);  // measured 0.18 m without, 0.025 m with
+}
+
+// A heading-referenced odometry (odometry_yaw_sigma_rad > 0) gives every keyframe a yaw prior
+// at its odometry yaw less the first scan's; a relative one (0, the replay) gives none.
+TEST(GraphSlam, AbsoluteOdometryYawBecomesOnePriorPerKeyframe) {
+  const auto walls = ring();
+  const auto truth = drive(1, 0.4, 0.2);
+  const Pose2 offset(0.5, -0.2, 0.7);  // the odometry's frame is not the graph's
+  GraphSlam with, without;
+  std::vector<Vec2> pts;
+  for (std::size_t i = 0; i < truth.size(); i += 4) {
+    pts.clear();
+    for (int b = 0; b < 180; ++b) {
+      const double bearing = deg2rad(-90 + b);
+      const double r = synthetic::cast(walls, truth[i], bearing, 30.0);
+      if (r < 29) pts.push_back(Vec2::from_angle(bearing) * r);
+    }
+    with.add_scan(offset.compose(truth[i]), pts, 0.002);
+    without.add_scan(offset.compose(truth[i]), pts);
+  }
+  EXPECT_TRUE(without.graph().yaw_priors().empty());
+  const auto& priors = with.graph().yaw_priors();
+  ASSERT_EQ(static_cast<long>(priors.size()), with.stats().keyframes);
+  ASSERT_GT(priors.size(), 20u);
+  EXPECT_NEAR(priors.front().yaw_rad, 0.0, 1e-12);
+  for (const YawPrior& p : priors) EXPECT_DOUBLE_EQ(p.sigma_rad, 0.002);
+  // The truth's headings cover the whole ring: each prior is one of them, less the first.
+  double worst = 0;
+  for (const YawPrior& p : priors) {
+    double nearest = 10;
+    for (std::size_t i = 0; i < truth.size(); i += 4)
+      nearest = std::min(nearest, std::abs(angle_diff(p.yaw_rad, truth[i].yaw - truth[0].yaw)));
+    worst = std::max(worst, nearest);
+  }
+  EXPECT_LT(worst, 1e-9);
 }
 
 }  // namespace

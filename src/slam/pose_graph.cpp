@@ -24,6 +24,18 @@ struct RelativePoseCost {
   }
 };
 
+// r = wrap(yaw - z) / sigma.
+struct YawPriorCost {
+  double z, w;
+  template <typename T>
+  bool operator()(const T* const v, T* r) const {
+    using std::atan2, std::cos, std::sin;
+    const T e = v[2] - T(z);
+    r[0] = atan2(sin(e), cos(e)) * T(w);
+    return true;
+  }
+};
+
 }  // namespace
 
 PoseGraph::PoseGraph(PoseGraphOptions options) : options_(options) {}
@@ -50,6 +62,13 @@ void PoseGraph::add_constraint(const Constraint& c) {
   constraints_.push_back(c);
 }
 
+void PoseGraph::add_yaw_prior(const YawPrior& p) {
+  if (p.vertex < 0 || static_cast<std::size_t>(p.vertex) >= poses_.size())
+    throw std::invalid_argument("PoseGraph: yaw prior on an unknown vertex");
+  if (!(p.sigma_rad > 0)) throw std::invalid_argument("PoseGraph: yaw prior sigma must be > 0");
+  yaw_priors_.push_back(p);
+}
+
 Pose2 PoseGraph::pose(int v) const {
   const auto& p = poses_.at(static_cast<std::size_t>(v));
   return {p[0], p[1], wrap_angle(p[2])};
@@ -72,6 +91,10 @@ OptimizeStats PoseGraph::optimize() {
     problem.AddResidualBlock(cost, loss, poses_[static_cast<std::size_t>(c.from)].data(),
                              poses_[static_cast<std::size_t>(c.to)].data());
   }
+  for (const YawPrior& p : yaw_priors_)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<YawPriorCost, 1, 3>(
+                                 new YawPriorCost{p.yaw_rad, 1.0 / p.sigma_rad}),
+                             nullptr, poses_[static_cast<std::size_t>(p.vertex)].data());
   for (std::size_t v = 0; v < poses_.size(); ++v)
     if (fixed_[v] && problem.HasParameterBlock(poses_[v].data()))
       problem.SetParameterBlockConstant(poses_[v].data());

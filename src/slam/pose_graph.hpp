@@ -28,6 +28,14 @@ struct Constraint {
   bool robust = false;  ///< under the Cauchy loss
 };
 
+/// An absolute heading for one vertex (a compass-referenced odometry's yaw at a node): the
+/// residual is wrap(yaw_v - yaw_rad) / sigma_rad.
+struct YawPrior {
+  int vertex = 0;
+  double yaw_rad = 0.0;
+  double sigma_rad = 0.01;
+};
+
 struct PoseGraphOptions {
   /// Scale of the Cauchy loss on robust constraints, in standard deviations: a constraint
   /// whose whitened residual is well beyond this is treated as an outlier.
@@ -53,9 +61,11 @@ class PoseGraph {
   /// Holds a vertex where it is (one vertex is fixed to pin the gauge; vertex 0 by default).
   void set_fixed(int v, bool fixed = true);
   void add_constraint(const Constraint& c);
+  void add_yaw_prior(const YawPrior& p);
 
   std::size_t vertices() const { return poses_.size(); }
   const std::vector<Constraint>& constraints() const { return constraints_; }
+  const std::vector<YawPrior>& yaw_priors() const { return yaw_priors_; }
   Pose2 pose(int v) const;
   void set_pose(int v, const Pose2& p);
 
@@ -67,6 +77,7 @@ class PoseGraph {
   std::vector<std::array<double, 3>> poses_;
   std::vector<bool> fixed_;
   std::vector<Constraint> constraints_;
+  std::vector<YawPrior> yaw_priors_;
 };
 
 /// The residual of a constraint at the given poses, whitened (sigmas), for diagnostics.

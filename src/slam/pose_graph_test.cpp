@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -107,6 +108,29 @@ TEST(PoseGraph, RobustLossRejectsAPlantedFalseClosure) {
       EXPECT_GT(err, clean + 0.5) << "without the robust loss the false closure should bend it";
     }
   }
+}
+
+// A yaw prior is a unary term: with equal sigmas the heading settles halfway between the
+// relative constraint's 0.1 rad and the prior's 0.3 rad; the position stays the constraint's.
+TEST(PoseGraph, YawPriorPullsTheHeadingAndNothingElse) {
+  PoseGraph g;
+  g.add_vertex({});
+  g.add_vertex(Pose2(0.9, 0.1, 0.0));
+  Constraint c;
+  c.from = 0;
+  c.to = 1;
+  c.relative = Pose2(1.0, 0.0, 0.1);
+  c.sigma_xy_m = 0.01;
+  c.sigma_yaw_rad = 0.1;
+  g.add_constraint(c);
+  g.add_yaw_prior({1, 0.3, 0.1});
+  g.optimize();
+  EXPECT_NEAR(g.pose(1).yaw, 0.2, 1e-6);
+  EXPECT_NEAR(g.pose(1).x(), 1.0, 1e-6);
+  EXPECT_NEAR(g.pose(1).y(), 0.0, 1e-6);
+  EXPECT_NEAR(g.pose(0).yaw, 0.0, 1e-12);  // vertex 0 is fixed
+  EXPECT_THROW(g.add_yaw_prior({2, 0.0, 0.1}), std::invalid_argument);
+  EXPECT_THROW(g.add_yaw_prior({1, 0.0, 0.0}), std::invalid_argument);
 }
 
 }  // namespace
