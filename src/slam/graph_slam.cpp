@@ -28,6 +28,7 @@ struct GraphSlam::Node {
   int vertex;
   std::vector<Vec2> returns;  ///< robot frame, for loop closure search
   double sigma_yaw_rad;
+  bool absolute_yaw = false;  ///< has a yaw prior (a heading-referenced odometry)
 };
 
 namespace {
@@ -208,8 +209,8 @@ void GraphSlam::add_keyframe(const Pose2& local, const Pose2& odometry,
     c.kind = ConstraintKind::Odometry;
     graph_.add_constraint(c);
   }
-  nodes_.push_back(
-      {local, odometry, v, std::vector<Vec2>(returns.begin(), returns.end()), sigma_yaw});
+  nodes_.push_back({local, odometry, v, std::vector<Vec2>(returns.begin(), returns.end()),
+                    sigma_yaw, odometry_yaw_sigma_rad > 0});
   ++stats_.keyframes;
 
   // Submaps: start a new one when there is none or the newest is half full.
@@ -260,6 +261,11 @@ void GraphSlam::search_loops(int id) {
   // search window plus the laser's reach of the node's returns.
   double reach = 0;
   for (const Vec2& p : n.returns) reach = std::max(reach, p.norm());
+  // A node whose heading the graph holds by a yaw prior (an odometry referenced to a compass,
+  // to about a milliradian) needs no wider a yaw search than a scan's local match.
+  SearchWindow window = o_.loop_window;
+  if (n.absolute_yaw)
+    window.angular_rad = std::min(window.angular_rad, o_.local_window.angular_rad);
   for (auto& sp : submaps_) {
     Submap& s = *sp;
     if (!s.finished) continue;
@@ -272,7 +278,7 @@ void GraphSlam::search_loops(int id) {
     ++stats_.loop_searches;
     const Pose2 guess = sg.inverse().compose(ng);
     const MatchResult m =
-        match_branch_and_bound(s.pyramid, n.returns, guess, o_.loop_window, o_.loop_min_score);
+        match_branch_and_bound(s.pyramid, n.returns, guess, window, o_.loop_min_score);
     if (!m.found) continue;
     const RefineResult r = refine(s.grid, n.returns, m.pose);
     if (r.score < o_.loop_min_score) continue;
