@@ -22,12 +22,19 @@ Pose2 lerp(const Pose2& a, const Pose2& b, double t) {
 }
 }  // namespace
 
-slam::SlamOptions slam_options_for(const EstimationConfig& c, const LidarSpec* lidar) {
+slam::SlamOptions slam_options_for(const EstimationConfig& c, const RobotDescription* robot) {
   slam::SlamOptions o;
-  if (lidar) {
+  if (robot && !robot->lidars.empty()) {
     // The laser's datasheet range noise bounds how well one match can place the robot.
-    o.match_floor_m = lidar->range_noise_m;
-    o.match_floor_rel = lidar->range_noise_rel;
+    o.match_floor_m = robot->lidars.front().range_noise_m;
+    o.match_floor_rel = robot->lidars.front().range_noise_rel;
+  }
+  if (robot) {
+    // One scan's odometry is known to an encoder count of wheel travel (r q: 0.28 mm on the
+    // 3pi+, 358.3 counts a turn), not to the replay's 1 mm.
+    const double q =
+        ekf_config_for(*robot, c.ekf_wheel_travel_variance_m2_per_m).encoder_resolution_rad;
+    if (q > 0) o.prior_floor_m = robot->wheel_radius_m * q;
   }
   o.resolution_m = c.slam_resolution_m;
   o.keyframe_distance_m = c.slam_keyframe_distance_m;
@@ -46,11 +53,11 @@ slam::SlamOptions slam_options_for(const EstimationConfig& c, const LidarSpec* l
 
 SlamEstimator::SlamEstimator(const RobotDescription& d, const EstimationConfig& c)
     : config_(c),
+      description_(d),
       lidars_(d.lidars),
       // The odometry's own belief of wheel travel noise; the compass is not fused in it.
       odo_(ekf_config_for(d, c.ekf_wheel_travel_variance_m2_per_m)),
-      slam_(std::make_unique<slam::GraphSlam>(
-          slam_options_for(c, d.lidars.empty() ? nullptr : &d.lidars.front()))),
+      slam_(std::make_unique<slam::GraphSlam>(slam_options_for(c, &d))),
       wheel_step_(d.wheel_radius_m),
       compass_sigma_rad_(std::max(d.compass.noise, kEkfCompassSigmaFloorRad)) {
   if (lidars_.empty())
@@ -61,7 +68,7 @@ SlamEstimator::~SlamEstimator() = default;
 
 void SlamEstimator::reset(const Pose2& pose, const std::array<double, 2>& wheel_angle_rad) {
   odo_.reset(pose, Eigen::Matrix3d::Zero(), wheel_angle_rad);
-  slam_ = std::make_unique<slam::GraphSlam>(slam_options_for(config_, &lidars_.front()));
+  slam_ = std::make_unique<slam::GraphSlam>(slam_options_for(config_, &description_));
   wheel_step_.reset(wheel_angle_rad);
   history_.clear();
   have_scan_ = false;

@@ -45,9 +45,10 @@ struct SlamOptions;
 namespace swarmmap::estimation {
 
 /// GraphSlam's options for the brain's settings (the rest are SlamOptions' defaults); with the
-/// lidar, the match's covariance floor from its datasheet range noise.
+/// robot, the match's covariance floor from its first lidar's datasheet range noise and the
+/// prediction's floor from its encoder quantum.
 slam::SlamOptions slam_options_for(const EstimationConfig& config,
-                                   const LidarSpec* lidar = nullptr);
+                                   const RobotDescription* robot = nullptr);
 
 class SlamEstimator final : public Estimator {
  public:
@@ -82,6 +83,7 @@ class SlamEstimator final : public Estimator {
   void refresh_keyframes();
 
   EstimationConfig config_;
+  RobotDescription description_;
   std::vector<LidarSpec> lidars_;
   Ekf odo_;
   std::unique_ptr<slam::GraphSlam> slam_;

@@ -183,6 +183,26 @@ TEST(SlamEstimator, SameInputsSamePoses) {
   for (std::size_t i = 0; i < a.poses.size(); ++i) ASSERT_EQ(a.poses[i], b.poses[i]) << i;
 }
 
+// The robot's datasheet sets the brain's floors: the match's from the lidar's range noise, the
+// prediction's from one encoder count of wheel travel; without counts, SlamOptions' 1 mm.
+TEST(SlamEstimator, FloorsComeFromTheSensors) {
+  RobotDescription d = lidar_robot();
+  d.lidars[0].range_noise_m = 0.004;
+  d.lidars[0].range_noise_rel = 0.02;
+  EstimationConfig c;
+  c.kind = "slam";
+  slam::SlamOptions o = slam_options_for(c, &d);
+  EXPECT_DOUBLE_EQ(o.match_floor_m, 0.004);
+  EXPECT_DOUBLE_EQ(o.match_floor_rel, 0.02);
+  EXPECT_DOUBLE_EQ(o.prior_floor_m, slam::SlamOptions{}.prior_floor_m);
+  EXPECT_TRUE(o.kalman_prior);
+  d.encoders.counts_per_wheel_turn = 358.3;
+  o = slam_options_for(c, &d);
+  EXPECT_NEAR(o.prior_floor_m, kWheelR * kTwoPi / 358.3, 1e-15);  // 0.28 mm
+  o = slam_options_for(c);
+  EXPECT_DOUBLE_EQ(o.match_floor_m, 0.0);
+}
+
 TEST(SlamEstimator, NeedsALidar) {
   RobotDescription d = lidar_robot();
   d.lidars.clear();
