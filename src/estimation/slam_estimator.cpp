@@ -44,6 +44,7 @@ slam::SlamOptions slam_options_for(const EstimationConfig& c, const RobotDescrip
   o.loop_closure = c.slam_loop_closure;
   o.odometry_prior = c.slam_odometry_prior;
   o.kalman_prior = true;
+  o.loop_match_information = true;
   o.local_window.linear_m = c.slam_search_window_m;
   o.local_window.angular_rad = c.slam_search_window_rad;
   o.odometry_translation_noise = c.slam_odometry_translation_noise;

@@ -67,6 +67,17 @@ Eigen::Matrix3d match_information(const LikelihoodGrid& grid, std::span<const Ve
   return h / var;
 }
 
+// (H^-1 + F)^-1 with F the floor's covariance (floor_m in x and y, the yaw that moves a return
+// at r_mean by floor_m), as (I + H F)^-1 H: defined for a singular H too (a blank corridor).
+Eigen::Matrix3d floored_information(const Eigen::Matrix3d& h, double floor_m, double r_mean) {
+  if (!(floor_m > 0)) return h;
+  const double fyaw = std::atan2(floor_m, r_mean);
+  const Eigen::Matrix3d floor =
+      Eigen::Vector3d(floor_m * floor_m, floor_m * floor_m, fyaw * fyaw).asDiagonal();
+  const Eigen::Matrix3d inf = (Eigen::Matrix3d::Identity() + h * floor).partialPivLu().solve(h);
+  return inf.allFinite() ? inf : h;
+}
+
 }  // namespace
 
 GraphSlam::GraphSlam(SlamOptions options) : o_(options) {
@@ -134,17 +145,9 @@ Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns,
         // the returns as independent, but a wall's returns blurred by sigma_r make a ridge as
         // wide as sigma_r in the likelihood field, along which the match slides whatever the
         // number of returns; along a corridor H^-1 stays the larger term.
-        Eigen::Matrix3d hm = match_information(s.grid, returns, r.pose);
-        const double floor_m = o_.match_floor_m + o_.match_floor_rel * r_mean;
-        if (floor_m > 0) {
-          const double fyaw = std::atan2(floor_m, r_mean);
-          const Eigen::Matrix3d floor =
-              Eigen::Vector3d(floor_m * floor_m, floor_m * floor_m, fyaw * fyaw).asDiagonal();
-          // (H^-1 + F)^-1 = (I + H F)^-1 H: defined for a singular H too (a blank corridor).
-          const Eigen::Matrix3d inf =
-              (Eigen::Matrix3d::Identity() + hm * floor).partialPivLu().solve(hm);
-          if (inf.allFinite()) hm = inf;
-        }
+        const Eigen::Matrix3d hm =
+            floored_information(match_information(s.grid, returns, r.pose),
+                                o_.match_floor_m + o_.match_floor_rel * r_mean, r_mean);
         const Eigen::Vector3d dm(r.pose.position.x - in_submap.position.x,
                                  r.pose.position.y - in_submap.position.y,
                                  wrap_angle(r.pose.yaw - in_submap.yaw));
@@ -290,6 +293,23 @@ void GraphSlam::search_loops(int id) {
     c.sigma_yaw_rad = n.sigma_yaw_rad;
     c.kind = ConstraintKind::Loop;
     c.robust = true;
+    if (o_.loop_match_information) {
+      // The match's own information, floored as the front end's: along a corridor the closure
+      // then leaves the position to the odometry. A weak prior (1 m, 1 rad) keeps it positive
+      // definite.
+      const double r_mean = mean_range(n.returns);
+      Eigen::Matrix3d info =
+          floored_information(match_information(s.grid, n.returns, r.pose),
+                              o_.match_floor_m + o_.match_floor_rel * r_mean, r_mean);
+      info += Eigen::Matrix3d::Identity();
+      const Eigen::LLT<Eigen::Matrix3d> llt(info);
+      if (llt.info() == Eigen::Success) {
+        const Eigen::Matrix3d w = llt.matrixU();  // W^T W = info
+        c.full_information = true;
+        for (int k = 0; k < 9; ++k)
+          c.sqrt_information[static_cast<std::size_t>(k)] = w(k / 3, k % 3);
+      }
+    }
     graph_.add_constraint(c);
     ++stats_.loop_closures;
   }

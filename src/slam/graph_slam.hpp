@@ -55,6 +55,9 @@ struct SlamOptions {
   /// the angle that moves the mean return by it. Both 0: Gauss-Newton's alone.
   double match_floor_m = 0;
   double match_floor_rel = 0;
+  /// A loop closure's constraint carries its match's information (Gauss-Newton's, floored as
+  /// above) instead of the fixed half-cell sigmas: loose along a corridor.
+  bool loop_match_information = false;
   double prior_floor_m = 0.001;    ///< least std of the prediction per scan (m)
   double prior_floor_rad = 0.001;  ///< ... in yaw (rad)
 };

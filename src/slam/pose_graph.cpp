@@ -8,21 +8,30 @@
 namespace swarmmap::slam {
 namespace {
 
-// r = W [R_i^T (t_j - t_i) - z_t ; wrap(yaw_j - yaw_i - z_yaw)], W = diag(1/sigma).
+// r = W [R_i^T (t_j - t_i) - z_t ; wrap(yaw_j - yaw_i - z_yaw)], W = diag(1/sigma) or the
+// constraint's full square-root information.
 struct RelativePoseCost {
-  double zx, zy, zyaw, wxy, wyaw;
+  double zx, zy, zyaw;
+  std::array<double, 9> w;
   template <typename T>
   bool operator()(const T* const i, const T* const j, T* r) const {
     using std::atan2, std::cos, std::sin;
     const T c = cos(i[2]), s = sin(i[2]);
     const T dx = j[0] - i[0], dy = j[1] - i[1];
-    r[0] = (c * dx + s * dy - T(zx)) * T(wxy);
-    r[1] = (-s * dx + c * dy - T(zy)) * T(wxy);
+    const T e0 = c * dx + s * dy - T(zx);
+    const T e1 = -s * dx + c * dy - T(zy);
     const T e = j[2] - i[2] - T(zyaw);
-    r[2] = atan2(sin(e), cos(e)) * T(wyaw);
+    const T e2 = atan2(sin(e), cos(e));
+    for (int k = 0; k < 3; ++k)
+      r[k] = T(w[3 * k]) * e0 + T(w[3 * k + 1]) * e1 + T(w[3 * k + 2]) * e2;
     return true;
   }
 };
+
+std::array<double, 9> whitening(const Constraint& c) {
+  if (c.full_information) return c.sqrt_information;
+  return {1.0 / c.sigma_xy_m, 0, 0, 0, 1.0 / c.sigma_xy_m, 0, 0, 0, 1.0 / c.sigma_yaw_rad};
+}
 
 // r = wrap(yaw - z) / sigma.
 struct YawPriorCost {
@@ -85,8 +94,8 @@ OptimizeStats PoseGraph::optimize() {
   po.loss_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(po);
   for (const Constraint& c : constraints_) {
-    auto* cost = new ceres::AutoDiffCostFunction<RelativePoseCost, 3, 3, 3>(new RelativePoseCost{
-        c.relative.x(), c.relative.y(), c.relative.yaw, 1.0 / c.sigma_xy_m, 1.0 / c.sigma_yaw_rad});
+    auto* cost = new ceres::AutoDiffCostFunction<RelativePoseCost, 3, 3, 3>(
+        new RelativePoseCost{c.relative.x(), c.relative.y(), c.relative.yaw, whitening(c)});
     ceres::LossFunction* loss = c.robust ? new ceres::CauchyLoss(options_.robust_scale) : nullptr;
     problem.AddResidualBlock(cost, loss, poses_[static_cast<std::size_t>(c.from)].data(),
                              poses_[static_cast<std::size_t>(c.to)].data());
@@ -116,10 +125,15 @@ OptimizeStats PoseGraph::optimize() {
 
 double whitened_error(const Constraint& c, const Pose2& from, const Pose2& to) {
   const Pose2 rel = from.inverse().compose(to);
-  const double ex = (rel.x() - c.relative.x()) / c.sigma_xy_m;
-  const double ey = (rel.y() - c.relative.y()) / c.sigma_xy_m;
-  const double ea = angle_diff(rel.yaw, c.relative.yaw) / c.sigma_yaw_rad;
-  return std::sqrt(ex * ex + ey * ey + ea * ea);
+  const double e[3] = {rel.x() - c.relative.x(), rel.y() - c.relative.y(),
+                       angle_diff(rel.yaw, c.relative.yaw)};
+  const std::array<double, 9> w = whitening(c);
+  double sq = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double r = w[3 * k] * e[0] + w[3 * k + 1] * e[1] + w[3 * k + 2] * e[2];
+    sq += r * r;
+  }
+  return std::sqrt(sq);
 }
 
 }  // namespace swarmmap::slam

@@ -5,6 +5,7 @@
 // falls off as 1/residual once it disagrees with the rest of the graph by several sigmas.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct Constraint {
   double sigma_yaw_rad = 0.01;  ///< std of the yaw (rad)
   ConstraintKind kind = ConstraintKind::ScanMatch;
   bool robust = false;  ///< under the Cauchy loss
+  /// When set, the residual (x, y in i's frame, yaw) is whitened by this 3x3 matrix W
+  /// (row-major, W^T W = the information) instead of the sigmas: a match's own information,
+  /// loose along a corridor.
+  bool full_information = false;
+  std::array<double, 9> sqrt_information{};
 };
 
 /// An absolute heading for one vertex (a compass-referenced odometry's yaw at a node): the

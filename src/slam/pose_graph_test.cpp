@@ -133,5 +133,39 @@ TEST(PoseGraph, YawPriorPullsTheHeadingAndNothingElse) {
   EXPECT_THROW(g.add_yaw_prior({1, 0.0, 0.0}), std::invalid_argument);
 }
 
+// A constraint with full information that says nothing along x (a match in a corridor along x)
+// leaves x to the other constraint, where the same constraint with sigmas would split it.
+TEST(PoseGraph, FullInformationLeavesTheDegenerateAxisToTheOthers) {
+  for (const bool full : {false, true}) {
+    PoseGraph g;
+    g.add_vertex({});
+    g.add_vertex(Pose2(0.5, 0.0, 0.0));
+    Constraint odo;
+    odo.from = 0;
+    odo.to = 1;
+    odo.relative = Pose2(1.0, 0.0, 0.0);
+    odo.sigma_xy_m = 0.01;
+    odo.sigma_yaw_rad = 0.01;
+    g.add_constraint(odo);
+    Constraint match = odo;
+    match.relative = Pose2(1.2, 0.05, 0.0);  // 0.2 m off along the corridor, 5 cm across
+    if (full) {
+      match.full_information = true;
+      match.sqrt_information = {1e-3, 0, 0, 0, 100, 0, 0, 0, 100};  // x: 1 km; y: 1 cm; yaw
+    }
+    g.add_constraint(match);
+    g.optimize();
+    if (full) {
+      EXPECT_NEAR(g.pose(1).x(), 1.0, 1e-4);    // the odometry's
+      EXPECT_NEAR(g.pose(1).y(), 0.025, 1e-4);  // halfway: both are 1 cm across
+    } else {
+      EXPECT_NEAR(g.pose(1).x(), 1.1, 1e-4);  // split
+      EXPECT_NEAR(g.pose(1).y(), 0.025, 1e-4);
+    }
+    EXPECT_NEAR(whitened_error(match, g.pose(0), g.pose(1)),
+                full ? 2.5 : std::sqrt(10.0 * 10.0 + 2.5 * 2.5), 1e-2);
+  }
+}
+
 }  // namespace
 }  // namespace swarmmap::slam
