@@ -22,8 +22,20 @@ Pose2 lerp(const Pose2& a, const Pose2& b, double t) {
 }
 }  // namespace
 
-slam::SlamOptions slam_options_for(const EstimationConfig& c) {
+slam::SlamOptions slam_options_for(const EstimationConfig& c, const RobotDescription* robot) {
   slam::SlamOptions o;
+  if (robot && !robot->lidars.empty()) {
+    // The laser's datasheet range noise bounds how well one match can place the robot.
+    o.match_floor_m = robot->lidars.front().range_noise_m;
+    o.match_floor_rel = robot->lidars.front().range_noise_rel;
+  }
+  if (robot) {
+    // One scan's odometry is known to an encoder count of wheel travel (r q: 0.28 mm on the
+    // 3pi+, 358.3 counts a turn), not to the replay's 1 mm.
+    const double q =
+        ekf_config_for(*robot, c.ekf_wheel_travel_variance_m2_per_m).encoder_resolution_rad;
+    if (q > 0) o.prior_floor_m = robot->wheel_radius_m * q;
+  }
   o.resolution_m = c.slam_resolution_m;
   o.keyframe_distance_m = c.slam_keyframe_distance_m;
   o.keyframe_angle_rad = c.slam_keyframe_angle_rad;
@@ -31,6 +43,8 @@ slam::SlamOptions slam_options_for(const EstimationConfig& c) {
   o.optimize_every_n_nodes = c.slam_optimize_every_n_nodes;
   o.loop_closure = c.slam_loop_closure;
   o.odometry_prior = c.slam_odometry_prior;
+  o.kalman_prior = true;
+  o.loop_match_information = true;
   o.local_window.linear_m = c.slam_search_window_m;
   o.local_window.angular_rad = c.slam_search_window_rad;
   o.odometry_translation_noise = c.slam_odometry_translation_noise;
@@ -40,11 +54,12 @@ slam::SlamOptions slam_options_for(const EstimationConfig& c) {
 
 SlamEstimator::SlamEstimator(const RobotDescription& d, const EstimationConfig& c)
     : config_(c),
+      description_(d),
       lidars_(d.lidars),
       // The odometry's own belief of wheel travel noise; the compass is not fused in it.
       odo_(ekf_config_for(d, c.ekf_wheel_travel_variance_m2_per_m)),
-      slam_(std::make_unique<slam::GraphSlam>(slam_options_for(c))),
-      wheel_radius_m_(d.wheel_radius_m),
+      slam_(std::make_unique<slam::GraphSlam>(slam_options_for(c, &d))),
+      wheel_step_(d.wheel_radius_m),
       compass_sigma_rad_(std::max(d.compass.noise, kEkfCompassSigmaFloorRad)) {
   if (lidars_.empty())
     throw Error(fmt::format("estimation kind slam needs a lidar; profile '{}' has none", d.name));
@@ -54,12 +69,11 @@ SlamEstimator::~SlamEstimator() = default;
 
 void SlamEstimator::reset(const Pose2& pose, const std::array<double, 2>& wheel_angle_rad) {
   odo_.reset(pose, Eigen::Matrix3d::Zero(), wheel_angle_rad);
-  slam_ = std::make_unique<slam::GraphSlam>(slam_options_for(config_));
-  last_wheels_ = wheel_angle_rad;
-  last_time_s_ = -1.0;
-  travelled_m_ = at_stop_m_ = 0.0;
+  slam_ = std::make_unique<slam::GraphSlam>(slam_options_for(config_, &description_));
+  wheel_step_.reset(wheel_angle_rad);
   history_.clear();
   have_scan_ = false;
+  compass_seen_ = false;
   sin_sum_ = cos_sum_ = delta_ = 0.0;
   keyframes_.clear();
   keyframe_scan_index_.clear();
@@ -69,12 +83,7 @@ void SlamEstimator::reset(const Pose2& pose, const std::array<double, 2>& wheel_
 }
 
 void SlamEstimator::predict(const MotionInput& m) {
-  const double dt = last_time_s_ < 0 ? 0.0 : m.time_s - last_time_s_;
-  last_time_s_ = m.time_s;
-  const double dl = (m.wheel_angle_rad[0] - last_wheels_[0]) * wheel_radius_m_;
-  const double dr = (m.wheel_angle_rad[1] - last_wheels_[1]) * wheel_radius_m_;
-  last_wheels_ = m.wheel_angle_rad;
-  travelled_m_ += std::abs(0.5 * (dl + dr));
+  const double dt = wheel_step_.step(m);
   odo_.predict(m.wheel_angle_rad, dt, dt > 0 ? m.gyro_z_rad_s : std::nullopt);
   if (!history_.empty() && m.time_s < history_.back().first) history_.clear();
   history_.emplace_back(m.time_s, odo_.pose());
@@ -112,7 +121,10 @@ Pose2 SlamEstimator::pose() const {
 void SlamEstimator::update_heading(const HeadingReading& h) {
   // A heading derived from odometry says nothing about the graph's frame.
   if (!h.from_compass) return;
-  if (config_.slam_odometry_compass) odo_.update_compass(h.heading_rad, compass_sigma_rad_);
+  if (config_.slam_odometry_compass) {
+    odo_.update_compass(h.heading_rad, compass_sigma_rad_);
+    compass_seen_ = true;
+  }
   if (!have_scan_) return;
   const double offset = wrap_angle(h.heading_rad - undelta_pose().yaw);
   sin_sum_ += std::sin(offset);
@@ -192,7 +204,10 @@ void SlamEstimator::add_scan(const LidarScan& scan, int lidar) {
     points_.swap(filtered_);
   }
   const long keyframes_before = slam_->stats().keyframes;
-  slam_->add_scan(at_stamp, points_);
+  // A compass-referenced odometry's yaw is absolute: the graph gets it as a prior per keyframe,
+  // with the odometry's own standard deviation.
+  const double yaw_sigma = compass_seen_ ? std::sqrt(std::max(odo_.covariance()(2, 2), 0.0)) : 0.0;
+  slam_->add_scan(at_stamp, points_, yaw_sigma);
   if (!have_scan_) {
     have_scan_ = true;
     t0_ = at_stamp;
@@ -230,9 +245,7 @@ void SlamEstimator::refresh_keyframes() {
 }
 
 double SlamEstimator::end_segment() {
-  const double d = travelled_m_ - at_stop_m_;
-  at_stop_m_ = travelled_m_;
-  return d;
+  return wheel_step_.end_segment();
 }
 
 }  // namespace swarmmap::estimation

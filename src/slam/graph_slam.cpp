@@ -28,6 +28,7 @@ struct GraphSlam::Node {
   int vertex;
   std::vector<Vec2> returns;  ///< robot frame, for loop closure search
   double sigma_yaw_rad;
+  bool absolute_yaw = false;  ///< has a yaw prior (a heading-referenced odometry)
 };
 
 namespace {
@@ -66,6 +67,17 @@ Eigen::Matrix3d match_information(const LikelihoodGrid& grid, std::span<const Ve
   return h / var;
 }
 
+// (H^-1 + F)^-1 with F the floor's covariance (floor_m in x and y, the yaw that moves a return
+// at r_mean by floor_m), as (I + H F)^-1 H: defined for a singular H too (a blank corridor).
+Eigen::Matrix3d floored_information(const Eigen::Matrix3d& h, double floor_m, double r_mean) {
+  if (!(floor_m > 0)) return h;
+  const double fyaw = std::atan2(floor_m, r_mean);
+  const Eigen::Matrix3d floor =
+      Eigen::Vector3d(floor_m * floor_m, floor_m * floor_m, fyaw * fyaw).asDiagonal();
+  const Eigen::Matrix3d inf = (Eigen::Matrix3d::Identity() + h * floor).partialPivLu().solve(h);
+  return inf.allFinite() ? inf : h;
+}
+
 }  // namespace
 
 GraphSlam::GraphSlam(SlamOptions options) : o_(options) {
@@ -83,8 +95,10 @@ Pose2 GraphSlam::global_from_local() const {
   return graph_.pose(n.vertex).compose(n.local.inverse());
 }
 
-Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns) {
+Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns,
+                          double odometry_yaw_sigma_rad) {
   ++stats_.scans;
+  if (!have_last_) first_odometry_yaw_ = odometry.yaw;
   Pose2 local =
       have_last_ ? last_local_.compose(last_odometry_.inverse().compose(odometry)) : Pose2{};
   const double r_mean = mean_range(returns);
@@ -106,16 +120,46 @@ Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns) 
         const double syaw = o_.odometry_rotation_noise * std::abs(d.yaw) +
                             0.5 * o_.odometry_rotation_noise * d.position.norm() +
                             o_.prior_floor_rad;
-        const Eigen::Vector3d hp(1 / (sxy * sxy), 1 / (sxy * sxy), 1 / (syaw * syaw));
-        const Eigen::Matrix3d hm = match_information(s.grid, returns, r.pose);
+        const Eigen::Matrix3d q = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+        // The local frame's covariance in the submap's (a rotation by the submap's yaw).
+        Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
+        const double cs = std::cos(s.origin_local.yaw), sn = std::sin(s.origin_local.yaw);
+        t.topLeftCorner<2, 2>() << cs, -sn, sn, cs;
+        // The prediction's covariance: the step's, plus (kalman_prior) the previous estimate's.
+        const Eigen::Matrix3d p_pred =
+            o_.kalman_prior ? Eigen::Matrix3d(t.transpose() * local_cov_ * t + q) : q;
+        Eigen::Matrix3d info = p_pred.inverse();
+        Eigen::Vector3d rhs = Eigen::Vector3d::Zero();  // information-weighted corrections
+        // A heading-referenced odometry's yaw also holds in absolute terms: its yaw in the graph
+        // frame, brought into the submap's through the local frame's correction.
+        if (odometry_yaw_sigma_rad > 0) {
+          const double abs_yaw = wrap_angle(odometry.yaw - first_odometry_yaw_ -
+                                            global_from_local().yaw - s.origin_local.yaw);
+          const double ha = 1 / (odometry_yaw_sigma_rad * odometry_yaw_sigma_rad);
+          info(2, 2) += ha;
+          rhs(2) += ha * wrap_angle(abs_yaw - in_submap.yaw);
+        }
+        // The match's covariance: Gauss-Newton's (H^-1, the residuals' spread) plus a floor
+        // from the laser's range noise at the scan's mean range, sigma_r = match_floor_m +
+        // match_floor_rel r (and the yaw that moves the mean return by sigma_r). H^-1 treats
+        // the returns as independent, but a wall's returns blurred by sigma_r make a ridge as
+        // wide as sigma_r in the likelihood field, along which the match slides whatever the
+        // number of returns; along a corridor H^-1 stays the larger term.
+        const Eigen::Matrix3d hm =
+            floored_information(match_information(s.grid, returns, r.pose),
+                                o_.match_floor_m + o_.match_floor_rel * r_mean, r_mean);
         const Eigen::Vector3d dm(r.pose.position.x - in_submap.position.x,
                                  r.pose.position.y - in_submap.position.y,
                                  wrap_angle(r.pose.yaw - in_submap.yaw));
-        const Eigen::Matrix3d total = hm + Eigen::Matrix3d(hp.asDiagonal());
-        const Eigen::Vector3d x = total.ldlt().solve(hm * dm);
-        if (x.allFinite())
+        info += hm;
+        rhs += hm * dm;
+        const Eigen::Vector3d x = info.ldlt().solve(rhs);
+        const Eigen::Matrix3d post = info.inverse();
+        if (x.allFinite() && post.allFinite()) {
           fused = Pose2(in_submap.position.x + x(0), in_submap.position.y + x(1),
                         wrap_angle(in_submap.yaw + x(2)));
+          local_cov_ = t * post * t.transpose();
+        }
       }
       local = s.origin_local.compose(fused);
       local_score_sum_ += r.score;
@@ -129,7 +173,8 @@ Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns) 
     keyframe =
         d.position.norm() >= o_.keyframe_distance_m || std::abs(d.yaw) >= o_.keyframe_angle_rad;
   }
-  if (keyframe && !returns.empty()) add_keyframe(local, odometry, returns, sigma_yaw);
+  if (keyframe && !returns.empty())
+    add_keyframe(local, odometry, returns, sigma_yaw, odometry_yaw_sigma_rad);
   if (nodes_.empty()) {
     // No returns yet: nothing to anchor; keep the odometry.
     scan_refs_.push_back({-1, local});
@@ -145,9 +190,13 @@ Pose2 GraphSlam::add_scan(const Pose2& odometry, std::span<const Vec2> returns) 
 }
 
 void GraphSlam::add_keyframe(const Pose2& local, const Pose2& odometry,
-                             std::span<const Vec2> returns, double sigma_yaw) {
+                             std::span<const Vec2> returns, double sigma_yaw,
+                             double odometry_yaw_sigma_rad) {
   const Pose2 g = global_from_local().compose(local);
   const int v = graph_.add_vertex(g);
+  if (odometry_yaw_sigma_rad > 0)
+    graph_.add_yaw_prior(
+        {v, wrap_angle(odometry.yaw - first_odometry_yaw_), odometry_yaw_sigma_rad});
   const int id = static_cast<int>(nodes_.size());
   if (!nodes_.empty()) {
     const Node& prev = nodes_.back();
@@ -163,8 +212,8 @@ void GraphSlam::add_keyframe(const Pose2& local, const Pose2& odometry,
     c.kind = ConstraintKind::Odometry;
     graph_.add_constraint(c);
   }
-  nodes_.push_back(
-      {local, odometry, v, std::vector<Vec2>(returns.begin(), returns.end()), sigma_yaw});
+  nodes_.push_back({local, odometry, v, std::vector<Vec2>(returns.begin(), returns.end()),
+                    sigma_yaw, odometry_yaw_sigma_rad > 0});
   ++stats_.keyframes;
 
   // Submaps: start a new one when there is none or the newest is half full.
@@ -215,6 +264,11 @@ void GraphSlam::search_loops(int id) {
   // search window plus the laser's reach of the node's returns.
   double reach = 0;
   for (const Vec2& p : n.returns) reach = std::max(reach, p.norm());
+  // A node whose heading the graph holds by a yaw prior (an odometry referenced to a compass,
+  // to about a milliradian) needs no wider a yaw search than a scan's local match.
+  SearchWindow window = o_.loop_window;
+  if (n.absolute_yaw)
+    window.angular_rad = std::min(window.angular_rad, o_.local_window.angular_rad);
   for (auto& sp : submaps_) {
     Submap& s = *sp;
     if (!s.finished) continue;
@@ -227,7 +281,7 @@ void GraphSlam::search_loops(int id) {
     ++stats_.loop_searches;
     const Pose2 guess = sg.inverse().compose(ng);
     const MatchResult m =
-        match_branch_and_bound(s.pyramid, n.returns, guess, o_.loop_window, o_.loop_min_score);
+        match_branch_and_bound(s.pyramid, n.returns, guess, window, o_.loop_min_score);
     if (!m.found) continue;
     const RefineResult r = refine(s.grid, n.returns, m.pose);
     if (r.score < o_.loop_min_score) continue;
@@ -239,6 +293,23 @@ void GraphSlam::search_loops(int id) {
     c.sigma_yaw_rad = n.sigma_yaw_rad;
     c.kind = ConstraintKind::Loop;
     c.robust = true;
+    if (o_.loop_match_information) {
+      // The match's own information, floored as the front end's: along a corridor the closure
+      // then leaves the position to the odometry. A weak prior (1 m, 1 rad) keeps it positive
+      // definite.
+      const double r_mean = mean_range(n.returns);
+      Eigen::Matrix3d info =
+          floored_information(match_information(s.grid, n.returns, r.pose),
+                              o_.match_floor_m + o_.match_floor_rel * r_mean, r_mean);
+      info += Eigen::Matrix3d::Identity();
+      const Eigen::LLT<Eigen::Matrix3d> llt(info);
+      if (llt.info() == Eigen::Success) {
+        const Eigen::Matrix3d w = llt.matrixU();  // W^T W = info
+        c.full_information = true;
+        for (int k = 0; k < 9; ++k)
+          c.sqrt_information[static_cast<std::size_t>(k)] = w(k / 3, k % 3);
+      }
+    }
     graph_.add_constraint(c);
     ++stats_.loop_closures;
   }

@@ -5,6 +5,7 @@
 // falls off as 1/residual once it disagrees with the rest of the graph by several sigmas.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,19 @@ struct Constraint {
   double sigma_yaw_rad = 0.01;  ///< std of the yaw (rad)
   ConstraintKind kind = ConstraintKind::ScanMatch;
   bool robust = false;  ///< under the Cauchy loss
+  /// When set, the residual (x, y in i's frame, yaw) is whitened by this 3x3 matrix W
+  /// (row-major, W^T W = the information) instead of the sigmas: a match's own information,
+  /// loose along a corridor.
+  bool full_information = false;
+  std::array<double, 9> sqrt_information{};
+};
+
+/// An absolute heading for one vertex (a compass-referenced odometry's yaw at a node): the
+/// residual is wrap(yaw_v - yaw_rad) / sigma_rad.
+struct YawPrior {
+  int vertex = 0;
+  double yaw_rad = 0.0;
+  double sigma_rad = 0.01;
 };
 
 struct PoseGraphOptions {
@@ -53,9 +67,11 @@ class PoseGraph {
   /// Holds a vertex where it is (one vertex is fixed to pin the gauge; vertex 0 by default).
   void set_fixed(int v, bool fixed = true);
   void add_constraint(const Constraint& c);
+  void add_yaw_prior(const YawPrior& p);
 
   std::size_t vertices() const { return poses_.size(); }
   const std::vector<Constraint>& constraints() const { return constraints_; }
+  const std::vector<YawPrior>& yaw_priors() const { return yaw_priors_; }
   Pose2 pose(int v) const;
   void set_pose(int v, const Pose2& p);
 
@@ -67,6 +83,7 @@ class PoseGraph {
   std::vector<std::array<double, 3>> poses_;
   std::vector<bool> fixed_;
   std::vector<Constraint> constraints_;
+  std::vector<YawPrior> yaw_priors_;
 };
 
 /// The residual of a constraint at the given poses, whitened (sigmas), for diagnostics.
