@@ -84,13 +84,7 @@ bool Navigator::plan(const mapping::Map& map, const Pose2& est) {
     end_reason_ = fmt::format("no route: planner status {}", planning::to_string(route_.status));
     return false;
   }
-  follower_->set_route(route_.waypoints);
-  approaching_ = false;
-  state_ = NavigationState::Following;
-  if (cfg_.rotate_in_place_rad > 0) {
-    geometry_ = control::RouteGeometry(route_.waypoints);
-    route_s_ = 0.0;
-  }
+  start_following();
   return true;
 }
 
@@ -106,10 +100,8 @@ void Navigator::start(const mapping::Map& map, const Pose2& est, Vec2 goal, doub
     end_reason_ = "reached";
     return;
   }
-  if (plan(map, est))
-    first_route_ = route_;
-  else
-    first_route_ = route_;
+  plan(map, est);  // failed or not, the first route is what it planned
+  first_route_ = route_;
 }
 
 void Navigator::follow(const std::vector<Vec2>& route, const Pose2& est, Vec2 goal) {
@@ -135,6 +127,10 @@ void Navigator::follow(const std::vector<Vec2>& route, const Pose2& est, Vec2 go
     end_reason_ = "no route: the route given has fewer than 2 points";
     return;
   }
+  start_following();
+}
+
+void Navigator::start_following() {
   follower_->set_route(route_.waypoints);
   approaching_ = false;
   state_ = NavigationState::Following;

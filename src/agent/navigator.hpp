@@ -86,6 +86,8 @@ class Navigator {
 
  private:
   bool plan(const mapping::Map& map, const Pose2& estimate);
+  /// Hands route_ to the follower and starts following it (plan() and follow() alike).
+  void start_following();
   bool at_goal(const Pose2& estimate) const;
   /// How close to the goal point counts as there (m).
   double reach_radius() const;
