@@ -44,9 +44,11 @@ AgentState::AgentState(const RobotDescription& description, AgentConfig cfg, con
       nav_map(mapping::make_map(description, config.mapping)),
       navigator(drive_limits(description, config), config.navigation),
       explore_navigator(drive_limits(description, config), config.navigation),
-      front(description, corridor_half_width(description)),
+      front(description, corridor_half_width(description), config.mapping.points),
       goal(d.goal_world - d.start_offset_m),
       goal_radius(d.goal_radius_m) {
+  map_grid = dynamic_cast<mapping::OccupancyGridMap*>(map.get());
+  nav_map_grid = dynamic_cast<mapping::OccupancyGridMap*>(nav_map.get());
   if (config.estimation.scan_to_map.enabled)
     scan_to_map = std::make_unique<ScanToMap>(description, config.estimation.scan_to_map,
                                               config.mapping.grid_cell_m);
@@ -66,17 +68,16 @@ void AgentState::end_exploration() {
   estimator->begin_free_motion();
   navigating = true;
   nav_map = map->clone();
+  nav_map_grid = dynamic_cast<mapping::OccupancyGridMap*>(nav_map.get());
   nav_keyframe_map = keyframe_map;  // the clone holds the keyframes inserted so far
 }
 
 void AgentState::insert_readings(const SensorFrame& frame, bool also_nav) {
   if (estimator->keyframe_scans()) {
     // read_agent_config requires the occupancy grid for such estimators.
-    if (auto* g = dynamic_cast<mapping::OccupancyGridMap*>(map.get()))
-      keyframe_map.sync(*estimator, *g);
-    if (also_nav)
-      if (auto* g = dynamic_cast<mapping::OccupancyGridMap*>(nav_map.get()))
-        nav_keyframe_map.sync(*estimator, *g, !outcome.merged_map);
+    if (map_grid) keyframe_map.sync(*estimator, *map_grid);
+    if (also_nav && nav_map_grid)
+      nav_keyframe_map.sync(*estimator, *nav_map_grid, !outcome.merged_map);
     return;
   }
   map->insert(estimate(), frame);

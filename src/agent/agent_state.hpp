@@ -24,6 +24,10 @@
 #include "explore/explorer.hpp"
 #include "mapping/map.hpp"
 
+namespace swarmmap::mapping {
+class OccupancyGridMap;
+}
+
 namespace swarmmap::agent {
 
 /// What a robot knows from being deployed, not from sensing: its radio address, the fusion
@@ -73,10 +77,14 @@ struct AgentState {
   std::unique_ptr<explore::Explorer> explorer;
   std::unique_ptr<mapping::Map> map;      ///< the robot's own
   std::unique_ptr<mapping::Map> nav_map;  ///< what routes are planned on (own or team's + own)
-  KeyframeMap keyframe_map;               ///< map from the estimator's keyframes (kind slam)
-  KeyframeMap nav_keyframe_map;           ///< the same for nav_map
-  Navigator navigator;                    ///< plan and follow phases
-  Navigator explore_navigator;            ///< goals an explorer asks for
+  /// map and nav_map as occupancy grids (null for another kind), cast once where they are made
+  /// rather than at every mapping step.
+  mapping::OccupancyGridMap* map_grid = nullptr;
+  mapping::OccupancyGridMap* nav_map_grid = nullptr;
+  KeyframeMap keyframe_map;      ///< map from the estimator's keyframes (kind slam)
+  KeyframeMap nav_keyframe_map;  ///< the same for nav_map
+  Navigator navigator;           ///< plan and follow phases
+  Navigator explore_navigator;   ///< goals an explorer asks for
   std::optional<Vec2> explore_goal;
   int explore_route_id = 0;  ///< the explorer route being followed (ExplorerOutput::route_id)
   explore::GoalFeedback explore_feedback;
