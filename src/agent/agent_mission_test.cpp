@@ -147,7 +147,7 @@ TEST(AgentMission, AShareWithoutAnswerFallsBackOnTheRobotsOwnMap) {
 TEST(FrontClearance, CountsOnlyWhatStandsInTheSweptCorridor) {
   const RobotDescription d =
       thesis_robot();  // ds_0 at 0 deg, ds_1 at -45, ds_5 at +45, ring 0.08 m
-  const FrontClearance fc(d, 0.075);
+  const FrontClearance fc(d, 0.075, mapping::ObstaclePointConfig{});
   SensorFrame f;
   f.distance_values = {200, 200, 200, 200, 200, 200};  // 2 m: nothing seen
   EXPECT_FALSE(fc(f));
@@ -160,6 +160,26 @@ TEST(FrontClearance, CountsOnlyWhatStandsInTheSweptCorridor) {
   // Reading 1 cm: hit at 0.09 * (0.7071, -0.7071) = lateral 0.0636 m, inside: 0.0636 m ahead.
   f.distance_values[1] = 1;
   EXPECT_NEAR(*fc(f), 0.09 * std::sqrt(0.5), 1e-12);
+}
+
+// The VL53L0X's "nothing there" (2,000 mm with 5 % noise) is told from a return as the point map
+// tells it: within 0.301 m of the table's end (3 sigma + 1 mm) is nothing, not an obstacle 1.8 m
+// ahead; the thesis's fixed 0.01 m would have taken 1,800 mm for one.
+TEST(FrontClearance, ANoisyToFNothingSeenIsNothingAsForTheMap) {
+  RobotDescription d;
+  DistanceSensorSpec tof;
+  tof.name = "ds_0";
+  tof.lookup_table = {{0, 0, 0}, {0.03, 30, 0.03}, {1.2, 1200, 0.03}, {2, 2000, 0.05}};
+  tof.type = DistanceSensorType::Generic;
+  tof.resolution = 1;
+  tof.mount = Pose2(0.045, 0.0, 0.0);
+  d.distance_sensors.push_back(tof);
+  const FrontClearance fc(d, 0.05, mapping::ObstaclePointConfig{});
+  SensorFrame f;
+  f.distance_values = {1800};
+  EXPECT_FALSE(fc(f));
+  f.distance_values = {1698};  // 1.698 m < 2 - 0.301: a return, 0.045 + 1.698 m from the centre
+  EXPECT_NEAR(*fc(f), 1.743, 1e-9);
 }
 
 }  // namespace

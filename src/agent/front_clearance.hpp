@@ -11,13 +11,17 @@
 #include "core/robot_description.hpp"
 #include "core/sensor_frame.hpp"
 #include "mapping/distance_sensor_model.hpp"
+#include "mapping/obstacle_points.hpp"
 
 namespace swarmmap::agent {
 
 class FrontClearance {
  public:
-  /// half_width_m: half the swept corridor (m), the body radius plus a margin.
-  FrontClearance(const RobotDescription& description, double half_width_m);
+  /// half_width_m: half the swept corridor (m), the body radius plus a margin. A reading is
+  /// "nothing seen" by the map's own rule (mapping::point_nothing_seen_margin_m of `points`,
+  /// the brain's behaviour.mapping settings): the VL53L0X's 0.301 m, the thesis's 0.01 m.
+  FrontClearance(const RobotDescription& description, double half_width_m,
+                 const mapping::ObstaclePointConfig& points);
   /// Nearest obstacle ahead in the swept corridor (m from the robot centre), or nullopt when
   /// no forward sensor sees anything there (a reading at the table's far end is "nothing").
   std::optional<double> operator()(const SensorFrame& frame) const;
@@ -27,6 +31,7 @@ class FrontClearance {
     int index;
     Pose2 mount;
     mapping::DistanceSensorModel model;
+    double nothing_seen_margin_m;
   };
   std::vector<Sensor> sensors_;
   double half_width_;

@@ -17,6 +17,15 @@ std::vector<int> sensor_subset(const std::string& name) {
   throw Error("unknown sensor subset '" + name + "' (expected ds0, ds024, ds015, front5 or all)");
 }
 
+double point_nothing_seen_margin_m(const DistanceSensorSpec& spec,
+                                   const ObstaclePointConfig& config) {
+  const bool mean_reading =
+      spec.type == DistanceSensorType::Generic || spec.type == DistanceSensorType::InfraRed;
+  return mean_reading ? std::max(config.nothing_seen_margin_m,
+                                 mapping::nothing_seen_margin_m(spec, config.nothing_seen_sigmas))
+                      : config.nothing_seen_margin_m;
+}
+
 ObstaclePointExtractor::ObstaclePointExtractor(const RobotDescription& description,
                                                ObstaclePointConfig config)
     : config_(std::move(config)) {
@@ -38,14 +47,8 @@ ObstaclePointExtractor::ObstaclePointExtractor(const RobotDescription& descripti
   if (config_.ring_radius_m < 0 || config_.correction_m < 0 || config_.nothing_seen_margin_m < 0 ||
       !(config_.nothing_seen_sigmas >= 0))
     throw Error("obstacle points: ring radius, correction, margin and sigmas must be >= 0");
-  for (const auto& spec : description.distance_sensors) {
-    const bool mean_reading =
-        spec.type == DistanceSensorType::Generic || spec.type == DistanceSensorType::InfraRed;
-    margins_m_.push_back(
-        mean_reading ? std::max(config_.nothing_seen_margin_m,
-                                mapping::nothing_seen_margin_m(spec, config_.nothing_seen_sigmas))
-                     : config_.nothing_seen_margin_m);
-  }
+  for (const auto& spec : description.distance_sensors)
+    margins_m_.push_back(point_nothing_seen_margin_m(spec, config_));
 }
 
 double ObstaclePointExtractor::centre_distance_m(int k, double value) const {

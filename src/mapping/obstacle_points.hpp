@@ -31,6 +31,13 @@ struct ObstaclePointConfig {
   std::vector<int> sensors;
 };
 
+/// The "nothing seen" margin (m) of one sensor under config's rule: nothing_seen_margin_m for
+/// lasers and sonars, at least nothing_seen_sigmas of the table's noise (plus a quantum) for
+/// generic and infra-red sensors. The point map uses it, and so does whatever else must tell a
+/// reading from "nothing there" as the map does (agent::FrontClearance).
+double point_nothing_seen_margin_m(const DistanceSensorSpec& spec,
+                                   const ObstaclePointConfig& config);
+
 /// The thesis's sensor subsets by name: "ds0" -> {0}, "ds024" -> {0,2,4}, "ds015" -> {0,1,5},
 /// "front5" -> {0,1,2,4,5}, "all" -> {} (every sensor). An Error for any other name.
 std::vector<int> sensor_subset(const std::string& name);
