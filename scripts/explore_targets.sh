@@ -5,25 +5,32 @@
 # docs/exploration.md come from this script.
 #   scripts/explore_targets.sh [BINARY] [OUT]   (defaults: build/swarmmap, /tmp/explore-targets)
 # SEEDS (default "1 2 3"), TOF_SEEDS (default "1 2 3 4 5"), SONAR_SEEDS (default 1..10) and
-# JOBS (default 2) override the sets.
+# JOBS (default 2) override the sets; a set given as "none" is left out. LIDAR_EXTRA and TOF_EXTRA
+# add options to every lidar or ToF run (e.g. TOF_EXTRA="--set behaviour.navigation.x=1"), for
+# trying a setting over the same runs.
 set -euo pipefail
 bin=${1:-build/swarmmap}
 out=${2:-/tmp/explore-targets}
 seeds=${SEEDS:-1 2 3}
 tof_seeds=${TOF_SEEDS:-1 2 3 4 5}
 sonar_seeds=${SONAR_SEEDS:-1 2 3 4 5 6 7 8 9 10}
+lidar_extra=${LIDAR_EXTRA:-}
+tof_extra=${TOF_EXTRA:-}
+[ "$seeds" = none ] && seeds=
+[ "$tof_seeds" = none ] && tof_seeds=
+[ "$sonar_seeds" = none ] && sonar_seeds=
 jobs=${JOBS:-2}
 mkdir -p "$out"
 
 # case name | scenario | extra options
 cases=()
 for s in $seeds; do
-  cases+=("lidar-s1-$s|scenarios/explore-frontier-lidar-map1.yaml|--seed $s")
-  cases+=("lidar-s6-$s|scenarios/explore-frontier-lidar-map1.yaml|--seed $s --set robots.0.start=section6")
-  cases+=("lidar-off-$s|scenarios/explore-frontier-lidar-map1.yaml|--seed $s --set robots.0.motion_model.enabled=false")
+  cases+=("lidar-s1-$s|scenarios/explore-frontier-lidar-map1.yaml|--seed $s $lidar_extra")
+  cases+=("lidar-s6-$s|scenarios/explore-frontier-lidar-map1.yaml|--seed $s --set robots.0.start=section6 $lidar_extra")
+  cases+=("lidar-off-$s|scenarios/explore-frontier-lidar-map1.yaml|--seed $s --set robots.0.motion_model.enabled=false $lidar_extra")
 done
 for s in $tof_seeds; do
-  cases+=("tof-s1-$s|scenarios/explore-frontier-tof-map1.yaml|--seed $s")
+  cases+=("tof-s1-$s|scenarios/explore-frontier-tof-map1.yaml|--seed $s $tof_extra")
 done
 for s in $sonar_seeds; do
   cases+=("sonar-return-$s|scenarios/return-to-start-s1-sonar-grid.yaml|--seed $s")
