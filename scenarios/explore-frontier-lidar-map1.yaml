@@ -21,6 +21,9 @@ behaviour:
     robot_radius_m: 0.1        # the body's 0.0485 m plus 5 cm: goals and routes keep off walls
     sensor_range_m: 3.0
     retire_radius_m: 0.3       # retire frontier cells the lidar cannot resolve (docs/exploration.md)
+    # A frontier whose goal could reveal under 0.05 m^2 of unknown (80 cells) is not worth the
+    # drive; only such left, the run ends `explored` (docs/exploration.md, "The choice").
+    min_gain: 0.05
   estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
   navigation: {controller: lqr, robot_radius_m: 0.075, cruise_wheel_speed_rad_s: 20}

@@ -30,6 +30,8 @@ const char* to_string(FrontierStatus s) {
       return "blacklisted";
     case FrontierStatus::GivenUp:
       return "given_up";
+    case FrontierStatus::TooSmall:
+      return "too_small";
   }
   return "unknown";
 }
@@ -813,7 +815,7 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
       f.utility -= std::max(0.0, 1.0 - (f.goal_m - t).norm() / team_radius_m_);
     f.utility = std::max(0.0, f.utility);
     f.score = config_.gain_scale * f.gain * f.utility - config_.potential_scale * f.path_cost_m;
-    f.status = FrontierStatus::Candidate;
+    f.status = f.gain < config_.min_gain ? FrontierStatus::TooSmall : FrontierStatus::Candidate;
   }
 }
 
@@ -891,7 +893,8 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     }
     next_expiry = std::numeric_limits<double>::infinity();
     for (Frontier& f : frontiers_) {
-      if (!f.has_goal) continue;
+      // A frontier too small to go to is never chosen, blacklisted or not (nor waited for).
+      if (!f.has_goal || f.status == FrontierStatus::TooSmall) continue;
       if (const BlacklistEntry* e = blacklist_hit(f.goal_m)) {
         if (e->attempts >= config_.max_goal_attempts) {
           f.status = FrontierStatus::GivenUp;
@@ -989,14 +992,20 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
       return;
     }
   }
-  int unreachable = 0, given_up = 0;
+  int unreachable = 0, given_up = 0, too_small = 0;
   for (const Frontier& f : frontiers_) {
     unreachable += f.status == FrontierStatus::Unreachable;
     given_up += f.status == FrontierStatus::GivenUp;
+    too_small += f.status == FrontierStatus::TooSmall;
   }
   finish(EndReason::Explored, t_s, pose.position,
-         fmt::format("no reachable frontier left ({} unreachable, {} reached without clearing)",
-                     unreachable, given_up));
+         too_small > 0
+             ? fmt::format("no reachable frontier left worth {} ({} unreachable, {} reached "
+                           "without clearing, {} gaining less)",
+                           config_.min_gain, unreachable, given_up, too_small)
+             : fmt::format("no reachable frontier left ({} unreachable, {} reached without "
+                           "clearing)",
+                           unreachable, given_up));
   *out = current_decision();
 }
 

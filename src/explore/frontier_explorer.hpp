@@ -43,6 +43,7 @@ enum class FrontierStatus {
   Beyond,       ///< not reached within the cost bound this choice needed: cannot win (below)
   Blacklisted,  ///< its goal lies in an active blacklist entry (expires)
   GivenUp,      ///< its goal lies where max_goal_attempts failed
+  TooSmall,     ///< reachable, but its gain is below min_gain: not worth the drive
 };
 const char* to_string(FrontierStatus status);
 

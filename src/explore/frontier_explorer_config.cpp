@@ -47,6 +47,9 @@ const RealKey kReal[] = {
     {"sensor_range_m", &C::sensor_range_m, 1e-3, 1e3,
      "range of the mapping sensor; the unknown_area gain counts unknown cells within it (m)"},
     {"gain_scale", &C::gain_scale, 0.0, 1e6, "weight of the gain (per m^2, or per m)"},
+    {"min_gain", &C::min_gain, 0.0, 1e6,
+     "a reachable frontier gaining less than this (m^2, or m) is too small to go to; only such "
+     "left: `explored`"},
     {"potential_scale", &C::potential_scale, 0.0, 1e6, "weight of the path cost (per m)"},
     {"goal_tolerance_m", &C::goal_tolerance_m, 1e-6, 10.0, "the goal is reached this close (m)"},
     {"blacklist_radius_m", &C::blacklist_radius_m, 1e-6, 100.0,

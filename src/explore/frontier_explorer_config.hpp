@@ -34,6 +34,10 @@ struct FrontierExplorerConfig {
   double sensor_range_m = 1.2;   ///< range of the mapping sensor, for UnknownArea (m)
   double gain_scale = 1.0;       ///< per m^2 (UnknownArea) or per m (FrontierLength)
   double potential_scale = 1.0;  ///< per m of path
+  /// A reachable frontier whose gain is below this (m^2, or m for FrontierLength) is too small
+  /// to drive to: never chosen, and when only such frontiers are left the run ends `explored`.
+  /// 0 = every frontier counts.
+  double min_gain = 0.0;
   // Goals, blacklist, stall.
   double goal_tolerance_m = 0.05;    ///< the goal is reached within this distance (m)
   double blacklist_radius_m = 0.2;   ///< an entry covers goals within this distance (m)

@@ -280,6 +280,32 @@ TEST(FrontierEnd, ExploredWhenNoFrontierIsLeft) {
   EXPECT_STREQ(to_string(ex.end().reason), "explored");
 }
 
+// min_gain: the one unknown cell at the end of a walled corridor (0.1 m cells) offers 0.01 m^2.
+// Below the threshold it is chosen; above it, it is too small to drive to and the run ends
+// `explored`, the frontier listed as too_small (not hidden, not unreachable).
+TEST(FrontierEnd, OnlyFrontiersGainingLessThanMinGainLeftIsExplored) {
+  const auto map = draw_grid({"###########", "#?........#", "###########"});
+  const Pose2 pose(centre(map, 8, 1), 0.0);
+  FrontierExplorerConfig c = exact_config();
+  c.min_gain = 0.009;
+  FrontierExplorer worth(c);
+  const auto d = worth.update(map, pose, 0.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  ASSERT_EQ(worth.frontiers().size(), 1u);
+  EXPECT_NEAR(worth.frontiers()[0].gain, 0.01, 1e-12);
+  EXPECT_NEAR(d.goal_m.x, 0.25, 1e-12);  // the free cell (2, 1) next to the frontier
+  c.min_gain = 0.011;
+  FrontierExplorer small(c);
+  ASSERT_EQ(small.update(map, pose, 0.0).action, Action::Done);
+  EXPECT_EQ(small.end().reason, EndReason::Explored);
+  ASSERT_EQ(small.end().frontiers_left.size(), 1u);
+  EXPECT_EQ(small.end().frontiers_left[0].status, FrontierStatus::TooSmall);
+  EXPECT_STREQ(to_string(FrontierStatus::TooSmall), "too_small");
+  EXPECT_EQ(small.end().unreachable_frontiers, 0);
+  EXPECT_NE(small.end().why.find("1 gaining less"), std::string::npos) << small.end().why;
+  EXPECT_EQ(small.stats().goals_chosen, 0);
+}
+
 TEST(FrontierEnd, TimeUp) {
   FrontierExplorerConfig c = exact_config();
   c.time_limit_s = 3.0;

@@ -52,6 +52,8 @@ const char* status_name(explore::FrontierStatus s) {
       return "blacklisted";
     case explore::FrontierStatus::GivenUp:
       return "given_up";
+    case explore::FrontierStatus::TooSmall:
+      return "too_small";
   }
   return "?";
 }
