@@ -225,7 +225,9 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
     const bool sonar = s.spec.type == DistanceSensorType::Sonar;
     if (s.cone)
       add_cone_reading(scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop,
-                       cell_m, config_.cone_free_fraction,
+                       cell_m,
+                       sonar ? config_.cone_free_fraction
+                             : std::min(config_.cone_free_fraction, config_.mean_cone_hit_fraction),
                        sonar ? config_.sonar_hit_fraction : config_.mean_cone_hit_fraction);
     else
       add_ray_reading(scan, sensor.position, sensor.yaw, d, nothing, stop);

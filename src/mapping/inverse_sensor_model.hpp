@@ -53,7 +53,10 @@ struct InverseModelConfig {
   /// aperture; the axis always clears). A multi-ray generic sensor (the VL53L0X ring) reads the
   /// Gaussian-weighted MEAN of its rays (docs/sensors.md), not the nearest, so a wall nearer than
   /// the reading at the cone's edge is possible; clearing only the middle half keeps the cone
-  /// from erasing it (docs/mapping.md has the measured effect).
+  /// from erasing it (docs/mapping.md has the measured effect). A mean-reading cone (below)
+  /// clears no wider than its occupied arc, min(this, mean_cone_hit_fraction): its hits and its
+  /// misses fall on the same rays, so a thin wall its outer rays graze is not erased by rays
+  /// that never hit it (docs/exploration.md, "Measured").
   double cone_free_fraction = 0.5;
   /// Share of a mean-reading cone's aperture (a generic or infra-red sensor with several rays,
   /// the VL53L0X ring; not a sonar) whose ray ends are the occupied arc. Such a sensor's reading

@@ -185,6 +185,35 @@ TEST(InverseSensorModel, RobotModelTreatsANoisyFarToFReadingAsNothingSeen) {
   EXPECT_LE(count_state(fresh, CellState::Occupied), 6);
 }
 
+// A mean-reading cone clears no wider than its occupied arc: the VL53L0X (25 deg) reading
+// 1,000 mm clears the central quarter (+-3.1 deg), not the middle half (+-6.25 deg). 0.8 m out,
+// 4.7 deg off the axis (the cell at y = 0.078 m) lies between the two: Unknown now, Free when
+// the hit arc is widened to the half (the free rays follow it).
+TEST(InverseSensorModel, AMeanReadingConeClearsOnlyWhereItsArcIs) {
+  RobotDescription d;
+  DistanceSensorSpec s = vl53l0x();
+  s.name = "ds_0";
+  s.mount = Pose2(0.045, 0.0, 0.0);
+  d.distance_sensors.push_back(s);
+  SensorFrame f;
+  f.distance_values = {1000.0};
+  const Pose2 pose(0.0125, 0.0125, 0.0);
+  const Vec2 axis{0.0575 + 0.8, 0.0125};
+  const Vec2 off{0.0575 + 0.8 * std::cos(deg2rad(4.7)), 0.0125 + 0.8 * std::sin(deg2rad(4.7))};
+  RobotInverseModel quarter(d);
+  OccupancyGrid g;
+  quarter.insert_frame(g, pose, f);
+  EXPECT_EQ(state_at(g, axis), CellState::Free);
+  EXPECT_EQ(state_at(g, off), CellState::Unknown);
+  InverseModelConfig c;
+  c.mean_cone_hit_fraction = 0.5;
+  RobotInverseModel half(d, c);
+  OccupancyGrid h;
+  half.insert_frame(h, pose, f);
+  EXPECT_EQ(state_at(h, axis), CellState::Free);
+  EXPECT_EQ(state_at(h, off), CellState::Free);
+}
+
 // hit_fraction 0.5 of a 30 deg cone at 1 m: the occupied arc is the middle 15 deg (0.262 m, 11
 // to 22 cells of 0.025 m), the cone's edges at the reading stay unknown.
 TEST(InverseSensorModel, ConeMarksOnlyItsHitFractionOccupied) {
