@@ -27,7 +27,8 @@ behaviour:
     follow_route: 1
     retire_radius_m: 0.3       # retire frontier cells the cones cannot resolve
     # Frontiers whose goal could reveal under 0.05 m^2 are not worth the drive (docs/exploration.md,
-    # "Measured": map 1 reaches 0.9 in 4 of 5 seeds, was 3; maps 1-5 x 3 seeds mean 0.918, was 0.856).
+    # "Measured": with it map 1 reached 0.9 in 4 of 5 seeds, was 3; maps 1-5 x 3 seeds mean 0.918,
+    # was 0.856).
     min_gain: 0.05
   estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
