@@ -99,6 +99,10 @@ TEST(BadInput, ExplorerKindAndFrontierKeys) {
                   "behaviour.explorer.max_goal_attempts: value 0 is out of range");
   expect_rejected(behaviour("explorer: {kind: frontier, max_goal_attempts: 1.5}" + grid), 6,
                   "behaviour.explorer.max_goal_attempts");
+  expect_rejected(behaviour("explorer: {kind: frontier, min_gain: -0.01}" + grid), 6,
+                  "behaviour.explorer.min_gain: value -0.01 is out of range");
+  expect_rejected(behaviour("explorer: {kind: frontier, min_gain: lots}" + grid), 6,
+                  "behaviour.explorer.min_gain");
   expect_rejected(behaviour("explorer: {kind: frontier, gain: fun}" + grid), 6,
                   "behaviour.explorer.gain: 'fun' is not one of: unknown_area, frontier_length");
   expect_rejected(
