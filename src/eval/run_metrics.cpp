@@ -77,7 +77,12 @@ nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
     j["radio"] = {{"sent", m.radio->sent},
                   {"delivered", m.radio->delivered},
                   {"lost", m.radio->lost},
-                  {"out_of_range", m.radio->out_of_range}};
+                  {"out_of_range", m.radio->out_of_range},
+                  {"blocked", m.radio->blocked},
+                  {"queue_dropped", m.radio->queue_dropped},
+                  {"bytes_sent", m.radio->bytes_sent},
+                  {"bytes_delivered", m.radio->bytes_delivered},
+                  {"bytes_sent_by_node", m.radio->bytes_sent_by_node}};
   return j;
 }
 

@@ -82,6 +82,11 @@ struct RobotMetrics {
 /// The radio's counts over the run (team missions).
 struct RadioMetrics {
   std::int64_t sent = 0, delivered = 0, lost = 0, out_of_range = 0;
+  std::int64_t blocked = 0;        ///< receivers behind too many walls or below sensitivity
+  std::int64_t queue_dropped = 0;  ///< dropped at the sender (backlog longer than allowed)
+  std::int64_t bytes_sent = 0;     ///< payload bytes accepted for sending
+  std::int64_t bytes_delivered = 0;
+  std::vector<std::int64_t> bytes_sent_by_node;  ///< per radio address (robots, then fusion)
 };
 
 struct RunMetrics {

@@ -150,15 +150,9 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   }
   if (auto t = root.find("team")) {
     t->require_map();
-    const double inf = std::numeric_limits<double>::infinity();
-    if (auto r = t->find("radio")) {
-      r->require_map();
-      s.team.radio.range_m = r->get_in_range("range_m", s.team.radio.range_m, 0.0, inf);
-      s.team.radio.loss_probability =
-          r->get_in_range("loss_probability", s.team.radio.loss_probability, 0.0, 1.0);
-      s.team.radio.latency_s = r->get_in_range("latency_s", s.team.radio.latency_s, 0.0, 3600.0);
-      r->finish();
-    }
+    // One table (sim::radio_config_table) for reading, the resolved file and docs/team.md.
+    if (auto r = t->find("radio"))
+      s.team.radio = sim::radio_config_table().read_map(*r, s.team.radio);
     if (auto f = t->find("fusion")) {
       f->require_map();
       s.team.merge_cell_m = f->get_in_range("merge_cell_m", s.team.merge_cell_m, 1e-4, 10.0);
@@ -237,9 +231,7 @@ YAML::Node resolved_yaml(const Scenario& s) {
   n["outputs"]["report"] = s.outputs.report;
   n["start_noise"]["position_m"] = s.start_noise.position_m;
   n["start_noise"]["yaw_rad"] = s.start_noise.yaw_rad;
-  n["team"]["radio"]["range_m"] = s.team.radio.range_m;
-  n["team"]["radio"]["loss_probability"] = s.team.radio.loss_probability;
-  n["team"]["radio"]["latency_s"] = s.team.radio.latency_s;
+  n["team"]["radio"] = sim::radio_config_table().to_yaml(s.team.radio);
   n["team"]["fusion"]["merge_cell_m"] = s.team.merge_cell_m;
   n["team"]["fusion"]["deadline_s"] = s.team.deadline_s;
   if (s.team.fusion_position) {

@@ -1,5 +1,7 @@
 #include "runner/team_network.hpp"
 
+#include "sim/static_geometry.hpp"
+
 namespace swarmmap::runner {
 
 namespace {
@@ -25,7 +27,12 @@ TeamNetwork::TeamNetwork(const Scenario& s, const RunAssembly& run)
           (run.world().bounds().min + run.world().bounds().max) * 0.5)),
       radio_(s.team.radio, Rng::stream(s.seed, "radio")),
       inboxes_(static_cast<std::size_t>(n_ + (team_ ? 1 : 0))),
-      positions_(inboxes_.size()) {}
+      positions_(inboxes_.size()) {
+  // Walls matter only when a link may not cross them or attenuates through them; otherwise the
+  // medium never looks at them and the thesis's runs stay as they were.
+  const sim::RadioConfig& r = s.team.radio;
+  if (r.max_walls >= 0 || r.path_loss.enabled) radio_.set_walls(sim::StaticGeometry(run.world()));
+}
 
 void TeamNetwork::deliver(double t, const sim::Simulator& sim) {
   for (int i = 0; i < n_; ++i) positions_[i] = sim.true_pose(i).position;
@@ -48,7 +55,12 @@ bool TeamNetwork::step_fusion(double t) {
 std::optional<eval::RadioMetrics> TeamNetwork::metrics() const {
   if (!team_) return std::nullopt;
   const sim::RadioStats& r = radio_.stats();
-  return eval::RadioMetrics{r.sent, r.delivered, r.lost, r.out_of_range};
+  eval::RadioMetrics m{r.sent,         r.delivered,       r.lost,
+                       r.out_of_range, r.blocked,         r.queue_dropped,
+                       r.bytes_sent,   r.bytes_delivered, r.bytes_sent_by_node};
+  // One entry per node of the run (robots, then the fusion node), zeros included.
+  m.bytes_sent_by_node.resize(inboxes_.size(), 0);
+  return m;
 }
 
 }  // namespace swarmmap::runner

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/static_geometry.hpp"
+#include "world/polygon_ops.hpp"
 
 namespace swarmmap::sim {
 
@@ -107,7 +108,7 @@ int RadioMedium::walls_crossed(Vec2 a, Vec2 b) const {
   // wall; an odd count means an end lies inside, which still counts as that wall.
   for (int c : crossings_) walls += (c + 1) / 2;
   for (const WallDisc& d : discs_)
-    if (distance_to_segment(d.center, a, b) < d.radius) ++walls;
+    if (world::distance_to_segment(d.center, a, b) < d.radius) ++walls;
   return walls;
 }
 
