@@ -1,0 +1,122 @@
+#include "team/team_mapping.hpp"
+
+#include <algorithm>
+
+#include "mapping/grid_merge.hpp"
+#include "team/fusion.hpp"
+
+namespace swarmmap::team {
+
+TeamMapping::TeamMapping(Transport& transport, int id, std::vector<Vec2> start_offsets,
+                         TeamMappingConfig config, double start_s)
+    : link_(transport, id, config.dsct, start_s),
+      id_(id),
+      offsets_(std::move(start_offsets)),
+      cfg_(config),
+      own_tx_(transport.packet_bytes(), config.resend_s),
+      fused_tx_(transport.packet_bytes(), config.resend_s),
+      rx_(config.grid),
+      fused_(config.grid),
+      next_fuse_s_(start_s) {}
+
+int TeamMapping::address_of(int id) const {
+  for (const Member& m : link_.node().members())
+    if (m.id == id) return m.address;
+  return -1;
+}
+
+void TeamMapping::send_fragments(int to_address, std::vector<MapFragment> fragments) {
+  for (MapFragment& f : fragments)
+    if (link_.send(to_address, std::move(f))) ++stats_.fragments_sent;
+}
+
+const mapping::OccupancyGrid* TeamMapping::fused() const {
+  if (link_.node().role() == Role::Master) return have_fused_ ? &fused_ : nullptr;
+  if (const int m = link_.node().master(); m >= 0 && m != id_) return rx_.replica(m);
+  return nullptr;
+}
+
+void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own) {
+  link_.step(now_s);
+  for (const DsctEvent& e : link_.node().take_events()) {
+    if (e.kind == DsctEvent::Kind::BecameMaster) {
+      // The last fused grid this robot received from the master it replaces (or from whichever
+      // master it followed last) becomes the base the new fusion keeps.
+      const int from = e.other >= 0 ? e.other : last_master_;
+      if (const mapping::OccupancyGrid* g = from >= 0 ? rx_.replica(from) : nullptr) {
+        inherited_ = *g;
+        stats_.inherited_known_cells = g->known_cells();
+      }
+      next_fuse_s_ = now_s;
+    }
+    if (e.kind == DsctEvent::Kind::MemberDropped) fused_tx_.forget(e.other);
+    events_.push_back(e);
+  }
+  const DsctNode& node = link_.node();
+  const bool master = node.role() == Role::Master;
+  if (!master && node.master() >= 0 && node.master() != id_) last_master_ = node.master();
+
+  for (const Received& r : link_.take_packets()) {
+    const int sender = r.packet.sender;
+    if (const auto* f = std::get_if<MapFragment>(&r.packet.payload)) {
+      // As master: a member's grid. As member: the master's fused grid only.
+      if (!master && sender != node.master()) continue;
+      if (master && !std::any_of(node.members().begin(), node.members().end(),
+                                 [&](const Member& m) { return m.id == sender; }))
+        continue;
+      if (const std::optional<Ack> ack = rx_.on_fragment(sender, *f, now_s))
+        link_.send(r.from, *ack);
+    } else if (const auto* a = std::get_if<Ack>(&r.packet.payload)) {
+      if (a->of != PacketType::MapFragment) continue;
+      if (master)
+        fused_tx_.on_ack(sender, *a);
+      else if (sender == node.master())
+        own_tx_.on_ack(sender, *a);
+    }
+  }
+
+  if (master) {
+    if (now_s >= next_fuse_s_) {
+      fuse(own);
+      next_fuse_s_ = now_s + cfg_.fuse_period_s;
+    }
+    if (have_fused_)
+      for (const Member& m : node.members())
+        if (m.id != id_) send_fragments(m.address, fused_tx_.due(m.id, fused_, now_s));
+  } else if (node.accepted() && node.master() >= 0 && node.master() != id_) {
+    const int to = address_of(node.master());
+    if (to >= 0) send_fragments(to, own_tx_.due(node.master(), own, now_s));
+  }
+}
+
+void TeamMapping::fuse(const mapping::OccupancyGrid& own) {
+  const auto in_frame = [&](const mapping::OccupancyGrid& g, int id) {
+    const Vec2 o = id >= 0 && id < static_cast<int>(offsets_.size()) ? offsets_[id] : Vec2{};
+    return mapping::GridInFrame{&g, g.window(), Pose2(o.x, o.y, 0.0)};
+  };
+  std::vector<mapping::GridInFrame> grids{in_frame(own, id_)};
+  for (const Member& m : link_.node().members())
+    if (m.id != id_)
+      if (const mapping::OccupancyGrid* g = rx_.replica(m.id)) grids.push_back(in_frame(*g, m.id));
+  const mapping::OccupancyGrid live = fuse_log_odds(grids, cfg_.grid);
+  // The persistent fused grid takes the differences only, so its version moves on just where
+  // cells changed and the members get small deltas.
+  mapping::CellBox box = live.window().united(fused_.window());
+  if (inherited_) box = box.united(inherited_->window());
+  if (box.empty()) return;
+  Grid<std::int16_t> diff(box.x1 - box.x0, box.y1 - box.y0, 0);
+  bool changed = false;
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x) {
+      int v = live.log_odds(x, y);
+      if (v == 0 && inherited_) v = inherited_->log_odds(x, y);
+      const int d = v - fused_.log_odds(x, y);
+      if (d != 0) changed = true;
+      diff(x - box.x0, y - box.y0) = static_cast<std::int16_t>(d);
+    }
+  have_fused_ = true;
+  ++stats_.fusions;
+  if (changed) fused_.add_log_odds(box.x0, box.y0, diff);
+}
+
+}  // namespace swarmmap::team

@@ -1,0 +1,80 @@
+// One robot's team map layer over DSCT (issue 12 sections 2-3, known start poses): what a brain
+// runs to share its occupancy grid with the star. Each step it runs the robot's TeamLink, then:
+// - as a member: sends its own grid to the master as deltas (MapSender), keeps the replica of
+//   the master's fused grid (MapReceiver) and acknowledges both ways;
+// - as master: keeps replicas of the members' grids, fuses its own grid and theirs with
+//   team::fuse_log_odds every fuse period (each grid placed at its robot's known start offset in
+//   the common frame), and sends the fused grid back to every member as deltas;
+// - on BecameMaster: inherits its replica of the previous master's fused grid. The inherited
+//   cells stay where the live grids know nothing (adding them again to the grids they came from
+//   would count that evidence twice), so a master change keeps the fused map's known cells.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/vec2.hpp"
+#include "mapping/occupancy_grid.hpp"
+#include "team/dsct.hpp"
+#include "team/map_sync.hpp"
+#include "team/team_link.hpp"
+#include "team/transport.hpp"
+
+namespace swarmmap::team {
+
+struct TeamMappingConfig {
+  DsctConfig dsct;
+  double fuse_period_s = 1.0;         ///< the master fuses this often (s)
+  double resend_s = 2.0;              ///< an unacknowledged delta is sent again after this (s)
+  mapping::OccupancyGridConfig grid;  ///< the team's cell size and limits (every robot's)
+};
+
+struct TeamMappingStats {
+  std::int64_t fusions = 0;                 ///< fused grids computed (as master)
+  std::int64_t fragments_sent = 0;          ///< map fragments handed to the link
+  std::int64_t inherited_known_cells = -1;  ///< known cells of the fused grid inherited (-1 none)
+};
+
+class TeamMapping {
+ public:
+  /// `start_offsets[id]`: robot id's frame origin in the common frame (m; the known start poses,
+  /// every robot's first GPS fix). The transport outlives this object.
+  TeamMapping(Transport& transport, int id, std::vector<Vec2> start_offsets,
+              TeamMappingConfig config, double start_s);
+
+  /// One brain step at now_s; `own` is this robot's grid (robot frame).
+  void step(double now_s, const mapping::OccupancyGrid& own);
+
+  /// The team's fused grid as this robot knows it (common frame): its own fusion as master,
+  /// else its replica of its master's, else nothing yet.
+  const mapping::OccupancyGrid* fused() const;
+  const TeamLink& link() const { return link_; }
+  const DsctNode& node() const { return link_.node(); }
+  /// The protocol's events since the last call (BecameMaster, MemberDropped, ...).
+  std::vector<DsctEvent> take_events() { return std::exchange(events_, {}); }
+  const TeamMappingStats& stats() const { return stats_; }
+  const MapReceiver& receiver() const { return rx_; }
+
+ private:
+  void fuse(const mapping::OccupancyGrid& own);
+  void send_fragments(int to_address, std::vector<MapFragment> fragments);
+  int address_of(int id) const;
+
+  TeamLink link_;
+  int id_;
+  std::vector<Vec2> offsets_;
+  TeamMappingConfig cfg_;
+  MapSender own_tx_;    ///< own grid to the master
+  MapSender fused_tx_;  ///< fused grid to the members (as master)
+  MapReceiver rx_;      ///< replicas: members' grids (as master), the master's fused grid
+  mapping::OccupancyGrid fused_;
+  bool have_fused_ = false;
+  std::optional<mapping::OccupancyGrid> inherited_;
+  double next_fuse_s_ = 0.0;
+  int last_master_ = -1;
+  std::vector<DsctEvent> events_;
+  TeamMappingStats stats_;
+};
+
+}  // namespace swarmmap::team
