@@ -83,6 +83,8 @@ nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
                   {"bytes_sent", m.radio->bytes_sent},
                   {"bytes_delivered", m.radio->bytes_delivered},
                   {"bytes_sent_by_node", m.radio->bytes_sent_by_node}};
+  if (m.radio && m.radio->decode)
+    for (const auto& [k, v] : *m.radio->decode) j["radio"]["decode"][k] = v;
   return j;
 }
 

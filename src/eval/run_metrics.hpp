@@ -87,6 +87,8 @@ struct RadioMetrics {
   std::int64_t bytes_sent = 0;     ///< payload bytes accepted for sending
   std::int64_t bytes_delivered = 0;
   std::vector<std::int64_t> bytes_sent_by_node;  ///< per radio address (robots, then fusion)
+  /// With team.protocol dsct: the robots' TeamLink decode counters, summed over the robots.
+  std::optional<std::vector<std::pair<std::string, std::int64_t>>> decode;
 };
 
 struct RunMetrics {

@@ -105,6 +105,13 @@ class MissionDriver final : public StepDriver {
       outbox_.clear();
       const WheelCommand cmd = a.step(sim.frame(i), net_.inbox(i), outbox_);
       net_.send(i, outbox_, t);
+      if (net_.dsct()) {
+        net_.step_team(i, t, a);
+        for (const team::DsctEvent& e : net_.team_of(i).take_events())
+          rec_.record_event(i, t, fmt::format("team_{}", team::event_name(e.kind)),
+                            fmt::format("other {} term {}", e.other, e.term),
+                            sim.true_pose(i).position);
+      }
       sim.set_command(i, cmd);
       const Pose2 truth = sim.true_pose(i);
       const auto gps = sim.gps(i);

@@ -153,6 +153,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     // One table (sim::radio_config_table) for reading, the resolved file and docs/team.md.
     if (auto r = t->find("radio"))
       s.team.radio = sim::radio_config_table().read_map(*r, s.team.radio);
+    s.team.protocol = t->get_choice("protocol", s.team.protocol, {"thesis", "dsct"});
+    if (auto d = t->find("dsct")) s.team.dsct = team::dsct_config_table().read_map(*d, s.team.dsct);
     if (auto f = t->find("fusion")) {
       f->require_map();
       s.team.merge_cell_m = f->get_in_range("merge_cell_m", s.team.merge_cell_m, 1e-4, 10.0);
@@ -232,6 +234,10 @@ YAML::Node resolved_yaml(const Scenario& s) {
   n["start_noise"]["position_m"] = s.start_noise.position_m;
   n["start_noise"]["yaw_rad"] = s.start_noise.yaw_rad;
   n["team"]["radio"] = sim::radio_config_table().to_yaml(s.team.radio);
+  if (s.team.protocol != "thesis") {  // written when used: the thesis's files stay as they were
+    n["team"]["protocol"] = s.team.protocol;
+    n["team"]["dsct"] = team::dsct_config_table().to_yaml(s.team.dsct);
+  }
   n["team"]["fusion"]["merge_cell_m"] = s.team.merge_cell_m;
   n["team"]["fusion"]["deadline_s"] = s.team.deadline_s;
   if (s.team.fusion_position) {

@@ -16,6 +16,7 @@
 #include "core/pose2.hpp"
 #include "sim/radio_medium.hpp"
 #include "sim/robot_profile.hpp"
+#include "team/dsct.hpp"
 #include "world/load_world.hpp"
 
 namespace swarmmap::runner {
@@ -48,6 +49,10 @@ struct ScenarioTeam {
   double merge_cell_m = 0.01;           ///< the fusion node keeps one point per cell (m)
   double deadline_s = 30.0;             ///< answer this long after the first report anyway (s)
   std::optional<Vec2> fusion_position;  ///< where the node stands (m); default: world centre
+  /// thesis: the fusion node of a `share` phase (the default); dsct: every robot's brain runs
+  /// the DSCT protocol and shares its occupancy grid with the elected master (docs/team.md).
+  std::string protocol = "thesis";
+  team::DsctConfig dsct;  ///< team.dsct (team::dsct_config_table), for protocol dsct
 };
 
 /// Placement noise: each robot's start is moved by N(0, position_m) in x and y and turned by

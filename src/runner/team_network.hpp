@@ -4,15 +4,18 @@
 // robots. Each step: deliver() fills the inboxes, robots send(), then the fusion node steps.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "agent/mailbox.hpp"
 #include "eval/run_metrics.hpp"
+#include "runner/radio_transport.hpp"
 #include "runner/run_assembly.hpp"
 #include "runner/scenario.hpp"
 #include "sim/radio_medium.hpp"
 #include "team/fusion_centre.hpp"
+#include "team/team_mapping.hpp"
 
 namespace swarmmap::runner {
 
@@ -31,6 +34,11 @@ class TeamNetwork {
   /// The fusion node, when the mission shares maps.
   const std::optional<team::FusionCentre>& fusion() const { return fusion_; }
   Vec2 fusion_position() const { return fusion_pos_; }
+  /// With team.protocol dsct: robot i's team map layer steps after its brain, on its own grid
+  /// (the brain's DSCT link and map sharing; its transport is this network's radio).
+  void step_team(int robot, double t_s, const agent::Agent& agent);
+  bool dsct() const { return !teams_.empty(); }
+  team::TeamMapping& team_of(int robot) { return *teams_[robot]; }
   /// The radio's counters, for team missions.
   std::optional<eval::RadioMetrics> metrics() const;
 
@@ -42,6 +50,8 @@ class TeamNetwork {
   sim::RadioMedium radio_;
   std::vector<agent::Inbox> inboxes_;
   std::vector<Vec2> positions_;
+  std::vector<std::unique_ptr<RadioTransport>> transports_;  ///< protocol dsct: one per robot
+  std::vector<std::unique_ptr<team::TeamMapping>> teams_;
 };
 
 }  // namespace swarmmap::runner
