@@ -65,9 +65,18 @@ std::string make_temp_dir(const std::string& tag) {
 }
 
 CliResult run_cli(const std::vector<std::string>& args) {
+  return run_cli_in(repo_root(), args);
+}
+
+CliResult run_cli_in(const std::string& cwd, const std::vector<std::string>& args,
+                     const std::string& shell_prefix) {
   const std::string dir = make_temp_dir("cli");
   std::string cmd;
-  cmd.append("cd ").append(quote(repo_root())).append(" && ").append(quote(SWARMMAP_CLI));
+  cmd.append("cd ")
+      .append(quote(cwd))
+      .append(" && ")
+      .append(shell_prefix)
+      .append(quote(SWARMMAP_CLI));
   for (const auto& a : args) cmd.append(" ").append(quote(a));
   cmd.append(" >")
       .append(quote(dir + "/out"))

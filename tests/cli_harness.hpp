@@ -15,6 +15,10 @@ struct CliResult {
 
 /// Runs `swarmmap ARGS...` from the repository root (arguments are shell-quoted).
 CliResult run_cli(const std::vector<std::string>& args);
+/// The same from the directory cwd, after the shell commands `shell_prefix` (for example
+/// "ulimit -f 8;"), which are not quoted.
+CliResult run_cli_in(const std::string& cwd, const std::vector<std::string>& args,
+                     const std::string& shell_prefix = "");
 /// The repository root (for ../shared and worlds/).
 std::string repo_root();
 /// A fresh empty directory under the build tree's temporary folder.

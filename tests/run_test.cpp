@@ -110,6 +110,32 @@ TEST(Run, SameSeedGivesIdenticalResults) {
                   .exit_code,
               0);
   expect_identical_runs(a, b, {"trajectory.csv", "events.jsonl"});
+  // The resolved scenario of a run is a scenario: run as it is, from another directory (its
+  // world and profile paths do not depend on where the first run started), it gives the same
+  // run, and resolves to the same file again.
+  const std::string c = make_temp_dir("run-c"), elsewhere = make_temp_dir("run-cwd");
+  const auto r =
+      run_cli_in(elsewhere, {"run", a + "/scenario.resolved.yaml", "--out", c, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_identical_runs(a, c,
+                        {"trajectory.csv", "events.jsonl", "scenario.resolved.yaml", "viewer.jsonl",
+                         "nodes_r0.csv", "points_r0.csv", "workspace_r0.csv", "map_r0.pgm"});
+}
+
+TEST(Run, TeamRunsResolvedScenarioRerunsIdenticallyFromAnyDirectory) {
+  // A team run: three robots, the radio (range_m .inf, written as YAML's .inf), the fusion node,
+  // routes planned on the merged map.
+  const std::string a = make_temp_dir("team-a"), b = make_temp_dir("team-b");
+  ASSERT_EQ(run_cli({"run", "scenarios/team-map1.yaml", "--out", a, "--quiet"}).exit_code, 0);
+  const std::string resolved = slurp(a + "/scenario.resolved.yaml");
+  EXPECT_NE(resolved.find("range_m: .inf"), std::string::npos) << resolved;
+  const auto r = run_cli_in(make_temp_dir("team-cwd"),
+                            {"run", a + "/scenario.resolved.yaml", "--out", b, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_identical_runs(
+      a, b,
+      {"trajectory.csv", "events.jsonl", "scenario.resolved.yaml", "viewer.jsonl",
+       "merged_points.csv", "map_team.pgm", "route_r0.csv", "route_r1.csv", "route_r2.csv"});
 }
 
 void expect_bad(const std::string& yaml, const std::string& needle,

@@ -182,6 +182,9 @@ int run_plan(const PlanOptions& o) {
       "start_used {},{}\npath{}\n",
       planning::to_string(r.status), r.stats.length_cells, r.stats.length_m, r.stats.expansions,
       r.stats.time_us, r.start_used.x, r.start_used.y, path_text);
+  // --json, --png and --png3d all or none: each is written to its temporary file first and
+  // renamed into place only when every one was written (a failed command writes nothing).
+  AtomicWriteGroup outputs;
   if (!o.json.empty()) {
     nlohmann::json j;
     j["map"] = o.map;
@@ -214,6 +217,7 @@ int run_plan(const PlanOptions& o) {
     if (!o.png.empty()) report::render_route_png(v, o.png);
     if (!o.png3d.empty()) report::render_route_3d_png(v, o.png3d);
   }
+  outputs.commit();
   return 0;
 }
 

@@ -55,11 +55,18 @@ void write_map_png(const std::string& path, const slam::OccupancyMap& m) {
       *px = (std::uint32_t(g) << 16) | (std::uint32_t(g) << 8) | g;
     }
   cairo_surface_mark_dirty(s);
-  const std::string tmp = path + ".tmp";
-  const cairo_status_t st = cairo_surface_write_to_png(s, tmp.c_str());
+  // Encoded in memory, then written as every output is (checked, atomic: core/atomic_file.hpp).
+  std::string bytes;
+  const cairo_status_t st = cairo_surface_write_to_png_stream(
+      s,
+      [](void* out, const unsigned char* d, unsigned int n) {
+        static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(d), n);
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &bytes);
   cairo_surface_destroy(s);
-  if (st != CAIRO_STATUS_SUCCESS) throw Error(path, 0, "cannot write the PNG");
-  std::filesystem::rename(tmp, path);
+  if (st != CAIRO_STATUS_SUCCESS) throw Error(path, 0, "cannot encode the PNG");
+  write_file_atomic(path, bytes);
 }
 
 void write_figure(const std::string& path, const slam::ReplayResult& r, const std::string& title,
@@ -166,6 +173,7 @@ int run_replay(const ReplayArgs& a) {
                        std::sin(p.pose.yaw / 2), std::cos(p.pose.yaw / 2));
   }
   std::filesystem::create_directories(out + "/report");
+  AtomicWriteGroup outputs;  // every file or none (core/atomic_file.hpp)
   write_file_atomic(out + "/trajectory.csv", csv);
   write_file_atomic(out + "/trajectory.tum", tum);
   Grid<world::MapCell> cells(r.map.cells.width(), r.map.cells.height(), world::MapCell::Unknown);
@@ -185,6 +193,7 @@ int run_replay(const ReplayArgs& a) {
   write_figure(out + "/report/figure.png", r,
                "SLAM replay: " + std::filesystem::path(a.log).filename().string(), sub);
   write_file_atomic(out + "/metrics.json", j.dump(2) + "\n");
+  outputs.commit();
   fmt::print("scans {}\nlog_duration_s {:.1f}\nwall_time_s {:.2f}\nloop_closures {}\n",
              r.trajectory.size(), r.log_duration_s, wall_s, r.slam.loop_closures);
   if (rm)

@@ -1,6 +1,7 @@
-// `swarmmap run SCENARIO [--out DIR] [--seed N] [--duration S] [--set KEY=VALUE ...]`: runs one
-// scenario (docs/scenarios.md) and writes its run directory (src/runner/run.hpp); prints a short
-// summary and the directory on stdout.
+// `swarmmap run SCENARIO [--out DIR] [--force] [--seed N] [--duration S] [--set KEY=VALUE ...]`:
+// runs one scenario (docs/scenarios.md) and writes its run directory (src/runner/run.hpp);
+// prints a short summary and the directory on stdout. An --out holding an earlier run is
+// refused unless --force (runner/run_writer.hpp).
 //
 // `--serve [--port P] [--bind ADDR] [--pace X|max] [--web DIR]` serves the run live while it
 // goes (docs/viewer.md): the simulation runs on its own thread, paced to X times real time
@@ -26,7 +27,9 @@
 #include "command_registry.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "core/io_error.hpp"
 #include "runner/run.hpp"
+#include "runner/run_writer.hpp"
 #include "runner/scenario.hpp"
 #include "viewer/live_feed.hpp"
 #include "viewer/run_topics.hpp"
@@ -42,6 +45,7 @@ struct RunArgs {
   double duration_s = -1;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool force = false;
   bool serve = false;
   int port = 8765;
   std::string bind = "127.0.0.1";
@@ -101,7 +105,21 @@ int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions op
   opt.pace = pace;
   opt.unpace = &unpace;
   opt.live = [&feed](runner::ViewerFrame&& f) { return feed.offer(f.t_s, std::move(f.lines)); };
-  std::filesystem::create_directories(opt.out_dir);
+  // The server needs the run directory to exist as it starts, while the run validates the
+  // scenario on its own thread: a directory made here for a run that then fails is removed
+  // again (run_scenario has removed what it wrote).
+  runner::RunWriter::check_out_dir(opt.out_dir, opt.replace_run);
+  bool made_dir = false;
+  if (!std::filesystem::exists(opt.out_dir)) {
+    std::error_code ec;
+    std::filesystem::create_directories(opt.out_dir, ec);
+    if (ec) throw IoError(opt.out_dir, "cannot create the run directory", ec.value());
+    made_dir = true;
+  }
+  auto remove_made_dir = [&] {
+    std::error_code ec;
+    if (made_dir) std::filesystem::remove(opt.out_dir, ec);  // only when empty
+  };
 
   runner::RunResult result;
   std::exception_ptr failure;
@@ -149,13 +167,17 @@ int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions op
   } catch (...) {
     unpace = true;
     sim.join();
+    if (failure) remove_made_dir();
     throw;
   }
   if (!feed.finished())
     std::fprintf(stderr, "\nswarmmap run: stopped serving; finishing the run at full speed\n");
   unpace = true;
   sim.join();
-  if (failure) std::rethrow_exception(failure);
+  if (failure) {
+    remove_made_dir();
+    std::rethrow_exception(failure);
+  }
   std::fprintf(stderr,
                "swarmmap run: simulation thread CPU %.3f s, server thread CPU %.3f s; %lld live "
                "frames, %lld dropped\n",
@@ -176,6 +198,7 @@ int run_command(const RunArgs& a) {
   const std::string out = a.out.empty() ? (std::filesystem::path("runs") / s.name).string() : a.out;
   runner::RunOptions opt;
   opt.out_dir = out;
+  opt.replace_run = a.force;
   if (!a.quiet) opt.progress = [](double f) { std::fprintf(stderr, "\r%5.1f %%", 100.0 * f); };
   if (a.serve) return serve_run(a, s, opt);
   const runner::RunResult r = runner::run_scenario(s, opt);
@@ -223,6 +246,9 @@ const CommandRegistration reg{
            ->check(CLI::NonNegativeNumber);
        app.add_option("--set", args->sets, "Override a scenario key: KEY=VALUE (repeatable)");
        app.add_flag("--quiet", args->quiet, "No progress on stderr");
+       app.add_flag("--force", args->force,
+                    "Replace the earlier run in --out (cleared once the scenario is valid); "
+                    "without it a run directory holding a run is refused");
        CLI::Option* serve =
            app.add_flag("--serve", args->serve,
                         "Serve the run live to the browser page and Foxglove (docs/viewer.md)");

@@ -153,8 +153,10 @@ const CommandRegistration reg{
          const world::LoadedWorld lw = world::load_world(a->file, opt);
          for (const auto& w : lw.warnings)
            std::fprintf(stderr, "swarmmap: warning: %s\n", w.c_str());
+         AtomicWriteGroup outputs;  // --png and --yaml all or none (core/atomic_file.hpp)
          if (!a->png.empty()) report::render_world_png(lw.world, a->png);
          if (!a->yaml.empty()) write_file_atomic(a->yaml, world::world_to_yaml(lw.world));
+         outputs.commit();
          if (a->info) std::fputs((info_json(lw.world).dump(2) + "\n").c_str(), stdout);
          if (a->png.empty() && a->yaml.empty() && !a->info)
            std::fprintf(stderr,

@@ -1,5 +1,6 @@
 // swarmmap: the command-line interface. Exit status: 0 success, 2 bad input (one line naming
-// the file, line and what is wrong), 1 internal failure.
+// the file, line and what is wrong), 74 an output that could not be written (one line naming
+// the file and the system's reason; core/io_error.hpp), 1 internal failure.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
@@ -10,6 +11,7 @@
 
 #include "command_registry.hpp"
 #include "core/error.hpp"
+#include "core/io_error.hpp"
 
 namespace swarmmap::cli {
 std::vector<Command>& command_registry() {
@@ -56,6 +58,9 @@ int main(int argc, char** argv) {
   } catch (const Error& e) {
     std::fprintf(stderr, "swarmmap: error: %s\n", e.what());
     return 2;
+  } catch (const IoError& e) {
+    std::fprintf(stderr, "swarmmap: I/O error: %s\n", e.what());
+    return kIoErrorExitStatus;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarmmap: internal error: %s\n", e.what());
     return 1;

@@ -41,7 +41,7 @@ void write_all(int fd, std::string_view s, const std::string& path) {
 std::string follow_links(const std::string& path) {
   std::string p = path;
   for (int hops = 0; hops < 40; ++hops) {
-    struct stat st{};
+    struct stat st {};
     if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return p;
     char buf[PATH_MAX];
     const ssize_t n = ::readlink(p.c_str(), buf, sizeof buf - 1);
@@ -54,7 +54,7 @@ std::string follow_links(const std::string& path) {
 
 // A FIFO or a device (or "-"): written in place, never renamed over.
 bool is_special(const std::string& target) {
-  struct stat st{};
+  struct stat st {};
   if (::stat(target.c_str(), &st) != 0) return false;
   if (S_ISDIR(st.st_mode)) throw IoError(target, "cannot write", EISDIR);
   return S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode);

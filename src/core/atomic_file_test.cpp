@@ -23,8 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string fresh_dir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("swarmmap-atomic-" + tag + "-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("swarmmap-atomic-" + tag + "-" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d.string();
@@ -97,7 +97,7 @@ TEST(AtomicFile, WritesAFifoInPlace) {
   write_file_atomic(fifo, "through the pipe\n");
   reader.join();
   EXPECT_EQ(got, "through the pipe\n");
-  struct stat st{};
+  struct stat st {};
   ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
   EXPECT_TRUE(S_ISFIFO(st.st_mode));
   EXPECT_EQ(entries(d), std::vector<std::string>{"pipe"});
@@ -105,7 +105,7 @@ TEST(AtomicFile, WritesAFifoInPlace) {
 
 TEST(AtomicFile, WritesDevicesInPlaceAndReportsAFullOne) {
   write_file_atomic("/dev/null", "discarded");
-  struct stat st{};
+  struct stat st {};
   ASSERT_EQ(::stat("/dev/null", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode));
   try {

@@ -168,6 +168,7 @@ class MissionDriver final : public StepDriver {
 
 RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
+  RunWriter::check_out_dir(opt.out_dir, opt.replace_run);
   world::LoadedWorld loaded = world::load_world(s.world, s.world_load);
   // Everything that can reject the scenario (the world, the starts, the goal, the brains, the
   // map truth) comes before the run directory exists: bad input leaves nothing half-written.
@@ -185,6 +186,15 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   // Robots whose estimator keeps a covariance (the EKF), at the trajectory's sampling.
   EstimateTrack estimates(run->offsets, s.outputs.trajectory_every_steps);
   RunWriter writer(opt.out_dir, s);
+  // From here on a failure (a write, or anything the run throws) removes what the run wrote:
+  // a failed command leaves no run directory behind.
+  struct DiscardUnlessDone {
+    RunWriter& writer;
+    bool done = false;
+    ~DiscardUnlessDone() {
+      if (!done) writer.discard();
+    }
+  } guard{writer};
   writer.open_lines();
 
   const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.dt_s));
@@ -197,7 +207,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
                        estimates);
   const std::int64_t steps_run = run_steps(run->sim, steps, driver);
   writer.drain(rec, run->names);
-  writer.flush();
+  writer.close_lines();
   viewer.finish(run->sim.time_s(), run->agents, rec);
   coverage.finish(run->sim.time_s(), *run);
 
@@ -246,6 +256,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
     result.maps.push_back(std::move(m));
   }
   writer.finish(s, *run, rec, result.metrics, trackers, net, coverage, estimates);
+  guard.done = true;
   return result;
 }
 

@@ -20,6 +20,10 @@ namespace swarmmap::runner {
 
 struct RunOptions {
   std::string out_dir;  ///< "" = write nothing (tests, studies that only need metrics)
+  /// An out_dir holding an earlier run is cleared and reused (studies own their run
+  /// directories); false refuses it with an Error (`swarmmap run` without --force). A non-empty
+  /// directory that holds no run is always refused (run_writer.hpp).
+  bool replace_run = true;
   /// Called now and then with the fraction of the run done (0..1).
   std::function<void(double)> progress;
   /// End the run as soon as every robot's mission is done, whatever the mission (an exploring
@@ -52,8 +56,10 @@ struct RunResult {
   std::vector<RobotMapResult> maps;  ///< robots whose map is an occupancy grid
 };
 
-/// Runs the scenario. Errors (bad world, robot overlapping geometry, unknown start) are
-/// swarmmap::Error naming the scenario file.
+/// Runs the scenario. Errors (bad world, robot overlapping geometry, unknown start, an out_dir
+/// that may not take the run) are swarmmap::Error naming the scenario file, thrown before the
+/// run directory is touched; a failed write is IoError, and a run that fails after its
+/// directory was made removes what it wrote.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace swarmmap::runner

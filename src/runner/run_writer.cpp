@@ -11,6 +11,7 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/io_error.hpp"
 #include "mapping/occupancy_grid_map.hpp"
 #include "mapping/workspace_csv.hpp"
 #include "report/ros_map_export.hpp"
@@ -79,49 +80,108 @@ std::string node_series_csv(const eval::RobotMetrics& m) {
   return csv;
 }
 
-std::FILE* open_line_file(const std::string& path) {
-  if (path.empty()) return nullptr;
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw Error(path, 0, "cannot write");
-  return f;
+// The file that marks a directory as a run directory (written first).
+constexpr const char* kRunMarker = "scenario.resolved.yaml";
+
+bool is_empty_dir(const fs::path& dir) {
+  std::error_code ec;
+  return fs::directory_iterator(dir, ec) == fs::directory_iterator();
+}
+
+// Removes every entry of dir (not dir itself); IoError naming what could not be removed.
+void clear_dir(const fs::path& dir) {
+  std::error_code ec;
+  std::vector<fs::path> entries;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    entries.push_back(it->path());
+  if (ec) throw IoError(dir.string(), "cannot list the earlier run", ec.value());
+  for (const fs::path& e : entries) {
+    fs::remove_all(e, ec);
+    if (ec) throw IoError(e.string(), "cannot remove the earlier run's file", ec.value());
+  }
 }
 
 }  // namespace
 
+void RunWriter::check_out_dir(const std::string& out_dir, bool replace_run) {
+  if (out_dir.empty()) return;
+  const fs::path dir(out_dir);
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (!fs::exists(st)) return;
+  if (!fs::is_directory(st))
+    throw Error(out_dir, 0, "the run directory exists and is not a directory");
+  if (is_empty_dir(dir)) return;
+  if (!fs::exists(dir / kRunMarker, ec))
+    throw Error(out_dir, 0,
+                "the run directory is not empty and holds no run (no scenario.resolved.yaml): "
+                "choose another --out");
+  if (!replace_run)
+    throw Error(out_dir, 0,
+                "the run directory holds an earlier run: --force replaces it, or choose another "
+                "--out");
+}
+
 RunWriter::RunWriter(std::string out_dir, const Scenario& s) : dir_(std::move(out_dir)) {
-  if (!dir_.empty()) {
-    std::error_code ec;
+  if (dir_.empty()) return;
+  std::error_code ec;
+  if (fs::exists(dir_, ec)) {
+    // check_out_dir allowed it: empty, or an earlier run to replace.
+    if (fs::exists(fs::path(dir_) / kRunMarker, ec)) clear_dir(dir_);
+  } else {
     fs::create_directories(dir_, ec);
-    if (ec) throw Error(dir_, 0, "cannot create the run directory: " + ec.message());
-    write_file_atomic(path("scenario.resolved.yaml"), to_yaml_text(resolved_yaml(s)));
+    if (ec) throw IoError(dir_, "cannot create the run directory", ec.value());
+    created_dir_ = true;
+  }
+  try {
+    write_file_atomic(path(kRunMarker), to_yaml_text(resolved_yaml(s)));
+  } catch (...) {
+    discard();
+    throw;
   }
 }
 
 void RunWriter::open_lines() {
-  trajectory_ = open_line_file(path("trajectory.csv"));
-  events_ = open_line_file(path("events.jsonl"));
-  line(trajectory_,
-       "t_s,robot,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,gps_x_m,gps_y_m");
+  if (dir_.empty()) return;
+  trajectory_.emplace(path("trajectory.csv"));
+  events_.emplace(path("events.jsonl"));
+  trajectory_->line(
+      "t_s,robot,true_x_m,true_y_m,true_yaw_rad,est_x_m,est_y_m,est_yaw_rad,gps_x_m,gps_y_m");
 }
 
-RunWriter::~RunWriter() {
-  if (trajectory_) std::fclose(trajectory_);
-  if (events_) std::fclose(events_);
+RunWriter::~RunWriter() = default;
+
+void RunWriter::close_lines() {
+  if (trajectory_) trajectory_->close();
+  if (events_) events_->close();
+  trajectory_.reset();
+  events_.reset();
+}
+
+void RunWriter::discard() noexcept {
+  trajectory_.reset();  // closed, the buffer dropped
+  events_.reset();
+  if (dir_.empty()) return;
+  std::error_code ec;
+  if (created_dir_) {
+    fs::remove_all(dir_, ec);
+  } else {
+    // The directory was empty, or held the earlier run this one has cleared: all it holds now
+    // is this run's.
+    std::vector<fs::path> entries;
+    for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec))
+      entries.push_back(it->path());
+    for (const fs::path& e : entries) fs::remove_all(e, ec);
+  }
 }
 
 std::string RunWriter::path(const std::string& file) const {
   return dir_.empty() ? std::string() : (fs::path(dir_) / file).string();
 }
 
-void RunWriter::line(std::FILE* f, const std::string& s) {
-  if (!f) return;
-  std::fputs(s.c_str(), f);
-  std::fputc('\n', f);
-}
-
 void RunWriter::flush() {
-  if (trajectory_) std::fflush(trajectory_);
-  if (events_) std::fflush(events_);
+  if (trajectory_) trajectory_->flush();
+  if (events_) events_->flush();
 }
 
 void RunWriter::drain(eval::Recorder& rec, const std::vector<std::string>& names) {
@@ -141,7 +201,7 @@ void RunWriter::drain(eval::Recorder& rec, const std::vector<std::string>& names
     if (x.gps) append_num(line_, x.gps->x);
     line_ += ',';
     if (x.gps) append_num(line_, x.gps->y);
-    line(trajectory_, line_);
+    if (trajectory_) trajectory_->line(line_);
   }
   for (const eval::RecordedEvent& e : rec.take_new_events()) {
     nlohmann::json j{{"t_s", e.time_s},    {"robot", names[e.robot]}, {"kind", e.kind},
@@ -160,7 +220,7 @@ void RunWriter::drain(eval::Recorder& rec, const std::vector<std::string>& names
           d[v.key] = v.number;
       }
     }
-    line(events_, j.dump());
+    if (events_) events_->line(j.dump());
   }
 }
 

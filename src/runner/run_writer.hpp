@@ -15,14 +15,20 @@
 //   coverage.csv            occupancy-grid runs: each map's score over time (MapCoverage)
 //   viewer.jsonl            rays and obstacle points over time, for `swarmmap serve`
 //   (docs/viewer.md) plots/, report.html     runner/run_report.hpp
+// The directory must be new, empty, or (replace_run) hold an earlier run, which is cleared
+// first, once the scenario has been validated: a run directory never mixes two runs' files,
+// and a non-empty directory that holds no run (no scenario.resolved.yaml) is never touched. A
+// run that fails after the directory was made (discard()) removes what it wrote. Write
+// failures are IoError (core/io_error.hpp).
 // The brain's frame is moved into the world frame with its start offset (the first GPS
 // reading, as the thesis did); only the evaluation does this, the brain never sees it.
 #pragma once
 
-#include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/line_file.hpp"
 #include "eval/recorder.hpp"
 #include "runner/estimate_track.hpp"
 #include "runner/map_coverage.hpp"
@@ -34,10 +40,20 @@ namespace swarmmap::runner {
 
 class RunWriter {
  public:
-  /// out_dir "" writes nothing. Creates the directory and writes scenario.resolved.yaml.
+  /// Checks, before anything is validated or written, that out_dir may take a run: it does not
+  /// exist, is an empty directory, or holds a run and replace_run is set. Error (exit 2) naming
+  /// the directory otherwise. "" passes.
+  static void check_out_dir(const std::string& out_dir, bool replace_run);
+  /// out_dir "" writes nothing. Clears an earlier run from the directory (check_out_dir has
+  /// allowed it), creates it and writes scenario.resolved.yaml.
   RunWriter(std::string out_dir, const Scenario& scenario);
   /// Opens trajectory.csv (with its header) and events.jsonl, once the run is assembled.
   void open_lines();
+  /// Writes what is buffered and closes both line files (checked).
+  void close_lines();
+  /// The run failed: closes the line files and removes everything this run wrote (the
+  /// directory too when the run created it). Never throws.
+  void discard() noexcept;
   ~RunWriter();
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
@@ -54,11 +70,11 @@ class RunWriter {
 
  private:
   std::string path(const std::string& file) const;
-  void line(std::FILE* f, const std::string& s);
 
   std::string dir_;
-  std::FILE* trajectory_ = nullptr;
-  std::FILE* events_ = nullptr;
+  bool created_dir_ = false;  ///< the directory did not exist before this run
+  std::optional<LineFile> trajectory_;
+  std::optional<LineFile> events_;
   std::size_t trajectory_written_ = 0;
   std::string line_;
 };

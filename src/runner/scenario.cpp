@@ -57,6 +57,25 @@ ScenarioRobot read_robot(ConfigNode n, std::size_t index, const std::string& bas
   return r;
 }
 
+// A radio range: a number >= 0, or YAML's infinity (.inf, .Inf, .INF, +.inf), which is the
+// default and what scenario.resolved.yaml writes for it (docs/scenarios.md).
+double read_range_m(ConfigNode& radio, double fallback) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (auto c = radio.find("range_m"); c && c->is_scalar()) {
+    std::string v = c->as<std::string>();
+    if (!v.empty() && v[0] == '+') v.erase(0, 1);
+    if (v == ".inf" || v == ".Inf" || v == ".INF") return inf;
+  }
+  return radio.get_in_range("range_m", fallback, 0.0, inf);
+}
+
+// A path as it is written into scenario.resolved.yaml: absolute, so that the file runs again as
+// it is from any directory (the reader resolves a relative path from the file's own directory,
+// and the run directory is not where the scenario was).
+std::string absolute_path(const std::string& p) {
+  return fs::absolute(fs::path(p)).lexically_normal().string();
+}
+
 bool is_bitmap_path(const std::string& p) {
   std::string ext = fs::path(p).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -150,10 +169,9 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   }
   if (auto t = root.find("team")) {
     t->require_map();
-    const double inf = std::numeric_limits<double>::infinity();
     if (auto r = t->find("radio")) {
       r->require_map();
-      s.team.radio.range_m = r->get_in_range("range_m", s.team.radio.range_m, 0.0, inf);
+      s.team.radio.range_m = read_range_m(*r, s.team.radio.range_m);
       s.team.radio.loss_probability =
           r->get_in_range("loss_probability", s.team.radio.loss_probability, 0.0, 1.0);
       s.team.radio.latency_s = r->get_in_range("latency_s", s.team.radio.latency_s, 0.0, 3600.0);
@@ -186,7 +204,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 YAML::Node resolved_yaml(const Scenario& s) {
   YAML::Node n;
   n["name"] = s.name;
-  n["world"] = s.world;
+  n["world"] = absolute_path(s.world);
   if (is_bitmap_path(s.world)) {  // only for bitmaps: other resolved files stay as they were
     YAML::Node size;
     size.SetStyle(YAML::EmitterStyle::Flow);
@@ -201,7 +219,7 @@ YAML::Node resolved_yaml(const Scenario& s) {
   for (const ScenarioRobot& r : s.robots) {
     YAML::Node y;
     y["name"] = r.name;
-    y["profile"] = r.loaded.path.empty() ? r.profile : r.loaded.path;
+    y["profile"] = r.loaded.path.empty() ? r.profile : absolute_path(r.loaded.path);
     if (r.start_pose) {
       YAML::Node p;
       p.SetStyle(YAML::EmitterStyle::Flow);

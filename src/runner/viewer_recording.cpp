@@ -80,18 +80,15 @@ ViewerRecording::ViewerRecording(const std::string& path, std::vector<std::strin
       live_last_now_(names_.size()),
       live_state_(3 * names_.size() + 2) {
   if (path.empty()) return;
-  f_ = std::fopen(path.c_str(), "w");
-  if (!f_) throw Error(path, 0, "cannot write");
+  f_ = std::make_unique<LineFile>(path);
 }
 
-ViewerRecording::~ViewerRecording() {
-  if (f_) std::fclose(f_);
-}
+ViewerRecording::~ViewerRecording() = default;
 
 void ViewerRecording::emit(std::string& line) {
   if (f_) {
     line += '\n';
-    std::fputs(line.c_str(), f_);
+    f_->lines(line);
     line.pop_back();
   }
   if (live_) frame_.lines.push_back(line);
@@ -166,7 +163,7 @@ void ViewerRecording::write_points(std::size_t i, double t_s, const std::vector<
     xy(line_, pts[p].x + offsets_[i].x, pts[p].y + offsets_[i].y);
   }
   line_ += "]}\n";
-  std::fputs(line_.c_str(), f_);
+  f_->lines(line_);
   points_sent_[i] = pts.size();
   last_point_[i] = pts.back();
 }
@@ -412,8 +409,8 @@ void ViewerRecording::finish(double t_s, const std::vector<std::unique_ptr<agent
     }
     if (f_ || live_) write_grid(i, t_s, *agents[i]);
   }
-  if (f_) std::fflush(f_);
   if (live_) send_live(t_s, rec);
+  if (f_) f_->close();
 }
 
 }  // namespace swarmmap::runner

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "agent/agent.hpp"
+#include "core/line_file.hpp"
 #include "core/vec2.hpp"
 #include "eval/recorder.hpp"
 #include "sim/simulator.hpp"
@@ -76,7 +77,7 @@ class ViewerRecording {
   std::int64_t live_dropped() const { return live_dropped_; }
 
  private:
-  std::FILE* f_ = nullptr;
+  std::unique_ptr<LineFile> f_;  ///< viewer.jsonl (whole lines only, core/line_file.hpp)
   std::vector<std::string> names_;
   std::vector<Vec2> offsets_;
   int every_;

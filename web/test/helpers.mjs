@@ -16,7 +16,7 @@ mkdirSync(outDir, { recursive: true });
 export function teamRun() {
   const dir = path.join(outDir, `run-team-map1-${process.pid}`);
   if (!existsSync(path.join(dir, 'metrics.json'))) {
-    execFileSync(cli, ['run', path.join(repo, 'scenarios', 'team-map1.yaml'), '--out', dir, '--quiet'], {
+    execFileSync(cli, ['run', path.join(repo, 'scenarios', 'team-map1.yaml'), '--out', dir, '--quiet', '--force'], {
       stdio: ['ignore', 'ignore', 'inherit'],
     });
   }
