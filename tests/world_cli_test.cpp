@@ -162,8 +162,12 @@ TEST(WorldCli, BadFilesExitTwoWithFileAndLine) {
   auto r = run_cli({"world", dir + "/missing.yaml"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("missing.yaml: file does not exist"), std::string::npos) << r.err;
+  // An output that cannot be written is an I/O failure (exit 74 with the system's reason), not
+  // bad input.
   r = run_cli({"world", "worlds/thesis-map1.yaml", "--png", dir + "/no/such/dir/x.png"});
-  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.exit_code, 74) << r.err;
+  EXPECT_NE(r.err.find("x.png: cannot create the temporary file"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(ENOENT)"), std::string::npos) << r.err;
   r = run_cli({"world", "worlds/thesis-map1.yaml", "--cell", "-1"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   std::filesystem::remove_all(dir);
