@@ -100,6 +100,18 @@ TEST(RunDirectory, ARejectedRerunLeavesTheEarlierRunAsItWas) {
   }
 }
 
+TEST(RunDirectory, ARejectedLiveRunLeavesNoDirectory) {
+  // --serve makes the directory before the run (the server needs it) and validates the scenario
+  // on the run's thread: a rejected scenario takes the directory away again.
+  if (!fs::exists(repo_root() + "/web/dist/index.html")) GTEST_SKIP() << "web/dist not built";
+  const std::string d = make_temp_dir("serve-rejected");
+  const auto r = run_cli({"run", thesis_scenario(d, "nosuch"), "--out", d + "/out", "--quiet",
+                          "--serve", "--port", "0"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("has no start 'nosuch'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d + "/out"));
+}
+
 TEST(RunDirectory, PlanThatCannotWriteItsPngWritesNoJson) {
   const std::string d = make_temp_dir("plan-png");
   const auto r = run_cli({"plan", "random:64x64:0.2:7", "--from", "1,1", "--to", "60,60", "--json",
