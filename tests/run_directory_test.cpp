@@ -79,6 +79,16 @@ TEST(RunDirectory, RejectedScenariosLeaveNoDirectory) {
     EXPECT_EQ(r.exit_code, 2) << start << ": " << r.err;
     EXPECT_FALSE(fs::exists(d + "/out")) << start;
   }
+  // A brain that cannot be built (an explorer needing a map kind the scenario does not give).
+  const std::string brain =
+      write_scenario(d, "brain.yaml",
+                     "world: " + repo_root() +
+                         "/worlds/thesis-map1.yaml\nduration_s: 5\nrobots:\n  - {start: section1}\n"
+                         "behaviour:\n  explorer: {kind: frontier}\n");
+  const auto r = run_cli({"run", brain, "--out", d + "/out", "--quiet"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("needs behaviour.mapping.kind: occupancy_grid"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d + "/out"));
 }
 
 TEST(RunDirectory, ARejectedRerunLeavesTheEarlierRunAsItWas) {
