@@ -2,8 +2,11 @@
 // whole lines, also after kill -9: lines are gathered in a buffer and handed to the kernel with
 // one write(2) per flush, always ending at a line end (never stdio, whose buffer is written in
 // fixed-size blocks that cut lines anywhere). A killed process therefore leaves a file that ends
-// with '\n' and lacks at most the lines of its last unflushed buffer. Every write and the close
-// are checked: a failure is an IoError naming the file and the system's reason.
+// with '\n' and lacks at most the lines of its last unflushed buffer. (The one residual window:
+// Linux copies a write(2) page by page and stops between pages for a fatal signal, so a SIGKILL
+// landing inside the kernel's copy of a flush, a few microseconds per 64 KiB, could still end the
+// file at a page boundary; stdio, by contrast, leaves a cut line almost every time.) Every write
+// and the close are checked: a failure is an IoError naming the file and the system's reason.
 #pragma once
 
 #include <cstddef>
