@@ -304,6 +304,13 @@ TEST(RunDirectory, AFullDiskIsExit74NamingTheFileAndRemovesTheRun) {
   EXPECT_NE(r.err.find("swarmmap: I/O error: " + d + "/out/"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(": cannot write: File too large (EFBIG)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d + "/out"));  // a failed run writes nothing
+  // Also the parents it made for --out.
+  const auto deep = run_cli_in(
+      repo_root(),
+      {"run", "scenarios/thesis/p1-laser-s1-5min.yaml", "--out", d + "/a/b/out", "--quiet"},
+      "trap '' XFSZ; prlimit --fsize=262144 ");
+  EXPECT_EQ(deep.exit_code, kIoExit) << deep.err;
+  EXPECT_TRUE(entries(d).empty());
 }
 
 TEST(RunDirectory, DevFullAndUnwritableDirectoriesAreExit74WithTheReason) {

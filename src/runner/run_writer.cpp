@@ -124,14 +124,20 @@ void RunWriter::check_out_dir(const std::string& out_dir, bool replace_run) {
 
 RunWriter::RunWriter(std::string out_dir, const Scenario& s) : dir_(std::move(out_dir)) {
   if (dir_.empty()) return;
+  // Again, in case the directory changed while the run was validated; replacing an earlier run
+  // was allowed (or refused) by the caller's own check_out_dir.
+  check_out_dir(dir_, true);
   std::error_code ec;
   if (fs::exists(dir_, ec)) {
-    // check_out_dir allowed it: empty, or an earlier run to replace.
+    // Empty, or an earlier run to replace.
     if (fs::exists(fs::path(dir_) / kRunMarker, ec)) clear_dir(dir_);
   } else {
+    // The top-most directory this run makes (--out a/b/c with no a: a), removed by discard().
+    fs::path top = fs::absolute(dir_).lexically_normal();
+    while (top.has_relative_path() && !fs::exists(top.parent_path(), ec)) top = top.parent_path();
     fs::create_directories(dir_, ec);
     if (ec) throw IoError(dir_, "cannot create the run directory", ec.value());
-    created_dir_ = true;
+    created_ = top.string();
   }
   try {
     write_file_atomic(path(kRunMarker), to_yaml_text(resolved_yaml(s)));
@@ -163,8 +169,8 @@ void RunWriter::discard() noexcept {
   events_.reset();
   if (dir_.empty()) return;
   std::error_code ec;
-  if (created_dir_) {
-    fs::remove_all(dir_, ec);
+  if (!created_.empty()) {
+    fs::remove_all(created_, ec);
   } else {
     // The directory was empty, or held the earlier run this one has cleared: all it holds now
     // is this run's.

@@ -72,7 +72,7 @@ class RunWriter {
   std::string path(const std::string& file) const;
 
   std::string dir_;
-  bool created_dir_ = false;  ///< the directory did not exist before this run
+  std::string created_;  ///< the top-most directory this run made ("" when dir_ existed)
   std::optional<LineFile> trajectory_;
   std::optional<LineFile> events_;
   std::size_t trajectory_written_ = 0;
