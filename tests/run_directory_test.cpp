@@ -271,7 +271,7 @@ TEST(RunDirectory, KillNineLeavesOnlyWholeLinesAndWholeFiles) {
   for (int ms : {300, 800, 1500, 2500}) {
     const std::string out = make_temp_dir("kill");
     const bool killed = run_and_kill({"run", "scenarios/thesis/p2-laser-s1-60min.yaml",
-                                      "--duration", "36000", "--out", out, "--quiet", "--force"},
+                                      "--duration", "36000", "--out", out, "--quiet"},
                                      std::chrono::milliseconds(ms));
     SCOPED_TRACE(ms);
     EXPECT_TRUE(killed);
@@ -282,7 +282,7 @@ TEST(RunDirectory, KillNineLeavesOnlyWholeLinesAndWholeFiles) {
   // A team run killed during its simulation and during its final writes.
   for (int ms : {400, 900}) {
     const std::string out = make_temp_dir("kill-team");
-    (void)run_and_kill({"run", "scenarios/team-map1.yaml", "--out", out, "--quiet", "--force"},
+    (void)run_and_kill({"run", "scenarios/team-map1.yaml", "--out", out, "--quiet"},
                        std::chrono::milliseconds(ms));
     SCOPED_TRACE(ms);
     expect_whole_files(out);
