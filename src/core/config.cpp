@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -187,19 +188,36 @@ template std::vector<double> ConfigNode::as_vector<double>() const;
 template std::vector<int> ConfigNode::as_vector<int>() const;
 template std::vector<std::string> ConfigNode::as_vector<std::string>() const;
 
-double ConfigNode::get_in_range(const std::string& key, double fallback, double lo, double hi) {
-  auto c = find(key);
-  if (!c) return fallback;
-  const double v = c->as<double>();
-  if (v < lo || v > hi) throw c->error(fmt::format("value {} is out of range [{}, {}]", v, lo, hi));
+namespace {
+
+// YAML 1.2's positive infinity (.inf, .Inf, .INF, optionally with a +).
+bool is_yaml_infinity(const YAML::Node& n) {
+  if (!n.IsScalar()) return false;
+  std::string v = n.Scalar();
+  if (!v.empty() && v[0] == '+') v.erase(0, 1);
+  return v == ".inf" || v == ".Inf" || v == ".INF";
+}
+
+}  // namespace
+
+// A number in [lo, hi]. Numbers are finite, except that a range open to +infinity (a radio's
+// unlimited range, say) takes YAML's .inf, which is also what scenario.resolved.yaml writes for
+// such a default, so that a resolved file reads back as it was.
+double ConfigNode::in_range(double lo, double hi) const {
+  if (hi == std::numeric_limits<double>::infinity() && is_yaml_infinity(node_)) return hi;
+  const double v = as<double>();
+  if (v < lo || v > hi) throw error(fmt::format("value {} is out of range [{}, {}]", v, lo, hi));
   return v;
 }
 
+double ConfigNode::get_in_range(const std::string& key, double fallback, double lo, double hi) {
+  auto c = find(key);
+  if (!c) return fallback;
+  return c->in_range(lo, hi);
+}
+
 double ConfigNode::get_in_range(const std::string& key, double lo, double hi) {
-  ConfigNode c = at(key);
-  const double v = c.as<double>();
-  if (v < lo || v > hi) throw c.error(fmt::format("value {} is out of range [{}, {}]", v, lo, hi));
-  return v;
+  return at(key).in_range(lo, hi);
 }
 
 int ConfigNode::get_int_in_range(const std::string& key, int fallback, int lo, int hi) {

@@ -73,6 +73,8 @@ class ConfigNode {
   /// A number under key (or the default) that must lie in [lo, hi].
   double get_in_range(const std::string& key, double fallback, double lo, double hi);
   double get_in_range(const std::string& key, double lo, double hi);
+  /// This node as a number in [lo, hi]; +infinity (YAML .inf) only when hi is +infinity.
+  double in_range(double lo, double hi) const;
   int get_int_in_range(const std::string& key, int fallback, int lo, int hi);
   /// A string that must be one of the allowed values.
   std::string get_choice(const std::string& key, const std::string& fallback,

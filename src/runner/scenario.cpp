@@ -57,6 +57,13 @@ ScenarioRobot read_robot(ConfigNode n, std::size_t index, const std::string& bas
   return r;
 }
 
+// A path as it is written into scenario.resolved.yaml: absolute, so that the file runs again as
+// it is from any directory (the reader resolves a relative path from the file's own directory,
+// and the run directory is not where the scenario was).
+std::string absolute_path(const std::string& p) {
+  return fs::absolute(fs::path(p)).lexically_normal().string();
+}
+
 bool is_bitmap_path(const std::string& p) {
   std::string ext = fs::path(p).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -182,7 +189,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 YAML::Node resolved_yaml(const Scenario& s) {
   YAML::Node n;
   n["name"] = s.name;
-  n["world"] = s.world;
+  n["world"] = absolute_path(s.world);
   if (is_bitmap_path(s.world)) {  // only for bitmaps: other resolved files stay as they were
     YAML::Node size;
     size.SetStyle(YAML::EmitterStyle::Flow);
@@ -197,7 +204,7 @@ YAML::Node resolved_yaml(const Scenario& s) {
   for (const ScenarioRobot& r : s.robots) {
     YAML::Node y;
     y["name"] = r.name;
-    y["profile"] = r.loaded.path.empty() ? r.profile : r.loaded.path;
+    y["profile"] = r.loaded.path.empty() ? r.profile : absolute_path(r.loaded.path);
     if (r.start_pose) {
       YAML::Node p;
       p.SetStyle(YAML::EmitterStyle::Flow);
