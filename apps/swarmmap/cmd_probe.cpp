@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "core/error.hpp"
 #include "sim/robot_profile.hpp"
@@ -160,7 +161,7 @@ const CommandRegistration reg{
            ->capture_default_str();
        app.add_option("--pose", *pose, "Pose X,Y,YAW (m, m, rad)")->required();
        app.add_option("--samples", *samples, "Sample the sensors N times: mean and std")
-           ->check(CLI::Range(1, 1000000));
+           ->check(integer_in(1, 1000000));
        app.add_option("--seed", *seed, "Run seed for the sensor noise")->capture_default_str();
        return [=] { return run_probe(*world, *robot, *pose, *samples, *seed); };
      }}};

@@ -17,15 +17,18 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <thread>
 
 #include <sys/resource.h>
 
 #include "agent/mission.hpp"
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "runner/run.hpp"
 #include "runner/scenario.hpp"
 #include "viewer/live_feed.hpp"
@@ -169,10 +172,17 @@ int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions op
 }
 
 int run_command(const RunArgs& a) {
-  std::vector<std::string> overrides = a.sets;
-  if (a.seed >= 0) overrides.push_back(fmt::format("seed={}", a.seed));
-  if (a.duration_s >= 0) overrides.push_back(fmt::format("duration_s={}", a.duration_s));
-  const runner::Scenario s = runner::load_scenario(a.scenario, overrides);
+  std::vector<std::string> overrides = a.sets, flags;  // flags: which option gave each value
+  for (const auto& set : a.sets) flags.push_back("--set " + escape_text(set));
+  if (a.seed >= 0) {
+    overrides.push_back(fmt::format("seed={}", a.seed));
+    flags.push_back(fmt::format("--seed {}", a.seed));
+  }
+  if (a.duration_s >= 0) {
+    overrides.push_back(fmt::format("duration_s={}", a.duration_s));
+    flags.push_back(fmt::format("--duration {}", a.duration_s));
+  }
+  const runner::Scenario s = runner::load_scenario(a.scenario, overrides, flags);
   const std::string out = a.out.empty() ? (std::filesystem::path("runs") / s.name).string() : a.out;
   runner::RunOptions opt;
   opt.out_dir = out;
@@ -218,16 +228,16 @@ const CommandRegistration reg{
        app.add_option("scenario", args->scenario, "Scenario YAML file")->required();
        app.add_option("--out", args->out, "Run directory (default runs/NAME)");
        app.add_option("--seed", args->seed, "Run seed (overrides the scenario's)")
-           ->check(CLI::NonNegativeNumber);
+           ->check(integer_in(0, std::numeric_limits<long long>::max()));
        app.add_option("--duration", args->duration_s, "Simulated duration in s")
-           ->check(CLI::NonNegativeNumber);
+           ->check(number_in(0, std::numeric_limits<double>::infinity()));
        app.add_option("--set", args->sets, "Override a scenario key: KEY=VALUE (repeatable)");
        app.add_flag("--quiet", args->quiet, "No progress on stderr");
        CLI::Option* serve =
            app.add_flag("--serve", args->serve,
                         "Serve the run live to the browser page and Foxglove (docs/viewer.md)");
        app.add_option("--port", args->port, "--serve: TCP port (0 = any free port; default 8765)")
-           ->check(CLI::Range(0, 65535))
+           ->check(integer_in(0, 65535))
            ->needs(serve);
        app.add_option("--bind", args->bind,
                       "--serve: address to listen on (default 127.0.0.1; anything else warns)")

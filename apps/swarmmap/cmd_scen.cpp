@@ -25,7 +25,7 @@ struct ScenOptions {
 
 int run_scen(const ScenOptions& o) {
   const auto algorithm = planning::parse_algorithm(o.algo);
-  if (!algorithm) throw Error("--algo: unknown algorithm '" + o.algo + "'");
+  if (!algorithm) throw Error("--algo: " + planning::unknown_algorithm_message(o.algo));
   if (o.every < 1) throw Error("--every: must be >= 1");
   const auto all = world::read_movingai_scen(o.file);
   std::vector<world::MovingAiProblem> problems;

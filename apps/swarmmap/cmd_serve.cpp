@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
@@ -64,7 +65,7 @@ const CommandRegistration reg{
        app.add_option("run_dir", args->run_dir, "Run directory written by `swarmmap run`")
            ->required();
        app.add_option("--port", args->port, "TCP port (0 = any free port; default 8765)")
-           ->check(CLI::Range(0, 65535));
+           ->check(integer_in(0, 65535));
        app.add_option("--bind", args->bind,
                       "Address to listen on (default 127.0.0.1; anything else prints a warning)");
        app.add_option("--web", args->web,

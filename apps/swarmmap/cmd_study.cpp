@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "runner/controller_study.hpp"
 #include "runner/estimator_study.hpp"
@@ -81,8 +82,8 @@ CLI::App* add_study_slam(CLI::App& app, runner::EstimatorStudyOptions& o) {
       "map");
   s->add_option("--out", o.out_dir, "Output directory (default runs/study-slam)");
   s->add_option("--jobs", o.jobs, "Parallel runs (default: the core count)")
-      ->check(CLI::Range(1, 256));
-  s->add_option("--seeds", o.seeds, "Seeds 1..N (default 1)")->check(CLI::Range(1, 1000));
+      ->check(integer_in(1, 256));
+  s->add_option("--seeds", o.seeds, "Seeds 1..N (default 1)")->check(integer_in(1, 1000));
   s->add_option("--estimators", o.estimators,
                 "Only these estimators: odometry, ekf, ekf+scan_to_map, or a registered kind")
       ->delimiter(',');
@@ -92,7 +93,7 @@ CLI::App* add_study_slam(CLI::App& app, runner::EstimatorStudyOptions& o) {
   s->add_option("--worlds", o.worlds, "Worlds: thesis-map1..thesis-map5 (default thesis-map1)")
       ->delimiter(',');
   s->add_option("--time-limit", o.time_limit_s, "Simulated seconds of exploring (default 600)")
-      ->check(CLI::Range(1e-3, 1e6));
+      ->check(number_in(1e-3, 1e6));
   s->add_option("--set", o.overrides,
                 "Override a key in every run's scenario: KEY=VALUE (repeatable)");
   return s;
@@ -107,7 +108,7 @@ const CommandRegistration reg{
            "thesis", "The twelve single-robot experiments of the thesis (chapter 9)");
        thesis->add_option("--out", args->out, "Output directory (default runs/study-thesis)");
        thesis->add_option("--jobs", args->jobs, "Parallel runs (default: the core count)")
-           ->check(CLI::Range(1, 256));
+           ->check(integer_in(1, 256));
        thesis->add_option("--set", args->sets,
                           "Override a key in every scenario: KEY=VALUE (repeatable)");
        thesis->add_option("--only", args->only,
@@ -117,7 +118,7 @@ const CommandRegistration reg{
            "controllers", "Every controller on the same planned routes of maps 1 and 3");
        ctl->add_option("--out", args->out, "Output directory (default runs/study-controllers)");
        ctl->add_option("--jobs", args->jobs, "Parallel runs (default: the core count)")
-           ->check(CLI::Range(1, 256));
+           ->check(integer_in(1, 256));
        ctl->add_option("--robot", args->profile, "Robot profile (default thesis-webots)");
        ctl->add_flag("--quiet", args->quiet, "No progress bar");
        auto ex = std::make_shared<runner::ExploreStudyOptions>();
@@ -127,12 +128,12 @@ const CommandRegistration reg{
            "mapped on occupancy grids and scored against the truth");
        exp->add_option("--out", ex->out_dir, "Output directory (default runs/study-explore)");
        exp->add_option("--jobs", ex->jobs, "Parallel runs (default: the core count)")
-           ->check(CLI::Range(1, 256));
+           ->check(integer_in(1, 256));
        exp->add_flag("--full", ex->full,
                      "The full grid: every world (Stage's too) and 3 seeds (default: thesis maps "
                      "1-5, 1 seed)");
        exp->add_option("--seeds", ex->seeds, "Seeds 1..N (default 1, or 3 with --full)")
-           ->check(CLI::Range(1, 1000));
+           ->check(integer_in(1, 1000));
        exp->add_option("--worlds", ex->worlds,
                        "Only these worlds: thesis-map1..thesis-map5, cave, simple_rooms")
            ->delimiter(',');
@@ -143,10 +144,10 @@ const CommandRegistration reg{
            ->delimiter(',');
        exp->add_option("--time-limit-lidar", ex->time_limit_lidar_s,
                        "Simulated seconds per lidar run (default 300)")
-           ->check(CLI::Range(1e-3, 1e6));
+           ->check(number_in(1e-3, 1e6));
        exp->add_option("--time-limit-ranging", ex->time_limit_ranging_s,
                        "Simulated seconds per ToF-ring or thesis-laser run (default 600)")
-           ->check(CLI::Range(1e-3, 1e6));
+           ->check(number_in(1e-3, 1e6));
        exp->add_option("--bitmap-size", ex->bitmap_sizes,
                        "A Stage bitmap's size, NAME=WxH in m (simple_rooms has none stated; "
                        "repeatable)");

@@ -4,13 +4,17 @@
 // converts it to the swarmmap YAML format.
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.hpp"
 #include "command_registry.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "report/world_view.hpp"
 #include "world/load_world.hpp"
 #include "world/rasterize.hpp"
@@ -144,9 +148,18 @@ const CommandRegistration reg{
        app.add_flag("--info", a->info, "print a JSON summary of the world on stdout");
        app.add_option("--size", a->size,
                       "bitmap worlds: size in metres, WIDTHxHEIGHT (e.g. 16x16)");
-       app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres")
-           ->check(CLI::PositiveNumber);
-       return [a] {
+       CLI::Option* cell = app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres")
+                               ->check(positive_number());
+       return [a, cell] {
+         // An option the world's kind has no use for is refused, not ignored.
+         std::string ext = std::filesystem::path(a->file).extension().string();
+         for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+         if (cell->count() > 0 && ext != ".map")
+           throw Error(fmt::format("--cell: applies to Moving AI .map worlds only, not {}",
+                                   quote_text(a->file, 200)));
+         if (!a->size.empty() && ext != ".png" && ext != ".pgm")
+           throw Error(fmt::format("--size: applies to bitmap worlds (.png, .pgm) only, not {}",
+                                   quote_text(a->file, 200)));
          world::LoadOptions opt;
          if (!a->size.empty()) world::parse_size(a->size, opt.bitmap_width_m, opt.bitmap_height_m);
          opt.cell_size_m = a->cell;

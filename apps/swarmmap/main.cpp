@@ -1,6 +1,8 @@
 // swarmmap: the command-line interface. Exit status: 0 success, 2 bad input (one line naming
-// the file, line and what is wrong), 1 internal failure.
+// the file, line and what is wrong), 1 internal failure. Every message is printed as one line
+// with control characters escaped (core/text.hpp), the usage hint on that same line.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 
 #include "command_registry.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swarmmap::cli {
 std::vector<Command>& command_registry() {
@@ -17,6 +20,62 @@ std::vector<Command>& command_registry() {
   return commands;
 }
 }  // namespace swarmmap::cli
+
+namespace {
+
+// The names of a command's subcommands, in --help order.
+std::vector<std::string> subcommand_names(CLI::App* app) {
+  std::vector<std::string> names;
+  for (const CLI::App* s : app->get_subcommands([](const CLI::App*) { return true; }))
+    names.push_back(s->get_name());
+  return names;
+}
+
+// Walks the command words of argv (before the first option) down the tree of commands: a word
+// that names no subcommand of a command that has some is an Error listing them, with "did you
+// mean". CLI11 would call it an unexpected argument or say "a subcommand is required" although
+// one was given.
+void check_command_words(CLI::App& app, int argc, char** argv) {
+  CLI::App* at = &app;
+  std::string path;  // the command words so far ("study")
+  const auto hint = [&] { return fmt::format("(run 'swarmmap{} --help' for usage)", path); };
+  for (int i = 1; i <= argc; ++i) {
+    const std::vector<std::string> names = subcommand_names(at);
+    if (names.empty()) return;
+    const std::string list = fmt::format("{}", fmt::join(names, ", "));
+    if (i == argc) {
+      if (at == &app) return;  // bare `swarmmap`: CLI11's own message and --help
+      throw swarmmap::Error(
+          fmt::format("{}: a subcommand is required ({}) {}", path.substr(1), list, hint()));
+    }
+    const std::string word = argv[i];
+    if (!word.empty() && word[0] == '-') return;
+    CLI::App* next = nullptr;
+    for (CLI::App* s : at->get_subcommands([](const CLI::App*) { return true; }))
+      if (s->check_name(word)) next = s;
+    if (!next)
+      throw swarmmap::Error(fmt::format("{}unknown command {} (commands: {}){} {}",
+                                        path.empty() ? "" : path.substr(1) + ": ",
+                                        swarmmap::quote_text(word), list,
+                                        swarmmap::did_you_mean(word, names), hint()));
+    at = next;
+    path += " " + word;
+  }
+}
+
+// "swarmmap plan" for the deepest command CLI11 had started parsing, for the usage hint.
+std::string command_path(CLI::App& app) {
+  std::string path = "swarmmap";
+  CLI::App* at = &app;
+  for (;;) {
+    const auto parsed = at->get_subcommands();
+    if (parsed.empty()) return path;
+    at = parsed.front();
+    path += " " + at->get_name();
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace swarmmap;
@@ -41,12 +100,16 @@ int main(int argc, char** argv) {
   }
 
   try {
+    check_command_words(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "swarmmap: error: %s\n", e.what());
-    std::fprintf(stderr, "Run 'swarmmap --help' (or 'swarmmap COMMAND --help') for usage.\n");
+    std::fprintf(stderr, "swarmmap: error: %s (run '%s --help' for usage)\n",
+                 one_line(e.what()).c_str(), command_path(app).c_str());
+    return 2;
+  } catch (const Error& e) {  // from check_command_words, its hint included
+    std::fprintf(stderr, "swarmmap: error: %s\n", one_line(e.what()).c_str());
     return 2;
   }
 
@@ -54,10 +117,10 @@ int main(int argc, char** argv) {
     for (auto* sub : app.get_subcommands()) return runners.at(sub)();
     return 2;
   } catch (const Error& e) {
-    std::fprintf(stderr, "swarmmap: error: %s\n", e.what());
+    std::fprintf(stderr, "swarmmap: error: %s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "swarmmap: internal error: %s\n", e.what());
+    std::fprintf(stderr, "swarmmap: internal error: %s\n", one_line(e.what()).c_str());
     return 1;
   }
 }

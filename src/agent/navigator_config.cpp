@@ -33,7 +33,7 @@ NavigatorConfig read_navigator_config(ConfigNode n) {
   if (auto a = n.find("algorithm")) {
     const auto name = a->as<std::string>();
     const auto alg = planning::parse_algorithm(name);
-    if (!alg) throw a->error("unknown planner '" + name + "'");
+    if (!alg) throw a->error(planning::unknown_algorithm_message(name));
     p.algorithm = *alg;
   }
   if (auto k = n.find("connectivity")) {

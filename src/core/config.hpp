@@ -1,7 +1,11 @@
 // Strict configuration reading over yaml-cpp. Every key a reader takes is marked used; finish()
 // turns any key left unused into an Error naming the file, the line and the key, so a misspelt
-// setting is never silently ignored (the Cartographer rule). Type and range errors name the key
-// and line too. Departure from DESIGN.md ("core uses std only"): this one file uses yaml-cpp,
+// setting is never silently ignored (the Cartographer rule), with "did you mean" for a key the
+// reader asked for. A required key that is missing while a near spelling of it is present is
+// reported as that unknown key at its own line. Type and range errors name the key and line too.
+// A key given twice in one mapping is an Error at its second line (yaml-cpp keeps the first),
+// and text that is not UTF-8 is an Error where it is read. Values set from the command line
+// (--set, --duration) are blamed on their flag, not on a line of the file. Departure from DESIGN.md ("core uses std only"): this one file uses yaml-cpp,
 // because strict reading belongs to core and every module's loader needs it.
 #pragma once
 
@@ -24,6 +28,9 @@ class ConfigNode {
   static ConfigNode load_file(const std::string& path);
   /// Parses YAML text; `name` stands for the file in messages.
   static ConfigNode parse(const std::string& text, const std::string& name);
+  /// Errors about the node at key_path (as key_path() spells it) or below it name `flag` (for
+  /// example "--set duration_s=5") instead of the file and line: the value came from there.
+  void set_origin(const std::string& key_path, const std::string& flag);
   ConfigNode(YAML::Node node, std::string file, std::string key_path);
 
   const YAML::Node& yaml() const { return node_; }
@@ -91,12 +98,20 @@ class ConfigNode {
   std::shared_ptr<const std::string> file_;
   std::string key_path_;
   std::shared_ptr<std::set<std::string>> used_;
-  ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string key_path);
+  std::shared_ptr<std::set<std::string>> asked_;  // keys a reader looked for (did you mean)
+  // (key path, flag) of values that came from the command line, shared by the whole tree.
+  std::shared_ptr<std::vector<std::pair<std::string, std::string>>> origins_;
+  ConfigNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string key_path,
+             std::shared_ptr<std::vector<std::pair<std::string, std::string>>> origins);
+  // The flag that set key_path or a node above it, or nullptr.
+  const std::string* origin_of(const std::string& key_path) const;
+  Error error_at(const std::string& key_path, int line, const std::string& message) const;
 };
 
 /// Applies "a.b.c=value" to a YAML tree (value parsed as YAML; sequence indices allowed).
-/// An Error when the text is not KEY=VALUE. Creates maps along the path as needed.
-void apply_override(YAML::Node root, const std::string& assignment);
+/// An Error when the text is not KEY=VALUE. Creates maps along the path as needed. Returns the
+/// key path as ConfigNode::key_path() spells it ("robots[0].pose"), for set_origin.
+std::string apply_override(YAML::Node root, const std::string& assignment);
 
 /// Writes a YAML tree to text with block style (for scenario.resolved.yaml and the like).
 std::string to_yaml_text(const YAML::Node& node);

@@ -73,3 +73,87 @@ TEST(ApplyOverride, SetsNestedAndIndexedKeys) {
 
 }  // namespace
 }  // namespace swarmmap
+
+namespace swarmmap {
+namespace {
+
+// The Error a callable throws (an empty one when it throws none, which the caller's checks fail).
+template <typename F>
+Error error_of(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected an Error";
+  return Error("");
+}
+
+TEST(ConfigNode, DuplicateKeyIsAnErrorAtItsSecondLine) {
+  const Error e = error_of([] { ConfigNode::parse("duration_s: 10\nduration_s: 99999\n", "s.yaml"); });
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.message(), "duplicate key 'duration_s' (first given at line 1)");
+  // In nested and flow mappings too; equal keys in different mappings are fine.
+  const Error f = error_of([] { ConfigNode::parse("a:\n  b: 1\n  c: {x: 1, x: 2}\n", "n.yaml"); });
+  EXPECT_EQ(f.line(), 3);
+  EXPECT_NE(f.message().find("duplicate key 'x'"), std::string::npos);
+  EXPECT_NO_THROW(ConfigNode::parse("a: {x: 1}\nb: {x: 1}\nl: [{x: 1}, {x: 2}]\n", "ok.yaml"));
+  // A value that is a mapping does not confuse keys with values.
+  EXPECT_NO_THROW(ConfigNode::parse("k: {k: k}\nv: k\n", "ok.yaml"));
+}
+
+TEST(ConfigNode, MisspeltRequiredKeyIsReportedAtItsOwnLine) {
+  auto c = ConfigNode::parse("image: m.pgm\nresolution: 0.05\nfree_tresh: 0.2\n", "map.yaml");
+  const Error e = error_of([&] { c.get<double>("free_thresh"); });
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.message(), "unknown key 'free_tresh' (did you mean 'free_thresh'?)");
+  // Nothing near: still "missing required key", at the mapping.
+  auto d = ConfigNode::parse("a: 1\n", "d.yaml");
+  EXPECT_EQ(error_of([&] { d.get<double>("free_thresh"); }).message(),
+            "missing required key 'free_thresh'");
+}
+
+TEST(ConfigNode, UnknownKeySuggestsAKeyTheReaderAskedFor) {
+  auto c = ConfigNode::parse("seed: 1\nduraton_s: 5\n", "s.yaml");
+  c.get<int>("seed");
+  c.get<double>("duration_s", 300.0);
+  const Error e = error_of([&] { c.finish(); });
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.message(), "unknown key 'duraton_s' (did you mean 'duration_s'?)");
+  auto k = ConfigNode::parse("kind: vxel\n", "k.yaml");
+  EXPECT_EQ(error_of([&] { k.get_choice("kind", "points", {"points", "voxel"}); }).message(),
+            "kind: 'vxel' is not one of: points, voxel (did you mean 'voxel'?)");
+}
+
+TEST(ConfigNode, TextMustBeUtf8AndMessagesEscapeIt) {
+  auto c = ConfigNode::parse("name: \"caf\\xe9\"\nraw: caf\xe9\n", "w.yaml");
+  // "\xe9" in a double-quoted YAML scalar is U+00E9, valid UTF-8 once decoded.
+  EXPECT_EQ(c.get<std::string>("name"), "caf\xc3\xa9");
+  const Error e = error_of([&] { c.get<std::string>("raw"); });
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.message(), "raw: text 'caf\\xe9' is not valid UTF-8 (byte 4)");
+  auto n = ConfigNode::parse("n: \"a\\nb\\e[2J\"\n", "x.yaml");
+  EXPECT_EQ(error_of([&] { n.get<double>("n"); }).message(),
+            "n: expected a number, got 'a\\nb\\x1b[2J'");
+}
+
+TEST(ConfigNode, RangeErrorsNeverPrintAnInfiniteBound) {
+  auto c = ConfigNode::parse("a: -5\n", "r.yaml");
+  EXPECT_EQ(error_of([&] { c.get_in_range("a", 0.0, 0.0, 1.7976931348623157e308); }).message(),
+            "a: value -5 is out of range (must be >= 0)");
+}
+
+TEST(ConfigNode, ValuesFromAFlagAreBlamedOnTheFlag) {
+  YAML::Node tree = YAML::Load("duration_s: 10\nrobots:\n  - {name: a}\n");
+  ConfigNode root(tree, "s.yaml", "");
+  root.set_origin(apply_override(tree, "duration_s=-3"), "--duration -3");
+  root.set_origin(apply_override(tree, "robots.0.name=[1]"), "--set robots.0.name=[1]");
+  const Error e = error_of([&] { root.get_in_range("duration_s", 0.0, 0.0, 1e7); });
+  EXPECT_EQ(e.file(), "");
+  EXPECT_EQ(std::string(e.what()), "--duration -3: duration_s: value -3 is out of range [0, 10000000]");
+  const Error f = error_of([&] { root.at("robots").item(0).get<std::string>("name"); });
+  EXPECT_EQ(std::string(f.what()), "--set robots.0.name=[1]: robots[0].name: expected a string");
+}
+
+}  // namespace
+}  // namespace swarmmap

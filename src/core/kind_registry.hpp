@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swarmmap {
 
@@ -22,13 +23,15 @@ const Kind* find_kind(const std::vector<Kind>& kinds, const std::string& name) {
   return nullptr;
 }
 
-/// The entry of that name; an Error "<what>: unknown kind 'x' (kinds: a, b)" otherwise.
+/// The entry of that name; an Error "<what>: unknown kind 'x' (kinds: a, b) (did you mean 'a'?)"
+/// otherwise (the suggestion only for a near spelling).
 template <typename Kind>
 const Kind& kind_named(const std::vector<Kind>& kinds, const std::string& name, const char* what) {
   if (const Kind* k = find_kind(kinds, name)) return *k;
   std::vector<std::string> names;
   for (const Kind& k : kinds) names.emplace_back(k.name);
-  throw Error(fmt::format("{}: unknown kind '{}' (kinds: {})", what, name, fmt::join(names, ", ")));
+  throw Error(fmt::format("{}: unknown kind {} (kinds: {}){}", what, quote_text(name),
+                          fmt::join(names, ", "), did_you_mean(name, names)));
 }
 
 /// The names as choices for ConfigTable::choice (each name standing for itself).

@@ -40,17 +40,27 @@ PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term)
   return r;
 }
 
-PlanResult GraphSearch::run_unit_cost_dijkstra(const PlanQuery& q, Cell start, Termination& term) {
+void GraphSearch::prepare() {
+  buffers_.reserve(map_->padded_size());
+  size_fifo();
+}
+
+void GraphSearch::size_fifo() {
   const GridMap& m = *map_;
-  const std::uint8_t* P = m.free_cells();
-  const int W = m.stride();
-  const std::uint32_t s = m.index(start), t = m.index(q.goal);
   if (fifo_stamp_.size() != m.padded_size() || fifo_generation_ == 0xFFFFFFFFu) {
     fifo_stamp_.assign(m.padded_size(), 0);
     fifo_parent_.resize(m.padded_size());
     fifo_.resize(m.padded_size());
     fifo_generation_ = 0;
   }
+}
+
+PlanResult GraphSearch::run_unit_cost_dijkstra(const PlanQuery& q, Cell start, Termination& term) {
+  const GridMap& m = *map_;
+  const std::uint8_t* P = m.free_cells();
+  const int W = m.stride();
+  const std::uint32_t s = m.index(start), t = m.index(q.goal);
+  size_fifo();
   const std::uint32_t gen = ++fifo_generation_;
   std::uint32_t* reached = fifo_stamp_.data();
   std::uint32_t* parent = fifo_parent_.data();

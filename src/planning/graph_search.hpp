@@ -24,6 +24,9 @@ class GraphSearch {
   /// component and returns the path to the closed cell closest to the goal).
   PlanResult solve(const PlanQuery& query, Heuristic heuristic, Termination termination = {});
 
+  /// Allocates the search's buffers for the map now, so the first query's time is its own.
+  void prepare();
+
   /// Buffers of the last query (for planners that reuse a finished search).
   const SearchBuffers& buffers() const { return buffers_; }
 
@@ -34,6 +37,7 @@ class GraphSearch {
   /// bucket per distance (Dial 1969) degenerates to a FIFO, so this is breadth-first order,
   /// O(1) per operation instead of a heap's O(log n), with the same closed set and result.
   PlanResult run_unit_cost_dijkstra(const PlanQuery& query, Cell start, Termination& termination);
+  void size_fifo();
 
   const GridMap* map_;
   SearchBuffers buffers_;

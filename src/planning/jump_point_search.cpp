@@ -55,6 +55,13 @@ int JumpPointSearch::scan_east(const RowBitset& b, int x, int y, int gx, int gy)
   }
 }
 
+void JumpPointSearch::prepare() {
+  ensure_table();
+  if (slot_.size() != map_->padded_size()) slot_.assign(map_->padded_size(), 0);
+  if (nodes_.size() < 64) nodes_.resize(64);
+  fallback_.prepare();
+}
+
 void JumpPointSearch::set_goal(Cell goal) {
   goal_ = map_->index(goal);
   goal_x_ = goal.x + 1, goal_y_ = goal.y + 1;

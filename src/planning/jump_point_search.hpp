@@ -54,6 +54,9 @@ class JumpPointSearch {
   /// ignored). When the goal is not reached the closest-reachable path comes from an A* run on
   /// the same map (JPS closes only jump points); its expansions are added to the stats.
   PlanResult solve(const PlanQuery& query, Termination termination = {});
+  /// Builds what JPS derives from the map (the jump table, when used) and allocates the
+  /// per-query buffers now, so the first query's time is its own.
+  void prepare();
   /// One jump from free cell `from` in direction (dx, dy) toward `goal` (both in the map): the
   /// jump point it stops at (possibly the goal), or nullopt when it runs into an obstacle.
   std::optional<Cell> jump(Cell from, int dx, int dy, Cell goal);

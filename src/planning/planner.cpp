@@ -1,5 +1,10 @@
 #include "planning/planner.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "core/text.hpp"
+
 namespace swarmmap::planning {
 
 const char* to_string(Algorithm a) {
@@ -25,6 +30,42 @@ std::optional<Algorithm> parse_algorithm(const std::string& name) {
                       Algorithm::Aco, Algorithm::Pso})
     if (name == to_string(a)) return a;
   return std::nullopt;
+}
+
+std::vector<std::string> algorithm_names() {
+  std::vector<std::string> out;
+  for (Algorithm a : {Algorithm::Dijkstra, Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar,
+                      Algorithm::Aco, Algorithm::Pso})
+    out.emplace_back(to_string(a));
+  return out;
+}
+
+std::string unknown_algorithm_message(const std::string& name) {
+  const auto names = algorithm_names();
+  return fmt::format("unknown algorithm {} (algorithms: {}){}", quote_text(name),
+                     fmt::join(names, ", "), did_you_mean(name, names));
+}
+
+void Planner::prepare(Algorithm a) {
+  switch (a) {
+    case Algorithm::Dijkstra:
+    case Algorithm::AStar:
+      search_.prepare();
+      break;
+    case Algorithm::Jps:
+      if (jps_stale_) {
+        jps_ = JumpPointSearch(*map_);
+        jps_stale_ = false;
+      }
+      jps_.prepare();
+      break;
+    case Algorithm::ThetaStar:
+      theta_.prepare();
+      break;
+    case Algorithm::Aco:
+    case Algorithm::Pso:
+      break;  // they allocate per query
+  }
 }
 
 PlanResult Planner::solve(const PlanProblem& pr, const Termination& term) {

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "planning/ant_colony_path.hpp"
 #include "planning/graph_search.hpp"
@@ -23,6 +24,10 @@ enum class Algorithm { Dijkstra, AStar, Jps, ThetaStar, Aco, Pso };
 const char* to_string(Algorithm a);
 /// Parses one of the names above; nullopt otherwise.
 std::optional<Algorithm> parse_algorithm(const std::string& name);
+/// Every algorithm's name, in the order above.
+std::vector<std::string> algorithm_names();
+/// "unknown algorithm 'x' (algorithms: dijkstra, ...)", with "did you mean" for a near spelling.
+std::string unknown_algorithm_message(const std::string& name);
 
 struct PlanProblem {
   PlanQuery query;
@@ -36,6 +41,9 @@ class Planner {
   /// The map must outlive the planner.
   explicit Planner(const GridMap& map) : map_(&map), search_(map), jps_(map), theta_(map) {}
   PlanResult solve(const PlanProblem& problem, const Termination& termination = {});
+  /// Does now the set-up the first solve() of this algorithm would do (buffers sized to the map,
+  /// JPS's jump table), so that solve()'s time_us is the query's own. Optional.
+  void prepare(Algorithm algorithm);
   const GridMap& map() const { return *map_; }
   /// The map was rebuilt in place (GridMap::assign): what JPS derived from it is rebuilt at its
   /// next query; the searches' buffers are kept (they resize only when the map grows).

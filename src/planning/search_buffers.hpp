@@ -104,6 +104,10 @@ class SearchBuffers {
     stamp_ += 2;
     open.clear();
   }
+  /// Allocates for a grid of `size` cells now (a query then allocates nothing).
+  void reserve(std::size_t size) {
+    if (state.size() < size) state.resize(size, CellState{0.0, 0, 0, 0, 0});
+  }
   bool seen(std::uint32_t i) const { return state[i].stamp >= stamp_; }
   bool closed(std::uint32_t i) const { return state[i].stamp == stamp_ + 1; }
   void mark_seen(std::uint32_t i) { state[i].stamp = stamp_; }

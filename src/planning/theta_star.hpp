@@ -18,6 +18,8 @@ class ThetaStar {
   explicit ThetaStar(const GridMap& map) : map_(&map) {}
   /// Ignores query.connectivity and corner_cutting (always 8-connected, no corner cutting).
   PlanResult solve(const PlanQuery& query, Termination termination = {});
+  /// Allocates the search's buffers for the map now.
+  void prepare() { buffers_.reserve(map_->padded_size()); }
 
  private:
   const GridMap* map_;

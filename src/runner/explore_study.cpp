@@ -10,6 +10,7 @@
 #include <map>
 #include <thread>
 
+#include "core/text.hpp"
 #include "core/angle.hpp"
 #include "core/atomic_file.hpp"
 #include "core/data_path.hpp"
@@ -313,12 +314,14 @@ std::vector<ExploreStudyWorld> explore_study_worlds(const std::vector<std::strin
                  fmt::format("; start ({:g}, {:g}, {:g} deg)", it->start_pose->x(),
                              it->start_pose->y(), rad2deg(it->start_pose->yaw));
   }
+  std::vector<std::string> world_names;
+  for (const auto& w : all) world_names.push_back(w.name);
   for (const auto& o : only)
     if (std::none_of(all.begin(), all.end(), [&](const auto& w) { return w.name == o; }))
       throw Error(
-          fmt::format("study explore: no world named '{}' (worlds: thesis-map1 .. "
-                      "thesis-map5, cave, simple_rooms)",
-                      o));
+          fmt::format("study explore: no world named {} (worlds: thesis-map1 .. "
+                      "thesis-map5, cave, simple_rooms){}",
+                      quote_text(o), did_you_mean(o, world_names)));
   std::vector<ExploreStudyWorld> out;
   for (ExploreStudyWorld w : all) {
     if (!wanted(only, w.name)) continue;
@@ -343,12 +346,13 @@ std::vector<ExploreStudyCase> explore_study_cases(const ExploreStudyOptions& opt
                                                   const std::vector<ExploreStudyWorld>& worlds) {
   for (const auto& e : opt.explorers)
     if (!wanted(explore_study_explorers(), e))
-      throw Error(fmt::format("study explore: no explorer named '{}' (thesis-p2, frontier)", e));
+      throw Error(fmt::format("study explore: no explorer named {} (thesis-p2, frontier){}", quote_text(e),
+                              did_you_mean(e, explore_study_explorers())));
   for (const auto& p : opt.profiles)
     if (!wanted(explore_study_profiles(), p))
       throw Error(
-          fmt::format("study explore: no profile named '{}' (thesis-webots, pololu-3pi-plus, {})",
-                      p, kLidarProfile));
+          fmt::format("study explore: no profile named {} (thesis-webots, pololu-3pi-plus, {}){}",
+                      quote_text(p), kLidarProfile, did_you_mean(p, explore_study_profiles())));
   if (opt.seeds < 0 || opt.seeds > 1000)
     throw Error(fmt::format("study explore: --seeds {} must be in [1, 1000]", opt.seeds));
   for (double t : {opt.time_limit_lidar_s, opt.time_limit_ranging_s})

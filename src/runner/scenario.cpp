@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
@@ -91,18 +92,21 @@ void read_world_bitmap(ConfigNode& root, Scenario& s) {
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& name,
-                        const std::string& base_dir, const std::vector<std::string>& overrides) {
+                        const std::string& base_dir, const std::vector<std::string>& overrides,
+                        const std::vector<std::string>& flags) {
   ConfigNode parsed = ConfigNode::parse(text, name);
+  parsed.require_map();  // the file's own fault, before any flag is applied to it
   YAML::Node tree = parsed.yaml();
-  for (const std::string& o : overrides) {
+  ConfigNode root(tree, name, "");
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    const std::string& o = overrides[i];
+    const std::string flag = i < flags.size() ? flags[i] : "--set " + escape_text(o);
     try {
-      apply_override(tree, o);
+      root.set_origin(apply_override(tree, o), flag);
     } catch (const Error& e) {
-      throw Error(fmt::format("--set {}: {}", o, e.message()));
+      throw Error(fmt::format("{}: {}", flag, e.message()));
     }
   }
-  ConfigNode root(tree, name, "");
-  root.require_map();
   Scenario s;
   s.path = name;
   s.source = tree;
@@ -122,7 +126,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   for (std::size_t i = 0; i < s.robots.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (s.robots[i].name == s.robots[j].name)
-        throw items[i].error(fmt::format("robot name '{}' used twice", s.robots[i].name));
+        throw items[i].error(fmt::format("robot name {} used twice", quote_text(s.robots[i].name)));
   if (auto b = root.find("behaviour")) {
     s.behaviour = agent::read_agent_config(*b, s.duration_s);
   } else {
@@ -178,9 +182,10 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   return s;
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides,
+                       const std::vector<std::string>& flags) {
   const std::string text = read_file(path);
-  return parse_scenario(text, path, fs::path(path).parent_path().string(), overrides);
+  return parse_scenario(text, path, fs::path(path).parent_path().string(), overrides, flags);
 }
 
 YAML::Node resolved_yaml(const Scenario& s) {

@@ -76,12 +76,16 @@ struct Scenario {
   YAML::Node source;  ///< the YAML after overrides (for the resolved file)
 };
 
-/// Reads a scenario file with overrides ("a.b=value") applied first.
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+/// Reads a scenario file with overrides ("a.b=value") applied first. An error about a value an
+/// override set names flags[i] (the command-line flag that gave overrides[i], for example
+/// "--duration 5"; "--set a.b=value" when flags has no entry i), not a line of the file.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {},
+                       const std::vector<std::string>& flags = {});
 /// Reads from text; `name` stands for the file, `base_dir` resolves relative paths.
 Scenario parse_scenario(const std::string& text, const std::string& name,
                         const std::string& base_dir,
-                        const std::vector<std::string>& overrides = {});
+                        const std::vector<std::string>& overrides = {},
+                        const std::vector<std::string>& flags = {});
 
 /// The scenario with every default filled in (scenario.resolved.yaml).
 YAML::Node resolved_yaml(const Scenario& s);

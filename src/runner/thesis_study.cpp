@@ -1,12 +1,14 @@
 #include "runner/thesis_study.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <thread>
 
+#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
@@ -78,9 +80,12 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
     if (opt.only.empty() ||
         std::find(opt.only.begin(), opt.only.end(), e.scenario) != opt.only.end())
       todo.push_back(e);
+  std::vector<std::string> names;
+  for (const auto& e : thesis_experiments()) names.push_back(e.scenario);
   for (const auto& o : opt.only)
     if (std::none_of(todo.begin(), todo.end(), [&](const auto& e) { return e.scenario == o; }))
-      throw Error(fmt::format("study thesis: no experiment named '{}'", o));
+      throw Error(fmt::format("study thesis: no experiment named {} (experiments: {}){}", quote_text(o),
+                              fmt::join(names, ", "), did_you_mean(o, names)));
 
   // Read every scenario first, so a broken file stops the study before anything runs.
   std::vector<Scenario> scenarios;

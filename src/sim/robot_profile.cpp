@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "core/text.hpp"
 #include "core/angle.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
@@ -191,7 +192,7 @@ RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name
     for (const ConfigNode& n : list->items()) {
       DistanceSensorSpec s = read_sensor(n, base, ring);
       if (!names.insert(s.name).second)
-        throw n.error(fmt::format("duplicate sensor name '{}'", s.name));
+        throw n.error(fmt::format("duplicate sensor name {}", quote_text(s.name)));
       d.distance_sensors.push_back(std::move(s));
     }
   }

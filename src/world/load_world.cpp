@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/text.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "world/bitmap_world.hpp"
@@ -54,7 +55,7 @@ LoadedWorld load_world(const std::string& path, const LoadOptions& opt) {
   } else {
     throw Error(
         path, 0,
-        fmt::format("unknown world type '{}' (expected .yaml, .wbt, .map, .png, .pgm)", ext));
+        fmt::format("unknown world type {} (expected .yaml, .wbt, .map, .png, .pgm)", quote_text(ext)));
   }
   return out;
 }
@@ -71,7 +72,7 @@ void parse_size(const std::string& text, double& w, double& h) {
     return used == s.size() && !s.empty() && std::isfinite(v) && v > 0;
   };
   if (x == std::string::npos || !num(text.substr(0, x), w) || !num(text.substr(x + 1), h))
-    throw Error(fmt::format("--size '{}': expected WIDTHxHEIGHT in metres, e.g. 16x16", text));
+    throw Error(fmt::format("--size {}: expected WIDTHxHEIGHT in metres, e.g. 16x16", quote_text(text)));
 }
 
 }  // namespace swarmmap::world

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "world/ros_map.hpp"
@@ -31,7 +32,7 @@ int parse_int(const std::string& s, const std::string& file, int line, const cha
   int v = 0;
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || p != s.data() + s.size())
-    throw Error(file, line, std::string(what) + " is not an integer: '" + s + "'");
+    throw Error(file, line, std::string(what) + " is not an integer: " + quote_text(s));
   return v;
 }
 
@@ -39,7 +40,7 @@ double parse_double(const std::string& s, const std::string& file, int line, con
   double v = 0;
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v))
-    throw Error(file, line, std::string(what) + " is not a number: '" + s + "'");
+    throw Error(file, line, std::string(what) + " is not a number: " + quote_text(s));
   return v;
 }
 
@@ -52,7 +53,7 @@ int header_int(const std::vector<std::string>& lines, std::size_t i, const char*
   std::string k, v, extra;
   in >> k >> v;
   if (k != key || v.empty() || (in >> extra))
-    throw Error(file, line, std::string("expected '") + key + " N', got '" + lines[i] + "'");
+    throw Error(file, line, std::string("expected '") + key + " N', got " + quote_text(lines[i]));
   const int n = parse_int(v, file, line, key);
   if (n < 1 || n > 100000) throw Error(file, line, std::string(key) + " must be in 1..100000");
   return n;
@@ -122,7 +123,7 @@ std::vector<MovingAiProblem> parse_movingai_scen(const std::string& text, const 
     std::string k, v;
     in >> k >> v;
     if (k != "version" || (v != "1" && v != "1.0"))
-      throw Error(name, 1, "expected 'version 1', got '" + lines[0] + "'");
+      throw Error(name, 1, "expected 'version 1', got " + quote_text(lines[0]));
   }
   std::vector<MovingAiProblem> out;
   for (std::size_t i = 1; i < lines.size(); ++i) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/text.hpp"
 #include "world/gray_image.hpp"
 #include "world/rectangle_merge.hpp"
 
@@ -42,7 +43,7 @@ World read_ros_map(ConfigNode root, const RosMapOptions& opt, std::vector<std::s
     const std::string s = n->as<std::string>();
     if (s == "0" || s == "false") return false;
     if (s == "1" || s == "true") return true;
-    throw n->error(fmt::format("negate must be 0 or 1, got '{}'", s));
+    throw n->error(fmt::format("negate must be 0 or 1, got {}", quote_text(s)));
   }();
   const double occ_th = root.get_in_range("occupied_thresh", 0.0, 1.0);
   const double free_th = root.get_in_range("free_thresh", 0.0, 1.0);
@@ -52,7 +53,7 @@ World read_ros_map(ConfigNode root, const RosMapOptions& opt, std::vector<std::s
   root.finish();
 
   if (!std::filesystem::exists(image))
-    throw image_node.error(fmt::format("image file '{}' does not exist", image.string()));
+    throw image_node.error(fmt::format("image file {} does not exist", quote_text(image.string(), 200)));
   const GrayImage img = read_gray_image(image.string());
 
   SourceGrid grid;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <map>
 
+#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 
@@ -85,14 +86,14 @@ class Lexer {
       char* end = nullptr;
       const double v = std::strtod(begin, &end);
       if (end == begin || id_char(*end))  // "*end" is '\0' at the end of the text
-        throw Error(path_, line_, fmt::format("malformed number '{}'", word()));
+        throw Error(path_, line_, fmt::format("malformed number {}", quote_text(word())));
       t.kind = Tok::Number;
       t.number = v;
       t.text.assign(begin, static_cast<std::size_t>(end - begin));
       pos_ = static_cast<std::size_t>(end - s_.c_str());
       return t;
     }
-    if (!id_char(c)) throw Error(path_, line_, fmt::format("unexpected character '{}'", c));
+    if (!id_char(c)) throw Error(path_, line_, fmt::format("unexpected character {}", quote_text(std::string(1, c))));
     t.kind = Tok::Id;
     t.text = word();
     return t;
@@ -133,6 +134,11 @@ class Lexer {
       if (c == '\n') ++line_;
       t.text += c;
     }
+    // Webots strings are UTF-8; names and titles end up in JSON and on terminals.
+    const std::size_t bad = first_invalid_utf8(t.text);
+    if (bad != t.text.size())
+      throw Error(path_, t.line,
+                  fmt::format("string {} is not valid UTF-8 (byte {})", quote_text(t.text), bad + 1));
     return t;
   }
 
@@ -186,9 +192,9 @@ class Parser {
       case Tok::RBracket:
         return "']'";
       case Tok::String:
-        return fmt::format("the string \"{}\"", cur_.text);
+        return fmt::format("the string {}", quote_text(cur_.text));
       default:
-        return fmt::format("'{}'", cur_.text);
+        return quote_text(cur_.text);
     }
   }
 
@@ -204,7 +210,7 @@ class Parser {
       if (cur_.kind != Tok::Id) throw fail("expected a DEF name after USE");
       const auto it = defs_.find(cur_.text);
       if (it == defs_.end())
-        throw fail(fmt::format("USE '{}' before any DEF of that name", cur_.text));
+        throw fail(fmt::format("USE {} before any DEF of that name", quote_text(cur_.text)));
       advance();
       return it->second;
     }
@@ -272,13 +278,13 @@ class Parser {
       while (cur_.kind != Tok::RBracket) {
         if (cur_.kind == Tok::End)
           throw Error(path_, v.line,
-                      fmt::format("list of field '{}' is not closed (missing ']')", field));
+                      fmt::format("list of field {} is not closed (missing ']')", quote_text(field)));
         if (cur_.kind == Tok::Number || cur_.kind == Tok::String || scalar_id())
           add_scalar(v);
         else if (starts_node())
           v.nodes.push_back(node());
         else
-          throw fail(fmt::format("unexpected {} in the list of field '{}'", describe(), field));
+          throw fail(fmt::format("unexpected {} in the list of field {}", describe(), quote_text(field)));
       }
       advance();
       return v;
@@ -296,7 +302,7 @@ class Parser {
       v.nodes.push_back(node());
       return v;
     }
-    throw fail(fmt::format("expected a value for field '{}', found {}", field, describe()));
+    throw fail(fmt::format("expected a value for field {}, found {}", quote_text(field), describe()));
   }
 
   Lexer lex_;

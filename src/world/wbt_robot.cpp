@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/text.hpp"
 #include "core/error.hpp"
 #include "world/wbt_geometry.hpp"
 
@@ -141,7 +142,7 @@ DistanceSensorType sensor_type(const Node& n, const std::string& path) {
   if (s == "laser") return DistanceSensorType::Laser;
   throw Error(
       path, n.field("type")->line,
-      fmt::format("DistanceSensor type '{}' is not one of generic, infra-red, sonar, laser", s));
+      fmt::format("DistanceSensor type {} is not one of generic, infra-red, sonar, laser", quote_text(s)));
 }
 
 }  // namespace

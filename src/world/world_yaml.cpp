@@ -1,6 +1,7 @@
 #include "world/world_yaml.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <set>
 
+#include "core/text.hpp"
 #include "world/polygon_ops.hpp"
 
 namespace swarmmap::world {
@@ -51,21 +53,21 @@ void check_name(const ConfigNode& where, std::set<std::string>& seen, const std:
                 const char* what) {
   if (name.empty()) throw where.error(fmt::format("{} name must not be empty", what));
   if (!seen.insert(name).second)
-    throw where.error(fmt::format("duplicate {} name '{}'", what, name));
+    throw where.error(fmt::format("duplicate {} name {}", what, quote_text(name)));
 }
 
 // A misspelt key is reported as such before any "missing key" it causes.
 void known_keys(const ConfigNode& n, std::initializer_list<const char*> allowed) {
   n.require_map();
   for (const auto& kv : n.yaml()) {
-    const auto key = kv.first.as<std::string>();
+    const auto key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("(a non-scalar key)");
     if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-      std::string list;
-      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      const std::vector<std::string> names(allowed.begin(), allowed.end());
       const YAML::Mark m = kv.first.Mark();
       throw Error(n.file(), m.is_null() ? 0 : m.line + 1,
-                  fmt::format("unknown key '{}' in {} (known: {})", key,
-                              n.key_path().empty() ? "the world" : n.key_path(), list));
+                  fmt::format("unknown key {} in {} (known: {}){}", quote_text(key),
+                              n.key_path().empty() ? "the world" : n.key_path(),
+                              fmt::join(names, ", "), did_you_mean(key, names)));
     }
   }
 }
