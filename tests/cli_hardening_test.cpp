@@ -89,13 +89,13 @@ TEST(CliHardening, PlanImpossibleGoalOrStartExitsTwoWithTheReasonInTheJson) {
     EXPECT_EQ(j["status"], "invalid_goal");
     EXPECT_TRUE(j["path"].empty());
   }
-  {  // A world in metres: thesis map 1 rasterised at 0.1 m spans x -2.55 .. 2.55 m (the arena's
-     // 5 m and its 0.01 m walls, rounded out to whole cells): 3.5 is 0.95 m beyond it.
+  {  // A world in metres: thesis map 1 rasterised at 0.1 m spans x -2.6 .. 2.6 m (the arena and
+     // its walls, rounded out to whole cells): 3.5 is 0.9 m beyond it.
     const auto [r, j] =
         run({repo_root() + "/worlds/thesis-map1.yaml", "--from", "-1.5,-2.0", "--to", "3.5,0"});
-    expect_one_line_error(r, {"--to '3.5,0': the goal is outside the grid by 0.950 m in x and "
-                              "0.000 m in y (the grid spans x -2.550 .. 2.550 m, y -2.550 .. "
-                              "2.550 m)"});
+    expect_one_line_error(r, {"--to '3.5,0': the goal is outside the grid by 0.900 m in x and "
+                              "0.000 m in y (the grid spans x -2.600 .. 2.600 m, y -2.600 .. "
+                              "2.600 m)"});
     EXPECT_EQ(j["status"], "invalid_goal");
   }
   std::filesystem::remove_all(dir);
@@ -121,27 +121,26 @@ TEST(CliHardening, PlanReportsQueryAndSetupTimesSeparately) {
 
 TEST(CliHardening, BadOrIgnoredOptionValuesAreErrors) {
   const std::string dir = make_temp_dir("badvalues");
-  const std::string yaml = ros_map(dir, "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
-                                        "occupied_thresh: 0.65\nfree_thresh: 0.2\n");
+  const std::string yaml = ros_map(dir,
+                                   "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
+                                   "occupied_thresh: 0.65\nfree_thresh: 0.2\n");
   const std::string map1 = repo_root() + "/worlds/thesis-map1.yaml";
   for (const char* v : {"0", "-0.1", "nan", "inf"})
-    expect_one_line_error(
-        run_cli({"plan", map1, "--from", "0,0", "--to", "1,1", "--cell-size", v}),
-        {"--cell-size: '" + std::string(v) + "' is not a number > 0"});
-  expect_one_line_error(
-      run_cli({"plan", "random:20x20:0:1", "--from", "0,0", "--to", "5,5", "--algo", "jps",
-               "--connectivity", "4"}),
-      {"--connectivity 4: jps moves 8-connected only"});
-  expect_one_line_error(
-      run_cli({"plan", "random:20x20:0:1", "--from", "0,0", "--to", "5,5", "--algo", "thetastar",
-               "--corner-cutting"}),
-      {"--corner-cutting: thetastar never cuts corners"});
+    expect_one_line_error(run_cli({"plan", map1, "--from", "0,0", "--to", "1,1", "--cell-size", v}),
+                          {"--cell-size: '" + std::string(v) + "' is not a number > 0"});
+  expect_one_line_error(run_cli({"plan", "random:20x20:0:1", "--from", "0,0", "--to", "5,5",
+                                 "--algo", "jps", "--connectivity", "4"}),
+                        {"--connectivity 4: jps moves 8-connected only"});
+  expect_one_line_error(run_cli({"plan", "random:20x20:0:1", "--from", "0,0", "--to", "5,5",
+                                 "--algo", "thetastar", "--corner-cutting"}),
+                        {"--corner-cutting: thetastar never cuts corners"});
   expect_one_line_error(run_cli({"world", map1, "--cell", "0.5"}),
                         {"--cell: applies to Moving AI .map worlds only"});
   expect_one_line_error(run_cli({"world", yaml, "--size", "10x10"}),
                         {"--size: applies to bitmap worlds (.png, .pgm) only"});
-  expect_one_line_error(run_cli({"plan", yaml, "--from", "0,0", "--to", "0.2,0.2", "--size", "4x3"}),
-                        {"--size '4x3': applies to bitmap worlds (.png, .pgm) only"});
+  expect_one_line_error(
+      run_cli({"plan", yaml, "--from", "0,0", "--to", "0.2,0.2", "--size", "4x3"}),
+      {"--size '4x3': applies to bitmap worlds (.png, .pgm) only"});
   // The valid forms still run.
   EXPECT_EQ(run_cli({"world", yaml}).exit_code, 0);
   EXPECT_EQ(run_cli({"plan", "random:20x20:0:1", "--from", "0,0", "--to", "5,5", "--algo", "jps",
@@ -155,26 +154,27 @@ TEST(CliHardening, BadOrIgnoredOptionValuesAreErrors) {
 
 TEST(CliHardening, MisspeltRequiredKeysAreReportedAtTheirOwnLine) {
   const std::string dir = make_temp_dir("misspelt");
-  const std::string yaml = ros_map(dir, "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
-                                        "occupied_thresh: 0.65\nfree_tresh: 0.2\n");
+  const std::string yaml = ros_map(dir,
+                                   "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
+                                   "occupied_thresh: 0.65\nfree_tresh: 0.2\n");
   expect_one_line_error(run_cli({"world", yaml, "--info"}),
                         {"m.yaml:6: unknown key 'free_tresh' (did you mean 'free_thresh'?)"},
                         {"missing required key"});
-  const std::string s = write(dir, "s.yaml", "wrld: " + repo_root() + "/worlds/thesis-map1.yaml\n" +
-                                                 "duration_s: 1\n" + kRobots);
+  const std::string s =
+      write(dir, "s.yaml",
+            "wrld: " + repo_root() + "/worlds/thesis-map1.yaml\n" + "duration_s: 1\n" + kRobots);
   expect_one_line_error(run_cli({"run", s, "--out", dir + "/out", "--quiet"}),
                         {"s.yaml:1: unknown key 'wrld' (did you mean 'world'?)"});
-  const std::string w = write(dir, "w.yaml",
-                              "arena: {size: [2, 2]}\ngoals:\n  home: {center: [0, 0], radus: 0.1}\n");
+  const std::string w =
+      write(dir, "w.yaml", "arena: {size: [2, 2]}\ngoals:\n  home: {center: [0, 0], radus: 0.1}\n");
   expect_one_line_error(run_cli({"world", w, "--info"}),
                         {"w.yaml:3: unknown key 'radus'", "(did you mean 'radius'?)"});
   // A profile's required key, misspelt.
   std::string profile = slurp(repo_root() + "/profiles/thesis-webots.yaml");
   profile.replace(profile.find("  radius_m: 0.078"), 17, "  radus_m: 0.078 ");
   const std::string p = write(dir, "p.yaml", profile);
-  expect_one_line_error(
-      run_cli({"probe", map1_path(), "--robot", p, "--pose", "0,0,0"}),
-      {"p.yaml:5: unknown key 'radus_m' in 'body' (did you mean 'radius_m'?)"});
+  expect_one_line_error(run_cli({"probe", map1_path(), "--robot", p, "--pose", "0,0,0"}),
+                        {"p.yaml:5: unknown key 'radus_m' in 'body' (did you mean 'radius_m'?)"});
   std::filesystem::remove_all(dir);
 }
 
@@ -185,8 +185,9 @@ TEST(CliHardening, UnknownNamesListTheValidOnes) {
   expect_one_line_error(
       run_cli({"plan", "random:20x20:0:1", "--from", "0,0", "--to", "5,5", "--algo", "astr"}),
       {"(did you mean 'astar'?)"});
-  expect_one_line_error(run_cli({"study", "thesis", "--only", "nosuch"}),
-                        {"study thesis: no experiment named 'nosuch' (experiments: ", "p1-laser-s1"});
+  expect_one_line_error(
+      run_cli({"study", "thesis", "--only", "nosuch"}),
+      {"study thesis: no experiment named 'nosuch' (experiments: ", "p1-laser-s1"});
   expect_one_line_error(run_cli({"study", "foo"}),
                         {"swarmmap: error: study: unknown command 'foo' (commands: thesis, "
                          "controllers, explore, slam) (run 'swarmmap study --help' for usage)"},
@@ -195,11 +196,12 @@ TEST(CliHardening, UnknownNamesListTheValidOnes) {
   expect_one_line_error(run_cli({"pln", "x"}), {"unknown command 'pln'", "(did you mean 'plan'?)"});
   // A behaviour kind from a registry.
   const std::string dir = make_temp_dir("kinds");
-  const std::string s = write(dir, "s.yaml", scenario_head() + "duration_s: 1\n" + kRobots +
-                                                 "behaviour:\n  explorer: {kind: fronteir}\n");
-  expect_one_line_error(run_cli({"run", s, "--out", dir + "/out", "--quiet"}),
-                        {"s.yaml:6:", "'fronteir' is not one of: thesis, frontier",
-                         "(did you mean 'frontier'?)"});
+  const std::string s = write(
+      dir, "s.yaml",
+      scenario_head() + "duration_s: 1\n" + kRobots + "behaviour:\n  explorer: {kind: fronteir}\n");
+  expect_one_line_error(
+      run_cli({"run", s, "--out", dir + "/out", "--quiet"}),
+      {"s.yaml:6:", "'fronteir' is not one of: thesis, frontier", "(did you mean 'frontier'?)"});
   std::filesystem::remove_all(dir);
 }
 
@@ -220,7 +222,8 @@ TEST(CliHardening, MessagesNeverPrintMeaninglessBoundsOrRawBytes) {
   const std::string g = write(dir, "g.yaml", garbage);
   expect_one_line_error(run_cli({"run", g, "--quiet", "--out", dir + "/out"}), {"g.yaml"});
   // The same bytes in a Webots world.
-  const std::string wbt = write(dir, "w.wbt", "#VRML_SIM R2023b utf8\nWorldInfo {\n  \x1b\x7f\n}\n");
+  const std::string wbt =
+      write(dir, "w.wbt", "#VRML_SIM R2023b utf8\nWorldInfo {\n  \x1b\x7f\n}\n");
   expect_one_line_error(run_cli({"world", wbt, "--info"}), {"w.wbt:3: ", "\\x1b"});
   std::filesystem::remove_all(dir);
 }
@@ -229,14 +232,16 @@ TEST(CliHardening, MessagesNeverPrintMeaninglessBoundsOrRawBytes) {
 
 TEST(CliHardening, InvalidUtf8InANameIsRejectedWhereItIsRead) {
   const std::string dir = make_temp_dir("utf8");
-  const std::string w = write(dir, "w.yaml", "name: \"ok\"\narena: {size: [2, 2]}\n"
-                                             "boxes:\n  - {name: caf\xe9, center: [0, 0], "
-                                             "size: [0.2, 0.2]}\n");
+  const std::string w = write(dir, "w.yaml",
+                              "name: \"ok\"\narena: {size: [2, 2]}\n"
+                              "boxes:\n  - {name: caf\xe9, center: [0, 0], "
+                              "size: [0.2, 0.2]}\n");
   expect_one_line_error(run_cli({"world", w, "--info"}),
                         {"w.yaml:4: boxes[0].name: text 'caf\\xe9' is not valid UTF-8 (byte 4)"});
   const std::string s =
-      write(dir, "s.yaml", scenario_head() + "duration_s: 1\nrobots:\n" +
-                               "  - {name: \"caf\xe9\", profile: thesis-webots, start: section1}\n");
+      write(dir, "s.yaml",
+            scenario_head() + "duration_s: 1\nrobots:\n" +
+                "  - {name: \"caf\xe9\", profile: thesis-webots, start: section1}\n");
   const auto r = run_cli({"run", s, "--quiet", "--out", dir + "/out"});
   expect_one_line_error(r, {"s.yaml:4: robots[0].name: text 'caf\\xe9' is not valid UTF-8"});
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
@@ -307,15 +312,16 @@ TEST(CliHardening, ErrorsNameTheFlagThatGaveTheValue) {
 
 TEST(CliHardening, DuplicateKeysAreRejectedAtTheirSecondLine) {
   const std::string dir = make_temp_dir("dupkeys");
-  const std::string s = write(dir, "s.yaml", scenario_head() + "duration_s: 10\n" + kRobots +
-                                                 "duration_s: 99999\n");
+  const std::string s =
+      write(dir, "s.yaml", scenario_head() + "duration_s: 10\n" + kRobots + "duration_s: 99999\n");
   expect_one_line_error(run_cli({"run", s, "--quiet", "--out", dir + "/out"}),
                         {"s.yaml:5: duplicate key 'duration_s' (first given at line 2)"});
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
   const std::string w = write(dir, "w.yaml", "arena: {size: [2, 2], size: [3, 3]}\n");
   expect_one_line_error(run_cli({"world", w, "--info"}), {"w.yaml:1: duplicate key 'size'"});
-  const std::string m = ros_map(dir, "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
-                                     "occupied_thresh: 0.65\nfree_thresh: 0.2\nresolution: 5\n");
+  const std::string m = ros_map(dir,
+                                "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
+                                "occupied_thresh: 0.65\nfree_thresh: 0.2\nresolution: 5\n");
   expect_one_line_error(run_cli({"world", m, "--info"}),
                         {"m.yaml:7: duplicate key 'resolution' (first given at line 2)"});
   std::string profile = slurp(repo_root() + "/profiles/thesis-webots.yaml");

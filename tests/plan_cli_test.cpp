@@ -160,14 +160,14 @@ TEST(PlanCli, ThesisWorldInMetresWithBothViews) {
 // JSON (tests/cli_hardening_test.cpp checks the reasons).
 TEST(PlanCli, OutOfGridStartOrGoalIsAStatusAndExitsTwo) {
   const std::string dir = make_temp_dir("planout");
-  auto r = run_cli({"plan", "random:10x10:0:1", "--from", "0,0", "--to", "10,3", "--json",
-                    dir + "/g.json"});
+  auto r = run_cli(
+      {"plan", "random:10x10:0:1", "--from", "0,0", "--to", "10,3", "--json", dir + "/g.json"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   const auto j = nlohmann::json::parse(slurp(dir + "/g.json"));
   EXPECT_EQ(j["status"], "invalid_goal");
   EXPECT_TRUE(j["path"].empty());
-  r = run_cli({"plan", "random:10x10:0:1", "--from", "-1,0", "--to", "3,3", "--json",
-               dir + "/s.json"});
+  r = run_cli(
+      {"plan", "random:10x10:0:1", "--from", "-1,0", "--to", "3,3", "--json", dir + "/s.json"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(nlohmann::json::parse(slurp(dir + "/s.json"))["status"], "invalid_start");
   std::filesystem::remove_all(dir);

@@ -120,9 +120,9 @@ std::string endpoint_problem(const planning::GridMap& map, const Endpoint& e, co
   }
   if (shifted) return "blocked, and the thesis shift (+1, +1) left the grid before a free cell";
   if (!map.passable(e.cell))
-    return inflate_m > 0 ? fmt::format("blocked (an obstacle, or within --inflate {} m of one)",
-                                       inflate_m)
-                         : std::string("blocked (an obstacle cell)");
+    return inflate_m > 0
+               ? fmt::format("blocked (an obstacle, or within --inflate {} m of one)", inflate_m)
+               : std::string("blocked (an obstacle cell)");
   return {};
 }
 
@@ -170,8 +170,8 @@ LoadedGrid load_grid(const PlanOptions& o) {
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     g.bitmap = lower == ".png" || lower == ".pgm";
     if (!o.size.empty() && !g.bitmap)
-      throw Error("--size " + quote_text(o.size) + ": applies to bitmap worlds (.png, .pgm) only, not " +
-                  quote_text(o.map, 200));
+      throw Error(fmt::format("--size {}: applies to bitmap worlds (.png, .pgm) only, not {}",
+                              quote_text(o.size), quote_text(o.map, 200)));
     if (!o.size.empty()) world::parse_size(o.size, lo.bitmap_width_m, lo.bitmap_height_m);
     const world::LoadedWorld lw = world::load_world(o.map, lo);
     double res = o.cell_size_m > 0 ? o.cell_size_m : 0.1;
@@ -202,9 +202,10 @@ int run_plan(const PlanOptions& o) {
                      *algorithm == planning::Algorithm::AStar ||
                      *algorithm == planning::Algorithm::Aco;
   if (o.connectivity == 4 && !graph)
-    throw Error(fmt::format("--connectivity 4: {} moves 8-connected only (dijkstra, astar and aco "
-                            "take 4)",
-                            o.algo));
+    throw Error(
+        fmt::format("--connectivity 4: {} moves 8-connected only (dijkstra, astar and aco "
+                    "take 4)",
+                    o.algo));
   if (o.corner_cutting && !graph)
     throw Error(fmt::format("--corner-cutting: {} never cuts corners (dijkstra, astar and aco do)",
                             o.algo));
@@ -259,10 +260,10 @@ int run_plan(const PlanOptions& o) {
   if (r.status == planning::PlanStatus::InvalidStart) {
     const bool shifted = o.thesis_start_shift && map->in_bounds(from.cell);
     reason = endpoint_problem(*map, from, lg, o.inflate_m, shifted);
-    problem = "--from " + quote_text(o.from) + ": the start is " + reason;
+    problem = fmt::format("--from {}: the start is {}", quote_text(o.from), reason);
   } else if (r.status == planning::PlanStatus::InvalidGoal) {
     reason = endpoint_problem(*map, to, lg, o.inflate_m, false);
-    problem = "--to " + quote_text(o.to) + ": the goal is " + reason;
+    problem = fmt::format("--to {}: the goal is {}", quote_text(o.to), reason);
   }
   std::vector<planning::Cell> path = r.path;
   if (o.smooth) {

@@ -54,10 +54,9 @@ void check_command_words(CLI::App& app, int argc, char** argv) {
     for (CLI::App* s : at->get_subcommands([](const CLI::App*) { return true; }))
       if (s->check_name(word)) next = s;
     if (!next)
-      throw swarmmap::Error(fmt::format("{}unknown command {} (commands: {}){} {}",
-                                        path.empty() ? "" : path.substr(1) + ": ",
-                                        swarmmap::quote_text(word), list,
-                                        swarmmap::did_you_mean(word, names), hint()));
+      throw swarmmap::Error(fmt::format(
+          "{}unknown command {} (commands: {}){} {}", path.empty() ? "" : path.substr(1) + ": ",
+          swarmmap::quote_text(word), list, swarmmap::did_you_mean(word, names), hint()));
     at = next;
     path += " " + word;
   }

@@ -1,10 +1,12 @@
 #include "agent/agent_config.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 
-#include "core/text.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swarmmap::agent {
 
@@ -14,7 +16,7 @@ std::vector<PhaseSpec> read_mission(ConfigNode n, double duration_s) {
   std::vector<PhaseSpec> phases;
   auto phase_named = [](const ConfigNode& at, const std::string& name) {
     const auto p = mission_phase_from(name);
-    if (!p) throw at.error("unknown mission phase " + quote_text(name));
+    if (!p) throw at.error(fmt::format("unknown mission phase {}", quote_text(name)));
     if (*p == MissionPhase::Scan)
       throw at.error(
           "mission phase 'scan' is not available (the explorer's start scan is part of "

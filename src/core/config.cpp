@@ -190,7 +190,7 @@ ConfigNode ConfigNode::at(const std::string& key) {
     const std::string k = key_text(kv.first);
     if (used_->count(k) || nearest_name(k, {key}).empty()) continue;
     const YAML::Mark m = kv.first.Mark();
-    const std::string where = key_path_.empty() ? "" : " in " + quote_text(key_path_);
+    const std::string where = key_path_.empty() ? "" : fmt::format(" in {}", quote_text(key_path_));
     throw error_at(key_path_.empty() ? k : key_path_ + "." + k, m.is_null() ? 0 : m.line + 1,
                    fmt::format("unknown key {}{}{}", quote_text(k), where, did_you_mean(k, {key})));
   }
@@ -311,10 +311,12 @@ void ConfigNode::finish() const {
     const auto key = key_text(kv.first);
     if (!used_->count(key)) {
       const YAML::Mark m = kv.first.Mark();
-      const std::string where = key_path_.empty() ? "" : " in " + quote_text(key_path_);
+      const std::string where =
+          key_path_.empty() ? "" : fmt::format(" in {}", quote_text(key_path_));
       const std::vector<std::string> asked(asked_->begin(), asked_->end());
-      throw error_at(key_path_.empty() ? key : key_path_ + "." + key, m.is_null() ? 0 : m.line + 1,
-                     fmt::format("unknown key {}{}{}", quote_text(key), where, did_you_mean(key, asked)));
+      throw error_at(
+          key_path_.empty() ? key : key_path_ + "." + key, m.is_null() ? 0 : m.line + 1,
+          fmt::format("unknown key {}{}{}", quote_text(key), where, did_you_mean(key, asked)));
     }
   }
 }
@@ -336,7 +338,8 @@ std::string apply_override(YAML::Node root, const std::string& assignment) {
   std::string part;
   std::stringstream ks(key);
   while (std::getline(ks, part, '.')) {
-    if (part.empty()) throw Error(fmt::format("--set {}: empty key component", quote_text(assignment)));
+    if (part.empty())
+      throw Error(fmt::format("--set {}: empty key component", quote_text(assignment)));
     parts.push_back(part);
   }
   // yaml-cpp nodes are handles: walk by reassigning a reference chain via recursion.
@@ -354,8 +357,8 @@ std::string apply_override(YAML::Node root, const std::string& assignment) {
                                 quote_text(p)));
       }
       if (idx >= node.size())
-        throw Error(
-            fmt::format("--set {}: index {} is past the end of the list", quote_text(assignment), idx));
+        throw Error(fmt::format("--set {}: index {} is past the end of the list",
+                                quote_text(assignment), idx));
       if (last)
         node[idx] = value;
       else
@@ -363,7 +366,8 @@ std::string apply_override(YAML::Node root, const std::string& assignment) {
       return;
     }
     if (!node.IsMap() && !node.IsNull() && node.IsDefined())
-      throw Error(fmt::format("--set {}: {} is not a mapping", quote_text(assignment), quote_text(p)));
+      throw Error(
+          fmt::format("--set {}: {} is not a mapping", quote_text(assignment), quote_text(p)));
     if (last) {
       node[p] = value;
     } else {

@@ -5,8 +5,9 @@
 // reported as that unknown key at its own line. Type and range errors name the key and line too.
 // A key given twice in one mapping is an Error at its second line (yaml-cpp keeps the first),
 // and text that is not UTF-8 is an Error where it is read. Values set from the command line
-// (--set, --duration) are blamed on their flag, not on a line of the file. Departure from DESIGN.md ("core uses std only"): this one file uses yaml-cpp,
-// because strict reading belongs to core and every module's loader needs it.
+// (--set, --duration) are blamed on their flag, not on a line of the file. Departure from DESIGN.md
+// ("core uses std only"): this one file uses yaml-cpp, because strict reading belongs to core and
+// every module's loader needs it.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

@@ -90,7 +90,8 @@ Error error_of(F f) {
 }
 
 TEST(ConfigNode, DuplicateKeyIsAnErrorAtItsSecondLine) {
-  const Error e = error_of([] { ConfigNode::parse("duration_s: 10\nduration_s: 99999\n", "s.yaml"); });
+  const Error e =
+      error_of([] { ConfigNode::parse("duration_s: 10\nduration_s: 99999\n", "s.yaml"); });
   EXPECT_EQ(e.line(), 2);
   EXPECT_EQ(e.message(), "duplicate key 'duration_s' (first given at line 1)");
   // In nested and flow mappings too; equal keys in different mappings are fine.
@@ -121,7 +122,9 @@ TEST(ConfigNode, UnknownKeySuggestsAKeyTheReaderAskedFor) {
   EXPECT_EQ(e.line(), 2);
   EXPECT_EQ(e.message(), "unknown key 'duraton_s' (did you mean 'duration_s'?)");
   auto k = ConfigNode::parse("kind: vxel\n", "k.yaml");
-  EXPECT_EQ(error_of([&] { k.get_choice("kind", "points", {"points", "voxel"}); }).message(),
+  EXPECT_EQ(error_of([&] {
+              k.get_choice("kind", "points", {"points", "voxel"});
+            }).message(),
             "kind: 'vxel' is not one of: points, voxel (did you mean 'voxel'?)");
 }
 
@@ -150,7 +153,8 @@ TEST(ConfigNode, ValuesFromAFlagAreBlamedOnTheFlag) {
   root.set_origin(apply_override(tree, "robots.0.name=[1]"), "--set robots.0.name=[1]");
   const Error e = error_of([&] { root.get_in_range("duration_s", 0.0, 0.0, 1e7); });
   EXPECT_EQ(e.file(), "");
-  EXPECT_EQ(std::string(e.what()), "--duration -3: duration_s: value -3 is out of range [0, 10000000]");
+  EXPECT_EQ(std::string(e.what()),
+            "--duration -3: duration_s: value -3 is out of range [0, 10000000]");
   const Error f = error_of([&] { root.at("robots").item(0).get<std::string>("name"); });
   EXPECT_EQ(std::string(f.what()), "--set robots.0.name=[1]: robots[0].name: expected a string");
 }

@@ -81,7 +81,11 @@ std::string escape_text(std::string_view text, std::size_t max_chars) {
 }
 
 std::string quote_text(std::string_view text, std::size_t max_chars) {
-  return "'" + escape(text, max_chars, true) + "'";
+  // Appended, not "'" + s + "'": GCC 12 gives a false -Wrestrict on that form (PR 105329).
+  std::string out = "'";
+  out += escape(text, max_chars, true);
+  out += '\'';
+  return out;
 }
 
 std::string one_line(std::string_view message) {
@@ -133,7 +137,11 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
 
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& known) {
   const std::string n = nearest_name(name, known);
-  return n.empty() ? std::string() : " (did you mean " + quote_text(n) + "?)";
+  if (n.empty()) return {};
+  std::string out = " (did you mean ";
+  out += quote_text(n);
+  out += "?)";
+  return out;
 }
 
 }  // namespace swarmmap

@@ -11,7 +11,7 @@ TEST(Text, QuotedEscapesControlBytesAndInvalidUtf8) {
   EXPECT_EQ(quote_text("two\nlines\r\tx"), "'two\\nlines\\r\\tx'");
   EXPECT_EQ(quote_text("\x1b[2Jgone\x7f"), "'\\x1b[2Jgone\\x7f'");  // ESC and DEL
   EXPECT_EQ(quote_text(std::string("a\0b", 3)), "'a\\x00b'");
-  EXPECT_EQ(quote_text("caf\xe9"), "'caf\\xe9'");        // Latin-1 byte, not UTF-8
+  EXPECT_EQ(quote_text("caf\xe9"), "'caf\\xe9'");         // Latin-1 byte, not UTF-8
   EXPECT_EQ(quote_text("caf\xc3\xa9"), "'caf\xc3\xa9'");  // valid UTF-8 kept
   EXPECT_EQ(quote_text("back\\slash"), "'back\\\\slash'");
 }
@@ -43,8 +43,8 @@ TEST(Text, EditDistanceAndDidYouMean) {
   EXPECT_EQ(edit_distance("free_tresh", "free_thresh"), 1u);
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);
-  const std::vector<std::string> keys{"image", "resolution", "origin", "free_thresh",
-                                      "occupied_thresh", "negate", "mode"};
+  const std::vector<std::string> keys{"image",           "resolution", "origin", "free_thresh",
+                                      "occupied_thresh", "negate",     "mode"};
   EXPECT_EQ(nearest_name("free_tresh", keys), "free_thresh");
   EXPECT_EQ(nearest_name("orign", keys), "origin");
   EXPECT_EQ(nearest_name("wrld", {"world", "robots", "seed"}), "world");

@@ -10,10 +10,10 @@
 #include <map>
 #include <thread>
 
-#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "estimation/estimator_registry.hpp"
 #include "eval/parallel_jobs.hpp"
 #include "runner/run.hpp"
@@ -164,9 +164,8 @@ std::vector<EstimatorStudyCase> estimator_study_cases(const EstimatorStudyOption
   const std::vector<std::string> all_e = estimator_study_estimators();
   for (const auto& e : o.estimators)
     if (!has(all_e, e))
-      throw Error(
-          fmt::format("study slam: no estimator named {} ({}){}", quote_text(e), fmt::join(all_e, ", "),
-                      did_you_mean(e, all_e)));
+      throw Error(fmt::format("study slam: no estimator named {} ({}){}", quote_text(e),
+                              fmt::join(all_e, ", "), did_you_mean(e, all_e)));
   for (const auto& p : o.profiles)
     if (!has(estimator_study_profiles(), p))
       throw Error(fmt::format("study slam: no profile named {} ({}){}", quote_text(p),
@@ -176,9 +175,10 @@ std::vector<EstimatorStudyCase> estimator_study_cases(const EstimatorStudyOption
     bool ok = false;
     for (int m = 1; m <= 5; ++m) ok = ok || w == fmt::format("thesis-map{}", m);
     if (!ok)
-      throw Error(fmt::format("study slam: no world named {} (thesis-map1 .. thesis-map5){}", quote_text(w),
-                              did_you_mean(w, {"thesis-map1", "thesis-map2", "thesis-map3",
-                                               "thesis-map4", "thesis-map5"})));
+      throw Error(fmt::format(
+          "study slam: no world named {} (thesis-map1 .. thesis-map5){}", quote_text(w),
+          did_you_mean(
+              w, {"thesis-map1", "thesis-map2", "thesis-map3", "thesis-map4", "thesis-map5"})));
   }
   if (o.seeds < 1 || o.seeds > 1000)
     throw Error(fmt::format("study slam: --seeds {} must be in [1, 1000]", o.seeds));

@@ -10,11 +10,11 @@
 #include <map>
 #include <thread>
 
-#include "core/text.hpp"
 #include "core/angle.hpp"
 #include "core/atomic_file.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "eval/parallel_jobs.hpp"
 #include "report/coverage_plot.hpp"
 #include "runner/run.hpp"
@@ -346,8 +346,8 @@ std::vector<ExploreStudyCase> explore_study_cases(const ExploreStudyOptions& opt
                                                   const std::vector<ExploreStudyWorld>& worlds) {
   for (const auto& e : opt.explorers)
     if (!wanted(explore_study_explorers(), e))
-      throw Error(fmt::format("study explore: no explorer named {} (thesis-p2, frontier){}", quote_text(e),
-                              did_you_mean(e, explore_study_explorers())));
+      throw Error(fmt::format("study explore: no explorer named {} (thesis-p2, frontier){}",
+                              quote_text(e), did_you_mean(e, explore_study_explorers())));
   for (const auto& p : opt.profiles)
     if (!wanted(explore_study_profiles(), p))
       throw Error(

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <limits>
 
-#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swarmmap::runner {
 

@@ -83,8 +83,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
                        const std::vector<std::string>& flags = {});
 /// Reads from text; `name` stands for the file, `base_dir` resolves relative paths.
 Scenario parse_scenario(const std::string& text, const std::string& name,
-                        const std::string& base_dir,
-                        const std::vector<std::string>& overrides = {},
+                        const std::string& base_dir, const std::vector<std::string>& overrides = {},
                         const std::vector<std::string>& flags = {});
 
 /// The scenario with every default filled in (scenario.resolved.yaml).

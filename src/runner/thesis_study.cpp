@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <thread>
 
-#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "eval/parallel_jobs.hpp"
 #include "runner/run.hpp"
 #include "runner/scenario.hpp"
@@ -84,8 +84,8 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
   for (const auto& e : thesis_experiments()) names.push_back(e.scenario);
   for (const auto& o : opt.only)
     if (std::none_of(todo.begin(), todo.end(), [&](const auto& e) { return e.scenario == o; }))
-      throw Error(fmt::format("study thesis: no experiment named {} (experiments: {}){}", quote_text(o),
-                              fmt::join(names, ", "), did_you_mean(o, names)));
+      throw Error(fmt::format("study thesis: no experiment named {} (experiments: {}){}",
+                              quote_text(o), fmt::join(names, ", "), did_you_mean(o, names)));
 
   // Read every scenario first, so a broken file stops the study before anything runs.
   std::vector<Scenario> scenarios;

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <set>
 
-#include "core/text.hpp"
 #include "core/angle.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swarmmap::sim {
 namespace {

@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <limits>
 
-#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swarmmap::world {
 namespace {
@@ -160,7 +160,8 @@ GrayImage read_gray_image(const std::string& path) {
   const std::string e = lower_ext(path);
   if (e == ".pgm") return read_pgm(path);
   if (e == ".png") return read_png(path);
-  throw Error(path, 0, fmt::format("unsupported image type {} (expected .pgm or .png)", quote_text(e)));
+  throw Error(path, 0,
+              fmt::format("unsupported image type {} (expected .pgm or .png)", quote_text(e)));
 }
 
 }  // namespace swarmmap::world

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/text.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "world/bitmap_world.hpp"
 #include "world/movingai_map.hpp"
 #include "world/rectangle_merge.hpp"
@@ -53,9 +53,9 @@ LoadedWorld load_world(const std::string& path, const LoadOptions& opt) {
     // The reader keeps only the cells; the simulator needs bodies: merged rectangles.
     out.world.boxes = grid_boxes(*out.world.source_grid, opt.obstacle_height_m);
   } else {
-    throw Error(
-        path, 0,
-        fmt::format("unknown world type {} (expected .yaml, .wbt, .map, .png, .pgm)", quote_text(ext)));
+    throw Error(path, 0,
+                fmt::format("unknown world type {} (expected .yaml, .wbt, .map, .png, .pgm)",
+                            quote_text(ext)));
   }
   return out;
 }
@@ -72,7 +72,8 @@ void parse_size(const std::string& text, double& w, double& h) {
     return used == s.size() && !s.empty() && std::isfinite(v) && v > 0;
   };
   if (x == std::string::npos || !num(text.substr(0, x), w) || !num(text.substr(x + 1), h))
-    throw Error(fmt::format("--size {}: expected WIDTHxHEIGHT in metres, e.g. 16x16", quote_text(text)));
+    throw Error(
+        fmt::format("--size {}: expected WIDTHxHEIGHT in metres, e.g. 16x16", quote_text(text)));
 }
 
 }  // namespace swarmmap::world

@@ -1,13 +1,15 @@
 #include "world/movingai_map.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
-#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "world/ros_map.hpp"
 
 namespace swarmmap::world {
@@ -123,7 +125,7 @@ std::vector<MovingAiProblem> parse_movingai_scen(const std::string& text, const 
     std::string k, v;
     in >> k >> v;
     if (k != "version" || (v != "1" && v != "1.0"))
-      throw Error(name, 1, "expected 'version 1', got " + quote_text(lines[0]));
+      throw Error(name, 1, fmt::format("expected 'version 1', got {}", quote_text(lines[0])));
   }
   std::vector<MovingAiProblem> out;
   for (std::size_t i = 1; i < lines.size(); ++i) {

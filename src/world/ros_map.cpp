@@ -53,7 +53,8 @@ World read_ros_map(ConfigNode root, const RosMapOptions& opt, std::vector<std::s
   root.finish();
 
   if (!std::filesystem::exists(image))
-    throw image_node.error(fmt::format("image file {} does not exist", quote_text(image.string(), 200)));
+    throw image_node.error(
+        fmt::format("image file {} does not exist", quote_text(image.string(), 200)));
   const GrayImage img = read_gray_image(image.string());
 
   SourceGrid grid;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "core/text.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swarmmap::world::wbt {
 namespace {
@@ -15,7 +15,8 @@ const Value* find(const Node& n, const std::string& field) {
 }
 Error bad(const Node& n, const std::string& field, const Value& v, const std::string& path,
           const std::string& what) {
-  return Error(path, v.line, fmt::format("{} field {}: {}", escape_text(n.type), quote_text(field), what));
+  return Error(path, v.line,
+               fmt::format("{} field {}: {}", escape_text(n.type), quote_text(field), what));
 }
 }  // namespace
 
@@ -105,7 +106,8 @@ Affine3 local_transform(const Node& n, const std::string& path) {
 std::string describe(const Node& n) {
   std::string s = n.type;
   for (const auto& f : n.fields)
-    if (f.name == "name" && f.value.strings.size() == 1) s += " " + quote_text(f.value.strings[0]);
+    if (f.name == "name" && f.value.strings.size() == 1)
+      s += fmt::format(" {}", quote_text(f.value.strings[0]));
   if (!n.def_name.empty()) s += " (DEF " + n.def_name + ")";
   return s + fmt::format(" at line {}", n.line);
 }

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <map>
 
-#include "core/text.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swarmmap::world::wbt {
 
@@ -93,7 +93,9 @@ class Lexer {
       pos_ = static_cast<std::size_t>(end - s_.c_str());
       return t;
     }
-    if (!id_char(c)) throw Error(path_, line_, fmt::format("unexpected character {}", quote_text(std::string(1, c))));
+    if (!id_char(c))
+      throw Error(path_, line_,
+                  fmt::format("unexpected character {}", quote_text(std::string(1, c))));
     t.kind = Tok::Id;
     t.text = word();
     return t;
@@ -137,8 +139,9 @@ class Lexer {
     // Webots strings are UTF-8; names and titles end up in JSON and on terminals.
     const std::size_t bad = first_invalid_utf8(t.text);
     if (bad != t.text.size())
-      throw Error(path_, t.line,
-                  fmt::format("string {} is not valid UTF-8 (byte {})", quote_text(t.text), bad + 1));
+      throw Error(
+          path_, t.line,
+          fmt::format("string {} is not valid UTF-8 (byte {})", quote_text(t.text), bad + 1));
     return t;
   }
 
@@ -277,14 +280,16 @@ class Parser {
       advance();
       while (cur_.kind != Tok::RBracket) {
         if (cur_.kind == Tok::End)
-          throw Error(path_, v.line,
-                      fmt::format("list of field {} is not closed (missing ']')", quote_text(field)));
+          throw Error(
+              path_, v.line,
+              fmt::format("list of field {} is not closed (missing ']')", quote_text(field)));
         if (cur_.kind == Tok::Number || cur_.kind == Tok::String || scalar_id())
           add_scalar(v);
         else if (starts_node())
           v.nodes.push_back(node());
         else
-          throw fail(fmt::format("unexpected {} in the list of field {}", describe(), quote_text(field)));
+          throw fail(
+              fmt::format("unexpected {} in the list of field {}", describe(), quote_text(field)));
       }
       advance();
       return v;
@@ -302,7 +307,8 @@ class Parser {
       v.nodes.push_back(node());
       return v;
     }
-    throw fail(fmt::format("expected a value for field {}, found {}", quote_text(field), describe()));
+    throw fail(
+        fmt::format("expected a value for field {}, found {}", quote_text(field), describe()));
   }
 
   Lexer lex_;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <set>
 
-#include "core/text.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "world/wbt_geometry.hpp"
 
 namespace swarmmap::world {
@@ -140,9 +140,9 @@ DistanceSensorType sensor_type(const Node& n, const std::string& path) {
   if (s == "infra-red") return DistanceSensorType::InfraRed;
   if (s == "sonar") return DistanceSensorType::Sonar;
   if (s == "laser") return DistanceSensorType::Laser;
-  throw Error(
-      path, n.field("type")->line,
-      fmt::format("DistanceSensor type {} is not one of generic, infra-red, sonar, laser", quote_text(s)));
+  throw Error(path, n.field("type")->line,
+              fmt::format("DistanceSensor type {} is not one of generic, infra-red, sonar, laser",
+                          quote_text(s)));
 }
 
 }  // namespace

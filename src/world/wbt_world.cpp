@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <set>
 
-#include "core/text.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "world/wbt_fields.hpp"
 #include "world/wbt_geometry.hpp"
 #include "world/wbt_robot.hpp"
@@ -250,7 +250,8 @@ World read_wbt_world(const wbt::Document& doc, std::vector<std::string>& warning
       r.conv.nue = true;
     else
       throw Error(doc.path, n->field("coordinateSystem")->line,
-                  fmt::format("WorldInfo coordinateSystem {} is not supported (ENU or NUE)", quote_text(cs)));
+                  fmt::format("WorldInfo coordinateSystem {} is not supported (ENU or NUE)",
+                              quote_text(cs)));
   }
   if (r.conv.nue) {
     // NUE -> ENU: east = z, north = x, up = y (a proper rotation).
