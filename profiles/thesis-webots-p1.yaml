@@ -1,6 +1,9 @@
-# The thesis Webots robot with the prototype 1 sensor base (six lasers 60 deg apart).
+# The thesis Webots robot, prototype 1 as chapter 9.1 reads its sensors ("como se ilustra en la
+# Figura 27", l.882): six lasers on the 45 deg ring of Figure 27. The 60 deg base of s. 7.1 is
+# thesis-webots-p1-60.
 name: thesis-webots-p1
-control_step_s: 0.003           # Webots basicTimeStep of the thesis controllers
+control_step_s: 0.003           # the controllers' step(3), as if basicTimeStep were 3 ms; the .wbt's
+                                # is Webots' default 32 ms (the -32ms profiles)
 body:
   radius_m: 0.078               # collision cylinder of the sensor base (the body itself is 0.075)
   mass_kg: 0.34                 # Webots default density 1000 kg/m3 over the body cylinder, plus wheels
@@ -20,10 +23,10 @@ distance_sensor_defaults:
   type: laser
   lookup_table: [[0, 0, 0], [2, 200, 0]]   # value in cm, up to 2 m, no noise
   aperture: 0.01                           # for a laser: the spot radius (m), no effect on rays
-distance_sensors:                # prototype 1: six sensors 60 deg apart (thesis s. 7.1)
+distance_sensors:                # Figure 27 (s. 7.2, l.682): 45 deg apart, ds_3 at the back
   - {name: ds_0, angle_deg: 0}
-  - {name: ds_1, angle_deg: -60}
-  - {name: ds_2, angle_deg: -120}
+  - {name: ds_1, angle_deg: -45}
+  - {name: ds_2, angle_deg: -90}
   - {name: ds_3, angle_deg: 180}
-  - {name: ds_4, angle_deg: 120}
-  - {name: ds_5, angle_deg: 60}
+  - {name: ds_4, angle_deg: 90, resolution: 1}   # the .wbt sets resolution 1 on ds_4 only
+  - {name: ds_5, angle_deg: 45}

@@ -44,11 +44,23 @@ const ConfigTable<ThesisExplorerConfig>& thesis_table() {
         "ds0_min_open_cm", [](auto& c) -> auto& { return c.ds0_min_open_cm; }, 1e-6, inf,
         "keep driving in the open while ds_0 exceeds this (cm)");
     x.number(
+        "ds0_min_mixed_cm", [](auto& c) -> auto& { return c.ds0_min_mixed_cm; }, 1e-6, inf,
+        "one side below corridor_side_cm, the other not (undefined at l.886): 100 reads it as "
+        "open (the code's reading), 30 as a corridor (cm)");
+    x.number(
         "brake_cm", [](auto& c) -> auto& { return c.brake_cm; }, 0.0, inf,
         "prototype 2: brake when ds_0, ds_1 or ds_5 is at most this (cm)");
     x.number(
         "rear_turn_front_cm", [](auto& c) -> auto& { return c.rear_turn_front_cm; }, 0.0, inf,
-        "prototype 2: turn 180 deg when ds_3 is largest and ds_0 below this (cm)");
+        "prototype 2: turn 180 deg when ds_3 is largest and ds_0 below this (cm); prototype 1 "
+        "uses it only with p1_rear_turn_front_limit or p1_dead_end_stop");
+    x.flag(
+        "p1_rear_turn_front_limit", [](auto& c) -> auto& { return c.p1_rear_turn_front_limit; },
+        "prototype 1: the 180 deg turn also needs ds_0 < rear_turn_front_cm (prototype 2's code; "
+        "false = l.897/l.899 literally)");
+    x.flag(
+        "p1_dead_end_stop", [](auto& c) -> auto& { return c.p1_dead_end_stop; },
+        "prototype 1: also stop when ds_3 is largest and ds_0 < rear_turn_front_cm (not in 9.1)");
     x.choice(
         "tie_break", [](auto& c) -> auto& { return c.tie_break; },
         std::vector<std::pair<std::string, TieBreak>>{{"literal", TieBreak::Literal},

@@ -23,16 +23,29 @@ struct ThesisExplorerConfig {
   double ramp_step = 0.05;
 
   // Keep driving while (ds0 >= ds2 and ds0 >= ds4) or ds0 > ds0_min, with ds0_min = 30 cm when
-  // ds2 < 100 cm and ds4 < 100 cm (a corridor), else 100 cm (thesis 9.1.2 / 9.2.1).
+  // ds2 < 100 cm and ds4 < 100 cm (a corridor) and 100 cm when both are >= 100 cm (thesis l.886,
+  // 9.1.2 / 9.2.1). The text leaves one side < 100 and the other >= 100 undefined:
+  // ds0_min_mixed_cm is that case. 100 (the default) reads it as open, the code's reading
+  // before it was a setting; 30 reads it as a corridor (then the robot drives on toward a wall
+  // with one open side, which decides whether corridor 3 of map 1 can be entered).
   double corridor_side_cm = 100.0;
   double ds0_min_corridor_cm = 30.0;
   double ds0_min_open_cm = 100.0;
+  double ds0_min_mixed_cm = 100.0;
 
   // Prototype 2 emergency brake: ds0, ds1 or ds5 <= brake_cm. The text says 10 cm; the code
   // used 15.5 cm (FACTS.md section 3).
   double brake_cm = 15.5;
   // Prototype 2 turns 180 deg when ds3 exceeds every other sensor and ds0 < this (cm).
   double rear_turn_front_cm = 70.0;
+  // Prototype 1, read literally (l.897, l.899): "El unico caso en el que se hace un ajuste de
+  // 180 grados es cuando el valor del sensor de distancia trasero, ds_3, es mayor al valor del
+  // resto", decided at the ordinary stop. Two additions taken from prototype 2's code, off by
+  // default: p1_rear_turn_front_limit also asks ds0 < rear_turn_front_cm for the 180;
+  // p1_dead_end_stop also stops a segment when the rear is the most open and ds0 <
+  // rear_turn_front_cm, even with the front more open than the sides.
+  bool p1_rear_turn_front_limit = false;
+  bool p1_dead_end_stop = false;
   TieBreak tie_break = TieBreak::Literal;
 
   // Start: turn in place start_scan_turns x 45 deg (a full scan).

@@ -11,7 +11,8 @@ void validate(const ThesisExplorerConfig& c) {
   need(c.base_wheel_speed_rad_s > 0, "base_wheel_speed_rad_s must be > 0");
   need(c.ramp_start > 0 && c.ramp_start <= 1, "ramp_start must be in (0, 1]");
   need(c.ramp_step > 0 && c.ramp_step <= 1, "ramp_step must be in (0, 1]");
-  need(c.corridor_side_cm > 0 && c.ds0_min_corridor_cm > 0 && c.ds0_min_open_cm > 0,
+  need(c.corridor_side_cm > 0 && c.ds0_min_corridor_cm > 0 && c.ds0_min_open_cm > 0 &&
+           c.ds0_min_mixed_cm > 0,
        "corridor and ds0_min distances must be > 0 cm");
   need(c.brake_cm >= 0 && c.rear_turn_front_cm >= 0, "brake and rear-turn distances must be >= 0");
   need(c.start_scan_turns >= 0 && c.start_scan_turns <= 64, "start_scan_turns must be in [0, 64]");
@@ -23,8 +24,10 @@ void validate(const ThesisExplorerConfig& c) {
 }
 
 double ds0_min_cm(const RingReadingsCm& d, const ThesisExplorerConfig& c) {
-  const bool corridor = d[2] < c.corridor_side_cm && d[4] < c.corridor_side_cm;
-  return corridor ? c.ds0_min_corridor_cm : c.ds0_min_open_cm;
+  const bool right_narrow = d[2] < c.corridor_side_cm, left_narrow = d[4] < c.corridor_side_cm;
+  if (right_narrow && left_narrow) return c.ds0_min_corridor_cm;
+  if (!right_narrow && !left_narrow) return c.ds0_min_open_cm;
+  return c.ds0_min_mixed_cm;
 }
 
 bool keep_driving(const RingReadingsCm& d, const ThesisExplorerConfig& c) {
@@ -43,7 +46,8 @@ bool rear_most_open(const RingReadingsCm& d) {
 }
 
 bool dead_end_stop(const RingReadingsCm& d, const ThesisExplorerConfig& c) {
-  return c.prototype == ThesisPrototype::One && rear_most_open(d) && d[0] < c.rear_turn_front_cm;
+  return c.prototype == ThesisPrototype::One && c.p1_dead_end_stop && rear_most_open(d) &&
+         d[0] < c.rear_turn_front_cm;
 }
 
 namespace {
@@ -67,7 +71,8 @@ TurnDecision decide_turn_prototype2(const RingReadingsCm& d, bool braked,
 
 TurnDecision decide_turn_prototype1(const RingReadingsCm& d, const ThesisExplorerConfig& c,
                                     Rng& rng) {
-  if (rear_most_open(d) && d[0] < c.rear_turn_front_cm) return {4, TurnReason::RearOpen};
+  if (rear_most_open(d) && (!c.p1_rear_turn_front_limit || d[0] < c.rear_turn_front_cm))
+    return {4, TurnReason::RearOpen};
   if (d[2] > d[4]) return {-1, TurnReason::RightMoreOpen};
   if (d[4] > d[2]) return {+1, TurnReason::LeftMoreOpen};
   return random_turn(rng);

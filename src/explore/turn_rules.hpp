@@ -28,7 +28,8 @@ struct TurnDecision {
   TurnReason reason = TurnReason::RightMoreOpen;
 };
 
-/// ds0_min: ds0_min_corridor_cm when ds2 and ds4 are both < corridor_side_cm, else ds0_min_open.
+/// ds0_min: ds0_min_corridor_cm when ds2 and ds4 are both < corridor_side_cm, ds0_min_open_cm
+/// when both are >= it, ds0_min_mixed_cm when one is below and the other not (l.886 leaves it).
 double ds0_min_cm(const RingReadingsCm& d, const ThesisExplorerConfig& c);
 /// The straight-segment condition: (ds0 >= ds2 and ds0 >= ds4) or ds0 > ds0_min.
 bool keep_driving(const RingReadingsCm& d, const ThesisExplorerConfig& c);
@@ -36,10 +37,10 @@ bool keep_driving(const RingReadingsCm& d, const ThesisExplorerConfig& c);
 bool emergency_brake(const RingReadingsCm& d, const ThesisExplorerConfig& c);
 /// ds3 strictly larger than each of the other five.
 bool rear_most_open(const RingReadingsCm& d);
-/// Prototype 1's dead-end stop (chapter 9.1.2, Figure 51): when the rear is the most open
-/// direction, the robot also stops once ds0 < rear_turn_front_cm, even with the front larger
-/// than the sides (prototype 1 has no emergency brake; without this it would drive into a dead
-/// end). Always false for prototype 2, whose brake covers that case.
+/// Prototype 1's dead-end stop, a named addition (p1_dead_end_stop, off by default; not in 9.1):
+/// when the rear is the most open direction, the robot also stops once ds0 <
+/// rear_turn_front_cm, even with the front larger than the sides. Always false for prototype 2,
+/// whose brake covers that case, and for prototype 1 unless p1_dead_end_stop.
 bool dead_end_stop(const RingReadingsCm& d, const ThesisExplorerConfig& c);
 
 /// Prototype 2 (chapter 9.2.1, as coded): after a brake, away from the near front-diagonal
@@ -47,10 +48,10 @@ bool dead_end_stop(const RingReadingsCm& d, const ThesisExplorerConfig& c);
 /// ds0 < rear_turn_front_cm; else -45 if ds1 >= ds5, +45 if ds5 > ds1 (tie per tie_break).
 TurnDecision decide_turn_prototype2(const RingReadingsCm& d, bool braked,
                                     const ThesisExplorerConfig& c, Rng& rng);
-/// Prototype 1 (chapter 9.1.2): 180 when ds3 is larger than every other sensor (Figure 51, "the
-/// only case of a 180 deg turn") and ds0 < rear_turn_front_cm (the front condition the code used
-/// for the 180, FACTS.md section 3); else 45 deg toward the more open side (-45 if ds2 > ds4,
-/// +45 if ds4 > ds2); equal sides: random +-45.
+/// Prototype 1 (chapter 9.1.2, l.897/l.899): 180 when ds3 is larger than every other sensor
+/// ("the only case of a 180 deg turn"), and, only with p1_rear_turn_front_limit, ds0 <
+/// rear_turn_front_cm (prototype 2's front condition); else 45 deg toward the more open side
+/// (-45 if ds2 > ds4, +45 if ds4 > ds2); equal sides: random +-45.
 TurnDecision decide_turn_prototype1(const RingReadingsCm& d, const ThesisExplorerConfig& c,
                                     Rng& rng);
 

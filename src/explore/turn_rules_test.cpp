@@ -19,6 +19,22 @@ TEST(TurnRules, Ds0MinIs30InACorridorElse100) {
   EXPECT_EQ(ds0_min_cm({150, 50, 120, 50, 60, 50}, kP2), 100.0);
 }
 
+TEST(TurnRules, Ds0MinMixedSidesIsItsOwnSetting) {
+  // l.886 defines both sides < 100 (30) and both >= 100 (100); one of each is ds0_min_mixed_cm.
+  ThesisExplorerConfig c = p1();
+  const RingReadingsCm mixed{60, 50, 150, 50, 40, 50};  // right open, left narrow
+  EXPECT_EQ(ds0_min_cm(mixed, c), 100.0);               // the default: read as open
+  EXPECT_FALSE(keep_driving(mixed, c));                 // 60 <= 100 and the right beats the front
+  c.ds0_min_mixed_cm = 30.0;                            // read as a corridor
+  EXPECT_EQ(ds0_min_cm(mixed, c), 30.0);
+  EXPECT_TRUE(keep_driving(mixed, c));                          // 60 > 30: drives on
+  EXPECT_EQ(ds0_min_cm({60, 50, 40, 50, 150, 50}, c), 30.0);    // the mirror case
+  EXPECT_EQ(ds0_min_cm({60, 50, 40, 50, 60, 50}, c), 30.0);     // both narrow: corridor
+  EXPECT_EQ(ds0_min_cm({60, 50, 140, 50, 150, 50}, c), 100.0);  // both open
+  c.ds0_min_mixed_cm = 0.0;
+  EXPECT_ANY_THROW(validate(c));
+}
+
 TEST(TurnRules, KeepDrivingWhileTheFrontIsTheMostOpenOrFar) {
   // Figure 49: front larger than both sides -> keep going, however close.
   EXPECT_TRUE(keep_driving({25, 20, 20, 50, 24, 20}, kP2));
@@ -97,13 +113,20 @@ TEST(TurnRules, Prototype1TurnsTowardTheMoreOpenSideOr180) {
   const ThesisExplorerConfig c = p1();
   EXPECT_EQ(decide_turn_prototype1({50, 10, 120, 60, 80, 10}, c, rng).steps_45, -1);  // ds2 > ds4
   EXPECT_EQ(decide_turn_prototype1({50, 10, 80, 60, 120, 10}, c, rng).steps_45, +1);  // ds4 > ds2
-  // Figure 51: the rear more open than every other sensor and the front below 70 cm -> 180.
+  // l.897/l.899, the default: the rear more open than every other sensor -> 180, whatever the
+  // front (the stop itself is the ordinary one: ds0 within ds0_min).
   auto t = decide_turn_prototype1({69, 10, 20, 160, 22, 10}, c, rng);
   EXPECT_EQ(t.steps_45, 4);
   EXPECT_EQ(t.reason, TurnReason::RearOpen);
-  // The rear most open but the front at 70 cm or more: the sides decide.
-  EXPECT_EQ(decide_turn_prototype1({70, 10, 150, 160, 120, 10}, c, rng).steps_45, -1);
-  EXPECT_EQ(decide_turn_prototype1({92, 10, 120, 160, 150, 10}, c, rng).steps_45, +1);
+  EXPECT_EQ(decide_turn_prototype1({95, 10, 150, 160, 120, 10}, c, rng).steps_45, 4);
+  // ds3 not strictly the largest: the sides decide.
+  EXPECT_EQ(decide_turn_prototype1({95, 10, 150, 150, 120, 10}, c, rng).steps_45, -1);
+  // The named addition p1_rear_turn_front_limit: the 180 also needs ds0 < 70 cm.
+  ThesisExplorerConfig limited = c;
+  limited.p1_rear_turn_front_limit = true;
+  EXPECT_EQ(decide_turn_prototype1({69, 10, 20, 160, 22, 10}, limited, rng).steps_45, 4);
+  EXPECT_EQ(decide_turn_prototype1({70, 10, 150, 160, 120, 10}, limited, rng).steps_45, -1);
+  EXPECT_EQ(decide_turn_prototype1({92, 10, 120, 160, 150, 10}, limited, rng).steps_45, +1);
   int left = 0;
   for (int i = 0; i < 100; ++i) {
     t = decide_turn_prototype1({50, 10, 80, 60, 80, 10}, c, rng);
@@ -114,15 +137,21 @@ TEST(TurnRules, Prototype1TurnsTowardTheMoreOpenSideOr180) {
   EXPECT_LT(left, 75);
 }
 
-TEST(TurnRules, Prototype1StopsAtADeadEnd) {
+TEST(TurnRules, Prototype1DeadEndStopIsANamedSettingOffByDefault) {
   // Dead end of a corridor: the front (25) beats the sides (20, 22), so the driving rule alone
-  // would go on; the rear is the most open and ds0 < 70: stop (prototype 1 only).
+  // goes on. Literally (the default) nothing else stops it.
   const RingReadingsCm dead_end{25, 15, 20, 160, 22, 15};
   EXPECT_TRUE(keep_driving(dead_end, p1()));
-  EXPECT_TRUE(dead_end_stop(dead_end, p1()));
-  EXPECT_FALSE(dead_end_stop(dead_end, kP2));
-  EXPECT_FALSE(dead_end_stop({70, 15, 20, 160, 22, 15}, p1()));  // not yet below 70
-  EXPECT_FALSE(dead_end_stop({25, 15, 20, 24, 22, 15}, p1()));   // the rear is not the most open
+  EXPECT_FALSE(dead_end_stop(dead_end, p1()));
+  // With p1_dead_end_stop: the rear is the most open and ds0 < 70 -> stop (prototype 1 only).
+  ThesisExplorerConfig c = p1();
+  c.p1_dead_end_stop = true;
+  EXPECT_TRUE(dead_end_stop(dead_end, c));
+  ThesisExplorerConfig p2 = kP2;
+  p2.p1_dead_end_stop = true;
+  EXPECT_FALSE(dead_end_stop(dead_end, p2));
+  EXPECT_FALSE(dead_end_stop({70, 15, 20, 160, 22, 15}, c));  // not yet below 70
+  EXPECT_FALSE(dead_end_stop({25, 15, 20, 24, 22, 15}, c));   // the rear is not the most open
 }
 
 TEST(TurnRules, ConfigValidation) {
