@@ -1,6 +1,8 @@
-# The thesis Webots robot with the prototype 1 sensor base and sonars.
+# The thesis Webots robot, prototype 1 on the 45 deg ring of Figure 27 (l.928), with the thesis's
+# sonar: the .wbt's DistanceSensor with type "sonar" (l.735).
 name: thesis-webots-p1-sonar
-control_step_s: 0.003           # Webots basicTimeStep of the thesis controllers
+control_step_s: 0.003           # the controllers' step(3), as if basicTimeStep were 3 ms; the .wbt's
+                                # is Webots' default 32 ms (the -32ms profiles)
 body:
   radius_m: 0.078               # collision cylinder of the sensor base (the body itself is 0.075)
   mass_kg: 0.34                 # Webots default density 1000 kg/m3 over the body cylinder, plus wheels
@@ -14,22 +16,16 @@ encoders: {noise_rad: 0, resolution_rad: 0}   # Webots PositionSensor defaults: 
 compass: {present: true, noise: 0}
 gps: {present: true, accuracy_m: 0}
 bumper: {present: false}
-# Sonar: the thesis gives no table, so the cone and the noise follow the HC-SR04 datasheet
-# (2 cm - 4 m, 15 deg measuring angle, 3 mm resolution) while the range and the units stay the
-# thesis's (cm, 2 m, "200 = nothing"), so the thesis controllers read it as they read the lasers.
-distance_sensor_defaults:
+distance_sensor_defaults:       # the .wbt's DistanceSensor with type "sonar" (l.735)
   ring_radius_m: 0.08
   height_m: 0.085
-  type: sonar
-  lookup_table: [[0, 2, 0], [0.02, 2, 0.005], [2, 200, 0.005]]   # cm; 0.5 % relative sigma
-  number_of_rays: 5
-  aperture: 0.2618                         # 15 deg cone
-  gaussian_width: 1
-  resolution: 0.3                          # 3 mm, in cm
-distance_sensors:                # prototype 1: six sensors 60 deg apart (thesis s. 7.1)
+  type: sonar                              # one ray (numberOfRays 1); echo lost beyond 22.5 deg
+  lookup_table: [[0, 0, 0], [2, 200, 0]]   # value in cm, up to 2 m, no noise (as the lasers)
+  aperture: 0.01                           # the .wbt's value; one ray, so no cone
+distance_sensors:                # Figure 27 (s. 7.2, l.682): 45 deg apart, ds_3 at the back
   - {name: ds_0, angle_deg: 0}
-  - {name: ds_1, angle_deg: -60}
-  - {name: ds_2, angle_deg: -120}
+  - {name: ds_1, angle_deg: -45}
+  - {name: ds_2, angle_deg: -90}
   - {name: ds_3, angle_deg: 180}
-  - {name: ds_4, angle_deg: 120}
-  - {name: ds_5, angle_deg: 60}
+  - {name: ds_4, angle_deg: 90, resolution: 1}   # the .wbt sets resolution 1 on ds_4 only
+  - {name: ds_5, angle_deg: 45}

@@ -68,7 +68,7 @@ DistanceReading DistanceSensor::measure(const Vec2& p, double c, double s, const
       out.hit_point = hit.point;
     }
     out.value = lookup_value(spec_.lookup_table, d);
-    apply_noise_and_resolution(out.value, d, rng);
+    if (out.distance_m) apply_noise_and_resolution(out.value, d, rng);  // nothing seen: exact
     return out;
   }
   Accumulator acc;
@@ -121,7 +121,10 @@ DistanceReading DistanceSensor::finish(const Accumulator& acc, Rng& rng) const {
         out.distance_m = d;
         out.hit_point = acc.echo_point;
       } else {
+        // Lost echo: the table's no-echo value as it is, no noise, no rounding (as Webots
+        // returns it), so two lost echoes compare equal and the mapper sees exactly "nothing".
         out.value = table.empty() ? 0.0 : table.back().value;
+        return out;
       }
       break;
     case DistanceSensorType::Laser:
@@ -131,6 +134,7 @@ DistanceReading DistanceSensor::finish(const Accumulator& acc, Rng& rng) const {
         out.hit_point = acc.nearest_point;
       }
       out.value = lookup_value(table, d);
+      if (!acc.any_hit) return out;  // nothing seen: the table's far value, exact
       break;
   }
   apply_noise_and_resolution(out.value, d, rng);

@@ -10,7 +10,11 @@
 //    d; when no ray qualifies the echo is lost and the value is the table's last value;
 //  - laser: exactly one ray on the axis, value = table(nearest hit).
 // Noise is multiplicative, value * (1 + sigma(d) N(0,1)) with sigma interpolated from the
-// table, then the value is rounded to `resolution` when that is > 0.
+// table, then the value is rounded to `resolution` when that is > 0. A sonar's lost echo and a
+// laser that sees nothing return the table's far value exactly (no noise, no rounding): the
+// "nothing seen" value stays one value, so ties between two lost echoes are ties and the
+// mapping's nothing-seen test always recognises it. (Generic and infra-red sensors average
+// their rays and keep the noise at the far end as before.)
 #pragma once
 
 #include <optional>

@@ -110,6 +110,36 @@ TEST(DistanceSensor, SonarAt25DegreesIncidenceLosesTheEcho) {
               100.0 / std::cos(deg2rad(25)), 1e-9);
 }
 
+TEST(DistanceSensor, LostEchoIsTheExactNoEchoValueWhateverTheNoise) {
+  // The HC-SR04 model's table: 0.5 % noise at 2 m, resolution 0.3 cm. A lost echo (25 deg of
+  // incidence, one ray) reads exactly 200 on every seed; before, 200 * (1 + 0.005 N) rounded to
+  // 0.3 gave 199.5 .. 201.9, so two lost echoes compared at random.
+  Scene sc(wall_world(1.0, -2, 2));
+  DistanceSensorSpec s = spec(DistanceSensorType::Sonar);
+  s.lookup_table = {{0, 2, 0}, {0.02, 2, 0.005}, {2, 200, 0.005}};
+  s.resolution = 0.3;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    const auto lost = sc.read(s, {0, 0, deg2rad(25)}, seed);
+    EXPECT_EQ(lost.value, 200.0) << seed;
+    EXPECT_FALSE(lost.distance_m.has_value());
+  }
+  // An echo still carries the noise and the rounding: 1 m at 20 deg reads near 106.42 cm.
+  int differ = 0;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    const double v = sc.read(s, {0, 0, deg2rad(20)}, seed).value;
+    EXPECT_NEAR(v, 100.0 / std::cos(deg2rad(20)), 106.42 * 0.005 * 5);
+    EXPECT_NEAR(std::remainder(v, 0.3), 0.0, 1e-9);
+    differ += v != 106.5;
+  }
+  EXPECT_GT(differ, 10);
+  // A laser that sees nothing is exact too, with a noisy table.
+  Scene far(wall_world(3.0, -1, 1));
+  DistanceSensorSpec l = spec(DistanceSensorType::Laser);
+  l.lookup_table = {{0, 0, 0.01}, {2, 200, 0.01}};
+  for (std::uint64_t seed = 1; seed <= 20; ++seed)
+    EXPECT_EQ(far.read(l, {0, 0, 0}, seed).value, 200.0);
+}
+
 TEST(DistanceSensor, SonarConeTakesTheNearestQualifyingRay) {
   // Axis at 25 deg of incidence, 5 rays over 15 deg: rays at 17.5, 21.25, 25, 28.75, 32.5 deg.
   // Those below 22.5 deg echo; the nearest of them is the 17.5 deg ray.
