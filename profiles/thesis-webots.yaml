@@ -1,6 +1,7 @@
 # The thesis Webots robot (RobotDiferencial.wbt), prototype 2 with six lasers.
 name: thesis-webots
-control_step_s: 0.003           # Webots basicTimeStep of the thesis controllers
+control_step_s: 0.003           # the controllers' step(3), as if basicTimeStep were 3 ms; the .wbt's
+                                # is Webots' default 32 ms (the -32ms profiles)
 body:
   radius_m: 0.078               # collision cylinder of the sensor base (the body itself is 0.075)
   mass_kg: 0.34                 # Webots default density 1000 kg/m3 over the body cylinder, plus wheels

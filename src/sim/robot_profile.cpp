@@ -9,6 +9,7 @@
 #include "core/angle.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "sim/webots_step.hpp"
 
 namespace swarmmap::sim {
 namespace {
@@ -120,6 +121,18 @@ RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name
   d.name = root.get<std::string>("name", default_name);
   (void)root.find("description");  // free text for people
   p.control_step_s = root.get_in_range("control_step_s", 0.0, 1e-5, 1.0);
+  if (auto w = root.find("webots_step")) {
+    // The step a Webots world gives a controller (sim/webots_step.hpp): step(controller_ms) on a
+    // basicTimeStep of basic_ms runs whole basic steps.
+    if (root.has("control_step_s")) throw w->error("give control_step_s or webots_step, not both");
+    w->require_map();
+    p.webots_basic_time_step_ms =
+        w->get_in_range("basic_time_step_ms", kWebotsDefaultBasicTimeStepMs, 1.0, 1e4);
+    p.webots_controller_step_ms = w->get_in_range("controller_step_ms", 1.0, 1e4);
+    w->finish();
+    p.control_step_s =
+        webots_control_period_ms(p.webots_controller_step_ms, p.webots_basic_time_step_ms) / 1000.0;
+  }
 
   ConfigNode body = root.at("body");
   body.require_map();

@@ -14,7 +14,11 @@ namespace swarmmap::sim {
 struct RobotProfile {
   RobotDescription description;
   double control_step_s = 0.0;  ///< the step the profile asks for (s); 0 = not stated
-  std::string path;             ///< the file it was read from
+  /// From a `webots_step` block (0 = none): the world's basicTimeStep and the controller's
+  /// step() argument (ms); control_step_s is then webots_control_period_ms() of them.
+  double webots_basic_time_step_ms = 0.0;
+  double webots_controller_step_ms = 0.0;
+  std::string path;  ///< the file it was read from
 };
 
 /// Reads a `motion_model` block over `model` (keys not given keep their value): the profile's

@@ -6,6 +6,7 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "sim/webots_step.hpp"
 
 namespace swarmmap::sim {
 namespace {
@@ -57,15 +58,63 @@ TEST(RobotProfile, ThesisWebotsIsTheWbtRobot) {
   EXPECT_FALSE(d.bumper.present);
 }
 
-TEST(RobotProfile, PrototypeOneSensorsAre60DegreesApart) {
+TEST(RobotProfile, PrototypeOneIsOnTheFigure27RingAndThe60DegreeBaseIsNamed) {
+  // Chapter 9.1 reads P1's sensors "como se ilustra en la Figura 27" (l.882): 45 deg apart.
   const RobotDescription d = load_robot_profile(profile_path("thesis-webots-p1-sonar")).description;
+  const RobotDescription d60 =
+      load_robot_profile(profile_path("thesis-webots-p1-60-sonar")).description;
   ASSERT_EQ(d.distance_sensors.size(), 6u);
-  const double angles[] = {0, -60, -120, 180, 120, 60};
+  ASSERT_EQ(d60.distance_sensors.size(), 6u);
+  const double angles45[] = {0, -45, -90, 180, 90, 45};
+  const double angles60[] = {0, -60, -120, 180, 120, 60};
   for (int k = 0; k < 6; ++k) {
-    EXPECT_NEAR(d.distance_sensors[k].mount.yaw, wrap_angle(deg2rad(angles[k])), 1e-12);
-    EXPECT_EQ(d.distance_sensors[k].type, DistanceSensorType::Sonar);
-    EXPECT_EQ(d.distance_sensors[k].number_of_rays, 5);
+    EXPECT_NEAR(d.distance_sensors[k].mount.yaw, wrap_angle(deg2rad(angles45[k])), 1e-12);
+    EXPECT_NEAR(d60.distance_sensors[k].mount.yaw, wrap_angle(deg2rad(angles60[k])), 1e-12);
   }
+  const RobotDescription laser = load_robot_profile(profile_path("thesis-webots-p1")).description;
+  EXPECT_NEAR(laser.distance_sensors[2].mount.yaw, deg2rad(-90), 1e-12);
+  EXPECT_NEAR(laser.distance_sensors[4].mount.yaw, deg2rad(90), 1e-12);
+}
+
+TEST(RobotProfile, TheThesisSonarIsTheWbtSensorWithTypeSonar) {
+  // One ray, table [0 0 0; 2 200 0], no noise; the HC-SR04 model is its own profile.
+  for (const char* n : {"thesis-webots-sonar", "thesis-webots-p1-sonar"}) {
+    const RobotDescription d = load_robot_profile(profile_path(n)).description;
+    for (const auto& s : d.distance_sensors) {
+      EXPECT_EQ(s.type, DistanceSensorType::Sonar) << n;
+      EXPECT_EQ(s.number_of_rays, 1) << n;
+      ASSERT_EQ(s.lookup_table.size(), 2u) << n;
+      EXPECT_EQ(s.lookup_table[1].distance_m, 2.0);
+      EXPECT_EQ(s.lookup_table[1].value, 200.0);
+      for (const auto& r : s.lookup_table) EXPECT_EQ(r.noise, 0.0) << n;
+    }
+  }
+  const RobotDescription h =
+      load_robot_profile(profile_path("thesis-webots-sonar-hcsr04")).description;
+  EXPECT_EQ(h.distance_sensors[0].number_of_rays, 5);
+  EXPECT_DOUBLE_EQ(h.distance_sensors[0].lookup_table.back().noise, 0.005);
+}
+
+TEST(RobotProfile, WebotsStepRunsWholeBasicSteps) {
+  // step(3) on Webots' default 32 ms basicTimeStep: one controller step per 32 ms.
+  EXPECT_DOUBLE_EQ(webots_control_period_ms(3, 32), 32.0);
+  EXPECT_DOUBLE_EQ(webots_control_period_ms(32, 32), 32.0);
+  EXPECT_DOUBLE_EQ(webots_control_period_ms(33, 32), 64.0);
+  EXPECT_DOUBLE_EQ(webots_control_period_ms(64, 16), 64.0);
+  EXPECT_DOUBLE_EQ(webots_control_period_ms(3, 3), 3.0);
+  EXPECT_DOUBLE_EQ(webots_control_period_ms(0.3 * 10, 1.5 * 2), 3.0);  // a multiple up to rounding
+  const RobotProfile p = load_robot_profile(profile_path("thesis-webots-32ms"));
+  EXPECT_DOUBLE_EQ(p.control_step_s, 0.032);
+  EXPECT_DOUBLE_EQ(p.webots_basic_time_step_ms, 32.0);
+  EXPECT_DOUBLE_EQ(p.webots_controller_step_ms, 3.0);
+  // basic_time_step_ms defaults to Webots' 32; both keys together are an error.
+  const std::string body = std::string(kMinimal);
+  EXPECT_DOUBLE_EQ(
+      parse_robot_profile("webots_step: {controller_step_ms: 40}\n" + body, "w").control_step_s,
+      0.064);
+  EXPECT_THROW(parse_robot_profile(
+                   "control_step_s: 0.003\nwebots_step: {controller_step_ms: 3}\n" + body, "w"),
+               Error);
 }
 
 TEST(RobotProfile, Pololu3piPlusStandardEdition) {
@@ -87,8 +136,12 @@ TEST(RobotProfile, Pololu3piPlusStandardEdition) {
 }
 
 TEST(RobotProfile, EveryShippedProfileLoads) {
-  for (const char* n : {"thesis-webots", "thesis-webots-sonar", "thesis-webots-p1",
-                        "thesis-webots-p1-sonar", "pololu-3pi-plus", "pololu-3pi-plus-lidar"}) {
+  for (const char* n :
+       {"thesis-webots", "thesis-webots-sonar", "thesis-webots-p1", "thesis-webots-p1-sonar",
+        "thesis-webots-p1-60", "thesis-webots-p1-60-sonar", "thesis-webots-sonar-hcsr04",
+        "thesis-webots-p1-sonar-hcsr04", "thesis-webots-32ms", "thesis-webots-sonar-32ms",
+        "thesis-webots-p1-32ms", "thesis-webots-p1-sonar-32ms", "pololu-3pi-plus",
+        "pololu-3pi-plus-lidar"}) {
     const RobotProfile p = load_robot_profile(profile_path(n));
     EXPECT_EQ(p.description.name, n);
     EXPECT_EQ(p.description.distance_sensors.size(), 6u) << n;
