@@ -11,7 +11,7 @@ world: ../worlds/thesis-map1.yaml
 seed: 1
 duration_s: 1200
 robots:
-  - {name: r0, profile: thesis-webots-sonar, start: section1}
+  - {name: r0, profile: thesis-webots-sonar-hcsr04, start: section1}   # the HC-SR04 cone model
 behaviour:
   mission:
     - {phase: explore, duration_s: 600}

@@ -24,7 +24,12 @@ TEST(StudyThesis, OneShortExperimentWritesTableCsvAndRunDirectory) {
                           "duration_s=20", "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto csv = lines(slurp(out + "/study.csv"));
-  ASSERT_EQ(csv.size(), 2u);
+  // The literal reading and prototype 1's named alternatives: ring-60, dead-end-70cm, mixed-30,
+  // 32ms (a laser row has no hcsr04).
+  ASSERT_EQ(csv.size(), 6u);
+  EXPECT_NE(csv[1].find(",literal"), std::string::npos) << csv[1];
+  EXPECT_NE(csv[2].find(",ring-60"), std::string::npos) << csv[2];
+  EXPECT_NE(csv[5].find(",32ms"), std::string::npos) << csv[5];
   EXPECT_EQ(
       csv[0].rfind(
           "experiment,prototype,sensor,start_section,minutes,thesis_sections,ours_sections", 0),
@@ -34,11 +39,19 @@ TEST(StudyThesis, OneShortExperimentWritesTableCsvAndRunDirectory) {
   // 20 s from the end of the corridor: the robot is still in section 1.
   EXPECT_NE(csv[1].find(",1,1,"), std::string::npos) << csv[1];
   const std::string md = slurp(out + "/study.md");
-  EXPECT_NE(md.find("| p1-laser-s1-5min | 1 | laser | 1 | 5 | 8 (all but 7) |"), std::string::npos)
+  EXPECT_NE(md.find("| p1-laser-s1-5min | literal | 1 | laser | 1 | 5 | 8 (all but 7) |"),
+            std::string::npos)
       << md;
+  // The row table: the thesis's sections with the seed lines, then a verdict (20 s: differs).
+  EXPECT_NE(md.find("| p1-laser-s1-5min | 1, 2, 3, 4, 8, 9, 5, 6 (8); no collision; < 1 % "
+                    "(l.1049-1051, l.1065) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| differs | never enters 2, 3, 4, 8, 9, 5, 6"), std::string::npos) << md;
   EXPECT_NE(md.find("## Summary"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(out + "/p1-laser-s1-5min/metrics.json"));
   EXPECT_TRUE(std::filesystem::exists(out + "/p1-laser-s1-5min/report.html"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/p1-laser-s1-5min--ring-60/metrics.json"));
   std::filesystem::remove_all(out);
 }
 

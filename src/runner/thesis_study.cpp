@@ -19,27 +19,188 @@ namespace swarmmap::runner {
 const std::vector<ThesisExperiment>& thesis_experiments() {
   // FACTS.md section 5 (thesis chapter 9): prototype, sensor, start section, minutes, sections
   // entered, max accumulated error bound, collisions the thesis reports.
-  static const std::vector<ThesisExperiment> table{
-      {"p1-sonar-s1-5min", 1, "sonar", 1, 5, 3, "1, 2, 3", 0.175, false, false, ""},
-      {"p1-sonar-s1-60min", 1, "sonar", 1, 60, 3, "1, 2, 3 (stuck looping in 3)", 0.25, false,
-       false, "stuck looping in 3"},
-      {"p1-sonar-s6-5min", 1, "sonar", 6, 5, 2, "6, 7", 20.0, true, true,
-       "collision with a box corner"},
-      {"p1-sonar-s6-60min", 1, "sonar", 6, 60, 2, "6, 7", 160.0, true, true, "repeated collisions"},
-      {"p1-laser-s1-5min", 1, "laser", 1, 5, 8, "all but 7", 1.0, false, false, ""},
-      {"p1-laser-s1-60min", 1, "laser", 1, 60, 9, "all nine", 14.0, false, false,
-       "error grows after 10,000 nodes, looping 6-7"},
-      {"p1-laser-s6-5min", 1, "laser", 6, 5, 4, "6, 5, 8, 9", 1.4, false, false, ""},
-      {"p1-laser-s6-60min", 1, "laser", 6, 60, 9, "all nine (then stuck looping 4-5)", 7.0, false,
-       false, "stuck looping 4-5"},
-      {"p2-sonar-s1-60min", 2, "sonar", 1, 60, 3, "1, 2, 3 (stuck in 3)", 0.7, false, false,
-       "stuck in 3"},
-      {"p2-sonar-s6-60min", 2, "sonar", 6, 60, 2, "6, 7 only", 250.0, true, true,
-       "repeated collisions"},
-      {"p2-laser-s1-60min", 2, "laser", 1, 60, 9, "all nine", 1.75, false, false, ""},
-      {"p2-laser-s6-60min", 2, "laser", 6, 60, 5, "6, 7, 5, 8, 9", 1.75, false, false, ""},
-  };
+  static const std::vector<ThesisExperiment> table = [] {
+    std::vector<ThesisExperiment> t{
+        {"p1-sonar-s1-5min", 1, "sonar", 1, 5, 3, "1, 2, 3", 0.175, false, false, "", {}, ""},
+        {"p1-sonar-s1-60min",
+         1,
+         "sonar",
+         1,
+         60,
+         3,
+         "1, 2, 3 (stuck looping in 3)",
+         0.25,
+         false,
+         false,
+         "stuck looping in 3",
+         {},
+         ""},
+        {"p1-sonar-s6-5min",
+         1,
+         "sonar",
+         6,
+         5,
+         2,
+         "6, 7",
+         20.0,
+         true,
+         true,
+         "collision with a box corner",
+         {},
+         ""},
+        {"p1-sonar-s6-60min",
+         1,
+         "sonar",
+         6,
+         60,
+         2,
+         "6, 7",
+         160.0,
+         true,
+         true,
+         "repeated collisions",
+         {},
+         ""},
+        {"p1-laser-s1-5min", 1, "laser", 1, 5, 8, "all but 7", 1.0, false, false, "", {}, ""},
+        {"p1-laser-s1-60min",
+         1,
+         "laser",
+         1,
+         60,
+         9,
+         "all nine",
+         14.0,
+         false,
+         false,
+         "error grows after 10,000 nodes, looping 6-7",
+         {},
+         ""},
+        {"p1-laser-s6-5min", 1, "laser", 6, 5, 4, "6, 5, 8, 9", 1.4, false, false, "", {}, ""},
+        {"p1-laser-s6-60min",
+         1,
+         "laser",
+         6,
+         60,
+         9,
+         "all nine (then stuck looping 4-5)",
+         7.0,
+         false,
+         false,
+         "stuck looping 4-5",
+         {},
+         ""},
+        {"p2-sonar-s1-60min",
+         2,
+         "sonar",
+         1,
+         60,
+         3,
+         "1, 2, 3 (stuck in 3)",
+         0.7,
+         false,
+         false,
+         "stuck in 3",
+         {},
+         ""},
+        {"p2-sonar-s6-60min",
+         2,
+         "sonar",
+         6,
+         60,
+         2,
+         "6, 7 only",
+         250.0,
+         true,
+         true,
+         "repeated collisions",
+         {},
+         ""},
+        {"p2-laser-s1-60min", 2, "laser", 1, 60, 9, "all nine", 1.75, false, false, "", {}, ""},
+        {"p2-laser-s6-60min",
+         2,
+         "laser",
+         6,
+         60,
+         5,
+         "6, 7, 5, 8, 9",
+         1.75,
+         false,
+         false,
+         "",
+         {},
+         ""},
+    };
+    // The sections the thesis names and the seed-text lines its figures come from
+    // (../shared/seed/000_daee525ba6def0c5.txt).
+    const std::vector<std::string> all{"1", "2", "3", "4", "5", "6", "7", "8", "9"};
+    const std::vector<std::pair<std::vector<std::string>, std::string>> sets{
+        {{"1", "2", "3"}, "l.955"},
+        {{"1", "2", "3"}, "l.973"},
+        {{"6", "7"}, "l.1003, l.1005"},
+        {{"6", "7"}, "l.1018, l.1022"},
+        {{"1", "2", "3", "4", "8", "9", "5", "6"}, "l.1049-1051, l.1065"},
+        {all, "l.1085"},
+        {{"6", "5", "8", "9"}, "l.1098, l.1116"},
+        {all, "l.1125"},
+        {{"1", "2", "3"}, "l.1186"},
+        {{"6", "7"}, "l.1200, l.1202"},
+        {all, "l.1223, l.1227"},
+        {{"6", "7", "5", "8", "9"}, "l.1241, l.1243"},
+    };
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      t[i].thesis_section_set = sets[i].first;
+      t[i].seed_lines = sets[i].second;
+    }
+    return t;
+  }();
   return table;
+}
+
+std::vector<ThesisVariant> thesis_variants(const ThesisExperiment& e) {
+  const std::string profile =
+      e.prototype == 1 ? (e.sensor == "sonar" ? "thesis-webots-p1-sonar" : "thesis-webots-p1")
+                       : (e.sensor == "sonar" ? "thesis-webots-sonar" : "thesis-webots");
+  auto use = [](const std::string& p) { return "robots.0.profile=" + p; };
+  std::vector<ThesisVariant> v{{"literal", "the scenario as it is (the literal reading)", {}}};
+  if (e.prototype == 1) {
+    v.push_back({"ring-60",
+                 "the 60 deg base of s. 7.1 instead of Figure 27's 45 deg ring",
+                 {use(e.sensor == "sonar" ? "thesis-webots-p1-60-sonar" : "thesis-webots-p1-60")}});
+    v.push_back({"dead-end-70cm",
+                 "P1 with the dead-end stop and the 70 cm condition on its 180 deg turn (from "
+                 "P2's code)",
+                 {"behaviour.explorer.p1_dead_end_stop=true",
+                  "behaviour.explorer.p1_rear_turn_front_limit=true"}});
+    v.push_back({"mixed-30",
+                 "l.886's undefined mixed case read as a corridor (ds0_min 30 cm)",
+                 {"behaviour.explorer.ds0_min_mixed_cm=30"}});
+  }
+  if (e.sensor == "sonar")
+    v.push_back({"hcsr04",
+                 "the HC-SR04 model (5 rays over 15 deg, 0.5 % noise) as the sonar",
+                 {use(profile + "-hcsr04")}});
+  v.push_back(
+      {"32ms", "the .wbt's real step: step(3) on a 32 ms basicTimeStep", {use(profile + "-32ms")}});
+  return v;
+}
+
+std::string thesis_difference(const ThesisExperiment& e, const eval::RobotMetrics& ours) {
+  std::vector<std::string> missing, extra, what;
+  auto has = [](const auto& list, const std::string& s) {
+    return std::find(list.begin(), list.end(), s) != list.end();
+  };
+  std::vector<std::string> entered;
+  for (const auto& x : ours.sections_entered) entered.push_back(x.section);
+  for (const auto& s : e.thesis_section_set)
+    if (!has(entered, s)) missing.push_back(s);
+  for (const auto& s : entered)
+    if (!has(e.thesis_section_set, s)) extra.push_back(s);
+  if (!missing.empty()) what.push_back(fmt::format("never enters {}", fmt::join(missing, ", ")));
+  if (!extra.empty()) what.push_back(fmt::format("also enters {}", fmt::join(extra, ", ")));
+  if (e.thesis_collisions != (ours.collisions > 0))
+    what.push_back(e.thesis_collisions ? "no collision where the thesis saw some"
+                                       : fmt::format("{} collisions", ours.collisions));
+  return fmt::format("{}", fmt::join(what, "; "));
 }
 
 namespace {
@@ -82,40 +243,63 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
     if (std::none_of(todo.begin(), todo.end(), [&](const auto& e) { return e.scenario == o; }))
       throw Error(fmt::format("study thesis: no experiment named '{}'", o));
 
-  // Read every scenario first, so a broken file stops the study before anything runs.
-  std::vector<Scenario> scenarios;
-  for (const auto& e : todo)
-    scenarios.push_back(load_scenario(
-        (std::filesystem::path(*dir) / (e.scenario + ".yaml")).string(), opt.overrides));
+  // The runs: every row's readings (literal first). Read every scenario first, so a broken file
+  // stops the study before anything runs.
+  struct Job {
+    ThesisExperiment experiment;
+    ThesisVariant variant;
+    Scenario scenario;
+  };
+  std::vector<Job> jobs_todo;
+  for (const auto& e : todo) {
+    std::vector<ThesisVariant> vs = thesis_variants(e);
+    if (!opt.variants) vs.resize(1);
+    for (const auto& v : vs) {
+      std::vector<std::string> ov = v.overrides;
+      ov.insert(ov.end(), opt.overrides.begin(), opt.overrides.end());
+      jobs_todo.push_back(
+          {e, v,
+           load_scenario((std::filesystem::path(*dir) / (e.scenario + ".yaml")).string(), ov)});
+    }
+  }
 
   std::filesystem::create_directories(opt.out_dir);
   StudyResult result;
-  result.rows.resize(todo.size());
+  result.rows.resize(jobs_todo.size());
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
-  // Longest runs first (sonar casts five rays per sensor), so two cores finish together; the rows
-  // keep the table's order whatever order they run in.
-  std::vector<int> order(todo.size());
+  // Longest runs first (simulated steps), so two cores finish together; the rows keep the
+  // table's order whatever order they run in.
+  std::vector<int> order(jobs_todo.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  const auto cost = [&](int i) { return todo[i].minutes * (todo[i].sensor == "sonar" ? 3 : 1); };
+  const auto cost = [&](int i) {
+    const Scenario& sc = jobs_todo[i].scenario;
+    return sc.duration_s / sc.dt_s;
+  };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) > cost(b); });
+  const auto name_of = [&](int i) {
+    const Job& j = jobs_todo[i];
+    return j.variant.name == "literal" ? j.experiment.scenario
+                                       : j.experiment.scenario + "--" + j.variant.name;
+  };
   const auto t0 = std::chrono::steady_clock::now();
   eval::run_parallel(
-      static_cast<int>(todo.size()), jobs,
+      static_cast<int>(jobs_todo.size()), jobs,
       [&](int k) {
         const int i = order[k];
         StudyRow& row = result.rows[i];
-        row.experiment = todo[i];
-        row.run_dir = (std::filesystem::path(opt.out_dir) / todo[i].scenario).string();
+        row.experiment = jobs_todo[i].experiment;
+        row.variant = jobs_todo[i].variant.name;
+        row.run_dir = (std::filesystem::path(opt.out_dir) / name_of(i)).string();
         RunOptions ro;
         ro.out_dir = row.run_dir;
-        const RunResult r = run_scenario(scenarios[i], ro);
+        const RunResult r = run_scenario(jobs_todo[i].scenario, ro);
         if (r.metrics.robots.empty())
-          throw Error(scenarios[i].path, 0, "the scenario has no robot");
+          throw Error(jobs_todo[i].scenario.path, 0, "the scenario has no robot");
         row.ours = r.metrics.robots.front();
         row.sim_time_s = r.metrics.sim_time_s;
         row.wall_time_s = r.metrics.wall_time_s;
       },
-      [&](int k) { return todo[order[k]].scenario; },
+      [&](int k) { return name_of(order[k]); },
       opt.progress ? std::function<void(const eval::JobProgress&)>(eval::print_progress_bar)
                    : nullptr);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -126,7 +310,10 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
   return result;
 }
 
-std::string thesis_study_summary(const std::vector<StudyRow>& rows) {
+std::string thesis_study_summary(const std::vector<StudyRow>& all_rows) {
+  std::vector<StudyRow> rows;
+  for (const auto& r : all_rows)
+    if (r.variant == "literal") rows.push_back(r);
   std::vector<double> laser_sections, sonar_sections, laser_err, sonar_err;
   int sonar_s6 = 0, sonar_s6_colliding = 0, laser_colliding = 0;
   for (const auto& r : rows) {
@@ -196,30 +383,85 @@ std::string thesis_study_summary(const std::vector<StudyRow>& rows) {
   return s;
 }
 
+namespace {
+std::string cell_of(const StudyRow& r) {
+  return fmt::format("{} ({}); {} coll.; {:.3g} %", sections_text(r.ours),
+                     r.ours.sections_entered.size(), r.ours.collisions,
+                     r.ours.thesis_error_pct_max);
+}
+}  // namespace
+
 std::string thesis_study_markdown(const StudyResult& res) {
   std::string m = "# The thesis study: chapter 9 rerun\n\n";
   double sim = 0;
   for (const auto& r : res.rows) sim += r.sim_time_s;
-  m += fmt::format("{} experiments, {:.0f} simulated minutes in {:.1f} s of wall time.\n\n",
+  m += fmt::format("{} runs, {:.0f} simulated minutes in {:.1f} s of wall time.\n\n",
                    res.rows.size(), sim / 60.0, res.wall_time_s);
-  m += "| experiment | proto | sensor | start | min | sections (thesis) | sections (ours) | max "
-       "error % (thesis) | max error % (ours) | position error max m | collisions (thesis) | "
+  // The row table: one line per experiment, its readings side by side.
+  std::vector<std::string> names;
+  std::vector<std::pair<std::string, std::string>> meanings;
+  for (const auto& r : res.rows)
+    if (std::find(names.begin(), names.end(), r.variant) == names.end()) {
+      names.push_back(r.variant);
+      for (const auto& v : thesis_variants(r.experiment))
+        if (v.name == r.variant) meanings.emplace_back(v.name, v.meaning);
+    }
+  m += "## Row table\n\nEach cell: sections entered (count); collision episodes; max "
+       "accumulated error. Verdict: the literal reading against the thesis (same sections, "
+       "collisions seen or not); cause: what differs, and which named reading gives the "
+       "thesis's conclusion instead. Readings:\n\n";
+  for (const auto& [n, meaning] : meanings) m += fmt::format("- `{}`: {}\n", n, meaning);
+  m += "\n| experiment | thesis (seed lines) |";
+  for (const auto& n : names) m += " " + n + " |";
+  m += " verdict | cause |\n|---|---|";
+  for (std::size_t i = 0; i < names.size(); ++i) m += "---|";
+  m += "---|---|\n";
+  std::vector<std::string> done;
+  for (const auto& lit : res.rows) {
+    const auto& e = lit.experiment;
+    if (lit.variant != "literal") continue;
+    m += fmt::format("| {} | {} ({}); {}; {} ({}) |", e.scenario,
+                     fmt::join(e.thesis_section_set, ", "), e.thesis_sections,
+                     e.thesis_collisions ? "collisions" : "no collision", bound_text(e),
+                     e.seed_lines);
+    std::vector<std::string> matching;
+    for (const auto& n : names) {
+      const StudyRow* found = nullptr;
+      for (const auto& r : res.rows)
+        if (r.experiment.scenario == e.scenario && r.variant == n) found = &r;
+      m += found ? " " + cell_of(*found) + " |" : " - |";
+      if (found && n != "literal" && thesis_difference(e, found->ours).empty())
+        matching.push_back(n);
+    }
+    const std::string diff = thesis_difference(e, lit.ours);
+    std::string cause = diff.empty() ? "-" : diff;
+    if (!diff.empty())
+      cause += matching.empty()
+                   ? "; no named reading gives the thesis's sections"
+                   : fmt::format("; the thesis's conclusion with {}", fmt::join(matching, ", "));
+    m += fmt::format(" {} | {} |\n", diff.empty() ? "same conclusion" : "differs", cause);
+  }
+  m += "\n## Every run\n\n";
+  m += "| experiment | reading | proto | sensor | start | min | sections (thesis) | sections "
+       "(ours) | "
+       "max error % (thesis) | max error % (ours) | position error max m | collisions (thesis) | "
        "collisions (ours) | nodes |\n";
-  m += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  m += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : res.rows) {
     const auto& e = r.experiment;
     m += fmt::format(
-        "| {} | {} | {} | {} | {} | {} ({}) | {} ({}) | {} | {:.3f}{} | {:.3f} | {} | {} | {} |\n",
-        e.scenario, e.prototype, e.sensor, e.start_section, e.minutes, e.thesis_sections,
+        "| {} | {} | {} | {} | {} | {} | {} ({}) | {} ({}) | {} | {:.3f}{} | {:.3f} | {} | {} | {} "
+        "|\n",
+        e.scenario, r.variant, e.prototype, e.sensor, e.start_section, e.minutes, e.thesis_sections,
         e.thesis_sections_text, r.ours.sections_entered.size(), sections_text(r.ours),
         bound_text(e), r.ours.thesis_error_pct_max,
         within_bound(e, r.ours.thesis_error_pct_max) ? "" : " (outside)",
         r.ours.position_error_m_max, e.thesis_collisions ? "yes" : "none reported",
         r.ours.collisions, r.ours.nodes);
   }
-  m += "\n## Summary\n\n" + thesis_study_summary(res.rows);
+  m += "\n## Summary (literal readings)\n\n" + thesis_study_summary(res.rows);
   m += "\nEach run's directory (metrics.json, plots, report.html) is beside this file, named after "
-       "the experiment.\n";
+       "the experiment (and `--reading` for the named alternatives).\n";
   return m;
 }
 
@@ -230,19 +472,19 @@ std::string thesis_study_csv(const StudyResult& res) {
       "thesis_error_bound_pct,thesis_error_above,ours_thesis_error_pct_max,within_thesis_bound,"
       "ours_position_error_m_max,ours_ate_rmse_m,thesis_collisions,ours_collisions,ours_nodes,ours_"
       "distance_m,"
-      "sim_time_s,wall_time_s\n";
+      "sim_time_s,wall_time_s,reading\n";
   for (const auto& r : res.rows) {
     const auto& e = r.experiment;
     std::string list;
     for (const auto& s : r.ours.sections_entered) list += (list.empty() ? "" : " ") + s.section;
     c += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{:.6f},{},{:.6f},{:.6f},{},{},{},{:.4f},{:.3f},{:.3f}\n",
+        "{},{},{},{},{},{},{},{},{},{},{:.6f},{},{:.6f},{:.6f},{},{},{},{:.4f},{:.3f},{:.3f},{}\n",
         e.scenario, e.prototype, e.sensor, e.start_section, e.minutes, e.thesis_sections,
         r.ours.sections_entered.size(), list, e.thesis_error_bound_pct,
         e.thesis_error_above ? "true" : "false", r.ours.thesis_error_pct_max,
         within_bound(e, r.ours.thesis_error_pct_max) ? "true" : "false",
         r.ours.position_error_m_max, r.ours.ate_rmse_m, e.thesis_collisions ? "true" : "false",
-        r.ours.collisions, r.ours.nodes, r.ours.distance_m, r.sim_time_s, r.wall_time_s);
+        r.ours.collisions, r.ours.nodes, r.ours.distance_m, r.sim_time_s, r.wall_time_s, r.variant);
   }
   return c;
 }

@@ -23,13 +23,27 @@ struct ThesisExperiment {
   bool thesis_error_above = false;    ///< true: "> bound" (collisions); false: "< bound"
   bool thesis_collisions = false;     ///< collisions the thesis reports (seen in Webots)
   std::string thesis_note;
+  std::vector<std::string> thesis_section_set;  ///< the sections the thesis names, in its order
+  std::string seed_lines;  ///< where in the seed text the figures are ("l.955")
 };
+
+/// A reading of the text other than the literal one, as --set overrides of a row's scenario.
+struct ThesisVariant {
+  std::string name;     ///< "literal" for the scenario as it is
+  std::string meaning;  ///< one line for study.md
+  std::vector<std::string> overrides;
+};
+
+/// The readings run for a row: "literal" first, then the named alternatives that apply to it
+/// (prototype 1: ring-60, dead-end-70cm, mixed-30; sonar rows: hcsr04; every row: 32ms).
+std::vector<ThesisVariant> thesis_variants(const ThesisExperiment& e);
 
 /// The table of FACTS.md section 5, in its order.
 const std::vector<ThesisExperiment>& thesis_experiments();
 
 struct StudyRow {
   ThesisExperiment experiment;
+  std::string variant = "literal";  ///< a name of thesis_variants()
   eval::RobotMetrics ours;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
@@ -43,6 +57,8 @@ struct StudyOptions {
   bool progress = true;
   /// Only these experiments (scenario stems); empty = all twelve.
   std::vector<std::string> only;
+  /// Run the named alternatives of every row beside the literal reading.
+  bool variants = true;
 };
 
 struct StudyResult {
@@ -57,6 +73,9 @@ StudyResult run_thesis_study(const StudyOptions& options);
 
 /// The summary paragraph, generated from the rows (laser vs sonar, collisions, differences).
 std::string thesis_study_summary(const std::vector<StudyRow>& rows);
+/// Same conclusion as the thesis: the same set of sections entered and collisions seen or not
+/// (the thesis reports collisions it saw); "" when so, else what differs.
+std::string thesis_difference(const ThesisExperiment& e, const eval::RobotMetrics& ours);
 std::string thesis_study_markdown(const StudyResult& result);
 std::string thesis_study_csv(const StudyResult& result);
 
