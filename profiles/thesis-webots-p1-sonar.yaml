@@ -1,6 +1,7 @@
 # The thesis Webots robot with the prototype 1 sensor base and sonars.
 name: thesis-webots-p1-sonar
 control_step_s: 0.003           # Webots basicTimeStep of the thesis controllers
+point_correction_m: 0.04        # the thesis point map subtracts 4 cm from each distance (FACTS.md 1.4)
 body:
   radius_m: 0.078               # collision cylinder of the sensor base (the body itself is 0.075)
   mass_kg: 0.34                 # Webots default density 1000 kg/m3 over the body cylinder, plus wheels

@@ -19,6 +19,7 @@ namespace swarmmap::agent::testing {
 inline RobotDescription thesis_robot_ring(const std::array<double, 6>& deg) {
   RobotDescription d;
   d.name = "thesis-test";
+  d.point_correction_m = 0.04;  // the thesis profiles' point_correction_m
   d.wheel_radius_m = 0.035;
   d.axle_length_m = 0.14;
   d.odometry_axle_m = 0.1497;

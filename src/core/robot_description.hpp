@@ -138,6 +138,9 @@ struct RobotDescription {
   BumperSpec bumper;
   GyroSpec gyro;
   MotionModelSpec motion;
+  /// Subtracted from each distance by the thesis point map unless the scenario sets
+  /// behaviour.mapping.correction_m (m): the thesis robot's 4 cm; 0 = points on the surface.
+  double point_correction_m = 0.0;
 };
 
 }  // namespace swarmmap

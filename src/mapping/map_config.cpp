@@ -1,5 +1,7 @@
 #include "mapping/map_config.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "core/config_table.hpp"
@@ -20,12 +22,26 @@ const ConfigTable<MapConfig>& table() {
     x.choice(
         "sensors", [](auto& c) -> auto& { return c.sensors; }, subsets,
         "the distance sensors that make points (thesis subsets)");
-    x.number(
-        "ring_radius_m", [](auto& c) -> auto& { return c.points.ring_radius_m; }, 0.0, 1.0,
-        "added to each sensor distance (m)");
-    x.number(
-        "correction_m", [](auto& c) -> auto& { return c.points.correction_m; }, 0.0, 1.0,
-        "subtracted from each distance (m; the thesis's 4 cm)");
+    // Unset (NaN) = the profile's (ObstaclePointConfig); written back only when set, which
+    // runner/scenario.cpp does when every robot's profile gives the same value.
+    auto from_profile = [&x](const char* key, double ObstaclePointConfig::*field,
+                             const char* meaning) {
+      x.custom(
+          key, "[0, 1]; default: the profile's", meaning,
+          [key, field](ConfigNode& n, MapConfig& c) {
+            if (!n.has(key)) return;
+            c.points.*field = n.get_in_range(key, 0.0, 0.0, 1.0);
+          },
+          [key, field](const MapConfig& c, YAML::Node& n) {
+            if (!std::isnan(c.points.*field)) n[key] = c.points.*field;
+          });
+    };
+    from_profile("ring_radius_m", &ObstaclePointConfig::ring_radius_m,
+                 "added to each sensor distance (m); unset: each sensor's mount distance from the "
+                 "centre (0.08 on the thesis robot)");
+    from_profile("correction_m", &ObstaclePointConfig::correction_m,
+                 "subtracted from each distance (m); unset: the profile's point_correction_m "
+                 "(the thesis profiles' 4 cm, 0 elsewhere)");
     x.flag(
         "skip_nothing_seen", [](auto& c) -> auto& { return c.points.skip_nothing_seen; },
         "a reading at the table's far end makes no point");

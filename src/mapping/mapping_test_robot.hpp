@@ -10,6 +10,7 @@ namespace swarmmap::mapping::testing {
 inline RobotDescription thesis_robot() {
   RobotDescription d;
   d.name = "thesis-test";
+  d.point_correction_m = 0.04;  // the thesis profiles' point_correction_m
   const double deg[6] = {0, -45, -90, 180, 90, 45};
   for (int k = 0; k < 6; ++k) {
     DistanceSensorSpec s;

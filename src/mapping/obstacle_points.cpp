@@ -35,7 +35,12 @@ ObstaclePointExtractor::ObstaclePointExtractor(const RobotDescription& descripti
       selected_.push_back(k);
     }
   }
-  if (config_.ring_radius_m < 0 || config_.correction_m < 0 || config_.nothing_seen_margin_m < 0 ||
+  correction_m_ =
+      std::isnan(config_.correction_m) ? description.point_correction_m : config_.correction_m;
+  for (const auto& spec : description.distance_sensors)
+    rings_m_.push_back(std::isnan(config_.ring_radius_m) ? spec.mount.position.norm()
+                                                         : config_.ring_radius_m);
+  if (config_.ring_radius_m < 0 || correction_m_ < 0 || config_.nothing_seen_margin_m < 0 ||
       !(config_.nothing_seen_sigmas >= 0))
     throw Error("obstacle points: ring radius, correction, margin and sigmas must be >= 0");
   for (const auto& spec : description.distance_sensors) {
@@ -49,7 +54,7 @@ ObstaclePointExtractor::ObstaclePointExtractor(const RobotDescription& descripti
 }
 
 double ObstaclePointExtractor::centre_distance_m(int k, double value) const {
-  return models_[k].distance_m(value) + config_.ring_radius_m - config_.correction_m;
+  return models_[k].distance_m(value) + rings_m_[k] - correction_m_;
 }
 
 int ObstaclePointExtractor::append(const Pose2& pose, const std::vector<double>& values,

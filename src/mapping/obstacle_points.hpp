@@ -3,10 +3,14 @@
 //   (x + d cos(phi + a_k), y + d sin(phi + a_k)),
 // a_k being the sensor's mount yaw (0, -45, -90, 180, +90, +45 deg for ds_0..ds_5 on prototype 2).
 // d is measured from the robot centre: the sensor's own distance plus the ring radius (the
-// controllers add 8 cm), minus the thesis's 4 cm correction. Readings at the far end of the table
+// controllers add 8 cm), minus the thesis's 4 cm correction. Both default to the robot's profile
+// (issue 14 item 11): the ring radius is each sensor's mount distance from the centre, the
+// correction the profile's `point_correction_m` (0.04 on the thesis profiles, 0 elsewhere, so
+// that a point lies on the surface it came from). Readings at the far end of the table
 // (199 cm and more on the 2 m table) mean "nothing seen" and give no point.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,8 +21,12 @@
 namespace swarmmap::mapping {
 
 struct ObstaclePointConfig {
-  double ring_radius_m = 0.08;          ///< added to each sensor distance (sensor ring radius, m)
-  double correction_m = 0.04;           ///< subtracted from each distance (thesis: 4 cm); 0 = off
+  /// Added to each sensor distance (m); NaN (unset) = each sensor's own mount distance from the
+  /// robot centre (0.08 on the thesis robot).
+  double ring_radius_m = std::numeric_limits<double>::quiet_NaN();
+  /// Subtracted from each distance (m); NaN (unset) = the profile's point_correction_m (the
+  /// thesis profiles: 4 cm; others 0).
+  double correction_m = std::numeric_limits<double>::quiet_NaN();
   bool skip_nothing_seen = true;        ///< the 199 cm rule
   double nothing_seen_margin_m = 0.01;  ///< "nothing seen" = distance >= table max - margin (m)
   /// A generic or infra-red sensor (the VL53L0X class: its "nothing there" is the table's far
@@ -50,6 +58,9 @@ class ObstaclePointExtractor {
   double centre_distance_m(int k, double value) const;
 
   const ObstaclePointConfig& config() const { return config_; }
+  /// The ring radius and correction used for sensor k (m), the profile's where unset.
+  double ring_radius_m(int k) const { return rings_m_[k]; }
+  double correction_m() const { return correction_m_; }
 
  private:
   ObstaclePointConfig config_;
@@ -57,6 +68,8 @@ class ObstaclePointExtractor {
   std::vector<DistanceSensorModel> models_;
   std::vector<double> angles_rad_;
   std::vector<double> margins_m_;  ///< per sensor, see nothing_seen_sigmas
+  std::vector<double> rings_m_;    ///< per sensor, see ObstaclePointConfig::ring_radius_m
+  double correction_m_ = 0.0;
 };
 
 }  // namespace swarmmap::mapping

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -127,6 +128,67 @@ TEST(ObstaclePoints, NothingSeenOnANoisyToFMakesNoPoints) {
   EXPECT_DOUBLE_EQ(thesis.nothing_seen_margin_m(0), 0.01);
   std::vector<Vec2> tp;
   EXPECT_EQ(thesis.append(Pose2(0, 0, 0), {199.0, 198.9}, tp), 1);
+}
+
+// Issue 14 item 11: the thesis's 4 cm correction belongs to the thesis profiles. A 3pi+-class
+// ring (six sensors at the prototype-2 angles, 0.045 m from the centre, a linear 2 m table in mm,
+// no correction in its profile) with the default settings puts each point on the wall its ray
+// hit. Readings are exact ray lengths from each sensor's mount to the walls of a 2 m square room,
+// so any error is the map's: the old defaults (ring 0.08 m, correction 0.04 m) put every point
+// 5 mm short; the thesis robot keeps its 4 cm.
+TEST(ObstaclePoints, DefaultsPutANonThesisRobotsPointsOnTheSurface) {
+  RobotDescription d;
+  const double deg[6] = {0, -45, -90, 180, 90, 45};
+  for (int k = 0; k < 6; ++k) {
+    DistanceSensorSpec s;
+    s.name = "ds_" + std::to_string(k);
+    s.mount = Pose2(Vec2::from_angle(deg[k] * kPi / 180) * 0.045, deg[k] * kPi / 180);
+    s.lookup_table = {{0, 0, 0}, {2, 2000, 0}};
+    s.type = DistanceSensorType::Generic;
+    d.distance_sensors.push_back(s);
+  }
+  const double L = 2.0;
+  auto wall_distance = [L](Vec2 p) {
+    return std::min({std::abs(p.x), std::abs(p.y), std::abs(L - p.x), std::abs(L - p.y)});
+  };
+  auto ray_to_wall = [L](Vec2 o, double a) {  // from o inside the room along heading a
+    const double c = std::cos(a), s = std::sin(a);
+    double t = 1e9;
+    if (c > 1e-12) t = std::min(t, (L - o.x) / c);
+    if (c < -1e-12) t = std::min(t, -o.x / c);
+    if (s > 1e-12) t = std::min(t, (L - o.y) / s);
+    if (s < -1e-12) t = std::min(t, -o.y / s);
+    return t;
+  };
+  for (const bool thesis : {false, true}) {
+    if (thesis) d.point_correction_m = 0.04;
+    const ObstaclePointExtractor ex(d, ObstaclePointConfig{});
+    EXPECT_DOUBLE_EQ(ex.correction_m(), thesis ? 0.04 : 0.0);
+    EXPECT_NEAR(ex.ring_radius_m(3), 0.045, 1e-15);
+    Rng rng(11);
+    std::vector<double> err;
+    for (int i = 0; i < 400; ++i) {
+      const Pose2 pose(0.3 + 1.4 * rng.uniform(), 0.3 + 1.4 * rng.uniform(),
+                       kPi * (2 * rng.uniform() - 1));
+      std::vector<double> values;
+      for (const auto& s : d.distance_sensors) {
+        values.push_back(1000.0 *
+                         ray_to_wall(pose.transform(s.mount.position), pose.yaw + s.mount.yaw));
+      }
+      std::vector<Vec2> pts;
+      ex.append(pose, values, pts);
+      for (const Vec2& q : pts) err.push_back(wall_distance(q));
+    }
+    ASSERT_GT(err.size(), 1000u);
+    std::sort(err.begin(), err.end());
+    const double median = err[err.size() / 2], p95 = err[err.size() * 95 / 100];
+    if (thesis) {
+      EXPECT_NEAR(median, 0.04, 0.005);  // the thesis rule: about 4 cm in front of the wall
+    } else {
+      EXPECT_LT(median, 1e-6);
+      EXPECT_LT(p95, 1e-6);
+    }
+  }
 }
 
 }  // namespace

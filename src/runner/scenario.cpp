@@ -88,6 +88,30 @@ void read_world_bitmap(ConfigNode& root, Scenario& s) {
   b->finish();
 }
 
+// The point map's ring radius and correction default to the profiles'
+// (mapping/obstacle_points.hpp): when every robot's profile gives the same value, it is written
+// into the settings, so that scenario.resolved.yaml lists it; otherwise each robot's extractor
+// takes its own profile's.
+void resolve_point_settings(Scenario& s) {
+  mapping::ObstaclePointConfig& pc = s.behaviour.mapping.points;
+  auto common = [&s](auto per_robot) {
+    const double v = per_robot(s.robots[0].loaded.description);
+    for (const ScenarioRobot& r : s.robots)
+      if (per_robot(r.loaded.description) != v) return std::numeric_limits<double>::quiet_NaN();
+    return v;
+  };
+  if (std::isnan(pc.correction_m))
+    pc.correction_m = common([](const RobotDescription& d) { return d.point_correction_m; });
+  if (std::isnan(pc.ring_radius_m))
+    pc.ring_radius_m = common([](const RobotDescription& d) {
+      if (d.distance_sensors.empty()) return 0.0;
+      const double r = d.distance_sensors[0].mount.position.norm();
+      for (const DistanceSensorSpec& k : d.distance_sensors)
+        if (k.mount.position.norm() != r) return std::numeric_limits<double>::quiet_NaN();
+      return r;
+    });
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& name,
@@ -173,6 +197,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     t->finish();
   }
   root.finish();
+  resolve_point_settings(s);
   if (s.dt_s == 0.0)
     s.dt_s = s.robots[0].loaded.control_step_s > 0 ? s.robots[0].loaded.control_step_s : 0.003;
   return s;

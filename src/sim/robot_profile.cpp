@@ -120,6 +120,7 @@ RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name
   d.name = root.get<std::string>("name", default_name);
   (void)root.find("description");  // free text for people
   p.control_step_s = root.get_in_range("control_step_s", 0.0, 1e-5, 1.0);
+  d.point_correction_m = root.get_in_range("point_correction_m", 0.0, 0.0, 1.0);
 
   ConfigNode body = root.at("body");
   body.require_map();
