@@ -181,6 +181,8 @@ ControllerStudyResult run_controller_study(const ControllerStudyOptions& opt) {
   const auto cases = route_cases();
   std::vector<std::string> controllers{"thesis_pid", "lqr", "pure_pursuit"};
   ControllerStudyResult res;
+  res.profile = opt.profile;
+  res.robot = robot;
   res.trials.resize(cases.size() * controllers.size());
   const auto t0 = std::chrono::steady_clock::now();
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -206,10 +208,29 @@ ControllerStudyResult run_controller_study(const ControllerStudyOptions& opt) {
 
 std::string controller_study_markdown(const ControllerStudyResult& r) {
   std::string m = "# Controller study: the same routes, every follower\n\n";
-  m += "Routes planned on the true map (A*, 8-connected, 5 cm cells, inflated by the robot radius, "
-       "smoothed); the thesis robot (profile thesis-webots) follows each in the simulator, fed its "
-       "true pose so that only the controller is measured. Tracking error: distance of the true "
-       "axle centre to the planned route, sampled every 30 ms.\n\n";
+  const RobotDescription& d = r.robot;
+  m += fmt::format(
+      "Routes planned on the true map (A*, 8-connected, 5 cm cells, inflated by the robot radius, "
+      "smoothed); the robot of profile {} (body radius {:.4g} m, wheel radius {:.4g} m, axle "
+      "{:.4g} m, wheels up to {:.4g} rad/s = {:.3g} m/s) follows each in the simulator, fed its "
+      "true pose so that only the controller is measured. Tracking error: distance of the true "
+      "axle centre to the planned route, sampled every 30 ms.\n\n",
+      r.profile, d.body_radius_m, d.wheel_radius_m, d.axle_length_m, d.max_wheel_speed_rad_s,
+      d.max_wheel_speed_rad_s * d.wheel_radius_m);
+  // The thesis PID's gains are the thesis's, for the thesis robot (0.035 m wheels, 0.14 m axle,
+  // 10 rad/s): they are not scaled to another profile, and the report says so with its ratios.
+  const RobotDescription thesis;  // the struct's defaults are the thesis robot's wheels
+  if (std::abs(d.wheel_radius_m - thesis.wheel_radius_m) > 1e-9 ||
+      std::abs(d.axle_length_m - thesis.axle_length_m) > 1e-9 ||
+      std::abs(d.max_wheel_speed_rad_s - thesis.max_wheel_speed_rad_s) > 1e-9)
+    m += fmt::format(
+        "thesis_pid keeps the thesis's gains, tuned for the thesis robot (wheel radius {:.3g} m, "
+        "axle {:.3g} m, {:.3g} rad/s): they are not scaled to this profile, whose wheel radius is "
+        "{:.2f}x, axle {:.2f}x and top wheel speed {:.2f}x the thesis robot's, so its trials here "
+        "measure the thesis controller as written on another robot, not a tuned one.\n\n",
+        thesis.wheel_radius_m, thesis.axle_length_m, thesis.max_wheel_speed_rad_s,
+        d.wheel_radius_m / thesis.wheel_radius_m, d.axle_length_m / thesis.axle_length_m,
+        d.max_wheel_speed_rad_s / thesis.max_wheel_speed_rad_s);
   m += "| map | route | route m | controller | reached | time to goal s | tracking RMSE m | "
        "tracking max m | final error m | collisions |\n";
   m += "|---|---|---|---|---|---|---|---|---|---|\n";
@@ -243,10 +264,11 @@ std::string controller_study_csv(const ControllerStudyResult& r) {
       "map,route,route_length_m,controller,reached,end_reason,time_to_goal_s,tracking_rmse_m,"
       "tracking_max_m,final_error_m,collisions\n";
   for (const auto& t : r.trials)
-    c += fmt::format("{},\"{}\",{:.4f},{},{},{},{:.3f},{:.5f},{:.5f},{:.5f},{}\n", t.map, t.route,
+    // A trial that never arrived has no time to goal: an empty field, not 0.
+    c += fmt::format("{},\"{}\",{:.4f},{},{},{},{},{:.5f},{:.5f},{:.5f},{}\n", t.map, t.route,
                      t.route_length_m, t.controller, t.reached ? "true" : "false", t.end_reason,
-                     t.time_to_goal_s, t.tracking_rmse_m, t.tracking_max_m, t.final_error_m,
-                     t.collisions);
+                     t.reached ? fmt::format("{:.3f}", t.time_to_goal_s) : "", t.tracking_rmse_m,
+                     t.tracking_max_m, t.final_error_m, t.collisions);
   return c;
 }
 

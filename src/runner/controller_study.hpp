@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/robot_description.hpp"
 #include "core/vec2.hpp"
 
 namespace swarmmap::runner {
@@ -35,6 +36,9 @@ struct ControllerStudyOptions {
 
 struct ControllerStudyResult {
   std::vector<ControllerTrial> trials;
+  /// The profile the trials drove (the report's text is derived from it, issue 14 item 12).
+  std::string profile = "thesis-webots";
+  RobotDescription robot;
   double wall_time_s = 0.0;
   std::string markdown_path, csv_path;
 };
