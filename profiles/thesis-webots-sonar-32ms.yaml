@@ -6,6 +6,7 @@ name: thesis-webots-sonar-32ms
 webots_step:                     # the .wbt: WorldInfo {} (basicTimeStep 32 ms), controllers step(3)
   basic_time_step_ms: 32
   controller_step_ms: 3          # -> one controller step per 32 ms (sim/webots_step.hpp)
+point_correction_m: 0.04        # the thesis point map subtracts 4 cm from each distance (FACTS.md 1.4)
 body:
   radius_m: 0.078               # collision cylinder of the sensor base (the body itself is 0.075)
   mass_kg: 0.34                 # Webots default density 1000 kg/m3 over the body cylinder, plus wheels
