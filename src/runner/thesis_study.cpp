@@ -434,7 +434,15 @@ std::string thesis_study_markdown(const StudyResult& res) {
       const StudyRow* found = nullptr;
       for (const auto& r : res.rows)
         if (r.experiment.scenario == e.scenario && r.variant == n) found = &r;
-      m += found ? " " + cell_of(*found) + " |" : " - |";
+      // Appended piece by piece: GCC 12's -Wrestrict misreads `" " + string&&` here (a false
+      // positive of its memcpy overlap check).
+      if (found) {
+        m += ' ';
+        m += cell_of(*found);
+        m += " |";
+      } else {
+        m += " - |";
+      }
       if (found && n != "literal" && thesis_difference(e, found->ours).empty())
         matching.push_back(n);
     }

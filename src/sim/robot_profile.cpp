@@ -134,6 +134,7 @@ RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name
     p.control_step_s =
         webots_control_period_ms(p.webots_controller_step_ms, p.webots_basic_time_step_ms) / 1000.0;
   }
+  d.point_correction_m = root.get_in_range("point_correction_m", 0.0, 0.0, 1.0);
 
   ConfigNode body = root.at("body");
   body.require_map();
