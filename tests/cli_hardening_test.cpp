@@ -171,10 +171,15 @@ TEST(CliHardening, MisspeltRequiredKeysAreReportedAtTheirOwnLine) {
                         {"w.yaml:3: unknown key 'radus'", "(did you mean 'radius'?)"});
   // A profile's required key, misspelt.
   std::string profile = slurp(repo_root() + "/profiles/thesis-webots.yaml");
-  profile.replace(profile.find("  radius_m: 0.078"), 17, "  radus_m: 0.078 ");
+  const std::size_t at = profile.find("  radius_m: 0.078");
+  ASSERT_NE(at, std::string::npos);
+  profile.replace(at, 17, "  radus_m: 0.078 ");
+  // Its line in the profile (1-based), whatever lines come before it.
+  const long line = 1 + std::count(profile.begin(), profile.begin() + static_cast<long>(at), '\n');
   const std::string p = write(dir, "p.yaml", profile);
   expect_one_line_error(run_cli({"probe", map1_path(), "--robot", p, "--pose", "0,0,0"}),
-                        {"p.yaml:5: unknown key 'radus_m' in 'body' (did you mean 'radius_m'?)"});
+                        {"p.yaml:" + std::to_string(line) +
+                         ": unknown key 'radus_m' in 'body' (did you mean 'radius_m'?)"});
   std::filesystem::remove_all(dir);
 }
 

@@ -373,11 +373,12 @@ TEST(RunDirectory, OutputsFollowSymlinksAndWriteFifosDevicesAndDashInPlace) {
   };
   const std::string d = make_temp_dir("special");
   ASSERT_EQ(with(d + "/plain.json").exit_code, 0);
-  // The plan's JSON without its timing (the one field that differs from run to run).
+  // The plan's JSON without its timings (the fields that differ from run to run).
   auto plan_json = [](const std::string& text) {
     if (!nlohmann::json::accept(text)) return nlohmann::json();
     nlohmann::json j = nlohmann::json::parse(text);
     j.erase("time_us");
+    j.erase("setup_us");
     return j;
   };
   const nlohmann::json expected = plan_json(slurp(d + "/plain.json"));
