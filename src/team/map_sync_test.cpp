@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "team/grid_compare_test_util.hpp"
+
 #include <memory>
 
 #include "core/rng.hpp"
@@ -24,14 +26,6 @@ ScanUpdate random_scan(Rng& rng) {
     s.free.push_back({from, to});
   }
   return s;
-}
-
-int differing_cells(const OccupancyGrid& a, const OccupancyGrid& b) {
-  const mapping::CellBox box = a.window().united(b.window());
-  int n = 0;
-  for (int y = box.y0; y < box.y1; ++y)
-    for (int x = box.x0; x < box.x1; ++x) n += a.log_odds(x, y) != b.log_odds(x, y);
-  return n;
 }
 
 // Robot 0 maps and shares with robot 1 over TeamLinks (the protocol runs alongside), through a

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "team/grid_compare_test_util.hpp"
+
 #include <memory>
 
 #include "core/rng.hpp"
@@ -15,14 +17,6 @@ namespace swarmmap::team {
 namespace {
 
 using mapping::OccupancyGrid;
-
-int differing_cells(const OccupancyGrid& a, const OccupancyGrid& b) {
-  const mapping::CellBox box = a.window().united(b.window());
-  int n = 0;
-  for (int y = box.y0; y < box.y1; ++y)
-    for (int x = box.x0; x < box.x1; ++x) n += a.log_odds(x, y) != b.log_odds(x, y);
-  return n;
-}
 
 // Three robots 1.5 m apart along x (known start offsets), each mapping a fan of 20 beams of
 // 0.8 m in its own frame, over a lossless loopback network, 0.1 s steps.
