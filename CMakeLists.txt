@@ -101,6 +101,11 @@ swarmmap_module(explore DEPS swarmmap_core swarmmap_mapping swarmmap_planning)
 if(TARGET explore_tests)
   target_link_libraries(explore_tests PRIVATE swarmmap_world)
 endif()
+# The map alignment test on thesis map 1 builds robot grids with the simulator's ray caster (the
+# test knows the truth; the mapping library does not link sim/ or world/).
+if(TARGET mapping_tests)
+  target_link_libraries(mapping_tests PRIVATE swarmmap_sim swarmmap_world)
+endif()
 swarmmap_module(team DEPS swarmmap_core swarmmap_mapping ZLIB::ZLIB)
 swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping swarmmap_planning
                 swarmmap_control swarmmap_explore swarmmap_team swarmmap_slam)

@@ -1,0 +1,117 @@
+// Map alignment on thesis map 1 with grids built as robots build them: the simulator's ray caster
+// (sim::RayCaster, what the simulated distance sensors and lidar cast against) on map 1's
+// geometry, a 360-beam lidar with range noise, the inverse sensor model (add_ray_reading) into
+// each robot's log-odds grid, each robot in its own frame (its start pose, unknown to the other),
+// scanning from poses across its part of the map with a small localisation error per scan.
+// The aligner sees only the two grids; the test knows the start poses and scores the transform.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "core/angle.hpp"
+#include "core/rng.hpp"
+#include "mapping/inverse_sensor_model.hpp"
+#include "mapping/map_alignment.hpp"
+#include "sim/ray_caster.hpp"
+#include "sim/static_geometry.hpp"
+#include "sim/thesis_map1_fixture.hpp"
+
+namespace swarmmap::mapping {
+namespace {
+
+struct Map1 {
+  world::World world = sim::thesis_map1_world();
+  sim::StaticGeometry geometry{world};
+  sim::RayCaster caster{geometry, 0.25};
+};
+
+// A robot starting at `start` (world) scans `scans` times from random free poses (0.1 m clear of
+// every obstacle) of the world region `region`: 360 beams to range_m, range noise sigma 0.01 m,
+// each scan's pose off by N(0, 0.01 m) and N(0, 0.5 deg). Its grid is in its own frame.
+OccupancyGrid robot_grid(const Map1& m, const Pose2& start, const std::function<bool(Vec2)>& region,
+                         double range_m, int scans, std::uint64_t seed) {
+  Rng rng = Rng::stream(seed, "map_alignment_map1");
+  OccupancyGrid grid;
+  ScanUpdate scan;
+  const double sigma = 0.01;
+  int done = 0;
+  while (done < scans) {
+    const Pose2 truth(rng.uniform(-2.4, 2.4), rng.uniform(-2.4, 2.4), rng.uniform(-kPi, kPi));
+    if (!region(truth.position) || !m.caster.disc_is_clear(truth.position, 0.1, -1)) continue;
+    ++done;
+    const Pose2 believed = start.inverse().compose(
+        Pose2(truth.position + Vec2{rng.normal(0, 0.01), rng.normal(0, 0.01)},
+              truth.yaw + deg2rad(rng.normal(0, 0.5))));
+    scan.clear();
+    for (int k = 0; k < 360; ++k) {
+      const double a = deg2rad(k);
+      sim::RayHit hit;
+      const bool found =
+          m.caster.cast(truth.position, Vec2::from_angle(truth.yaw + a), range_m, 0.0, -1, hit);
+      if (found) {
+        const double r = hit.distance_m + rng.normal(0, sigma);
+        add_ray_reading(scan, believed.position, believed.yaw + a, r, false, 2 * sigma);
+      } else {
+        add_ray_reading(scan, believed.position, believed.yaw + a, range_m - 3 * sigma, true, 0.0);
+      }
+    }
+    grid.insert(scan);
+  }
+  return grid;
+}
+
+double position_error(const Pose2& a, const Pose2& b) {
+  return (a.position - b.position).norm();
+}
+double yaw_error_deg(const Pose2& a, const Pose2& b) {
+  return std::abs(rad2deg(wrap_angle(a.yaw - b.yaw)));
+}
+
+TEST(MapAlignmentMap1, RecoversTheRelativeStartPoseOfTwoRobotsThatMappedOverlappingParts) {
+  const Map1 m;
+  // Robot A starts at map 1's first team start (section 1, facing north); robot B at a pose of
+  // section 9 facing south-west. Neither knows the other's.
+  const Pose2 start_a(-2.31867, -2.11749, deg2rad(90));
+  const Pose2 start_b(1.8, 1.2, deg2rad(-120));
+  const Pose2 truth = start_a.inverse().compose(start_b);  // B's frame in A's
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    const OccupancyGrid a = robot_grid(
+        m, start_a, [](Vec2 p) { return p.x < 0.3; }, 2.0, 150, seed);
+    const OccupancyGrid b = robot_grid(
+        m, start_b, [](Vec2 p) { return p.x > -0.5; }, 2.0, 150, seed + 100);
+    const MapAlignment r = align_grids(a, b);
+    std::printf(
+        "map 1 seed %d: error %.4f m %.3f deg, omega %.4f, overlap %lld, occupied agree %lld, "
+        "accepted %d %s\n",
+        static_cast<int>(seed), position_error(r.b_to_a, truth), yaw_error_deg(r.b_to_a, truth),
+        r.omega, static_cast<long long>(r.overlap_cells), static_cast<long long>(r.occupied_agree),
+        r.accepted ? 1 : 0, r.reason.c_str());
+    EXPECT_TRUE(r.accepted) << r.reason;
+    EXPECT_LE(position_error(r.b_to_a, truth), 0.05) << seed;
+    EXPECT_LE(yaw_error_deg(r.b_to_a, truth), 2.0) << seed;
+  }
+}
+
+TEST(MapAlignmentMap1, NeverMergesTwoRobotsThatMappedDisjointParts) {
+  const Map1 m;
+  const Pose2 start_a(-2.31867, -2.11749, deg2rad(90));
+  const Pose2 start_b(1.8, 1.2, deg2rad(-120));
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    // Range 0.8 m from x < -1.2 and from x > 1.2: A's readings end west of x = -0.4, B's east
+    // of x = 0.4; no cell is seen by both.
+    const OccupancyGrid a = robot_grid(
+        m, start_a, [](Vec2 p) { return p.x < -1.2; }, 0.8, 150, seed);
+    const OccupancyGrid b = robot_grid(
+        m, start_b, [](Vec2 p) { return p.x > 1.2; }, 0.8, 150, seed + 100);
+    const MapAlignment r = align_grids(a, b);
+    std::printf("map 1 disjoint seed %d: omega %.4f, overlap %lld, occupied agree %lld: %s\n",
+                static_cast<int>(seed), r.omega, static_cast<long long>(r.overlap_cells),
+                static_cast<long long>(r.occupied_agree), r.reason.c_str());
+    EXPECT_FALSE(r.accepted) << seed;
+  }
+}
+
+}  // namespace
+}  // namespace swarmmap::mapping
