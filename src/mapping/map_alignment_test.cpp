@@ -54,7 +54,8 @@ std::vector<Box> map1() {
 // `region` (and within the arena's outer faces) is Occupied (clamped high) inside a box, else
 // Free (clamped low), as a robot's grid is after many readings.
 OccupancyGrid raster(const std::vector<Box>& world, const Pose2& frame,
-                     const std::function<bool(Vec2)>& region, double extent_m = 6.0) {
+                     const std::function<bool(Vec2)>& region, double extent_m = 6.0,
+                     double half_side_m = 2.6) {
   OccupancyGrid g;
   const double c = g.cell_m();
   const int n = static_cast<int>(extent_m / c);
@@ -62,7 +63,7 @@ OccupancyGrid raster(const std::vector<Box>& world, const Pose2& frame,
   for (int y = -n; y < n; ++y)
     for (int x = -n; x < n; ++x) {
       const Vec2 p = frame.transform({(x + 0.5) * c, (y + 0.5) * c});
-      if (std::abs(p.x) > 2.6 || std::abs(p.y) > 2.6 || !region(p)) continue;
+      if (std::abs(p.x) > half_side_m || std::abs(p.y) > half_side_m || !region(p)) continue;
       bool occ = false;
       for (const Box& b : world) occ = occ || b.contains(p);
       cells(x + n, y + n) = occ ? g.max_log_odds() : g.min_log_odds();
@@ -143,6 +144,38 @@ TEST(MapAlignment, RejectsTwoDisjointPartsOfTheWorld) {
               r.reason.c_str());
   EXPECT_FALSE(r.accepted);
   EXPECT_FALSE(r.reason.empty());
+}
+
+// A corridor 0.5 m wide whose walls have a 0.3 m doorway every 1 m (door centres at integer x):
+// any shift by whole metres, and a half turn about a door or a wall's middle, maps it onto
+// itself. Two grids of it overlap by 2 m.
+TEST(MapAlignment, SelfSimilarCorridorsAreMergedUpToTheirSymmetry) {
+  std::vector<Box> w;
+  for (int k = -4; k < 4; ++k)
+    for (const double y : {-0.25, 0.25}) w.push_back({{k + 0.5, y}, 0.0, 0.7, 0.05});
+  const Pose2 truth(0.5, 0.1, deg2rad(90));
+  const auto near_corridor = [](Vec2 p) { return std::abs(p.y) < 0.6; };
+  const OccupancyGrid a = raster(
+      w, Pose2(), [&](Vec2 p) { return near_corridor(p) && p.x > -2 && p.x < 1; }, 6.0, 4.0);
+  const OccupancyGrid b = raster(
+      w, truth, [&](Vec2 p) { return near_corridor(p) && p.x > -1 && p.x < 2; }, 6.0, 4.0);
+  const MapAlignment r = align_grids(a, b);
+  // The world motion between the found and the true placement of B.
+  const Pose2 d = r.b_to_a.compose(truth.inverse());
+  const double yaw_deg = rad2deg(std::abs(d.yaw));
+  const double shift = d.position.x;
+  std::printf(
+      "corridor: accepted %d omega %.4f overlap %lld, found minus truth: %.3f m %.3f m %.1f deg\n",
+      r.accepted ? 1 : 0, r.omega, static_cast<long long>(r.overlap_cells), d.position.x,
+      d.position.y, yaw_deg);
+  // What the aligner found is the truth or one of the corridor's symmetries: a shift by whole
+  // metres along it (or a half turn about a door or a wall's middle), never anything else.
+  EXPECT_TRUE(yaw_deg < 2.0 || yaw_deg > 178.0) << yaw_deg;
+  EXPECT_NEAR(d.position.y, 0.0, 0.05);
+  EXPECT_NEAR(shift, std::round(shift), 0.05);
+  // The acceptance index cannot tell the symmetries apart: a wrong shift agrees as well as the
+  // right one. This records which one omega accepted (docs/mapping.md).
+  EXPECT_TRUE(r.accepted) << r.reason;
 }
 
 TEST(MapAlignment, AGridWithoutWallsIsRejectedNotAnError) {
