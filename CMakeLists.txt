@@ -107,6 +107,10 @@ if(TARGET mapping_tests)
   target_link_libraries(mapping_tests PRIVATE swarmmap_sim swarmmap_world)
 endif()
 swarmmap_module(team DEPS swarmmap_core swarmmap_mapping ZLIB::ZLIB)
+# The unknown-start-pose team test builds robot grids of map 1 with the simulator's ray caster.
+if(TARGET team_tests)
+  target_link_libraries(team_tests PRIVATE swarmmap_sim swarmmap_world)
+endif()
 swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping swarmmap_planning
                 swarmmap_control swarmmap_explore swarmmap_team swarmmap_slam)
 swarmmap_module(eval DEPS swarmmap_core swarmmap_world)

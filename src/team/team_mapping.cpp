@@ -17,7 +17,9 @@ TeamMapping::TeamMapping(Transport& transport, int id, std::vector<Vec2> start_o
       fused_tx_(transport.packet_bytes(), config.resend_s),
       rx_(config.grid),
       fused_(config.grid),
-      next_fuse_s_(start_s) {}
+      next_fuse_s_(start_s) {
+  if (cfg_.unknown_start_poses) aligner_.emplace(cfg_.alignment);
+}
 
 int TeamMapping::address_of(int id) const {
   for (const Member& m : link_.node().members())
@@ -46,7 +48,11 @@ void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own) {
       if (const mapping::OccupancyGrid* g = from >= 0 ? rx_.replica(from) : nullptr) {
         inherited_ = *g;
         stats_.inherited_known_cells = g->known_cells();
+        if (cfg_.unknown_start_poses) align_inherited(own, from, now_s);
       }
+      // The old master's placements were in its frame, not this robot's.
+      aligned_.clear();
+      next_align_s_.clear();
       next_fuse_s_ = now_s;
     }
     if (e.kind == DsctEvent::Kind::MemberDropped) fused_tx_.forget(e.other);
@@ -77,7 +83,7 @@ void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own) {
 
   if (master) {
     if (now_s >= next_fuse_s_) {
-      fuse(own);
+      fuse(own, now_s);
       next_fuse_s_ = now_s + cfg_.fuse_period_s;
     }
     if (have_fused_)
@@ -89,14 +95,56 @@ void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own) {
   }
 }
 
-void TeamMapping::fuse(const mapping::OccupancyGrid& own) {
+void TeamMapping::align_inherited(const mapping::OccupancyGrid& own, int from, double now_s) {
+  // The inherited grid is in the old master's frame: place it in this robot's, or drop it.
+  const mapping::MapAlignment r = aligner_->align(own, *inherited_);
+  ++stats_.alignments;
+  merge_events_.push_back(
+      {now_s, from, true, r.accepted, r.omega, r.b_to_a, r.overlap_cells, r.reason});
+  if (!r.accepted) {
+    inherited_.reset();
+    return;
+  }
+  ++stats_.alignments_accepted;
+  inherited_ = fuse_log_odds({{&*inherited_, inherited_->window(), r.b_to_a}}, cfg_.grid);
+}
+
+void TeamMapping::align_members(const mapping::OccupancyGrid& own, double now_s) {
+  // Against the fused grid (own and every member placed so far: the more the master knows, the
+  // larger the overlap), or the master's own grid before the first fusion.
+  const mapping::OccupancyGrid& base = have_fused_ ? fused_ : own;
+  for (const Member& m : link_.node().members()) {
+    if (m.id == id_ || aligned_.count(m.id)) continue;
+    const mapping::OccupancyGrid* g = rx_.replica(m.id);
+    if (g == nullptr) continue;
+    const auto next = next_align_s_.find(m.id);
+    if (next != next_align_s_.end() && now_s < next->second) continue;
+    const mapping::MapAlignment r = aligner_->align(base, *g);
+    ++stats_.alignments;
+    merge_events_.push_back(
+        {now_s, m.id, false, r.accepted, r.omega, r.b_to_a, r.overlap_cells, r.reason});
+    if (r.accepted) {
+      ++stats_.alignments_accepted;
+      aligned_[m.id] = r.b_to_a;
+    } else {
+      next_align_s_[m.id] = now_s + cfg_.align_retry_s;
+    }
+  }
+}
+
+void TeamMapping::fuse(const mapping::OccupancyGrid& own, double now_s) {
+  if (cfg_.unknown_start_poses) align_members(own, now_s);
   const auto in_frame = [&](const mapping::OccupancyGrid& g, int id) {
+    if (cfg_.unknown_start_poses) {
+      const auto it = aligned_.find(id);
+      return mapping::GridInFrame{&g, g.window(), it != aligned_.end() ? it->second : Pose2()};
+    }
     const Vec2 o = id >= 0 && id < static_cast<int>(offsets_.size()) ? offsets_[id] : Vec2{};
     return mapping::GridInFrame{&g, g.window(), Pose2(o.x, o.y, 0.0)};
   };
   std::vector<mapping::GridInFrame> grids{in_frame(own, id_)};
   for (const Member& m : link_.node().members())
-    if (m.id != id_)
+    if (m.id != id_ && (!cfg_.unknown_start_poses || aligned_.count(m.id)))
       if (const mapping::OccupancyGrid* g = rx_.replica(m.id)) grids.push_back(in_frame(*g, m.id));
   const mapping::OccupancyGrid live = fuse_log_odds(grids, cfg_.grid);
   // The persistent fused grid takes the differences only, so its version moves on just where

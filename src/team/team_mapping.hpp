@@ -11,10 +11,14 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "core/pose2.hpp"
 #include "core/vec2.hpp"
+#include "mapping/map_alignment.hpp"
 #include "mapping/occupancy_grid.hpp"
 #include "team/dsct.hpp"
 #include "team/map_sync.hpp"
@@ -28,12 +32,35 @@ struct TeamMappingConfig {
   double fuse_period_s = 1.0;         ///< the master fuses this often (s)
   double resend_s = 2.0;              ///< an unacknowledged delta is sent again after this (s)
   mapping::OccupancyGridConfig grid;  ///< the team's cell size and limits (every robot's)
+  /// Unknown start poses (issue 12 section 3): the start offsets are ignored; the master's own
+  /// frame is the common frame, and each member's grid joins the fusion only once
+  /// mapping::MapAligner has placed it in that frame against the fused grid (Birk & Carpin's
+  /// acceptance test). A rejected member is tried again every align_retry_s as the maps grow;
+  /// each attempt is a MergeEvent. An inherited fused grid (a master change) is aligned to the
+  /// new master's grid the same way, and dropped when rejected.
+  bool unknown_start_poses = false;
+  mapping::MapAlignmentConfig alignment;
+  double align_retry_s = 10.0;  ///< a rejected alignment is tried again after this (s)
+};
+
+/// One alignment attempt by the master (unknown start poses).
+struct MergeEvent {
+  double t_s = 0.0;
+  int robot = -1;          ///< the member whose grid (or the old master whose fused grid)
+  bool inherited = false;  ///< the inherited fused grid, not a member's own
+  bool accepted = false;
+  double omega = 0.0;  ///< Birk & Carpin's acceptance index
+  Pose2 transform;     ///< the grid's frame in the master's (m, rad)
+  std::int64_t overlap_cells = 0;
+  std::string reason;  ///< why it was rejected ("" when accepted)
 };
 
 struct TeamMappingStats {
   std::int64_t fusions = 0;                 ///< fused grids computed (as master)
   std::int64_t fragments_sent = 0;          ///< map fragments handed to the link
   std::int64_t inherited_known_cells = -1;  ///< known cells of the fused grid inherited (-1 none)
+  std::int64_t alignments = 0;              ///< alignment attempts (unknown start poses)
+  std::int64_t alignments_accepted = 0;
 };
 
 class TeamMapping {
@@ -53,11 +80,17 @@ class TeamMapping {
   const DsctNode& node() const { return link_.node(); }
   /// The protocol's events since the last call (BecameMaster, MemberDropped, ...).
   std::vector<DsctEvent> take_events() { return std::exchange(events_, {}); }
+  /// The alignment attempts since the last call (unknown start poses only).
+  std::vector<MergeEvent> take_merge_events() { return std::exchange(merge_events_, {}); }
+  /// Member id -> its frame in this master's frame, once accepted (unknown start poses).
+  const std::map<int, Pose2>& alignments() const { return aligned_; }
   const TeamMappingStats& stats() const { return stats_; }
   const MapReceiver& receiver() const { return rx_; }
 
  private:
-  void fuse(const mapping::OccupancyGrid& own);
+  void fuse(const mapping::OccupancyGrid& own, double now_s);
+  void align_members(const mapping::OccupancyGrid& own, double now_s);
+  void align_inherited(const mapping::OccupancyGrid& own, int from, double now_s);
   void send_fragments(int to_address, std::vector<MapFragment> fragments);
   int address_of(int id) const;
 
@@ -75,6 +108,11 @@ class TeamMapping {
   int last_master_ = -1;
   std::vector<DsctEvent> events_;
   TeamMappingStats stats_;
+  // Unknown start poses: accepted placements, next attempt times, the aligner's buffers.
+  std::map<int, Pose2> aligned_;
+  std::map<int, double> next_align_s_;
+  std::optional<mapping::MapAligner> aligner_;
+  std::vector<MergeEvent> merge_events_;
 };
 
 }  // namespace swarmmap::team

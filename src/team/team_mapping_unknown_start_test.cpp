@@ -1,0 +1,94 @@
+// The team map layer with unknown start poses (TeamMappingConfig::unknown_start_poses): the
+// master places each member's grid in its own frame by map alignment before fusing it, retries
+// a rejected alignment as the member's map grows, and reports every attempt as a MergeEvent.
+// The grids are two robots' maps of thesis map 1 (mapping/map1_robot_grids.hpp), each in its own
+// frame; only the test knows the start poses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/angle.hpp"
+#include "core/rng.hpp"
+#include "mapping/map1_robot_grids.hpp"
+#include "team/loopback_network.hpp"
+#include "team/team_mapping.hpp"
+
+namespace swarmmap::team {
+namespace {
+
+using mapping::OccupancyGrid;
+
+TEST(TeamMappingUnknownStart, TheMasterAlignsAMemberOnceItsMapOverlapsAndThenFusesIt) {
+  const mapping::testing::Map1 m;
+  const Pose2 start_a(-2.31867, -2.11749, deg2rad(90));
+  const Pose2 start_b(1.8, 1.2, deg2rad(-120));
+  const Pose2 truth = start_a.inverse().compose(start_b);
+  const OccupancyGrid a = mapping::testing::robot_grid(
+      m, start_a, [](Vec2 p) { return p.x < 0.3; }, 2.0, 150, 1);
+  // Robot 1 first knows only the east end (nothing robot 0 saw), later the whole east half.
+  const OccupancyGrid b_early = mapping::testing::robot_grid(
+      m, start_b, [](Vec2 p) { return p.x > 1.2; }, 0.8, 40, 101);
+  const OccupancyGrid b_late = mapping::testing::robot_grid(
+      m, start_b, [](Vec2 p) { return p.x > -0.5; }, 2.0, 150, 101);
+
+  LoopbackNetwork net(2, Rng(5));
+  TeamMappingConfig cfg;
+  cfg.unknown_start_poses = true;
+  cfg.align_retry_s = 5.0;
+  // Wrong offsets on purpose: with unknown start poses they must not be used.
+  const std::vector<Vec2> offsets{{0.0, 0.0}, {7.0, -3.0}};
+  TeamMapping r0(net.endpoint(0), 0, offsets, cfg, 0.0);
+  TeamMapping r1(net.endpoint(1), 1, offsets, cfg, 0.0);
+  std::vector<MergeEvent> events;
+  double t = 0.0;
+  auto run_until = [&](double end_s, const OccupancyGrid& b) {
+    while (t < end_s - 1e-9) {
+      t += 0.1;
+      net.advance(t);
+      r0.step(t, a);
+      r1.step(t, b);
+      for (MergeEvent& e : r0.take_merge_events()) events.push_back(e);
+    }
+  };
+  run_until(12.0, b_early);
+  ASSERT_EQ(r0.node().role(), Role::Master);
+  ASSERT_FALSE(events.empty());
+  for (const MergeEvent& e : events) {
+    EXPECT_FALSE(e.accepted) << e.t_s;
+    EXPECT_EQ(e.robot, 1);
+    EXPECT_FALSE(e.reason.empty());
+  }
+  // Attempts at least align_retry_s apart.
+  for (std::size_t i = 1; i < events.size(); ++i)
+    EXPECT_GE(events[i].t_s - events[i - 1].t_s, cfg.align_retry_s - 1e-9);
+  EXPECT_TRUE(r0.alignments().empty());
+  // Not merged: the fused grid is the master's own.
+  ASSERT_NE(r0.fused(), nullptr);
+  EXPECT_EQ(r0.fused()->known_cells(), a.known_cells());
+  const std::size_t rejected = events.size();
+
+  run_until(30.0, b_late);
+  ASSERT_GT(events.size(), rejected);
+  const MergeEvent& last = events.back();
+  std::printf("team merge: %zu rejected, then omega %.4f error %.4f m %.3f deg\n", rejected,
+              last.omega, (last.transform.position - truth.position).norm(),
+              std::abs(rad2deg(wrap_angle(last.transform.yaw - truth.yaw))));
+  EXPECT_TRUE(last.accepted) << last.reason;
+  EXPECT_GE(last.omega, cfg.alignment.min_omega);
+  EXPECT_LE((last.transform.position - truth.position).norm(), 0.05);
+  EXPECT_LE(std::abs(rad2deg(wrap_angle(last.transform.yaw - truth.yaw))), 2.0);
+  ASSERT_EQ(r0.alignments().count(1), 1u);
+  // Accepted once: no more attempts.
+  run_until(40.0, b_late);
+  EXPECT_TRUE(events.back().accepted);
+  EXPECT_EQ(r0.stats().alignments_accepted, 1);
+  // The fused grid now holds both maps: more than either alone, less than their sum (overlap).
+  const std::int64_t known = r0.fused()->known_cells();
+  EXPECT_GT(known, a.known_cells());
+  EXPECT_GT(known, b_late.known_cells());
+  EXPECT_LT(known, a.known_cells() + b_late.known_cells());
+}
+
+}  // namespace
+}  // namespace swarmmap::team
