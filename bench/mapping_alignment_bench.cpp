@@ -5,6 +5,8 @@
 // bound, refinement, omega). Counters: rotations, branch-and-bound nodes, B's occupied cells.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+
 #include "core/angle.hpp"
 #include "mapping/map1_robot_grids.hpp"
 #include "mapping/map_alignment.hpp"
@@ -23,7 +25,11 @@ void BM_AlignMap1Robots(benchmark::State& state) {
   const OccupancyGrid b = testing::robot_grid(
       m, start_b, [](Vec2 p) { return p.x > -0.5; }, 2.0, 150, 101);
   MapAlignmentConfig c;
-  if (state.range(0) == 0) c.max_rotation_rad = deg2rad(10);  // a compass-aligned team
+  c.point_stride_cells = static_cast<int>(state.range(1));
+  if (state.range(0) == 0) {  // a compass-aligned team: the yaw difference known to 10 deg
+    c.rotation_guess_rad = wrap_angle(start_b.yaw - start_a.yaw);
+    c.max_rotation_rad = deg2rad(10);
+  }
   MapAligner aligner(c);
   MapAlignment r;
   for (auto _ : state) {
@@ -33,10 +39,18 @@ void BM_AlignMap1Robots(benchmark::State& state) {
   state.counters["rotations"] = static_cast<double>(r.rotations);
   state.counters["nodes"] = static_cast<double>(r.nodes);
   state.counters["b_occupied"] = static_cast<double>(r.b_occupied_cells);
-  state.counters["omega"] = r.omega;
-  state.counters["accepted"] = r.accepted ? 1 : 0;
+  char label[96];
+  std::snprintf(label, sizeof label, "omega %.4f %s", r.omega,
+                r.accepted ? "accepted" : "rejected");
+  state.SetLabel(label);
 }
-BENCHMARK(BM_AlignMap1Robots)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(3);
+// Args: whole circle (1) or compass-aligned (0); point stride (cells).
+BENCHMARK(BM_AlignMap1Robots)
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({0, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 }  // namespace
 

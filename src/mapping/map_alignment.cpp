@@ -53,6 +53,8 @@ MapAlignment agreement(const OccupancyGrid& a, const OccupancyGrid& b, const Pos
     }
   r.overlap_cells = r.agree + r.disagree;
   r.omega = r.overlap_cells > 0 ? static_cast<double>(r.agree) / r.overlap_cells : 0.0;
+  const std::int64_t occ = r.occupied_agree + r.disagree;
+  r.omega_occupied = occ > 0 ? static_cast<double>(r.occupied_agree) / occ : 0.0;
   return r;
 }
 
@@ -67,6 +69,8 @@ MapAligner::MapAligner(MapAlignmentConfig config) : cfg_(config) {
   if (!std::isfinite(c.rotation_guess_rad) || !(c.max_rotation_rad >= 0) ||
       !std::isfinite(c.max_rotation_rad))
     throw Error("map alignment: rotation_guess_rad must be finite, max_rotation_rad >= 0");
+  if (c.point_stride_cells < 1 || c.point_stride_cells > 8)
+    throw Error("map alignment: point_stride_cells must be in [1, 8]");
   if (c.levels < 0 || c.levels > 10) throw Error("map alignment: levels must be in [0, 10]");
   if (!(c.min_omega > 0 && c.min_omega <= 1))
     throw Error("map alignment: min_omega must be in (0, 1]");
@@ -196,15 +200,22 @@ MapAlignment MapAligner::align(const OccupancyGrid& a, const OccupancyGrid& b) {
   // about the centroid keeps the farthest cell, which sets the rotation step, near).
   px_.clear();
   py_.clear();
+  // One point per point_stride_cells square holding occupied cells: their centroid.
   double cx = 0, cy = 0;
-  for (int y = b_box.y0; y < b_box.y1; ++y)
-    for (int x = b_box.x0; x < b_box.x1; ++x)
-      if (b.state(x, y) == CellState::Occupied) {
-        px_.push_back(x + 0.5);
-        py_.push_back(y + 0.5);
-        cx += x + 0.5;
-        cy += y + 0.5;
-      }
+  const int st = cfg_.point_stride_cells;
+  for (int by = b_box.y0; by < b_box.y1; by += st)
+    for (int bx = b_box.x0; bx < b_box.x1; bx += st) {
+      double sx = 0, sy = 0;
+      int n = 0;
+      for (int y = by; y < std::min(by + st, b_box.y1); ++y)
+        for (int x = bx; x < std::min(bx + st, b_box.x1); ++x)
+          if (b.state(x, y) == CellState::Occupied) sx += x + 0.5, sy += y + 0.5, ++n;
+      if (n == 0) continue;
+      px_.push_back(sx / n);
+      py_.push_back(sy / n);
+      cx += sx / n;
+      cy += sy / n;
+    }
   result.b_occupied_cells = static_cast<std::int64_t>(px_.size());
   bool a_has_occupied = false;
   for (int y = a_box.y0; y < a_box.y1 && !a_has_occupied; ++y)

@@ -37,17 +37,18 @@
 namespace swarmmap::mapping {
 
 struct MapAlignmentConfig {
-  double sigma_m = 0.05;                  ///< likelihood field width (m), > 0
-  double free_penalty = 0.5;              ///< subtracted where B's occupied lands on A's free, >= 0
-  double rotation_step_cells = 1.5;       ///< B's farthest cell moves at most this per step (cells)
-  double rotation_guess_rad = 0.0;        ///< search centre of the rotation (rad)
-  double max_rotation_rad = 3.1415927;    ///< rotations within this of the guess (rad; pi = all)
-  int levels = 5;                         ///< branch-and-bound pyramid depth: 2^levels cells coarse
-  int candidates = 4;                     ///< distinct best transforms put to the omega test
-  double distinct_m = 0.2;                ///< leaves closer than this (m) ...
-  double distinct_rad = 0.0873;           ///< ... and this (rad, 5 deg) are one transform
-  double min_omega = 0.95;                ///< Birk & Carpin acceptance threshold, in (0, 1]
-  std::int64_t min_overlap_cells = 2000;  ///< agr + dis at least this
+  double sigma_m = 0.05;                ///< likelihood field width (m), > 0
+  double free_penalty = 0.5;            ///< subtracted where B's occupied lands on A's free, >= 0
+  double rotation_step_cells = 1.5;     ///< B's farthest cell moves at most this per step (cells)
+  double rotation_guess_rad = 0.0;      ///< search centre of the rotation (rad)
+  double max_rotation_rad = 3.1415927;  ///< rotations within this of the guess (rad; pi = all)
+  int point_stride_cells = 2;    ///< B scored at one point per this square of its occupied cells
+  int levels = 5;                ///< branch-and-bound pyramid depth: 2^levels cells coarse
+  int candidates = 4;            ///< distinct best transforms put to the omega test
+  double distinct_m = 0.2;       ///< leaves closer than this (m) ...
+  double distinct_rad = 0.0873;  ///< ... and this (rad, 5 deg) are one transform
+  double min_omega = 0.95;       ///< Birk & Carpin acceptance threshold, in (0, 1]
+  std::int64_t min_overlap_cells = 2000;     ///< agr + dis at least this
   std::int64_t min_occupied_agreement = 80;  ///< cells Occupied in both at least this
 };
 
@@ -57,10 +58,13 @@ struct MapAlignment {
   double omega = 0.0;      ///< agr / (agr + dis); 0 when nothing overlaps
   std::int64_t agree = 0;  ///< overlap cells with the same state
   std::int64_t disagree = 0;
-  std::int64_t occupied_agree = 0;    ///< agreeing cells Occupied in both
+  std::int64_t occupied_agree = 0;  ///< agreeing cells Occupied in both
+  /// occupied_agree / (occupied_agree + disagree): omega without the free cells, which
+  /// outnumber walls and agree under many wrong shifts (reported; not an acceptance test).
+  double omega_occupied = 0.0;
   std::int64_t overlap_cells = 0;     ///< agree + disagree
   double score = 0.0;                 ///< the refined search score (table units summed)
-  std::int64_t b_occupied_cells = 0;  ///< B's occupied cells scored
+  std::int64_t b_occupied_cells = 0;  ///< B's points scored (point_stride_cells squares)
   std::int64_t rotations = 0;         ///< rotations searched
   std::int64_t nodes = 0;             ///< branch-and-bound scores computed
   int candidates = 0;                 ///< distinct leaves refined and tested

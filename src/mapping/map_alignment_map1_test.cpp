@@ -41,11 +41,12 @@ TEST(MapAlignmentMap1, RecoversTheRelativeStartPoseOfTwoRobotsThatMappedOverlapp
         m, start_b, [](Vec2 p) { return p.x > -0.5; }, 2.0, 150, seed + 100);
     const MapAlignment r = align_grids(a, b);
     std::printf(
-        "map 1 seed %d: error %.4f m %.3f deg, omega %.4f, overlap %lld, occupied agree %lld, "
+        "map 1 seed %d: error %.4f m %.3f deg, omega %.4f (occupied %.4f), overlap %lld, occupied "
+        "agree %lld, "
         "accepted %d %s\n",
         static_cast<int>(seed), position_error(r.b_to_a, truth), yaw_error_deg(r.b_to_a, truth),
-        r.omega, static_cast<long long>(r.overlap_cells), static_cast<long long>(r.occupied_agree),
-        r.accepted ? 1 : 0, r.reason.c_str());
+        r.omega, r.omega_occupied, static_cast<long long>(r.overlap_cells),
+        static_cast<long long>(r.occupied_agree), r.accepted ? 1 : 0, r.reason.c_str());
     EXPECT_TRUE(r.accepted) << r.reason;
     EXPECT_LE(position_error(r.b_to_a, truth), 0.05) << seed;
     EXPECT_LE(yaw_error_deg(r.b_to_a, truth), 2.0) << seed;
@@ -64,9 +65,11 @@ TEST(MapAlignmentMap1, NeverMergesTwoRobotsThatMappedDisjointParts) {
     const OccupancyGrid b = robot_grid(
         m, start_b, [](Vec2 p) { return p.x > 1.2; }, 0.8, 150, seed + 100);
     const MapAlignment r = align_grids(a, b);
-    std::printf("map 1 disjoint seed %d: omega %.4f, overlap %lld, occupied agree %lld: %s\n",
-                static_cast<int>(seed), r.omega, static_cast<long long>(r.overlap_cells),
-                static_cast<long long>(r.occupied_agree), r.reason.c_str());
+    std::printf(
+        "map 1 disjoint seed %d: omega %.4f (occupied %.4f), overlap %lld, occupied agree %lld: "
+        "%s\n",
+        static_cast<int>(seed), r.omega, r.omega_occupied, static_cast<long long>(r.overlap_cells),
+        static_cast<long long>(r.occupied_agree), r.reason.c_str());
     EXPECT_FALSE(r.accepted) << seed;
   }
 }

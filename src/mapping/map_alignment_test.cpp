@@ -108,9 +108,10 @@ TEST(MapAlignment, RecoversAKnownTransformBetweenTwoOverlappingPartsOfMap1) {
   const OccupancyGrid b = raster(w, truth, [](Vec2 p) { return p.x > -0.6; });
   const MapAlignment r = align_grids(a, b);
   std::printf(
-      "synthetic map 1: error %.4f m %.3f deg, omega %.4f, overlap %lld, rotations %lld, nodes "
+      "synthetic map 1: error %.4f m %.3f deg, omega %.4f (occupied %.4f), overlap %lld, rotations "
+      "%lld, nodes "
       "%lld, points %lld\n",
-      position_error(r.b_to_a, truth), yaw_error_deg(r.b_to_a, truth), r.omega,
+      position_error(r.b_to_a, truth), yaw_error_deg(r.b_to_a, truth), r.omega, r.omega_occupied,
       static_cast<long long>(r.overlap_cells), static_cast<long long>(r.rotations),
       static_cast<long long>(r.nodes), static_cast<long long>(r.b_occupied_cells));
   EXPECT_TRUE(r.accepted) << r.reason;
@@ -139,9 +140,9 @@ TEST(MapAlignment, RejectsTwoDisjointPartsOfTheWorld) {
   const OccupancyGrid a = raster(w, Pose2(), [](Vec2 p) { return p.x < -0.4; });
   const OccupancyGrid b = raster(w, frame, [](Vec2 p) { return p.x > 0.4; });
   const MapAlignment r = align_grids(a, b);
-  std::printf("disjoint: omega %.4f overlap %lld occupied agree %lld reason '%s'\n", r.omega,
-              static_cast<long long>(r.overlap_cells), static_cast<long long>(r.occupied_agree),
-              r.reason.c_str());
+  std::printf("disjoint: omega %.4f (occupied %.4f) overlap %lld occupied agree %lld reason '%s'\n",
+              r.omega, r.omega_occupied, static_cast<long long>(r.overlap_cells),
+              static_cast<long long>(r.occupied_agree), r.reason.c_str());
   EXPECT_FALSE(r.accepted);
   EXPECT_FALSE(r.reason.empty());
 }
@@ -165,9 +166,10 @@ TEST(MapAlignment, SelfSimilarCorridorsAreMergedUpToTheirSymmetry) {
   const double yaw_deg = rad2deg(std::abs(d.yaw));
   const double shift = d.position.x;
   std::printf(
-      "corridor: accepted %d omega %.4f overlap %lld, found minus truth: %.3f m %.3f m %.1f deg\n",
-      r.accepted ? 1 : 0, r.omega, static_cast<long long>(r.overlap_cells), d.position.x,
-      d.position.y, yaw_deg);
+      "corridor: accepted %d omega %.4f (occupied %.4f) overlap %lld, found minus truth: %.3f m "
+      "%.3f m %.1f deg\n",
+      r.accepted ? 1 : 0, r.omega, r.omega_occupied, static_cast<long long>(r.overlap_cells),
+      d.position.x, d.position.y, yaw_deg);
   // What the aligner found is the truth or one of the corridor's symmetries: a shift by whole
   // metres along it (or a half turn about a door or a wall's middle), never anything else.
   EXPECT_TRUE(yaw_deg < 2.0 || yaw_deg > 178.0) << yaw_deg;
