@@ -34,7 +34,7 @@ void BM_AlignMap1Robots(benchmark::State& state) {
   MapAlignment r;
   for (auto _ : state) {
     r = aligner.align(a, b);
-    benchmark::DoNotOptimize(r.omega);
+    benchmark::DoNotOptimize(r);
   }
   state.counters["rotations"] = static_cast<double>(r.rotations);
   state.counters["nodes"] = static_cast<double>(r.nodes);

@@ -180,6 +180,24 @@ TEST(MapAlignment, SelfSimilarCorridorsAreMergedUpToTheirSymmetry) {
   EXPECT_TRUE(r.accepted) << r.reason;
 }
 
+TEST(MapAlignment, AReusedAlignerGivesTheSameResultAsAFreshOne) {
+  const std::vector<Box> w = map1();
+  const Pose2 truth(0.3, 0.2, deg2rad(-12.0));
+  const OccupancyGrid a = raster(w, Pose2(), [](Vec2 p) { return p.x < -0.5 && p.y < 0.5; });
+  const OccupancyGrid b = raster(w, truth, [](Vec2 p) { return p.x < -0.9 && p.y > -0.5; });
+  MapAligner aligner;
+  const MapAlignment first = aligner.align(a, b);
+  const MapAlignment again = aligner.align(a, b);
+  const MapAlignment fresh = align_grids(a, b);
+  EXPECT_GT(first.omega, 0.9);
+  for (const MapAlignment* r : {&again, &fresh}) {
+    EXPECT_EQ(r->accepted, first.accepted);
+    EXPECT_EQ(r->omega, first.omega);
+    EXPECT_EQ(r->agree, first.agree);
+    EXPECT_EQ(r->b_to_a, first.b_to_a);
+  }
+}
+
 TEST(MapAlignment, AGridWithoutWallsIsRejectedNotAnError) {
   OccupancyGrid a, b;
   a.add_log_odds(0, 0, Grid<std::int16_t>(20, 20, a.min_log_odds()));
