@@ -17,6 +17,13 @@ double Agent::heading(const SensorFrame& frame) const {
                            : s_.odometry.pose().yaw;
 }
 
+bool Agent::attach_team(std::function<const mapping::OccupancyGrid*()> fused) {
+  if (!s_.map_grid || s_.estimator->keyframe_scans()) return false;
+  s_.fused_source = std::move(fused);
+  s_.team_view.emplace(*s_.map_grid, s_.deployment.start_offset_m);
+  return true;
+}
+
 WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& outbox) {
   s_.events.clear();
   const double dt = started_ ? frame.time_s - last_time_s_ : 0.0;

@@ -26,6 +26,15 @@ class Agent {
   Agent(const RobotDescription& description, AgentConfig config, Rng rng,
         AgentDeployment deployment = {});
 
+  /// Makes this a team robot (team.protocol dsct): `fused` gives the team's fused grid as the
+  /// robot's team map layer holds it (common frame; null while no master answers), and the
+  /// explorer plans on the own grid with it overlaid (agent/team_view.hpp). An occupancy grid
+  /// map with per-step readings only (a keyframe estimator's map is rebuilt, not overlaid):
+  /// false, and the robot explores on its own map, otherwise.
+  bool attach_team(std::function<const mapping::OccupancyGrid*()> fused);
+  /// The team view, for a team robot.
+  const TeamView* team_view() const { return s_.team_view ? &*s_.team_view : nullptr; }
+
   /// One control step.
   WheelCommand step(const SensorFrame& frame, const Inbox& inbox, Outbox& outbox);
 

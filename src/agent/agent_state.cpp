@@ -67,7 +67,8 @@ void AgentState::end_exploration() {
   if (navigating) return;
   estimator->begin_free_motion();
   navigating = true;
-  nav_map = map->clone();
+  // A team robot goes back on what the team mapped (its view), else on its own map.
+  nav_map = team_view ? team_view->map().clone() : map->clone();
   nav_map_grid = dynamic_cast<mapping::OccupancyGridMap*>(nav_map.get());
   nav_keyframe_map = keyframe_map;  // the clone holds the keyframes inserted so far
 }
@@ -81,7 +82,14 @@ void AgentState::insert_readings(const SensorFrame& frame, bool also_nav) {
     return;
   }
   map->insert(estimate(), frame);
+  if (team_view && !navigating) team_view->insert(estimate(), frame);
   if (also_nav) nav_map->insert(estimate(), frame);
+}
+
+const mapping::Map& AgentState::explore_map() {
+  if (!team_view || !map_grid) return *map;
+  team_view->sync(*map_grid, fused_source ? fused_source() : nullptr);
+  return team_view->map();
 }
 
 void AgentState::end_navigation(double t, const std::string& reason, bool reached) {

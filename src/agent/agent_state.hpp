@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "agent/mailbox.hpp"
 #include "agent/navigator.hpp"
 #include "agent/scan_to_map.hpp"
+#include "agent/team_view.hpp"
 #include "core/rng.hpp"
 #include "core/robot_description.hpp"
 #include "estimation/estimator.hpp"
@@ -81,6 +83,11 @@ struct AgentState {
   /// rather than at every mapping step.
   mapping::OccupancyGridMap* map_grid = nullptr;
   mapping::OccupancyGridMap* nav_map_grid = nullptr;
+  /// A team robot's fused grid (team.protocol dsct: its team map layer's, common frame), asked
+  /// for every explore step; and the view of the own grid with it that the explorer and its
+  /// navigator plan on (agent/team_view.hpp). Both unset otherwise.
+  std::function<const mapping::OccupancyGrid*()> fused_source;
+  std::optional<TeamView> team_view;
   KeyframeMap keyframe_map;      ///< map from the estimator's keyframes (kind slam)
   KeyframeMap nav_keyframe_map;  ///< the same for nav_map
   Navigator navigator;           ///< plan and follow phases
@@ -105,6 +112,8 @@ struct AgentState {
   /// Exploring is over: the estimator closes its segment and estimates every step from here
   /// on; routes are planned on a copy of the robot's map.
   void end_exploration();
+  /// What exploring plans on: the team view brought up to the fused grid, else the own map.
+  const mapping::Map& explore_map();
   /// This step's readings into the robot's map (and nav_map when also_nav): at the estimate, or,
   /// for an estimator that keeps keyframe scans (SLAM), its keyframes at their corrected poses
   /// (KeyframeMap: the map rebuilt when the graph moved them).

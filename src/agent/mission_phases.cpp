@@ -46,8 +46,10 @@ class ExplorePhase final : public PhaseHandler {
             s.exploration_end->reason + ": " + s.exploration_end->detail, std::move(data));
   }
   WheelCommand step(AgentState& s, const StepInput& in) const override {
+    // The robot's own map, or for a team robot its view with the team's fused grid.
+    const mapping::Map& map = s.explore_map();
     const explore::ExplorerOutput out =
-        s.explorer->explore({in.frame, in.heading, s.estimate(), *s.map, s.explore_feedback});
+        s.explorer->explore({in.frame, in.heading, s.estimate(), map, s.explore_feedback});
     if (out.emergency_brake) s.event(AgentEventKind::EmergencyBrake, "emergency_brake");
     if (out.segment_end) {
       const double d = s.estimator->end_segment();
@@ -73,17 +75,18 @@ class ExplorePhase final : public PhaseHandler {
               out.end->data);
     }
     WheelCommand cmd = out.command;
-    if (out.goal) cmd = drive_to(s, in, *out.goal, out.route, out.route_id);
+    if (out.goal) cmd = drive_to(s, in, map, *out.goal, out.route, out.route_id);
     // Thesis: obstacle points at every step while driving and turning.
     if (in.take_points) s.insert_readings(in.frame, false);
     return cmd;
   }
 
  private:
-  // A goal of the explorer: planned on the robot's own map, replanned when the goal moves.
-  // A route of the explorer's own (its costmap) is followed as given, anew when it changes.
-  static WheelCommand drive_to(AgentState& s, const StepInput& in, Vec2 goal,
-                               const std::vector<Vec2>* route, int route_id) {
+  // A goal of the explorer: planned on the map explored (own, or the team view), replanned when the
+  // goal moves. A route of the explorer's own (its costmap) is followed as given, anew when it
+  // changes.
+  static WheelCommand drive_to(AgentState& s, const StepInput& in, const mapping::Map& map,
+                               Vec2 goal, const std::vector<Vec2>* route, int route_id) {
     Navigator& nav = s.explore_navigator;
     if (route) {
       if (!s.explore_goal || !(*s.explore_goal == goal) || s.explore_route_id != route_id) {
@@ -93,11 +96,11 @@ class ExplorePhase final : public PhaseHandler {
       }
     } else if (!s.explore_goal || !(*s.explore_goal == goal)) {
       s.explore_goal = goal;
-      nav.start(*s.map, s.estimate(), goal);
+      nav.start(map, s.estimate(), goal);
     }
     WheelCommand cmd{};
     if (!nav.done())
-      cmd = nav.step(*s.map, s.estimate(), in.dt_s, in.frame.bumper[0] || in.frame.bumper[1],
+      cmd = nav.step(map, s.estimate(), in.dt_s, in.frame.bumper[0] || in.frame.bumper[1],
                      s.front(in.frame));
     s.explore_feedback = {goal_state(nav), nav.end_reason(), nav.blocked_at()};
     return cmd;

@@ -35,6 +35,16 @@ void OccupancyGridMap::commit() {
   const std::uint64_t before = grid_.version();
   grid_.insert(scan_);
   if (grid_.version() == before) return;
+  record_dirty();
+}
+
+void OccupancyGridMap::add_log_odds(int x0, int y0, const Grid<std::int16_t>& cells) {
+  const std::uint64_t before = grid_.version();
+  grid_.add_log_odds(x0, y0, cells);
+  if (grid_.version() != before) record_dirty();
+}
+
+void OccupancyGridMap::record_dirty() {
   const CellBox d = grid_.dirty_box();
   grid_.mark_clean();
   if (d.empty()) return;

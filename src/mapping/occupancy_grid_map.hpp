@@ -39,6 +39,9 @@ class OccupancyGridMap final : public Map {
                          const std::vector<std::pair<double, Pose2>>& knots);
   /// Forgets every reading (the grid restarts unknown); the change is recorded.
   void clear();
+  /// Adds `cells` (log-odds, hundredths) to the box of cells from (x0, y0), clamped, and records
+  /// the change as readings do (a team's fused grid overlaid on the robot's own: agent/team_view).
+  void add_log_odds(int x0, int y0, const Grid<std::int16_t>& cells);
   CellState state_at(Vec2 p) const override;
   double occupied_probability(Vec2 p) const override;
   CellStateGrid snapshot(const MapGeometry& window) const override;
@@ -61,6 +64,7 @@ class OccupancyGridMap final : public Map {
  private:
   void add_footprint(const Pose2& pose);
   void commit();
+  void record_dirty();
 
   OccupancyGrid grid_;
   RobotInverseModel model_;

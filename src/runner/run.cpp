@@ -99,25 +99,34 @@ class MissionDriver final : public StepDriver {
       return false;
     sim::Simulator& sim = run_.sim;
     // Messages due now reach their receivers (true positions: the radio is physics).
+    // Failures injected (team.failures) take effect before anything is delivered.
+    for (const TeamNetwork::FailureEvent& f : net_.apply_failures(t, run_))
+      for (int i = 0; i < run_.robots(); ++i)
+        if (f.robot < 0 || f.robot == i)
+          rec_.record_event(i, t, f.kind, f.detail, sim.true_pose(i).position);
     net_.deliver(t, sim);
     for (int i = 0; i < run_.robots(); ++i) {
       agent::Agent& a = *run_.agents[i];
-      outbox_.clear();
-      const WheelCommand cmd = a.step(sim.frame(i), net_.inbox(i), outbox_);
-      net_.send(i, outbox_, t);
-      if (net_.dsct()) {
-        net_.step_team(i, t, a);
-        for (const team::DsctEvent& e : net_.team_of(i).take_events())
+      // A dead robot stands still: no brain step, nothing sent or heard.
+      const bool dead = net_.dead(i);
+      WheelCommand cmd{0.0, 0.0};
+      if (!dead) {
+        outbox_.clear();
+        cmd = a.step(sim.frame(i), net_.inbox(i), outbox_);
+        net_.send(i, outbox_, t);
+      }
+      if (net_.dsct() && !dead)
+        for (const team::DsctEvent& e : net_.step_team(i, t, a))
           rec_.record_event(i, t, fmt::format("team_{}", team::event_name(e.kind)),
                             fmt::format("other {} term {}", e.other, e.term),
                             sim.true_pose(i).position);
-      }
       sim.set_command(i, cmd);
       const Pose2 truth = sim.true_pose(i);
       const auto gps = sim.gps(i);
       rec_.record_step(i, k, t, truth, a.estimate(), gps);
       estimates_.record(i, k, t, truth, a);
       trackers_[i].observe(a, truth);
+      if (dead) continue;  // its events are of its last step alive, recorded then
       for (const agent::AgentEvent& e : a.events()) {
         if (e.thesis_node)
           rec_.record_node(

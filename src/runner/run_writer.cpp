@@ -293,6 +293,7 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
   }
   if (const auto& team = coverage.team())
     mj["team"]["map"] = eval::to_json(team->last, team->coverage);
+  if (auto f = net.failure_metrics(run)) mj["failures"] = std::move(*f);
   if (!coverage.empty()) write_file_atomic(path("coverage.csv"), coverage.csv());
   write_file_atomic(path("metrics.json"), mj.dump(2) + "\n");
   if (!s.outputs.plots && !s.outputs.report) return;

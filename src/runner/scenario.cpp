@@ -190,6 +190,14 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
       s.team.radio = sim::radio_config_table().read_map(*r, s.team.radio);
     s.team.protocol = t->get_choice("protocol", s.team.protocol, {"thesis", "dsct"});
     if (auto d = t->find("dsct")) s.team.dsct = team::dsct_config_table().read_map(*d, s.team.dsct);
+    if (auto f = t->find("failures")) {
+      s.team.failures = team_failures_config_table().read_map(*f, s.team.failures);
+      if (s.team.failures.any() && s.team.protocol != "dsct")
+        throw f->error("team.failures needs team.protocol: dsct (the robots' own protocol)");
+      std::vector<std::string> names;
+      for (const ScenarioRobot& r : s.robots) names.push_back(r.name);
+      check_team_failures(s.team.failures, s.duration_s, names, f->file());
+    }
     if (auto f = t->find("fusion")) {
       f->require_map();
       s.team.merge_cell_m = f->get_in_range("merge_cell_m", s.team.merge_cell_m, 1e-4, 10.0);
@@ -274,6 +282,7 @@ YAML::Node resolved_yaml(const Scenario& s) {
   if (s.team.protocol != "thesis") {  // written when used: the thesis's files stay as they were
     n["team"]["protocol"] = s.team.protocol;
     n["team"]["dsct"] = team::dsct_config_table().to_yaml(s.team.dsct);
+    n["team"]["failures"] = team_failures_config_table().to_yaml(s.team.failures);
   }
   n["team"]["fusion"]["merge_cell_m"] = s.team.merge_cell_m;
   n["team"]["fusion"]["deadline_s"] = s.team.deadline_s;

@@ -14,6 +14,7 @@
 
 #include "agent/agent_config.hpp"
 #include "core/pose2.hpp"
+#include "runner/team_failures.hpp"
 #include "sim/radio_medium.hpp"
 #include "sim/robot_profile.hpp"
 #include "team/dsct.hpp"
@@ -53,6 +54,8 @@ struct ScenarioTeam {
   /// the DSCT protocol and shares its occupancy grid with the elected master (docs/team.md).
   std::string protocol = "thesis";
   team::DsctConfig dsct;  ///< team.dsct (team::dsct_config_table), for protocol dsct
+  /// team.failures (team_failures_config_table), for protocol dsct: failures injected.
+  TeamFailuresConfig failures;
 };
 
 /// Placement noise: each robot's start is moved by N(0, position_m) in x and y and turned by

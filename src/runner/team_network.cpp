@@ -1,6 +1,7 @@
 #include "runner/team_network.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/error.hpp"
 #include "mapping/occupancy_grid_map.hpp"
@@ -51,7 +52,16 @@ TeamNetwork::TeamNetwork(const Scenario& s, const RunAssembly& run)
     // The known start poses: every robot's frame origin (its first GPS fix) in the world.
     teams_.push_back(
         std::make_unique<team::TeamMapping>(*transports_.back(), i, run.offsets, tc, 0.0));
+    // The explorer plans on the robot's grid with the fused grid its team map layer holds.
+    run.agents[i]->attach_team([tm = teams_.back().get()] { return tm->fused(); });
   }
+  failures_ = s.team.failures;
+  timeout_s_ = s.team.dsct.timeout_s();
+  dead_.assign(static_cast<std::size_t>(n_), false);
+  radio_base_ = r;
+  partition_side_.assign(static_cast<std::size_t>(n_), 1);
+  for (const std::string& g : failures_.partition.group)
+    if (const int k = robot_index(run.names, g); k >= 0) partition_side_[k] = 0;
 }
 
 void TeamNetwork::deliver(double t, const sim::Simulator& sim) {
@@ -60,15 +70,209 @@ void TeamNetwork::deliver(double t, const sim::Simulator& sim) {
   for (auto& in : inboxes_) in.clear();
   radio_.deliver(t, positions_, inboxes_);
   for (std::size_t i = 0; i < transports_.size(); ++i) {
+    if (dead(static_cast<int>(i))) {  // switched off: what reaches it is not heard
+      inboxes_[i].clear();
+      continue;
+    }
     transports_[i]->accept(inboxes_[i]);
     transports_[i]->set_now(positions_[i], t);
   }
 }
 
-void TeamNetwork::step_team(int robot, double t, const agent::Agent& agent) {
-  if (teams_.empty()) return;
+std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t,
+                                                    const agent::Agent& agent) {
+  if (teams_.empty()) return {};
   const auto& g = static_cast<const mapping::OccupancyGridMap&>(agent.map());
-  teams_[robot]->step(t, g.grid());
+  team::TeamMapping& tm = *teams_[robot];
+  tm.step(t, g.grid());
+  std::vector<team::DsctEvent> events = tm.take_events();
+  for (const team::DsctEvent& e : events)
+    for (Death& d : deaths_) {
+      if (robot == d.robot || t < d.at_s) continue;
+      // Detected: the first drop of the dead robot, announced or noticed by anyone.
+      if (d.detected_s < 0 && e.other == d.robot &&
+          (e.kind == team::DsctEvent::Kind::MemberDropped ||
+           e.kind == team::DsctEvent::Kind::MasterLost)) {
+        d.detected_s = t;
+        d.detected_by = robot;
+      }
+      // Elected: the first robot to become master after the master died. It fused in this
+      // step already (with the inherited grid), so the cells kept are counted now.
+      if (d.was_master && d.elected_s < 0 && e.kind == team::DsctEvent::Kind::BecameMaster) {
+        d.elected_s = t;
+        d.new_master = robot;
+        d.inherited_known = tm.stats().inherited_known_cells;
+        if (d.fused) {
+          const mapping::OccupancyGrid* now = tm.fused();
+          d.kept = 0;
+          const mapping::CellBox& w = d.fused->window();
+          for (int y = w.y0; y < w.y1; ++y)
+            for (int x = w.x0; x < w.x1; ++x)
+              if (d.fused->log_odds(x, y) != 0 && now && now->log_odds(x, y) != 0) ++d.kept;
+        }
+      }
+    }
+  return events;
+}
+
+void TeamNetwork::kill(int robot, double t, double back_at_s, const RunAssembly& run) {
+  Death d;
+  d.robot = robot;
+  d.at_s = t;
+  d.back_at_s = back_at_s;
+  d.was_master = teams_[robot]->node().role() == team::Role::Master;
+  if (const mapping::OccupancyGrid* f = teams_[robot]->fused(); f && d.was_master) {
+    d.fused = *f;
+    d.fused_known = f->known_cells();
+  }
+  // Its area: the cells (common frame) its own grid knows and no other robot's own grid does.
+  const auto grid_of = [&](int i) -> const mapping::OccupancyGrid& {
+    return static_cast<const mapping::OccupancyGridMap&>(run.agents[i]->map()).grid();
+  };
+  const mapping::OccupancyGrid& mine = grid_of(robot);
+  const double c = mine.cell_m();
+  const mapping::CellBox& w = mine.window();
+  for (int y = w.y0; y < w.y1; ++y)
+    for (int x = w.x0; x < w.x1; ++x) {
+      if (mine.log_odds(x, y) == 0) continue;
+      const Vec2 p = Vec2{(x + 0.5) * c, (y + 0.5) * c} + run.offsets[robot];
+      bool other = false;
+      for (int j = 0; j < n_ && !other; ++j) {
+        if (j == robot) continue;
+        const mapping::OccupancyGrid& g = grid_of(j);
+        const Vec2 q = p - run.offsets[j];
+        other = g.log_odds(g.cell_index(q.x), g.cell_index(q.y)) != 0;
+      }
+      if (!other) d.area.push_back(p);
+    }
+  dead_[robot] = true;
+  deaths_.push_back(std::move(d));
+}
+
+std::vector<TeamNetwork::FailureEvent> TeamNetwork::apply_failures(double t,
+                                                                   const RunAssembly& run) {
+  std::vector<FailureEvent> out;
+  if (teams_.empty() || !failures_.any()) return out;
+  const RobotDeathConfig& rd = failures_.robot_dies;
+  if (rd.at_s >= 0 && !robot_dies_done_ && t >= rd.at_s) {
+    robot_dies_done_ = true;
+    const int k = robot_index(run.names, rd.robot);
+    kill(k, t, rd.back_at_s, run);
+    out.push_back({k, "failure_robot_dies",
+                   fmt::format("{} stops moving and talking ({})", rd.robot,
+                               team::role_name(teams_[k]->node().role()))});
+  }
+  const MasterKillConfig& mk = failures_.master_killed;
+  if (mk.at_s >= 0 && !master_kill_done_ && t >= mk.at_s) {
+    master_kill_done_ = true;
+    int k = -1;
+    for (int i = 0; i < n_ && k < 0; ++i)
+      if (!dead_[i] && teams_[i]->node().role() == team::Role::Master) k = i;
+    if (k < 0) {
+      out.push_back({-1, "failure_master_killed", "no master at this time: nobody killed"});
+    } else {
+      kill(k, t, mk.back_at_s, run);
+      out.push_back({k, "failure_master_killed",
+                     fmt::format("master {} stops moving and talking (term {})", run.names[k],
+                                 teams_[k]->node().term())});
+    }
+  }
+  for (Death& d : deaths_)
+    if (d.back_at_s >= 0 && dead_[d.robot] && t >= d.back_at_s) {
+      dead_[d.robot] = false;
+      out.push_back(
+          {d.robot, "failure_robot_back",
+           fmt::format("{} comes back (dead since {:.3f} s)", run.names[d.robot], d.at_s)});
+    }
+  const RadioDegradedConfig& rg = failures_.radio_degraded;
+  if (rg.from_s >= 0) {
+    const bool in = t >= rg.from_s && t < rg.to_s;
+    if (in && !degraded_) {
+      degraded_ = true;
+      const double range = rg.range_m >= 0 ? rg.range_m : radio_base_.range_m;
+      const double loss =
+          rg.loss_probability >= 0 ? rg.loss_probability : radio_base_.loss_probability;
+      radio_.set_conditions(range, loss);
+      out.push_back(
+          {-1, "failure_radio_degraded",
+           fmt::format("range {} m, loss probability {} until {} s", range, loss, rg.to_s)});
+    } else if (!in && degraded_) {
+      degraded_ = false;
+      radio_.set_conditions(radio_base_.range_m, radio_base_.loss_probability);
+      out.push_back({-1, "failure_radio_restored",
+                     fmt::format("range {} m, loss probability {}", radio_base_.range_m,
+                                 radio_base_.loss_probability)});
+    }
+  }
+  const PartitionConfig& pc = failures_.partition;
+  if (pc.from_s >= 0) {
+    const bool in = t >= pc.from_s && t < pc.to_s;
+    if (in && !partitioned_) {
+      partitioned_ = true;
+      radio_.set_partition(partition_side_);
+      out.push_back({-1, "failure_partition",
+                     fmt::format("[{}] out of range of the others until {} s",
+                                 fmt::join(pc.group, ", "), pc.to_s)});
+    } else if (!in && partitioned_) {
+      partitioned_ = false;
+      radio_.set_partition({});
+      out.push_back({-1, "failure_partition_healed", "every robot in range again"});
+    }
+  }
+  return out;
+}
+
+std::optional<nlohmann::json> TeamNetwork::failure_metrics(const RunAssembly& run) const {
+  if (teams_.empty() || !failures_.any()) return std::nullopt;
+  nlohmann::json j;
+  j["heartbeat_timeout_s"] = timeout_s_;
+  j["deaths"] = nlohmann::json::array();
+  const auto opt = [](double v) { return v >= 0 ? nlohmann::json(v) : nlohmann::json(); };
+  for (const Death& d : deaths_) {
+    nlohmann::json e;
+    e["robot"] = run.names[d.robot];
+    e["at_s"] = d.at_s;
+    e["back_at_s"] = opt(d.back_at_s);
+    e["was_master"] = d.was_master;
+    e["detected_s"] = opt(d.detected_s);
+    e["time_to_detect_s"] = opt(d.detected_s >= 0 ? d.detected_s - d.at_s : -1);
+    e["detected_by"] =
+        d.detected_by >= 0 ? nlohmann::json(run.names[d.detected_by]) : nlohmann::json();
+    if (d.was_master) {
+      e["elected_s"] = opt(d.elected_s);
+      const double te = d.elected_s >= 0 ? d.elected_s - d.at_s : -1;
+      e["time_to_elect_s"] = opt(te);
+      e["time_to_elect_timeouts"] = te >= 0 ? nlohmann::json(te / timeout_s_) : nlohmann::json();
+      e["new_master"] =
+          d.new_master >= 0 ? nlohmann::json(run.names[d.new_master]) : nlohmann::json();
+      e["fused_known_cells"] = d.fused_known;
+      e["fused_cells_kept"] = d.kept;
+      e["fused_kept_fraction"] = d.fused_known > 0 && d.kept >= 0
+                                     ? nlohmann::json(double(d.kept) / double(d.fused_known))
+                                     : nlohmann::json();
+      e["inherited_known_cells"] = d.inherited_known;
+    }
+    // Its area re-explored: of the cells only it knew when it died, those another robot's own
+    // grid knows at the end (sensed again, not merely received with the fused grid).
+    std::int64_t again = 0;
+    for (const Vec2& p : d.area)
+      for (int j2 = 0; j2 < n_; ++j2) {
+        if (j2 == d.robot) continue;
+        const mapping::OccupancyGrid& g =
+            static_cast<const mapping::OccupancyGridMap&>(run.agents[j2]->map()).grid();
+        const Vec2 q = p - run.offsets[j2];
+        if (g.log_odds(g.cell_index(q.x), g.cell_index(q.y)) != 0) {
+          ++again;
+          break;
+        }
+      }
+    e["area_cells"] = static_cast<std::int64_t>(d.area.size());
+    e["area_reexplored_cells"] = again;
+    e["area_reexplored_fraction"] =
+        d.area.empty() ? nlohmann::json() : nlohmann::json(double(again) / double(d.area.size()));
+    j["deaths"].push_back(std::move(e));
+  }
+  return j;
 }
 
 void TeamNetwork::send(int robot, const agent::Outbox& outbox, double t) {

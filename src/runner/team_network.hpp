@@ -6,7 +6,10 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "agent/mailbox.hpp"
 #include "eval/run_metrics.hpp"
@@ -35,8 +38,24 @@ class TeamNetwork {
   const std::optional<team::FusionCentre>& fusion() const { return fusion_; }
   Vec2 fusion_position() const { return fusion_pos_; }
   /// With team.protocol dsct: robot i's team map layer steps after its brain, on its own grid
-  /// (the brain's DSCT link and map sharing; its transport is this network's radio).
-  void step_team(int robot, double t_s, const agent::Agent& agent);
+  /// (the brain's DSCT link and map sharing; its transport is this network's radio); returns
+  /// the protocol's events of the step (the failure metrics are taken from them).
+  std::vector<team::DsctEvent> step_team(int robot, double t_s, const agent::Agent& agent);
+
+  /// A failure injected (team.failures) or undone at this step, for events.jsonl.
+  struct FailureEvent {
+    int robot;         ///< the robot it concerns (-1: every robot, the radio's)
+    std::string kind;  ///< failure_robot_dies, failure_robot_back, failure_master_killed, ...
+    std::string detail;
+  };
+  /// Before the step at t_s (before deliver): applies the failures due (deaths, come-backs,
+  /// radio windows) and returns what changed.
+  std::vector<FailureEvent> apply_failures(double t_s, const RunAssembly& run);
+  /// A dead robot neither moves, nor steps its brain, nor sends or receives.
+  bool dead(int robot) const { return !dead_.empty() && dead_[robot]; }
+  /// metrics.json `failures`, when failures were injected: time to detect, to elect, fused
+  /// cells kept across the master change, the dead robot's area re-explored (docs/team.md).
+  std::optional<nlohmann::json> failure_metrics(const RunAssembly& run) const;
   bool dsct() const { return !teams_.empty(); }
   team::TeamMapping& team_of(int robot) { return *teams_[robot]; }
   /// The radio's counters, for team missions.
@@ -52,6 +71,30 @@ class TeamNetwork {
   std::vector<Vec2> positions_;
   std::vector<std::unique_ptr<RadioTransport>> transports_;  ///< protocol dsct: one per robot
   std::vector<std::unique_ptr<team::TeamMapping>> teams_;
+
+  // Failure injection (team.failures).
+  struct Death {
+    int robot = -1;
+    double at_s = -1, back_at_s = -1;
+    bool was_master = false;
+    double detected_s = -1;
+    int detected_by = -1;
+    double elected_s = -1;
+    int new_master = -1;
+    std::int64_t fused_known = -1;      ///< the dead master's fused grid, known cells
+    std::int64_t kept = -1;             ///< of them known in the new master's first fused grid
+    std::int64_t inherited_known = -1;  ///< the new master's inherited grid, known cells
+    std::vector<Vec2> area;             ///< common frame: cells only the dead robot knew
+    std::optional<mapping::OccupancyGrid> fused;  ///< the dead master's, at its death
+  };
+  void kill(int robot, double t_s, double back_at_s, const RunAssembly& run);
+  TeamFailuresConfig failures_;
+  double timeout_s_ = 0.0;
+  std::vector<bool> dead_;
+  std::vector<Death> deaths_;
+  bool degraded_ = false, partitioned_ = false, master_kill_done_ = false, robot_dies_done_ = false;
+  sim::RadioConfig radio_base_;
+  std::vector<int> partition_side_;
 };
 
 }  // namespace swarmmap::runner

@@ -159,6 +159,11 @@ void RadioMedium::deliver(double now_s, const std::vector<Vec2>& positions,
   // Stable: due time first, send order second (the queue is in send order already).
   std::stable_sort(queue_.begin(), queue_.end(),
                    [](const InFlight& a, const InFlight& b) { return a.due_s < b.due_s; });
+  const auto split = [&](int a, int b) {
+    const int na = static_cast<int>(side_.size());
+    return a >= 0 && b >= 0 && a < na && b < na && side_[a] >= 0 && side_[b] >= 0 &&
+           side_[a] != side_[b];
+  };
   std::size_t n = 0;
   while (n < queue_.size() && queue_[n].due_s <= now_s + 1e-12) ++n;
   for (std::size_t k = 0; k < n; ++k) {
@@ -166,7 +171,7 @@ void RadioMedium::deliver(double now_s, const std::vector<Vec2>& positions,
     auto offer = [&](int node) {
       if (node < 0 || node >= static_cast<int>(positions.size())) return;
       const double d = distance(f.from_position, positions[node]);
-      if (d > cfg_.range_m) {
+      if (d > cfg_.range_m || split(f.message.from, node)) {
         ++stats_.out_of_range;
         return;
       }

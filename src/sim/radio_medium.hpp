@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/config_table.hpp"
@@ -85,6 +86,14 @@ class RadioMedium {
   void deliver(double now_s, const std::vector<Vec2>& positions,
                std::vector<std::vector<Message>>& inboxes);
   const RadioStats& stats() const { return stats_; }
+  /// Failure injection (runner/team_failures): the range and loss probability from now on (the
+  /// draws stay on the same stream), and a partition: side[i] of node i, nodes on different
+  /// sides (both >= 0) out of range of each other (counted out_of_range); empty: none.
+  void set_conditions(double range_m, double loss_probability) {
+    cfg_.range_m = range_m;
+    cfg_.loss_probability = loss_probability;
+  }
+  void set_partition(std::vector<int> side) { side_ = std::move(side); }
   std::size_t in_flight() const { return queue_.size(); }
   const RadioConfig& config() const { return cfg_; }
 
@@ -120,6 +129,7 @@ class RadioMedium {
   std::vector<WallSegment> segments_;
   std::vector<WallDisc> discs_;
   int obstacles_ = 0;
+  std::vector<int> side_;               ///< partition side per node (empty: none)
   mutable std::vector<int> crossings_;  ///< per obstacle, scratch for walls_crossed
 };
 

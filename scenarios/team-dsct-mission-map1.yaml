@@ -1,0 +1,38 @@
+# The team mission (issue 12, `make run`): three 3pi+ robots (ToF ring, the profile's realistic
+# motion model) explore thesis map 1 together over the radio with DSCT (team.protocol: dsct,
+# docs/team.md). Each explores on its own grid with the fused grid of its master overlaid; the
+# master is killed halfway through the exploration, the robot with the next smallest id takes
+# over and inherits the fused map; each robot's exploration ends when its view of the team map
+# has no reachable frontier, and it plans back to its start on that map and drives there.
+# metrics.json: `failures` (time to detect, time to elect, fused cells kept, the dead robot's
+# area re-explored), `team.map` (the merged map's accuracy, T50, T90); events.jsonl: the
+# failure and every protocol event.
+name: team-dsct-mission-map1
+world: ../worlds/thesis-map1.yaml
+seed: 1
+duration_s: 600
+robots:
+  - {name: r0, profile: pololu-3pi-plus, start: team, start_index: 0}
+  - {name: r1, profile: pololu-3pi-plus, start: team, start_index: 1}
+  - {name: r2, profile: pololu-3pi-plus, start: team, start_index: 2}
+behaviour:
+  mission:
+    - {phase: explore, duration_s: 420}
+    - {phase: plan}
+    - {phase: follow, duration_s: 180}
+  goal: {at: start, radius: 0.2}
+  explorer:
+    kind: frontier
+    robot_radius_m: 0.085
+    sensor_range_m: 1.2
+    follow_route: 1
+    retire_radius_m: 0.3
+    min_gain: 0.05
+  estimation: {kind: ekf}
+  mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
+  navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}
+team:
+  protocol: dsct
+  dsct: {heartbeat_period_s: 0.5, missed_heartbeats: 3, join_retry_s: 1}
+  failures:
+    master_killed: {at_s: 60}

@@ -1,0 +1,45 @@
+#include "agent/team_view.hpp"
+
+#include <cmath>
+
+namespace swarmmap::agent {
+
+TeamView::TeamView(const mapping::OccupancyGridMap& own, Vec2 start_offset_m)
+    : view_(own), offset_(start_offset_m) {}
+
+void TeamView::sync(const mapping::OccupancyGridMap& own, const mapping::OccupancyGrid* fused) {
+  if (fused == fused_ && (fused == nullptr || fused->version() == fused_version_)) return;
+  fused_ = fused;
+  fused_version_ = fused ? fused->version() : 0;
+  ++overlays_;
+  const mapping::OccupancyGrid& g = own.grid();
+  const double c = g.cell_m();
+  // Every cell that may differ: the view's and the own grid's, and the fused grid's window in
+  // the robot frame.
+  mapping::CellBox box = view_.grid().window().united(g.window());
+  if (fused && !fused->window().empty()) {
+    const double fc = fused->cell_m();
+    const mapping::CellBox& w = fused->window();
+    box = box.united({static_cast<int>(std::floor((w.x0 * fc - offset_.x) / c)),
+                      static_cast<int>(std::floor((w.y0 * fc - offset_.y) / c)),
+                      static_cast<int>(std::ceil((w.x1 * fc - offset_.x) / c)),
+                      static_cast<int>(std::ceil((w.y1 * fc - offset_.y) / c))});
+  }
+  overlaid_ = 0;
+  if (box.empty()) return;
+  Grid<std::int16_t> diff(box.x1 - box.x0, box.y1 - box.y0, 0);
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x) {
+      int v = g.log_odds(x, y);
+      if (v == 0 && fused) {
+        // The fused cell holding this cell's centre (the rule of team::fuse_log_odds).
+        const Vec2 p{(x + 0.5) * c + offset_.x, (y + 0.5) * c + offset_.y};
+        v = fused->log_odds(fused->cell_index(p.x), fused->cell_index(p.y));
+        if (v != 0) ++overlaid_;
+      }
+      diff(x - box.x0, y - box.y0) = static_cast<std::int16_t>(v - view_.grid().log_odds(x, y));
+    }
+  view_.add_log_odds(box.x0, box.y0, diff);
+}
+
+}  // namespace swarmmap::agent
