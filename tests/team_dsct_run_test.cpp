@@ -50,3 +50,54 @@ TEST(TeamDsctRun, TheStarFormsOverTheRadioAndTheSameSeedGivesTheSameRun) {
 
 }  // namespace
 }  // namespace swarmmap::test
+
+namespace swarmmap::test {
+namespace {
+
+// The master killed at 10 s (team.failures.master_killed): r1, the next smallest id, is master
+// within one timeout, inherits every known cell of r0's fused grid, and the same seed gives the
+// same run (events, trajectories, metrics).
+TEST(TeamDsctRun, TheMasterKilledIsReplacedWithinATimeoutKeepingTheFusedMap) {
+  const std::string dir = make_temp_dir("team-dsct-kill");
+  for (const char* out : {"/a", "/b"}) {
+    const auto r = run_cli({"run", "scenarios/team-dsct-map1.yaml", "--out", dir + out, "--quiet",
+                            "--set", "duration_s=20", "--set",
+                            "team.failures.master_killed.at_s=10"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  expect_identical_runs(dir + "/a", dir + "/b", {"events.jsonl", "trajectory.csv"});
+  int killed = 0, became = 0, lost = 0;
+  for (const std::string& line : lines_of(slurp(dir + "/a/events.jsonl"))) {
+    if (line.find("\"failure_master_killed\"") != std::string::npos) {
+      ++killed;
+      EXPECT_NE(line.find("\"robot\":\"r0\""), std::string::npos) << line;
+      EXPECT_NE(line.find("\"t_s\":10.0,"), std::string::npos) << line;
+    }
+    if (line.find("\"team_became_master\"") != std::string::npos) ++became;
+    if (line.find("\"team_master_lost\"") != std::string::npos) ++lost;
+  }
+  EXPECT_EQ(killed, 1);
+  EXPECT_EQ(became, 2);  // r0 at 1.5 s, r1 after the kill
+  EXPECT_EQ(lost, 2);    // r1 and r2 both notice
+  const auto m = read_metrics(dir + "/a");
+  ASSERT_TRUE(m.contains("failures"));
+  const auto& d = m["failures"]["deaths"][0];
+  EXPECT_EQ(d["robot"], "r0");
+  EXPECT_EQ(d["was_master"], true);
+  EXPECT_EQ(d["new_master"], "r1");
+  // Master heartbeats every 0.5 s from 1.5 s; the last one before the kill left at 9.5 s and
+  // is read at 9.51 s (0.01 s control steps: delivered at the next step); silence longer than
+  // the 1.5 s timeout is first seen at 11.02 s, and r1 elects itself in that step.
+  EXPECT_NEAR(d["detected_s"].get<double>(), 11.02, 1e-9);
+  EXPECT_NEAR(d["time_to_detect_s"].get<double>(), 1.02, 1e-9);
+  EXPECT_NEAR(d["time_to_elect_s"].get<double>(), 1.02, 1e-9);
+  EXPECT_LE(d["time_to_elect_timeouts"].get<double>(), 3.0);
+  // Every known cell of r0's last fused grid is in r1's first one.
+  EXPECT_GT(d["fused_known_cells"].get<long long>(), 10000);
+  EXPECT_EQ(d["fused_cells_kept"], d["fused_known_cells"]);
+  EXPECT_EQ(d["inherited_known_cells"], d["fused_known_cells"]);
+  EXPECT_DOUBLE_EQ(d["fused_kept_fraction"].get<double>(), 1.0);
+}
+
+}  // namespace
+}  // namespace swarmmap::test

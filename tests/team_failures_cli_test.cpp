@@ -79,5 +79,72 @@ std::vector<std::string> events_of(const std::string& dir, const std::string& ki
   return out;
 }
 
+// r2 dies at 6 s and comes back at 12 s: master r0 drops it after one timeout and tells r1; back,
+// r2 finds its master silent, then hears r0 and is accepted again.
+TEST(TeamFailuresRun, ADeadRobotIsDroppedAndRejoinsWhenItComesBack) {
+  const std::string dir = make_temp_dir("team-fail-death");
+  const auto r = run_cli({"run", "scenarios/team-dsct-map1.yaml", "--out", dir + "/a", "--quiet",
+                          "--set", "duration_s=20", "--set", "team.failures.robot_dies.robot=r2",
+                          "--set", "team.failures.robot_dies.at_s=6", "--set",
+                          "team.failures.robot_dies.back_at_s=12"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string a = dir + "/a";
+  ASSERT_EQ(events_of(a, "failure_robot_dies").size(), 1u);
+  EXPECT_NE(events_of(a, "failure_robot_dies")[0].find("\"t_s\":6.0,"), std::string::npos);
+  const auto dropped = events_of(a, "team_member_dropped");
+  ASSERT_EQ(dropped.size(), 2u);  // by master r0, and r1 hearing the Drop
+  EXPECT_NE(dropped[0].find("\"robot\":\"r0\""), std::string::npos) << dropped[0];
+  EXPECT_NE(dropped[0].find("other 2 "), std::string::npos) << dropped[0];
+  ASSERT_EQ(events_of(a, "failure_robot_back").size(), 1u);
+  // Accepted again by r0 after coming back (its first acceptance was at 1.53 s).
+  const auto joined = events_of(a, "team_joined");
+  ASSERT_EQ(joined.size(), 3u);
+  EXPECT_NE(joined[2].find("\"robot\":\"r2\""), std::string::npos) << joined[2];
+  EXPECT_NE(joined[2].find("other 0 "), std::string::npos) << joined[2];
+  const auto m = read_metrics(a);
+  const auto& d = m["failures"]["deaths"][0];
+  EXPECT_EQ(d["robot"], "r2");
+  EXPECT_EQ(d["was_master"], false);
+  EXPECT_EQ(d["detected_by"], "r0");
+  // r2's last heartbeat left at 5.5 s, read at 5.51 s: silent > 1.5 s at 7.02 s, dropped in
+  // r0's first step after that (7.03 s: r0 steps before r2's slot each step).
+  EXPECT_NEAR(d["time_to_detect_s"].get<double>(), 1.03, 1e-9);
+  EXPECT_GT(d["area_cells"].get<long long>(), 1000);
+  EXPECT_LE(d["area_reexplored_cells"].get<long long>(), d["area_cells"].get<long long>());
+}
+
+// A partition {r0} | {r1, r2} from 5 to 12 s: r1 masters the second star one timeout after the
+// split; at the heal r1 hears r0 (smaller id), steps down, and everyone follows r0. The radio
+// degraded from 14 to 18 s loses packets only then.
+TEST(TeamFailuresRun, APartitionMakesTwoStarsThatMergeAndALossWindowLoses) {
+  const std::string dir = make_temp_dir("team-fail-split");
+  const auto r = run_cli({"run", "scenarios/team-dsct-map1.yaml", "--out", dir + "/a", "--quiet",
+                          "--set", "duration_s=20", "--set", "team.failures.partition.from_s=5",
+                          "--set", "team.failures.partition.to_s=12", "--set",
+                          "team.failures.partition.group=[r0]", "--set",
+                          "team.failures.radio_degraded.from_s=14", "--set",
+                          "team.failures.radio_degraded.to_s=18", "--set",
+                          "team.failures.radio_degraded.loss_probability=0.3"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string a = dir + "/a";
+  EXPECT_EQ(events_of(a, "failure_partition").size(), 3u);  // one per robot
+  EXPECT_EQ(events_of(a, "failure_partition_healed").size(), 3u);
+  const auto became = events_of(a, "team_became_master");
+  ASSERT_EQ(became.size(), 2u);
+  EXPECT_NE(became[1].find("\"robot\":\"r1\""), std::string::npos) << became[1];
+  EXPECT_NE(became[1].find("\"t_s\":6.02"), std::string::npos) << became[1];
+  const auto down = events_of(a, "team_stepped_down");
+  ASSERT_EQ(down.size(), 1u);
+  EXPECT_NE(down[0].find("\"robot\":\"r1\""), std::string::npos) << down[0];
+  EXPECT_NE(down[0].find("\"t_s\":12.01"), std::string::npos) << down[0];
+  EXPECT_EQ(events_of(a, "failure_radio_degraded").size(), 3u);
+  EXPECT_EQ(events_of(a, "failure_radio_restored").size(), 3u);
+  const auto radio = read_metrics(a)["radio"];
+  // Out of range only across the partition (the radio otherwise reaches everywhere), lost only
+  // in the loss window (the scenario's radio loses nothing).
+  EXPECT_GT(radio["out_of_range"].get<long long>(), 0);
+  EXPECT_GT(radio["lost"].get<long long>(), 0);
+}
+
 }  // namespace
 }  // namespace swarmmap::test

@@ -135,6 +135,22 @@ const ConfigTable<TeamFailuresConfig>& team_failures_config_table() {
   return table;
 }
 
+std::string team_failures_markdown() {
+  std::string md;
+  const auto add = [&md](const std::string& table) {
+    if (md.empty()) {
+      md = table;
+      return;
+    }
+    md += table.substr(table.find('\n', table.find('\n') + 1) + 1);  // without the header
+  };
+  add(robot_death_table().markdown({}, "team.failures.robot_dies."));
+  add(master_kill_table().markdown({}, "team.failures.master_killed."));
+  add(radio_degraded_table().markdown({}, "team.failures.radio_degraded."));
+  add(partition_table().markdown({}, "team.failures.partition."));
+  return md;
+}
+
 int robot_index(const std::vector<std::string>& robots, const std::string& name) {
   const auto it = std::find(robots.begin(), robots.end(), name);
   return it == robots.end() ? -1 : static_cast<int>(it - robots.begin());

@@ -54,6 +54,8 @@ struct TeamFailuresConfig {
 };
 
 const ConfigTable<TeamFailuresConfig>& team_failures_config_table();
+/// Every key of team.failures (the four sub-maps' tables) as one markdown table, for docs/team.md.
+std::string team_failures_markdown();
 
 /// The checks that need the run (its duration and robots): every time set in [0, duration_s],
 /// a come-back after its death, windows with from < to, robot names of the scenario, and at
