@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "explore/frontier_explorer_agent.hpp"
 #include "mapping/occupancy_grid_map.hpp"
+#include "mapping/point_map.hpp"
 
 namespace swarmmap::runner {
 
@@ -76,7 +77,8 @@ ViewerRecording::ViewerRecording(const std::string& path, std::vector<std::strin
       grid_version_(names_.size(), 0),
       grid_seen_(names_.size(), false),
       route_seen_(names_.size()),
-      points_now_(names_.size()),
+      points_now_(names_.size(), nullptr),
+      points_copy_(names_.size()),
       live_points_(names_.size(), 0),
       live_last_(names_.size()),
       live_last_now_(names_.size()),
@@ -134,8 +136,8 @@ void ViewerRecording::step(std::int64_t k, double t_s, const sim::Simulator& sim
     // A grid robot's map is its `grid` record (occupied cells included): its obstacle list,
     // rebuilt in scan order, would be recorded whole almost every period (tens of MB a minute).
     if (!has_grid(*agents[i])) {
-      points_now_[i] = agents[i]->obstacle_points();  // one copy per period, file and live
-      if (f_) write_points(i, t_s, points_now_[i]);
+      take_points(i, *agents[i]);
+      if (f_) write_points(i, t_s, *points_now_[i]);
     }
     write_frontiers(i, t_s, *agents[i]);
     write_route(i, t_s, *agents[i]);
@@ -143,6 +145,17 @@ void ViewerRecording::step(std::int64_t k, double t_s, const sim::Simulator& sim
   }
   if (topo_.record) write_topology(t_s, sim);
   if (live_) send_live(t_s, rec);
+}
+
+void ViewerRecording::take_points(std::size_t i, const agent::Agent& agent) {
+  // The thesis point map's own list, read in place: a copy every period made an hour's run
+  // (half a million points) copy tens of gigabytes and spend seconds in page faults.
+  if (const auto* pm = dynamic_cast<const mapping::PointMap*>(&agent.map())) {
+    points_now_[i] = &pm->points();
+    return;
+  }
+  points_copy_[i] = agent.obstacle_points();
+  points_now_[i] = &points_copy_[i];
 }
 
 bool ViewerRecording::has_grid(const agent::Agent& agent) {
@@ -344,7 +357,8 @@ void ViewerRecording::send_live(double t_s, const eval::Recorder& rec) {
       if (!s.empty()) frame_.lines.push_back(s);
   std::vector<std::size_t> points_now(names_.size());
   for (std::size_t i = 0; i < names_.size(); ++i) {
-    const std::vector<Vec2>& pts = points_now_[i];
+    static const std::vector<Vec2> none;
+    const std::vector<Vec2>& pts = points_now_[i] ? *points_now_[i] : none;
     points_now[i] = pts.size();
     std::size_t from = live_points_[i];
     if (live_resync_ || pts.size() < from ||
@@ -406,8 +420,8 @@ void ViewerRecording::finish(double t_s, const std::vector<std::unique_ptr<agent
                              const eval::Recorder& rec) {
   for (std::size_t i = 0; i < names_.size(); ++i) {
     if (!has_grid(*agents[i])) {
-      points_now_[i] = agents[i]->obstacle_points();
-      if (f_) write_points(i, t_s, points_now_[i]);
+      take_points(i, *agents[i]);
+      if (f_) write_points(i, t_s, *points_now_[i]);
     }
     if (f_ || live_) write_grid(i, t_s, *agents[i]);
   }

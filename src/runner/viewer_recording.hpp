@@ -101,7 +101,10 @@ class ViewerRecording {
   std::vector<std::uint8_t> links_;          ///< the last recorded topology (pairs, row-major)
   bool have_links_ = false;
   std::string line_;
-  std::vector<std::vector<Vec2>> points_now_;  ///< per robot, its points at this record (brain)
+  /// Per robot, its points at this record (brain frame): the point map's own list, or a copy
+  /// (points_copy_) for other maps; null before the first record.
+  std::vector<const std::vector<Vec2>*> points_now_;
+  std::vector<std::vector<Vec2>> points_copy_;
   // Live: what the last frame taken carried.
   ViewerFrame frame_;
   std::vector<std::size_t> live_points_;         ///< per robot, points the live viewer has
@@ -116,6 +119,8 @@ class ViewerRecording {
   void emit(std::string& line);  ///< to the file and the live frame
   /// The robot maps on an occupancy grid: its map is recorded as `grid` records, not points.
   static bool has_grid(const agent::Agent& agent);
+  /// Points the record's points (points_now_[i]) at robot i's current obstacle points.
+  void take_points(std::size_t i, const agent::Agent& agent);
   void write_points(std::size_t robot, double t_s, const std::vector<Vec2>& points);
   void write_frontiers(std::size_t robot, double t_s, const agent::Agent& agent);
   void write_route(std::size_t robot, double t_s, const agent::Agent& agent);
