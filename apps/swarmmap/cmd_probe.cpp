@@ -1,4 +1,5 @@
-// `swarmmap probe WORLD --robot PROFILE --pose X,Y,YAW [--samples N] [--seed S]`: places one
+// `swarmmap probe WORLD --robot PROFILE --pose X,Y,YAW [--samples N] [--seed S] [--size WxH |
+// --resolution M] [--cell M]`: places one
 // robot in a world and prints, as JSON, what its devices read there: each distance sensor's
 // name, type, Webots value, distance and hit point (or null), the compass vector, the GPS
 // position and, for a lidar, one full turn at standstill. With --samples N, the devices are
@@ -55,11 +56,27 @@ json finite_or_null(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-int run_probe(const std::string& world_path, const std::string& robot, const std::string& pose_text,
-              int samples, std::uint64_t seed) {
+struct ProbeArgs {
+  std::string world;
+  std::string robot = "thesis-webots";
+  std::string pose;
+  int samples = 0;
+  std::uint64_t seed = 0;
+  std::string size;         ///< bitmaps: WxH metres
+  double resolution = 0.0;  ///< bitmaps: m/pixel
+  double cell = 0.0;        ///< Moving AI maps: m per cell
+};
+
+int run_probe(const ProbeArgs& a) {
+  const std::string& world_path = a.world;
+  const std::string& pose_text = a.pose;
+  const int samples = a.samples;
+  const std::uint64_t seed = a.seed;
   const Pose2 pose = parse_pose(pose_text);
-  const sim::RobotProfile profile = sim::load_robot_profile_named(robot);
-  const world::LoadedWorld loaded = world::load_world(world_path);
+  const world::LoadOptions options =
+      world::load_options_from_flags(a.world, a.size, a.resolution, a.cell);
+  const sim::RobotProfile profile = sim::load_robot_profile_named(a.robot);
+  const world::LoadedWorld loaded = world::load_world(world_path, options);
   for (const auto& w : loaded.warnings) std::fprintf(stderr, "swarmmap: warning: %s\n", w.c_str());
   sim::SimulatorConfig config;
   if (profile.control_step_s > 0) config.dt_s = profile.control_step_s;
@@ -150,20 +167,24 @@ int run_probe(const std::string& world_path, const std::string& robot, const std
 const CommandRegistration reg{
     {"probe", "Place a robot in a world and print what its sensors read (JSON)", 40,
      [](CLI::App& app) -> CommandRunner {
-       auto world = std::make_shared<std::string>();
-       auto robot = std::make_shared<std::string>("thesis-webots");
-       auto pose = std::make_shared<std::string>();
-       auto samples = std::make_shared<int>(0);
-       auto seed = std::make_shared<std::uint64_t>(0);
-       app.add_option("world", *world, "World file (swarmmap YAML, .wbt, ROS map, bitmap)")
+       auto a = std::make_shared<ProbeArgs>();
+       app.add_option("world", a->world,
+                      "World file (swarmmap YAML, .wbt, Stage .world, ROS map, bitmap, .map)")
            ->required();
-       app.add_option("--robot", *robot, "Robot profile name (profiles/NAME.yaml) or path")
+       app.add_option("--robot", a->robot, "Robot profile name (profiles/NAME.yaml) or path")
            ->capture_default_str();
-       app.add_option("--pose", *pose, "Pose X,Y,YAW (m, m, rad)")->required();
-       app.add_option("--samples", *samples, "Sample the sensors N times: mean and std")
+       app.add_option("--pose", a->pose, "Pose X,Y,YAW (m, m, rad)")->required();
+       app.add_option("--samples", a->samples, "Sample the sensors N times: mean and std")
            ->check(integer_in(1, 1000000));
-       app.add_option("--seed", *seed, "Run seed for the sensor noise")->capture_default_str();
-       return [=] { return run_probe(*world, *robot, *pose, *samples, *seed); };
+       app.add_option("--seed", a->seed, "Run seed for the sensor noise")->capture_default_str();
+       app.add_option("--size", a->size,
+                      "bitmap worlds: size in metres, WIDTHxHEIGHT (e.g. 16x16)");
+       app.add_option("--resolution", a->resolution,
+                      "bitmap worlds: metres per pixel instead of --size (as map_server)")
+           ->check(positive_number());
+       app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres (default 1)")
+           ->check(positive_number());
+       return [a] { return run_probe(*a); };
      }}};
 
 }  // namespace

@@ -95,7 +95,7 @@ int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions op
   }
   if (!s.robots.empty()) setup.robot_radius_m = s.robots[0].loaded.description.body_radius_m;
   try {
-    setup.world = viewer::world_grid(s.world, s.outputs.map_cell_m);
+    setup.world = viewer::world_grid(s.world, s.outputs.map_cell_m, s.world_load);
   } catch (const Error& e) {
     std::fprintf(stderr, "swarmmap run: no ground-truth map for the viewer: %s\n", e.what());
   }

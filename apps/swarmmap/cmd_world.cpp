@@ -134,7 +134,8 @@ struct WorldArgs {
   std::string yaml;
   bool info = false;
   std::string size;
-  double cell = 1.0;
+  double resolution = 0.0;
+  double cell = 0.0;
 };
 
 const CommandRegistration reg{
@@ -148,21 +149,15 @@ const CommandRegistration reg{
        app.add_flag("--info", a->info, "print a JSON summary of the world on stdout");
        app.add_option("--size", a->size,
                       "bitmap worlds: size in metres, WIDTHxHEIGHT (e.g. 16x16)");
-       CLI::Option* cell = app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres")
-                               ->check(positive_number());
-       return [a, cell] {
+       app.add_option("--resolution", a->resolution,
+                      "bitmap worlds: metres per pixel instead of --size (as map_server)")
+           ->check(positive_number());
+       app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres (default 1)")
+           ->check(positive_number());
+       return [a] {
          // An option the world's kind has no use for is refused, not ignored.
-         std::string ext = std::filesystem::path(a->file).extension().string();
-         for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-         if (cell->count() > 0 && ext != ".map")
-           throw Error(fmt::format("--cell: applies to Moving AI .map worlds only, not {}",
-                                   quote_text(a->file, 200)));
-         if (!a->size.empty() && ext != ".png" && ext != ".pgm")
-           throw Error(fmt::format("--size: applies to bitmap worlds (.png, .pgm) only, not {}",
-                                   quote_text(a->file, 200)));
-         world::LoadOptions opt;
-         if (!a->size.empty()) world::parse_size(a->size, opt.bitmap_width_m, opt.bitmap_height_m);
-         opt.cell_size_m = a->cell;
+         const world::LoadOptions opt =
+             world::load_options_from_flags(a->file, a->size, a->resolution, a->cell);
          const world::LoadedWorld lw = world::load_world(a->file, opt);
          for (const auto& w : lw.warnings)
            std::fprintf(stderr, "swarmmap: warning: %s\n", w.c_str());

@@ -4,8 +4,12 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
 
 #include "core/error.hpp"
+#include "sim/static_geometry.hpp"
 
 namespace swarmmap::runner {
 
@@ -58,6 +62,86 @@ ResolvedGoal resolve_goal(const Scenario& s, const world::World& w) {
   return r;
 }
 
+// The goal disc must lie in the world and hold a place a robot's body fits: refused otherwise,
+// at the goal's line (behaviour.goal), before the run starts rather than after a time-out.
+// "In the world": it overlaps the arena's inside, else the grid's picture, else the box around
+// the obstacles and the robots' starts. "Reachable": some point of the disc (sampled on rings
+// closer than the smallest body radius) lets a body of that radius overlap no obstacle.
+void check_goal(const Scenario& s, const world::World& w, const ResolvedGoal& goal,
+                const std::vector<Pose2>& starts) {
+  if (goal.at_start) return;
+  const agent::GoalSpec& g = s.behaviour.goal;
+  const std::string what = g.center
+                               ? fmt::format("behaviour.goal {{center: [{}, {}], radius: {}}}",
+                                             goal.center.x, goal.center.y, goal.radius_m)
+                               : fmt::format(
+                                     "behaviour.goal '{}' (world '{}', centre ({}, "
+                                     "{}), radius {} m)",
+                                     g.name, w.name, goal.center.x, goal.center.y, goal.radius_m);
+  const sim::StaticGeometry geometry(w);
+  world::Bounds in;
+  const char* inside = "";
+  if (w.arena) {
+    in = w.arena->inner();
+    inside = "the arena";
+  } else if (w.source_grid) {
+    const auto& sg = *w.source_grid;
+    in = {sg.origin, sg.origin + Vec2{sg.occupied.width() * sg.resolution_m,
+                                      sg.occupied.height() * sg.resolution_m}};
+    inside = "the map";
+  } else {
+    bool first = true;
+    auto add = [&](Vec2 p) {
+      if (first) in = {p, p};
+      in.min = {std::min(in.min.x, p.x), std::min(in.min.y, p.y)};
+      in.max = {std::max(in.max.x, p.x), std::max(in.max.y, p.y)};
+      first = false;
+    };
+    for (const auto& sg : geometry.segments()) {
+      add(sg.a);
+      add(sg.b);
+    }
+    for (const auto& k : geometry.circles()) {
+      add(k.center - Vec2{k.radius, k.radius});
+      add(k.center + Vec2{k.radius, k.radius});
+    }
+    for (const Pose2& p : starts) add(p.position);
+    if (first) return;  // nothing in the world to be outside of
+    inside = "the box around the world's obstacles and starts";
+  }
+  const Vec2 c = goal.center;
+  const double dx = std::max({in.min.x - c.x, 0.0, c.x - in.max.x});
+  const double dy = std::max({in.min.y - c.y, 0.0, c.y - in.max.y});
+  const double gap = std::hypot(dx, dy);
+  if (gap >= goal.radius_m)
+    throw Error(
+        s.path, g.line,
+        fmt::format("{} lies outside the world: {:.3f} m beyond {} [{}, {}] x [{}, {}]", what,
+                    gap - goal.radius_m, inside, in.min.x, in.max.x, in.min.y, in.max.y));
+  double body = std::numeric_limits<double>::infinity();
+  for (const ScenarioRobot& r : s.robots) body = std::min(body, r.loaded.description.body_radius_m);
+  const double step = std::max(body, goal.radius_m / 64);
+  const int rings = static_cast<int>(std::ceil(goal.radius_m / step));
+  for (int k = 0; k <= rings; ++k) {
+    const double rho = goal.radius_m * k / std::max(rings, 1);
+    const int n =
+        k == 0 ? 1 : std::max(6, static_cast<int>(std::ceil(2 * std::numbers::pi * rho / step)));
+    for (int j = 0; j < n; ++j) {
+      const double a = 2 * std::numbers::pi * j / n;
+      const Vec2 p = c + Vec2{rho * std::cos(a), rho * std::sin(a)};
+      if (in.contains(p) && !geometry.overlapping_obstacle(p, body)) return;
+    }
+  }
+  const auto o = geometry.overlapping_obstacle(c, 0.0);
+  throw Error(
+      s.path, g.line,
+      fmt::format("{} cannot be reached: no place in it where a body of radius {} m "
+                  "overlaps no obstacle{}",
+                  what, body,
+                  o ? fmt::format(" (its centre is inside '{}')", geometry.obstacles()[*o].name)
+                    : std::string()));
+}
+
 }  // namespace
 
 RunAssembly::RunAssembly(world::LoadedWorld world, const Scenario& s)
@@ -66,6 +150,7 @@ RunAssembly::RunAssembly(world::LoadedWorld world, const Scenario& s)
 std::unique_ptr<RunAssembly> assemble_run(const Scenario& s, world::LoadedWorld loaded) {
   auto a = std::make_unique<RunAssembly>(std::move(loaded), s);
   const world::World& w = a->world();
+  std::vector<Pose2> starts;
   for (const ScenarioRobot& r : s.robots) {
     Pose2 p = start_pose(s, r, w);
     if (s.start_noise.position_m > 0 || s.start_noise.yaw_rad > 0) {
@@ -74,6 +159,18 @@ std::unique_ptr<RunAssembly> assemble_run(const Scenario& s, world::LoadedWorld 
       const double dx = draw(s.start_noise.position_m), dy = draw(s.start_noise.position_m);
       p = Pose2(p.x() + dx, p.y() + dy, p.yaw + draw(s.start_noise.yaw_rad));
     }
+    // Two starts too close: the line of this robot's start, and the other robot by name.
+    for (std::size_t j = 0; j < starts.size(); ++j) {
+      const ScenarioRobot& o = s.robots[j];
+      const double need = r.loaded.description.body_radius_m + o.loaded.description.body_radius_m;
+      const double apart = distance(p.position, starts[j].position);
+      if (apart < need)
+        throw Error(s.path, r.start_line,
+                    fmt::format("robot '{}': start ({}, {}) overlaps robot '{}' (start at line {}):"
+                                " centres {:.3f} m apart, the two bodies need {:.3f} m",
+                                r.name, p.x(), p.y(), o.name, o.start_line, apart, need));
+    }
+    starts.push_back(p);
     try {
       a->sim.add_robot(r.loaded.description, p);
     } catch (const Error& e) {
@@ -90,6 +187,7 @@ std::unique_ptr<RunAssembly> assemble_run(const Scenario& s, world::LoadedWorld 
   a->team = agent::Mission(s.behaviour.mission).has(agent::MissionPhase::Share);
   a->fusion_id = a->team ? n : -1;
   a->goal = resolve_goal(s, w);
+  check_goal(s, w, a->goal, starts);
   for (int i = 0; i < n; ++i) {
     agent::AgentDeployment d;
     d.node_id = i;

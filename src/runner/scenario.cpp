@@ -65,35 +65,30 @@ std::string absolute_path(const std::string& p) {
   return fs::absolute(fs::path(p)).lexically_normal().string();
 }
 
-bool is_bitmap_path(const std::string& p) {
-  std::string ext = fs::path(p).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".png" || ext == ".pgm";
-}
-
-// A Stage-style bitmap has no size of its own: the scenario gives it (and, as Stage's floorplan
-// `boundary 1`, optionally a wall around it).
-void read_world_bitmap(ConfigNode& root, Scenario& s) {
-  const bool bitmap = is_bitmap_path(s.world);
-  auto b = root.find("world_bitmap");
-  if (!b) {
-    if (bitmap)
-      throw root.at("world").error(
-          "a bitmap world needs its size in metres: add world_bitmap: {size_m: [W, H]}");
+// The world and how it is loaded: `world: PATH` or `world: {file: PATH, size_m: ...}`
+// (world::read_world_source), or the older spelling `world: PATH` with `world_bitmap: {size_m,
+// resolution_m, boundary}` beside it (still read, never written).
+void read_world(ConfigNode& root, const std::string& base_dir, Scenario& s) {
+  ConfigNode w = root.at("world");
+  auto legacy = root.find("world_bitmap");
+  if (!legacy) {
+    world::WorldSource src = world::read_world_source(w, base_dir);
+    s.world = src.path;
+    s.world_load = src.options;
     return;
   }
-  if (!bitmap) throw b->error("world_bitmap applies to .png/.pgm worlds only");
-  b->require_map();
-  ConfigNode size = b->at("size_m");
-  size.require_sequence(2, 2);
-  const auto v = size.as_vector<double>();
-  for (double x : v)
-    if (!(x > 0) || !std::isfinite(x) || x > 1e5)
-      throw size.error("size_m: each side must be > 0 and <= 1e5 m");
-  s.world_load.bitmap_width_m = v[0];
-  s.world_load.bitmap_height_m = v[1];
-  s.world_load.bitmap_boundary = b->get<bool>("boundary", false);
-  b->finish();
+  if (w.is_map())
+    throw legacy->error("give the bitmap's size under world: {file: ..., size_m: [W, H]} only");
+  s.world = resolve_path(base_dir, w.as<std::string>());
+  if (world::grid_world_kind(s.world) != world::GridWorldKind::Bitmap)
+    throw legacy->error("world_bitmap applies to .png/.pgm worlds only");
+  legacy->require_map();
+  world::bitmap_load_table().read(*legacy, s.world_load);
+  legacy->finish();
+  const bool size = s.world_load.bitmap_width_m > 0, res = s.world_load.bitmap_resolution_m > 0;
+  if (size == res)
+    throw legacy->error(size ? "give size_m or resolution_m, not both"
+                             : "a bitmap world needs size_m: [W, H] (m) or resolution_m (m/pixel)");
 }
 
 // The point map's ring radius and correction default to the profiles'
@@ -142,8 +137,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   s.path = name;
   s.source = tree;
   s.name = root.get<std::string>("name", fs::path(name).stem().string());
-  s.world = resolve_path(base_dir, root.get<std::string>("world"));
-  read_world_bitmap(root, s);
+  read_world(root, base_dir, s);
   const auto seed = root.get<long long>("seed", 1);
   if (seed < 0) throw root.at("seed").error("seed must be >= 0");
   s.seed = static_cast<std::uint64_t>(seed);
@@ -219,15 +213,8 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 YAML::Node resolved_yaml(const Scenario& s) {
   YAML::Node n;
   n["name"] = s.name;
-  n["world"] = absolute_path(s.world);
-  if (is_bitmap_path(s.world)) {  // only for bitmaps: other resolved files stay as they were
-    YAML::Node size;
-    size.SetStyle(YAML::EmitterStyle::Flow);
-    size.push_back(s.world_load.bitmap_width_m);
-    size.push_back(s.world_load.bitmap_height_m);
-    n["world_bitmap"]["size_m"] = size;
-    n["world_bitmap"]["boundary"] = s.world_load.bitmap_boundary;
-  }
+  // The plain path, or the mapping with the options of a bitmap or Moving AI map.
+  n["world"] = world::world_source_yaml({absolute_path(s.world), s.world_load});
   n["seed"] = s.seed;
   n["duration_s"] = s.duration_s;
   n["dt_s"] = s.dt_s;

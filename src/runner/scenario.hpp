@@ -67,8 +67,9 @@ struct Scenario {
   std::string path;  ///< the file read ("" for text)
   std::string name;
   std::string world;  ///< resolved world path
-  /// How the world is loaded: a .png/.pgm bitmap's size and boundary come from the scenario's
-  /// `world_bitmap: {size_m: [W, H], boundary: false}` (required for a bitmap, refused otherwise).
+  /// How the world is loaded: `world: {file: PATH, size_m: [W, H] | resolution_m: R, boundary}`
+  /// for a .png/.pgm bitmap (required), `{file: PATH, cell_m: C}` for a Moving AI map
+  /// (world::read_world_source; the older `world_bitmap:` beside a plain path is still read).
   world::LoadOptions world_load;
   std::uint64_t seed = 1;
   double duration_s = 300.0;

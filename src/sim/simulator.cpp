@@ -67,9 +67,14 @@ struct Simulator::Impl {
   std::vector<CollisionEvent> collisions;
   std::vector<Vec2> touch_scratch;
   std::int64_t step = 0;
+  bool bounded = true;  ///< placements limited to the bounds (worlds with a source grid)
 
   Impl(const world::World& w, SimulatorConfig c)
-      : config(c), geometry(w), caster(geometry, c.ray_grid_cell_m), physics(geometry) {}
+      : config(c),
+        geometry(w),
+        caster(geometry, c.ray_grid_cell_m),
+        physics(geometry),
+        bounded(w.source_grid.has_value()) {}
 
   double time() const { return static_cast<double>(step) * config.dt_s; }
 
@@ -177,7 +182,9 @@ int Simulator::add_robot(const RobotDescription& d, const Pose2& start) {
     if (!in.contains(p))
       throw Error(fmt::format("robot pose ({}, {}) is outside the arena [{}, {}] x [{}, {}]", p.x,
                               p.y, in.min.x, in.max.x, in.min.y, in.max.y));
-  } else if (!m.geometry.bounds().contains(p)) {
+  } else if (m.bounded && !m.geometry.bounds().contains(p)) {
+    // A grid world's picture is its extent; a world of bodies without an arena (Webots has no
+    // bounds) takes any pose that overlaps nothing.
     const auto& b = m.geometry.bounds();
     throw Error(fmt::format("robot pose ({}, {}) is outside the world [{}, {}] x [{}, {}]", p.x,
                             p.y, b.min.x, b.max.x, b.min.y, b.max.y));

@@ -48,7 +48,9 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  /// Adds a robot at a pose; returns its index (0, 1, ...). An Error when it overlaps geometry.
+  /// Adds a robot at a pose; returns its index (0, 1, ...). An Error when it overlaps geometry
+  /// or another robot, or lies outside the arena (or outside a grid world's picture); a world
+  /// of bodies without an arena takes any pose that overlaps nothing (Webots has no bounds).
   int add_robot(const RobotDescription& description, const Pose2& start);
   int robot_count() const;
 

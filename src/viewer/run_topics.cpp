@@ -230,8 +230,9 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
-WorldGrid world_grid(const std::string& world_path, double cell_m) {
-  const world::LoadedWorld lw = world::load_world(world_path);
+WorldGrid world_grid(const std::string& world_path, double cell_m,
+                     const world::LoadOptions& options) {
+  const world::LoadedWorld lw = world::load_world(world_path, options);
   const world::SourceGrid g = world::rasterize(lw.world, cell_m);
   std::string cells(static_cast<std::size_t>(g.occupied.width()) * g.occupied.height(), '\0');
   for (int y = 0; y < g.occupied.height(); ++y)
@@ -525,13 +526,21 @@ RunTopics RunTopics::load(const std::string& run_dir) {
 
   // The resolved scenario: name, world, robot profiles (for the body radius), the map cell.
   std::string world_path;
+  world::LoadOptions world_options;  // a bitmap's size, a Moving AI cell (world: {file: ...})
   double cell_m = 0.05;
   const fs::path resolved = dir / "scenario.resolved.yaml";
   if (fs::exists(resolved, ec)) {
     try {
       const YAML::Node s = YAML::LoadFile(resolved.string());
       if (s["name"]) rt.name_ = s["name"].as<std::string>();
-      if (s["world"]) world_path = s["world"].as<std::string>();
+      if (s["world"] && s["world"].IsMap()) {
+        const world::WorldSource src = world::read_world_source(
+            ConfigNode(s["world"], resolved.string(), "world"), dir.string());
+        world_path = src.path;
+        world_options = src.options;
+      } else if (s["world"]) {
+        world_path = s["world"].as<std::string>();
+      }
       if (s["outputs"] && s["outputs"]["map_cell_m"])
         cell_m = s["outputs"]["map_cell_m"].as<double>();
       if (s["robots"] && s["robots"].size() > 0 && s["robots"][0]["profile"]) {
@@ -631,7 +640,7 @@ RunTopics RunTopics::load(const std::string& run_dir) {
         else if (const auto found = find_data_path(world_path))
           wp = *found;
       }
-      truth = world_grid(wp, cell_m);
+      truth = world_grid(wp, cell_m, world_options);
     } catch (const Error& e) {
       rt.warnings_.push_back(std::string("no ground-truth map: ") + e.what());
     }

@@ -32,6 +32,8 @@
 #include <string>
 #include <vector>
 
+#include "world/load_world.hpp"
+
 namespace swarmmap::viewer {
 
 enum class ChannelKind {
@@ -75,7 +77,8 @@ struct WorldGrid {
   std::string message;  ///< foxglove.Grid JSON at t = 0
   GridGeometry geometry;
 };
-WorldGrid world_grid(const std::string& world_path, double cell_m);
+WorldGrid world_grid(const std::string& world_path, double cell_m,
+                     const world::LoadOptions& options = {});
 
 /// What a live run's topics are, known before it starts.
 struct LiveSetup {

@@ -205,8 +205,10 @@ TEST(BitmapWorld, DarkPixelsAreWallsCentredOnTheOrigin) {
   Grid<std::uint8_t> want(4, 2, 0);
   want(3, 1) = 1;
   EXPECT_EQ(w.source_grid->occupied, want);
-  opt.height_m = 2.0;
-  expect_error([&] { load_bitmap_world(p, opt); }, p, 0, "non-square");
+  opt.height_m = 2.0;  // another aspect: stretched as Stage does (stage_world_test.cpp), warned
+  std::vector<std::string> warnings;
+  EXPECT_EQ(load_bitmap_world(p, opt, &warnings).source_grid->occupied.height(), 4);
+  EXPECT_EQ(warnings.size(), 1u);
   opt.width_m = 0;
   expect_error([&] { load_bitmap_world(p, opt); }, p, 0, "--size");
 }

@@ -41,12 +41,21 @@ int version_of(const std::string& header) {
   return year * 10 + (header[r + 6] - 'a');
 }
 
+// Robot PROTOs of the Webots library that worlds place (their bodies are inside the PROTO file,
+// which is not read): placed as starts. Any other PROTO that sets a Robot's `controller` field
+// is one as well.
+const std::set<std::string> kRobotProtos{"E-puck",   "E-puck2",          "Thymio2",    "Khepera1",
+                                         "Khepera3", "Khepera4",         "Pioneer3dx", "Pioneer3at",
+                                         "Elisa3",   "TurtleBot3Burger", "Create",     "Hemisson",
+                                         "Koala",    "Rosbot",           "Robotino3",  "Moose"};
+
 struct Reader {
   const wbt::Document& doc;
   Conventions conv;
   std::vector<std::string>& warnings;
   World world;
-  Affine3 root;  // file frame -> ENU
+  Affine3 root;                        // file frame -> ENU
+  std::vector<StartSet> proto_starts;  // robot PROTOs (robot_proto)
 
   void warn(int line, const std::string& what) {
     warnings.push_back(wbt::warning_at(conv, line, what));
@@ -215,6 +224,30 @@ struct Reader {
     world.robots.push_back(std::move(r));
   }
 
+  // A robot PROTO: its name (the E-puck PROTO's default "e-puck", else the type) and its pose.
+  // Since R2022a Webots robots face their +x; older files are read the same way, with a warning.
+  void robot_proto(const Node& n, const Affine3& parent) {
+    const Affine3 A = parent * wbt::local_transform(n, conv.path);
+    const std::string fallback = n.type == "E-puck" ? "e-puck" : n.type;
+    std::string name = wbt::string(n, "name", fallback, conv.path);
+    const std::string base = name;
+    for (int k = 1; std::any_of(proto_starts.begin(), proto_starts.end(),
+                                [&](const StartSet& o) { return o.name == name; }) ||
+                    std::any_of(world.robots.begin(), world.robots.end(),
+                                [&](const PlacedRobot& o) { return o.name == name; });
+         ++k)
+      name = fmt::format("{}#{}", base, k);
+    const Vec3 f = A.column(0);
+    proto_starts.push_back({name, {Pose2(A.t.x, A.t.y, wrap_angle(std::atan2(f.y, f.x)))}});
+    if (conv.y_up_geometry)
+      warn(n.line, fmt::format("{}: a world older than R2022a: its heading is taken as the "
+                               "PROTO's +x, check it",
+                               wbt::describe(n)));
+    warn(n.line, fmt::format("{}: robot PROTO placed as start '{}' (its devices come from the "
+                             "scenario's profile{})",
+                             wbt::describe(n), name, n.type == "E-puck" ? ", e.g. e-puck" : ""));
+  }
+
   void visit(const Node& n, const Affine3& parent) {
     const std::string& t = n.type;
     if (kVisualOnly.count(t) || t == "WorldInfo") return;
@@ -228,6 +261,7 @@ struct Reader {
       for (const Node* c : wbt::children(n, "children")) visit(*c, A);
       return;
     }
+    if (kRobotProtos.count(t) || n.field("controller")) return robot_proto(n, parent);
     warn(n.line, fmt::format("{} is not understood: skipped", wbt::describe(n)));
   }
 };
@@ -235,7 +269,7 @@ struct Reader {
 }  // namespace
 
 World read_wbt_world(const wbt::Document& doc, std::vector<std::string>& warnings) {
-  Reader r{doc, {}, warnings, {}, {}};
+  Reader r{doc, {}, warnings, {}, {}, {}};
   r.conv.path = doc.path;
   const int version = version_of(doc.header);
   r.conv.y_up_geometry = version > 0 && version < 20220;
@@ -262,9 +296,11 @@ World read_wbt_world(const wbt::Document& doc, std::vector<std::string>& warning
   w.source_path = doc.path;
   w.name = std::filesystem::path(doc.path).stem().string();
   for (const auto& rb : w.robots) w.starts.push_back({rb.name, {rb.pose}});
-  if (w.robots.size() > 1) {
+  for (const auto& st : r.proto_starts) w.starts.push_back(st);
+  if (w.robots.size() + r.proto_starts.size() > 1) {
     StartSet all{"robots", {}};
     for (const auto& rb : w.robots) all.poses.push_back(rb.pose);
+    for (const auto& st : r.proto_starts) all.poses.push_back(st.poses[0]);
     if (!w.find_start("robots")) w.starts.push_back(all);
   }
   return w;
