@@ -68,8 +68,70 @@ TEST(ScenCli, ThetaStarNeverAboveTheOptimumOnArena) {
   REQUIRE_DATASET("arena.map.scen");
   const auto j = run_scen("arena.map.scen", "thetastar");
   EXPECT_EQ(j["mismatches"], 0);
-  // Any-angle paths are shorter on open maps: the error is real (not zero) here.
-  EXPECT_GT(j["max_abs_error"].get<double>(), 0.1);
+  // Any-angle paths are shorter on open maps: reported under their own name, not as an error.
+  EXPECT_GT(j["shorter_than_optimum_max"].get<double>(), 0.1);
+  EXPECT_LT(j["max_abs_error"].get<double>(), 1e-4);
+  EXPECT_EQ(j["length_errors"], 0);
+}
+
+// Failures are counted by status with their lines, apart from length errors, and make
+// max_abs_error infinite (null in JSON, "inf (N failures)" on stdout) instead of being left out.
+TEST(ScenCli, FailuresByStatusApartFromLengthErrors) {
+  const std::string dir = make_temp_dir("scenfail");
+  {
+    // 7 x 5, the goal (5, 2) walled in; problem 2 is solvable, problems 1 and 3 are not.
+    std::ofstream(dir + "/w.map") << "type octile\nheight 5\nwidth 7\nmap\n"
+                                  << ".......\n....@@@\n....@.@\n....@@@\n.......\n";
+    std::ofstream(dir + "/w.map.scen") << "version 1\n"
+                                       << "0\tw.map\t7\t5\t0\t0\t5\t2\t5\n"
+                                       << "0\tw.map\t7\t5\t0\t0\t3\t4\t5.24264069\n"
+                                       << "0\tw.map\t7\t5\t1\t4\t5\t2\t4\n";
+  }
+  for (const char* algo : {"astar", "aco"}) {
+    const auto r =
+        run_cli({"scen", dir + "/w.map.scen", "--algo", algo, "--json", dir + "/s.json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(dir + "/s.json");
+    const auto j = nlohmann::json::parse(in);
+    const std::string status = std::string(algo) == "aco" ? "no_path" : "approximate";
+    EXPECT_EQ(j["problems"], 3) << algo;
+    EXPECT_EQ(j["failures"], 2) << algo;
+    EXPECT_EQ(j["failures_by_status"][status]["count"], 2) << algo << j.dump();
+    EXPECT_EQ(j["failures_by_status"][status]["lines"], nlohmann::json::array({2, 4})) << algo;
+    EXPECT_EQ(j["length_errors"], 0) << algo;
+    EXPECT_EQ(j["mismatches"], 2) << algo;
+    EXPECT_TRUE(j["max_abs_error"].is_null()) << algo;
+    EXPECT_LT(j["max_abs_error_solved"].get<double>(), 1e-4) << algo;
+    EXPECT_NE(r.out.find("failures_" + status + " 2 lines 2 4\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("max_abs_error inf (2 failures)\n"), std::string::npos) << r.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// The stochastic planners' parameters are options of scen and plan; bad values exit 2.
+TEST(ScenCli, AcoAndPsoParametersOnTheCommandLine) {
+  REQUIRE_DATASET("arena.map.scen");
+  const std::string dir = make_temp_dir("scenparam");
+  auto r = run_cli({"scen", dataset("arena.map.scen"), "--algo", "aco", "--every", "40",
+                    "--aco-ants", "3", "--aco-iterations", "2", "--json", dir + "/a.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli({"scen", dataset("arena.map.scen"), "--algo", "aco", "--every", "40", "--json",
+               dir + "/b.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream ia(dir + "/a.json"), ib(dir + "/b.json");
+  const auto a = nlohmann::json::parse(ia), b = nlohmann::json::parse(ib);
+  // 3 ants x 2 iterations walk far fewer steps than the default 20 x 60.
+  EXPECT_LT(a["expansions"].get<double>() * 20, b["expansions"].get<double>());
+  EXPECT_EQ(run_cli({"scen", dataset("arena.map.scen"), "--aco-ants", "0"}).exit_code, 2);
+  EXPECT_EQ(run_cli({"scen", dataset("arena.map.scen"), "--pso-c1", "nan"}).exit_code, 2);
+  r = run_cli({"plan", "random:30x30:0.1:3", "--from", "0,0", "--to", "29,29", "--algo", "pso",
+               "--pso-particles", "10", "--pso-iterations", "20", "--pso-waypoints", "2"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(
+      run_cli({"plan", "random:30x30:0.1:3", "--from", "0,0", "--to", "29,29", "--aco-rho", "0"})
+          .exit_code,
+      2);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ScenCli, MalformedFileAndOutsideProblemExitTwoWithTheLine) {

@@ -23,6 +23,7 @@
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "mapping/workspace_csv.hpp"
+#include "planner_options.hpp"
 #include "planning/costmap.hpp"
 #include "planning/path_smoothing.hpp"
 #include "planning/planner.hpp"
@@ -51,6 +52,8 @@ struct PlanOptions {
   std::string size;  // bitmap worlds: "WxH" metres
   std::uint64_t seed = 1;
   double timeout_s = 0;
+  planning::AntColonyParams aco;
+  planning::ParticleSwarmParams pso;
 };
 
 struct LoadedGrid {
@@ -238,6 +241,8 @@ int run_plan(const PlanOptions& o) {
   pr.query.corner_cutting = o.corner_cutting;
   pr.query.thesis_start_shift = o.thesis_start_shift;
   pr.algorithm = *algorithm;
+  pr.aco = o.aco;
+  pr.pso = o.pso;
   pr.aco.seed = o.seed;
   pr.pso.seed = o.seed;
   planning::Termination term;
@@ -360,6 +365,7 @@ const CommandRegistration reg{
        app.add_option("--png3d", o->png3d, "write the isometric 3D view (obstacles as boxes)");
        app.add_option("--size", o->size, "bitmap worlds (.png/.pgm): their size WxH in metres");
        app.add_option("--seed", o->seed, "seed for aco and pso")->capture_default_str();
+       add_stochastic_planner_options(app, o->aco, o->pso);
        return [o] { return run_plan(*o); };
      }}};
 

@@ -60,7 +60,7 @@ PlanResult ant_colony_path(const GridMap& m, const PlanQuery& q, const AntColony
   std::vector<Cell> walk, iter_best;
   std::vector<int> walk_dirs, best_dirs, iter_best_dirs;
   std::uint64_t steps = 0;
-  const std::size_t max_steps = m.padded_size();
+  const std::size_t max_steps = 2 * m.padded_size();  // each cell entered and left once
 
   auto deposit_on = [&](const std::vector<Cell>& path, const std::vector<int>& dirs, double len) {
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
@@ -89,7 +89,7 @@ PlanResult ant_colony_path(const GridMap& m, const PlanQuery& q, const AntColony
       visited[m.index(c)] = walk_id;
       double len = 0;
       bool reached = false;
-      while (walk.size() < max_steps) {
+      for (std::size_t taken = 0; taken < max_steps; ++taken) {
         const std::uint32_t ci = m.index(c);
         double weight[8];
         double total = 0;
@@ -105,7 +105,20 @@ PlanResult ant_colony_path(const GridMap& m, const PlanQuery& q, const AntColony
           weight[k] = std::pow(tau[ci * 8 + k], p.alpha) * std::pow(1.0 / (1.0 + detour), p.beta);
           total += weight[k];
         }
-        if (total <= 0) break;  // dead end: this ant dies
+        if (total <= 0) {
+          // Dead end: step back (the cell stays visited, so the ant never returns to it) and
+          // choose again from the previous cell. An ant is thus a randomised depth-first walk:
+          // it reaches any reachable goal, where an ant that died here left long routes through
+          // clutter unsolved. Only an ant back at the start with no move left dies.
+          if (walk.size() <= 1) break;
+          const int back = walk_dirs.back();
+          len -= (kDx[back] != 0 && kDy[back] != 0) ? std::numbers::sqrt2 : 1.0;
+          walk.pop_back();
+          walk_dirs.pop_back();
+          c = walk.back();
+          ++steps;
+          continue;
+        }
         double pick = rng.uniform() * total;
         int k = 0;
         for (; k < moves - 1; ++k) {

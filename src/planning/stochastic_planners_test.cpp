@@ -62,6 +62,42 @@ TEST(ParticleSwarmPath, AtLeast95Of100SeededMapsWithin10PercentOfOptimal) {
   EXPECT_GE(t.within, 95) << "of " << t.solvable;
 }
 
+// Long routes (issue 14 item 21): ants died at their first dead end, so ACO returned no_path on
+// routes of a few hundred cells through 10 % clutter that A* solves. On 10 seeded 160 x 160 maps,
+// start (2, 2), goal (157, 157): an octile distance of 219 cells.
+struct LongRoutes {
+  int solvable = 0;
+  int solved = 0;
+};
+
+LongRoutes run_long_routes(Algorithm algorithm) {
+  LongRoutes t;
+  for (std::uint64_t seed = 1; t.solvable < 10; ++seed) {
+    Grid<std::uint8_t> g = random_map(160, 160, 0.10, seed);
+    g(2, 2) = 0;
+    g(157, 157) = 0;
+    const GridMap map(g);
+    PlanProblem pr;
+    pr.query.start = {2, 2};
+    pr.query.goal = {157, 157};
+    if (solve(map, pr).status != PlanStatus::Exact) continue;
+    ++t.solvable;
+    pr.algorithm = algorithm;
+    pr.aco.seed = seed;
+    pr.pso.seed = seed;
+    const PlanResult r = solve(map, pr);
+    if (r.status == PlanStatus::Exact && collision_free(map, r.path) &&
+        r.path.front() == pr.query.start && r.path.back() == pr.query.goal)
+      ++t.solved;
+  }
+  return t;
+}
+
+TEST(AntColonyPath, SolvesEveryLongRouteThatAStarSolves) {
+  const LongRoutes t = run_long_routes(Algorithm::Aco);
+  EXPECT_EQ(t.solved, 10) << "of " << t.solvable;
+}
+
 TEST(AntColonyPath, SameSeedSamePath) {
   const GridMap map(random_map(20, 20, 0.1, 7));
   PlanProblem pr;
