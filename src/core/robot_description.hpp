@@ -116,6 +116,25 @@ struct MotionModelSpec {
   double slip_accel_scale_m_s2 = 2.0;  ///< wheel acceleration at which it doubles
 };
 
+/// The friction wheel-floor model (sim/friction_contact.hpp, issue 15 s. 4): Coulomb friction
+/// at each wheel's floor contact under its share of the robot's weight, the motor a
+/// torque-limited velocity servo, free caster balls. Masses follow Webots' Physics default
+/// (density times the bounding object's volume); docs/robot-profiles.md gives each value's
+/// source in the thesis's .wbt. Off: the other models (RigidContact, SlipContact).
+struct FrictionContactSpec {
+  bool enabled = false;
+  double coulomb_friction = 1.0;          ///< mu (ContactProperties default coulombFriction 1)
+  double max_torque_nm = 10.0;            ///< RotationalMotor maxTorque (N m)
+  double gravity_m_s2 = 9.81;             ///< WorldInfo gravity (m/s^2)
+  double density_kg_m3 = 1000.0;          ///< Physics density (kg/m^3) of every part
+  double body_cylinder_radius_m = 0.075;  ///< the body's bounding cylinder
+  double body_cylinder_height_m = 0.019;
+  double wheel_width_m = 0.01;  ///< wheel cylinder height (its radius: wheel_radius_m)
+  double caster_radius_m = 0.01;
+  double caster_offset_m = 0.06;  ///< casters at +-offset along the forward axis (m)
+  int casters = 2;                ///< 0, 1 or 2 caster balls
+};
+
 struct BumperSpec {
   bool present = false;
   double arc_rad = 1.5708;  ///< total front arc covered, split in left and right halves
@@ -138,6 +157,7 @@ struct RobotDescription {
   BumperSpec bumper;
   GyroSpec gyro;
   MotionModelSpec motion;
+  FrictionContactSpec friction;
   /// Subtracted from each distance by the thesis point map unless the scenario sets
   /// behaviour.mapping.correction_m (m): the thesis robot's 4 cm; 0 = points on the surface.
   double point_correction_m = 0.0;

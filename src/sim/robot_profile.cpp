@@ -114,6 +114,24 @@ void read_motion_model(ConfigNode n, MotionModelSpec& m) {
   n.finish();
 }
 
+void read_friction_contact(ConfigNode n, FrictionContactSpec& f) {
+  n.require_map();
+  f.enabled = n.get<bool>("enabled", true);
+  f.coulomb_friction = n.get_in_range("coulomb_friction", f.coulomb_friction, 0.0, 100.0);
+  f.max_torque_nm = n.get_in_range("max_torque_nm", f.max_torque_nm, 1e-6, 1e6);
+  f.gravity_m_s2 = n.get_in_range("gravity_m_s2", f.gravity_m_s2, 1e-3, 1e3);
+  f.density_kg_m3 = n.get_in_range("density_kg_m3", f.density_kg_m3, 1e-3, 1e6);
+  f.body_cylinder_radius_m =
+      n.get_in_range("body_cylinder_radius_m", f.body_cylinder_radius_m, 1e-4, 10.0);
+  f.body_cylinder_height_m =
+      n.get_in_range("body_cylinder_height_m", f.body_cylinder_height_m, 1e-4, 10.0);
+  f.wheel_width_m = n.get_in_range("wheel_width_m", f.wheel_width_m, 1e-4, 10.0);
+  f.caster_radius_m = n.get_in_range("caster_radius_m", f.caster_radius_m, 1e-4, 10.0);
+  f.caster_offset_m = n.get_in_range("caster_offset_m", f.caster_offset_m, 0.0, 10.0);
+  f.casters = n.get_int_in_range("casters", f.casters, 0, 2);
+  n.finish();
+}
+
 RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name) {
   root.require_map();
   RobotProfile p;
@@ -180,6 +198,11 @@ RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name
     g->finish();
   }
   if (auto m = root.find("motion_model")) read_motion_model(*m, d.motion);
+  if (auto f = root.find("friction_contact")) {
+    read_friction_contact(*f, d.friction);
+    if (d.friction.enabled && d.motion.enabled)
+      throw f->error("friction_contact and motion_model are two wheel-floor models: enable one");
+  }
   if (auto g = root.find("gps")) {
     g->require_map();
     d.gps.present = g->get<bool>("present", true);

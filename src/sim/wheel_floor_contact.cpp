@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/friction_contact.hpp"
+
 namespace swarmmap::sim {
 
 BodyTwist RigidContact::twist(DiffDrive& wheels, const BodyVelocity&, double) {
@@ -40,6 +42,8 @@ BodyTwist SlipContact::twist(DiffDrive& wheels, const BodyVelocity&, double dt_s
 }
 
 std::unique_ptr<WheelFloorContact> make_wheel_floor_contact(const RobotDescription& d, Rng rng) {
+  if (d.friction.enabled)
+    return std::make_unique<FrictionContact>(d.wheel_radius_m, d.axle_length_m, d.friction);
   if (!d.motion.enabled) return std::make_unique<RigidContact>();
   return std::make_unique<SlipContact>(d.wheel_radius_m, d.axle_length_m, d.motion, rng);
 }

@@ -15,6 +15,8 @@
 //   whose variance is proportional to the distance rolled (the odometry error model of
 //   Siegwart & Nourbakhsh s. 5.2.4, Chong & Kleeman 1997), scaled up with wheel speed and
 //   acceleration.
+// - FrictionContact (sim/friction_contact.hpp): Coulomb friction under each wheel's load, the
+//   motor a torque-limited velocity servo, the body's mass and yaw inertia (issue 15 s. 4).
 #pragma once
 
 #include <array>
@@ -81,8 +83,9 @@ class SlipContact final : public WheelFloorContact {
   std::array<double, 2> travel_m_{0.0, 0.0};
 };
 
-/// The contact model a robot description asks for: SlipContact when description.motion is
-/// enabled, else RigidContact. `rng`: the robot's slip stream.
+/// The contact model a robot description asks for: FrictionContact (sim/friction_contact.hpp)
+/// when description.friction is enabled, SlipContact when description.motion is enabled, else
+/// RigidContact. `rng`: the robot's slip stream.
 std::unique_ptr<WheelFloorContact> make_wheel_floor_contact(const RobotDescription& description,
                                                             Rng rng);
 

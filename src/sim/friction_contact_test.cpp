@@ -1,0 +1,168 @@
+#include "sim/friction_contact.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/sim_test_fixtures.hpp"
+#include "sim/simulator.hpp"
+
+namespace swarmmap::sim {
+namespace {
+
+constexpr double kDt = 0.003;
+
+// The thesis robot with the friction model on and no acceleration limit on the servo's target
+// (Webots' acceleration -1): what the thesis-webots-friction profile says.
+RobotDescription friction_robot() {
+  RobotDescription d = profile("thesis-webots");
+  d.friction.enabled = true;
+  d.max_wheel_accel_rad_s2 = 1e7;
+  return d;
+}
+
+TEST(FrictionContact, ParametersFollowFromTheWbtsGeometryAtDensity1000) {
+  const FrictionContactSpec s;  // the defaults are the .wbt's values
+  const FrictionParameters p = friction_parameters(s, 0.035, 0.14);
+  const double pi = std::numbers::pi;
+  EXPECT_NEAR(p.body_mass_kg, 1000 * pi * 0.075 * 0.075 * 0.019, 1e-12);  // 0.3358 kg
+  EXPECT_NEAR(p.body_mass_kg, 0.33576, 1e-5);
+  EXPECT_NEAR(p.wheel_mass_kg, 0.038485, 1e-6);
+  EXPECT_NEAR(p.caster_mass_kg, 0.0041888, 1e-7);
+  EXPECT_NEAR(p.total_mass_kg, 0.421104, 1e-6);
+  // The loads add up to the weight; each wheel a quarter of the body plus itself.
+  EXPECT_NEAR(2 * p.wheel_load_n + 2 * p.caster_load_n, p.total_mass_kg * 9.81, 1e-12);
+  EXPECT_NEAR(p.wheel_load_n, (0.33576 / 4 + 0.038485) * 9.81, 1e-4);  // 1.201 N
+  // mu N r: the most torque the floor takes from one wheel (issue 15: "about 0.07 N m" with
+  // the whole weight on the wheels; 0.042 N m with the casters' share).
+  EXPECT_NEAR(p.traction_limit_n * 0.035, 0.04204, 1e-4);
+  EXPECT_NEAR(p.sliding_deceleration_m_s2(), 2 * p.wheel_load_n / (0.421104 + 2 * 0.4 * 0.0041888),
+              1e-5);
+  EXPECT_NEAR(p.sliding_deceleration_m_s2(), 5.659, 1e-3);
+}
+
+// Drives straight at `speed` (rad/s) until steady, then commands 0.
+struct StopRun {
+  double slide_m;         // body travel after the stop command
+  double wheel_turn_rad;  // wheel angle after the stop command
+  double start_slip_m;    // wheel rim travel minus body travel during the start
+  double v_m_s;           // body speed before the stop
+};
+StopRun stop_from(double speed) {
+  const RobotDescription d = friction_robot();
+  Simulator sim(square_arena(2.5), {kDt, 1});
+  sim.add_robot(d, {-2.0, 0.0, 0.0});
+  sim.set_command(0, {speed, speed});
+  for (int i = 0; i < 500; ++i) sim.step();  // 1.5 s
+  StopRun out{};
+  const double travelled = sim.true_pose(0).x() + 2.0;
+  out.start_slip_m = d.wheel_radius_m * sim.wheel_angles(0)[0] - travelled;
+  out.v_m_s = d.wheel_radius_m * speed;
+  const double x0 = sim.true_pose(0).x();
+  const double a0 = sim.wheel_angles(0)[0];
+  sim.set_command(0, {0.0, 0.0});
+  for (int i = 0; i < 300; ++i) sim.step();
+  out.slide_m = sim.true_pose(0).x() - x0;
+  out.wheel_turn_rad = sim.wheel_angles(0)[0] - a0;
+  return out;
+}
+
+TEST(FrictionContact, TheRobotSlidesOnLockedWheelsAtAStopByVSquaredOverTwoA) {
+  const FrictionParameters p = friction_parameters({}, 0.035, 0.14);
+  const double a = p.sliding_deceleration_m_s2();  // 5.6 m/s^2: mu g times the wheels' share
+  for (double speed : {10.0, 5.0, 2.0}) {
+    const StopRun r = stop_from(speed);
+    const double v = r.v_m_s;
+    // The wheels lock within the step (10 N m servo), the encoders stop with them...
+    EXPECT_EQ(r.wheel_turn_rad, 0.0) << speed;
+    // ...and the body slides v^2 / (2 a), less at most one step's travel (the position takes
+    // the new, lower velocity each step). 10.8 mm from 0.35 m/s.
+    EXPECT_LE(r.slide_m, v * v / (2 * a) + 1e-9) << speed;
+    EXPECT_GE(r.slide_m, v * v / (2 * a) - v * kDt) << speed;
+    // The start slips by as much: the wheels spin up at once and the body follows at a.
+    EXPECT_NEAR(r.start_slip_m, v * v / (2 * a), v * kDt) << speed;
+  }
+}
+
+TEST(FrictionContact, GentleAccelerationRollsWithoutSlip) {
+  // Below the friction bound (r * 40 rad/s^2 = 1.4 m/s^2 < 5.6 m/s^2) the wheels stick: the
+  // body moves r times the wheel angle, as with the rigid model.
+  RobotDescription d = friction_robot();
+  d.max_wheel_accel_rad_s2 = 40;
+  Simulator sim(square_arena(2.5), {kDt, 1});
+  sim.add_robot(d, {-2.0, 0.0, 0.0});
+  sim.set_command(0, {8.0, 8.0});
+  for (int i = 0; i < 400; ++i) sim.step();
+  sim.set_command(0, {0.0, 0.0});
+  for (int i = 0; i < 400; ++i) sim.step();
+  const double rolled = d.wheel_radius_m * sim.wheel_angles(0)[0];
+  EXPECT_GT(rolled, 0.3);
+  // Box2D keeps positions in float: a few micrometres over 2 m.
+  EXPECT_NEAR(sim.true_pose(0).x() + 2.0, rolled, 1e-5);
+}
+
+TEST(FrictionContact, PinnedAgainstAWallTheWheelsSpinAndTheEncodersCount) {
+  const RobotDescription d = friction_robot();
+  Simulator sim(square_arena(1.0), {kDt, 1});
+  sim.add_robot(d, {0.5, 0.0, 0.0});  // facing the east wall, inner face at x = 1
+  sim.set_command(0, {6.0, 6.0});
+  for (int i = 0; i < 1000; ++i) sim.step();  // 3 s: 0.63 m of rolling, 0.42 m to the wall
+  const double x0 = sim.true_pose(0).x();
+  EXPECT_NEAR(x0, 1.0 - d.body_radius_m, 0.01);  // at the wall
+  const auto a0 = sim.wheel_angles(0);
+  for (int i = 0; i < 1000; ++i) sim.step();  // pinned for 3 s
+  // The body does not move (Box2D's contact holds it) while both wheels turn at the command.
+  EXPECT_NEAR(sim.true_pose(0).x(), x0, 1e-3);
+  for (int w = 0; w < 2; ++w) EXPECT_NEAR(sim.wheel_angles(0)[w] - a0[w], 6.0 * 1000 * kDt, 1e-9);
+}
+
+TEST(FrictionContact, ASaturatedMotorAcceleratesWheelAndBodyTogether) {
+  // With a motor weaker than the floor (tau < mu N r), the wheels do not slip and the motor's
+  // torque accelerates the wheel and its half of the body: w' = tau / (I_w + r^2 M / 2).
+  FrictionContactSpec s;
+  s.max_torque_nm = 0.01;
+  FrictionContact c(0.035, 0.14, s);
+  const FrictionParameters& p = c.parameters();
+  DiffDrive wheels;
+  wheels.wheel_radius_m = 0.035;
+  wheels.axle_m = 0.14;
+  BodyVelocity body;
+  double v = 0.0;
+  for (int i = 0; i < 50; ++i) {        // 50 steps: 5.3 rad/s, below the target all along
+    wheels.speed_rad_s = {10.0, 10.0};  // the servo's target, far above what 0.01 N m reaches
+    const BodyTwist t = c.twist(wheels, body, kDt);
+    v = t.linear_m_s;
+    body.linear_m_s = {v, 0.0};
+    body.yaw_rate_rad_s = t.angular_rad_s;
+    EXPECT_TRUE(c.last_torque_limited()[0]);
+    EXPECT_FALSE(c.last_slipping()[0]);
+  }
+  const double alpha = 0.01 / (p.wheel_inertia_kg_m2 + 0.035 * 0.035 * p.translation_mass_kg / 2);
+  EXPECT_NEAR(wheels.speed_rad_s[0], alpha * 50 * kDt, 1e-9);
+  EXPECT_NEAR(v, 0.035 * wheels.speed_rad_s[0], 1e-12);
+  EXPECT_NEAR(body.yaw_rate_rad_s, 0.0, 1e-12);
+}
+
+TEST(FrictionContact, SpinningOnTheSpotStartsAndStopsAtTheFrictionTorque) {
+  // Turning in place: the yaw acceleration is bounded by 2 mu N b / I_z, and the body overshoots
+  // the locked wheels' heading by w^2 / (2 alpha) at the stop.
+  const RobotDescription d = friction_robot();
+  const FrictionParameters p = friction_parameters(d.friction, 0.035, 0.14);
+  const double alpha = 2 * p.traction_limit_n * 0.07 / p.yaw_inertia_kg_m2;
+  Simulator sim(square_arena(2.5), {kDt, 1});
+  sim.add_robot(d, {0.0, 0.0, 0.0});
+  sim.set_command(0, {-4.0, 4.0});
+  for (int i = 0; i < 100; ++i) sim.step();
+  const double w = 0.035 * 8.0 / 0.14;  // 2 rad/s
+  sim.set_command(0, {0.0, 0.0});
+  const double yaw0 = sim.true_pose(0).yaw;
+  for (int i = 0; i < 200; ++i) sim.step();
+  const double over = sim.true_pose(0).yaw - yaw0;
+  EXPECT_LE(over, w * w / (2 * alpha) + 1e-9);
+  EXPECT_GE(over, w * w / (2 * alpha) - w * kDt);
+  EXPECT_NEAR(sim.true_pose(0).x(), 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace swarmmap::sim
