@@ -259,7 +259,7 @@ MapAlignment MapAligner::align(const OccupancyGrid& a, const OccupancyGrid& b) {
   const int top = cfg_.levels;
   const int block = 1 << top;
   // Every rotation's top-level candidates, best first over all rotations: the first descents
-  // find good transforms early, so the bound cuts most of the rest (Hess et al. 2016, sec. V.C,
+  // find good transforms early, so the bound cuts most of the rest (Hess et al. 2016,
   // with the rotations pooled).
   top_.clear();
   for (int r = 0; r < n_rot; ++r) {
@@ -302,7 +302,7 @@ MapAlignment MapAligner::align(const OccupancyGrid& a, const OccupancyGrid& b) {
     std::sort(leaves_.begin(), leaves_.end(),
               [](const Candidate& p, const Candidate& q) { return p.score > q.score; });
   };
-  // Depth-first branch and bound below one top-level candidate (Hess et al. 2016, alg. 3).
+  // Depth-first branch and bound below one top-level candidate (after Hess et al. 2016).
   auto descend = [&](auto&& self, int level, const Candidate& c) -> void {
     if (level == 0) {
       if (c.score > bound()) offer(c);

@@ -8,15 +8,18 @@
 // 2 sigma^2) of the distance d to A's nearest occupied cell, less a penalty where A knows the cell
 // as free). Every rotation in steps that move B's farthest cell by at most
 // `rotation_step_cells` is searched; for each, the translations are searched by branch and bound
-// over a pyramid of the table (Olson 2009 sec. IV's multi-resolution search, laid out as
+// over a pyramid of the table (Olson 2009's multi-resolution search, laid out as
 // Cartographer's precomputation grids, Hess et al. 2016, "Real-time loop closure in 2D LIDAR
-// SLAM", sec. V.C: level k holds the maximum of the table over the 2^k x 2^k translations it
+// SLAM": level k holds the maximum of the table over the 2^k x 2^k translations it
 // stands for, so a level-k score bounds every finer score below it and a branch whose bound
-// cannot beat the best found is cut). The best transform is then refined continuously (a
-// pattern search on a bilinear interpolation of the table) below a cell and the rotation step.
+// cannot beat the best found is cut; the top-level candidates of all rotations are descended best
+// first). The best `candidates` distinct leaves are refined continuously (a pattern search on a
+// bilinear interpolation of the table) below a cell and the rotation step, and the one with the
+// best omega among those with enough overlap is taken: the highest score is not always the right
+// transform (a large overlap of partly wrong walls can outscore a small right one).
 //
 // Acceptance (Birk & Carpin 2006, "Merging occupancy grid maps from multiple robots", Proc.
-// IEEE 94(7), sec. IV): over the cells both grids know (Occupied or Free) once B is moved,
+// IEEE 94(7)): over the cells both grids know (Occupied or Free) once B is moved,
 // agr = cells with the same state, dis = cells with different states, and the acceptance index
 // omega = agr / (agr + dis). A transform is accepted only when omega >= min_omega, the overlap
 // (agr + dis) holds at least min_overlap_cells, and at least min_occupied_agreement of the

@@ -129,6 +129,9 @@ TEST(MapAlignment, RecoversAHalfTurnWithTheRotationSearchedWhole) {
   const OccupancyGrid a = raster(w, Pose2(), [](Vec2 p) { return p.y < 0.8; });
   const OccupancyGrid b = raster(w, truth, [](Vec2 p) { return p.y > -0.8; });
   const MapAlignment r = align_grids(a, b);
+  std::printf("synthetic half turn: error %.4f m %.3f deg, omega %.4f (occupied %.4f)\n",
+              position_error(r.b_to_a, truth), yaw_error_deg(r.b_to_a, truth), r.omega,
+              r.omega_occupied);
   EXPECT_TRUE(r.accepted) << r.reason;
   EXPECT_LE(position_error(r.b_to_a, truth), 0.05);
   EXPECT_LE(yaw_error_deg(r.b_to_a, truth), 2.0);
