@@ -80,6 +80,7 @@ MapAligner::MapAligner(MapAlignmentConfig config) : cfg_(config) {
     throw Error("map alignment: distinct_m and distinct_rad must be >= 0");
   if (c.min_overlap_cells < 1 || c.min_occupied_agreement < 0)
     throw Error("map alignment: min_overlap_cells must be >= 1, min_occupied_agreement >= 0");
+  leaves_.reserve(static_cast<std::size_t>(c.candidates));
 }
 
 void MapAligner::build_tables(const OccupancyGrid& a, const CellBox& a_box) {
