@@ -90,5 +90,61 @@ TEST(TeamMappingUnknownStart, TheMasterAlignsAMemberOnceItsMapOverlapsAndThenFus
   EXPECT_LT(known, a.known_cells() + b_late.known_cells());
 }
 
+TEST(TeamMappingUnknownStart, ANewMasterAlignsTheFusedGridItInheritsToItsOwnFrame) {
+  const mapping::testing::Map1 m;
+  const Pose2 start_a(-2.31867, -2.11749, deg2rad(90));
+  const Pose2 start_b(1.8, 1.2, deg2rad(-120));
+  const OccupancyGrid a = mapping::testing::robot_grid(
+      m, start_a, [](Vec2 p) { return p.x < 0.3; }, 2.0, 150, 1);
+  const OccupancyGrid b = mapping::testing::robot_grid(
+      m, start_b, [](Vec2 p) { return p.x > -0.5; }, 2.0, 150, 101);
+  LoopbackNetwork net(2, Rng(5));
+  TeamMappingConfig cfg;
+  cfg.unknown_start_poses = true;
+  const std::vector<Vec2> offsets{{0.0, 0.0}, {0.0, 0.0}};
+  TeamMapping r0(net.endpoint(0), 0, offsets, cfg, 0.0);
+  TeamMapping r1(net.endpoint(1), 1, offsets, cfg, 0.0);
+  double t = 0.0;
+  bool alive0 = true;
+  auto run_until = [&](double end_s) {
+    while (t < end_s - 1e-9) {
+      t += 0.1;
+      net.advance(t);
+      if (alive0) r0.step(t, a);
+      r1.step(t, b);
+    }
+  };
+  run_until(10.0);
+  ASSERT_EQ(r0.alignments().count(1), 1u);
+  const std::int64_t fused_known = r0.fused()->known_cells();
+  alive0 = false;
+  net.set_alive(0, false);
+  run_until(25.0);
+  ASSERT_EQ(r1.node().role(), Role::Master);
+  std::vector<MergeEvent> inherited;
+  for (const MergeEvent& e : r1.take_merge_events())
+    if (e.inherited) inherited.push_back(e);
+  ASSERT_EQ(inherited.size(), 1u);
+  const MergeEvent& e = inherited.front();
+  // The old master's frame (robot 0's start) in the new master's (robot 1's start).
+  const Pose2 truth = start_b.inverse().compose(start_a);
+  std::printf("inherited: omega %.4f error %.4f m %.3f deg\n", e.omega,
+              (e.transform.position - truth.position).norm(),
+              std::abs(rad2deg(wrap_angle(e.transform.yaw - truth.yaw))));
+  EXPECT_TRUE(e.accepted) << e.reason;
+  EXPECT_EQ(e.robot, 0);
+  EXPECT_LE((e.transform.position - truth.position).norm(), 0.05);
+  EXPECT_LE(std::abs(rad2deg(wrap_angle(e.transform.yaw - truth.yaw))), 2.0);
+  // The new master's fused grid (its frame) keeps what the old one knew: resampling into a
+  // frame turned by 150 deg moves cells by up to a cell, so the count is close, not equal.
+  ASSERT_NE(r1.fused(), nullptr);
+  const double kept = static_cast<double>(r1.fused()->known_cells()) / fused_known;
+  std::printf("inherited: %lld known cells before, %lld after\n",
+              static_cast<long long>(fused_known),
+              static_cast<long long>(r1.fused()->known_cells()));
+  EXPECT_GT(kept, 0.97);
+  EXPECT_LT(kept, 1.03);
+}
+
 }  // namespace
 }  // namespace swarmmap::team
