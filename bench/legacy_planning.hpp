@@ -147,7 +147,7 @@ class SearchBuffers {
   std::uint32_t stamp_ = 0;
 };
 
-}  // namespace swarmmap::planning
+}  // namespace swarmmap::legacy
 
 // ---- row_bitset.hpp
 // A grid of bits stored row by row in 64-bit words, for scanning 64 cells per step with
@@ -186,7 +186,7 @@ class RowBitset {
   std::vector<std::uint64_t> data_;
 };
 
-}  // namespace swarmmap::planning
+}  // namespace swarmmap::legacy
 
 // ---- jump_distances.hpp
 // JPS+ jump distances (Harabor & Grastien, "Improving Jump Point Search", ICAPS 2014, offline
@@ -202,7 +202,6 @@ class RowBitset {
 #include <array>
 #include <cstdint>
 #include <vector>
-
 
 namespace swarmmap::legacy {
 using namespace swarmmap::planning;
@@ -233,7 +232,7 @@ class JumpDistances {
   std::vector<std::array<std::int16_t, 8>> table_;
 };
 
-}  // namespace swarmmap::planning
+}  // namespace swarmmap::legacy
 
 // ---- graph_search.hpp
 // Dijkstra and A* on a grid: one templated best-first search (Hart, Nilsson & Raphael 1968)
@@ -242,7 +241,6 @@ class JumpDistances {
 // Costs: 1 per axis move, sqrt 2 per diagonal, times the entered cell's cost factor when the map
 // carries a costmap. Flat arrays and generation stamps (search_buffers.hpp): no allocation or
 // clearing per query once warm.
-
 
 namespace swarmmap::legacy {
 using namespace swarmmap::planning;
@@ -280,7 +278,7 @@ class GraphSearch {
   std::uint32_t fifo_generation_ = 0;
 };
 
-}  // namespace swarmmap::planning
+}  // namespace swarmmap::legacy
 
 // ---- jump_point_search.hpp
 // Jump Point Search (Harabor & Grastien, "Online Graph Pruning for Pathfinding on Grid Maps",
@@ -306,7 +304,6 @@ class GraphSearch {
 #include <cstdint>
 #include <optional>
 #include <vector>
-
 
 namespace swarmmap::legacy {
 using namespace swarmmap::planning;
@@ -389,12 +386,13 @@ class JumpPointSearch {
   std::uint32_t goal_ = 0;
 };
 
-}  // namespace swarmmap::planning
+}  // namespace swarmmap::legacy
 
 // ---- search_common.cpp (the two helpers that use SearchBuffers)
 namespace swarmmap::legacy {
 using namespace swarmmap::planning;
-inline std::vector<Cell> trace_path(const GridMap& map, const SearchBuffers& b, std::uint32_t target) {
+inline std::vector<Cell> trace_path(const GridMap& map, const SearchBuffers& b,
+                                    std::uint32_t target) {
   std::vector<Cell> path;
   std::uint32_t i = target;
   for (;;) {
@@ -425,7 +423,7 @@ inline std::uint32_t closest_closed_cell(const GridMap& map, const SearchBuffers
     }
   return best;
 }
-}
+}  // namespace swarmmap::legacy
 
 // ---- jump_distances.cpp
 
@@ -488,7 +486,7 @@ JumpDistances::JumpDistances(const GridMap& map) {
   }
 }
 
-}  // namespace swarmmap::planning
+}  // namespace swarmmap::legacy
 
 // ---- graph_search.cpp
 
@@ -496,7 +494,6 @@ JumpDistances::JumpDistances(const GridMap& map) {
 #include <chrono>
 #include <cstdlib>
 #include <numbers>
-
 
 namespace swarmmap::legacy {
 using namespace swarmmap::planning;
@@ -729,7 +726,7 @@ PlanResult GraphSearch::run(const PlanQuery& q, Cell start, Termination& term) {
   return r;
 }
 
-}  // namespace swarmmap::planning
+}  // namespace swarmmap::legacy
 
 // ---- jump_point_search.cpp
 
@@ -737,7 +734,6 @@ PlanResult GraphSearch::run(const PlanQuery& q, Cell start, Termination& term) {
 #include <chrono>
 #include <cstdlib>
 #include <numbers>
-
 
 namespace swarmmap::legacy {
 using namespace swarmmap::planning;
@@ -1125,6 +1121,6 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   return r;
 }
 
-}  // namespace swarmmap::planning
+}  // namespace swarmmap::legacy
 
 // NOLINTEND

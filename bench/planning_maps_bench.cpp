@@ -4,18 +4,21 @@
 // 64room / 32room sets) and an open arena-style map (512 x 512, 6 % in blocks and pillars, like
 // the larger Dragon Age arenas), each with a fixed seeded query set (10 starts x 10 goals, optimal
 // lengths from a cost field: planning/benchmark_maps.hpp), plus the Moving AI sets of
-// ../shared/datasets (arena all 130 problems, 8 blocks; random512-10-0 every 20th, maze512-1-0 every 200th).
-// SET/ALGO runs the old and the new planner in alternating blocks (each block: one untimed pass
-// over the queries, to warm the caches as in a run of its own, on arena only, then one timed pass), so both
-// medians come from the same stretch of time on a loaded machine; counters: new_median_us,
-// old_median_us, old_over_new (> 1: the new code is faster), expansions per query of each and
-// mismatches (results off the optimum by more than 1e-4, or not exact: must be 0).
+// ../shared/datasets (arena all 130 problems, 8 blocks; random512-10-0 every 20th, maze512-1-0
+// every 200th). SET/ALGO runs the old and the new planner in alternating blocks (each block: one
+// untimed pass over the queries, to warm the caches as in a run of its own, on arena only, then one
+// timed pass), so both medians come from the same stretch of time on a loaded machine; counters:
+// new_median_us, old_median_us, old_over_new (> 1: the new code is faster), expansions per query of
+// each and mismatches (results off the optimum by more than 1e-4, or not exact: must be 0).
+// SET/jps_modes: the current JPS in its three jump modes (Online, DiagonalTable, Precomputed),
+// in rotating blocks, median per query of each.
 // Each query is timed by the bench with PlanQuery::timed off; arena's queries are repeated 8
 // times in a row inside the timing (they last well under a microsecond).
 // Run: taskset -c 0 build/bench/planning_maps_bench [--benchmark_filter=rooms64]
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -125,6 +128,47 @@ void run_pair(benchmark::State& state, const Set* set, Algorithm algo) {
   state.counters["mismatches"] = mismatches;
 }
 
+// The three jump modes of the current JPS (tables built before timing) in rotating blocks:
+// median per query of each, and mismatches over all of them.
+void run_modes(benchmark::State& state, const Set* set) {
+  const GridMap map(set->grid);
+  const std::array modes{JumpMode::Online, JumpMode::DiagonalTable, JumpMode::Precomputed};
+  std::vector<std::unique_ptr<JumpPointSearch>> jps;
+  for (JumpMode m : modes) {
+    jps.push_back(std::make_unique<JumpPointSearch>(map, m));
+    jps.back()->prepare();
+  }
+  std::array<std::vector<double>, 3> times;
+  int mismatches = 0;
+  for (auto _ : state)
+    for (int b = 0; b < 3 * set->blocks; ++b) {
+      const std::size_t m = static_cast<std::size_t>(b % 3);
+      for (int timed = set->warm ? 0 : 1; timed < 2; ++timed)
+        for (const BenchQuery& bq : set->queries) {
+          PlanQuery q;
+          q.start = bq.start, q.goal = bq.goal, q.timed = false;
+          const auto t0 = std::chrono::steady_clock::now();
+          PlanResult r;
+          for (int k = 0; k < set->reps; ++k) {
+            r = jps[m]->solve(q);
+            benchmark::DoNotOptimize(r.path.data());
+          }
+          const double us =
+              std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
+                  .count();
+          if (!timed) continue;
+          times[m].push_back(us / set->reps);
+          if (r.status != PlanStatus::Exact ||
+              std::abs(r.stats.length_cells - bq.optimal_length) > 1e-4)
+            ++mismatches;
+        }
+    }
+  state.counters["online_median_us"] = median(times[0]);
+  state.counters["diagonal_table_median_us"] = median(times[1]);
+  state.counters["table_median_us"] = median(times[2]);
+  state.counters["mismatches"] = mismatches;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -165,6 +209,10 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark((s->name + "/" + to_string(a)).c_str(), run_pair, s.get(), a)
           ->Iterations(1)
           ->Unit(benchmark::kMillisecond);
+  for (const auto& s : sets)
+    benchmark::RegisterBenchmark((s->name + "/jps_modes").c_str(), run_modes, s.get())
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <limits>
 #include <numbers>
 
 #include "planning/search_common.hpp"
@@ -23,12 +24,12 @@ PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term)
     const bool w = map_->weighted();
     if (eight) {
       if (heur)
-        r = w ? run<true, true, true>(q, start, term) : run<true, true, false>(q, start, term);
+        r = w ? run<true, true, true>(q, start, term) : run_astar<true>(q, start, term);
       else
         r = w ? run<true, false, true>(q, start, term) : run<true, false, false>(q, start, term);
     } else {
       if (heur)
-        r = w ? run<false, true, true>(q, start, term) : run<false, true, false>(q, start, term);
+        r = w ? run<false, true, true>(q, start, term) : run_astar<false>(q, start, term);
       else
         r = w ? run<false, false, true>(q, start, term) : run_unit_cost_dijkstra(q, start, term);
     }
@@ -42,6 +43,7 @@ PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term)
 
 void GraphSearch::prepare() {
   buffers_.reserve(map_->padded_size());
+  if (counts_.size() < map_->padded_size()) counts_.resize(map_->padded_size(), CountState{});
   size_fifo();
 }
 
@@ -233,6 +235,121 @@ PlanResult GraphSearch::run(const PlanQuery& q, Cell start, Termination& term) {
   // Goal blocked or in another component: the thesis returns the route that got closest.
   r.status = PlanStatus::Approximate;
   r.path = trace_path(m, b, closest_closed_cell(m, b, q.goal));
+  r.stats.expansions = expansions;
+  return r;
+}
+
+template <bool kEight>
+PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& term) {
+  const GridMap& m = *map_;
+  const std::uint8_t* P = m.free_cells();
+  const int W = m.stride();
+  const std::uint32_t s = m.index(start), t = m.index(q.goal);
+  const int gx = q.goal.x + 1, gy = q.goal.y + 1;
+  const bool cut = q.corner_cutting;
+  // Stamps as SearchBuffers's: grown only, reset when they would wrap.
+  if (counts_stamp_ >= 0xFFFFFFF0u) {
+    counts_.assign(std::max(m.padded_size(), counts_.size()), CountState{});
+    counts_stamp_ = 0;
+  } else if (counts_.size() < m.padded_size()) {
+    counts_.resize(m.padded_size(), CountState{});
+  }
+  counts_stamp_ += 2;
+  const std::uint32_t seen = counts_stamp_, closed = counts_stamp_ + 1;
+  CountState* st = counts_.data();
+  OpenList& open = buffers_.open;
+  open.clear();
+  auto value = [](std::uint32_t straight, std::uint32_t diagonal) {
+    return double(straight) + std::numbers::sqrt2 * double(diagonal);
+  };
+  auto h_counts = [&](int x, int y, std::uint32_t* hs, std::uint32_t* hd) {
+    const int dx = std::abs(x - gx), dy = std::abs(y - gy);
+    if constexpr (kEight) {
+      const int mn = dx < dy ? dx : dy, mx = dx < dy ? dy : dx;
+      *hs = static_cast<std::uint32_t>(mx - mn), *hd = static_cast<std::uint32_t>(mn);
+    } else {
+      *hs = static_cast<std::uint32_t>(dx + dy), *hd = 0;
+    }
+  };
+  auto trace = [&](std::uint32_t target) {
+    std::vector<Cell> path;
+    path.resize(static_cast<std::size_t>(st[target].straight + st[target].diagonal) + 1);
+    std::size_t k = path.size();
+    for (std::uint32_t i = target;; i = st[i].parent) {
+      path[--k] = m.cell(i);
+      if (st[i].parent == i) break;
+    }
+    return path;
+  };
+  st[s] = {seen, s, 0, 0};
+  {
+    std::uint32_t hs, hd;
+    h_counts(start.x + 1, start.y + 1, &hs, &hd);
+    open.push({value(hs, hd), 0.0f, s});
+  }
+  PlanResult r;
+  r.start_used = start;
+  std::uint64_t expansions = 0;
+  while (!open.empty()) {
+    const OpenEntry e = open.pop();
+    const std::uint32_t c = e.cell;
+    if (st[c].stamp == closed) continue;
+    st[c].stamp = closed;
+    if (c == t) {
+      r.status = PlanStatus::Exact;
+      r.path = trace(t);
+      r.stats.length_cells = value(st[t].straight, st[t].diagonal);
+      r.stats.length_m = r.stats.length_cells * m.cell_size_m();
+      r.stats.expansions = expansions;
+      return r;
+    }
+    if (term.should_stop(expansions)) {
+      r.status = PlanStatus::Timeout;
+      r.stats.expansions = expansions;
+      return r;
+    }
+    ++expansions;
+    const int cy = static_cast<int>(c) / W, cx = static_cast<int>(c) - cy * W;
+    const std::uint32_t cs = st[c].straight, cd = st[c].diagonal;
+    // Forced inline: left as a call, it cost a call per neighbour (8 per expansion).
+    auto relax = [&](std::uint32_t n, int nx, int ny, std::uint32_t ns, std::uint32_t nd)
+        __attribute__((always_inline)) {
+      CountState& sn = st[n];
+      if (sn.stamp == closed) return;
+      const double ng = value(ns, nd);
+      if (sn.stamp == seen && !(ng < value(sn.straight, sn.diagonal))) return;
+      sn = {seen, c, ns, nd};
+      std::uint32_t hs, hd;
+      h_counts(nx, ny, &hs, &hd);
+      open.push({value(ns + hs, nd + hd), static_cast<float>(ng), n}, e.f);
+    };
+    const bool e_ = P[c + 1], w_ = P[c - 1], n_ = P[c + W], s_ = P[c - W];
+    if (e_) relax(c + 1, cx + 1, cy, cs + 1, cd);
+    if (w_) relax(c - 1, cx - 1, cy, cs + 1, cd);
+    if (n_) relax(c + W, cx, cy + 1, cs + 1, cd);
+    if (s_) relax(c - W, cx, cy - 1, cs + 1, cd);
+    if constexpr (kEight) {
+      if (P[c + 1 + W] && (cut || (e_ && n_))) relax(c + 1 + W, cx + 1, cy + 1, cs, cd + 1);
+      if (P[c - 1 + W] && (cut || (w_ && n_))) relax(c - 1 + W, cx - 1, cy + 1, cs, cd + 1);
+      if (P[c + 1 - W] && (cut || (e_ && s_))) relax(c + 1 - W, cx + 1, cy - 1, cs, cd + 1);
+      if (P[c - 1 - W] && (cut || (w_ && s_))) relax(c - 1 - W, cx - 1, cy - 1, cs, cd + 1);
+    }
+  }
+  // Goal blocked or in another component: the closed cell closest to it (ties to the smaller g,
+  // as closest_closed_cell).
+  std::uint32_t best = s;
+  long long best_d2 = std::numeric_limits<long long>::max();
+  double best_g = std::numeric_limits<double>::infinity();
+  for (int y = 0; y < m.height(); ++y)
+    for (int x = 0; x < m.width(); ++x) {
+      const std::uint32_t i = m.index({x, y});
+      if (st[i].stamp != closed) continue;
+      const long long dx = x - q.goal.x, dy = y - q.goal.y, d2 = dx * dx + dy * dy;
+      const double g = value(st[i].straight, st[i].diagonal);
+      if (d2 < best_d2 || (d2 == best_d2 && g < best_g)) best = i, best_d2 = d2, best_g = g;
+    }
+  r.status = PlanStatus::Approximate;
+  r.path = trace(best);
   r.stats.expansions = expansions;
   return r;
 }

@@ -38,12 +38,26 @@ class GraphSearch {
   /// O(1) per operation instead of a heap's O(log n), with the same closed set and result.
   PlanResult run_unit_cost_dijkstra(const PlanQuery& query, Cell start, Termination& termination);
   void size_fifo();
+  /// A* without a costmap: the same search as run<kEight, true, false> (same heap operations in
+  /// the same order, so the same paths and expansion counts), on a 16-byte record per cell that
+  /// keeps g only as its exact move counts (CellState's double g is 8 bytes more per cell, and
+  /// the tie-break compares values recomputed from the counts anyway).
+  template <bool kEight>
+  PlanResult run_astar(const PlanQuery& query, Cell start, Termination& termination);
 
   const GridMap* map_;
   SearchBuffers buffers_;
   // Compact state of the unit-cost search (4 bytes per cell each, so more of it stays in cache).
   std::vector<std::uint32_t> fifo_, fifo_stamp_, fifo_parent_;
   std::uint32_t fifo_generation_ = 0;
+  struct CountState {
+    std::uint32_t stamp;     ///< seen = stamp_ of the query, closed = stamp_ + 1
+    std::uint32_t parent;    ///< padded index; the start is its own parent
+    std::uint32_t straight;  ///< axis moves on the best path so far
+    std::uint32_t diagonal;  ///< diagonal moves on it
+  };
+  std::vector<CountState> counts_;
+  std::uint32_t counts_stamp_ = 0;
 };
 
 }  // namespace swarmmap::planning

@@ -66,7 +66,7 @@ TEST(JumpPointSearch, DiagonalThenStraightRouteEndsAfterTheStartExpansion) {
   // expanded (the goal is taken off the open list before (4, 4)). In both jump modes, at the
   // optimal length, through every cell of the route.
   const GridMap map(Grid<std::uint8_t>(12, 10, 0));
-  for (JumpMode mode : {JumpMode::Online, JumpMode::Precomputed}) {
+  for (JumpMode mode : {JumpMode::Online, JumpMode::Precomputed, JumpMode::DiagonalTable}) {
     JumpPointSearch jps(map, mode);
     PlanQuery q;
     q.start = {1, 1};
@@ -103,7 +103,7 @@ Grid<std::uint8_t> serpentine(int w, int h) {
 
 TEST(JumpPointSearch, IterationBudgetGivesTimeoutInBothModes) {
   const GridMap map(serpentine(42, 30));
-  for (JumpMode mode : {JumpMode::Online, JumpMode::Precomputed}) {
+  for (JumpMode mode : {JumpMode::Online, JumpMode::Precomputed, JumpMode::DiagonalTable}) {
     JumpPointSearch jps(map, mode);
     PlanQuery q;
     q.start = {0, 0};
@@ -129,7 +129,7 @@ TEST(JumpPointSearch, ReusedSearchMatchesFreshOnesWithManyNodes) {
   // exactly as a fresh one, including queries with hundreds of jump points (the pool grows
   // past its first 64 nodes) and unreachable goals (the A* fallback).
   int many = 0, approximate = 0;
-  for (JumpMode mode : {JumpMode::Online, JumpMode::Precomputed})
+  for (JumpMode mode : {JumpMode::Online, JumpMode::Precomputed, JumpMode::DiagonalTable})
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
       const GridMap map(random_map(96, 80, 0.3, seed));
       JumpPointSearch reused(map, mode);

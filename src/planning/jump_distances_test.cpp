@@ -1,4 +1,5 @@
-// JPS+ (jump_distances.hpp) must reproduce the online bit-row jumps exactly: every jump from
+// JPS+ (jump_distances.hpp), whole or its diagonal half (JumpMode::DiagonalTable), must
+// reproduce the online bit-row jumps exactly: every jump from
 // every free cell in all 8 directions, toward several goals, on random maps and on the Moving AI
 // arena; and whole searches with identical paths and expansion counts.
 #include <gtest/gtest.h>
@@ -16,7 +17,8 @@ namespace {
 
 // Every free cell, every direction, each goal: the table's jump equals the scan's.
 int compare_all_jumps(const GridMap& map, const std::vector<Cell>& goals) {
-  JumpPointSearch online(map, JumpMode::Online), table(map, JumpMode::Precomputed);
+  JumpPointSearch online(map, JumpMode::Online), table(map, JumpMode::Precomputed),
+      diagonal(map, JumpMode::DiagonalTable);
   int jumps_found = 0;
   for (const Cell goal : goals)
     for (int y = 0; y < map.height(); ++y)
@@ -25,7 +27,9 @@ int compare_all_jumps(const GridMap& map, const std::vector<Cell>& goals) {
         for (const auto& s : JumpDistances::kSteps) {
           const auto a = online.jump({x, y}, s[0], s[1], goal);
           const auto b = table.jump({x, y}, s[0], s[1], goal);
+          const auto c = diagonal.jump({x, y}, s[0], s[1], goal);
           EXPECT_EQ(a.has_value(), b.has_value()) << x << "," << y << " " << s[0] << s[1];
+          EXPECT_EQ(a, c) << x << "," << y << " " << s[0] << s[1];
           if (a && b) {
             EXPECT_EQ(*a, *b) << x << "," << y << " " << s[0] << s[1];
             ++jumps_found;
@@ -34,6 +38,7 @@ int compare_all_jumps(const GridMap& map, const std::vector<Cell>& goals) {
       }
   EXPECT_EQ(table.mode(), JumpMode::Precomputed);
   EXPECT_EQ(online.mode(), JumpMode::Online);
+  EXPECT_EQ(diagonal.mode(), JumpMode::DiagonalTable);
   return jumps_found;
 }
 
@@ -84,22 +89,27 @@ TEST(JumpDistances, EveryJumpMatchesTheOnlineScanOnRandomMaps) {
 TEST(JumpDistances, SameSearchesAsOnlineJps) {
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const GridMap map(random_map(64, 48, 0.05 + 0.01 * double(seed), seed));
-    JumpPointSearch online(map, JumpMode::Online), table(map, JumpMode::Precomputed);
+    JumpPointSearch online(map, JumpMode::Online), table(map, JumpMode::Precomputed),
+        diagonal(map, JumpMode::DiagonalTable);
     for (int k = 0; k < 6; ++k) {
       PlanQuery q;
       q.start = {int(seed * 7 + k * 3) % 64, int(seed * 3 + k) % 48};
       q.goal = {int(seed * 11 + k * 17) % 64, int(seed * 5 + k * 13) % 48};
-      const PlanResult a = online.solve(q), b = table.solve(q);
+      const PlanResult a = online.solve(q), b = table.solve(q), c = diagonal.solve(q);
       ASSERT_EQ(a.status, b.status);
+      ASSERT_EQ(a.status, c.status);
       EXPECT_EQ(a.path, b.path) << seed << " " << k;
+      EXPECT_EQ(a.path, c.path) << seed << " " << k;
       EXPECT_EQ(a.stats.expansions, b.stats.expansions) << seed << " " << k;
+      EXPECT_EQ(a.stats.expansions, c.stats.expansions) << seed << " " << k;
     }
   }
 }
 
-TEST(JumpDistances, AutoModeBuildsTheTableOnlyOnSmallMaps) {
+TEST(JumpDistances, AutoModeBuildsTheWholeTableOnlyOnSmallMaps) {
   // 254 x 254 pads to 256 x 256 = kAutoTableCells cells: the table; 255 x 255 one more row and
-  // column: the bit-row scans. Both answer the same query with the same path.
+  // column: bit-row scans for straight jumps, the diagonal table for diagonal ones. Both answer
+  // the same query with the same path.
   const GridMap small(Grid<std::uint8_t>(254, 254, 0)), large(Grid<std::uint8_t>(255, 255, 0));
   ASSERT_EQ(small.padded_size(), kAutoTableCells);
   JumpPointSearch a(small), b(large);
@@ -108,7 +118,7 @@ TEST(JumpDistances, AutoModeBuildsTheTableOnlyOnSmallMaps) {
   q.goal = {200, 17};
   const PlanResult ra = a.solve(q), rb = b.solve(q);
   EXPECT_EQ(a.mode(), JumpMode::Precomputed);
-  EXPECT_EQ(b.mode(), JumpMode::Online);
+  EXPECT_EQ(b.mode(), JumpMode::DiagonalTable);
   ASSERT_EQ(ra.status, PlanStatus::Exact);
   EXPECT_EQ(ra.path, rb.path);
   EXPECT_NEAR(ra.stats.length_cells, 185 + 12 * std::numbers::sqrt2, 1e-9);  // octile

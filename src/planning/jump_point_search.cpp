@@ -22,6 +22,10 @@ JumpPointSearch::JumpPointSearch(const GridMap& map, JumpMode mode)
                    (mode == JumpMode::Auto && map.padded_size() <= kAutoTableCells)) &&
                   map.stride() <= JumpDistances::kMaxSide &&
                   map.height() + 2 <= JumpDistances::kMaxSide),
+      want_diagonal_((mode == JumpMode::DiagonalTable ||
+                      (mode == JumpMode::Auto && map.padded_size() > kAutoTableCells)) &&
+                     map.stride() <= JumpDistances::kMaxSide &&
+                     map.height() + 2 <= JumpDistances::kMaxSide),
       stride_(map.stride()),
       rows_(map.height() + 2) {
   frames_[kEast] = RowBitset(rows_, stride_);
@@ -123,6 +127,37 @@ std::optional<Cell> JumpPointSearch::jump(Cell from, int dx, int dy, Cell goal) 
   return k > 0 ? k : 0;
 }
 
+void JumpPointSearch::build_diagonal() {
+  // The diagonal distances depend on the straight ones, so the whole table is built once and
+  // its diagonal half kept (on the first query only; never in a warm query).
+  const JumpDistances full(*map_);
+  diagonal_.resize(map_->padded_size());
+  for (std::uint32_t i = 0; i < diagonal_.size(); ++i) {
+    const auto& a = full.at(i);
+    diagonal_[i] = {a[4], a[5], a[6], a[7]};
+  }
+}
+
+// The diagonal jump from the diagonal table: as table_diagonal, except that whether the goal is
+// reached straight from the crossing cell comes from a bit-row scan.
+[[gnu::always_inline]] inline int JumpPointSearch::diagonal_lookup(std::uint32_t c, int x, int y,
+                                                                   int dx, int dy,
+                                                                   bool* to_goal) const {
+  const int k = diagonal_[c][JumpDistances::direction(dx, dy) - 4];
+  const int reach = k > 0 ? k : -k;
+  const int ex = (goal_x_ - x) * dx, ey = (goal_y_ - y) * dy;
+  const int m = ex < ey ? ex : ey;
+  if (static_cast<unsigned>(m - 1) < static_cast<unsigned>(reach)) {
+    if (ex == ey) return m;  // the goal itself
+    const Direction d = ex < ey ? (dy > 0 ? kNorth : kSouth) : (dx > 0 ? kEast : kWest);
+    if (jump_straight(x + m * dx, y + m * dy, d) == goal_) {
+      *to_goal = true;
+      return m;
+    }
+  }
+  return k > 0 ? k : 0;
+}
+
 std::uint32_t JumpPointSearch::jump_straight(int x, int y, Direction dir) const {
   if (!table_.empty()) {
     const std::uint32_t c = static_cast<std::uint32_t>(y * stride_ + x);
@@ -153,6 +188,11 @@ std::uint32_t JumpPointSearch::jump_diagonal(int x, int y, int dx, int dy, bool*
   if (!table_.empty()) {
     const std::uint32_t c = static_cast<std::uint32_t>(y * stride_ + x);
     const int k = table_diagonal(c, x, y, dx, dy, to_goal);
+    return k > 0 ? c + static_cast<std::uint32_t>(k * (dx + dy * stride_)) : kNone;
+  }
+  if (!diagonal_.empty()) {
+    const std::uint32_t c = static_cast<std::uint32_t>(y * stride_ + x);
+    const int k = diagonal_lookup(c, x, y, dx, dy, to_goal);
     return k > 0 ? c + static_cast<std::uint32_t>(k * (dx + dy * stride_)) : kNone;
   }
   const std::uint8_t* P = map_->free_cells();
@@ -199,7 +239,7 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
   const std::uint32_t s = m.index(start);
   set_goal(q.goal);
   const int gx = goal_x_, gy = goal_y_;
-  const bool table = !table_.empty();
+  const bool table = !table_.empty(), diagonal_table = !diagonal_.empty();
   // Octile distances as exact (straight, diagonal) counts (search_buffers.hpp).
   auto counts = [](int dx, int dy, std::uint32_t* cs, std::uint32_t* cd) {
     dx = std::abs(dx), dy = std::abs(dy);
@@ -321,8 +361,9 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     };
     auto diagonal = [&](int dx, int dy) __attribute__((always_inline)) {
       bool to_goal = false;
-      if (table) {
-        const int k = table_diagonal(c, cx, cy, dx, dy, &to_goal);
+      if (table || diagonal_table) {
+        const int k = table ? table_diagonal(c, cx, cy, dx, dy, &to_goal)
+                            : diagonal_lookup(c, cx, cy, dx, dy, &to_goal);
         if (k > 0) {
           const std::uint32_t n =
               add(c + static_cast<std::uint32_t>(k * (dx + dy * W)), cx + k * dx, cy + k * dy, c_s,

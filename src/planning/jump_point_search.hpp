@@ -18,6 +18,7 @@
 // is at the call in solve()).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -37,14 +38,19 @@ enum class JumpMode {
   Online,       ///< bit-row scans on every jump
   Precomputed,  ///< JPS+ distance table (falls back to Online on maps wider or taller than
                 ///< JumpDistances::kMaxSide)
-  Auto,         ///< Precomputed on maps of at most kAutoTableCells padded cells, else Online
+  /// Straight jumps by bit-row scans, diagonal jumps from the four diagonal JPS+ distances
+  /// (8 bytes per cell; falls back to Online as Precomputed does)
+  DiagonalTable,
+  Auto,  ///< Precomputed on maps of at most kAutoTableCells padded cells, else DiagonalTable
 };
 
 /// Largest padded map (cells) on which JumpMode::Auto builds the JPS+ table: 16 bytes per cell,
 /// so 1 MiB, the L2 cache of this kind of core. On the 49 x 49 arena the table makes JPS about
 /// 2.7x faster than the bit-row scans; on the 512 x 512 Moving AI maps (a 4 MiB table) the
 /// scans over bit rows (0.5 byte per cell in all) are as fast on random512-10-0 and about 1.5x
-/// faster on maze512-1-0, whose lookups miss the cache.
+/// faster on maze512-1-0, whose lookups miss the cache. Larger maps keep the scans for straight
+/// jumps but look diagonal jumps up (JumpMode::DiagonalTable): an online diagonal jump makes two
+/// straight scans per step, which dominates on maps of rooms and open areas.
 inline constexpr std::size_t kAutoTableCells = 65536;
 
 class JumpPointSearch {
@@ -60,8 +66,12 @@ class JumpPointSearch {
   /// One jump from free cell `from` in direction (dx, dy) toward `goal` (both in the map): the
   /// jump point it stops at (possibly the goal), or nullopt when it runs into an obstacle.
   std::optional<Cell> jump(Cell from, int dx, int dy, Cell goal);
-  /// Online, or Precomputed once the table is in use.
-  JumpMode mode() const { return table_.empty() ? JumpMode::Online : JumpMode::Precomputed; }
+  /// Online, or Precomputed or DiagonalTable once the table is in use.
+  JumpMode mode() const {
+    return !table_.empty()      ? JumpMode::Precomputed
+           : !diagonal_.empty() ? JumpMode::DiagonalTable
+                                : JumpMode::Online;
+  }
 
  private:
   enum Direction { kEast, kWest, kNorth, kSouth };  // +x, -x, +y, -y
@@ -75,11 +85,15 @@ class JumpPointSearch {
   /// the jump point, 0 for none.
   int table_straight(std::uint32_t c, int x, int y, Direction dir) const;
   int table_diagonal(std::uint32_t c, int x, int y, int dx, int dy, bool* to_goal) const;
+  /// As table_diagonal, from the diagonal table; the goal test's straight jump is a scan.
+  int diagonal_lookup(std::uint32_t c, int x, int y, int dx, int dy, bool* to_goal) const;
   void set_goal(Cell goal);
   /// Builds the table on first use: a Planner made for A* queries only never pays for it.
   void ensure_table() {
     if (want_table_ && table_.empty()) table_ = JumpDistances(*map_);
+    if (want_diagonal_ && diagonal_.empty()) build_diagonal();
   }
+  void build_diagonal();
 
   /// One generated jump point of the current query. JPS generates a handful of nodes per query
   /// on open maps, so they live in a small pool in creation order (one or two cache lines and
@@ -98,7 +112,10 @@ class JumpPointSearch {
   const GridMap* map_;
   GraphSearch fallback_;
   bool want_table_ = false;
+  bool want_diagonal_ = false;
   JumpDistances table_;
+  /// DiagonalTable mode: JumpDistances' entries 4 .. 7 (NE, NW, SE, SW) of every padded cell.
+  std::vector<std::array<std::int16_t, 4>> diagonal_;
   // Sparse-set lookup from cell to node (Briggs & Torczon 1993): slot_[cell] is trusted only when
   // it points at a node of this query holding that cell, so a query never clears slot_.
   std::vector<std::uint32_t> slot_;
