@@ -143,6 +143,10 @@ void JumpPointSearch::build_diagonal() {
 [[gnu::always_inline]] inline int JumpPointSearch::diagonal_lookup(std::uint32_t c, int x, int y,
                                                                    int dx, int dy,
                                                                    bool* to_goal) const {
+  // A diagonal blocked at its first step (most of them on narrow corridors) is answered from
+  // the map's bytes, which are in cache, without touching the table, which often is not.
+  const std::uint8_t* P = map_->free_cells();
+  if (!(P[c + dx] && P[c + dy * stride_] && P[c + dx + dy * stride_])) return 0;
   const int k = diagonal_[c][JumpDistances::direction(dx, dy) - 4];
   const int reach = k > 0 ? k : -k;
   const int ex = (goal_x_ - x) * dx, ey = (goal_y_ - y) * dy;
