@@ -11,7 +11,9 @@
 // both scans with JPS+ table lookups (jump_distances.hpp), built once per map on the first query
 // and reused by every later one; the jump points, hence paths and expansions, are the same as
 // the online scans'. JumpMode::Auto (the default) takes the table only on maps small enough for
-// it to stay in cache, where it is the faster (docs/planning.md has the measurements).
+// it to stay in cache, where it is the faster; on larger maps it keeps only the table's diagonal
+// half (JumpMode::DiagonalTable) and scans straight jumps (docs/planning.md has the
+// measurements).
 // One addition to the published algorithm, in both modes: a diagonal jump that stops at a cell
 // because a straight jump from there reaches the goal generates the goal too (with that cell as
 // its parent), which ends the search one expansion earlier and keeps it optimal (the reasoning
