@@ -60,9 +60,9 @@ namespace {
 TEST(TeamDsctRun, TheMasterKilledIsReplacedWithinATimeoutKeepingTheFusedMap) {
   const std::string dir = make_temp_dir("team-dsct-kill");
   for (const char* out : {"/a", "/b"}) {
-    const auto r = run_cli({"run", "scenarios/team-dsct-map1.yaml", "--out", dir + out, "--quiet",
-                            "--set", "duration_s=20", "--set",
-                            "team.failures.master_killed.at_s=10"});
+    const auto r =
+        run_cli({"run", "scenarios/team-dsct-map1.yaml", "--out", dir + out, "--quiet", "--set",
+                 "duration_s=20", "--set", "team.failures.master_killed.at_s=10"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   expect_identical_runs(dir + "/a", dir + "/b", {"events.jsonl", "trajectory.csv"});

@@ -118,13 +118,12 @@ TEST(TeamFailuresRun, ADeadRobotIsDroppedAndRejoinsWhenItComesBack) {
 // degraded from 14 to 18 s loses packets only then.
 TEST(TeamFailuresRun, APartitionMakesTwoStarsThatMergeAndALossWindowLoses) {
   const std::string dir = make_temp_dir("team-fail-split");
-  const auto r = run_cli({"run", "scenarios/team-dsct-map1.yaml", "--out", dir + "/a", "--quiet",
-                          "--set", "duration_s=20", "--set", "team.failures.partition.from_s=5",
-                          "--set", "team.failures.partition.to_s=12", "--set",
-                          "team.failures.partition.group=[r0]", "--set",
-                          "team.failures.radio_degraded.from_s=14", "--set",
-                          "team.failures.radio_degraded.to_s=18", "--set",
-                          "team.failures.radio_degraded.loss_probability=0.3"});
+  const auto r = run_cli(
+      {"run", "scenarios/team-dsct-map1.yaml", "--out", dir + "/a", "--quiet", "--set",
+       "duration_s=20", "--set", "team.failures.partition.from_s=5", "--set",
+       "team.failures.partition.to_s=12", "--set", "team.failures.partition.group=[r0]", "--set",
+       "team.failures.radio_degraded.from_s=14", "--set", "team.failures.radio_degraded.to_s=18",
+       "--set", "team.failures.radio_degraded.loss_probability=0.3"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string a = dir + "/a";
   EXPECT_EQ(events_of(a, "failure_partition").size(), 3u);  // one per robot
