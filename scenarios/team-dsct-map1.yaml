@@ -1,10 +1,12 @@
 # Three 3pi+ robots (ToF ring, realistic motion model) explore thesis map 1 with the frontier
-# explorer, each on its own log-odds grid, and run the DSCT protocol in their brains over the
+# explorer, each on its own log-odds grid with the fused grid overlaid (its team view,
+# docs/team.md), and run the DSCT protocol in their brains over the
 # radio (team.protocol: dsct, docs/team.md): the star forms by election (smallest id), members
 # send their grids to the master as deltas, the master fuses them at the known start offsets and
 # sends the fused grid back. The protocol's events (team_BecameMaster, team_Joined,
 # team_MemberJoined, ...) are in events.jsonl, the radio's and the decoders' counters in
-# metrics.json. Not yet here: the master killed halfway (failure injection, issue 12 section 5).
+# metrics.json. Failures (team.failures: robot_dies, master_killed, radio_degraded, partition)
+# are set by the tests with --set; scenarios/team-dsct-mission-map1.yaml kills the master.
 name: team-dsct-map1
 world: ../worlds/thesis-map1.yaml
 seed: 1
