@@ -43,8 +43,8 @@ std::string west_wall_pgm(const std::string& dir) {
   return write(dir, "w.pgm", "P5\n10 10\n255\n" + px);
 }
 
-// The 3pi+'s front sensor ds_0 is 0.045 m ahead of the centre; facing west from (0, 0) it hits
-// the wall's east face.
+// The thesis robot's front laser ds_0 (one ray) is 0.08 m ahead of the centre; facing west from
+// (0, 0) it hits the wall's east face.
 double front_distance(const CliResult& r) {
   const json j = json::parse(r.out);
   return j["sensors"][0]["distance_m"].get<double>();
@@ -55,8 +55,8 @@ double front_distance(const CliResult& r) {
 TEST(WorldSources, ProbeTakesABitmapSizeOrResolutionAndAMovingAiCell) {
   const std::string d = make_temp_dir("probe-grid");
   const std::string pgm = west_wall_pgm(d);
-  const std::vector<std::string> base{"probe",           pgm,      "--robot",
-                                      "pololu-3pi-plus", "--pose", "0,0,3.14159265358979"};
+  const std::vector<std::string> base{"probe",         pgm,      "--robot",
+                                      "thesis-webots", "--pose", "0,0,3.14159265358979"};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = base;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -65,14 +65,14 @@ TEST(WorldSources, ProbeTakesABitmapSizeOrResolutionAndAMovingAiCell) {
   expect_one_line_error(with({}), {"w.pgm: a bitmap world needs its size in metres"});
   auto r = with({"--size", "1x1"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NEAR(front_distance(r), 0.4 - 0.045, 1e-9);
+  EXPECT_NEAR(front_distance(r), 0.4 - 0.08, 1e-9);
   r = with({"--resolution", "0.1"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NEAR(front_distance(r), 0.4 - 0.045, 1e-9);
+  EXPECT_NEAR(front_distance(r), 0.4 - 0.08, 1e-9);
   // Stretched across, as Stage does: the wall now covers x in [-1, -0.8]; a warning says so.
   r = with({"--size", "2x1"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NEAR(front_distance(r), 0.8 - 0.045, 1e-9);
+  EXPECT_NEAR(front_distance(r), 0.8 - 0.08, 1e-9);
   EXPECT_NE(r.err.find("stretches the 10 x 10 pixel image horizontally by 2"), std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("2x2 or 1x1"), std::string::npos) << r.err;
@@ -80,13 +80,13 @@ TEST(WorldSources, ProbeTakesABitmapSizeOrResolutionAndAMovingAiCell) {
   expect_one_line_error(with({"--cell", "0.5"}), {"--cell: applies to Moving AI .map worlds"});
 
   // A Moving AI map, 4 x 4 cells, its west column blocked; 0.25 m cells: the map spans
-  // [0, 1] x [0, 1], the wall x in [0, 0.25]; from (0.6, 0.5) facing west: 0.35 - 0.045.
+  // [0, 1] x [0, 1], the wall x in [0, 0.25]; from (0.6, 0.5) facing west: 0.35 - 0.08.
   const std::string map =
       write(d, "m.map", "type octile\nheight 4\nwidth 4\nmap\n@...\n@...\n@...\n@...\n");
-  r = run_cli({"probe", map, "--cell", "0.25", "--robot", "pololu-3pi-plus", "--pose",
+  r = run_cli({"probe", map, "--cell", "0.25", "--robot", "thesis-webots", "--pose",
                "0.6,0.5,3.14159265358979"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NEAR(front_distance(r), 0.35 - 0.045, 1e-9);
+  EXPECT_NEAR(front_distance(r), 0.35 - 0.08, 1e-9);
   expect_one_line_error(run_cli({"probe", map, "--size", "1x1", "--pose", "0.6,0.5,0"}),
                         {"--size: applies to bitmap worlds"});
 }
@@ -283,11 +283,15 @@ TEST(WorldSources, AWebotsWorldWithoutAnArenaTakesAnyFreePose) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   // On a wall it is still refused.
   r = run_cli({"probe", wbt, "--robot", "e-puck", "--pose", "0,1,0"});
-  expect_one_line_error(r, {"overlaps obstacle"});
+  EXPECT_EQ(r.exit_code, 2);  // (after the note on the PROTO)
+  EXPECT_NE(r.err.find("swarmmap: error: --pose 0,1,0: robot pose (0, 1) with body radius 0.037 m "
+                       "overlaps obstacle"),
+            std::string::npos)
+      << r.err;
   // A grid world keeps its picture as its extent.
   const std::string pgm = west_wall_pgm(d);
   r = run_cli({"probe", pgm, "--size", "1x1", "--robot", "e-puck", "--pose", "4,0,0"});
-  expect_one_line_error(r, {"outside the world"});
+  expect_one_line_error(r, {"robot pose (4, 0) is outside the world"});
 }
 
 }  // namespace
