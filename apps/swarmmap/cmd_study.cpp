@@ -19,7 +19,7 @@ struct StudyArgs {
   int jobs = 0;
   bool quiet = false;
   std::string profile = "thesis-webots";
-  std::vector<std::string> sets, only;
+  std::vector<std::string> sets, only, readings;
 };
 
 int study_thesis(const StudyArgs& a) {
@@ -28,6 +28,7 @@ int study_thesis(const StudyArgs& a) {
   opt.jobs = a.jobs;
   opt.overrides = a.sets;
   opt.only = a.only;
+  opt.readings = a.readings;
   opt.progress = !a.quiet;
   const runner::StudyResult r = runner::run_thesis_study(opt);
   double sim = 0;
@@ -113,6 +114,8 @@ const CommandRegistration reg{
                           "Override a key in every scenario: KEY=VALUE (repeatable)");
        thesis->add_option("--only", args->only,
                           "Run only these experiments (names as in study.csv)");
+       thesis->add_option("--readings", args->readings,
+                          "Run only these named readings beside the literal one (e.g. friction)");
        thesis->add_flag("--quiet", args->quiet, "No progress bar");
        CLI::App* ctl = app.add_subcommand(
            "controllers", "Every controller on the same planned routes of maps 1 and 3");

@@ -42,8 +42,19 @@ Vec2 Recorder::to_world(int robot, const Pose2& e) const {
 void Recorder::record_step(int robot, std::int64_t step, double time_s, const Pose2& truth,
                            const Pose2& estimate_robot_frame, std::optional<Vec2> gps) {
   PerRobot& r = robots_.at(robot);
-  if (r.last_truth) r.travelled_m += distance(*r.last_truth, truth.position);
+  if (r.last_truth) {
+    const double d = distance(*r.last_truth, truth.position);
+    r.travelled_m += d;
+    if (r.last_step_s && time_s > *r.last_step_s) r.speed_m_s = d / (time_s - *r.last_step_s);
+  }
   r.last_truth = truth.position;
+  r.last_step_s = time_s;
+  // The open collision episode becomes a crash when the body loses its progress.
+  if (r.episode_open && !r.episode_crash && r.last_contact_s &&
+      time_s <= *r.last_contact_s + config_.crash_window_s &&
+      r.episode_speed_before >= config_.crash_min_speed_m_s &&
+      r.speed_m_s < config_.crash_speed_fraction * r.episode_speed_before)
+    r.episode_crash = true;
   const Vec2 est = to_world(robot, estimate_robot_frame);
   const double err = distance(est, truth.position);
   r.sq_error_sum += err * err;
@@ -86,8 +97,14 @@ void Recorder::record_node(int robot, double time_s, std::int64_t node, const Po
 void Recorder::record_collision(int robot, double time_s, const std::string& with, Vec2 point) {
   PerRobot& r = robots_.at(robot);
   ++r.contacts;
-  if (!r.last_contact_s || time_s - *r.last_contact_s >= config_.collision_episode_gap_s)
+  if (!r.last_contact_s || time_s - *r.last_contact_s >= config_.collision_episode_gap_s) {
     ++r.collisions;
+    if (r.episode_open) ++(r.episode_crash ? r.crashes : r.grazes);
+    // The last recorded step is the one before this contact's physics step.
+    r.episode_open = true;
+    r.episode_crash = false;
+    r.episode_speed_before = r.speed_m_s;
+  }
   r.last_contact_s = time_s;
   events_.push_back({time_s, robot, "collision", with, point, {}});
 }
@@ -115,6 +132,8 @@ RunMetrics Recorder::metrics(double sim_time_s) const {
     rm.nodes = static_cast<std::int64_t>(r.nodes.size());
     rm.collisions = r.collisions;
     rm.collision_contacts = r.contacts;
+    rm.grazes = r.grazes + (r.episode_open && !r.episode_crash ? 1 : 0);
+    rm.crashes = r.crashes + (r.episode_open && r.episode_crash ? 1 : 0);
     rm.sections_entered = r.sections;
     for (const NodeMetrics& n : r.nodes)
       if (n.thesis_error_pct)

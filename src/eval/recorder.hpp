@@ -26,6 +26,14 @@ struct RecorderConfig {
   /// Contact begins closer than this (s) to the previous one of the same robot belong to the
   /// same collision episode (Box2D restarts contacts while a body slides along a wall).
   double collision_episode_gap_s = 1.0;
+  /// A collision episode is a crash when the body's true speed falls below this fraction of its
+  /// speed in the step before the episode's first contact, at some step from that contact to
+  /// crash_window_s after the episode's last contact begin; otherwise a graze.
+  double crash_speed_fraction = 0.5;
+  double crash_window_s = 0.3;
+  /// Below this speed before the contact (m/s) the body had no progress to lose (a robot
+  /// turning on the spot brushing a wall): a graze.
+  double crash_min_speed_m_s = 0.02;
 };
 
 struct TrajectorySample {
@@ -88,6 +96,11 @@ class Recorder {
     double error_last = 0.0;
     std::int64_t collisions = 0, contacts = 0;
     std::optional<double> last_contact_s;
+    std::optional<double> last_step_s;
+    double speed_m_s = 0.0;  ///< true speed over the last recorded step
+    bool episode_open = false, episode_crash = false;
+    double episode_speed_before = 0.0;
+    std::int64_t grazes = 0, crashes = 0;
     std::vector<SectionEntry> sections;
     std::vector<bool> entered;
     std::vector<NodeMetrics> nodes;

@@ -113,3 +113,63 @@ TEST(Recorder, RejectsBadConfig) {
 
 }  // namespace
 }  // namespace swarmmap::eval
+
+namespace swarmmap::eval {
+namespace {
+
+// A robot driving east at 0.3 m/s (steps of 10 ms) that touches something at t = 1 s and then
+// moves on at `after_m_s`; metrics at t = 3 s.
+RobotMetrics touch_then(double after_m_s, double contact_s = 1.0) {
+  static const world::World w = square_world();
+  Recorder rec(w, {"r0"}, {});
+  double x = -1.5;
+  for (int k = 0; k <= 300; ++k) {
+    const double t = k * 0.01;
+    rec.record_step(0, k, t, Pose2(x, 0, 0), Pose2(0, 0, 0), {});
+    if (k == static_cast<int>(contact_s * 100)) rec.record_collision(0, t + 0.01, "wall", {x, 0});
+    x += (t < contact_s ? 0.3 : after_m_s) * 0.01;
+  }
+  return rec.metrics(3.0).robots[0];
+}
+
+TEST(RecorderContacts, ABodyThatStopsAtTheContactCrashesOneThatSlidesOnGrazes) {
+  const RobotMetrics stop = touch_then(0.0);  // progress stops: a crash
+  EXPECT_EQ(stop.collisions, 1);
+  EXPECT_EQ(stop.crashes, 1);
+  EXPECT_EQ(stop.grazes, 0);
+  const RobotMetrics slide = touch_then(0.2);  // keeps 2/3 of its speed: a graze
+  EXPECT_EQ(slide.collisions, 1);
+  EXPECT_EQ(slide.crashes, 0);
+  EXPECT_EQ(slide.grazes, 1);
+  // The line is half the speed before the contact (0.15 m/s).
+  EXPECT_EQ(touch_then(0.16).crashes, 0);
+  EXPECT_EQ(touch_then(0.14).crashes, 1);
+  // A touch before any motion has no progress to lose: a graze.
+  const RobotMetrics still = touch_then(0.0, 0.0);
+  EXPECT_EQ(still.grazes, 1);
+  EXPECT_EQ(still.crashes, 0);
+}
+
+TEST(RecorderContacts, EpisodesAreClassifiedOneByOneAndWrittenToJson) {
+  const world::World w = square_world();
+  Recorder rec(w, {"r0"}, {});
+  double x = -1.5;
+  // 0-1 s at 0.3 m/s, contact at 1 s, stop 1-2 s (crash); 2-4 s at 0.3, contact at 3 s and
+  // keep going (graze).
+  for (int k = 0; k <= 400; ++k) {
+    const double t = k * 0.01;
+    rec.record_step(0, k, t, Pose2(x, 0, 0), Pose2(0, 0, 0), {});
+    if (k == 100 || k == 300) rec.record_collision(0, t + 0.01, "wall", {x, 0});
+    x += (t >= 1.0 && t < 2.0 ? 0.0 : 0.3) * 0.01;
+  }
+  const RunMetrics m = rec.metrics(4.0);
+  EXPECT_EQ(m.robots[0].collisions, 2);
+  EXPECT_EQ(m.robots[0].crashes, 1);
+  EXPECT_EQ(m.robots[0].grazes, 1);
+  const auto j = to_json(m);
+  EXPECT_EQ(j["robots"][0]["crashes"], 1);
+  EXPECT_EQ(j["robots"][0]["grazes"], 1);
+}
+
+}  // namespace
+}  // namespace swarmmap::eval

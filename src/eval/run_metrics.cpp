@@ -15,6 +15,8 @@ nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
     jr["nodes"] = r.nodes;
     jr["collisions"] = r.collisions;
     jr["collision_contacts"] = r.collision_contacts;
+    jr["grazes"] = r.grazes;
+    jr["crashes"] = r.crashes;
     jr["sections_entered"] = nlohmann::json::array();
     for (const SectionEntry& s : r.sections_entered)
       jr["sections_entered"].push_back(

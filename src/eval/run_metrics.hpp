@@ -62,8 +62,13 @@ struct RobotMetrics {
   std::string name;
   double distance_m = 0.0;
   std::int64_t nodes = 0;
-  std::int64_t collisions = 0;                 ///< collision episodes (see docs/metrics.md)
-  std::int64_t collision_contacts = 0;         ///< raw contact begins
+  std::int64_t collisions = 0;          ///< collision episodes (see docs/metrics.md)
+  std::int64_t collision_contacts = 0;  ///< raw contact begins
+  /// The episodes split (docs/metrics.md): a crash stops the body's progress (its speed falls
+  /// below crash_speed_fraction of its speed before the contact while the contact lasts), a
+  /// graze is a touch the body slides through. grazes + crashes = collisions.
+  std::int64_t grazes = 0;
+  std::int64_t crashes = 0;
   std::vector<SectionEntry> sections_entered;  ///< in order of first entry
   double thesis_error_pct_max = 0.0;
   double position_error_m_max = 0.0;

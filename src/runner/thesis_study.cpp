@@ -183,6 +183,10 @@ std::vector<ThesisVariant> thesis_variants(const ThesisExperiment& e) {
                  {use(profile + "-hcsr04")}});
   v.push_back(
       {"32ms", "the .wbt's real step: step(3) on a 32 ms basicTimeStep", {use(profile + "-32ms")}});
+  v.push_back({"friction",
+               "the wheel-floor friction model (mu 1, 10 N m servo, loads from the .wbt; "
+               "sim/friction_contact.hpp): the wheels slip at start-up, lock and slide at stops",
+               {use(profile + "-friction")}});
   return v;
 }
 
@@ -259,6 +263,11 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
   for (const auto& e : todo) {
     std::vector<ThesisVariant> vs = thesis_variants(e);
     if (!opt.variants) vs.resize(1);
+    if (!opt.readings.empty())
+      std::erase_if(vs, [&](const ThesisVariant& v) {
+        return v.name != "literal" &&
+               std::find(opt.readings.begin(), opt.readings.end(), v.name) == opt.readings.end();
+      });
     for (const auto& v : vs) {
       std::vector<std::string> ov = v.overrides;
       ov.insert(ov.end(), opt.overrides.begin(), opt.overrides.end());

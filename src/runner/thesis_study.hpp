@@ -59,6 +59,8 @@ struct StudyOptions {
   std::vector<std::string> only;
   /// Run the named alternatives of every row beside the literal reading.
   bool variants = true;
+  /// Only these named alternatives beside the literal reading (empty = all of them).
+  std::vector<std::string> readings;
 };
 
 struct StudyResult {
