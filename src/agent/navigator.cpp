@@ -84,6 +84,7 @@ bool Navigator::plan(const mapping::Map& map, const Pose2& est) {
     end_reason_ = fmt::format("no route: planner status {}", planning::to_string(route_.status));
     return false;
   }
+  plan_origin_ = est.position;
   start_following();
   return true;
 }
@@ -92,6 +93,8 @@ void Navigator::start(const mapping::Map& map, const Pose2& est, Vec2 goal, doub
   goal_ = goal;
   goal_radius_ = goal_radius_m;
   replans_ = 0;
+  blocked_s_ = 0.0;
+  blocked_pos_.reset();
   end_reason_.clear();
   blocked_at_.reset();
   last_obstacle_.reset();
@@ -108,6 +111,8 @@ void Navigator::follow(const std::vector<Vec2>& route, const Pose2& est, Vec2 go
   goal_ = goal;
   goal_radius_ = 0.0;
   replans_ = 0;
+  blocked_s_ = 0.0;
+  blocked_pos_.reset();
   end_reason_.clear();
   blocked_at_.reset();
   last_obstacle_.reset();
@@ -165,20 +170,51 @@ WheelCommand Navigator::step(const mapping::Map& map, const Pose2& est, double d
       end_reason_ = fmt::format("the route given cannot be followed: {}", why);
       return {};
     }
+    if (cfg_.max_blocked_s > 0 && blocked_s_ >= cfg_.max_blocked_s) {
+      state_ = NavigationState::Failed;
+      end_reason_ =
+          fmt::format("gave up after {:.1f} s blocked ({} replans): {}", blocked_s_, replans_, why);
+      return {};
+    }
     if (replans_ >= cfg_.max_replans) {
       state_ = NavigationState::Failed;
       end_reason_ = fmt::format("gave up after {} replans: {}", replans_, why);
       return {};
     }
     ++replans_;
-    plan(map, est);
+    if (!plan(map, est) && route_.status == planning::PlanStatus::Approximate) {
+      // The map holds no way on from here (the closest reachable cell is where the robot
+      // stands): blocked, not done. Back off and plan again, on a map the sensors keep
+      // changing, until max_blocked_s (or max_replans) says it is enough.
+      end_reason_.clear();
+      state_ = NavigationState::BackingOff;
+      timer_s_ = 0.0;
+      backoff_why_ = "no route on from here: planner status approximate";
+      blocked_pos_ = est.position;
+    }
     return {};
   };
+  auto back_off = [&](const std::string& why) -> WheelCommand {
+    state_ = NavigationState::BackingOff;
+    timer_s_ = 0.0;
+    backoff_why_ = why;
+    blocked_pos_ = est.position;
+    return {};
+  };
+  // Progress: farther from where it was last blocked than a back-off and replan_progress_m,
+  // the blocked time starts again.
+  const double backoff_m = cfg_.backoff_s * cfg_.backoff_speed_rad_s * drive_.wheel_radius_m;
+  if (blocked_pos_ && distance(est.position, *blocked_pos_) > cfg_.replan_progress_m + backoff_m &&
+      state_ == NavigationState::Following) {
+    blocked_pos_.reset();
+    blocked_s_ = 0.0;
+  }
   switch (state_) {
     case NavigationState::BackingOff: {
       timer_s_ += dt;
+      blocked_s_ += dt;
       if (timer_s_ < cfg_.backoff_s) return {-cfg_.backoff_speed_rad_s, -cfg_.backoff_speed_rad_s};
-      return replan_or_fail("blocked");
+      return replan_or_fail(backoff_why_);
     }
     case NavigationState::Rotating: {
       const double err = route_heading_error(est);
@@ -194,15 +230,13 @@ WheelCommand Navigator::step(const mapping::Map& map, const Pose2& est, double d
     }
     case NavigationState::Waiting: {
       timer_s_ += dt;
+      blocked_s_ += dt;
       const bool clear = !front_clearance || *front_clearance > cfg_.stop_distance_m;
       if (clear) {
         state_ = NavigationState::Following;
         break;
       }
-      if (timer_s_ >= cfg_.wait_s) {
-        state_ = NavigationState::BackingOff;
-        timer_s_ = 0.0;
-      }
+      if (timer_s_ >= cfg_.wait_s) return back_off("blocked");
       return {};
     }
     default:
@@ -222,6 +256,7 @@ WheelCommand Navigator::step(const mapping::Map& map, const Pose2& est, double d
     last_obstacle_ = est.position + est.heading() * *front_clearance;
     state_ = NavigationState::Waiting;
     timer_s_ = 0.0;
+    if (!blocked_pos_) blocked_pos_ = est.position;
     return {};
   }
   switch (out.status) {
@@ -231,12 +266,14 @@ WheelCommand Navigator::step(const mapping::Map& map, const Pose2& est, double d
         approach_->set_route({est.position, goal_});
         return {};
       }
-      // The route ended (an Approximate route ends short of the goal): replan from here.
+      // The route ended (an Approximate route ends short of the goal): replan from here, at
+      // once if it got somewhere; if it ended where it was planned the robot is blocked: back
+      // off first (replanning at every step would only burn plans).
+      if (!given_route_ && distance(est.position, plan_origin_) < cfg_.replan_progress_m)
+        return back_off("the route ended short of the goal");
       return replan_or_fail("the route ended short of the goal");
     case control::FollowStatus::Blocked:
-      state_ = NavigationState::BackingOff;
-      timer_s_ = 0.0;
-      return {};
+      return back_off("blocked");
     case control::FollowStatus::NoRoute:
       state_ = NavigationState::Failed;
       end_reason_ = "no route";

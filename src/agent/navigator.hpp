@@ -34,6 +34,16 @@ struct NavigatorConfig {
   double wait_s = 3.0;
   double backoff_s = 0.6;  ///< reverse this long before replanning
   double backoff_speed_rad_s = 2.0;
+  /// A route that ends short of the goal (an Approximate route) less than this far (m) from
+  /// where it was planned made no progress: the robot is blocked, and it backs off for
+  /// backoff_s before it plans again instead of replanning at once (issue 14 item 13: 18
+  /// replans in 0.17 s at one spot, one per control step). A route that got farther is
+  /// replanned at once, as before.
+  double replan_progress_m = 0.05;
+  /// Gives up after this long blocked (s): waiting behind something ahead, backing off, or
+  /// on routes that made no progress, counted since the robot last got replan_progress_m away
+  /// from where it was last blocked. max_replans still bounds the plans. 0 = no time bound.
+  double max_blocked_s = 30.0;
   /// Cruise wheel speed limit of routes (rad/s); 0 = the thesis explorer's base wheel speed.
   double cruise_wheel_speed_rad_s = 0.0;
   /// Rotate in place first (Nav2's rotation shim): when the route `rotate_lookahead_m` ahead of
@@ -75,6 +85,8 @@ class Navigator {
   }
   const std::string& end_reason() const { return end_reason_; }
   int replans() const { return replans_; }
+  /// Seconds blocked (see max_blocked_s) since the robot last made progress.
+  double blocked_s() const { return blocked_s_; }
   /// Turns on the spot started by rotate_in_place_rad.
   int rotations() const { return rotations_; }
   /// The route being followed (m) and the first one planned.
@@ -111,6 +123,10 @@ class Navigator {
   std::optional<Vec2> blocked_at_;
   std::optional<Vec2> last_obstacle_;  ///< the obstacle ahead that stopped the robot (m)
   double timer_s_ = 0.0;
+  double blocked_s_ = 0.0;
+  Vec2 plan_origin_;                 ///< where the route being followed was planned (m)
+  std::optional<Vec2> blocked_pos_;  ///< where the robot was last blocked (m)
+  std::string backoff_why_;          ///< why the back-off under way was started
   control::RouteGeometry geometry_;  ///< the route's arc length (rotation shim only)
   double route_s_ = 0.0;             ///< the robot's projection on it (m)
   std::string end_reason_;

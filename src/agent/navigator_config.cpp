@@ -19,6 +19,8 @@ NavigatorConfig read_navigator_config(ConfigNode n) {
   c.wait_s = n.get_in_range("wait_s", c.wait_s, 0.0, 3600.0);
   c.backoff_s = n.get_in_range("backoff_s", c.backoff_s, 0.0, 60.0);
   c.backoff_speed_rad_s = n.get_in_range("backoff_speed_rad_s", c.backoff_speed_rad_s, 0.0, 1e3);
+  c.replan_progress_m = n.get_in_range("replan_progress_m", c.replan_progress_m, 0.0, 10.0);
+  c.max_blocked_s = n.get_in_range("max_blocked_s", c.max_blocked_s, 0.0, 36000.0);
   c.cruise_wheel_speed_rad_s =
       n.get_in_range("cruise_wheel_speed_rad_s", c.cruise_wheel_speed_rad_s, 0.0, 1e3);
   c.rotate_in_place_rad = n.get_in_range("rotate_in_place_rad", c.rotate_in_place_rad, 0.0, 3.2);
@@ -64,6 +66,8 @@ YAML::Node to_yaml(const NavigatorConfig& c) {
   n["wait_s"] = c.wait_s;
   n["backoff_s"] = c.backoff_s;
   n["backoff_speed_rad_s"] = c.backoff_speed_rad_s;
+  n["replan_progress_m"] = c.replan_progress_m;
+  n["max_blocked_s"] = c.max_blocked_s;
   n["cruise_wheel_speed_rad_s"] = c.cruise_wheel_speed_rad_s;
   n["rotate_in_place_rad"] = c.rotate_in_place_rad;
   n["rotate_done_rad"] = c.rotate_done_rad;

@@ -94,6 +94,45 @@ TEST(Navigator, NoRouteIsReported) {
   EXPECT_FALSE(nav.end_reason().empty());
 }
 
+// Issue 14 item 13: an approximate route that ends where it was planned (the robot enclosed by
+// a 0.3 m ring, the goal outside) made the navigator replan at every control step, 20 plans in
+// a few hundredths of a second, and give up. Now a route that ended within replan_progress_m
+// (0.05 m) of where it was planned counts as blocked: the robot backs off for backoff_s (0.6 s)
+// before each new plan, and it gives up after max_blocked_s (5 s here) of being blocked, so
+// 5 / 0.6 -> 8 or 9 plans after at least 5 s, and it says how long it was blocked.
+TEST(Navigator, ARouteEndingWhereItWasPlannedBacksOffAndCountsSecondsBlocked) {
+  NavigatorConfig cfg;
+  cfg.max_blocked_s = 5.0;
+  Navigator nav(kDrive, cfg);
+  std::vector<Vec2> ring;
+  for (int i = 0; i < 400; ++i) ring.push_back(Vec2::from_angle(i * 2 * 3.14159265 / 400) * 0.3);
+  const mapping::PointMap map(ring);
+  Pose2 pose(0, 0, 0);
+  nav.start(map, pose, {2.0, 0.0});
+  const double dt = 0.01;
+  double t = 0.0;
+  double reversing_s = 0.0;
+  while (!nav.done() && t < 120.0) {
+    const WheelCommand c = nav.step(map, pose, dt, false, std::nullopt);
+    if (c.left_rad_s < 0 && c.right_rad_s < 0) reversing_s += dt;
+    const double v = kDrive.wheel_radius_m * (c.left_rad_s + c.right_rad_s) / 2;
+    const double w = kDrive.wheel_radius_m * (c.right_rad_s - c.left_rad_s) / kDrive.axle_m;
+    pose.position += pose.heading() * (v * dt);
+    pose.yaw = wrap_angle(pose.yaw + w * dt);
+    t += dt;
+  }
+  EXPECT_EQ(nav.state(), NavigationState::Failed);
+  EXPECT_GE(t, 5.0);
+  EXPECT_GE(nav.blocked_s(), 5.0);
+  EXPECT_LT(nav.blocked_s(), 5.0 + 0.6 + 2 * dt);
+  // Each plan after the first follows a whole back-off: 0.6 s reversing per plan.
+  EXPECT_GE(nav.replans(), 8);
+  EXPECT_LE(nav.replans(), 9);
+  EXPECT_GE(reversing_s, 0.6 * nav.replans() - 1e-9);
+  EXPECT_NE(nav.end_reason().find("s blocked"), std::string::npos) << nav.end_reason();
+  EXPECT_LT(distance(pose.position, {0, 0}), 0.3);
+}
+
 // A route given from elsewhere (the frontier explorer's) straight through a wall the map does
 // not hold (at x = 1): the sensors see the wall ahead, the robot stops short of it, and instead
 // of replanning on the map that lacks the wall (the same route again) the navigator fails and

@@ -5,6 +5,7 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "mapping/grid_ray.hpp"
 
 namespace swarmmap::mapping {
 
@@ -44,7 +45,7 @@ void add_ray_reading(ScanUpdate& scan, Vec2 origin, double angle_rad, double ran
 
 void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double aperture_rad,
                       double range_m, bool nothing_seen, double free_stop_m, double cell_m,
-                      double free_fraction, double hit_fraction) {
+                      double free_fraction, double hit_fraction, double hit_beyond_m) {
   if (!std::isfinite(range_m) || range_m < 0) return;
   // Ends at most half a cell apart along the arc: every cell the arc crosses gets a ray end.
   const int n =
@@ -57,15 +58,16 @@ void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double ape
     const double off = -0.5 * aperture_rad + i * step;
     const Vec2 dir = Vec2::from_angle(axis_rad + off);
     if (!nothing_seen && std::abs(off) <= hit_half)
-      scan.hits.push_back(origin + dir * (range_m + kHitBeyondSurfaceM));
+      scan.hits.push_back(origin + dir * (range_m + hit_beyond_m + kHitBeyondSurfaceM));
     if (std::abs(off) <= free_half && free_m > 0)
       scan.free.push_back({origin, origin + dir * free_m});
   }
   // The axis always clears (with an even ray count no fanned ray lies on it).
   if (free_fraction < 1.0 && free_m > 0)
     scan.free.push_back({origin, origin + Vec2::from_angle(axis_rad) * free_m});
-  if (hit_fraction < 1.0 && !nothing_seen)
-    scan.hits.push_back(origin + Vec2::from_angle(axis_rad) * (range_m + kHitBeyondSurfaceM));
+  if (hit_fraction < 1.0 && hit_fraction >= 0.0 && !nothing_seen)
+    scan.hits.push_back(origin +
+                        Vec2::from_angle(axis_rad) * (range_m + hit_beyond_m + kHitBeyondSurfaceM));
 }
 
 double distance_sigma_m(const DistanceSensorSpec& spec, double d) {
@@ -158,9 +160,11 @@ RobotInverseModel::RobotInverseModel(const RobotDescription& description, Invers
       !(config_.lidar_open_fraction >= 0 && config_.lidar_open_fraction <= 1) ||
       !(config_.cone_free_fraction >= 0 && config_.cone_free_fraction <= 1) ||
       !(config_.mean_cone_hit_fraction >= 0 && config_.mean_cone_hit_fraction <= 1) ||
-      !(config_.sonar_hit_fraction >= 0 && config_.sonar_hit_fraction <= 1))
+      !(config_.sonar_hit_fraction >= 0 && config_.sonar_hit_fraction <= 1) ||
+      !(config_.mean_cone_hit_shift_sigmas >= 0))
     throw Error(
-        "inverse sensor model: free_stop_sigmas and nothing_seen_sigmas must be >= 0, "
+        "inverse sensor model: free_stop_sigmas, nothing_seen_sigmas and "
+        "mean_cone_hit_shift_sigmas must be >= 0, "
         "cone_free_fraction, mean_cone_hit_fraction, sonar_hit_fraction and "
         "lidar_open_fraction in [0, 1]");
   for (const DistanceSensorSpec& spec : description.distance_sensors) {
@@ -186,8 +190,29 @@ Pose2 RobotInverseModel::pose_at(double t) const {
   return history_.back().second;
 }
 
+bool RobotInverseModel::mixed_reading(const Sensor& s, const Pose2& sensor, double reach_m,
+                                      const OccupancyGrid& known) const {
+  // The sensor's own rays (docs/sensors.md: n rays evenly over the aperture, edges included).
+  const int n = s.spec.number_of_rays;
+  if (n < 2 || reach_m <= 0) return false;
+  const double inv = 1.0 / known.cell_m();
+  const Vec2 a = sensor.position * inv;
+  for (int i = 0; i < n; ++i) {
+    const double off = -0.5 * s.spec.aperture_rad + i * s.spec.aperture_rad / (n - 1);
+    if (std::abs(off) < 1e-9) continue;  // the axis: where the hit would go
+    const Vec2 b = a + Vec2::from_angle(sensor.yaw + off) * (reach_m * inv);
+    bool occupied = false;
+    traverse_cells(a, b, [&](int x, int y) {
+      if (!occupied && known.state(x, y) == CellState::Occupied) occupied = true;
+    });
+    if (occupied) return true;
+  }
+  return false;
+}
+
 void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
-                                  const SensorFrame& frame, double cell_m) {
+                                  const SensorFrame& frame, double cell_m,
+                                  const OccupancyGrid* known) {
   if (config_.lidar_deskew && !lidars_.empty()) {
     // Keep the poses of the longest scan turn (plus a step); older ones are not needed.
     double keep_s = 0.0;
@@ -223,13 +248,20 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
     if (nothing && s.spec.type == DistanceSensorType::Sonar && !config_.sonar_clears_nothing_seen)
       continue;
     const bool sonar = s.spec.type == DistanceSensorType::Sonar;
-    if (s.cone)
-      add_cone_reading(scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop,
-                       cell_m,
-                       sonar ? config_.cone_free_fraction
-                             : std::min(config_.cone_free_fraction, config_.mean_cone_hit_fraction),
-                       sonar ? config_.sonar_hit_fraction : config_.mean_cone_hit_fraction);
-    else
+    if (s.cone) {
+      // A mean-reading cone whose off-axis rays meet a known wall short of the reading is a mix:
+      // free space only (mean_cone_consistency).
+      const bool mixed = !sonar && !nothing && known && config_.mean_cone_consistency &&
+                         mixed_reading(s, sensor, d - stop - cell_m, *known);
+      const double beyond =
+          sonar || nothing ? 0.0 : config_.mean_cone_hit_shift_sigmas * distance_sigma_m(s.spec, d);
+      add_cone_reading(
+          scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop, cell_m,
+          sonar ? config_.cone_free_fraction
+                : std::min(config_.cone_free_fraction, config_.mean_cone_hit_fraction),
+          sonar ? config_.sonar_hit_fraction : (mixed ? -1.0 : config_.mean_cone_hit_fraction),
+          beyond);
+    } else
       add_ray_reading(scan, sensor.position, sensor.yaw, d, nothing, stop);
   }
   const int nl =
@@ -256,7 +288,7 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
 void RobotInverseModel::insert_frame(OccupancyGrid& grid, const Pose2& robot_pose,
                                      const SensorFrame& frame) {
   scratch_.clear();
-  add_frame(scratch_, robot_pose, frame, grid.cell_m());
+  add_frame(scratch_, robot_pose, frame, grid.cell_m(), &grid);
   grid.insert(scratch_);
 }
 

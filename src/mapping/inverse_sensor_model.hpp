@@ -32,10 +32,13 @@ void add_ray_reading(ScanUpdate& scan, Vec2 origin, double angle_rad, double ran
 /// ray's end is a hit (together: the occupied arc), and the rays within free_fraction of the
 /// aperture (plus the axis) are free up to range_m - free_stop_m. nothing_seen: the same rays
 /// free to range_m, no hit. hit_fraction: only the rays within that share of the aperture (and
-/// the axis) put a hit: the occupied arc narrows to where the reading places the surface.
+/// the axis) put a hit: the occupied arc narrows to where the reading places the surface; a
+/// negative hit_fraction puts no hit at all (free space only). hit_beyond_m: the hits lie that
+/// far beyond range_m (the free space still ends at range_m - free_stop_m).
 void add_cone_reading(ScanUpdate& scan, Vec2 origin, double axis_rad, double aperture_rad,
                       double range_m, bool nothing_seen, double free_stop_m, double cell_m,
-                      double free_fraction = 1.0, double hit_fraction = 1.0);
+                      double free_fraction = 1.0, double hit_fraction = 1.0,
+                      double hit_beyond_m = 0.0);
 
 struct InverseModelConfig {
   /// Free space ends this many sigma of the range noise before a reading (Thrun et al.'s alpha/2):
@@ -67,6 +70,22 @@ struct InverseModelConfig {
   /// of the VL53L0X profile's fan (5 rays, 4 gaps: the rays half a gap either side of the axis).
   /// A sonar's arc is sonar_hit_fraction.
   double mean_cone_hit_fraction = 0.25;
+  /// Whether a mean-reading cone's occupied arc is checked against the map it is added to
+  /// (RobotInverseModel::add_frame given the grid). The reading is the weighted mean of the
+  /// fan's ray distances; if one of the sensor's off-axis rays meets a cell the map already holds
+  /// Occupied nearer than the reading (less the free stop and one cell), that ray's distance is
+  /// shorter than the reading, so the other rays' are longer: the reading is a mix (a corridor's
+  /// side walls at the fan's edges and open space on the axis: the mean lies in mid-corridor)
+  /// and puts no hit. Its free space along the axis stays (the axis reads at least as far).
+  bool mean_cone_consistency = true;
+  /// A mean-reading cone's hit is put this many sigma of its range noise (distance_sigma_m)
+  /// beyond the reading; its free space still ends free_stop_sigmas short of the reading. The
+  /// short readings of a noisy cone otherwise lay hits in front of the surface where almost no
+  /// free ray reaches (free space stops 2 sigma short), a band as thick as the noise (3-5 % of
+  /// the range for the VL53L0X); one sigma beyond puts the mean hit on the surface's far side
+  /// of the reading. Measured on thesis map 1 (docs/exploration.md, "Measured"): without it the
+  /// ToF return to start reached the start in 1 of 5 seeds, with it 3 of 5. 0 = at the reading.
+  double mean_cone_hit_shift_sigmas = 1.0;
   /// Whether a sonar's "nothing seen" clears its cone. Off by default: a sonar whose echo is lost
   /// (incidence above 22.5 deg, docs/sensors.md) reads exactly what "nothing there" reads, so
   /// clearing on it erases every wall seen obliquely.
@@ -124,8 +143,10 @@ class RobotInverseModel {
   /// clear). A distance sensor's value is used at most once per sampling period (a held value is
   /// not new evidence), and not at all on a robot with a lidar unless distance_sensors_with_lidar;
   /// a lidar scan when its lidar_fresh flag is set. cell_m sets the cone's ray density.
-  void add_frame(ScanUpdate& scan, const Pose2& robot_pose, const SensorFrame& frame,
-                 double cell_m);
+  /// `known`, when given, is the map the scan goes into, as it stands before this frame: the
+  /// mean-reading cones' consistency check (mean_cone_consistency) reads it.
+  void add_frame(ScanUpdate& scan, const Pose2& robot_pose, const SensorFrame& frame, double cell_m,
+                 const OccupancyGrid* known = nullptr);
   /// add_frame into an internal ScanUpdate, then grid.insert(): one scan, one update per cell.
   void insert_frame(OccupancyGrid& grid, const Pose2& robot_pose, const SensorFrame& frame);
 
@@ -149,6 +170,8 @@ class RobotInverseModel {
   std::vector<std::pair<double, Pose2>> history_;
   std::vector<Pose2> beam_poses_;
   Pose2 pose_at(double t_s) const;
+  bool mixed_reading(const Sensor& s, const Pose2& sensor, double reach_m,
+                     const OccupancyGrid& known) const;
 };
 
 }  // namespace swarmmap::mapping

@@ -269,9 +269,11 @@ TEST(InverseSensorModel, ConesNarrowTheirOccupiedArcToTheCentralRaysShare) {
   sonar.lookup_table = {{0, 0, 0}, {2, 2000, 0}};
   sonar.number_of_rays = 5;
   sonar.aperture_rad = vl53l0x().aperture_rad;
-  const int tof = occupied_after(vl53l0x(), 800.0, {});
-  const int son = occupied_after(sonar, 800.0, {});
-  InverseModelConfig whole;
+  InverseModelConfig narrow;  // the arc's width alone: the ToF hit at the reading, as the sonar's
+  narrow.mean_cone_hit_shift_sigmas = 0.0;
+  const int tof = occupied_after(vl53l0x(), 800.0, narrow);
+  const int son = occupied_after(sonar, 800.0, narrow);
+  InverseModelConfig whole = narrow;
   whole.mean_cone_hit_fraction = 1.0;
   whole.sonar_hit_fraction = 1.0;
   const int tof_whole = occupied_after(vl53l0x(), 800.0, whole);
@@ -287,6 +289,110 @@ TEST(InverseSensorModel, ConesNarrowTheirOccupiedArcToTheCentralRaysShare) {
   InverseModelConfig bad_sonar;
   bad_sonar.sonar_hit_fraction = 1.5;
   EXPECT_THROW(RobotInverseModel(testing::thesis_robot(), bad_sonar), Error);
+}
+
+// Walls known Occupied in `g`: the cells on the lines y = +-half_m for x in [0, 2] m.
+void add_corridor_walls(OccupancyGrid& g, double half_m) {
+  ScanUpdate s;
+  for (double x = 0.0; x <= 2.0; x += 0.0125) {
+    s.hits.push_back({x, half_m});
+    s.hits.push_back({x, -half_m});
+  }
+  g.insert(s);
+}
+
+// A VL53L0X looking down a 0.34 m corridor (issue 10: the section-1 corridor of thesis map 1).
+// Its fan's edge rays (+-12.5 deg) meet the side walls 0.17 / tan(12.5 deg) = 0.77 m out, the
+// axis sees the far end, and the weighted mean reads 1.36 m: a surface in mid-corridor that is
+// not there. With the walls known the reading is a mix (an off-axis ray meets a wall short of
+// 1.36 m less the free stop, 2 sigma = 0.092 m, and a cell): no hit, the axis still free to
+// 1.27 m. On a grid without the walls, or with the check off, the same reading puts its hit
+// 1.36 m + 1 sigma out. A wall straight ahead at 1.0 m (reading 0.955 m from the sensor, 0.045 m in
+// front of the centre) is consistent: its off-axis rays reach 0.955 / cos(12.5 deg) = 0.978 m,
+// beyond 0.955 - 0.057 - 0.025 = 0.873 m, so it keeps its hit.
+TEST(InverseSensorModel, AMixedMeanReadingPutsNoHit) {
+  RobotDescription d;
+  DistanceSensorSpec spec = vl53l0x();
+  spec.name = "ds_0";
+  spec.mount = Pose2(0.045, 0.0, 0.0);
+  d.distance_sensors.push_back(spec);
+  const Pose2 pose(0.0, 0.0, 0.0);
+  SensorFrame f;
+  f.distance_values = {1360.0};
+  const double sigma = distance_sigma_m(spec, 1.36);
+  ASSERT_NEAR(sigma, (0.03 + 0.02 * 0.16 / 0.8) * 1.36, 1e-9);  // 0.046 m
+  const Vec2 hit{0.045 + 1.36 + sigma + 0.001, 0.0};  // the hit 1 sigma beyond the reading
+  const Vec2 free_axis{0.045 + 1.2, 0.0};
+
+  OccupancyGrid corridor;
+  add_corridor_walls(corridor, 0.17);
+  const int walls = count_state(corridor, CellState::Occupied);
+  RobotInverseModel(d).insert_frame(corridor, pose, f);
+  EXPECT_EQ(state_at(corridor, hit), CellState::Unknown);
+  EXPECT_EQ(state_at(corridor, free_axis), CellState::Free);
+  EXPECT_EQ(count_state(corridor, CellState::Occupied), walls);  // no new hit anywhere
+
+  OccupancyGrid open;
+  RobotInverseModel(d).insert_frame(open, pose, f);
+  EXPECT_EQ(state_at(open, hit), CellState::Occupied);
+  EXPECT_EQ(state_at(open, free_axis), CellState::Free);
+
+  InverseModelConfig off;
+  off.mean_cone_consistency = false;
+  OccupancyGrid unchecked;
+  add_corridor_walls(unchecked, 0.17);
+  RobotInverseModel(d, off).insert_frame(unchecked, pose, f);
+  EXPECT_EQ(state_at(unchecked, hit), CellState::Occupied);
+
+  // A wall ahead across the corridor's end, known, read straight on: consistent.
+  OccupancyGrid ahead;
+  ScanUpdate w;
+  for (double y = -0.5; y <= 0.5; y += 0.0125) w.hits.push_back({1.0 + 1e-6, y});
+  ahead.insert(w);
+  f.distance_values = {955.0};
+  const int before = count_state(ahead, CellState::Occupied);
+  OccupancyGrid ahead_fresh;
+  RobotInverseModel(d).insert_frame(ahead, pose, f);
+  RobotInverseModel(d).insert_frame(ahead_fresh, pose, f);
+  // The arc is put as on an empty grid: every cell it makes Occupied there is Occupied here.
+  const int arc = count_state(ahead_fresh, CellState::Occupied);
+  EXPECT_GE(arc, 2);
+  const CellStateGrid snap = ahead_fresh.snapshot();
+  for (int y = 0; y < snap.geometry.height; ++y)
+    for (int x = 0; x < snap.geometry.width; ++x) {
+      if (snap.cells(x, y) != CellState::Occupied) continue;
+      EXPECT_EQ(ahead.state(ahead_fresh.window().x0 + x, ahead_fresh.window().y0 + y),
+                CellState::Occupied);
+    }
+  EXPECT_GT(count_state(ahead, CellState::Occupied), before);
+}
+
+// The VL53L0X's hit goes 1 sigma (mean_cone_hit_shift_sigmas) beyond its reading: 1,000 mm from
+// the centre (sigma 3 % = 0.03 m) puts the axis hit in cell [1.025, 1.05), not the reading's
+// [1.0, 1.025), which stays Unknown; with the shift 0 it is the other way round. The free space
+// ends 2 sigma short of the reading either way (0.94 m: cell [0.925, 0.95) Free).
+TEST(InverseSensorModel, AMeanReadingConesHitLiesOneSigmaBeyondTheReading) {
+  RobotDescription d;
+  DistanceSensorSpec spec = vl53l0x();
+  spec.name = "ds_0";
+  d.distance_sensors.push_back(spec);  // at the robot centre, facing +x
+  ASSERT_NEAR(distance_sigma_m(spec, 1.0), 0.03, 1e-12);
+  SensorFrame f;
+  f.distance_values = {1000.0};
+  OccupancyGrid shifted, at_reading;
+  RobotInverseModel(d).insert_frame(shifted, Pose2(0.0, 0.0125, 0.0), f);
+  InverseModelConfig zero;
+  zero.mean_cone_hit_shift_sigmas = 0.0;
+  RobotInverseModel(d, zero).insert_frame(at_reading, Pose2(0.0, 0.0125, 0.0), f);
+  EXPECT_EQ(state_at(shifted, {1.0375, 0.0125}), CellState::Occupied);
+  EXPECT_EQ(state_at(shifted, {1.0125, 0.0125}), CellState::Unknown);
+  EXPECT_EQ(state_at(at_reading, {1.0125, 0.0125}), CellState::Occupied);
+  EXPECT_EQ(state_at(at_reading, {1.0375, 0.0125}), CellState::Unknown);
+  EXPECT_EQ(state_at(shifted, {0.9375, 0.0125}), CellState::Free);
+  EXPECT_EQ(state_at(shifted, {0.9625, 0.0125}), CellState::Unknown);
+  InverseModelConfig bad;
+  bad.mean_cone_hit_shift_sigmas = -1.0;
+  EXPECT_THROW(RobotInverseModel(d, bad), Error);
 }
 
 // The thesis robot: ds_0 reads 200 (nothing seen: free out to 0.08 + 2 m), ds_2 (east... -90 deg:

@@ -48,7 +48,7 @@ void OccupancyGridMap::commit() {
 
 void OccupancyGridMap::insert(const Pose2& pose, const SensorFrame& frame) {
   scan_.clear();
-  model_.add_frame(scan_, pose, frame, grid_.cell_m());
+  model_.add_frame(scan_, pose, frame, grid_.cell_m(), &grid_);
   if (footprint_r_ > 0) add_footprint(pose);
   commit();
 }
