@@ -58,7 +58,7 @@ void OccupancyGridMap::record_dirty() {
 
 void OccupancyGridMap::insert(const Pose2& pose, const SensorFrame& frame) {
   scan_.clear();
-  model_.add_frame(scan_, pose, frame, grid_.cell_m());
+  model_.add_frame(scan_, pose, frame, grid_.cell_m(), &grid_);
   if (footprint_r_ > 0) add_footprint(pose);
   commit();
 }
