@@ -135,7 +135,7 @@ TEST(CliHardening, BadOrIgnoredOptionValuesAreErrors) {
                                  "--algo", "thetastar", "--corner-cutting"}),
                         {"--corner-cutting: thetastar never cuts corners"});
   expect_one_line_error(run_cli({"world", map1, "--cell", "0.5"}),
-                        {"--cell: applies to Moving AI .map worlds only"});
+                        {"--cell-size: applies to Moving AI .map worlds only"});
   expect_one_line_error(run_cli({"world", yaml, "--size", "10x10"}),
                         {"--size: applies to bitmap worlds (.png, .pgm) only"});
   expect_one_line_error(
@@ -309,7 +309,7 @@ TEST(CliHardening, ErrorsNameTheFlagThatGaveTheValue) {
                         {"list.yaml:1: expected a mapping of keys to values"}, {"--set"});
   // A flag's bad value names the flag, not the map.
   expect_one_line_error(run_cli({"world", map1_path(), "--cell", "nan"}),
-                        {"--cell: 'nan' is not a number > 0"}, {"thesis-map1"});
+                        {"--cell-size: 'nan' is not a number > 0"}, {"thesis-map1"});
   std::filesystem::remove_all(dir);
 }
 

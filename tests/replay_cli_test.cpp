@@ -132,7 +132,7 @@ TEST(ReplayCli, BadInputExitsTwoAndWritesNothing) {
 
   r = run_cli({"replay", dir + "/missing.clf"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("cannot open the log"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing.clf: file does not exist"), std::string::npos) << r.err;
   std::filesystem::remove_all(dir);
 }
 

@@ -277,14 +277,31 @@ int run_plan(const PlanOptions& o) {
     r.stats.length_m = r.stats.length_cells * lg.cell_size_m;
   }
 
-  std::string path_text;
-  for (const auto& c : path) path_text += fmt::format(" {},{}", c.x, c.y);
+  // A summary, never hundreds of cells on one line: the path itself is in --json.
+  std::string path_text = fmt::format("{} vertices", path.size());
+  if (!path.empty())
+    path_text += fmt::format(", {},{} .. {},{}", path.front().x, path.front().y, path.back().x,
+                             path.back().y);
+  path_text += o.json.empty() ? " (--json FILE for every vertex)" : " (every vertex in --json)";
+  // World maps are rasterised from the bounds' corner, so a requested point in metres is in
+  // general not a cell centre: the offset of each to its cell's centre is reported.
+  std::string offsets;
+  double from_offset_m = 0, to_offset_m = 0;
+  if (lg.metres) {
+    auto offset = [&](const Endpoint& e) {
+      const auto c = planning::to_waypoints({e.cell}, lg.frame).front();
+      return std::hypot(e.x - c.x, e.y - c.y);
+    };
+    from_offset_m = offset(from);
+    to_offset_m = offset(to);
+    offsets = fmt::format("from_offset_m {:.4f}\nto_offset_m {:.4f}\n", from_offset_m, to_offset_m);
+  }
   fmt::print(
       "status {}\n{}length_cells {:.6f}\nlength_m {:.6f}\nexpansions {}\ntime_us {:.1f}\n"
-      "setup_us {:.1f}\nstart_used {},{}\npath{}\n",
+      "setup_us {:.1f}\nstart_used {},{}\n{}path {}\n",
       planning::to_string(r.status), problem.empty() ? "" : "reason " + reason + "\n",
       r.stats.length_cells, r.stats.length_m, r.stats.expansions, r.stats.time_us, setup_us,
-      r.start_used.x, r.start_used.y, path_text);
+      r.start_used.x, r.start_used.y, offsets, path_text);
   // --json, --png and --png3d all or none: each is written to its temporary file first and
   // renamed into place only when every one was written (a failed command writes nothing).
   AtomicWriteGroup outputs;
@@ -301,6 +318,10 @@ int run_plan(const PlanOptions& o) {
     j["time_us"] = r.stats.time_us;
     j["setup_us"] = setup_us;
     j["start_used"] = {r.start_used.x, r.start_used.y};
+    if (lg.metres) {  // distance (m) from each requested point to its cell's centre
+      j["from_offset_m"] = from_offset_m;
+      j["to_offset_m"] = to_offset_m;
+    }
     j["path"] = nlohmann::json::array();
     for (const auto& c : path) j["path"].push_back({c.x, c.y});
     j["waypoints_m"] = nlohmann::json::array();
@@ -335,9 +356,10 @@ const CommandRegistration reg{
                       "Moving AI .map, workspace .csv, random:WxH:DENSITY:SEED, or a world file")
            ->required();
        app.add_option("--from", o->from,
-                      "start X,Y: a cell (.map, .csv, random) or metres (worlds)")
+                      "start X,Y: integer cells (.map, .csv, random) or metres (world files)")
            ->required();
-       app.add_option("--to", o->to, "goal X,Y: a cell (.map, .csv, random) or metres (worlds)")
+       app.add_option("--to", o->to,
+                      "goal X,Y: integer cells (.map, .csv, random) or metres (world files)")
            ->required();
        app.add_option("--algo", o->algo, "dijkstra|astar|jps|thetastar|aco|pso")
            ->capture_default_str();
@@ -354,7 +376,7 @@ const CommandRegistration reg{
                       "weight of the inflation cost (with --inflate)")
            ->capture_default_str()
            ->check(number_in(0, 1e6));
-       app.add_option("--cell-size", o->cell_size_m,
+       app.add_option("--cell-size,--cell", o->cell_size_m,
                       "cell edge (m); default 1 for .map and random, 0.1 for .csv and worlds")
            ->check(positive_number());
        app.add_flag("--smooth", o->smooth, "line-of-sight shortcutting of the path");

@@ -31,6 +31,7 @@
 #include "core/error.hpp"
 #include "core/io_error.hpp"
 #include "core/text.hpp"
+#include "progress.hpp"
 #include "runner/run.hpp"
 #include "runner/run_writer.hpp"
 #include "runner/scenario.hpp"
@@ -158,7 +159,7 @@ int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions op
   };
   bool summarised = false;
   so.on_replay = [&] {  // the run has returned: `result` is set (feed.finish came after it)
-    if (!a.quiet) std::fprintf(stderr, "\r100.0 %%\n");
+    if (progress_wanted(a.quiet)) std::fprintf(stderr, "\r100.0 %%\n");
     print_summary(s, result, opt.out_dir);
     std::fflush(stdout);
     summarised = true;
@@ -187,7 +188,7 @@ int serve_run(const RunArgs& a, const runner::Scenario& s, runner::RunOptions op
                sim_cpu_s, thread_cpu_s(), static_cast<long long>(feed.offered()),
                static_cast<long long>(feed.dropped()));
   if (!summarised) {
-    if (!a.quiet) std::fprintf(stderr, "\r100.0 %%\n");
+    if (progress_wanted(a.quiet)) std::fprintf(stderr, "\r100.0 %%\n");
     print_summary(s, result, opt.out_dir);
   }
   return 0;
@@ -209,10 +210,12 @@ int run_command(const RunArgs& a) {
   runner::RunOptions opt;
   opt.out_dir = out;
   opt.replace_run = a.force;
-  if (!a.quiet) opt.progress = [](double f) { std::fprintf(stderr, "\r%5.1f %%", 100.0 * f); };
+  // Percentages redrawn in place only on a terminal: a log gets none (cli/progress.hpp).
+  if (progress_wanted(a.quiet))
+    opt.progress = [](double f) { std::fprintf(stderr, "\r%5.1f %%", 100.0 * f); };
   if (a.serve) return serve_run(a, s, opt);
   const runner::RunResult r = runner::run_scenario(s, opt);
-  if (!a.quiet) std::fprintf(stderr, "\r100.0 %%\n");
+  if (progress_wanted(a.quiet)) std::fprintf(stderr, "\r100.0 %%\n");
   print_summary(s, r, out);
   return 0;
 }
@@ -248,20 +251,20 @@ void print_summary(const runner::Scenario& s, const runner::RunResult& r, const 
 const CommandRegistration reg{
     {"run", "Run a scenario and write its run directory", 10, [](CLI::App& app) -> CommandRunner {
        auto args = std::make_shared<RunArgs>();
-       app.add_option("scenario", args->scenario, "Scenario YAML file")->required();
-       app.add_option("--out", args->out, "Run directory (default runs/NAME)");
-       app.add_option("--seed", args->seed, "Run seed (overrides the scenario's)")
+       app.add_option("scenario", args->scenario, "scenario YAML file")->required();
+       app.add_option("--out", args->out, "run directory (default runs/NAME)");
+       app.add_option("--seed", args->seed, "run seed (overrides the scenario's)")
            ->check(integer_in(0, std::numeric_limits<long long>::max()));
-       app.add_option("--duration", args->duration_s, "Simulated duration in s")
+       app.add_option("--duration", args->duration_s, "simulated duration in s")
            ->check(number_in(0, std::numeric_limits<double>::infinity()));
-       app.add_option("--set", args->sets, "Override a scenario key: KEY=VALUE (repeatable)");
-       app.add_flag("--quiet", args->quiet, "No progress on stderr");
+       app.add_option("--set", args->sets, "override a scenario key: KEY=VALUE (repeatable)");
+       app.add_flag("--quiet", args->quiet, "no progress on stderr");
        app.add_flag("--force", args->force,
-                    "Replace the earlier run in --out (cleared once the scenario is valid); "
+                    "replace the earlier run in --out (cleared once the scenario is valid); "
                     "without it a run directory holding a run is refused");
        CLI::Option* serve =
            app.add_flag("--serve", args->serve,
-                        "Serve the run live to the browser page and Foxglove (docs/viewer.md)");
+                        "serve the run live to the browser page and Foxglove (docs/viewer.md)");
        app.add_option("--port", args->port, "--serve: TCP port (0 = any free port; default 8765)")
            ->check(integer_in(0, 65535))
            ->needs(serve);

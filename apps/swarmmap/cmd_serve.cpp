@@ -62,16 +62,16 @@ const CommandRegistration reg{
     {"serve", "Replay a run directory in the browser and to Foxglove (WebSocket)", 15,
      [](CLI::App& app) -> CommandRunner {
        auto args = std::make_shared<ServeArgs>();
-       app.add_option("run_dir", args->run_dir, "Run directory written by `swarmmap run`")
+       app.add_option("run_dir", args->run_dir, "run directory written by `swarmmap run`")
            ->required();
        app.add_option("--port", args->port, "TCP port (0 = any free port; default 8765)")
            ->check(integer_in(0, 65535));
        app.add_option("--bind", args->bind,
-                      "Address to listen on (default 127.0.0.1; anything else prints a warning)");
+                      "address to listen on (default 127.0.0.1; anything else prints a warning)");
        app.add_option("--web", args->web,
-                      "Folder of the built page (default: web/dist found "
+                      "folder of the built page (default: web/dist found "
                       "next to the binary or the current directory)");
-       app.add_flag("--autoplay", args->autoplay, "New clients start playing at 1x");
+       app.add_flag("--autoplay", args->autoplay, "new clients start playing at 1x");
        return [args] { return serve_command(*args); };
      }}};
 

@@ -80,22 +80,22 @@ CLI::App* add_study_slam(CLI::App& app, runner::EstimatorStudyOptions& o) {
       "The pose estimators side by side (odometry, EKF, EKF + scan-to-map, every other "
       "registered kind) x profiles x seeds on frontier exploration, scored on ATE, RPE and the "
       "map");
-  s->add_option("--out", o.out_dir, "Output directory (default runs/study-slam)");
-  s->add_option("--jobs", o.jobs, "Parallel runs (default: the core count)")
+  s->add_option("--out", o.out_dir, "output directory (default runs/study-slam)");
+  s->add_option("--jobs", o.jobs, "parallel runs (default: the core count)")
       ->check(integer_in(1, 256));
-  s->add_option("--seeds", o.seeds, "Seeds 1..N (default 1)")->check(integer_in(1, 1000));
+  s->add_option("--seeds", o.seeds, "seeds 1..N (default 1)")->check(integer_in(1, 1000));
   s->add_option("--estimators", o.estimators,
-                "Only these estimators: odometry, ekf, ekf+scan_to_map, or a registered kind")
+                "only these estimators: odometry, ekf, ekf+scan_to_map, or a registered kind")
       ->delimiter(',');
   s->add_option("--profiles", o.profiles,
-                "Only these profiles: pololu-3pi-plus, pololu-3pi-plus-lidar")
+                "only these profiles: pololu-3pi-plus, pololu-3pi-plus-lidar")
       ->delimiter(',');
-  s->add_option("--worlds", o.worlds, "Worlds: thesis-map1..thesis-map5 (default thesis-map1)")
+  s->add_option("--worlds", o.worlds, "worlds: thesis-map1..thesis-map5 (default thesis-map1)")
       ->delimiter(',');
-  s->add_option("--time-limit", o.time_limit_s, "Simulated seconds of exploring (default 600)")
+  s->add_option("--time-limit", o.time_limit_s, "simulated seconds of exploring (default 600)")
       ->check(number_in(1e-3, 1e6));
   s->add_option("--set", o.overrides,
-                "Override a key in every run's scenario: KEY=VALUE (repeatable)");
+                "override a key in every run's scenario: KEY=VALUE (repeatable)");
   return s;
 }
 
@@ -106,62 +106,62 @@ const CommandRegistration reg{
        auto args = std::make_shared<StudyArgs>();
        CLI::App* thesis = app.add_subcommand(
            "thesis", "The twelve single-robot experiments of the thesis (chapter 9)");
-       thesis->add_option("--out", args->out, "Output directory (default runs/study-thesis)");
-       thesis->add_option("--jobs", args->jobs, "Parallel runs (default: the core count)")
+       thesis->add_option("--out", args->out, "output directory (default runs/study-thesis)");
+       thesis->add_option("--jobs", args->jobs, "parallel runs (default: the core count)")
            ->check(integer_in(1, 256));
        thesis->add_option("--set", args->sets,
-                          "Override a key in every scenario: KEY=VALUE (repeatable)");
+                          "override a key in every scenario: KEY=VALUE (repeatable)");
        thesis->add_option("--only", args->only,
-                          "Run only these experiments (names as in study.csv)");
-       thesis->add_flag("--quiet", args->quiet, "No progress bar");
+                          "run only these experiments (names as in study.csv)");
+       thesis->add_flag("--quiet", args->quiet, "no progress bar");
        CLI::App* ctl = app.add_subcommand(
            "controllers", "Every controller on the same planned routes of maps 1 and 3");
-       ctl->add_option("--out", args->out, "Output directory (default runs/study-controllers)");
-       ctl->add_option("--jobs", args->jobs, "Parallel runs (default: the core count)")
+       ctl->add_option("--out", args->out, "output directory (default runs/study-controllers)");
+       ctl->add_option("--jobs", args->jobs, "parallel runs (default: the core count)")
            ->check(integer_in(1, 256));
-       ctl->add_option("--robot", args->profile, "Robot profile (default thesis-webots)");
-       ctl->add_flag("--quiet", args->quiet, "No progress bar");
+       ctl->add_option("--robot", args->profile, "robot profile (default thesis-webots)");
+       ctl->add_flag("--quiet", args->quiet, "no progress bar");
        auto ex = std::make_shared<runner::ExploreStudyOptions>();
        CLI::App* exp = app.add_subcommand(
            "explore",
            "Thesis explorer against frontier exploration: explorers x profiles x worlds x seeds, "
            "mapped on occupancy grids and scored against the truth");
-       exp->add_option("--out", ex->out_dir, "Output directory (default runs/study-explore)");
-       exp->add_option("--jobs", ex->jobs, "Parallel runs (default: the core count)")
+       exp->add_option("--out", ex->out_dir, "output directory (default runs/study-explore)");
+       exp->add_option("--jobs", ex->jobs, "parallel runs (default: the core count)")
            ->check(integer_in(1, 256));
        exp->add_flag("--full", ex->full,
-                     "The full grid: every world (Stage's too) and 3 seeds (default: thesis maps "
+                     "the full grid: every world (Stage's too) and 3 seeds (default: thesis maps "
                      "1-5, 1 seed)");
-       exp->add_option("--seeds", ex->seeds, "Seeds 1..N (default 1, or 3 with --full)")
+       exp->add_option("--seeds", ex->seeds, "seeds 1..N (default 1, or 3 with --full)")
            ->check(integer_in(1, 1000));
        exp->add_option("--worlds", ex->worlds,
-                       "Only these worlds: thesis-map1..thesis-map5, cave, simple_rooms")
+                       "only these worlds: thesis-map1..thesis-map5, cave, simple_rooms")
            ->delimiter(',');
        exp->add_option("--profiles", ex->profiles,
-                       "Only these profiles: thesis-webots, pololu-3pi-plus, pololu-3pi-plus-lidar")
+                       "only these profiles: thesis-webots, pololu-3pi-plus, pololu-3pi-plus-lidar")
            ->delimiter(',');
-       exp->add_option("--explorers", ex->explorers, "Only these explorers: thesis-p2, frontier")
+       exp->add_option("--explorers", ex->explorers, "only these explorers: thesis-p2, frontier")
            ->delimiter(',');
        exp->add_option("--time-limit-lidar", ex->time_limit_lidar_s,
-                       "Simulated seconds per lidar run (default 300)")
+                       "simulated seconds per lidar run (default 300)")
            ->check(number_in(1e-3, 1e6));
        exp->add_option("--time-limit-ranging", ex->time_limit_ranging_s,
-                       "Simulated seconds per ToF-ring or thesis-laser run (default 600)")
+                       "simulated seconds per ToF-ring or thesis-laser run (default 600)")
            ->check(number_in(1e-3, 1e6));
        exp->add_option("--bitmap-size", ex->bitmap_sizes,
                        "A Stage bitmap's size, NAME=WxH in m (simple_rooms has none stated; "
                        "repeatable)");
        exp->add_option(
            "--stage-dir", ex->stage_dir,
-           "Folder of cave.png and simple_rooms.png (default ../shared/datasets/stage)");
+           "folder of cave.png and simple_rooms.png (default ../shared/datasets/stage)");
        exp->add_option("--set", ex->overrides,
-                       "Override a key in every run's scenario: KEY=VALUE (repeatable)");
+                       "override a key in every run's scenario: KEY=VALUE (repeatable)");
        exp->add_flag("--keep-runs", ex->keep_runs,
-                     "Write every run's directory (metrics, plots, report) under OUT/runs/");
-       exp->add_flag("--quiet", args->quiet, "No progress bar");
+                     "write every run's directory (metrics, plots, report) under OUT/runs/");
+       exp->add_flag("--quiet", args->quiet, "no progress bar");
        auto sl = std::make_shared<runner::EstimatorStudyOptions>();
        CLI::App* slam = add_study_slam(app, *sl);
-       slam->add_flag("--quiet", args->quiet, "No progress bar");
+       slam->add_flag("--quiet", args->quiet, "no progress bar");
        return [args, thesis, ctl, exp, ex, slam, sl]() -> int {
          if (thesis->parsed()) return study_thesis(*args);
          if (ctl->parsed()) return study_controllers(*args);

@@ -1,4 +1,4 @@
-// `swarmmap world FILE [--png OUT] [--info] [--yaml OUT] [--size WxH] [--cell M]`: loads any
+// `swarmmap world FILE [--png OUT] [--info] [--yaml OUT] [--size WxH] [--cell-size M]`: loads any
 // world (swarmmap YAML, Webots .wbt, ROS map YAML, PNG/PGM bitmap), prints what was skipped on
 // stderr, renders it to PNG, prints a JSON summary (docs/world-format.md lists the keys) and/or
 // converts it to the swarmmap YAML format.
@@ -148,14 +148,16 @@ const CommandRegistration reg{
        app.add_flag("--info", a->info, "print a JSON summary of the world on stdout");
        app.add_option("--size", a->size,
                       "bitmap worlds: size in metres, WIDTHxHEIGHT (e.g. 16x16)");
-       CLI::Option* cell = app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres")
+       // --cell-size as in plan; --cell, its old name, stays an alias.
+       CLI::Option* cell = app.add_option("--cell-size,--cell", a->cell,
+                                          "Moving AI maps: cell edge in metres (alias --cell)")
                                ->check(positive_number());
        return [a, cell] {
          // An option the world's kind has no use for is refused, not ignored.
          std::string ext = std::filesystem::path(a->file).extension().string();
          for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
          if (cell->count() > 0 && ext != ".map")
-           throw Error(fmt::format("--cell: applies to Moving AI .map worlds only, not {}",
+           throw Error(fmt::format("--cell-size: applies to Moving AI .map worlds only, not {}",
                                    quote_text(a->file, 200)));
          if (!a->size.empty() && ext != ".png" && ext != ".pgm")
            throw Error(fmt::format("--size: applies to bitmap worlds (.png, .pgm) only, not {}",
@@ -170,6 +172,9 @@ const CommandRegistration reg{
          if (!a->png.empty()) report::render_world_png(lw.world, a->png);
          if (!a->yaml.empty()) write_file_atomic(a->yaml, world::world_to_yaml(lw.world));
          outputs.commit();
+         // Success is said on stderr (stdout stays the --info JSON alone).
+         if (!a->png.empty()) std::fprintf(stderr, "swarmmap: wrote %s\n", a->png.c_str());
+         if (!a->yaml.empty()) std::fprintf(stderr, "swarmmap: wrote %s\n", a->yaml.c_str());
          if (a->info) std::fputs((info_json(lw.world).dump(2) + "\n").c_str(), stdout);
          if (a->png.empty() && a->yaml.empty() && !a->info)
            std::fprintf(stderr,

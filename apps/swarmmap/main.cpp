@@ -90,11 +90,26 @@ int main(int argc, char** argv) {
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) {
     return a.order != b.order ? a.order < b.order : a.name < b.name;
   });
+  // One example per command, at the end of its --help.
+  const std::map<std::string, std::string> examples = {
+      {"run", "swarmmap run scenarios/thesis/p1-laser-s1-5min.yaml --out runs/p1"},
+      {"serve", "swarmmap serve runs/p1"},
+      {"study", "swarmmap study controllers --robot pololu-3pi-plus"},
+      {"probe", "swarmmap probe worlds/thesis-map1.yaml --pose 0.5,0.5,0"},
+      {"world", "swarmmap world worlds/thesis-map1.yaml --png map1.png"},
+      {"plan", "swarmmap plan worlds/thesis-map1.yaml --from 0.5,0.5 --to 3,3 --json p.json"},
+      {"scen", "swarmmap scen ../shared/datasets/movingai/arena.map.scen --algo jps"},
+      {"version", "swarmmap version"},
+      {"list", "swarmmap list profiles"},
+  };
   std::map<CLI::App*, cli::CommandRunner> runners;
   try {
     for (auto& c : commands) {
       CLI::App* sub = app.add_subcommand(c.name, c.description);
       runners[sub] = c.setup(*sub);
+      // A command that wrote its own example (replay) keeps it.
+      if (auto e = examples.find(c.name); e != examples.end() && sub->get_footer().empty())
+        sub->footer("\nExample:\n  " + e->second);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarmmap: internal error while setting up commands: %s\n", e.what());

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/open_failure.hpp"
 #include "core/io_error.hpp"
 
 namespace swarmmap {
@@ -159,7 +160,7 @@ void AtomicWriteGroup::commit() {
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, 0, "cannot open file");
+  if (!in) throw Error(path, 0, open_failure_reason(path));
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();

@@ -1,4 +1,5 @@
 #include "core/config.hpp"
+#include "core/open_failure.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
@@ -99,7 +100,7 @@ const char* type_name() {
 
 ConfigNode ConfigNode::load_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw Error(path, 0, "cannot open file");
+  if (!in) throw Error(path, 0, open_failure_reason(path));
   std::stringstream ss;
   ss << in.rdbuf();
   return parse(ss.str(), path);

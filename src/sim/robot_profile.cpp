@@ -9,6 +9,7 @@
 #include "core/angle.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "core/open_failure.hpp"
 #include "core/text.hpp"
 #include "sim/webots_step.hpp"
 
@@ -229,7 +230,7 @@ std::string find_profile(const std::string& name) {
   std::error_code ec;
   if (fs::is_regular_file(name, ec)) return name;
   if (name.find('/') != std::string::npos || fs::path(name).extension() == ".yaml")
-    throw Error(name, 0, "robot profile file not found");
+    throw Error(name, 0, open_failure_reason(name));
   const std::string file = "profiles/" + name + ".yaml";
   if (auto p = find_data_path(file); p && fs::is_regular_file(*p, ec)) return *p;
   throw Error(

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "core/open_failure.hpp"
 
 namespace swarmmap::slam {
 
@@ -145,7 +146,7 @@ CarmenReader::CarmenReader(const std::string& path, ReaderOptions options)
     : path_(path), options_(options), source_(std::make_unique<Source>()) {
   if (!(options_.default_max_range_m > 0)) throw Error("default laser maximum range must be > 0");
   source_->file = std::fopen(path.c_str(), "rb");
-  if (!source_->file) throw Error(path, 0, "cannot open the log");
+  if (!source_->file) throw Error(path, 0, open_failure_reason(path));
   std::array<unsigned char, 3> head{};
   const std::size_t n = std::fread(head.data(), 1, head.size(), source_->file);
   std::rewind(source_->file);

@@ -10,12 +10,13 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/open_failure.hpp"
 
 namespace swarmmap::slam {
 
 std::vector<Relation> read_relations(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw Error(path, 0, "cannot open the relations file");
+  if (!in) throw Error(path, 0, open_failure_reason(path));
   static const char* kNames[] = {"t1", "t2", "x", "y", "z", "roll", "pitch", "yaw"};
   std::vector<Relation> out;
   std::string text;

@@ -9,6 +9,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/open_failure.hpp"
 #include "core/text.hpp"
 #include "world/bitmap_world.hpp"
 #include "world/movingai_map.hpp"
@@ -21,7 +22,7 @@ namespace swarmmap::world {
 
 LoadedWorld load_world(const std::string& path, const LoadOptions& opt) {
   namespace fs = std::filesystem;
-  if (!fs::exists(path)) throw Error(path, 0, "file does not exist");
+  if (!fs::exists(path)) throw Error(path, 0, open_failure_reason(path));
   if (fs::is_directory(path)) throw Error(path, 0, "is a directory, not a world file");
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
