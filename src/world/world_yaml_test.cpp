@@ -190,7 +190,7 @@ TEST(WorldYaml, BadFilesNameFileAndLine) {
     expect_error([&] { load_world_yaml(p); }, p, cases[i].line, cases[i].part);
   }
   expect_error([&] { load_world_yaml(dir.path("missing.yaml")); }, dir.path("missing.yaml"), 0,
-               "cannot open");
+               "file does not exist");
 }
 
 }  // namespace
