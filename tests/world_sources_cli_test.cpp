@@ -77,7 +77,7 @@ TEST(WorldSources, ProbeTakesABitmapSizeOrResolutionAndAMovingAiCell) {
       << r.err;
   EXPECT_NE(r.err.find("2x2 or 1x1"), std::string::npos) << r.err;
   expect_one_line_error(with({"--size", "1x1", "--resolution", "0.1"}), {"not both"});
-  expect_one_line_error(with({"--cell", "0.5"}), {"--cell: applies to Moving AI .map worlds"});
+  expect_one_line_error(with({"--cell", "0.5"}), {"--cell-size: applies to Moving AI .map worlds"});
 
   // A Moving AI map, 4 x 4 cells, its west column blocked; 0.25 m cells: the map spans
   // [0, 1] x [0, 1], the wall x in [0, 0.25]; from (0.6, 0.5) facing west: 0.35 - 0.08.

@@ -1,5 +1,5 @@
 // `swarmmap probe WORLD --robot PROFILE --pose X,Y,YAW [--samples N] [--seed S] [--size WxH |
-// --resolution M] [--cell M]`: places one
+// --resolution M] [--cell-size M]`: places one
 // robot in a world and prints, as JSON, what its devices read there: each distance sensor's
 // name, type, Webots value, distance and hit point (or null), the compass vector, the GPS
 // position and, for a lidar, one full turn at standstill. With --samples N, the devices are
@@ -169,20 +169,21 @@ const CommandRegistration reg{
      [](CLI::App& app) -> CommandRunner {
        auto a = std::make_shared<ProbeArgs>();
        app.add_option("world", a->world,
-                      "World file (swarmmap YAML, .wbt, Stage .world, ROS map, bitmap, .map)")
+                      "world file (swarmmap YAML, .wbt, Stage .world, ROS map, bitmap, .map)")
            ->required();
-       app.add_option("--robot", a->robot, "Robot profile name (profiles/NAME.yaml) or path")
+       app.add_option("--robot", a->robot, "robot profile name (profiles/NAME.yaml) or path")
            ->capture_default_str();
-       app.add_option("--pose", a->pose, "Pose X,Y,YAW (m, m, rad)")->required();
-       app.add_option("--samples", a->samples, "Sample the sensors N times: mean and std")
+       app.add_option("--pose", a->pose, "pose X,Y,YAW (m, m, rad)")->required();
+       app.add_option("--samples", a->samples, "sample the sensors N times: mean and std")
            ->check(integer_in(1, 1000000));
-       app.add_option("--seed", a->seed, "Run seed for the sensor noise")->capture_default_str();
+       app.add_option("--seed", a->seed, "run seed for the sensor noise")->capture_default_str();
        app.add_option("--size", a->size,
                       "bitmap worlds: size in metres, WIDTHxHEIGHT (e.g. 16x16)");
        app.add_option("--resolution", a->resolution,
                       "bitmap worlds: metres per pixel instead of --size (as map_server)")
            ->check(positive_number());
-       app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres (default 1)")
+       app.add_option("--cell-size,--cell", a->cell,
+                      "Moving AI maps: cell edge in metres (default 1; alias --cell)")
            ->check(positive_number());
        return [a] { return run_probe(*a); };
      }}};

@@ -1,4 +1,4 @@
-// `swarmmap world FILE [--png OUT] [--info] [--yaml OUT] [--size WxH] [--cell M]`: loads any
+// `swarmmap world FILE [--png OUT] [--info] [--yaml OUT] [--size WxH] [--cell-size M]`: loads any
 // world (swarmmap YAML, Webots .wbt, ROS map YAML, PNG/PGM bitmap), prints what was skipped on
 // stderr, renders it to PNG, prints a JSON summary (docs/world-format.md lists the keys) and/or
 // converts it to the swarmmap YAML format.
@@ -152,7 +152,9 @@ const CommandRegistration reg{
        app.add_option("--resolution", a->resolution,
                       "bitmap worlds: metres per pixel instead of --size (as map_server)")
            ->check(positive_number());
-       app.add_option("--cell", a->cell, "Moving AI maps: cell size in metres (default 1)")
+       // --cell-size as in plan; --cell, its old name, stays an alias.
+       app.add_option("--cell-size,--cell", a->cell,
+                      "Moving AI maps: cell edge in metres (default 1; alias --cell)")
            ->check(positive_number());
        return [a] {
          // An option the world's kind has no use for is refused, not ignored.
@@ -165,6 +167,9 @@ const CommandRegistration reg{
          if (!a->png.empty()) report::render_world_png(lw.world, a->png);
          if (!a->yaml.empty()) write_file_atomic(a->yaml, world::world_to_yaml(lw.world));
          outputs.commit();
+         // Success is said on stderr (stdout stays the --info JSON alone).
+         if (!a->png.empty()) std::fprintf(stderr, "swarmmap: wrote %s\n", a->png.c_str());
+         if (!a->yaml.empty()) std::fprintf(stderr, "swarmmap: wrote %s\n", a->yaml.c_str());
          if (a->info) std::fputs((info_json(lw.world).dump(2) + "\n").c_str(), stdout);
          if (a->png.empty() && a->yaml.empty() && !a->info)
            std::fprintf(stderr,

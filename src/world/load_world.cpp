@@ -9,6 +9,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/open_failure.hpp"
 #include "core/text.hpp"
 #include "world/bitmap_world.hpp"
 #include "world/movingai_map.hpp"
@@ -22,7 +23,7 @@ namespace swarmmap::world {
 
 LoadedWorld load_world(const std::string& path, const LoadOptions& opt) {
   namespace fs = std::filesystem;
-  if (!fs::exists(path)) throw Error(path, 0, "file does not exist");
+  if (!fs::exists(path)) throw Error(path, 0, open_failure_reason(path));
   if (fs::is_directory(path)) throw Error(path, 0, "is a directory, not a world file");
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -87,7 +88,7 @@ LoadOptions load_options_from_flags(const std::string& path, const std::string& 
                                     double resolution_m, double cell_m) {
   const GridWorldKind kind = grid_world_kind(path);
   if (cell_m > 0 && kind != GridWorldKind::MovingAi)
-    throw Error(fmt::format("--cell: applies to Moving AI .map worlds only, not {}",
+    throw Error(fmt::format("--cell-size: applies to Moving AI .map worlds only, not {}",
                             quote_text(path, 200)));
   if (!size.empty() && kind != GridWorldKind::Bitmap)
     throw Error(fmt::format("--size: applies to bitmap worlds (.png, .pgm) only, not {}",
