@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/error.hpp"
+#include "sim/robot_profile.hpp"
 #include "sim/sim_test_fixtures.hpp"
 #include "sim/simulator.hpp"
 
@@ -162,6 +164,36 @@ TEST(FrictionContact, SpinningOnTheSpotStartsAndStopsAtTheFrictionTorque) {
   EXPECT_LE(over, w * w / (2 * alpha) + 1e-9);
   EXPECT_GE(over, w * w / (2 * alpha) - w * kDt);
   EXPECT_NEAR(sim.true_pose(0).x(), 0.0, 1e-9);
+}
+
+TEST(FrictionContact, ProfileKeyIsReadStrictlyAndTheShippedProfileIsTheWbt) {
+  const std::string head =
+      "body: {radius_m: 0.078}\n"
+      "wheels: {radius_m: 0.035, axle_m: 0.14, max_speed_rad_s: 10, max_accel_rad_s2: 1e7}\n";
+  const RobotProfile p =
+      parse_robot_profile(head + "friction_contact: {coulomb_friction: 0.5}\n", "x.yaml");
+  EXPECT_TRUE(p.description.friction.enabled);
+  EXPECT_EQ(p.description.friction.coulomb_friction, 0.5);
+  EXPECT_EQ(p.description.friction.max_torque_nm, 10.0);  // the default
+  auto fails = [&](const std::string& tail, const std::string& what) {
+    try {
+      parse_robot_profile(head + tail, "x.yaml");
+      ADD_FAILURE() << "accepted: " << tail;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  fails("friction_contact: {mu: 1}\n", "mu");
+  fails("friction_contact: {casters: 3}\n", "casters");
+  fails("motion_model: {enabled: true}\nfriction_contact: {}\n", "enable one");
+  // The shipped friction profile: the defaults, which are the .wbt's values.
+  const RobotDescription d = profile("thesis-webots-friction");
+  EXPECT_TRUE(d.friction.enabled);
+  EXPECT_FALSE(d.motion.enabled);
+  EXPECT_EQ(d.friction.coulomb_friction, 1.0);
+  EXPECT_EQ(d.friction.body_cylinder_radius_m, 0.075);
+  EXPECT_EQ(d.max_wheel_accel_rad_s2, 1e7);
+  EXPECT_FALSE(profile("thesis-webots").friction.enabled);
 }
 
 }  // namespace
