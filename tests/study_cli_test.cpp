@@ -25,11 +25,12 @@ TEST(StudyThesis, OneShortExperimentWritesTableCsvAndRunDirectory) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto csv = lines(slurp(out + "/study.csv"));
   // The literal reading and prototype 1's named alternatives: ring-60, dead-end-70cm, mixed-30,
-  // 32ms (a laser row has no hcsr04).
-  ASSERT_EQ(csv.size(), 6u);
+  // 32ms, friction (a laser row has no hcsr04).
+  ASSERT_EQ(csv.size(), 7u);
   EXPECT_NE(csv[1].find(",literal"), std::string::npos) << csv[1];
   EXPECT_NE(csv[2].find(",ring-60"), std::string::npos) << csv[2];
   EXPECT_NE(csv[5].find(",32ms"), std::string::npos) << csv[5];
+  EXPECT_NE(csv[6].find(",friction"), std::string::npos) << csv[6];
   EXPECT_EQ(
       csv[0].rfind(
           "experiment,prototype,sensor,start_section,minutes,thesis_sections,ours_sections", 0),
@@ -52,6 +53,19 @@ TEST(StudyThesis, OneShortExperimentWritesTableCsvAndRunDirectory) {
   EXPECT_TRUE(std::filesystem::exists(out + "/p1-laser-s1-5min/metrics.json"));
   EXPECT_TRUE(std::filesystem::exists(out + "/p1-laser-s1-5min/report.html"));
   EXPECT_TRUE(std::filesystem::exists(out + "/p1-laser-s1-5min--ring-60/metrics.json"));
+  std::filesystem::remove_all(out);
+}
+
+TEST(StudyThesis, ReadingsRunsOnlyTheNamedAlternativesBesideTheLiteralOne) {
+  const std::string out = make_temp_dir("study-readings");
+  const auto r = run_cli({"study", "thesis", "--out", out, "--only", "p1-laser-s1-5min", "--set",
+                          "duration_s=5", "--readings", "friction", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto csv = lines(slurp(out + "/study.csv"));
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_NE(csv[1].find(",literal"), std::string::npos) << csv[1];
+  EXPECT_NE(csv[2].find(",friction"), std::string::npos) << csv[2];
+  EXPECT_TRUE(std::filesystem::exists(out + "/p1-laser-s1-5min--friction/metrics.json"));
   std::filesystem::remove_all(out);
 }
 
