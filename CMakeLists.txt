@@ -105,7 +105,8 @@ swarmmap_module(team DEPS swarmmap_core swarmmap_mapping ZLIB::ZLIB)
 swarmmap_module(agent DEPS swarmmap_core swarmmap_estimation swarmmap_mapping swarmmap_planning
                 swarmmap_control swarmmap_explore swarmmap_team swarmmap_slam)
 swarmmap_module(eval DEPS swarmmap_core swarmmap_world)
-swarmmap_module(report DEPS swarmmap_eval swarmmap_mapping swarmmap_world swarmmap_planning PkgConfig::CAIRO)
+swarmmap_module(report DEPS swarmmap_eval swarmmap_mapping swarmmap_world swarmmap_planning PkgConfig::CAIRO
+                PNG::PNG)
 swarmmap_module(slam DEPS swarmmap_core Eigen3::Eigen Ceres::ceres BZip2::BZip2 fmt::fmt)
 swarmmap_module(viewer DEPS swarmmap_core swarmmap_world swarmmap_sim Boost::headers
                 Threads::Threads nlohmann_json::nlohmann_json)

@@ -1,10 +1,12 @@
 #include "report/figure.hpp"
 
 #include <fmt/format.h>
+#include <png.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <unordered_set>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -112,6 +114,29 @@ Vec2 Figure::to_px(Vec2 d) const {
 
 void Figure::polyline(const std::vector<Vec2>& pts, Color c, double width_px, bool dashed) {
   if (pts.size() < 2) return;
+  if (pts.size() > kPolylineFull && !dashed) {
+    // A long line (an hour's trajectory: 120,000 samples a few hundredths of a pixel apart):
+    // vertices closer than a quarter pixel to the last one kept are left out, and the last
+    // vertex always kept. The stroke is the same to the eye and cairo's stroker does a fraction
+    // of the work. A dashed line keeps every vertex (its dash phase follows the length).
+    std::vector<Vec2> kept;
+    kept.reserve(pts.size() / 4 + 2);
+    Vec2 last = to_px(pts[0]);
+    kept.push_back(pts[0]);
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+      const Vec2 p = to_px(pts[i]);
+      if (std::hypot(p.x - last.x, p.y - last.y) < 0.25) continue;
+      kept.push_back(pts[i]);
+      last = p;
+    }
+    kept.push_back(pts.back());
+    stroke_polyline(kept, c, width_px, dashed);
+    return;
+  }
+  stroke_polyline(pts, c, width_px, dashed);
+}
+
+void Figure::stroke_polyline(const std::vector<Vec2>& pts, Color c, double width_px, bool dashed) {
   cairo_save(cr_);
   set_color(c);
   cairo_set_line_width(cr_, width_px);
@@ -134,12 +159,39 @@ void Figure::polyline(const std::vector<Vec2>& pts, Color c, double width_px, bo
 void Figure::markers(const std::vector<Vec2>& pts, Color c, double radius_px) {
   cairo_save(cr_);
   set_color(c);
-  for (const auto& d : pts) {
-    const Vec2 p = to_px(d);
-    cairo_new_sub_path(cr_);
-    cairo_arc(cr_, p.x, p.y, radius_px, 0, 2 * M_PI);
+  if (pts.size() <= kMarkersOnePath) {
+    for (const auto& d : pts) {
+      const Vec2 p = to_px(d);
+      cairo_new_sub_path(cr_);
+      cairo_arc(cr_, p.x, p.y, radius_px, 0, 2 * M_PI);
+    }
+    cairo_fill(cr_);
+  } else {
+    // Many markers (an hour's obstacle points: half a million): one path of them all made cairo
+    // tessellate millions of edges at once (seconds, a gigabyte). Markers whose centres fall in
+    // the same 1/8-pixel cell are drawn once (an eighth of a pixel is invisible), and the rest
+    // are filled kMarkersOnePath at a time; an edge pixel two batches share is composited twice
+    // instead of once, a difference of a few levels of grey where discs overlap.
+    std::unordered_set<std::uint64_t> seen;
+    seen.reserve(pts.size());
+    std::size_t in_path = 0;
+    for (const auto& d : pts) {
+      const Vec2 p = to_px(d);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+      const auto qx = static_cast<std::int64_t>(std::floor(p.x * 8.0));
+      const auto qy = static_cast<std::int64_t>(std::floor(p.y * 8.0));
+      const std::uint64_t key =
+          (static_cast<std::uint64_t>(qx) << 32) ^ (static_cast<std::uint64_t>(qy) & 0xffffffffu);
+      if (!seen.insert(key).second) continue;
+      cairo_new_sub_path(cr_);
+      cairo_arc(cr_, p.x, p.y, radius_px, 0, 2 * M_PI);
+      if (++in_path == kMarkersOnePath) {
+        cairo_fill(cr_);
+        in_path = 0;
+      }
+    }
+    if (in_path > 0) cairo_fill(cr_);
   }
-  cairo_fill(cr_);
   cairo_restore(cr_);
 }
 
@@ -344,19 +396,72 @@ void Figure::draw_legend() {
 }
 
 namespace {
-cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
+void png_append(png_structp png, png_bytep data, png_size_t length) {
+  static_cast<std::string*>(png_get_io_ptr(png))
+      ->append(reinterpret_cast<const char*>(data), length);
 }
+void png_no_flush(png_structp) {}
+[[noreturn]] void png_fail(png_structp png, png_const_charp) {
+  png_longjmp(png, 1);
+}
+void png_quiet(png_structp, png_const_charp) {}
 }  // namespace
+
+std::string encode_png_rgba(const std::uint8_t* argb32, int width, int height, int stride) {
+  // The pixels cairo's own writer would give (8-bit RGBA, premultiplication undone as cairo
+  // does), encoded with one cheap filter and fast deflate: cairo's writer tries every filter
+  // on every row at zlib's default level, which cost more than drawing the plots themselves.
+  std::string out;
+  std::vector<std::uint8_t> row(static_cast<std::size_t>(width) * 4);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_fail, png_quiet);
+  if (!png) throw Error("cannot start the PNG encoder");
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw Error("cannot encode PNG");
+  }
+  png_set_write_fn(png, &out, png_append, png_no_flush);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_set_compression_level(png, 3);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) {
+    const auto* src =
+        reinterpret_cast<const std::uint32_t*>(argb32 + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < width; ++x) {
+      const std::uint32_t p = src[x];
+      const std::uint32_t a = p >> 24;
+      std::uint8_t* d = &row[static_cast<std::size_t>(x) * 4];
+      if (a == 0) {
+        d[0] = d[1] = d[2] = d[3] = 0;
+        continue;
+      }
+      const std::uint32_t r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, b = p & 0xff;
+      d[0] = static_cast<std::uint8_t>((r * 255 + a / 2) / a);
+      d[1] = static_cast<std::uint8_t>((g * 255 + a / 2) / a);
+      d[2] = static_cast<std::uint8_t>((b * 255 + a / 2) / a);
+      d[3] = static_cast<std::uint8_t>(a);
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
 
 void Figure::write_png(const std::string& path) {
   draw_frame();
   draw_legend();
   cairo_surface_flush(surface_);
   std::string bytes;
-  if (cairo_surface_write_to_png_stream(surface_, append_to_string, &bytes) != CAIRO_STATUS_SUCCESS)
+  try {
+    bytes = encode_png_rgba(cairo_image_surface_get_data(surface_), width_, height_,
+                            cairo_image_surface_get_stride(surface_));
+  } catch (const Error&) {
     throw Error(path, 0, "cannot encode PNG");
+  }
   write_file_atomic(path, bytes);
 }
 

@@ -6,6 +6,7 @@
 
 #include <cairo.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,12 @@ class Figure {
   PixelMapping mapping() const { return {to_px({0, 0}), sx_, sy_}; }
 
  private:
+  /// Markers drawn as one path up to this many (and batches of it above), polylines stroked
+  /// with every vertex up to kPolylineFull (above it, quarter-pixel thinning): small plots are
+  /// drawn exactly as before.
+  static constexpr std::size_t kMarkersOnePath = 4096;
+  static constexpr std::size_t kPolylineFull = 4096;
+  void stroke_polyline(const std::vector<Vec2>& pts, Color c, double width_px, bool dashed);
   void draw_frame();
   void draw_legend();
   void set_color(Color c);
@@ -121,6 +128,11 @@ class Figure {
   };
   std::vector<LegendEntry> legend_;
 };
+
+/// An ARGB32 image (cairo's premultiplied, native-endian words; `stride` bytes per row) as PNG
+/// bytes: 8-bit RGBA, the pixels cairo_surface_write_to_png would write, encoded faster (one
+/// filter, deflate level 3). Error when libpng fails.
+std::string encode_png_rgba(const std::uint8_t* argb32, int width, int height, int stride);
 
 /// "Nice" tick positions (1, 2, 5 x 10^k steps) covering [lo, hi] with about `target` ticks.
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);

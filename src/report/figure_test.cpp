@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 namespace swarmmap::report {
 namespace {
@@ -54,6 +56,75 @@ TEST(Figure, WritesAValidPngWithDrawnPixels) {
   EXPECT_LT(g, 80);
   cairo_surface_destroy(s);
   std::filesystem::remove(path);
+}
+
+// cairo's decoded pixels of a PNG file (ARGB32 words, row by row).
+std::vector<std::uint32_t> decoded(const std::string& path, int& w, int& h) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
+  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  w = cairo_image_surface_get_width(s);
+  h = cairo_image_surface_get_height(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  std::vector<std::uint32_t> px;
+  for (int y = 0; y < h; ++y) {
+    const auto* row =
+        reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(s) + y * stride);
+    px.insert(px.end(), row, row + w);
+  }
+  cairo_surface_destroy(s);
+  return px;
+}
+
+TEST(Figure, OwnPngEncoderGivesCairosPixels) {
+  // A plot with antialiased lines, translucent fills and text: the fast encoder's file decodes
+  // to exactly the pixels of cairo's own PNG writer.
+  Figure f(300, 200);
+  f.set_title("pixels");
+  f.set_axes({0, 4, 0, 3});
+  f.rectangle({1, 1}, {2, 2}, colors::red.with_alpha(0.4), colors::black);
+  f.polyline({{0.1, 0.1}, {3.9, 2.7}, {0.5, 2.9}}, colors::blue, 2.5);
+  f.markers({{1, 2}, {3, 1}}, colors::green, 3);
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto ours = (dir / "swarmmap_figure_ours.png").string();
+  const auto theirs = (dir / "swarmmap_figure_cairo.png").string();
+  f.write_png(ours);
+  ASSERT_EQ(cairo_surface_write_to_png(cairo_get_target(f.cairo()), theirs.c_str()),
+            CAIRO_STATUS_SUCCESS);
+  int w1 = 0, h1 = 0, w2 = 0, h2 = 0;
+  const auto a = decoded(ours, w1, h1), b = decoded(theirs, w2, h2);
+  EXPECT_EQ(w1, 300);
+  EXPECT_EQ(h1, 200);
+  EXPECT_EQ(w1, w2);
+  EXPECT_EQ(h1, h2);
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) differing += a[i] != b[i];
+  EXPECT_EQ(differing, 0u);
+  // Not all white: the drawing is there.
+  EXPECT_GT(std::count_if(a.begin(), a.end(), [](std::uint32_t p) { return p != 0xffffffffu; }),
+            1000);
+  std::filesystem::remove(ours);
+  std::filesystem::remove(theirs);
+}
+
+TEST(Figure, ManyMarkersCoverWhereFewDo) {
+  // 20,000 markers (batched, duplicates at 1/8 px drawn once) darken the same pixels as the
+  // same markers drawn one path at a time would: every marker centre is black.
+  Figure f(400, 400);
+  f.set_axes({0, 10, 0, 10, "x", "y", true, false});
+  std::vector<Vec2> pts;
+  for (int i = 0; i < 20000; ++i) pts.push_back({0.5 + (i % 200) * 0.045, 0.5 + (i / 200) * 0.09});
+  f.markers(pts, colors::black, 1.2);
+  const auto* data = cairo_image_surface_get_data(cairo_get_target(f.cairo()));
+  const int stride = cairo_image_surface_get_stride(cairo_get_target(f.cairo()));
+  int dark = 0;
+  for (int i = 0; i < 20000; i += 97) {
+    const Vec2 p = f.to_px(pts[i]);
+    const auto* px = reinterpret_cast<const std::uint32_t*>(data + static_cast<int>(p.y) * stride) +
+                     static_cast<int>(p.x);
+    dark += ((*px >> 16) & 0xff) < 60;
+  }
+  EXPECT_EQ(dark, (20000 + 96) / 97);
 }
 
 }  // namespace
