@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/error.hpp"
 #include "eval/recorder.hpp"
 #include "runner/estimate_track.hpp"
 #include "runner/map_coverage.hpp"
@@ -181,8 +182,29 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   // map truth) comes before the run directory exists: bad input leaves nothing half-written.
   const std::unique_ptr<RunAssembly> run = assemble_run(s, std::move(loaded));
   const int n = run->robots();
+  if (s.outputs.maps && !opt.out_dir.empty()) {
+    // The output maps' size is bounded before the run, not found too big after it.
+    const world::Bounds b = run->world().bounds();
+    const double cells = std::ceil((b.max.x - b.min.x) / s.outputs.map_cell_m) *
+                         std::ceil((b.max.y - b.min.y) / s.outputs.map_cell_m);
+    if (!(cells <= kMaxOutputMapCells)) {
+      int line = 0;
+      if (s.source["outputs"] && s.source["outputs"]["map_cell_m"])
+        line = s.source["outputs"]["map_cell_m"].Mark().line + 1;
+      throw Error(s.path, line,
+                  fmt::format("outputs.map_cell_m {:g} over the world's {:.1f} x {:.1f} m makes "
+                              "{:.3g} map cells, more than the limit of {:g} (docs/limits.md): "
+                              "choose a larger cell or outputs.maps: false",
+                              s.outputs.map_cell_m, b.max.x - b.min.x, b.max.y - b.min.y, cells,
+                              kMaxOutputMapCells));
+    }
+  }
+  const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.dt_s));
+  // The trajectory's sampling, bounded (outputs.trajectory_max_samples): a long run of a big
+  // team keeps a bounded number of samples in memory and in trajectory.csv.
+  const int trajectory_every = trajectory_period_steps(s.outputs, steps, n);
   eval::Recorder rec(run->world(), run->names,
-                     {s.outputs.trajectory_every_steps, s.outputs.collision_episode_gap_s});
+                     {trajectory_every, s.outputs.collision_episode_gap_s});
   std::vector<NavigationTracker> trackers;
   for (int i = 0; i < n; ++i) {
     rec.set_start_offset(i, run->offsets[i]);
@@ -191,7 +213,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   TeamNetwork net(s, *run);
   MapCoverage coverage(*run);  // robots with an occupancy grid only
   // Robots whose estimator keeps a covariance (the EKF), at the trajectory's sampling.
-  EstimateTrack estimates(run->offsets, s.outputs.trajectory_every_steps);
+  EstimateTrack estimates(run->offsets, trajectory_every);
   RunWriter writer(opt.out_dir, s);
   // From here on a failure (a write, or anything the run throws) removes what the run wrote:
   // a failed command leaves no run directory behind.
@@ -204,7 +226,6 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   } guard{writer};
   writer.open_lines();
 
-  const auto steps = static_cast<std::int64_t>(std::llround(s.duration_s / s.dt_s));
   ViewerRecording viewer(
       opt.out_dir.empty() ? std::string() : (fs::path(opt.out_dir) / "viewer.jsonl").string(),
       run->names, run->offsets, s.dt_s,

@@ -71,7 +71,9 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
                              "explored fraction of the reachable free space over time, per map "
                              "(coverage.csv), with t50 and t90"});
     }
+    const bool robot_plots = robots.size() <= static_cast<std::size_t>(s.outputs.robot_files_up_to);
     for (const auto& m : maps.maps) {
+      if (!robot_plots && m.name != "team") continue;
       const std::string f = fmt::format("plots/map_errors_{}.png", m.name);
       const report::MapErrorPlot p = report::plot_map_errors(
           *m.truth, m.map, m.map_to_world, m.name, (fs::path(out_dir) / f).string());
@@ -80,7 +82,9 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
                           m.name == "team" ? "team's merged map" : m.name, p.counts.false_free,
                           p.counts.false_occupied)});
     }
-    for (std::size_t i = 0; i < robots.size(); ++i) {
+    // A big team's per-robot plots only on request (outputs.robot_files_up_to).
+    const std::size_t plotted = robot_plots ? robots.size() : 0;
+    for (std::size_t i = 0; i < plotted; ++i) {
       const auto& r = robots[i];
       if (!r.estimate.empty()) {
         const std::string f = fmt::format("plots/estimate_{}.png", r.name);

@@ -267,7 +267,8 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
     write_file_atomic(path("route_" + names[i] + ".csv"), csv);
   }
   if (s.outputs.maps) {
-    for (int i = 0; i < n; ++i) {
+    // A big team's per-robot maps only on request (outputs.robot_files_up_to).
+    for (int i = 0; i < (n <= s.outputs.robot_files_up_to ? n : 0); ++i) {
       const std::string yaml = path("map_" + names[i] + ".yaml");
       if (const auto* g = dynamic_cast<const mapping::OccupancyGridMap*>(&run.agents[i]->map()))
         report::write_cell_state_map(yaml, g->known_snapshot(0), run.offsets[i]);

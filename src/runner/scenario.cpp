@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -175,6 +176,10 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     s.outputs.node_series = o->get<bool>("node_series", s.outputs.node_series);
     s.outputs.plots = o->get<bool>("plots", s.outputs.plots);
     s.outputs.report = o->get<bool>("report", s.outputs.report);
+    s.outputs.robot_files_up_to =
+        o->get_int_in_range("robot_files_up_to", s.outputs.robot_files_up_to, 0, 1000000);
+    s.outputs.trajectory_max_samples = o->get_int_in_range(
+        "trajectory_max_samples", s.outputs.trajectory_max_samples, 1000, 100000000);
     o->finish();
   }
   if (auto sn = root.find("start_noise")) {
@@ -207,6 +212,16 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   resolve_point_settings(s);
   if (s.dt_s == 0.0)
     s.dt_s = s.robots[0].loaded.control_step_s > 0 ? s.robots[0].loaded.control_step_s : 0.003;
+  // The step count is bounded (docs/limits.md): dt_s 1e-300 overflowed it, 1e-9 ran for ever.
+  if (!(s.duration_s / s.dt_s <= kMaxRunSteps)) {
+    const std::string what = fmt::format(
+        "duration_s {:g} / dt_s {:g} is {:.3g} steps, more than the limit of {:g} "
+        "(docs/limits.md): lengthen dt_s or shorten the run",
+        s.duration_s, s.dt_s, s.duration_s / s.dt_s, kMaxRunSteps);
+    if (auto d = root.find("dt_s")) throw d->error(what);
+    if (auto d = root.find("duration_s")) throw d->error(what);
+    throw Error(name, 0, what);
+  }
   return s;
 }
 
@@ -268,6 +283,8 @@ YAML::Node resolved_yaml(const Scenario& s) {
   n["outputs"]["node_series"] = s.outputs.node_series;
   n["outputs"]["plots"] = s.outputs.plots;
   n["outputs"]["report"] = s.outputs.report;
+  n["outputs"]["robot_files_up_to"] = s.outputs.robot_files_up_to;
+  n["outputs"]["trajectory_max_samples"] = s.outputs.trajectory_max_samples;
   n["start_noise"]["position_m"] = s.start_noise.position_m;
   n["start_noise"]["yaw_rad"] = s.start_noise.yaw_rad;
   n["team"]["radio"] = sim::radio_config_table().to_yaml(s.team.radio);
@@ -282,6 +299,14 @@ YAML::Node resolved_yaml(const Scenario& s) {
     n["team"]["fusion"]["position"].push_back(s.team.fusion_position->y);
   }
   return n;
+}
+
+int trajectory_period_steps(const ScenarioOutputs& o, std::int64_t steps, int robots) {
+  const std::int64_t samples = std::max<std::int64_t>(1, steps) * std::max(1, robots);
+  const std::int64_t needed =
+      (samples + o.trajectory_max_samples - 1) / std::max(1, o.trajectory_max_samples);
+  return static_cast<int>(std::clamp<std::int64_t>(
+      std::max<std::int64_t>(o.trajectory_every_steps, needed), 1, 1000000000));
 }
 
 }  // namespace swarmmap::runner

@@ -40,7 +40,24 @@ struct ScenarioOutputs {
   bool node_series = true;               ///< nodes_<robot>.csv
   bool plots = true;                     ///< plots/*.png
   bool report = true;                    ///< report.html (with the plots when they are on)
+  /// Per-robot map files (map_<robot>.pgm/.yaml) and per-robot plots are written for teams of
+  /// up to this many robots; a larger team writes them only when this is raised to its size.
+  int robot_files_up_to = 16;
+  /// At most this many trajectory samples (all robots together) are kept and written: a run
+  /// that would take more samples them every ceil(steps * robots / this) steps instead.
+  int trajectory_max_samples = 2000000;
 };
+
+/// The most simulation steps a run may take (duration_s / dt_s): at a 3 ms step, 35 days of
+/// simulated time; a larger count is refused when the scenario is read.
+inline constexpr double kMaxRunSteps = 1e9;
+/// The most cells an output map (map_<robot>.pgm, map_team.pgm: the world's bounds over
+/// outputs.map_cell_m) may have: 256 Mi cells, a 256 MB PGM. A run is refused before it starts.
+inline constexpr double kMaxOutputMapCells = 268435456.0;
+
+/// The trajectory sample period a run uses (steps): trajectory_every_steps, lengthened so that
+/// `steps` steps of `robots` robots keep at most trajectory_max_samples samples.
+int trajectory_period_steps(const ScenarioOutputs& o, std::int64_t steps, int robots);
 
 /// The team's communication (docs/scenarios.md): the radio between robots and the fusion node,
 /// and the fusion node itself. A fusion node exists when the mission has a `share` phase.
