@@ -13,8 +13,20 @@ option(SWARMMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(SWARMMAP_BENCH "Build the benchmarks in bench/" ON)
 option(SWARMMAP_TESTS "Build the tests" ON)
 option(SWARMMAP_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; `make fuzz`)" OFF)
+option(SWARMMAP_TSAN "Build with ThreadSanitizer (`make tsan`: the parallel studies)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-add contraction: a * b + c rounds twice on every compiler and target, so
+# results do not change with the compiler's choice to fuse (GCC fuses by default wherever the
+# target has FMA, e.g. -march=native on x86-64 since Haswell); the golden hashes depend on it.
+add_compile_options(-ffp-contract=off)
+if(SWARMMAP_TSAN)
+  if(SWARMMAP_SANITIZE)
+    message(FATAL_ERROR "SWARMMAP_TSAN and SWARMMAP_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 if(SWARMMAP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

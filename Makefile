@@ -4,7 +4,7 @@ BUILD ?= build
 CMAKE_FLAGS ?=
 MAKEFLAGS += --no-print-directory
 
-.PHONY: all deps build run test bench asan fuzz clean format
+.PHONY: all deps build run test bench asan tsan fuzz clean format
 
 all: build
 
@@ -32,6 +32,19 @@ asan: deps
 	@cd build-asan && LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) -L unit
 
+# The parallel parts under ThreadSanitizer (used by .ci/run): the job pool's tests, then two
+# studies run on two threads (a thesis study and an exploration study, each a few short runs).
+TSAN_ENV = TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+tsan: deps
+	@cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARMMAP_TSAN=ON \
+	  -DSWARMMAP_BENCH=OFF >/dev/null
+	@cmake --build build-tsan -j $(JOBS) --target eval_tests swarmmap
+	@$(TSAN_ENV) build-tsan/eval_tests --gtest_filter='RunParallel.*'
+	@d=$$(mktemp -d) && $(TSAN_ENV) build-tsan/swarmmap study thesis --jobs 2 --quiet \
+	  --only p1-laser-s1-5min p1-sonar-s1-5min --readings friction --out $$d/thesis && \
+	  $(TSAN_ENV) build-tsan/swarmmap study controllers --jobs 2 --quiet --out $$d/controllers && \
+	  rm -rf $$d && echo "tsan: no data race reported"
+
 # The loaders under libFuzzer with ASan + UBSan (clang), FUZZ_SECONDS per target (default 60);
 # see docs/fuzzing.md. `make test` replays the kept corpus (fuzz/corpus) with the normal build.
 fuzz:
@@ -45,4 +58,4 @@ format:
 	@clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf $(BUILD) build-asan build-fuzz
+	rm -rf $(BUILD) build-asan build-tsan build-fuzz

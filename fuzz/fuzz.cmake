@@ -6,6 +6,7 @@
 set(swarmmap_fuzz_targets
   world_yaml:swarmmap_world
   wbt:swarmmap_world
+  stage_world:swarmmap_world
   ros_map:swarmmap_world
   movingai_map:swarmmap_world
   movingai_scen:swarmmap_world

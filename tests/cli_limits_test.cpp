@@ -96,5 +96,20 @@ TEST(CliLimits, TrajectorySamplesAreBoundedAndBigTeamsWriteNoPerRobotMaps) {
   EXPECT_EQ(every2.size(), 1u + 2u * 500u);
 }
 
+// plan on a grid larger than its planners can hold (random:20000x20000, the old documented
+// maximum random:65536x65536, both bad_alloc before) is one line and exit 2, and writes nothing.
+TEST(CliLimits, PlanOnAGridBeyondTheCellLimitIsRefused) {
+  const std::string dir = make_temp_dir("limits-plan");
+  for (const char* map : {"random:20000x20000:0.1:1", "random:65536x65536:0.1:1"}) {
+    const auto r = run_cli({"plan", map, "--from", "1,1", "--to", "5,5", "--json", dir + "/p.json",
+                            "--png", dir + "/p.png"});
+    expect_refused(r, {"MAP: random map", "more than the limit of 268435456"});
+    EXPECT_FALSE(std::filesystem::exists(dir + "/p.json")) << map;
+  }
+  // A map within the limit still plans.
+  const auto ok = run_cli({"plan", "random:64x64:0:1", "--from", "1,1", "--to", "5,5"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
 }  // namespace
 }  // namespace swarmmap::test

@@ -36,6 +36,11 @@
 namespace swarmmap::cli {
 namespace {
 
+// The largest grid plan searches (cells): a planner keeps about 16-40 bytes per cell (search
+// records, JPS tables, the costmap), so 2^28 cells (16384 x 16384) stays within a few GiB to
+// ~10 GiB; beyond it a query would die in bad_alloc (docs/limits.md).
+constexpr long long kMaxPlanCells = 1LL << 28;
+
 struct PlanOptions {
   std::string map;
   std::string from, to;
@@ -146,6 +151,11 @@ LoadedGrid load_grid(const PlanOptions& o) {
     if (!o.size.empty()) throw Error("--size: applies to bitmap worlds (.png, .pgm) only");
     if (w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 || w > 65536 || h > 65536)
       throw Error("MAP: random map width and height must be integers in 1..65536");
+    if (w * h > static_cast<double>(kMaxPlanCells))
+      throw Error(
+          fmt::format("MAP: random map {:.0f} x {:.0f} has {:.3g} cells, more than the "
+                      "limit of {} (docs/limits.md)",
+                      w, h, w * h, kMaxPlanCells));
     if (seed < 0 || seed != std::floor(seed))
       throw Error("MAP: random map seed must be an integer >= 0");
     g.grid = planning::random_map(int(w), int(h), density, static_cast<std::uint64_t>(seed));
@@ -217,6 +227,11 @@ int run_plan(const PlanOptions& o) {
   if (!(o.timeout_s >= 0)) throw Error("--timeout: must be >= 0 (s)");
   const auto t_setup = std::chrono::steady_clock::now();
   const LoadedGrid lg = load_grid(o);
+  if (static_cast<long long>(lg.grid.width()) * lg.grid.height() > kMaxPlanCells)
+    throw Error(o.map, 0,
+                fmt::format("grid {} x {} has more than the {} cells plan searches "
+                            "(docs/limits.md)",
+                            lg.grid.width(), lg.grid.height(), kMaxPlanCells));
 
   std::optional<planning::GridMap> map;
   if (o.inflate_m > 0) {

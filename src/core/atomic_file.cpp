@@ -1,5 +1,7 @@
 #include "core/atomic_file.hpp"
 
+#include <fmt/format.h>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -13,8 +15,8 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "core/open_failure.hpp"
 #include "core/io_error.hpp"
+#include "core/open_failure.hpp"
 
 namespace swarmmap {
 
@@ -158,12 +160,23 @@ void AtomicWriteGroup::commit() {
   staged_.clear();
 }
 
-std::string read_file(const std::string& path) {
+std::string read_file(const std::string& path, std::size_t max_bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, 0, open_failure_reason(path));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // Read in blocks up to the bound rather than asking for the size: a FIFO or a device (an
+  // include of /dev/zero, say) has none, and must end in an error, not in memory exhaustion.
+  std::string text;
+  char block[1 << 16];
+  while (in) {
+    in.read(block, sizeof block);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (text.size() + got > max_bytes)
+      throw Error(path, 0,
+                  fmt::format("larger than {} MiB, the limit for an input file", max_bytes >> 20));
+    text.append(block, got);
+  }
+  if (in.bad()) throw Error(path, 0, "read failed");
+  return text;
 }
 
 }  // namespace swarmmap

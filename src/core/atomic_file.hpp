@@ -11,6 +11,7 @@
 // nothing is fsync'ed.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,8 +21,13 @@ namespace swarmmap {
 /// Writes bytes to path atomically (as above). IoError naming the path on any failure.
 void write_file_atomic(const std::string& path, std::string_view content);
 
-/// Reads a whole file; Error naming the path when it cannot be read.
-std::string read_file(const std::string& path);
+/// The largest input file read_file accepts by default (bytes): far above any world, map,
+/// scenario or log the project reads, far below the memory of the machines it runs on.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 30;
+
+/// Reads a whole file; Error naming the path when it cannot be read or holds more than
+/// `max_bytes` (a FIFO or device is read as a stream, up to the same bound).
+std::string read_file(const std::string& path, std::size_t max_bytes = kMaxInputFileBytes);
 
 /// All or none of a command's files: while a group is alive, every write_file_atomic on this
 /// thread writes its temporary file (so a failed write is found at once) but defers the rename

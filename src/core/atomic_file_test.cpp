@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/error.hpp"
 #include "core/io_error.hpp"
 
 namespace swarmmap {
@@ -204,6 +205,25 @@ TEST(AtomicWriteGroup, AllOrNone) {
   // After commit() the thread writes directly again.
   write_file_atomic(d + "/c.txt", "c");
   EXPECT_EQ(slurp(d + "/c.txt"), "c");
+}
+
+// An input that never ends (a device, a FIFO fed for ever) or is absurdly large is refused at the
+// bound, with the path and the limit, instead of exhausting memory; a file under it is read whole.
+TEST(ReadFile, StopsAtTheBoundOnADeviceAndReadsAFileUnderItWhole) {
+  try {
+    read_file("/dev/zero", std::size_t{1} << 20);
+    FAIL() << "read /dev/zero without an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/zero"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("larger than 1 MiB"), std::string::npos) << e.what();
+  }
+  const std::string dir = fresh_dir("read_bound");
+  const std::string path = dir + "/exact.bin";
+  std::string bytes(std::size_t{1} << 20, '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 131 % 251);
+  std::ofstream(path, std::ios::binary) << bytes;
+  EXPECT_EQ(read_file(path, bytes.size()), bytes);  // exactly at the bound: accepted, unchanged
+  EXPECT_THROW(read_file(path, bytes.size() - 1), Error);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <png.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <cctype>
 #include <cstring>
@@ -86,7 +88,8 @@ GrayImage read_pgm(const std::string& path) {
     throw Error(path, cur.line,
                 fmt::format("maximum grey value {} is not in 1..65535", img.max_value));
   const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
-  img.gray.resize(n);
+  // The raster is allocated only once the file is known to hold it (P5: checked below; P2:
+  // grown as pixels are read), so a short file with a huge header is refused, not bad_alloc.
   if (binary) {
     // Exactly one whitespace character separates the header from the raster.
     if (cur.pos >= text.size() || !std::isspace(static_cast<unsigned char>(text[cur.pos])))
@@ -99,6 +102,7 @@ GrayImage read_pgm(const std::string& path) {
       throw Error(path, data_line,
                   fmt::format("pixel data ends after {} of {} pixels", have / bpp, n));
     const auto* p = reinterpret_cast<const unsigned char*>(text.data() + cur.pos);
+    img.gray.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const unsigned v = bpp == 2 ? (p[2 * i] << 8 | p[2 * i + 1]) : p[i];
       if (static_cast<int>(v) > img.max_value)
@@ -115,7 +119,7 @@ GrayImage read_pgm(const std::string& path) {
       if (v > img.max_value)
         throw Error(path, cur.line,
                     fmt::format("pixel value {} is above the maximum {}", v, img.max_value));
-      img.gray[i] = static_cast<std::uint16_t>(v);
+      img.gray.push_back(static_cast<std::uint16_t>(v));
     }
   }
   return img;
@@ -130,6 +134,22 @@ GrayImage read_png(const std::string& path) {
   if (static_cast<long long>(png.width) * png.height > kMaxPixels) {
     png_image_free(&png);
     throw Error(path, 0, fmt::format("image size {} x {} is too large", png.width, png.height));
+  }
+  // Before allocating what the header claims: deflate cannot expand more than 1032:1 (RFC 1951:
+  // a 258-byte match costs at least 2 bits), and the smallest raster a PNG of this size can have
+  // is 1 bit per pixel plus a filter byte per row, so a file too short to hold it is refused.
+  {
+    std::error_code ec;
+    const auto file_bytes = std::filesystem::file_size(path, ec);
+    const long double least_raw =
+        static_cast<long double>(png.height) * (1.0L + std::ceil(png.width / 8.0L));
+    if (!ec && least_raw > 1032.0L * static_cast<long double>(file_bytes) + 1032.0L) {
+      png_image_free(&png);
+      throw Error(path, 0,
+                  fmt::format("image size {} x {} cannot be held in a {}-byte file (truncated or "
+                              "corrupt header)",
+                              png.width, png.height, file_bytes));
+    }
   }
   png.format = PNG_FORMAT_RGBA;
   std::vector<std::uint8_t> rgba(PNG_IMAGE_SIZE(png));

@@ -3,8 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <png.h>
+#include <sys/resource.h>
+#include <zlib.h>
 
 #include <cstring>
+#include <fstream>
+#include <iterator>
 
 #include "core/error.hpp"
 #include "world/bitmap_world.hpp"
@@ -84,6 +88,49 @@ TEST(GrayImage, MalformedPgmNamesTheLine) {
   expect_error([&] { read_pgm(p7); }, p7, 2, "height");
   const std::string p8 = dir.write("8.pgm", "P5\n2 2\n70000\n");
   expect_error([&] { read_pgm(p8); }, p8, 3, "1..65535");
+}
+
+// Peak resident memory of this process so far (bytes).
+long long peak_rss_bytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<long long>(u.ru_maxrss) * 1024;
+}
+
+// A header claiming far more pixels than the file holds is refused before the raster is
+// allocated (issue 14 item 30): one Error naming the file, and the process's peak memory grows
+// by far less than the 0.8 GB (PGM) or 1.6 GB (PNG) the header claims.
+TEST(GrayImage, AShortFileWithAHugeHeaderIsRefusedBeforeAllocating) {
+  ScratchDir dir("hugeheader");
+  const long long before = peak_rss_bytes();
+  const std::string pgm = dir.write("huge.pgm", "P5\n20000 20000\n255\n" + std::string(8, 'x'));
+  expect_error([&] { read_pgm(pgm); }, pgm, 4, "pixel data ends after 8 of 400000000 pixels");
+  const std::string pgm2 = dir.write("huge2.pgm", "P2\n20000 20000\n255\n1 2 3\n");
+  expect_error([&] { read_pgm(pgm2); }, pgm2, 5, "pixel data ends after 3 of 400000000 pixels");
+  // A valid 3 x 2 PNG whose IHDR is rewritten to 20000 x 20000 (its CRC made right again).
+  const std::string small = dir.path("small.png");
+  write_png_gray(small, 3, 2, {0, 100, 255, 255, 255, 7});
+  std::string bytes;
+  {
+    std::ifstream in(small, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  for (int k : {16, 20}) {  // width, height: big-endian 32-bit
+    const std::uint32_t v = 20000;
+    for (int b = 0; b < 4; ++b) bytes[k + b] = static_cast<char>(v >> (24 - 8 * b));
+  }
+  const auto crc =
+      static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17));
+  for (int b = 0; b < 4; ++b) bytes[29 + b] = static_cast<char>(crc >> (24 - 8 * b));
+  const std::string png = dir.write("huge.png", bytes);
+  try {
+    read_png(png);
+    ADD_FAILURE() << "read a 20000 x 20000 PNG from " << bytes.size() << " bytes";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cannot be held in a"));
+  }
+  EXPECT_LT(peak_rss_bytes() - before, 200LL << 20);
 }
 
 TEST(GrayImage, ReadsPngAndRejectsBrokenOnes) {

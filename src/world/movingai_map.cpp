@@ -70,7 +70,8 @@ Grid<std::uint8_t> parse_movingai_grid(const std::string& text, const std::strin
   const int height = header_int(lines, 1, "height", name);
   const int width = header_int(lines, 2, "width", name);
   if (lines.size() < 4 || lines[3] != "map") throw Error(name, 4, "expected the line 'map'");
-  Grid<std::uint8_t> g(width, height, 0);
+  // Every row the header claims is checked against the text actually present before the grid
+  // is allocated: a short file claiming 100000 x 100000 is refused here, not by bad_alloc.
   for (int y = 0; y < height; ++y) {
     const std::size_t li = 4 + static_cast<std::size_t>(y);
     const int line = static_cast<int>(li) + 1;
@@ -78,11 +79,14 @@ Grid<std::uint8_t> parse_movingai_grid(const std::string& text, const std::strin
       throw Error(
           name, line,
           "map ends after " + std::to_string(y) + " of " + std::to_string(height) + " rows");
-    const std::string& row = lines[li];
-    if (static_cast<int>(row.size()) != width)
+    if (static_cast<int>(lines[li].size()) != width)
       throw Error(name, line,
-                  "row has " + std::to_string(row.size()) + " characters, width is " +
+                  "row has " + std::to_string(lines[li].size()) + " characters, width is " +
                       std::to_string(width));
+  }
+  Grid<std::uint8_t> g(width, height, 0);
+  for (int y = 0; y < height; ++y) {
+    const std::string& row = lines[4 + static_cast<std::size_t>(y)];
     for (int x = 0; x < width; ++x) {
       const char c = row[x];
       g(x, y) = (c == '.' || c == 'G' || c == 'S') ? 0 : 1;

@@ -73,6 +73,10 @@ TEST(MovingAiMap, MalformedMapsNameTheLine) {
   EXPECT_EQ(error_line("type octile\nheight 2\nwidth 3\nmap\n...\n"), 6);       // missing row
   EXPECT_EQ(error_line("type octile\nheight 1\nwidth 3\nmap\n...\n...\n"), 6);  // extra row
   EXPECT_EQ(error_line("type octile\nheight 0\nwidth 3\nmap\n"), 2);
+  // A 43-byte file claiming 100000 x 100000 (10^10 cells) is refused at its first missing row,
+  // before a grid is allocated (issue 14 item 30; this was bad_alloc).
+  EXPECT_EQ(error_line("type octile\nheight 100000\nwidth 100000\nmap\n"), 5);
+  EXPECT_EQ(error_line("type octile\nheight 100000\nwidth 100000\nmap\n" + std::string(9, '.')), 5);
   EXPECT_THROW(read_movingai_grid("/no/such/file.map"), Error);
 }
 
