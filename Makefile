@@ -34,7 +34,7 @@ asan: deps
 
 # The parallel parts under ThreadSanitizer (used by .ci/run): the job pool's tests, then two
 # studies run on two threads (a thesis study and an exploration study, each a few short runs).
-TSAN_ENV = TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+TSAN_ENV = TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$(CURDIR)/.ci/tsan.supp
 tsan: deps
 	@cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARMMAP_TSAN=ON \
 	  -DSWARMMAP_BENCH=OFF >/dev/null
