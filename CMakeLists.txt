@@ -26,6 +26,12 @@ if(SWARMMAP_TSAN)
   endif()
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 warns (-Wtsan) at every std::atomic_thread_fence, which TSan does not model; the
+    # only ones are inside Boost.Asio's headers (the viewer's server), which `make tsan` does
+    # not exercise.
+    add_compile_options(-Wno-tsan)
+  endif()
 endif()
 if(SWARMMAP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
