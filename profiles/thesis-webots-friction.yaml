@@ -1,17 +1,7 @@
 # thesis-webots with the wheel-floor friction model (sim/friction_contact.hpp, issue 15 s. 4).
-# As thesis-webots: The thesis Webots robot (RobotDiferencial.wbt), prototype 2 with six lasers.
+extends: thesis-webots
 name: thesis-webots-friction
-control_step_s: 0.003           # the controllers' step(3), as if basicTimeStep were 3 ms; the .wbt's
-                                # is Webots' default 32 ms (the -32ms profiles)
-point_correction_m: 0.04        # the thesis point map subtracts 4 cm from each distance (FACTS.md 1.4)
-body:
-  radius_m: 0.078               # collision cylinder of the sensor base (the body itself is 0.075)
-  mass_kg: 0.34                 # Webots default density 1000 kg/m3 over the body cylinder, plus wheels
 wheels:
-  radius_m: 0.035
-  axle_m: 0.14                  # hinge anchors at x = +-0.07 in the .wbt
-  odometry_axle_m: 0.1497       # what the thesis controllers use
-  max_speed_rad_s: 10           # RotationalMotor maxVelocity: not set in the .wbt, Webots default 10
   max_accel_rad_s2: 1e7         # Webots acceleration -1: the servo target jumps; the 10 N m torque
                                 # limit and the floor (friction_contact) bound the wheels instead
 friction_contact:                # every value from the .wbt or Webots' defaults (docs/robot-profiles.md)
@@ -25,20 +15,3 @@ friction_contact:                # every value from the .wbt or Webots' defaults
   caster_radius_m: 0.01          # CasterBall_1/2: Sphere radius 0.01
   caster_offset_m: 0.06          # BallJoint anchors at y = +-0.06 (the forward axis)
   casters: 2
-encoders: {noise_rad: 0, resolution_rad: 0}   # Webots PositionSensor defaults: exact
-compass: {present: true, noise: 0}
-gps: {present: true, accuracy_m: 0}
-bumper: {present: false}
-distance_sensor_defaults:
-  ring_radius_m: 0.08
-  height_m: 0.085
-  type: laser
-  lookup_table: [[0, 0, 0], [2, 200, 0]]   # value in cm, up to 2 m, no noise
-  aperture: 0.01                           # for a laser: the spot radius (m), no effect on rays
-distance_sensors:                # prototype 2: five front sensors 45 deg apart, one at the back
-  - {name: ds_0, angle_deg: 0}
-  - {name: ds_1, angle_deg: -45}
-  - {name: ds_2, angle_deg: -90}
-  - {name: ds_3, angle_deg: 180}
-  - {name: ds_4, angle_deg: 90, resolution: 1}   # the .wbt sets resolution 1 on ds_4 only
-  - {name: ds_5, angle_deg: 45}

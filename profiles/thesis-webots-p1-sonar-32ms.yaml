@@ -1,34 +1,6 @@
 # thesis-webots-p1-sonar at the .wbt's real time step: step(3) on a 32 ms basicTimeStep (issue 15 s. 3).
-# As thesis-webots-p1-sonar: The thesis Webots robot, prototype 1 on the 45 deg ring of Figure 27 (l.928), with the thesis's
-# sonar: the .wbt's DistanceSensor with type "sonar" (l.735).
+extends: thesis-webots-p1-sonar
 name: thesis-webots-p1-sonar-32ms
 webots_step:                     # the .wbt: WorldInfo {} (basicTimeStep 32 ms), controllers step(3)
   basic_time_step_ms: 32
   controller_step_ms: 3          # -> one controller step per 32 ms (sim/webots_step.hpp)
-point_correction_m: 0.04        # the thesis point map subtracts 4 cm from each distance (FACTS.md 1.4)
-body:
-  radius_m: 0.078               # collision cylinder of the sensor base (the body itself is 0.075)
-  mass_kg: 0.34                 # Webots default density 1000 kg/m3 over the body cylinder, plus wheels
-wheels:
-  radius_m: 0.035
-  axle_m: 0.14                  # hinge anchors at x = +-0.07 in the .wbt
-  odometry_axle_m: 0.1497       # what the thesis controllers use
-  max_speed_rad_s: 10           # RotationalMotor maxVelocity: not set in the .wbt, Webots default 10
-  max_accel_rad_s2: 1000        # Webots acceleration -1 (unlimited, torque-bound): 10 rad/s in 10 ms
-encoders: {noise_rad: 0, resolution_rad: 0}   # Webots PositionSensor defaults: exact
-compass: {present: true, noise: 0}
-gps: {present: true, accuracy_m: 0}
-bumper: {present: false}
-distance_sensor_defaults:       # the .wbt's DistanceSensor with type "sonar" (l.735)
-  ring_radius_m: 0.08
-  height_m: 0.085
-  type: sonar                              # one ray (numberOfRays 1); echo lost beyond 22.5 deg
-  lookup_table: [[0, 0, 0], [2, 200, 0]]   # value in cm, up to 2 m, no noise (as the lasers)
-  aperture: 0.01                           # the .wbt's value; one ray, so no cone
-distance_sensors:                # Figure 27 (s. 7.2, l.682): 45 deg apart, ds_3 at the back
-  - {name: ds_0, angle_deg: 0}
-  - {name: ds_1, angle_deg: -45}
-  - {name: ds_2, angle_deg: -90}
-  - {name: ds_3, angle_deg: 180}
-  - {name: ds_4, angle_deg: 90, resolution: 1}   # the .wbt sets resolution 1 on ds_4 only
-  - {name: ds_5, angle_deg: 45}

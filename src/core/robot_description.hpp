@@ -49,6 +49,7 @@ struct DistanceSensorSpec {
   double sampling_period_s = 0.0;  ///< 0: every simulation step
   /// Largest distance of the table (m): beyond it the sensor sees nothing.
   double max_range_m() const { return lookup_table.empty() ? 0.0 : lookup_table.back().distance_m; }
+  bool operator==(const DistanceSensorSpec&) const = default;
 };
 
 struct LidarSpec {
@@ -61,6 +62,7 @@ struct LidarSpec {
   int points_per_scan = 1450;     ///< RPLidar A1: about 1450 points per turn at 5.5 Hz
   double range_noise_m = 0.005;   ///< sigma of additive range noise (m)
   double range_noise_rel = 0.01;  ///< sigma relative to range
+  bool operator==(const LidarSpec&) const = default;
 };
 
 struct EncoderSpec {
@@ -68,18 +70,21 @@ struct EncoderSpec {
   double resolution_rad = 0.0;       ///< quantum (rad); 0 = exact
   double counts_per_wheel_turn = 0;  ///< for real profiles (0 = not count-based)
   double sampling_period_s = 0.0;
+  bool operator==(const EncoderSpec&) const = default;
 };
 
 struct CompassSpec {
   bool present = true;
   double noise = 0.0;  ///< sigma added to each vector component
   double sampling_period_s = 0.0;
+  bool operator==(const CompassSpec&) const = default;
 };
 
 struct GpsSpec {
   bool present = true;
   double accuracy_m = 0.0;  ///< sigma of each coordinate (m); evaluation only
   double sampling_period_s = 0.0;
+  bool operator==(const GpsSpec&) const = default;
 };
 
 /// A yaw-rate gyro (the 3pi+'s LSM6DS33, z axis): reading = true yaw rate over the step
@@ -94,6 +99,7 @@ struct GyroSpec {
   double bias_drift_rad_s_sqrt_s = 0.0;      ///< bias random walk (rad/s per sqrt(s))
   double resolution_rad_s = 0.0;             ///< quantum (rad/s); 0 = none
   double range_rad_s = 0.0;                  ///< full scale |rate| (rad/s); 0 = unlimited
+  bool operator==(const GyroSpec&) const = default;
 };
 
 /// The realistic wheel-floor model (sim/wheel_floor_contact.hpp). Off: the body moves exactly
@@ -114,6 +120,7 @@ struct MotionModelSpec {
   double slip_variance_m2_per_m = 1e-6;
   double slip_speed_scale_m_s = 1.0;   ///< wheel speed at which the slip variance doubles
   double slip_accel_scale_m_s2 = 2.0;  ///< wheel acceleration at which it doubles
+  bool operator==(const MotionModelSpec&) const = default;
 };
 
 /// The friction wheel-floor model (sim/friction_contact.hpp, issue 15 s. 4): Coulomb friction
@@ -133,11 +140,13 @@ struct FrictionContactSpec {
   double caster_radius_m = 0.01;
   double caster_offset_m = 0.06;  ///< casters at +-offset along the forward axis (m)
   int casters = 2;                ///< 0, 1 or 2 caster balls
+  bool operator==(const FrictionContactSpec&) const = default;
 };
 
 struct BumperSpec {
   bool present = false;
   double arc_rad = 1.5708;  ///< total front arc covered, split in left and right halves
+  bool operator==(const BumperSpec&) const = default;
 };
 
 struct RobotDescription {
@@ -161,6 +170,7 @@ struct RobotDescription {
   /// Subtracted from each distance by the thesis point map unless the scenario sets
   /// behaviour.mapping.correction_m (m): the thesis robot's 4 cm; 0 = points on the surface.
   double point_correction_m = 0.0;
+  bool operator==(const RobotDescription&) const = default;
 };
 
 }  // namespace swarmmap

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -133,14 +134,74 @@ void read_friction_contact(ConfigNode n, FrictionContactSpec& f) {
   n.finish();
 }
 
-RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name) {
+namespace {
+constexpr std::size_t kMaxExtendsDepth = 16;
+
+RobotProfile read_profile(ConfigNode root, const std::string& default_name,
+                          std::vector<std::string>& chain);
+
+// `extends: NAME`: a name is looked up beside the extending file first, then as any profile
+// name (find_profile); a path is relative to the extending file's folder.
+std::string resolve_base(ConfigNode& node) {
+  const std::string name = node.as<std::string>();
+  if (name.empty()) throw node.error("extends: the profile name is empty");
+  const fs::path dir = fs::path(node.file()).parent_path();
+  std::error_code ec;
+  const bool is_path = name.find('/') != std::string::npos || fs::path(name).extension() == ".yaml";
+  if (is_path) {
+    const fs::path p = fs::path(name).is_absolute() ? fs::path(name) : dir / name;
+    if (!fs::is_regular_file(p, ec))
+      throw node.error(
+          fmt::format("extends: {}: {}", quote_text(p.string()), open_failure_reason(p.string())));
+    return p.string();
+  }
+  const fs::path beside = dir / (name + ".yaml");
+  if (fs::is_regular_file(beside, ec)) return beside.string();
+  try {
+    return find_profile(name);
+  } catch (const Error& e) {
+    throw node.error(std::string("extends: ") + e.what());
+  }
+}
+
+RobotProfile read_base(ConfigNode& node, std::vector<std::string>& chain) {
+  const std::string file = resolve_base(node);
+  std::error_code ec;
+  const std::string id = fs::weakly_canonical(file, ec).string();
+  if (std::find(chain.begin(), chain.end(), id) != chain.end())
+    throw node.error(fmt::format("extends: {} extends itself (through {})", quote_text(file),
+                                 quote_text(chain.back())));
+  if (chain.size() >= kMaxExtendsDepth)
+    throw node.error(fmt::format("extends: more than {} profiles deep", kMaxExtendsDepth));
+  chain.push_back(id);
+  RobotProfile base =
+      read_profile(ConfigNode::load_file(file), fs::path(file).stem().string(), chain);
+  chain.pop_back();
+  return base;
+}
+
+// Reads `root` over `p`: a key given replaces the value it had; without a base every key takes
+// the default of docs/robot-profiles.md and the required ones must be given.
+RobotProfile read_profile(ConfigNode root, const std::string& default_name,
+                          std::vector<std::string>& chain) {
   root.require_map();
   RobotProfile p;
+  auto ext = root.find("extends");
+  const bool extending = ext.has_value();
+  if (extending) p = read_base(*ext, chain);
   p.path = root.file();
   RobotDescription& d = p.description;
+  // Required without a base; with one, the base's value is the default.
+  const auto need = [extending](ConfigNode& n, const char* key, double current, double lo,
+                                double hi) {
+    return extending ? n.get_in_range(key, current, lo, hi) : n.get_in_range(key, lo, hi);
+  };
   d.name = root.get<std::string>("name", default_name);
   (void)root.find("description");  // free text for people
-  p.control_step_s = root.get_in_range("control_step_s", 0.0, 1e-5, 1.0);
+  if (root.has("control_step_s")) {
+    p.control_step_s = root.get_in_range("control_step_s", 1e-5, 1.0);
+    p.webots_basic_time_step_ms = p.webots_controller_step_ms = 0.0;
+  }
   if (auto w = root.find("webots_step")) {
     // The step a Webots world gives a controller (sim/webots_step.hpp): step(controller_ms) on a
     // basicTimeStep of basic_ms runs whole basic steps.
@@ -153,91 +214,125 @@ RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name
     p.control_step_s =
         webots_control_period_ms(p.webots_controller_step_ms, p.webots_basic_time_step_ms) / 1000.0;
   }
-  d.point_correction_m = root.get_in_range("point_correction_m", 0.0, 0.0, 1.0);
+  d.point_correction_m = root.get_in_range("point_correction_m", d.point_correction_m, 0.0, 1.0);
 
-  ConfigNode body = root.at("body");
-  body.require_map();
-  d.body_radius_m = body.get_in_range("radius_m", 0.001, 10.0);
-  d.mass_kg = body.get_in_range("mass_kg", d.mass_kg, 1e-4, 1e4);
-  body.finish();
-
-  ConfigNode wheels = root.at("wheels");
-  wheels.require_map();
-  d.wheel_radius_m = wheels.get_in_range("radius_m", 1e-4, 10.0);
-  d.axle_length_m = wheels.get_in_range("axle_m", 1e-3, 10.0);
-  d.odometry_axle_m = wheels.get_in_range("odometry_axle_m", d.axle_length_m, 1e-3, 10.0);
-  d.max_wheel_speed_rad_s = wheels.get_in_range("max_speed_rad_s", 1e-3, 1e5);
-  d.max_wheel_accel_rad_s2 = wheels.get_in_range("max_accel_rad_s2", 1e-3, 1e7);
-  wheels.finish();
+  if (auto body = extending ? root.find("body") : std::optional<ConfigNode>(root.at("body"))) {
+    body->require_map();
+    d.body_radius_m = need(*body, "radius_m", d.body_radius_m, 0.001, 10.0);
+    d.mass_kg = body->get_in_range("mass_kg", d.mass_kg, 1e-4, 1e4);
+    body->finish();
+  }
+  if (auto wheels =
+          extending ? root.find("wheels") : std::optional<ConfigNode>(root.at("wheels"))) {
+    wheels->require_map();
+    const bool axle_given = wheels->has("axle_m");
+    d.wheel_radius_m = need(*wheels, "radius_m", d.wheel_radius_m, 1e-4, 10.0);
+    d.axle_length_m = need(*wheels, "axle_m", d.axle_length_m, 1e-3, 10.0);
+    // Default: the true axle, this file's when it gives one.
+    d.odometry_axle_m = wheels->get_in_range(
+        "odometry_axle_m", axle_given || !extending ? d.axle_length_m : d.odometry_axle_m, 1e-3,
+        10.0);
+    d.max_wheel_speed_rad_s = need(*wheels, "max_speed_rad_s", d.max_wheel_speed_rad_s, 1e-3, 1e5);
+    d.max_wheel_accel_rad_s2 =
+        need(*wheels, "max_accel_rad_s2", d.max_wheel_accel_rad_s2, 1e-3, 1e7);
+    wheels->finish();
+  }
 
   if (auto e = root.find("encoders")) {
     e->require_map();
-    d.encoders.noise_rad = e->get_in_range("noise_rad", 0.0, 0.0, 10.0);
-    d.encoders.resolution_rad = e->get_in_range("resolution_rad", 0.0, 0.0, kTwoPi);
-    d.encoders.counts_per_wheel_turn = e->get_in_range("counts_per_wheel_turn", 0.0, 0.0, 1e7);
-    d.encoders.sampling_period_s = e->get_in_range("sampling_period_s", 0.0, 0.0, 3600.0);
-    if (d.encoders.resolution_rad > 0 && d.encoders.counts_per_wheel_turn > 0)
+    EncoderSpec& c = d.encoders;
+    c.noise_rad = e->get_in_range("noise_rad", c.noise_rad, 0.0, 10.0);
+    const bool res = e->has("resolution_rad"), counts = e->has("counts_per_wheel_turn");
+    c.resolution_rad =
+        e->get_in_range("resolution_rad", counts ? 0.0 : c.resolution_rad, 0.0, kTwoPi);
+    c.counts_per_wheel_turn =
+        e->get_in_range("counts_per_wheel_turn", res ? 0.0 : c.counts_per_wheel_turn, 0.0, 1e7);
+    c.sampling_period_s = e->get_in_range("sampling_period_s", c.sampling_period_s, 0.0, 3600.0);
+    if (c.resolution_rad > 0 && c.counts_per_wheel_turn > 0)
       throw e->error("give resolution_rad or counts_per_wheel_turn, not both");
     e->finish();
   }
   if (auto c = root.find("compass")) {
     c->require_map();
     d.compass.present = c->get<bool>("present", true);
-    d.compass.noise = c->get_in_range("noise", 0.0, 0.0, 10.0);
-    d.compass.sampling_period_s = c->get_in_range("sampling_period_s", 0.0, 0.0, 3600.0);
+    d.compass.noise = c->get_in_range("noise", d.compass.noise, 0.0, 10.0);
+    d.compass.sampling_period_s =
+        c->get_in_range("sampling_period_s", d.compass.sampling_period_s, 0.0, 3600.0);
     c->finish();
   }
   if (auto g = root.find("gyro")) {
     g->require_map();
     GyroSpec& y = d.gyro;
     y.present = g->get<bool>("present", true);
-    y.noise_density_rad_s_sqrt_hz = g->get_in_range("noise_density_rad_s_sqrt_hz", 0.0, 0.0, 10.0);
-    y.bias_sigma_rad_s = g->get_in_range("bias_sigma_rad_s", 0.0, 0.0, 100.0);
-    y.bias_drift_rad_s_sqrt_s = g->get_in_range("bias_drift_rad_s_sqrt_s", 0.0, 0.0, 100.0);
-    y.resolution_rad_s = g->get_in_range("resolution_rad_s", 0.0, 0.0, 10.0);
-    y.range_rad_s = g->get_in_range("range_rad_s", 0.0, 0.0, 1e4);
+    y.noise_density_rad_s_sqrt_hz =
+        g->get_in_range("noise_density_rad_s_sqrt_hz", y.noise_density_rad_s_sqrt_hz, 0.0, 10.0);
+    y.bias_sigma_rad_s = g->get_in_range("bias_sigma_rad_s", y.bias_sigma_rad_s, 0.0, 100.0);
+    y.bias_drift_rad_s_sqrt_s =
+        g->get_in_range("bias_drift_rad_s_sqrt_s", y.bias_drift_rad_s_sqrt_s, 0.0, 100.0);
+    y.resolution_rad_s = g->get_in_range("resolution_rad_s", y.resolution_rad_s, 0.0, 10.0);
+    y.range_rad_s = g->get_in_range("range_rad_s", y.range_rad_s, 0.0, 1e4);
     g->finish();
   }
-  if (auto m = root.find("motion_model")) read_motion_model(*m, d.motion);
-  if (auto f = root.find("friction_contact")) {
-    read_friction_contact(*f, d.friction);
-    if (d.friction.enabled && d.motion.enabled)
-      throw f->error("friction_contact and motion_model are two wheel-floor models: enable one");
-  }
+  const auto motion = root.find("motion_model");
+  if (motion) read_motion_model(*motion, d.motion);
+  const auto friction = root.find("friction_contact");
+  if (friction) read_friction_contact(*friction, d.friction);
+  if ((motion || friction) && d.friction.enabled && d.motion.enabled)
+    throw(friction ? *friction : *motion)
+        .error("friction_contact and motion_model are two wheel-floor models: enable one");
   if (auto g = root.find("gps")) {
     g->require_map();
     d.gps.present = g->get<bool>("present", true);
-    d.gps.accuracy_m = g->get_in_range("accuracy_m", 0.0, 0.0, 1e4);
-    d.gps.sampling_period_s = g->get_in_range("sampling_period_s", 0.0, 0.0, 3600.0);
+    d.gps.accuracy_m = g->get_in_range("accuracy_m", d.gps.accuracy_m, 0.0, 1e4);
+    d.gps.sampling_period_s =
+        g->get_in_range("sampling_period_s", d.gps.sampling_period_s, 0.0, 3600.0);
     g->finish();
   }
   if (auto b = root.find("bumper")) {
     b->require_map();
     d.bumper.present = b->get<bool>("present", true);
-    d.bumper.arc_rad = deg2rad(b->get_in_range("arc_deg", 90.0, 1.0, 360.0));
+    // Without arc_deg: 90 deg, or the base's arc.
+    if (b->has("arc_deg") || !extending)
+      d.bumper.arc_rad = deg2rad(b->get_in_range("arc_deg", 90.0, 1.0, 360.0));
     b->finish();
   }
 
-  DistanceSensorSpec base;
-  double ring = 0.0;
-  if (auto def = root.find("distance_sensor_defaults")) {
-    def->require_map();
-    read_sensor_fields(*def, base, ring);
-    def->finish();
+  // Sensors are built from the defaults (the base's, then this file's keys over them) and this
+  // file's list, or the base's list when this file gives none.
+  auto defaults = root.find("distance_sensor_defaults");
+  if (defaults) {
+    defaults->require_map();
+    read_sensor_fields(*defaults, p.sensor_defaults, p.sensor_ring_radius_m);
+    defaults->finish();
   }
-  if (auto list = root.find("distance_sensors")) {
+  const auto list = root.find("distance_sensors");
+  if (list) p.sensor_entries = *list;
+  if (defaults && !p.sensor_entries)
+    throw defaults->error("distance_sensor_defaults without distance_sensors to apply them to");
+  if (list || defaults) {
+    d.distance_sensors.clear();
     std::set<std::string> names;
-    for (const ConfigNode& n : list->items()) {
-      DistanceSensorSpec s = read_sensor(n, base, ring);
+    for (const ConfigNode& n : p.sensor_entries->items()) {
+      DistanceSensorSpec s = read_sensor(n, p.sensor_defaults, p.sensor_ring_radius_m);
       if (!names.insert(s.name).second)
         throw n.error(fmt::format("duplicate sensor name {}", quote_text(s.name)));
       d.distance_sensors.push_back(std::move(s));
     }
   }
-  if (auto list = root.find("lidars"))
+  if (auto list = root.find("lidars")) {
+    d.lidars.clear();
     for (const ConfigNode& n : list->items()) d.lidars.push_back(read_lidar(n));
+  }
   root.finish();
   return p;
+}
+}  // namespace
+
+RobotProfile read_robot_profile(ConfigNode root, const std::string& default_name) {
+  std::vector<std::string> chain;
+  std::error_code ec;
+  chain.push_back(fs::weakly_canonical(root.file(), ec).string());
+  return read_profile(std::move(root), default_name, chain);
 }
 
 RobotProfile parse_robot_profile(const std::string& text, const std::string& name) {

@@ -1,9 +1,10 @@
 // Robot profiles: profiles/NAME.yaml, strictly read (an unknown key, a wrong type or an
 // out-of-range value is an Error naming the file, line and key). The format is documented in
 // docs/robot-profiles.md; each profile becomes a RobotDescription plus the simulation step the
-// robot was designed for.
+// robot was designed for. A profile can `extends: NAME` another and give only what differs.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "core/config.hpp"
@@ -19,6 +20,11 @@ struct RobotProfile {
   double webots_basic_time_step_ms = 0.0;
   double webots_controller_step_ms = 0.0;
   std::string path;  ///< the file it was read from
+  /// What the distance sensors were built from, for a profile that `extends` this one: the
+  /// defaults block over the built-in defaults, its ring radius (m) and the list's entries.
+  DistanceSensorSpec sensor_defaults;
+  double sensor_ring_radius_m = 0.0;
+  std::optional<ConfigNode> sensor_entries;
 };
 
 /// Reads a `motion_model` block over `model` (keys not given keep their value): the profile's
