@@ -1,19 +1,21 @@
-// Planner speed by map class, the current code against the code before the speed work of issue
-// 14 item 34 (bench/legacy_planning.hpp, a verbatim copy), in one run. Map classes: generated
-// room maps (8 x 8 rooms of 64 cells and 16 x 16 rooms of 32, 512 x 512, like Moving AI's
-// 64room / 32room sets) and an open arena-style map (512 x 512, 6 % in blocks and pillars, like
-// the larger Dragon Age arenas), each with a fixed seeded query set (10 starts x 10 goals, optimal
-// lengths from a cost field: planning/benchmark_maps.hpp), plus the Moving AI sets of
-// ../shared/datasets (arena all 130 problems, 8 blocks; random512-10-0 every 20th, maze512-1-0
-// every 200th). SET/ALGO runs the old and the new planner in alternating blocks (each block: one
-// untimed pass over the queries, to warm the caches as in a run of its own, on arena only, then one
-// timed pass), so both medians come from the same stretch of time on a loaded machine; counters:
-// new_median_us, old_median_us, old_over_new (> 1: the new code is faster), expansions per query of
-// each and mismatches (results off the optimum by more than 1e-4, or not exact: must be 0).
+// Planner speed by map class: swarmmap's A* and JPS (through Planner, the API every version
+// since the room and open generators has) on a fixed seeded query set per map. Map classes:
+// generated room maps (8 x 8 rooms of 64 cells and 16 x 16 rooms of 32, 512 x 512, like Moving
+// AI's 64room / 32room sets) and an open arena-style map (512 x 512, 6 % in blocks and pillars,
+// like the larger Dragon Age arenas), each with 10 starts x 10 goals and optimal lengths from a
+// cost field (planning/benchmark_maps.hpp), plus the Moving AI sets of ../shared/datasets (or
+// $SWARMMAP_DATASETS/movingai): arena all 130 problems (each solved 8 times in a row inside the
+// timing, with an untimed warm pass first: they last well under a microsecond), random512-10-0
+// every 20th, maze512-1-0 every 200th. Counters per SET/ALGO: median_us and mean_us per query,
+// expansions per query and mismatches (results not exact or off the optimum by more than 1e-4:
+// must be 0). Each query is timed by the bench with PlanQuery::timed off.
+//
 // SET/jps_modes: the current JPS in its three jump modes (Online, DiagonalTable, Precomputed),
-// in rotating blocks, median per query of each.
-// Each query is timed by the bench with PlanQuery::timed off; arena's queries are repeated 8
-// times in a row inside the timing (they last well under a microsecond).
+// in rotating blocks, median per query of each (left out with SWARMMAP_BENCH_NO_JUMP_MODES).
+//
+// Old against new: apart from jps_modes this file uses nothing newer than commit fb9895c, so
+// scripts/bench_baseline.sh builds it against an earlier commit in a temporary worktree and runs
+// both binaries in alternation, pinned to one core (the old code is built, not copied).
 // Run: taskset -c 0 build/bench/planning_maps_bench [--benchmark_filter=rooms64]
 #include <benchmark/benchmark.h>
 
@@ -22,11 +24,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
 
-#include "legacy_planning.hpp"
 #include "planning/benchmark_maps.hpp"
 #include "planning/planner.hpp"
 #include "world/movingai_map.hpp"
@@ -50,84 +52,45 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// The old planners behind the same call shape as the new.
-struct Old {
-  explicit Old(const GridMap& m) : search(m), jps(m) {}
-  PlanResult solve(const PlanQuery& q, Algorithm a) {
-    return a == Algorithm::Jps ? jps.solve(q) : search.solve(q, legacy::Heuristic::Matching);
-  }
-  legacy::GraphSearch search;
-  legacy::JumpPointSearch jps;
-};
-struct New {
-  explicit New(const GridMap& m) : planner(m) {}
-  PlanResult solve(const PlanQuery& q, Algorithm a) {
-    PlanProblem pr;
-    pr.query = q;
-    pr.algorithm = a;
-    return planner.solve(pr);
-  }
-  Planner planner;
-};
-
-void run_pair(benchmark::State& state, const Set* set, Algorithm algo) {
+void run_set(benchmark::State& state, const Set* set, Algorithm algo) {
   const GridMap map(set->grid);
-  Old old_impl(map);
-  New new_impl(map);
-  std::vector<double> t_old, t_new;
-  double e_old = 0, e_new = 0;
+  Planner planner(map);
+  planner.prepare(algo);
+  std::vector<double> times;
+  double expansions = 0;
   int mismatches = 0;
-  auto block = [&](auto& impl, std::vector<double>* times, double* exp) {
-    for (int timed = set->warm ? 0 : 1; timed < 2; ++timed)
-      for (const BenchQuery& bq : set->queries) {
-        PlanQuery q;
-        q.start = bq.start, q.goal = bq.goal, q.timed = false;
-        const auto t0 = std::chrono::steady_clock::now();
-        PlanResult r;
-        for (int k = 0; k < set->reps; ++k) {
-          r = impl.solve(q, algo);
-          benchmark::DoNotOptimize(r.path.data());
-        }
-        const double us =
-            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
-                .count();
-        if (!timed) continue;
-        times->push_back(us / set->reps);
-        *exp += static_cast<double>(r.stats.expansions);
-        if (r.status != PlanStatus::Exact ||
-            std::abs(r.stats.length_cells - bq.optimal_length) > 1e-4)
-          ++mismatches;
-      }
-  };
   for (auto _ : state)
-    for (int b = 0; b < set->blocks; ++b) {
-      if (b % 2 == 0) {
-        block(old_impl, &t_old, &e_old);
-        block(new_impl, &t_new, &e_new);
-      } else {
-        block(new_impl, &t_new, &e_new);
-        block(old_impl, &t_old, &e_old);
-      }
-    }
-  const double mo = median(t_old), mn = median(t_new);
-  state.counters["old_median_us"] = mo;
-  state.counters["new_median_us"] = mn;
-  state.counters["old_over_new"] = mn > 0 ? mo / mn : 0;
-  state.counters["old_mean_us"] = [&] {
-    double s = 0;
-    for (double t : t_old) s += t;
-    return s / static_cast<double>(t_old.size());
-  }();
-  state.counters["new_mean_us"] = [&] {
-    double s = 0;
-    for (double t : t_new) s += t;
-    return s / static_cast<double>(t_new.size());
-  }();
-  state.counters["old_expansions"] = e_old / static_cast<double>(t_old.size());
-  state.counters["new_expansions"] = e_new / static_cast<double>(t_new.size());
+    for (int b = 0; b < set->blocks; ++b)
+      for (int timed = set->warm ? 0 : 1; timed < 2; ++timed)
+        for (const BenchQuery& bq : set->queries) {
+          PlanProblem pr;
+          pr.query.start = bq.start, pr.query.goal = bq.goal, pr.query.timed = false;
+          pr.algorithm = algo;
+          const auto t0 = std::chrono::steady_clock::now();
+          PlanResult r;
+          for (int k = 0; k < set->reps; ++k) {
+            r = planner.solve(pr);
+            benchmark::DoNotOptimize(r.path.data());
+          }
+          const double us =
+              std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
+                  .count();
+          if (!timed) continue;
+          times.push_back(us / set->reps);
+          expansions += static_cast<double>(r.stats.expansions);
+          if (r.status != PlanStatus::Exact ||
+              std::abs(r.stats.length_cells - bq.optimal_length) > 1e-4)
+            ++mismatches;
+        }
+  double sum = 0;
+  for (double t : times) sum += t;
+  state.counters["median_us"] = median(times);
+  state.counters["mean_us"] = sum / static_cast<double>(times.size());
+  state.counters["expansions"] = expansions / static_cast<double>(times.size());
   state.counters["mismatches"] = mismatches;
 }
 
+#ifndef SWARMMAP_BENCH_NO_JUMP_MODES
 // The three jump modes of the current JPS (tables built before timing) in rotating blocks:
 // median per query of each, and mismatches over all of them.
 void run_modes(benchmark::State& state, const Set* set) {
@@ -169,6 +132,8 @@ void run_modes(benchmark::State& state, const Set* set) {
   state.counters["mismatches"] = mismatches;
 }
 
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -183,7 +148,10 @@ int main(int argc, char** argv) {
   generated("rooms64", room_map({512, 512, 64, 8, 0.5}, 1));
   generated("rooms32", room_map({512, 512, 32, 6, 0.5}, 1));
   generated("open", open_map({512, 512, 0.06, 3, 24, 0.1}, 1));
-  const std::string dir = std::string(SWARMMAP_ROOT) + "/../shared/datasets/movingai/";
+  const char* datasets = std::getenv("SWARMMAP_DATASETS");
+  const std::string dir =
+      (datasets ? std::string(datasets) : std::string(SWARMMAP_ROOT) + "/../shared/datasets") +
+      "/movingai/";
   for (auto [name, every, reps] : {std::tuple{"arena", 1, 8}, std::tuple{"random512-10-0", 20, 1},
                                    std::tuple{"maze512-1-0", 200, 1}}) {
     const std::string map = dir + name + ".map";
@@ -206,13 +174,15 @@ int main(int argc, char** argv) {
   }
   for (const auto& s : sets)
     for (Algorithm a : {Algorithm::AStar, Algorithm::Jps})
-      benchmark::RegisterBenchmark((s->name + "/" + to_string(a)).c_str(), run_pair, s.get(), a)
+      benchmark::RegisterBenchmark((s->name + "/" + to_string(a)).c_str(), run_set, s.get(), a)
           ->Iterations(1)
           ->Unit(benchmark::kMillisecond);
+#ifndef SWARMMAP_BENCH_NO_JUMP_MODES
   for (const auto& s : sets)
     benchmark::RegisterBenchmark((s->name + "/jps_modes").c_str(), run_modes, s.get())
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
+#endif
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <map>
+#include <string>
 
 #include "cli_checks.hpp"
 #include "planning/ant_colony_path.hpp"
@@ -34,6 +36,18 @@ inline void add_stochastic_planner_options(CLI::App& app, planning::AntColonyPar
       ->capture_default_str()
       ->check(number_in(0, 1, true))
       ->group(g);
+  app.add_option("--aco-deposit", aco.deposit, "Q: an edge of a path of length L gains Q / L")
+      ->capture_default_str()
+      ->check(number_in(0, 1e6, true))
+      ->group(g);
+  app.add_option("--aco-tau-min", aco.tau_min, "pheromone floor (MAX-MIN), > 0")
+      ->capture_default_str()
+      ->check(number_in(0, 1e6, true))
+      ->group(g);
+  app.add_option("--aco-tau-max", aco.tau_max, "pheromone ceiling and initial value, >= tau-min")
+      ->capture_default_str()
+      ->check(number_in(0, 1e6, true))
+      ->group(g);
   const char* h = "PSO (--algo pso)";
   app.add_option("--pso-particles", pso.particles, "particles per swarm")
       ->capture_default_str()
@@ -62,6 +76,35 @@ inline void add_stochastic_planner_options(CLI::App& app, planning::AntColonyPar
   app.add_option("--pso-c2", pso.c2, "social coefficient c2")
       ->capture_default_str()
       ->check(number_in(0, 10))
+      ->group(h);
+  app.add_option("--pso-v-max", pso.v_max_fraction,
+                 "velocity bound, as a fraction of the larger grid side per iteration")
+      ->capture_default_str()
+      ->check(number_in(0, 10, true))
+      ->group(h);
+  app.add_option("--pso-penalty", pso.collision_penalty,
+                 "fitness added per blocked cell a path touches; < 0: width + height")
+      ->capture_default_str()
+      ->check(number_in(-1, 1e9))
+      ->group(h);
+  app.add_option("--pso-init", pso.init,
+                 "seed: particles around a free greedy path (never fails on a reachable goal); "
+                 "uniform: the thesis's uniform waypoints")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, planning::PsoInit>{{"seed", planning::PsoInit::FeasibleSeed},
+                                                   {"uniform", planning::PsoInit::Uniform}},
+          CLI::ignore_case))
+      ->default_str("seed")
+      ->group(h);
+  app.add_option("--pso-seed-spread", pso.seed_spread,
+                 "with --pso-init seed: initial offset of the other particles, cells")
+      ->capture_default_str()
+      ->check(number_in(0, 1e6))
+      ->group(h);
+  app.add_option("--pso-stall", pso.stall_iterations,
+                 "stop a swarm after this many iterations without a better global best")
+      ->capture_default_str()
+      ->check(integer_in(1, 1000000))
       ->group(h);
 }
 

@@ -3,10 +3,14 @@
 // ant walks from the start over 8- (or 4-) connected moves without revisiting a cell, choosing
 // the move to n with probability proportional to tau(c, n)^alpha * eta(c, n)^beta, where the
 // heuristic toward the goal is eta = 1 / (1 + detour), detour = step + h(n) - h(c) >= 0 the
-// extra length the move adds to the octile (or Manhattan) estimate h. Ants that reach a dead
-// end die. After each iteration all pheromone evaporates, tau <- (1 - rho) tau, and the
-// iteration-best and best-so-far paths deposit Q / L on their edges; tau stays in
-// [tau_min, tau_max]. Seeded (core::Rng): the same seed gives the same path.
+// extra length the move adds to the octile (or Manhattan) estimate h. An ant at a dead end steps
+// back and chooses again (a randomised depth-first walk, so it reaches every reachable goal);
+// only an ant back at the start with no move left dies. A walk that reached the goal has its
+// detours cut (from each cell, on to the latest cell of the walk that is one legal move away)
+// before it is scored. After each iteration all pheromone evaporates, tau <- (1 - rho) tau
+// (applied lazily, when an edge is next read), and the iteration-best and best-so-far paths
+// deposit Q / L on their edges; tau stays in [tau_min, tau_max]. Seeded (core::Rng): the same
+// seed gives the same path.
 #pragma once
 
 #include <cstdint>
