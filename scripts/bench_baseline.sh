@@ -27,17 +27,23 @@ src=bench/$bench.cpp
 [[ -f $src ]] || { echo "$0: $src does not exist" >&2; exit 2; }
 commit=$(git rev-parse --verify "$baseline^{commit}")
 tmp=$(mktemp -d /tmp/swarmmap-baseline.XXXXXX)
-cleanup() { git worktree remove --force "$tmp/src" >/dev/null 2>&1 || true; rm -rf "$tmp"; }
+base=$tmp/base
+cleanup() { git worktree remove --force "$base" >/dev/null 2>&1 || true; rm -rf "$tmp"; }
 trap cleanup EXIT
-git worktree add --detach "$tmp/src" "$commit" >/dev/null
-cp "$src" "$tmp/src/$src"  # the same bench source on both sides
+git worktree add --detach "$base" "$commit" >/dev/null
+cp "$src" "$base/$src"  # the same bench source on both sides
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 jobs=${JOBS:-2}
 echo "== building $bench at ${commit:0:7} (baseline) in $tmp" >&2
-cmake -S "$tmp/src" -B "$tmp/build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
-  -DCMAKE_CXX_FLAGS=-DSWARMMAP_BENCH_NO_JUMP_MODES >/dev/null
-cmake --build "$tmp/build" -j"$jobs" --target "$bench" >/dev/null
+# The build sits inside the worktree as build/ does in a checkout, and ccache takes paths
+# relative to the temporary directory, so files unchanged since BASELINE hit the cache.
+(
+  export CCACHE_BASEDIR=$tmp CCACHE_NOHASHDIR=1
+  cmake -S "$base" -B "$base/build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
+    -DCMAKE_CXX_FLAGS=-DSWARMMAP_BENCH_NO_JUMP_MODES >/dev/null
+  cmake --build "$base/build" -j"$jobs" --target "$bench" >/dev/null
+)
 echo "== building $bench in $build (current)" >&2
 cmake --build "$build" -j"$jobs" --target "$bench" >/dev/null
 export SWARMMAP_DATASETS=${SWARMMAP_DATASETS:-$root/../shared/datasets}
@@ -48,7 +54,7 @@ for ((i = 0; i < runs; ++i)); do
   ((i % 2)) && order=(cur base)
   for side in "${order[@]}"; do
     bin=$build/bench/$bench
-    [[ $side == base ]] && bin=$tmp/build/bench/$bench
+    [[ $side == base ]] && bin=$base/build/bench/$bench
     echo "== run $i $side: load $(cut -d' ' -f1-3 /proc/loadavg), $(date -u +%H:%M:%S) UTC" >&2
     taskset -c 0 "$bin" --benchmark_format=json "$@" >"$out/$side.$i.json"
   done

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
 
 #include "cli_harness.hpp"
 
@@ -131,6 +133,29 @@ TEST(ScenCli, AcoAndPsoParametersOnTheCommandLine) {
       run_cli({"plan", "random:30x30:0.1:3", "--from", "0,0", "--to", "29,29", "--aco-rho", "0"})
           .exit_code,
       2);
+  std::filesystem::remove_all(dir);
+}
+
+// Issue 14 item 21: on long routes through 10 % clutter (random512-10-0, every 200th problem:
+// 9 problems, octile distances up to about 700 cells) ACO and PSO with their defaults solve
+// every problem, within a stated factor of the optimum; PSO with the thesis's uniform
+// initialisation (what PSO was before) fails most of them with no_path.
+TEST(ScenCli, AcoAndPsoSolveLongRoutesWithinAFactorOfOptimal) {
+  REQUIRE_DATASET("random512-10-0.map.scen");
+  for (const auto& [algo, factor] : {std::pair{"aco", 1.15}, std::pair{"pso", 1.05}}) {
+    const auto j = run_scen("random512-10-0.map.scen", algo, 200);
+    EXPECT_EQ(j["problems"], 9) << algo;
+    EXPECT_EQ(j["failures"], 0) << algo << j.dump();
+    EXPECT_LE(j["length_over_optimal_max"].get<double>(), factor) << algo;
+    EXPECT_GE(j["length_over_optimal_mean"].get<double>(), algo == std::string("aco") ? 1.0 : 0.9);
+  }
+  const std::string dir = make_temp_dir("scenpso");
+  const auto r = run_cli({"scen", dataset("random512-10-0.map.scen"), "--algo", "pso", "--every",
+                          "200", "--pso-init", "uniform", "--json", dir + "/u.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir + "/u.json");
+  const auto u = nlohmann::json::parse(in);
+  EXPECT_GE(u["failures_by_status"]["no_path"]["count"].get<int>(), 5) << u.dump();
   std::filesystem::remove_all(dir);
 }
 

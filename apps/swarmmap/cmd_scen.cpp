@@ -109,6 +109,12 @@ int run_scen(const ScenOptions& o) {
                                                 : fmt::format("inf ({} failures)", total.failures),
              total.max_abs_error_solved);
   if (any_angle) fmt::print("shorter_than_optimum_max {:.6g}\n", total.shorter_than_optimum_max);
+  const double ratio_mean =
+      total.length_over_optimal_count > 0
+          ? total.length_over_optimal_sum / double(total.length_over_optimal_count)
+          : 0.0;
+  fmt::print("length_over_optimal_mean {:.4f}\nlength_over_optimal_max {:.4f}\n", ratio_mean,
+             total.length_over_optimal_max);
   fmt::print("median_query_us {:.2f}\ntotal_s {:.4f}\nexpansions {}\nexpansions_per_s {:.4g}\n",
              total.median_query_us, total.total_s, total.expansions, rate);
   if (!total.mismatch_lines.empty())
@@ -128,6 +134,8 @@ int run_scen(const ScenOptions& o) {
     j["max_abs_error"] = finite_or_null(total.max_abs_error);
     j["max_abs_error_solved"] = total.max_abs_error_solved;
     if (any_angle) j["shorter_than_optimum_max"] = total.shorter_than_optimum_max;
+    j["length_over_optimal_mean"] = ratio_mean;
+    j["length_over_optimal_max"] = total.length_over_optimal_max;
     j["median_query_us"] = total.median_query_us;
     j["total_s"] = total.total_s;
     j["expansions"] = total.expansions;

@@ -36,7 +36,7 @@ inline void add_stochastic_planner_options(CLI::App& app, planning::AntColonyPar
       ->capture_default_str()
       ->check(number_in(0, 1, true))
       ->group(g);
-  app.add_option("--aco-deposit", aco.deposit, "Q: an edge of a path of length L gains Q / L")
+  app.add_option("--aco-deposit", aco.deposit, "deposit Q: an edge of a path of length L gains Q / L")
       ->capture_default_str()
       ->check(number_in(0, 1e6, true))
       ->group(g);

@@ -23,6 +23,8 @@ struct Evaluation {
   double length;
 };
 
+constexpr double kStallGain = 1e-3;  // cells
+
 constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
 
@@ -240,7 +242,8 @@ PlanResult particle_swarm_path(const GridMap& m, const PlanQuery& q, const Parti
       const double before = pbest_eval[g].fitness;
       for (int i = 0; i < N; ++i)
         if (pbest_eval[i].fitness < pbest_eval[g].fitness) g = i;
-      since_better = pbest_eval[g].fitness < before ? 0 : since_better + 1;
+      // Gains below kStallGain cells (rounding-level waypoint jitter) do not count as progress.
+      since_better = pbest_eval[g].fitness < before - kStallGain ? 0 : since_better + 1;
     }
   }
   r.stats.expansions = evaluations;

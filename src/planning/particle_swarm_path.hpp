@@ -20,7 +20,7 @@
 // worse than the seed, so a path is returned whenever one exists. That polyline is shortened by
 // dropping waypoints whose neighbours see each other (never longer).
 //
-// A swarm stops early when its global best has not improved for stall_iterations iterations.
+// A swarm stops early when its gbest has not gained 0.001 cells in stall_iterations iterations.
 #pragma once
 
 #include <cstdint>

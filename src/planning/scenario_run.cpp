@@ -56,6 +56,12 @@ ScenarioSummary run_scenarios(const GridMap& map, const std::vector<ScenarioProb
       s.max_abs_error = std::numeric_limits<double>::infinity();
     } else {
       const double err = r.stats.length_cells - p.optimal_length;
+      if (p.optimal_length > 0) {
+        const double ratio = r.stats.length_cells / p.optimal_length;
+        s.length_over_optimal_max = std::max(s.length_over_optimal_max, ratio);
+        s.length_over_optimal_sum += ratio;
+        ++s.length_over_optimal_count;
+      }
       const double counted = any_angle ? std::max(0.0, err) : std::abs(err);
       if (any_angle && err < 0)
         s.shorter_than_optimum_max = std::max(s.shorter_than_optimum_max, -err);
@@ -91,6 +97,9 @@ void merge_summary(ScenarioSummary& t, const ScenarioSummary& s) {
   t.max_abs_error = std::max(t.max_abs_error, s.max_abs_error);
   t.max_abs_error_solved = std::max(t.max_abs_error_solved, s.max_abs_error_solved);
   t.shorter_than_optimum_max = std::max(t.shorter_than_optimum_max, s.shorter_than_optimum_max);
+  t.length_over_optimal_max = std::max(t.length_over_optimal_max, s.length_over_optimal_max);
+  t.length_over_optimal_sum += s.length_over_optimal_sum;
+  t.length_over_optimal_count += s.length_over_optimal_count;
   t.total_s += s.total_s;
   t.expansions += s.expansions;
   for (int l : s.mismatch_lines) keep_line(t.mismatch_lines, l);

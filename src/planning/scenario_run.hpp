@@ -39,6 +39,11 @@ struct ScenarioSummary {
   double max_abs_error = 0;
   double max_abs_error_solved = 0;      ///< the same over Exact results only (cells)
   double shorter_than_optimum_max = 0;  ///< any-angle: max (optimal - length) > 0, cells
+  /// How far from optimal the solved problems are (metaheuristics need not be optimal): over
+  /// Exact results with optimal > 0, the max and the sum of length / optimal, and their count.
+  double length_over_optimal_max = 0;
+  double length_over_optimal_sum = 0;
+  std::size_t length_over_optimal_count = 0;
   double median_query_us = 0;           ///< median of PlanStats::time_us
   double total_s = 0;                   ///< sum of query times (s)
   std::uint64_t expansions = 0;         ///< total
