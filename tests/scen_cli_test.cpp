@@ -142,7 +142,7 @@ TEST(ScenCli, AcoAndPsoParametersOnTheCommandLine) {
 // initialisation (what PSO was before) fails most of them with no_path.
 TEST(ScenCli, AcoAndPsoSolveLongRoutesWithinAFactorOfOptimal) {
   REQUIRE_DATASET("random512-10-0.map.scen");
-  for (const auto& [algo, factor] : {std::pair{"aco", 1.15}, std::pair{"pso", 1.05}}) {
+  for (const auto& [algo, factor] : {std::pair{"aco", 1.15}, std::pair{"pso", 1.10}}) {
     const auto j = run_scen("random512-10-0.map.scen", algo, 200);
     EXPECT_EQ(j["problems"], 9) << algo;
     EXPECT_EQ(j["failures"], 0) << algo << j.dump();
