@@ -4,7 +4,6 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <map>
 #include <string>
 
 #include "cli_checks.hpp"
@@ -36,7 +35,8 @@ inline void add_stochastic_planner_options(CLI::App& app, planning::AntColonyPar
       ->capture_default_str()
       ->check(number_in(0, 1, true))
       ->group(g);
-  app.add_option("--aco-deposit", aco.deposit, "deposit Q: an edge of a path of length L gains Q / L")
+  app.add_option("--aco-deposit", aco.deposit,
+                 "deposit Q: an edge of a path of length L gains Q / L")
       ->capture_default_str()
       ->check(number_in(0, 1e6, true))
       ->group(g);
@@ -87,13 +87,14 @@ inline void add_stochastic_planner_options(CLI::App& app, planning::AntColonyPar
       ->capture_default_str()
       ->check(number_in(-1, 1e9))
       ->group(h);
-  app.add_option("--pso-init", pso.init,
-                 "seed: particles around a free greedy path (never fails on a reachable goal); "
-                 "uniform: the thesis's uniform waypoints")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, planning::PsoInit>{{"seed", planning::PsoInit::FeasibleSeed},
-                                                   {"uniform", planning::PsoInit::Uniform}},
-          CLI::ignore_case))
+  app.add_option_function<std::string>(
+         "--pso-init",
+         [&pso](const std::string& v) {
+           pso.init = v == "uniform" ? planning::PsoInit::Uniform : planning::PsoInit::FeasibleSeed;
+         },
+         "seed: particles around a free greedy path (never fails on a reachable goal); "
+         "uniform: the thesis's uniform waypoints")
+      ->check(CLI::IsMember({"seed", "uniform"}))
       ->default_str("seed")
       ->group(h);
   app.add_option("--pso-seed-spread", pso.seed_spread,
