@@ -829,6 +829,13 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
   force_full_choice_ = false;
   if (forced && has_goal_) choice_reason_ = "team_targets";
   if (has_goal_ && !goal_reached_ && !forced && keep_goal(pose, t_s, out)) return;
+  // A goal whose route the map has closed since it was chosen (a gap in a wall that a later
+  // reading filled): if the full choice below does not find it again, its place counts an
+  // attempt. A gap that opens and closes with the readings (a thin wall's face flickering
+  // between Free and Occupied) otherwise lures the robot back without end: each closure is a
+  // new choice and no place is ever given up (map 1 ToF seed 2: 50 such goals in 600 s).
+  const bool route_blocked = has_goal_ && choice_reason_ == "route_blocked";
+  const Vec2 blocked_goal = goal_m_;
   const double cell = geometry_.cell_m;
   Cell start;
   const bool have_start = find_start(pose.position, &start);
@@ -935,6 +942,10 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     }
   }
   next_expiry_s_ = 1e300;
+  if (route_blocked && !same) {
+    add_blacklist(blocked_goal, t_s, false);
+    ++stats_.routes_blocked;
+  }
   if (consecutive_failures_ >= config_.max_consecutive_failures) {
     finish(EndReason::Stuck, t_s, pose.position,
            fmt::format("{} goals in a row not reached (stalled or navigator failed); robot at "

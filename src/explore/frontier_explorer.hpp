@@ -93,6 +93,7 @@ struct FrontierExplorerStats {
   int stalls = 0;               ///< goals failed by the stall rule
   int navigator_failures = 0;   ///< goals failed by report_goal_failed
   int blacklist_entries = 0;    ///< entries made (repeats at one place counted)
+  int routes_blocked = 0;       ///< goals left because the map closed their route (blacklisted)
   int looks = 0;          ///< viewpoints at which frontier cells near the robot were looked at
   int retired_cells = 0;  ///< frontier cells retired: looked at retire_looks times, unknown
 };

@@ -180,6 +180,7 @@ ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
         .integer("stalls", st.stalls)
         .integer("navigator_failures", st.navigator_failures)
         .integer("blacklist_entries", st.blacklist_entries)
+        .integer("routes_blocked", st.routes_blocked)
         .integer("looks", st.looks)
         .integer("retired_cells", st.retired_cells);
     if (cfg.look_at_frontier_rad > 0) out.end->data.integer("arrival_turns", arrival_turns_);

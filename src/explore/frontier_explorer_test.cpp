@@ -744,6 +744,49 @@ TEST(FrontierChoice, AVanishedGoalFrontierIsReplacedAtOnceAndAKeptGoalOnlyGetsAR
   EXPECT_EQ(ex.blacklist().size(), 0u);  // nothing failed
 }
 
+// A wall with one cell (4, 1) that a thin wall's face flickers in and out of the map: open, the
+// two-cell frontier east of it wins (gain 10 x 0.2 m against 10 x 0.1 m west); closed, its route
+// is blocked and the full choice finds it unreachable and takes the west one. The east goal's
+// place then counts an attempt and is blacklisted, so the gap opening again does not lure the
+// robot straight back (issue 10: map 1 ToF seed 2 chose 50 goals behind wall 1 this way).
+TEST(FrontierBlacklist, AGoalWhoseRouteTheMapClosedIsBlacklisted) {
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  c.gain_scale = 10.0;
+  FrontierExplorer ex(c);
+  auto map = draw_grid({
+      "#########",  // y = 4
+      "#?..#??.#",  // y = 3
+      "#...#...#",  // y = 2
+      "#.......#",  // y = 1: (4, 1) is the gap
+      "#########",  // y = 0
+  });
+  const Pose2 pose(centre(map, 3, 1), 0.0);
+  auto d = ex.update(map, pose, 0.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  const Vec2 east = d.goal_m;
+  EXPECT_GT(east.x, 0.5);
+  map.cells(4, 1) = CellState::Occupied;  // the gap closes
+  d = ex.update(map, pose, 1.0);
+  ASSERT_EQ(d.action, Action::Goal);
+  EXPECT_TRUE(d.new_goal);
+  EXPECT_LT(d.goal_m.x, 0.4);  // west
+  EXPECT_EQ(ex.stats().routes_blocked, 1);
+  ASSERT_EQ(ex.blacklist().size(), 1u);
+  EXPECT_NEAR((ex.blacklist()[0].position_m - east).norm(), 0.0, 1e-12);
+  EXPECT_EQ(ex.blacklist()[0].attempts, 1);
+  EXPECT_FALSE(ex.blacklist()[0].failed_to_reach);  // the map changed; the robot did not fail
+  EXPECT_NEAR(ex.blacklist()[0].until_s, 1.0 + c.blacklist_time_s, 1e-12);
+  // The gap opens again while the robot stands on the west goal, whose frontier stays: both
+  // places are blacklisted now, so the explorer waits instead of heading east through the gap.
+  map.cells(4, 1) = CellState::Free;
+  d = ex.update(map, Pose2(d.goal_m, 0.0), 2.0);
+  EXPECT_EQ(d.action, Action::Wait);
+  const std::vector<Frontier> fs = ex.frontiers();
+  ASSERT_EQ(fs.size(), 2u);
+  for (const Frontier& f : fs) EXPECT_EQ(f.status, FrontierStatus::Blacklisted);
+}
+
 TEST(FrontierChoice, BoundedSearchWidensUntilTheFarBetterFrontierIsProvenBest) {
   // A corridor: a one-cell frontier 0.3 m west of the robot, a 51-cell frontier 5.2 m east.
   // frontier_length gains, scales 1: west 0.1 - 0.3 = -0.2, east 5.1 - 5.2 = -0.1: east wins,
