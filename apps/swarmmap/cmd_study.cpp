@@ -1,5 +1,5 @@
-// `swarmmap study thesis|controllers|explore`: experiment matrices run in parallel with a progress
-// bar, written as study.md and study.csv.
+// `swarmmap study thesis|controllers|explore|slam|team`: experiment matrices run in parallel with a
+// progress bar, written as study.md and study.csv.
 #include <fmt/format.h>
 
 #include <memory>
@@ -9,6 +9,7 @@
 #include "runner/controller_study.hpp"
 #include "runner/estimator_study.hpp"
 #include "runner/explore_study.hpp"
+#include "runner/team_study.hpp"
 #include "runner/thesis_study.hpp"
 
 namespace swarmmap::cli {
@@ -74,6 +75,58 @@ int study_slam(const runner::EstimatorStudyOptions& o) {
   return 0;
 }
 
+int study_team(const runner::TeamStudyOptions& o) {
+  const runner::TeamStudyResult r = runner::run_team_study(o);
+  double sim = 0;
+  for (const auto& run : r.runs) sim += run.sim_time_s;
+  fmt::print("study team: {} runs, {:.0f} simulated minutes in {:.1f} s with {} jobs\n{}\n{}\n",
+             r.runs.size(), sim / 60, r.wall_time_s, r.jobs, r.markdown_path, r.csv_path);
+  return 0;
+}
+
+// `study team`'s options (docs/study-team.md).
+CLI::App* add_study_team(CLI::App& app, runner::TeamStudyOptions& o) {
+  CLI::App* s = app.add_subcommand(
+      "team",
+      "DSCT teams of N robots exploring together (merged-map T50/T90, overlap, bytes, accuracy, "
+      "collisions), lossless and with the master killed, 30 % loss or a robot dead");
+  s->add_option("--out", o.out_dir, "output directory (default runs/study-team)");
+  s->add_option("--jobs", o.jobs, "parallel runs (default: the core count)")
+      ->check(integer_in(1, 256));
+  s->add_flag("--full", o.full,
+              "the whole grid: thesis-map1, thesis-map3, cave; N = 1, 2, 3, 5, 8; 3 seeds; "
+              "failures at N = 3 and 5 (default: thesis-map1, N = 1, 3, 5, 1 seed, failures at "
+              "N = 3)");
+  s->add_option("--seeds", o.seeds, "seeds 1..N (default 1, or 3 with --full)")
+      ->check(integer_in(1, 1000));
+  s->add_option("--worlds", o.worlds, "only these worlds: thesis-map1, thesis-map3, cave")
+      ->delimiter(',');
+  s->add_option("--robots", o.robots, "team sizes (default 1,3,5; --full 1,2,3,5,8)")
+      ->delimiter(',')
+      ->check(integer_in(1, 64));
+  s->add_option("--failure-robots", o.failure_robots,
+                "team sizes that get the failure variants (default 3; --full 3,5)")
+      ->delimiter(',')
+      ->check(integer_in(2, 64));
+  s->add_option("--variants", o.variants,
+                "only these variants: lossless, master_killed, loss30, robot_dead")
+      ->delimiter(',');
+  s->add_option("--time-limit", o.time_limit_s,
+                "simulated seconds of exploring per run (default: thesis maps 420, cave 900)")
+      ->check(number_in(1e-3, 1e6));
+  s->add_option("--fail-at", o.fail_at_s,
+                "when the master is killed or the robot dies (s; default: thesis maps 25, cave "
+                "120)")
+      ->check(number_in(1e-3, 1e6));
+  s->add_option("--stage-dir", o.stage_dir,
+                "folder of cave.png (default ../shared/datasets/stage)");
+  s->add_option("--set", o.overrides,
+                "override a key in every run's scenario: KEY=VALUE (repeatable)");
+  s->add_flag("--keep-runs", o.keep_runs,
+              "write every run's directory (metrics, plots, report) under OUT/runs/");
+  return s;
+}
+
 // `study slam`'s options (its own function: the explore subcommand's are long enough).
 CLI::App* add_study_slam(CLI::App& app, runner::EstimatorStudyOptions& o) {
   CLI::App* s = app.add_subcommand(
@@ -101,7 +154,7 @@ CLI::App* add_study_slam(CLI::App& app, runner::EstimatorStudyOptions& o) {
 }
 
 const CommandRegistration reg{
-    {"study", "Run an experiment matrix in parallel (thesis, controllers, explore, slam)", 20,
+    {"study", "Run an experiment matrix in parallel (thesis, controllers, explore, slam, team)", 20,
      [](CLI::App& app) -> CommandRunner {
        app.require_subcommand(1);
        auto args = std::make_shared<StudyArgs>();
@@ -165,7 +218,10 @@ const CommandRegistration reg{
        auto sl = std::make_shared<runner::EstimatorStudyOptions>();
        CLI::App* slam = add_study_slam(app, *sl);
        slam->add_flag("--quiet", args->quiet, "no progress bar");
-       return [args, thesis, ctl, exp, ex, slam, sl]() -> int {
+       auto tm = std::make_shared<runner::TeamStudyOptions>();
+       CLI::App* team = add_study_team(app, *tm);
+       team->add_flag("--quiet", args->quiet, "no progress bar");
+       return [args, thesis, ctl, exp, ex, slam, sl, team, tm]() -> int {
          if (thesis->parsed()) return study_thesis(*args);
          if (ctl->parsed()) return study_controllers(*args);
          if (exp->parsed()) {
@@ -175,6 +231,10 @@ const CommandRegistration reg{
          if (slam->parsed()) {
            sl->progress = !args->quiet;
            return study_slam(*sl);
+         }
+         if (team->parsed()) {
+           tm->progress = !args->quiet;
+           return study_team(*tm);
          }
          return 2;
        };

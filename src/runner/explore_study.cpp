@@ -19,6 +19,7 @@
 #include "report/coverage_plot.hpp"
 #include "runner/run.hpp"
 #include "runner/scenario.hpp"
+#include "runner/study_stats.hpp"
 #include "world/load_world.hpp"
 
 namespace swarmmap::runner {
@@ -107,39 +108,11 @@ double case_cost(const ExploreStudyCase& c, const ExploreStudyWorld& w) {
   return c.time_limit_s * (steps + lidar) * (c.explorer == "frontier" ? std::sqrt(area) : 1.0);
 }
 
-// The median with "never reached" as +inf (a censored median: the middle value is only finite
-// when more than half the runs reached the level).
-double median(std::vector<double> v) {
-  if (v.empty()) return kInf;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  if (n % 2 == 1) return v[n / 2];
-  return (v[n / 2 - 1] + v[n / 2]) / 2;  // inf when either is inf
-}
-
 std::string opt_s(const std::optional<double>& t) {
   return t ? fmt::format("{:.1f}", *t) : std::string();
 }
 std::string time_text(double t) {
   return std::isfinite(t) ? fmt::format("{:.0f}", t) : std::string("not reached");
-}
-
-std::string csv_quote(const std::string& s) {
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
-// explored_fraction at time t of a run: the last sample at or before t (0 before the first),
-// its final value after its end (the map stays when a run ends early: it ended because
-// exploration was done).
-double fraction_at(const std::vector<std::pair<double, double>>& cov, double t) {
-  double f = 0.0;
-  for (const auto& [ts, v] : cov) {
-    if (ts > t + 1e-9) break;
-    f = v;
-  }
-  return f;
 }
 
 struct Group {
@@ -182,13 +155,13 @@ std::vector<Group> groups_of(const ExploreStudyResult& r) {
       ++ends[run->end_reason];
       g.limit = run->c.time_limit_s;
     }
-    g.t50 = median(t50);
-    g.t90 = median(t90);
-    g.explored = median(ex);
-    g.accuracy = median(acc);
-    g.false_free = median(ff);
-    g.collisions = median(col);
-    g.ate = median(ate);
+    g.t50 = censored_median(t50);
+    g.t90 = censored_median(t90);
+    g.explored = censored_median(ex);
+    g.accuracy = censored_median(acc);
+    g.false_free = censored_median(ff);
+    g.collisions = censored_median(col);
+    g.ate = censored_median(ate);
     for (const auto& [k, n] : ends)
       g.ends += (g.ends.empty() ? "" : ", ") + fmt::format("{} {}", k, n);
   }
@@ -468,17 +441,9 @@ ExploreStudyResult run_explore_study(const ExploreStudyOptions& opt) {
     std::vector<report::CoverageCurve> curves;
     for (const Group& g : groups_of(res)) {
       if (g.world != w.name) continue;
-      double t_end = 0;
-      for (const auto* run : g.runs)
-        if (!run->coverage.empty()) t_end = std::max(t_end, run->coverage.back().first);
-      std::vector<std::pair<double, double>> pts;
-      for (double t = 0; t <= t_end + 1e-9; t += 1.0) {
-        std::vector<double> v;
-        for (const auto* run : g.runs) v.push_back(fraction_at(run->coverage, t));
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        pts.emplace_back(t, n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2);
-      }
+      std::vector<const std::vector<std::pair<double, double>>*> covs;
+      for (const auto* run : g.runs) covs.push_back(&run->coverage);
+      const auto pts = median_curve(covs);
       curves.push_back(report::coverage_curve(curve_name(g.explorer, g.profile), pts));
     }
     if (curves.empty()) continue;

@@ -63,6 +63,17 @@ void MapCoverage::sample(double t_s, const RunAssembly& run) {
 
 void MapCoverage::finish(double t_s, const RunAssembly& run) {
   score(t_s, run);
+  if (!team_) return;
+  // Each robot's own grid (not its team view: the fused cells it received are not its own
+  // exploring), placed by its start offset as score() places it.
+  std::vector<mapping::CellStateGrid> own;
+  own.reserve(robots_.size());
+  for (const Robot& r : robots_) own.push_back(grid_of(*run.agents[r.index])->known_snapshot(1));
+  std::vector<eval::PlacedMap> placed;
+  for (std::size_t k = 0; k < robots_.size(); ++k)
+    placed.push_back(
+        {&own[k], Pose2(run.offsets[robots_[k].index].x, run.offsets[robots_[k].index].y, 0.0)});
+  team_->overlap = eval::map_overlap(team_->truth, placed);
 }
 
 std::string MapCoverage::csv() const {

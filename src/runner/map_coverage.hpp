@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/map_overlap.hpp"
 #include "eval/map_score.hpp"
 #include "runner/run_assembly.hpp"
 
@@ -41,6 +42,9 @@ class MapCoverage {
     eval::CoverageTracker coverage{"team"};
     eval::MapScore last;
     mapping::CellStateGrid map;  ///< the last merged map, world frame
+    /// At the run's end (finish): the cells of the team's truth explored by two or more of the
+    /// robots' own grids (eval::map_overlap; issue 12 section 6).
+    eval::MapOverlap overlap;
   };
   const std::vector<Robot>& robots() const { return robots_; }
   const std::optional<Team>& team() const { return team_; }

@@ -292,6 +292,9 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
     }
     result.maps.push_back(std::move(m));
   }
+  if (const auto& team = coverage.team())
+    result.team_map = TeamMapResult{team->last, team->coverage, team->overlap};
+  result.failures = net.failure_metrics(*run);
   writer.finish(s, *run, rec, result.metrics, trackers, net, coverage, estimates);
   guard.done = true;
   return result;

@@ -8,9 +8,13 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "eval/map_overlap.hpp"
 #include "eval/map_score.hpp"
 #include "eval/run_metrics.hpp"
 #include "runner/scenario.hpp"
@@ -49,11 +53,22 @@ struct RobotMapResult {
   std::string end_detail;
 };
 
+/// The team's merged map against the truth (two or more occupancy-grid robots): what
+/// metrics.json holds as team.map, with the overlap of the robots' own grids at the end.
+struct TeamMapResult {
+  eval::MapScore score;                    ///< at the run's end
+  eval::CoverageTracker coverage{"team"};  ///< every sample, t50/t90 of the merged map
+  eval::MapOverlap overlap;                ///< cells explored by two or more robots
+};
+
 struct RunResult {
   eval::RunMetrics metrics;
   std::uint64_t state_hash = 0;  ///< the simulator's final state hash (determinism checks)
   std::int64_t steps = 0;
   std::vector<RobotMapResult> maps;  ///< robots whose map is an occupancy grid
+  std::optional<TeamMapResult> team_map;
+  /// metrics.json `failures` (team.failures injected: time to detect, to elect, cells kept).
+  std::optional<nlohmann::json> failures;
 };
 
 /// Runs the scenario. Errors (bad world, robot overlapping geometry, unknown start, an out_dir

@@ -292,8 +292,13 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
     else
       jr["exploration_end"] = {{"reason", "time_up"}, {"detail", "the run ended while exploring"}};
   }
-  if (const auto& team = coverage.team())
+  if (const auto& team = coverage.team()) {
     mj["team"]["map"] = eval::to_json(team->last, team->coverage);
+    // Cells explored by more than one robot's own grid, at the end (eval/map_overlap.hpp).
+    mj["team"]["map"]["overlap_cells"] = team->overlap.overlap_cells;
+    mj["team"]["map"]["overlap_explored_cells"] = team->overlap.explored_cells;
+    mj["team"]["map"]["overlap_fraction"] = team->overlap.overlap_fraction;
+  }
   if (auto f = net.failure_metrics(run)) mj["failures"] = std::move(*f);
   if (!coverage.empty()) write_file_atomic(path("coverage.csv"), coverage.csv());
   write_file_atomic(path("metrics.json"), mj.dump(2) + "\n");

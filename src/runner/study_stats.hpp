@@ -1,0 +1,60 @@
+// Small statistics and CSV helpers the studies share (study explore, study team): censored
+// medians (a level never reached counts as +infinity), CSV quoting, and an explored-fraction
+// curve read at a time.
+#pragma once
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace swarmmap::runner {
+
+/// The median with "never reached" as +inf (a censored median: the middle value is only finite
+/// when more than half the values are). +inf for no value.
+inline double censored_median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::infinity();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  if (n % 2 == 1) return v[n / 2];
+  return (v[n / 2 - 1] + v[n / 2]) / 2;  // inf when either is inf
+}
+
+/// A CSV field in double quotes, its quotes doubled.
+inline std::string csv_quote(const std::string& s) {
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+/// explored_fraction at time t of a run's (t_s, fraction) samples: the last sample at or before
+/// t (0 before the first), its final value after its end (the map stays when a run ends early:
+/// it ended because exploration was done).
+inline double fraction_at(const std::vector<std::pair<double, double>>& cov, double t) {
+  double f = 0.0;
+  for (const auto& [ts, v] : cov) {
+    if (ts > t + 1e-9) break;
+    f = v;
+  }
+  return f;
+}
+
+/// Per step_s from 0 to the last sample of any run, the median over the runs of fraction_at:
+/// one study curve of runs that ended at different times.
+inline std::vector<std::pair<double, double>> median_curve(
+    const std::vector<const std::vector<std::pair<double, double>>*>& runs, double step_s = 1.0) {
+  double t_end = 0;
+  for (const auto* run : runs)
+    if (!run->empty()) t_end = std::max(t_end, run->back().first);
+  std::vector<std::pair<double, double>> pts;
+  if (runs.empty()) return pts;
+  for (double t = 0; t <= t_end + 1e-9; t += step_s) {
+    std::vector<double> v;
+    for (const auto* run : runs) v.push_back(fraction_at(*run, t));
+    pts.emplace_back(t, censored_median(std::move(v)));
+  }
+  return pts;
+}
+
+}  // namespace swarmmap::runner
