@@ -51,13 +51,18 @@ int study_controllers(const StudyArgs& a) {
   return 0;
 }
 
-int study_explore(const runner::ExploreStudyOptions& o) {
-  const runner::ExploreStudyResult r = runner::run_explore_study(o);
+// The summary line of a study whose runs have sim_time_s, and its two files.
+template <class Result>
+int print_study(const char* name, const Result& r) {
   double sim = 0;
   for (const auto& run : r.runs) sim += run.sim_time_s;
-  fmt::print("study explore: {} runs, {:.0f} simulated minutes in {:.1f} s with {} jobs\n{}\n{}\n",
+  fmt::print("study {}: {} runs, {:.0f} simulated minutes in {:.1f} s with {} jobs\n{}\n{}\n", name,
              r.runs.size(), sim / 60, r.wall_time_s, r.jobs, r.markdown_path, r.csv_path);
   return 0;
+}
+
+int study_explore(const runner::ExploreStudyOptions& o) {
+  return print_study("explore", runner::run_explore_study(o));
 }
 
 int study_slam(const runner::EstimatorStudyOptions& o) {
@@ -76,12 +81,7 @@ int study_slam(const runner::EstimatorStudyOptions& o) {
 }
 
 int study_team(const runner::TeamStudyOptions& o) {
-  const runner::TeamStudyResult r = runner::run_team_study(o);
-  double sim = 0;
-  for (const auto& run : r.runs) sim += run.sim_time_s;
-  fmt::print("study team: {} runs, {:.0f} simulated minutes in {:.1f} s with {} jobs\n{}\n{}\n",
-             r.runs.size(), sim / 60, r.wall_time_s, r.jobs, r.markdown_path, r.csv_path);
-  return 0;
+  return print_study("team", runner::run_team_study(o));
 }
 
 // `study team`'s options (docs/study-team.md).

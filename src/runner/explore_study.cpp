@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <thread>
+#include <tuple>
 
 #include "core/angle.hpp"
 #include "core/atomic_file.hpp"
@@ -125,21 +126,14 @@ struct Group {
 };
 
 std::vector<Group> groups_of(const ExploreStudyResult& r) {
-  std::vector<Group> out;
-  for (const ExploreStudyRun& run : r.runs) {
-    auto it = std::find_if(out.begin(), out.end(), [&](const Group& g) {
-      return g.explorer == run.c.explorer && g.profile == run.c.profile && g.world == run.c.world;
-    });
-    if (it == out.end()) {
-      Group g;
-      g.explorer = run.c.explorer;
-      g.profile = run.c.profile;
-      g.world = run.c.world;
-      out.push_back(std::move(g));
-      it = out.end() - 1;
-    }
-    it->runs.push_back(&run);
-  }
+  std::vector<Group> out = groups_in_order<Group>(
+      r.runs,
+      [](const ExploreStudyRun& x) { return std::tuple(x.c.explorer, x.c.profile, x.c.world); },
+      [](Group& g, const ExploreStudyRun& x) {
+        g.explorer = x.c.explorer;
+        g.profile = x.c.profile;
+        g.world = x.c.world;
+      });
   for (Group& g : out) {
     std::vector<double> t50, t90, ex, acc, ff, col, ate;
     std::map<std::string, int> ends;

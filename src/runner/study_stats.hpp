@@ -57,4 +57,25 @@ inline std::vector<std::pair<double, double>> median_curve(
   return pts;
 }
 
+/// Runs grouped by a key, groups in the order their first run comes: G is default-constructible
+/// with a `runs` vector of const T*; key(run) gives a comparable key, init(group, run) fills a
+/// new group's fields from its first run.
+template <class G, class T, class Key, class Init>
+std::vector<G> groups_in_order(const std::vector<T>& items, Key key, Init init) {
+  std::vector<G> out;
+  std::vector<decltype(key(items.front()))> keys;
+  for (const T& item : items) {
+    const auto k = key(item);
+    auto it = std::find(keys.begin(), keys.end(), k);
+    std::size_t i = static_cast<std::size_t>(it - keys.begin());
+    if (it == keys.end()) {
+      keys.push_back(k);
+      out.emplace_back();
+      init(out.back(), item);
+    }
+    out[i].runs.push_back(&item);
+  }
+  return out;
+}
+
 }  // namespace swarmmap::runner

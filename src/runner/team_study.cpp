@@ -10,6 +10,7 @@
 #include <map>
 #include <numbers>
 #include <thread>
+#include <tuple>
 
 #include "core/angle.hpp"
 #include "core/atomic_file.hpp"
@@ -110,21 +111,13 @@ struct Group {
 };
 
 std::vector<Group> groups_of(const TeamStudyResult& r) {
-  std::vector<Group> out;
-  for (const TeamStudyRun& run : r.runs) {
-    auto it = std::find_if(out.begin(), out.end(), [&](const Group& g) {
-      return g.world == run.c.world && g.robots == run.c.robots && g.variant == run.c.variant;
-    });
-    if (it == out.end()) {
-      Group g;
-      g.world = run.c.world;
-      g.robots = run.c.robots;
-      g.variant = run.c.variant;
-      out.push_back(std::move(g));
-      it = out.end() - 1;
-    }
-    it->runs.push_back(&run);
-  }
+  std::vector<Group> out = groups_in_order<Group>(
+      r.runs, [](const TeamStudyRun& x) { return std::tuple(x.c.world, x.c.robots, x.c.variant); },
+      [](Group& g, const TeamStudyRun& x) {
+        g.world = x.c.world;
+        g.robots = x.c.robots;
+        g.variant = x.c.variant;
+      });
   for (Group& g : out) {
     std::vector<double> t50, t90, ex, acc, ov, by, col;
     std::map<std::string, int> ends;
