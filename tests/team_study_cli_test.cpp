@@ -138,8 +138,7 @@ TEST(StudyTeam, TinyStudyWritesRealNumbersAndTheSameFilesForAnyJobs) {
 
 void expect_bad_study(const std::vector<std::string>& extra, const std::string& needle) {
   const std::string out = make_temp_dir("team_bad");
-  std::vector<std::string> args{"study",        "team", "--out",     out, "--quiet",
-                                "--time-limit", "2",    "--fail-at", "1"};
+  std::vector<std::string> args{"study", "team", "--out", out, "--quiet", "--time-limit", "2"};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = run_cli(args);
   EXPECT_EQ(r.exit_code, 2) << needle << "\n" << r.err;
@@ -159,8 +158,12 @@ TEST(StudyTeam, BadOptionsAreOneLineAndExit2) {
   expect_bad_study({"--failure-robots", "1"}, "--failure-robots");
   expect_bad_study({"--seeds", "0"}, "--seeds");
   expect_bad_study({"--jobs", "0"}, "--jobs");
-  expect_bad_study({"--time-limit", "1", "--fail-at", "5"}, "come after the time limit");
-  expect_bad_study({"--robots", "1", "--set", "behaviour.explorer.bogus=1"}, "unknown key 'bogus'");
+  // The failures at the worlds' 25 s come after a 2 s limit; so does --fail-at 5.
+  expect_bad_study({}, "thesis-map1: the failures at 25 s come after the time limit 2 s");
+  expect_bad_study({"--fail-at", "5"}, "the failures at 5 s come after the time limit 2 s");
+  expect_bad_study(
+      {"--robots", "1", "--variants", "lossless", "--set", "behaviour.explorer.bogus=1"},
+      "unknown key 'bogus'");
 }
 
 }  // namespace
