@@ -454,14 +454,9 @@ ExploreStudyResult run_explore_study(const ExploreStudyOptions& opt) {
   res.summary_path = (fs::path(opt.out_dir) / "summary.csv").string();
   res.coverage_path = (fs::path(opt.out_dir) / "coverage.csv").string();
   res.markdown_path = (fs::path(opt.out_dir) / "study.md").string();
-  // Wall times: the one file that differs between studies of the same options.
-  std::string timing = fmt::format(
-      "# {} jobs, {:.1f} s wall for the study\nrun,sim_time_s,wall_time_s,real_time_factor\n",
-      res.jobs, res.wall_time_s);
-  for (const ExploreStudyRun& x : res.runs)
-    timing += fmt::format("{},{:.2f},{:.3f},{:.1f}\n", case_label(x.c), x.sim_time_s, x.wall_time_s,
-                          x.wall_time_s > 0 ? x.sim_time_s / x.wall_time_s : 0.0);
-  write_file_atomic((fs::path(opt.out_dir) / "timing.csv").string(), timing);
+  write_file_atomic((fs::path(opt.out_dir) / "timing.csv").string(),
+                    timing_csv(res.jobs, res.wall_time_s, res.runs,
+                               [](const ExploreStudyRun& x) { return case_label(x.c); }));
   write_file_atomic(res.coverage_path, explore_study_coverage_csv(res));
   write_file_atomic(res.summary_path, explore_study_summary_csv(res));
   write_file_atomic(res.csv_path, explore_study_csv(res));

@@ -3,6 +3,8 @@
 // curve read at a time.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <limits>
 #include <string>
@@ -55,6 +57,20 @@ inline std::vector<std::pair<double, double>> median_curve(
     pts.emplace_back(t, censored_median(std::move(v)));
   }
   return pts;
+}
+
+/// timing.csv of a study (its wall times: the one file that differs between studies of the same
+/// options): the jobs and the study's wall time, then per run label(run), its simulated and wall
+/// time and their ratio.
+template <class Run, class Label>
+std::string timing_csv(int jobs, double wall_s, const std::vector<Run>& runs, Label label) {
+  std::string t = fmt::format(
+      "# {} jobs, {:.1f} s wall for the study\nrun,sim_time_s,wall_time_s,real_time_factor\n", jobs,
+      wall_s);
+  for (const Run& x : runs)
+    t += fmt::format("{},{:.2f},{:.3f},{:.1f}\n", label(x), x.sim_time_s, x.wall_time_s,
+                     x.wall_time_s > 0 ? x.sim_time_s / x.wall_time_s : 0.0);
+  return t;
 }
 
 /// Runs grouped by a key, groups in the order their first run comes: G is default-constructible

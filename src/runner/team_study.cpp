@@ -652,13 +652,9 @@ TeamStudyResult run_team_study(const TeamStudyOptions& opt) {
   res.csv_path = (fs::path(opt.out_dir) / "study.csv").string();
   res.coverage_path = (fs::path(opt.out_dir) / "coverage.csv").string();
   res.markdown_path = (fs::path(opt.out_dir) / "study.md").string();
-  std::string timing = fmt::format(
-      "# {} jobs, {:.1f} s wall for the study\nrun,sim_time_s,wall_time_s,real_time_factor\n",
-      res.jobs, res.wall_time_s);
-  for (const TeamStudyRun& x : res.runs)
-    timing += fmt::format("{},{:.2f},{:.3f},{:.1f}\n", case_label(x.c), x.sim_time_s, x.wall_time_s,
-                          x.wall_time_s > 0 ? x.sim_time_s / x.wall_time_s : 0.0);
-  write_file_atomic((fs::path(opt.out_dir) / "timing.csv").string(), timing);
+  write_file_atomic((fs::path(opt.out_dir) / "timing.csv").string(),
+                    timing_csv(res.jobs, res.wall_time_s, res.runs,
+                               [](const TeamStudyRun& x) { return case_label(x.c); }));
   write_file_atomic(res.coverage_path, team_study_coverage_csv(res));
   write_file_atomic(res.csv_path, team_study_csv(res));
   write_file_atomic(res.markdown_path, team_study_markdown(res));
