@@ -469,6 +469,10 @@ std::vector<TeamStudyCase> team_study_cases(const TeamStudyOptions& opt,
   if (sizes.empty()) sizes = opt.full ? std::vector<int>{1, 2, 3, 5, 8} : std::vector<int>{1, 3, 5};
   std::vector<int> failing = opt.failure_robots;
   if (failing.empty()) failing = opt.full ? std::vector<int>{3, 5} : std::vector<int>{3};
+  // No failure variant wanted: no failure size (nor its lossless reference) either.
+  if (std::none_of(team_study_variants().begin() + 1, team_study_variants().end(),
+                   [&](const std::string& v) { return wanted(opt.variants, v); }))
+    failing.clear();
   std::vector<int> all = sizes;
   all.insert(all.end(), failing.begin(), failing.end());
   std::sort(all.begin(), all.end());

@@ -80,6 +80,16 @@ TEST(TeamStudyCases, TheDefaultSetAndTheFullGridAndBadNames) {
   // Full: 5 sizes lossless + 2 sizes x 3 failures, 3 seeds, per world.
   o.full = true;
   EXPECT_EQ(team_study_cases(o, {w, w}).size(), 2u * (5 + 2 * 3) * 3);
+  // Lossless only: the failure sizes add nothing; failures only: their lossless references.
+  o = {};
+  o.robots = {1};
+  o.variants = {"lossless"};
+  ASSERT_EQ(team_study_cases(o, {w}).size(), 1u);
+  o.variants = {"loss30"};
+  c = team_study_cases(o, {w});
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].robots, 3);
+  EXPECT_EQ(c[0].variant, "loss30");
   o = {};
   o.variants = {"lossles"};
   EXPECT_THROW(team_study_cases(o, {w}), Error);
