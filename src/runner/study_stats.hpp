@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <limits>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -57,6 +58,21 @@ inline std::vector<std::pair<double, double>> median_curve(
     pts.emplace_back(t, censored_median(std::move(v)));
   }
   return pts;
+}
+
+/// The number of parallel runs: `jobs`, or the core count when 0.
+inline int study_jobs(int jobs) {
+  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+/// The indices 0..n-1 by cost(i), highest first (stable): the order a study starts its runs in,
+/// so that the cores finish together; the outputs do not depend on it.
+template <class Cost>
+std::vector<int> costliest_first(std::size_t n, Cost cost) {
+  std::vector<int> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) > cost(b); });
+  return order;
 }
 
 /// timing.csv of a study (its wall times: the one file that differs between studies of the same

@@ -9,7 +9,6 @@
 #include <limits>
 #include <map>
 #include <numbers>
-#include <thread>
 #include <tuple>
 
 #include "core/angle.hpp"
@@ -551,14 +550,9 @@ TeamStudyResult run_team_study(const TeamStudyOptions& opt) {
 
   fs::create_directories(opt.out_dir);
   res.runs.resize(cases.size());
-  res.jobs =
-      opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<int> order(cases.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return case_cost(cases[a], world_of(cases[a].world)) >
-           case_cost(cases[b], world_of(cases[b].world));
-  });
+  res.jobs = study_jobs(opt.jobs);
+  const std::vector<int> order = costliest_first(
+      cases.size(), [&](int i) { return case_cost(cases[i], world_of(cases[i].world)); });
   const auto t0 = std::chrono::steady_clock::now();
   eval::run_parallel(
       static_cast<int>(cases.size()), res.jobs,
