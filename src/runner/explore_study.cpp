@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
-#include <thread>
+#include <tuple>
 
 #include "core/angle.hpp"
 #include "core/atomic_file.hpp"
@@ -19,6 +19,7 @@
 #include "report/coverage_plot.hpp"
 #include "runner/run.hpp"
 #include "runner/scenario.hpp"
+#include "runner/study_stats.hpp"
 #include "world/load_world.hpp"
 
 namespace swarmmap::runner {
@@ -107,39 +108,11 @@ double case_cost(const ExploreStudyCase& c, const ExploreStudyWorld& w) {
   return c.time_limit_s * (steps + lidar) * (c.explorer == "frontier" ? std::sqrt(area) : 1.0);
 }
 
-// The median with "never reached" as +inf (a censored median: the middle value is only finite
-// when more than half the runs reached the level).
-double median(std::vector<double> v) {
-  if (v.empty()) return kInf;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  if (n % 2 == 1) return v[n / 2];
-  return (v[n / 2 - 1] + v[n / 2]) / 2;  // inf when either is inf
-}
-
 std::string opt_s(const std::optional<double>& t) {
   return t ? fmt::format("{:.1f}", *t) : std::string();
 }
 std::string time_text(double t) {
   return std::isfinite(t) ? fmt::format("{:.0f}", t) : std::string("not reached");
-}
-
-std::string csv_quote(const std::string& s) {
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
-// explored_fraction at time t of a run: the last sample at or before t (0 before the first),
-// its final value after its end (the map stays when a run ends early: it ended because
-// exploration was done).
-double fraction_at(const std::vector<std::pair<double, double>>& cov, double t) {
-  double f = 0.0;
-  for (const auto& [ts, v] : cov) {
-    if (ts > t + 1e-9) break;
-    f = v;
-  }
-  return f;
 }
 
 struct Group {
@@ -152,21 +125,14 @@ struct Group {
 };
 
 std::vector<Group> groups_of(const ExploreStudyResult& r) {
-  std::vector<Group> out;
-  for (const ExploreStudyRun& run : r.runs) {
-    auto it = std::find_if(out.begin(), out.end(), [&](const Group& g) {
-      return g.explorer == run.c.explorer && g.profile == run.c.profile && g.world == run.c.world;
-    });
-    if (it == out.end()) {
-      Group g;
-      g.explorer = run.c.explorer;
-      g.profile = run.c.profile;
-      g.world = run.c.world;
-      out.push_back(std::move(g));
-      it = out.end() - 1;
-    }
-    it->runs.push_back(&run);
-  }
+  std::vector<Group> out = groups_in_order<Group>(
+      r.runs,
+      [](const ExploreStudyRun& x) { return std::tuple(x.c.explorer, x.c.profile, x.c.world); },
+      [](Group& g, const ExploreStudyRun& x) {
+        g.explorer = x.c.explorer;
+        g.profile = x.c.profile;
+        g.world = x.c.world;
+      });
   for (Group& g : out) {
     std::vector<double> t50, t90, ex, acc, ff, col, ate;
     std::map<std::string, int> ends;
@@ -182,13 +148,13 @@ std::vector<Group> groups_of(const ExploreStudyResult& r) {
       ++ends[run->end_reason];
       g.limit = run->c.time_limit_s;
     }
-    g.t50 = median(t50);
-    g.t90 = median(t90);
-    g.explored = median(ex);
-    g.accuracy = median(acc);
-    g.false_free = median(ff);
-    g.collisions = median(col);
-    g.ate = median(ate);
+    g.t50 = censored_median(t50);
+    g.t90 = censored_median(t90);
+    g.explored = censored_median(ex);
+    g.accuracy = censored_median(acc);
+    g.false_free = censored_median(ff);
+    g.collisions = censored_median(col);
+    g.ate = censored_median(ate);
     for (const auto& [k, n] : ends)
       g.ends += (g.ends.empty() ? "" : ", ") + fmt::format("{} {}", k, n);
   }
@@ -412,14 +378,9 @@ ExploreStudyResult run_explore_study(const ExploreStudyOptions& opt) {
 
   fs::create_directories(opt.out_dir);
   res.runs.resize(cases.size());
-  res.jobs =
-      opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<int> order(cases.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return case_cost(cases[a], world_of(cases[a].world)) >
-           case_cost(cases[b], world_of(cases[b].world));
-  });
+  res.jobs = study_jobs(opt.jobs);
+  const std::vector<int> order = costliest_first(
+      cases.size(), [&](int i) { return case_cost(cases[i], world_of(cases[i].world)); });
   const auto t0 = std::chrono::steady_clock::now();
   eval::run_parallel(
       static_cast<int>(cases.size()), res.jobs,
@@ -468,17 +429,9 @@ ExploreStudyResult run_explore_study(const ExploreStudyOptions& opt) {
     std::vector<report::CoverageCurve> curves;
     for (const Group& g : groups_of(res)) {
       if (g.world != w.name) continue;
-      double t_end = 0;
-      for (const auto* run : g.runs)
-        if (!run->coverage.empty()) t_end = std::max(t_end, run->coverage.back().first);
-      std::vector<std::pair<double, double>> pts;
-      for (double t = 0; t <= t_end + 1e-9; t += 1.0) {
-        std::vector<double> v;
-        for (const auto* run : g.runs) v.push_back(fraction_at(run->coverage, t));
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        pts.emplace_back(t, n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2);
-      }
+      std::vector<const std::vector<std::pair<double, double>>*> covs;
+      for (const auto* run : g.runs) covs.push_back(&run->coverage);
+      const auto pts = median_curve(covs);
       curves.push_back(report::coverage_curve(curve_name(g.explorer, g.profile), pts));
     }
     if (curves.empty()) continue;
@@ -495,14 +448,9 @@ ExploreStudyResult run_explore_study(const ExploreStudyOptions& opt) {
   res.summary_path = (fs::path(opt.out_dir) / "summary.csv").string();
   res.coverage_path = (fs::path(opt.out_dir) / "coverage.csv").string();
   res.markdown_path = (fs::path(opt.out_dir) / "study.md").string();
-  // Wall times: the one file that differs between studies of the same options.
-  std::string timing = fmt::format(
-      "# {} jobs, {:.1f} s wall for the study\nrun,sim_time_s,wall_time_s,real_time_factor\n",
-      res.jobs, res.wall_time_s);
-  for (const ExploreStudyRun& x : res.runs)
-    timing += fmt::format("{},{:.2f},{:.3f},{:.1f}\n", case_label(x.c), x.sim_time_s, x.wall_time_s,
-                          x.wall_time_s > 0 ? x.sim_time_s / x.wall_time_s : 0.0);
-  write_file_atomic((fs::path(opt.out_dir) / "timing.csv").string(), timing);
+  write_file_atomic((fs::path(opt.out_dir) / "timing.csv").string(),
+                    timing_csv(res.jobs, res.wall_time_s, res.runs,
+                               [](const ExploreStudyRun& x) { return case_label(x.c); }));
   write_file_atomic(res.coverage_path, explore_study_coverage_csv(res));
   write_file_atomic(res.summary_path, explore_study_summary_csv(res));
   write_file_atomic(res.csv_path, explore_study_csv(res));
