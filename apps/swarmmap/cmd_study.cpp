@@ -17,6 +17,7 @@ namespace {
 struct StudyArgs {
   std::string out;
   int jobs = 0;
+  int starts = 24;
   bool quiet = false;
   std::string profile = "thesis-webots";
   std::vector<std::string> sets, only, readings;
@@ -29,12 +30,20 @@ int study_thesis(const StudyArgs& a) {
   opt.overrides = a.sets;
   opt.only = a.only;
   opt.readings = a.readings;
+  opt.starts = a.starts;
   opt.progress = !a.quiet;
   const runner::StudyResult r = runner::run_thesis_study(opt);
   double sim = 0;
+  std::size_t runs = r.rows.size();
   for (const auto& row : r.rows) sim += row.sim_time_s;
-  fmt::print("study thesis: {} experiments, {:.0f} simulated minutes in {:.1f} s\n{}\n{}\n",
-             r.rows.size(), sim / 60, r.wall_time_s, r.markdown_path, r.csv_path);
+  for (const auto& d : r.distributions)
+    for (const auto& run : d.runs) {
+      sim += run.sim_time_s;
+      ++runs;
+    }
+  fmt::print("study thesis: {} runs, {:.0f} simulated minutes in {:.1f} s\n{}\n{}\n{}", runs,
+             sim / 60, r.wall_time_s, r.markdown_path, r.csv_path,
+             r.starts_csv_path.empty() ? "" : r.starts_csv_path + "\n");
   return 0;
 }
 
@@ -113,7 +122,12 @@ const CommandRegistration reg{
        thesis->add_option("--set", args->sets,
                           "override a key in every scenario: KEY=VALUE (repeatable)");
        thesis->add_option("--only", args->only,
-                          "run only these experiments (names as in study.csv)");
+                          "run only these experiments (names as in study.csv; ROW--starts for "
+                          "a section-6 row over sampled starts, starts for all six)");
+       thesis
+           ->add_option("--starts", args->starts,
+                        "starts sampled per ROW--starts distribution (default 24)")
+           ->check(integer_in(1, 10000));
        thesis->add_option("--readings", args->readings,
                           "run only these named readings beside the literal one (e.g. friction)");
        thesis->add_flag("--quiet", args->quiet, "no progress bar");

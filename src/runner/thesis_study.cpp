@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "core/angle.hpp"
 #include "core/atomic_file.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
@@ -15,6 +16,8 @@
 #include "eval/parallel_jobs.hpp"
 #include "runner/run.hpp"
 #include "runner/scenario.hpp"
+#include "sim/static_geometry.hpp"
+#include "world/load_world.hpp"
 
 namespace swarmmap::runner {
 
@@ -190,6 +193,13 @@ std::vector<ThesisVariant> thesis_variants(const ThesisExperiment& e) {
   return v;
 }
 
+std::vector<std::string> thesis_distribution_names() {
+  std::vector<std::string> n;
+  for (const auto& e : thesis_experiments())
+    if (e.start_section == 6) n.push_back(e.scenario + "--starts");
+  return n;
+}
+
 std::string thesis_difference(const ThesisExperiment& e, const eval::RobotMetrics& ours) {
   std::vector<std::string> missing, extra, what;
   auto has = [](const auto& list, const std::string& s) {
@@ -240,17 +250,28 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
     throw Error(
         "scenarios/thesis not found in the current directory, beside the executable or in their "
         "parents");
-  std::vector<ThesisExperiment> todo;
-  for (const auto& e : thesis_experiments())
-    if (opt.only.empty() ||
-        std::find(opt.only.begin(), opt.only.end(), e.scenario) != opt.only.end())
-      todo.push_back(e);
+  // --only: rows by name, distributions by "<row>--starts" ("starts": all of them).
+  const std::vector<std::string> dist_names = thesis_distribution_names();
+  const auto selected = [&](const std::string& name) {
+    return std::find(opt.only.begin(), opt.only.end(), name) != opt.only.end();
+  };
+  std::vector<ThesisExperiment> todo, todo_dist;
+  for (const auto& e : thesis_experiments()) {
+    if (opt.only.empty() || selected(e.scenario)) todo.push_back(e);
+    if (e.start_section == 6 && (selected(e.scenario + "--starts") || selected("starts")))
+      todo_dist.push_back(e);
+  }
   std::vector<std::string> names;
   for (const auto& e : thesis_experiments()) names.push_back(e.scenario);
+  names.insert(names.end(), dist_names.begin(), dist_names.end());
+  names.push_back("starts");
   for (const auto& o : opt.only)
-    if (std::none_of(todo.begin(), todo.end(), [&](const auto& e) { return e.scenario == o; }))
+    if (std::find(names.begin(), names.end(), o) == names.end())
       throw Error(fmt::format("study thesis: no experiment named {} (experiments: {}){}",
                               quote_text(o), fmt::join(names, ", "), did_you_mean(o, names)));
+  if (!todo_dist.empty() && opt.starts < 1)
+    throw Error(fmt::format("study thesis: --starts {} (a distribution needs at least 1 start)",
+                            opt.starts));
 
   // The runs: every row's readings (literal first). Read every scenario first, so a broken file
   // stops the study before anything runs.
@@ -258,6 +279,8 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
     ThesisExperiment experiment;
     ThesisVariant variant;
     Scenario scenario;
+    int distribution = -1;  ///< index into result.distributions, or -1 for a row's reading
+    int sample = -1;
   };
   std::vector<Job> jobs_todo;
   for (const auto& e : todo) {
@@ -277,8 +300,36 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
     }
   }
 
-  std::filesystem::create_directories(opt.out_dir);
+  // The distributions: the literal reading (with --set) from every sampled start, in free space
+  // of the row's own world for its own robot.
   StudyResult result;
+  for (const auto& e : todo_dist) {
+    const Scenario base = load_scenario(
+        (std::filesystem::path(*dir) / (e.scenario + ".yaml")).string(), opt.overrides);
+    if (base.robots.size() != 1) throw Error(base.path, 0, "a thesis scenario has one robot");
+    const world::LoadedWorld w = world::load_world(base.world, base.world_load);
+    StartDistribution d;
+    d.experiment = e;
+    d.box = section6_start_box(w.world);
+    d.seed = opt.starts_seed;
+    const std::vector<Pose2> starts =
+        sample_starts(d.box, opt.starts, d.seed, sim::StaticGeometry(w.world),
+                      base.robots[0].loaded.description.body_radius_m);
+    const int di = static_cast<int>(result.distributions.size());
+    for (int k = 0; k < static_cast<int>(starts.size()); ++k) {
+      StartRun run;
+      run.sample = k;
+      run.start = starts[k];
+      d.runs.push_back(run);
+      Scenario sc = base;
+      sc.robots[0].start.clear();
+      sc.robots[0].start_pose = starts[k];
+      jobs_todo.push_back({e, {"starts", "", {}}, std::move(sc), di, k});
+    }
+    result.distributions.push_back(std::move(d));
+  }
+
+  std::filesystem::create_directories(opt.out_dir);
   result.rows.resize(jobs_todo.size());
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
   // Longest runs first (simulated steps), so two cores finish together; the rows keep the
@@ -292,6 +343,7 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) > cost(b); });
   const auto name_of = [&](int i) {
     const Job& j = jobs_todo[i];
+    if (j.distribution >= 0) return fmt::format("{}--starts/{}", j.experiment.scenario, j.sample);
     return j.variant.name == "literal" ? j.experiment.scenario
                                        : j.experiment.scenario + "--" + j.variant.name;
   };
@@ -300,15 +352,26 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
       static_cast<int>(jobs_todo.size()), jobs,
       [&](int k) {
         const int i = order[k];
-        StudyRow& row = result.rows[i];
-        row.experiment = jobs_todo[i].experiment;
-        row.variant = jobs_todo[i].variant.name;
-        row.run_dir = (std::filesystem::path(opt.out_dir) / name_of(i)).string();
+        const Job& job = jobs_todo[i];
         RunOptions ro;
+        if (job.distribution >= 0) {
+          // A start of a distribution: the simulation and its metrics, no run directory.
+          const RunResult r = run_scenario(job.scenario, ro);
+          StartRun& run = result.distributions[job.distribution].runs[job.sample];
+          run.ours = r.metrics.robots.front();
+          run.sim_time_s = r.metrics.sim_time_s;
+          run.matches = thesis_difference(job.experiment, run.ours).empty();
+          run.within_bound = within_bound(job.experiment, run.ours.thesis_error_pct_max);
+          return;
+        }
+        StudyRow& row = result.rows[i];
+        row.experiment = job.experiment;
+        row.variant = job.variant.name;
+        row.run_dir = (std::filesystem::path(opt.out_dir) / name_of(i)).string();
         ro.out_dir = row.run_dir;
-        const RunResult r = run_scenario(jobs_todo[i].scenario, ro);
+        const RunResult r = run_scenario(job.scenario, ro);
         if (r.metrics.robots.empty())
-          throw Error(jobs_todo[i].scenario.path, 0, "the scenario has no robot");
+          throw Error(job.scenario.path, 0, "the scenario has no robot");
         row.ours = r.metrics.robots.front();
         row.sim_time_s = r.metrics.sim_time_s;
         row.wall_time_s = r.metrics.wall_time_s;
@@ -317,9 +380,15 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
       opt.progress ? std::function<void(const eval::JobProgress&)>(eval::print_progress_bar)
                    : nullptr);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The rows' slots of the distributions' jobs stay empty: drop them (the rows keep their order).
+  std::erase_if(result.rows, [](const StudyRow& r) { return r.run_dir.empty(); });
   result.markdown_path = (std::filesystem::path(opt.out_dir) / "study.md").string();
   result.csv_path = (std::filesystem::path(opt.out_dir) / "study.csv").string();
   write_file_atomic(result.csv_path, thesis_study_csv(result));
+  if (!result.distributions.empty()) {
+    result.starts_csv_path = (std::filesystem::path(opt.out_dir) / "starts.csv").string();
+    write_file_atomic(result.starts_csv_path, thesis_starts_csv(result));
+  }
   write_file_atomic(result.markdown_path, thesis_study_markdown(result));
   return result;
 }
@@ -398,92 +467,189 @@ std::string thesis_study_summary(const std::vector<StudyRow>& all_rows) {
 }
 
 namespace {
+// Collision episodes by kind: "no collision", "1 crash", "2 crashes, 1 graze".
+std::string contacts_text(std::int64_t grazes, std::int64_t crashes) {
+  if (grazes + crashes == 0) return "no collision";
+  std::vector<std::string> parts;
+  if (crashes > 0) parts.push_back(fmt::format("{} crash{}", crashes, crashes == 1 ? "" : "es"));
+  if (grazes > 0) parts.push_back(fmt::format("{} graze{}", grazes, grazes == 1 ? "" : "s"));
+  return fmt::format("{}", fmt::join(parts, ", "));
+}
+
 std::string cell_of(const StudyRow& r) {
-  return fmt::format("{} ({}); {} coll.; {:.3g} %", sections_text(r.ours),
-                     r.ours.sections_entered.size(), r.ours.collisions,
-                     r.ours.thesis_error_pct_max);
+  return fmt::format("{} ({}); {}; {:.3g} %", sections_text(r.ours), r.ours.sections_entered.size(),
+                     contacts_text(r.ours.grazes, r.ours.crashes), r.ours.thesis_error_pct_max);
+}
+
+std::string thesis_text(const ThesisExperiment& e) {
+  return fmt::format("{} ({}); {}; {} ({})", fmt::join(e.thesis_section_set, ", "),
+                     e.thesis_sections, e.thesis_collisions ? "collisions" : "no collision",
+                     bound_text(e), e.seed_lines);
+}
+}  // namespace
+
+namespace {
+const StartDistribution* distribution_of(const StudyResult& res, const std::string& scenario) {
+  for (const auto& d : res.distributions)
+    if (d.experiment.scenario == scenario) return &d;
+  return nullptr;
+}
+
+int matching_runs(const StartDistribution& d) {
+  int n = 0;
+  for (const auto& r : d.runs) n += r.matches ? 1 : 0;
+  return n;
+}
+
+std::string pct(int k, std::size_t n) {
+  return n == 0 ? "-" : fmt::format("{:.0f} %", 100.0 * k / static_cast<double>(n));
 }
 }  // namespace
 
 std::string thesis_study_markdown(const StudyResult& res) {
   std::string m = "# The thesis study: chapter 9 rerun\n\n";
   double sim = 0;
+  std::size_t start_runs = 0;
   for (const auto& r : res.rows) sim += r.sim_time_s;
+  for (const auto& d : res.distributions)
+    for (const auto& r : d.runs) {
+      sim += r.sim_time_s;
+      ++start_runs;
+    }
   m += fmt::format("{} runs, {:.0f} simulated minutes in {:.1f} s of wall time.\n\n",
-                   res.rows.size(), sim / 60.0, res.wall_time_s);
-  // The row table: one line per experiment, its readings side by side.
-  std::vector<std::string> names;
-  std::vector<std::pair<std::string, std::string>> meanings;
-  for (const auto& r : res.rows)
-    if (std::find(names.begin(), names.end(), r.variant) == names.end()) {
-      names.push_back(r.variant);
-      for (const auto& v : thesis_variants(r.experiment))
-        if (v.name == r.variant) meanings.emplace_back(v.name, v.meaning);
-    }
-  m += "## Row table\n\nEach cell: sections entered (count); collision episodes; max "
-       "accumulated error. Verdict: the literal reading against the thesis (same sections, "
-       "collisions seen or not); cause: what differs, and which named reading gives the "
-       "thesis's conclusion instead. Readings:\n\n";
-  for (const auto& [n, meaning] : meanings) m += fmt::format("- `{}`: {}\n", n, meaning);
-  m += "\n| experiment | thesis (seed lines) |";
-  for (const auto& n : names) m += " " + n + " |";
-  m += " verdict | cause |\n|---|---|";
-  for (std::size_t i = 0; i < names.size(); ++i) m += "---|";
-  m += "---|---|\n";
-  std::vector<std::string> done;
-  for (const auto& lit : res.rows) {
-    const auto& e = lit.experiment;
-    if (lit.variant != "literal") continue;
-    m += fmt::format("| {} | {} ({}); {}; {} ({}) |", e.scenario,
-                     fmt::join(e.thesis_section_set, ", "), e.thesis_sections,
-                     e.thesis_collisions ? "collisions" : "no collision", bound_text(e),
-                     e.seed_lines);
-    std::vector<std::string> matching;
-    for (const auto& n : names) {
-      const StudyRow* found = nullptr;
-      for (const auto& r : res.rows)
-        if (r.experiment.scenario == e.scenario && r.variant == n) found = &r;
-      // Appended piece by piece: GCC 12's -Wrestrict misreads `" " + string&&` here (a false
-      // positive of its memcpy overlap check).
-      if (found) {
-        m += ' ';
-        m += cell_of(*found);
-        m += " |";
-      } else {
-        m += " - |";
+                   res.rows.size() + start_runs, sim / 60.0, res.wall_time_s);
+  if (!res.rows.empty()) {
+    // The row table: one line per experiment, its readings side by side.
+    std::vector<std::string> names;
+    std::vector<std::pair<std::string, std::string>> meanings;
+    for (const auto& r : res.rows)
+      if (std::find(names.begin(), names.end(), r.variant) == names.end()) {
+        names.push_back(r.variant);
+        for (const auto& v : thesis_variants(r.experiment))
+          if (v.name == r.variant) meanings.emplace_back(v.name, v.meaning);
       }
-      if (found && n != "literal" && thesis_difference(e, found->ours).empty())
-        matching.push_back(n);
+    m += "## Row table\n\nEach cell: sections entered, in order of first entry (count); "
+         "collision episodes by kind (a crash stops the body, a graze slides along; "
+         "docs/metrics.md); max accumulated error. Verdict: the literal reading against the "
+         "thesis (the same set of sections, collisions seen or not); cause: what differs, and "
+         "which named reading gives the thesis's conclusion instead; for a section-6 row whose "
+         "distribution over starts ran, how many of its starts give the thesis's conclusion. "
+         "Readings:\n\n";
+    for (const auto& [n, meaning] : meanings) m += fmt::format("- `{}`: {}\n", n, meaning);
+    m += "\n| experiment | thesis (seed lines) |";
+    for (const auto& n : names) m += " " + n + " |";
+    m += " verdict | cause |\n|---|---|";
+    for (std::size_t i = 0; i < names.size(); ++i) m += "---|";
+    m += "---|---|\n";
+    for (const auto& lit : res.rows) {
+      const auto& e = lit.experiment;
+      if (lit.variant != "literal") continue;
+      m += fmt::format("| {} | {} |", e.scenario, thesis_text(e));
+      std::vector<std::string> matching;
+      for (const auto& n : names) {
+        const StudyRow* found = nullptr;
+        for (const auto& r : res.rows)
+          if (r.experiment.scenario == e.scenario && r.variant == n) found = &r;
+        // Appended piece by piece: GCC 12's -Wrestrict misreads `" " + string&&` here (a false
+        // positive of its memcpy overlap check).
+        if (found) {
+          m += ' ';
+          m += cell_of(*found);
+          m += " |";
+        } else {
+          m += " - |";
+        }
+        if (found && n != "literal" && thesis_difference(e, found->ours).empty())
+          matching.push_back(n);
+      }
+      const std::string diff = thesis_difference(e, lit.ours);
+      std::string cause = diff.empty() ? "-" : diff;
+      if (!diff.empty())
+        cause += matching.empty()
+                     ? "; no named reading gives the thesis's sections"
+                     : fmt::format("; the thesis's conclusion with {}", fmt::join(matching, ", "));
+      if (const StartDistribution* d = distribution_of(res, e.scenario))
+        cause += fmt::format(
+            "; over {} starts in Figure 61's box the thesis's conclusion from {} "
+            "({})",
+            d->runs.size(), matching_runs(*d), pct(matching_runs(*d), d->runs.size()));
+      m += fmt::format(" {} | {} |\n", diff.empty() ? "same conclusion" : "differs", cause);
     }
-    const std::string diff = thesis_difference(e, lit.ours);
-    std::string cause = diff.empty() ? "-" : diff;
-    if (!diff.empty())
-      cause += matching.empty()
-                   ? "; no named reading gives the thesis's sections"
-                   : fmt::format("; the thesis's conclusion with {}", fmt::join(matching, ", "));
-    m += fmt::format(" {} | {} |\n", diff.empty() ? "same conclusion" : "differs", cause);
+    m += "\n## Every run\n\n";
+    m += "| experiment | reading | proto | sensor | start | min | sections (thesis) | sections "
+         "(ours) | max error % (thesis) | max error % (ours) | position error max m | collisions "
+         "(thesis) | collisions (ours) | grazes / crashes | nodes |\n";
+    m += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& r : res.rows) {
+      const auto& e = r.experiment;
+      m += fmt::format(
+          "| {} | {} | {} | {} | {} | {} | {} ({}) | {} ({}) | {} | {:.3f}{} | {:.3f} | {} | {} | "
+          "{} / {} | {} |\n",
+          e.scenario, r.variant, e.prototype, e.sensor, e.start_section, e.minutes,
+          e.thesis_sections, e.thesis_sections_text, r.ours.sections_entered.size(),
+          sections_text(r.ours), bound_text(e), r.ours.thesis_error_pct_max,
+          within_bound(e, r.ours.thesis_error_pct_max) ? "" : " (outside)",
+          r.ours.position_error_m_max, e.thesis_collisions ? "yes" : "none reported",
+          r.ours.collisions, r.ours.grazes, r.ours.crashes, r.ours.nodes);
+    }
+    m += "\n## Summary (literal readings)\n\n" + thesis_study_summary(res.rows);
+    m += "\nEach run's directory (metrics.json, plots, report.html) is beside this file, named "
+         "after the experiment (and `--reading` for the named alternatives).\n";
   }
-  m += "\n## Every run\n\n";
-  m += "| experiment | reading | proto | sensor | start | min | sections (thesis) | sections "
-       "(ours) | "
-       "max error % (thesis) | max error % (ours) | position error max m | collisions (thesis) | "
-       "collisions (ours) | nodes |\n";
-  m += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : res.rows) {
-    const auto& e = r.experiment;
+  m += thesis_starts_markdown(res);
+  return m;
+}
+
+std::string thesis_starts_markdown(const StudyResult& res) {
+  if (res.distributions.empty()) return "";
+  const StartBox& box = res.distributions.front().box;
+  std::string m = fmt::format(
+      "\n## Section-6 starts: each row over Figure 61's uncertainty\n\n"
+      "The thesis shows its section-6 start only in a picture (Figure 61, l.980 and l.1092). "
+      "Each row below was run, literal reading, from {} starts sampled in the box ({:.2f} m, "
+      "{:.2f} m, {:.0f} deg) +- ({:.2f} m, {:.2f} m, {:.0f} deg) (docs/study-thesis.md gives "
+      "the reasoning): a Latin hypercube, seed {}, every start's body at least {:.2f} m from "
+      "every obstacle. starts.csv lists every start and its outcome; those runs write no run "
+      "directory. An outcome: the sections entered in order of first entry, collided or not, "
+      "the max accumulated error on the thesis's side of its bound or not.\n",
+      res.distributions.front().runs.size(), box.nominal.x(), box.nominal.y(),
+      rad2deg(box.nominal.yaw), box.half_x_m, box.half_y_m, rad2deg(box.half_yaw_rad),
+      res.distributions.front().seed, kStartClearance_m);
+  for (const auto& d : res.distributions) {
+    const auto& e = d.experiment;
+    int within = 0, both = 0;
+    for (const auto& r : d.runs) {
+      within += r.within_bound ? 1 : 0;
+      both += r.matches && r.within_bound ? 1 : 0;
+    }
+    const int k = matching_runs(d);
     m += fmt::format(
-        "| {} | {} | {} | {} | {} | {} | {} ({}) | {} ({}) | {} | {:.3f}{} | {:.3f} | {} | {} | {} "
-        "|\n",
-        e.scenario, r.variant, e.prototype, e.sensor, e.start_section, e.minutes, e.thesis_sections,
-        e.thesis_sections_text, r.ours.sections_entered.size(), sections_text(r.ours),
-        bound_text(e), r.ours.thesis_error_pct_max,
-        within_bound(e, r.ours.thesis_error_pct_max) ? "" : " (outside)",
-        r.ours.position_error_m_max, e.thesis_collisions ? "yes" : "none reported",
-        r.ours.collisions, r.ours.nodes);
+        "\n### {}\n\nThe thesis: {}. The thesis's conclusion (its set of sections, collisions "
+        "seen or not) from {} of {} starts ({}); with the max error also on its side of {}: "
+        "{} of {} ({}). Error on its side of the bound from {} starts.\n\n",
+        e.scenario, thesis_text(e), k, d.runs.size(), pct(k, d.runs.size()), bound_text(e), both,
+        d.runs.size(), pct(both, d.runs.size()), within);
+    m += fmt::format(
+        "| sections entered, in order | collided | max error {} | runs | share | collision "
+        "episodes per run | grazes / crashes (all its runs) | max error % | the thesis's "
+        "conclusion |\n|---|---|---|---|---|---|---|---|---|\n",
+        bound_text(e));
+    // "a" or "a .. b" (a range over the outcome's runs).
+    auto range = [](const std::string& a, const std::string& b) {
+      return a == b ? a : a + " .. " + b;
+    };
+    for (const StartOutcome& o : start_outcomes(d.runs)) {
+      m += fmt::format(
+          "| {} | {} | {} | {} | {} | {} | {} / {} | {} | {} |\n",
+          o.sections.empty() ? "none" : fmt::format("{}", fmt::join(o.sections, ", ")),
+          o.collided ? "yes" : "no", o.within_bound ? "yes" : "no", o.runs,
+          pct(o.runs, d.runs.size()),
+          range(std::to_string(o.collisions_min), std::to_string(o.collisions_max)), o.grazes,
+          o.crashes,
+          range(fmt::format("{:.3g}", o.error_min_pct), fmt::format("{:.3g}", o.error_max_pct)),
+          o.matches ? "yes" : "no");
+    }
   }
-  m += "\n## Summary (literal readings)\n\n" + thesis_study_summary(res.rows);
-  m += "\nEach run's directory (metrics.json, plots, report.html) is beside this file, named after "
-       "the experiment (and `--reading` for the named alternatives).\n";
   return m;
 }
 
@@ -508,6 +674,28 @@ std::string thesis_study_csv(const StudyResult& res) {
         r.ours.position_error_m_max, r.ours.ate_rmse_m, e.thesis_collisions ? "true" : "false",
         r.ours.collisions, r.ours.nodes, r.ours.distance_m, r.sim_time_s, r.wall_time_s, r.variant);
   }
+  return c;
+}
+
+}  // namespace swarmmap::runner
+
+namespace swarmmap::runner {
+
+std::string thesis_starts_csv(const StudyResult& res) {
+  // The start pose in shortest round-trip form: `--set robots.0.start=[x, y, yaw]` reruns it.
+  std::string c =
+      "experiment,sample,x_m,y_m,yaw_rad,sections_list,collisions,grazes,crashes,thesis_error_"
+      "pct_max,position_error_m_max,matches_thesis,within_thesis_bound\n";
+  for (const auto& d : res.distributions)
+    for (const auto& r : d.runs) {
+      std::string list;
+      for (const auto& s : r.ours.sections_entered) list += (list.empty() ? "" : " ") + s.section;
+      c += fmt::format("{},{},{},{},{},{},{},{},{},{:.6f},{:.6f},{},{}\n", d.experiment.scenario,
+                       r.sample, r.start.x(), r.start.y(), r.start.yaw, list, r.ours.collisions,
+                       r.ours.grazes, r.ours.crashes, r.ours.thesis_error_pct_max,
+                       r.ours.position_error_m_max, r.matches ? "true" : "false",
+                       r.within_bound ? "true" : "false");
+    }
   return c;
 }
 

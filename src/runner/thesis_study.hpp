@@ -3,10 +3,12 @@
 // thesis's, and a generated summary of where they agree and where they differ.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "eval/run_metrics.hpp"
+#include "runner/thesis_study_starts.hpp"
 
 namespace swarmmap::runner {
 
@@ -55,22 +57,41 @@ struct StudyOptions {
   int jobs = 0;                        ///< 0 = the core count
   std::vector<std::string> overrides;  ///< --set applied to every scenario (e.g. seed=3)
   bool progress = true;
-  /// Only these experiments (scenario stems); empty = all twelve.
+  /// Only these experiments (scenario stems), distributions over starts ("<row>--starts" for a
+  /// section-6 row, "starts" for all six); empty = all twelve rows, no distribution.
   std::vector<std::string> only;
+  /// Starts sampled per distribution (sample_starts(), seed starts_seed).
+  int starts = 24;
+  std::uint64_t starts_seed = 1;
   /// Run the named alternatives of every row beside the literal reading.
   bool variants = true;
   /// Only these named alternatives beside the literal reading (empty = all of them).
   std::vector<std::string> readings;
 };
 
-struct StudyResult {
-  std::vector<StudyRow> rows;
-  double wall_time_s = 0.0;
-  std::string markdown_path, csv_path;
+/// A section-6 row run from every start of a sample of section6_start_box(), literal reading,
+/// metrics only (no run directory).
+struct StartDistribution {
+  ThesisExperiment experiment;
+  StartBox box;
+  std::uint64_t seed = 1;
+  std::vector<StartRun> runs;  ///< in sample order
 };
 
-/// Runs the study and writes study.md and study.csv into out_dir (each run's directory under
-/// out_dir/<scenario>/). Errors (a scenario missing or broken) are swarmmap::Error.
+/// The distributions that exist: "<row>--starts" for every row starting in section 6.
+std::vector<std::string> thesis_distribution_names();
+
+struct StudyResult {
+  std::vector<StudyRow> rows;
+  std::vector<StartDistribution> distributions;
+  double wall_time_s = 0.0;
+  std::string markdown_path, csv_path;
+  std::string starts_csv_path;  ///< starts.csv, when a distribution ran
+};
+
+/// Runs the study and writes study.md and study.csv into out_dir (each row's run directory under
+/// out_dir/<scenario>/; the distributions' runs write none, starts.csv lists them). Errors (a
+/// scenario missing or broken) are swarmmap::Error.
 StudyResult run_thesis_study(const StudyOptions& options);
 
 /// The summary paragraph, generated from the rows (laser vs sonar, collisions, differences).
@@ -80,5 +101,9 @@ std::string thesis_study_summary(const std::vector<StudyRow>& rows);
 std::string thesis_difference(const ThesisExperiment& e, const eval::RobotMetrics& ours);
 std::string thesis_study_markdown(const StudyResult& result);
 std::string thesis_study_csv(const StudyResult& result);
+/// One line per start run: distribution, sample, start pose, sections, contacts, error, match.
+std::string thesis_starts_csv(const StudyResult& result);
+/// The study.md section of the distributions (empty when none ran).
+std::string thesis_starts_markdown(const StudyResult& result);
 
 }  // namespace swarmmap::runner
