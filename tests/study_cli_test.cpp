@@ -2,8 +2,13 @@
 // controller study scores every follower on the same routes.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <numbers>
 #include <sstream>
 
 #include "cli_harness.hpp"
@@ -77,6 +82,104 @@ TEST(StudyThesis, UnknownExperimentAndBadOverrideAreBadInput) {
       {"study", "thesis", "--set", "duration_s=-5", "--quiet", "--out", make_temp_dir("bad")});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("duration_s"), std::string::npos) << r.err;
+}
+
+// Issue 15 s. 5: a section-6 row over sampled starts. Run twice, the same starts and outcomes;
+// the outcome table's runs add up to the sample and agree with starts.csv; a start rerun on its
+// own with `swarmmap run` gives the same sections, contacts and error.
+TEST(StudyThesis, Section6StartsDistributionAddsUpAndReproducesItsRuns) {
+  const std::string a = make_temp_dir("starts-a"), b = make_temp_dir("starts-b");
+  for (const auto& out : {a, b}) {
+    const auto r = run_cli({"study", "thesis", "--out", out, "--only", "p1-sonar-s6-5min--starts",
+                            "--starts", "4", "--set", "duration_s=120", "--quiet", "--jobs", "2"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("study thesis: 4 runs, 8 simulated minutes"), std::string::npos) << r.out;
+  }
+  const std::string csv_text = slurp(a + "/starts.csv");
+  EXPECT_EQ(csv_text, slurp(b + "/starts.csv"));
+  // study.md: identical but for its wall-time line.
+  auto without_wall = [](const std::string& md) {
+    std::string out;
+    for (const auto& l : lines_of(md))
+      if (l.find("s of wall time") == std::string::npos) out += l + "\n";
+    return out;
+  };
+  const std::string md = slurp(a + "/study.md");
+  EXPECT_EQ(without_wall(md), without_wall(slurp(b + "/study.md")));
+  // The distribution's runs write no run directory and no row of study.csv.
+  EXPECT_FALSE(std::filesystem::exists(a + "/p1-sonar-s6-5min"));
+  EXPECT_EQ(lines_of(slurp(a + "/study.csv")).size(), 1u);
+
+  const auto rows = lines_of(csv_text);
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].rfind("experiment,sample,x_m,y_m,yaw_rad,sections_list,collisions,grazes,", 0),
+            0u);
+  // Outcomes recomputed from starts.csv: sections in order, collided, error within the bound.
+  std::map<std::string, int> outcomes;
+  int matching = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto f = csv_fields(rows[i]);
+    ASSERT_EQ(f.size(), 13u) << rows[i];
+    EXPECT_EQ(f[0], "p1-sonar-s6-5min");
+    EXPECT_EQ(f[1], std::to_string(i - 1));
+    // Inside Figure 61's box: (-1.40, -1.90) +- 0.15 m, 90 +- 10 deg.
+    EXPECT_LE(std::abs(std::stod(f[2]) + 1.40), 0.15 + 1e-9) << rows[i];
+    EXPECT_LE(std::abs(std::stod(f[3]) + 1.90), 0.15 + 1e-9) << rows[i];
+    EXPECT_LE(std::abs(std::stod(f[4]) - 1.5708), 10 * std::numbers::pi / 180 + 1e-9) << rows[i];
+    EXPECT_EQ(std::stoi(f[6]), std::stoi(f[7]) + std::stoi(f[8])) << rows[i];
+    std::string sections = f[5];
+    for (char& c : sections)
+      if (c == ' ') c = ',';
+    const bool collided = std::stoi(f[6]) > 0;
+    // The thesis's conclusion for this row: sections 6 and 7, collisions seen.
+    EXPECT_EQ(f[11] == "true", f[5] == "6 7" && collided) << rows[i];
+    matching += f[11] == "true" ? 1 : 0;
+    // The thesis's bound: > 20 %.
+    EXPECT_EQ(f[12] == "true", std::stod(f[9]) > 20.0) << rows[i];
+    ++outcomes[sections + (collided ? "|yes" : "|no") + (f[12] == "true" ? "|yes" : "|no")];
+  }
+  EXPECT_NE(md.find(fmt::format("from {} of 4 starts", matching)), std::string::npos) << md;
+  int total = 0;
+  for (const auto& [key, n] : outcomes) {
+    total += n;
+    // The outcome's row of the table: "| 6, 7 | yes | no | 4 | 100 % |".
+    std::string sec = key.substr(0, key.find('|')), rest = key.substr(key.find('|'));
+    std::string listed;
+    for (char c : sec) listed += c == ',' ? std::string(", ") : std::string(1, c);
+    std::string cells = rest;
+    for (std::size_t p = 0; (p = cells.find('|', p)) != std::string::npos; p += 3)
+      cells.replace(p, 1, " | ");
+    const std::string row =
+        fmt::format("| {}{} | {} | {:.0f} % |", listed, cells, n, 100.0 * n / 4);
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+  }
+  EXPECT_EQ(total, 4);
+
+  // Sample 1 rerun on its own from its start as written in starts.csv: the same outcome.
+  const auto f = csv_fields(rows[2]);
+  const std::string run_dir = make_temp_dir("starts-run");
+  const auto r = run_cli({"run", "scenarios/thesis/p1-sonar-s6-5min.yaml", "--out", run_dir,
+                          "--force", "--set", "duration_s=120", "--set",
+                          fmt::format("robots.0.start=[{}, {}, {}]", f[2], f[3], f[4])});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = read_metrics(run_dir)["robots"][0];
+  std::string sections;
+  for (const auto& e : m["sections_entered"]) {
+    if (!sections.empty()) sections += ' ';
+    sections += e["section"].get<std::string>();
+  }
+  EXPECT_EQ(sections, f[5]);
+  EXPECT_EQ(m["collisions"].get<int>(), std::stoi(f[6]));
+  EXPECT_EQ(m["grazes"].get<int>(), std::stoi(f[7]));
+  EXPECT_EQ(m["crashes"].get<int>(), std::stoi(f[8]));
+  EXPECT_EQ(fmt::format("{:.6f}", m["thesis_error_pct_max"].get<double>()), f[9]);
+
+  // A section-1 row has no distribution.
+  const auto bad = run_cli({"study", "thesis", "--only", "p1-sonar-s1-5min--starts", "--quiet",
+                            "--out", make_temp_dir("starts-bad")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("p1-sonar-s1-5min--starts"), std::string::npos) << bad.err;
+  for (const auto& d : {a, b, run_dir}) std::filesystem::remove_all(d);
 }
 
 TEST(StudyControllers, EveryControllerReachesEveryGoalWithoutCollision) {
