@@ -130,19 +130,20 @@ TEST(StudyThesis, Section6StartsDistributionAddsUpAndReproducesItsRuns) {
     std::string sections = f[5];
     for (char& c : sections)
       if (c == ' ') c = ',';
-    const bool collided = std::stoi(f[6]) > 0;
-    // The thesis's conclusion for this row: sections 6 and 7, collisions seen.
-    EXPECT_EQ(f[11] == "true", f[5] == "6 7" && collided) << rows[i];
+    const bool crashed = std::stoi(f[8]) > 0, grazed = std::stoi(f[7]) > 0;
+    // The thesis's conclusion for this row: sections 6 and 7, collisions seen (crashes).
+    EXPECT_EQ(f[11] == "true", f[5] == "6 7" && crashed) << rows[i];
     matching += f[11] == "true" ? 1 : 0;
     // The thesis's bound: > 20 %.
     EXPECT_EQ(f[12] == "true", std::stod(f[9]) > 20.0) << rows[i];
-    ++outcomes[sections + (collided ? "|yes" : "|no") + (f[12] == "true" ? "|yes" : "|no")];
+    ++outcomes[sections + (crashed ? "|yes" : "|no") + (grazed ? "|yes" : "|no") +
+               (f[12] == "true" ? "|yes" : "|no")];
   }
   EXPECT_NE(md.find(fmt::format("from {} of 4 starts", matching)), std::string::npos) << md;
   int total = 0;
   for (const auto& [key, n] : outcomes) {
     total += n;
-    // The outcome's row of the table: "| 6, 7 | yes | no | 4 | 100 % |".
+    // The outcome's row of the table: "| 6, 7 | yes | no | no | 4 | 100 % |".
     std::string sec = key.substr(0, key.find('|')), rest = key.substr(key.find('|'));
     std::string listed;
     for (char c : sec) listed += c == ',' ? std::string(", ") : std::string(1, c);

@@ -213,9 +213,12 @@ std::string thesis_difference(const ThesisExperiment& e, const eval::RobotMetric
     if (!has(e.thesis_section_set, s)) extra.push_back(s);
   if (!missing.empty()) what.push_back(fmt::format("never enters {}", fmt::join(missing, ", ")));
   if (!extra.empty()) what.push_back(fmt::format("also enters {}", fmt::join(extra, ", ")));
-  if (e.thesis_collisions != (ours.collisions > 0))
-    what.push_back(e.thesis_collisions ? "no collision where the thesis saw some"
-                                       : fmt::format("{} collisions", ours.collisions));
+  // The thesis counted the collisions it saw in Webots' view: a crash (the body stopped), not a
+  // graze it slides through (issue 15 s. 5); grazes are reported beside the verdict.
+  if (e.thesis_collisions != (ours.crashes > 0))
+    what.push_back(e.thesis_collisions ? "no crash where the thesis saw collisions"
+                                       : fmt::format("{} crash{} where the thesis saw none",
+                                                     ours.crashes, ours.crashes == 1 ? "" : "es"));
   return fmt::format("{}", fmt::join(what, "; "));
 }
 
@@ -531,7 +534,8 @@ std::string thesis_study_markdown(const StudyResult& res) {
     m += "## Row table\n\nEach cell: sections entered, in order of first entry (count); "
          "collision episodes by kind (a crash stops the body, a graze slides along; "
          "docs/metrics.md); max accumulated error. Verdict: the literal reading against the "
-         "thesis (the same set of sections, collisions seen or not); cause: what differs, and "
+         "thesis (the same set of sections, collisions seen or not, a collision seen being a "
+         "crash: the thesis counted what it saw in Webots' view); cause: what differs, and "
          "which named reading gives the thesis's conclusion instead; for a section-6 row whose "
          "distribution over starts ran, how many of its starts give the thesis's conclusion. "
          "Readings:\n\n";
@@ -563,17 +567,23 @@ std::string thesis_study_markdown(const StudyResult& res) {
           matching.push_back(n);
       }
       const std::string diff = thesis_difference(e, lit.ours);
-      std::string cause = diff.empty() ? "-" : diff;
-      if (!diff.empty())
-        cause += matching.empty()
-                     ? "; no named reading gives the thesis's sections"
-                     : fmt::format("; the thesis's conclusion with {}", fmt::join(matching, ", "));
+      std::vector<std::string> cause;
+      if (!diff.empty()) {
+        cause.push_back(diff);
+        cause.push_back(matching.empty() ? "no named reading gives the thesis's conclusion"
+                                         : fmt::format("the thesis's conclusion with {}",
+                                                       fmt::join(matching, ", ")));
+      }
+      if (!e.thesis_collisions && lit.ours.grazes > 0)
+        cause.push_back(fmt::format("{} graze{} (not counted: the thesis would not have seen it)",
+                                    lit.ours.grazes, lit.ours.grazes == 1 ? "" : "s"));
       if (const StartDistribution* d = distribution_of(res, e.scenario))
-        cause += fmt::format(
-            "; over {} starts in Figure 61's box the thesis's conclusion from {} "
-            "({})",
-            d->runs.size(), matching_runs(*d), pct(matching_runs(*d), d->runs.size()));
-      m += fmt::format(" {} | {} |\n", diff.empty() ? "same conclusion" : "differs", cause);
+        cause.push_back(
+            fmt::format("over {} starts in Figure 61's box the thesis's conclusion from {} ({})",
+                        d->runs.size(), matching_runs(*d), pct(matching_runs(*d), d->runs.size())));
+      m +=
+          fmt::format(" {} | {} |\n", diff.empty() ? "same conclusion" : "differs",
+                      cause.empty() ? std::string("-") : fmt::format("{}", fmt::join(cause, "; ")));
     }
     m += "\n## Every run\n\n";
     m += "| experiment | reading | proto | sensor | start | min | sections (thesis) | sections "
@@ -610,7 +620,8 @@ std::string thesis_starts_markdown(const StudyResult& res) {
       "{:.2f} m, {:.0f} deg) +- ({:.2f} m, {:.2f} m, {:.0f} deg) (docs/study-thesis.md gives "
       "the reasoning): a Latin hypercube, seed {}, every start's body at least {:.2f} m from "
       "every obstacle. starts.csv lists every start and its outcome; those runs write no run "
-      "directory. An outcome: the sections entered in order of first entry, collided or not, "
+      "directory. An outcome: the sections entered in order of first entry, crashed or not, "
+      "grazed or not, "
       "the max accumulated error on the thesis's side of its bound or not.\n",
       res.distributions.front().runs.size(), box.nominal.x(), box.nominal.y(),
       rad2deg(box.nominal.yaw), box.half_x_m, box.half_y_m, rad2deg(box.half_yaw_rad),
@@ -624,15 +635,15 @@ std::string thesis_starts_markdown(const StudyResult& res) {
     }
     const int k = matching_runs(d);
     m += fmt::format(
-        "\n### {}\n\nThe thesis: {}. The thesis's conclusion (its set of sections, collisions "
-        "seen or not) from {} of {} starts ({}); with the max error also on its side of {}: "
+        "\n### {}\n\nThe thesis: {}. The thesis's conclusion (its set of sections, crashes "
+        "or none) from {} of {} starts ({}); with the max error also on its side of {}: "
         "{} of {} ({}). Error on its side of the bound from {} starts.\n\n",
         e.scenario, thesis_text(e), k, d.runs.size(), pct(k, d.runs.size()), bound_text(e), both,
         d.runs.size(), pct(both, d.runs.size()), within);
     m += fmt::format(
-        "| sections entered, in order | collided | max error {} | runs | share | collision "
-        "episodes per run | grazes / crashes (all its runs) | max error % | the thesis's "
-        "conclusion |\n|---|---|---|---|---|---|---|---|---|\n",
+        "| sections entered, in order | crashed | grazed | max error {} | runs | share | "
+        "collision episodes per run | grazes / crashes (all its runs) | max error % | the "
+        "thesis's conclusion |\n|---|---|---|---|---|---|---|---|---|---|\n",
         bound_text(e));
     // "a" or "a .. b" (a range over the outcome's runs).
     auto range = [](const std::string& a, const std::string& b) {
@@ -640,9 +651,9 @@ std::string thesis_starts_markdown(const StudyResult& res) {
     };
     for (const StartOutcome& o : start_outcomes(d.runs)) {
       m += fmt::format(
-          "| {} | {} | {} | {} | {} | {} | {} / {} | {} | {} |\n",
+          "| {} | {} | {} | {} | {} | {} | {} | {} / {} | {} | {} |\n",
           o.sections.empty() ? "none" : fmt::format("{}", fmt::join(o.sections, ", ")),
-          o.collided ? "yes" : "no", o.within_bound ? "yes" : "no", o.runs,
+          o.crashed ? "yes" : "no", o.grazed ? "yes" : "no", o.within_bound ? "yes" : "no", o.runs,
           pct(o.runs, d.runs.size()),
           range(std::to_string(o.collisions_min), std::to_string(o.collisions_max)), o.grazes,
           o.crashes,

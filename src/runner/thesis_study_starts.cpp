@@ -78,15 +78,17 @@ std::vector<StartOutcome> start_outcomes(const std::vector<StartRun>& runs) {
   for (const StartRun& r : runs) {
     std::vector<std::string> sections;
     for (const auto& e : r.ours.sections_entered) sections.push_back(e.section);
-    const bool collided = r.ours.collisions > 0;
+    const bool crashed = r.ours.crashes > 0, grazed = r.ours.grazes > 0;
     auto it = std::find_if(out.begin(), out.end(), [&](const StartOutcome& o) {
-      return o.sections == sections && o.collided == collided && o.within_bound == r.within_bound;
+      return o.sections == sections && o.crashed == crashed && o.grazed == grazed &&
+             o.within_bound == r.within_bound;
     });
     const double err = r.ours.thesis_error_pct_max;
     if (it == out.end()) {
       StartOutcome o;
       o.sections = sections;
-      o.collided = collided;
+      o.crashed = crashed;
+      o.grazed = grazed;
       o.within_bound = r.within_bound;
       o.matches = r.matches;
       o.collisions_min = o.collisions_max = r.ours.collisions;

@@ -56,11 +56,12 @@ struct StartRun {
   bool within_bound = false;  ///< the max error on the thesis's side of its bound
 };
 
-/// Runs grouped by outcome: the same sections in the same order, collided or not, and the max
-/// error on the same side of the thesis's bound.
+/// Runs grouped by outcome: the same sections in the same order, crashed or not, grazed or not,
+/// and the max error on the same side of the thesis's bound.
 struct StartOutcome {
   std::vector<std::string> sections;  ///< in order of first entry
-  bool collided = false;
+  bool crashed = false;               ///< a crash (the thesis's seen collision) in each of its runs
+  bool grazed = false;                ///< a graze in each of its runs
   bool within_bound = false;
   bool matches = false;  ///< this outcome is the thesis's conclusion
   int runs = 0;

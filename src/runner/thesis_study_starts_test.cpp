@@ -133,36 +133,41 @@ TEST(ThesisStarts, OutcomesGroupRunsAndAddUp) {
   const std::vector<StartRun> runs{
       run_with({"6", "7"}, 0, 0, 0.01, false, true),  //
       run_with({"6", "7", "5"}, 0, 0, 0.02, false, true),
-      run_with({"6", "7"}, 0, 1, 3.5, false, false),  // collided: another outcome
+      run_with({"6", "7"}, 0, 1, 3.5, false, false),  // crashed: another outcome
       run_with({"6", "7"}, 0, 0, 0.03, false, true),
       run_with({"6", "5", "8", "9"}, 0, 0, 0.5, true, true),
       run_with({"7", "6"}, 0, 0, 0.04, false, true),  // another order: another outcome
       run_with({"6", "7"}, 0, 0, 0.005, false, true),
-      run_with({"6", "7"}, 1, 2, 4.5, false, false),
+      run_with({"6", "7"}, 0, 3, 4.5, false, false),
+      run_with({"6", "7"}, 1, 2, 4.0, false, false),  // grazed as well: another outcome
   };
   const auto o = start_outcomes(runs);
-  ASSERT_EQ(o.size(), 5u);
+  ASSERT_EQ(o.size(), 6u);
   int total = 0;
   for (const auto& g : o) total += g.runs;
-  EXPECT_EQ(total, 8);
-  // Most frequent first: 6, 7 without collision (3 runs), then 6, 7 with (2), then the single
-  // ones in order of their first run.
+  EXPECT_EQ(total, 9);
+  // Most frequent first: 6, 7 without collision (3 runs), then 6, 7 crashed (2), then the
+  // single ones in order of their first run.
   EXPECT_EQ(o[0].sections, (std::vector<std::string>{"6", "7"}));
-  EXPECT_FALSE(o[0].collided);
+  EXPECT_FALSE(o[0].crashed);
   EXPECT_EQ(o[0].runs, 3);
   EXPECT_DOUBLE_EQ(o[0].error_min_pct, 0.005);
   EXPECT_DOUBLE_EQ(o[0].error_max_pct, 0.03);
-  EXPECT_TRUE(o[1].collided);
+  EXPECT_TRUE(o[1].crashed);
+  EXPECT_FALSE(o[1].grazed);
   EXPECT_EQ(o[1].runs, 2);
   EXPECT_EQ(o[1].collisions_min, 1);
   EXPECT_EQ(o[1].collisions_max, 3);
-  EXPECT_EQ(o[1].grazes, 1);
-  EXPECT_EQ(o[1].crashes, 3);
+  EXPECT_EQ(o[1].grazes, 0);
+  EXPECT_EQ(o[1].crashes, 4);
   EXPECT_FALSE(o[1].within_bound);
   EXPECT_EQ(o[2].sections, (std::vector<std::string>{"6", "7", "5"}));
   EXPECT_EQ(o[3].sections, (std::vector<std::string>{"6", "5", "8", "9"}));
   EXPECT_TRUE(o[3].matches);
   EXPECT_EQ(o[4].sections, (std::vector<std::string>{"7", "6"}));
+  EXPECT_TRUE(o[5].crashed);
+  EXPECT_TRUE(o[5].grazed);
+  EXPECT_EQ(o[5].grazes, 1);
   EXPECT_TRUE(start_outcomes({}).empty());
 }
 
