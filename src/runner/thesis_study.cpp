@@ -388,9 +388,12 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
   result.markdown_path = (std::filesystem::path(opt.out_dir) / "study.md").string();
   result.csv_path = (std::filesystem::path(opt.out_dir) / "study.csv").string();
   write_file_atomic(result.csv_path, thesis_study_csv(result));
+  const std::string starts_csv = (std::filesystem::path(opt.out_dir) / "starts.csv").string();
   if (!result.distributions.empty()) {
-    result.starts_csv_path = (std::filesystem::path(opt.out_dir) / "starts.csv").string();
+    result.starts_csv_path = starts_csv;
     write_file_atomic(result.starts_csv_path, thesis_starts_csv(result));
+  } else {
+    std::filesystem::remove(starts_csv);  // an earlier study's, which this one did not run
   }
   write_file_atomic(result.markdown_path, thesis_study_markdown(result));
   return result;
