@@ -3,10 +3,32 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
+
 namespace swarmmap::control {
 
+ThesisPidParams scaled_to_drive(const ThesisPidParams& t, const DriveLimits& d) {
+  if (!(d.wheel_radius_m > 0) || !(d.axle_m > 0) || !(t.reference_wheel_radius_m > 0) ||
+      !(t.reference_axle_m > 0))
+    throw Error("thesis_pid: wheel radius and axle must be positive");
+  // Forward: v = r w, so the same v needs w x r_ref / r. Turning: yaw rate = 2 r dw / L, so
+  // the same yaw rate needs dw x (r_ref / L_ref) / (r / L). On the reference drive both are
+  // exactly 1 and the thesis's figures are used unchanged.
+  const double k_v = t.reference_wheel_radius_m / d.wheel_radius_m;
+  const double k_w =
+      (t.reference_wheel_radius_m / t.reference_axle_m) / (d.wheel_radius_m / d.axle_m);
+  ThesisPidParams p = t;
+  p.kp *= k_w;
+  p.ki *= k_w;
+  p.kd *= k_w;
+  p.max_turn_speed_rad_s *= k_w;
+  p.max_drive_speed_rad_s *= k_v;
+  p.speed_per_cell_rad_s *= k_v;
+  return p;
+}
+
 ThesisPidFollower::ThesisPidFollower(DriveLimits drive, ThesisPidParams params)
-    : drive_(drive), p_(params) {}
+    : drive_(drive), p_(scaled_to_drive(params, drive)) {}
 
 void ThesisPidFollower::on_route_set() {
   integral_ = 0.0;
@@ -35,8 +57,8 @@ WheelCommand ThesisPidFollower::control(const FollowInput& in, bool& reached) {
     const double w = std::clamp(u, -cap, cap);
     return {-w, w};
   }
-  const double speed = std::min(
-      {to.norm() / p_.cell_size_m, p_.max_drive_speed_rad_s, drive_.max_wheel_speed_rad_s});
+  const double speed = std::min({to.norm() / p_.cell_size_m * p_.speed_per_cell_rad_s,
+                                 p_.max_drive_speed_rad_s, drive_.max_wheel_speed_rad_s});
   const double corr = std::clamp(u, -cap, cap);
   WheelCommand c{speed - corr, speed + corr};
   const double m = std::max(std::abs(c.left_rad_s), std::abs(c.right_rad_s));

@@ -12,9 +12,11 @@
 #include "agent/route_planning.hpp"
 #include "control/follower_factory.hpp"
 #include "control/route_geometry.hpp"
+#include "control/thesis_pid_follower.hpp"
 #include "core/atomic_file.hpp"
 #include "core/data_path.hpp"
 #include "core/error.hpp"
+#include "estimation/wheel_odometry.hpp"
 #include "eval/parallel_jobs.hpp"
 #include "runner/step_loop.hpp"
 #include "sim/robot_profile.hpp"
@@ -101,6 +103,13 @@ std::vector<RouteCase> route_cases() {
   return cases;
 }
 
+// What the brain believes of its drive, as a mission's followers get it (agent_state.cpp), with
+// wheels up to 8 rad/s (the thesis explorer's cruise speed) for every controller alike.
+control::DriveLimits study_drive(const RobotDescription& robot) {
+  return {robot.wheel_radius_m, estimation::believed_axle_m(robot),
+          std::min(robot.max_wheel_speed_rad_s, 8.0)};
+}
+
 ControllerTrial run_trial(const RouteCase& rc, const std::string& controller,
                           const RobotDescription& robot, double timeout_s) {
   ControllerTrial t;
@@ -114,8 +123,7 @@ ControllerTrial run_trial(const RouteCase& rc, const std::string& controller,
   sc.seed = 1;
   sim::Simulator sim(w, sc);
   const int id = sim.add_robot(robot, rc.start);
-  control::DriveLimits drive{robot.wheel_radius_m, robot.axle_length_m,
-                             std::min(robot.max_wheel_speed_rad_s, 8.0)};
+  const control::DriveLimits drive = study_drive(robot);
   auto f = control::make_follower(controller, drive);
   f->set_route(rc.waypoints);
   const control::RouteGeometry geo(rc.waypoints);
@@ -217,20 +225,27 @@ std::string controller_study_markdown(const ControllerStudyResult& r) {
       "axle centre to the planned route, sampled every 30 ms.\n\n",
       r.profile, d.body_radius_m, d.wheel_radius_m, d.axle_length_m, d.max_wheel_speed_rad_s,
       d.max_wheel_speed_rad_s * d.wheel_radius_m);
-  // The thesis PID's gains are the thesis's, for the thesis robot (0.035 m wheels, 0.14 m axle,
-  // 10 rad/s): they are not scaled to another profile, and the report says so with its ratios.
-  const RobotDescription thesis;  // the struct's defaults are the thesis robot's wheels
-  if (std::abs(d.wheel_radius_m - thesis.wheel_radius_m) > 1e-9 ||
-      std::abs(d.axle_length_m - thesis.axle_length_m) > 1e-9 ||
-      std::abs(d.max_wheel_speed_rad_s - thesis.max_wheel_speed_rad_s) > 1e-9)
+  // thesis_pid's figures are the thesis robot's; on another drive they are rescaled
+  // (control::scaled_to_drive, docs/control.md), and the report gives the factors.
+  const control::DriveLimits drive = study_drive(d);
+  const control::ThesisPidParams thesis;
+  const control::ThesisPidParams scaled = control::scaled_to_drive(thesis, drive);
+  if (scaled.kp != thesis.kp || scaled.speed_per_cell_rad_s != thesis.speed_per_cell_rad_s)
     m += fmt::format(
-        "thesis_pid keeps the thesis's gains, tuned for the thesis robot (wheel radius {:.3g} m, "
-        "axle {:.3g} m, {:.3g} rad/s): they are not scaled to this profile, whose wheel radius is "
-        "{:.2f}x, axle {:.2f}x and top wheel speed {:.2f}x the thesis robot's, so its trials here "
-        "measure the thesis controller as written on another robot, not a tuned one.\n\n",
-        thesis.wheel_radius_m, thesis.axle_length_m, thesis.max_wheel_speed_rad_s,
-        d.wheel_radius_m / thesis.wheel_radius_m, d.axle_length_m / thesis.axle_length_m,
-        d.max_wheel_speed_rad_s / thesis.max_wheel_speed_rad_s);
+        "thesis_pid's gains and speeds are the thesis's, rescaled from the thesis robot (wheel "
+        "radius {:.3g} m, axle {:.4g} m) to this profile's wheel radius {:.3g} m and axle {:.3g} "
+        "m so that the body moves and turns as the thesis robot's did: forward wheel speeds "
+        "x{:.3f} (same m/s; drive cap {:.3g} rad/s = {:.3g} m/s), PID gains and turning cap "
+        "x{:.3f} (same yaw rate per radian of heading error: kp {:.4g}, ki {:.4g}, kd {:.4g}). "
+        "The top wheel speed ({:.4g} rad/s, {:.2f}x the thesis robot's {:.3g}; {:.3g} rad/s in "
+        "this study) only bounds every command.\n\n",
+        thesis.reference_wheel_radius_m, thesis.reference_axle_m, drive.wheel_radius_m,
+        drive.axle_m, scaled.speed_per_cell_rad_s,
+        std::min(scaled.max_drive_speed_rad_s, drive.max_wheel_speed_rad_s),
+        std::min(scaled.max_drive_speed_rad_s, drive.max_wheel_speed_rad_s) * d.wheel_radius_m,
+        scaled.kp / thesis.kp, scaled.kp, scaled.ki, scaled.kd, d.max_wheel_speed_rad_s,
+        d.max_wheel_speed_rad_s / RobotDescription{}.max_wheel_speed_rad_s,
+        RobotDescription{}.max_wheel_speed_rad_s, drive.max_wheel_speed_rad_s);
   m += "| map | route | route m | controller | reached | time to goal s | tracking RMSE m | "
        "tracking max m | final error m | collisions |\n";
   m += "|---|---|---|---|---|---|---|---|---|---|\n";

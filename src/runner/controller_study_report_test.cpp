@@ -28,13 +28,17 @@ TEST(ControllerStudyReport, NamesTheProfileDrivenAndItsWheels) {
                    "0.096 m, wheels up to 93.75 rad/s = 1.5 m/s)"),
             std::string::npos)
       << m;
-  // Why thesis_pid is not retuned, with the ratios: 0.016 / 0.035, 0.096 / 0.14, 93.75 / 10.
-  EXPECT_NE(m.find("wheel radius is 0.46x, axle 0.69x and top wheel speed 9.38x"),
+  // How thesis_pid is rescaled: 0.035 / 0.016 forward, (0.035 / 0.1497) / (0.016 / 0.096) turning.
+  EXPECT_NE(m.find("forward wheel speeds x2.188 (same m/s; drive cap 8 rad/s = 0.128 m/s), PID "
+                   "gains and turning cap x1.403"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("(93.75 rad/s, 9.38x the thesis robot's 10; 8 rad/s in this study)"),
             std::string::npos)
       << m;
   const std::string t = controller_study_markdown(two_trials("thesis-webots"));
   EXPECT_NE(t.find("profile thesis-webots (body radius 0.078 m"), std::string::npos) << t;
-  EXPECT_EQ(t.find("not scaled"), std::string::npos);  // the thesis robot: its own gains
+  EXPECT_EQ(t.find("rescaled"), std::string::npos);  // the thesis robot: its own gains
 }
 
 TEST(ControllerStudyReport, ATrialThatNeverArrivedHasAnEmptyTimeToGoal) {
