@@ -1,5 +1,7 @@
 #include "eval/recorder.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,7 +20,10 @@ Recorder::Recorder(const world::World& world, std::vector<std::string> robot_nam
   // lower-left of its bounds.
   corner_ = world_.arena ? world_.arena->inner().min : world_.bounds().min;
   robots_.resize(names_.size());
-  for (PerRobot& r : robots_) r.entered.assign(world_.sections.size(), false);
+  for (PerRobot& r : robots_) {
+    r.entered.assign(world_.sections.size(), false);
+    r.dithering = DitheringDetector(config_.dithering);
+  }
   // Bounding boxes first: the polygon test then runs only for the section a robot is near.
   for (const world::Region& s : world_.sections) {
     Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
@@ -92,6 +97,22 @@ void Recorder::record_node(int robot, double time_s, std::int64_t node, const Po
   n.drift_pct = r.travelled_m > 0 ? n.position_error_m / r.travelled_m * 100.0 : 0.0;
   r.nodes.push_back(n);
   events_.push_back({time_s, robot, "node", detail, truth.position, {}});
+  // Dithering is judged on the true node positions: an evaluator's finding, not the brain's.
+  if (const auto c = r.dithering.node(time_s, truth.position)) {
+    EventData data;
+    data.num("since_s", c->start_s).num("last_node_s", c->last_s).integer("nodes", c->nodes);
+    if (c->kind == DitheringChange::Kind::Started)
+      events_.push_back(
+          {time_s, robot, "dithering_start",
+           fmt::format("{} nodes within {:g} m of ({:.3f}, {:.3f}) since {:.3f} s", c->nodes,
+                       config_.dithering.radius_m, c->where.x, c->where.y, c->start_s),
+           c->where, std::move(data)});
+    else
+      events_.push_back({time_s, robot, "dithering_end",
+                         fmt::format("left after {:.3f} s and {} nodes at ({:.3f}, {:.3f})",
+                                     c->last_s - c->start_s, c->nodes, c->where.x, c->where.y),
+                         c->where, std::move(data)});
+  }
 }
 
 void Recorder::record_collision(int robot, double time_s, const std::string& with, Vec2 point) {
@@ -153,6 +174,8 @@ RunMetrics Recorder::metrics(double sim_time_s) const {
       rm.rpe_rad_per_m = rpe.rpe_rad_per_m;
     }
     rm.node_series = r.nodes;
+    rm.dithering_s = r.dithering.dithering_s();
+    rm.dithering_episodes = r.dithering.episodes();
     m.robots.push_back(std::move(rm));
   }
   return m;

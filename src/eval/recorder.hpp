@@ -12,6 +12,7 @@
 
 #include "core/event_data.hpp"
 #include "core/pose2.hpp"
+#include "eval/dithering.hpp"
 #include "eval/run_metrics.hpp"
 #include "world/world.hpp"
 
@@ -34,6 +35,9 @@ struct RecorderConfig {
   /// Below this speed before the contact (m/s) the body had no progress to lose (a robot
   /// turning on the spot brushing a wall): a graze.
   double crash_min_speed_m_s = 0.02;
+  /// Nodes in one place (eval/dithering.hpp): dithering_start / dithering_end events and the
+  /// robots' dithering_s.
+  DitheringConfig dithering;
 };
 
 struct TrajectorySample {
@@ -47,7 +51,7 @@ struct TrajectorySample {
 struct RecordedEvent {
   double time_s = 0.0;
   int robot = 0;
-  std::string kind;  ///< "collision", "node", "emergency_brake", "mission_phase"
+  std::string kind;  ///< "collision", "node", "dithering_start", "emergency_brake", ...
   std::string detail;
   Vec2 where;      ///< true position (m), or the contact point for collisions
   EventData data;  ///< the brain's generic payload (events.jsonl `data`); empty: none
@@ -104,6 +108,7 @@ class Recorder {
     std::vector<SectionEntry> sections;
     std::vector<bool> entered;
     std::vector<NodeMetrics> nodes;
+    DitheringDetector dithering;
   };
   Vec2 to_world(int robot, const Pose2& estimate_robot_frame) const;
 

@@ -29,6 +29,8 @@ nlohmann::json to_json(const RunMetrics& m, bool with_nodes) {
     jr["rpe_m_per_m"] = r.rpe_m_per_m ? nlohmann::json(*r.rpe_m_per_m) : nlohmann::json(nullptr);
     jr["rpe_rad_per_m"] =
         r.rpe_rad_per_m ? nlohmann::json(*r.rpe_rad_per_m) : nlohmann::json(nullptr);
+    jr["dithering_s"] = r.dithering_s;
+    jr["dithering_episodes"] = r.dithering_episodes;
     if (r.navigation) {
       const NavigationMetrics& n = *r.navigation;
       jr["goal_reached"] = n.goal_reached;

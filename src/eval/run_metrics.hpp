@@ -80,6 +80,10 @@ struct RobotMetrics {
   std::optional<double> rpe_m_per_m;
   std::optional<double> rpe_rad_per_m;  ///< the same for the heading (rad per m)
   std::vector<NodeMetrics> node_series;
+  /// Time spent dithering, nodes in one place (eval/dithering.hpp, docs/metrics.md) (s), and
+  /// the number of such episodes.
+  double dithering_s = 0.0;
+  std::int64_t dithering_episodes = 0;
   std::optional<NavigationMetrics> navigation;
   std::optional<ScanToMapMetrics> scan_to_map;  ///< when enabled
 };
