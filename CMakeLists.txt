@@ -192,8 +192,9 @@ if(SWARMMAP_TESTS)
   if(cli_tests)
     add_executable(cli_tests ${cli_tests} ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_harness.cpp)
     target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    # cairo: plot tests read the written PNGs back (plot_frames_cli_test.cpp).
     target_link_libraries(cli_tests PRIVATE swarmmap_core GTest::gtest GTest::gtest_main
-                          nlohmann_json::nlohmann_json)
+                          nlohmann_json::nlohmann_json PkgConfig::CAIRO)
     target_compile_definitions(cli_tests PRIVATE SWARMMAP_ROOT="${SWARMMAP_ROOT}"
                                SWARMMAP_CLI="$<TARGET_FILE:swarmmap>")
     add_dependencies(cli_tests swarmmap)

@@ -347,6 +347,17 @@ int run_plan(const PlanOptions& o) {
   if (!o.png.empty() || !o.png3d.empty()) {
     report::RouteView v;
     v.occupancy = &lg.grid;
+    // The inflated zone: free in the map, blocked for the planner within --inflate of an
+    // obstacle (the zone the route keeps out of).
+    Grid<std::uint8_t> inflated;
+    if (o.inflate_m > 0) {
+      inflated = Grid<std::uint8_t>(lg.grid.width(), lg.grid.height(), 0);
+      for (int y = 0; y < lg.grid.height(); ++y)
+        for (int x = 0; x < lg.grid.width(); ++x)
+          inflated(x, y) = lg.grid(x, y) == 0 && !map->passable({x, y}) ? 1 : 0;
+      v.inflated = &inflated;
+      v.inflate_m = o.inflate_m;
+    }
     v.frame = lg.frame;
     v.path = path;
     v.start = r.start_used;

@@ -115,7 +115,7 @@ PixelMapping plot_estimate(const world::World& world, const std::vector<Estimate
   axes.x_label = "x, world frame (m)";
   axes.y_label = "y, world frame (m)";
   fig.set_axes(axes);
-  draw_world_faint(fig, world, {0, 0});
+  draw_world_faint(fig, world);
   const Color tc = colors::black, ec = colors::blue, lc = colors::red;
   fig.polyline(truth, tc, 1.6);
   fig.polyline(est, ec, 1.4);

@@ -346,8 +346,7 @@ void Figure::draw_frame() {
   cairo_restore(cr_);
 }
 
-void Figure::draw_legend() {
-  if (legend_.empty()) return;
+Vec2 Figure::legend_size() {
   cairo_save(cr_);
   cairo_set_font_size(cr_, 11);
   double w = 0;
@@ -356,12 +355,47 @@ void Figure::draw_legend() {
     cairo_text_extents(cr_, e.label.c_str(), &ext);
     w = std::max(w, ext.x_advance);
   }
+  cairo_restore(cr_);
   const double row = 16, pad = 6, sw = 22;
-  const double bw = w + sw + 3 * pad, bh = legend_.size() * row + pad;
+  return {w + sw + 3 * pad, legend_.size() * row + pad};
+}
+
+void Figure::make_room_for_legend() {
+  if (legend_.empty() || !have_axes_ || legend_outside_) return;
+  // A legend over the axes hides part of the data (a map's walls, a trajectory): it goes right
+  // of the frame, where draw_legend puts a legend_outside one.
+  legend_outside_ = true;
+  const Vec2 size = legend_size();
+  const int w = std::max(width_, static_cast<int>(std::ceil(plot_x0_ + plot_w_ + 12 + size.x + 6)));
+  const int h = std::max(height_, static_cast<int>(std::ceil(plot_y0_ + 6 + size.y + 6)));
+  if (w == width_ && h == height_) return;
+  cairo_surface_t* grown = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+  cairo_t* cr = cairo_create(grown);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_set_source_surface(cr, surface_, 0, 0);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_destroy(cr_);
+  cairo_surface_destroy(surface_);
+  surface_ = grown;
+  cr_ = cr;
+  width_ = w;
+  height_ = h;
+}
+
+void Figure::draw_legend() {
+  if (legend_.empty()) return;
+  cairo_save(cr_);
+  cairo_set_font_size(cr_, 11);
+  const double row = 16, pad = 6, sw = 22;
+  const Vec2 size = legend_size();
+  const double bw = size.x, bh = size.y;
   const double x0 = legend_outside_ && have_axes_
                         ? plot_x0_ + plot_w_ + 12
                         : (have_axes_ ? plot_x0_ + plot_w_ : width_) - bw - 6;
   const double y0 = (have_axes_ ? plot_y0_ : 0) + 6;
+  legend_box_ = PixelRect{x0, y0, bw, bh};
   set_color(colors::white.with_alpha(0.88));
   cairo_rectangle(cr_, x0, y0, bw, bh);
   cairo_fill_preserve(cr_);
@@ -453,6 +487,7 @@ std::string encode_png_rgba(const std::uint8_t* argb32, int width, int height, i
 
 void Figure::write_png(const std::string& path) {
   draw_frame();
+  make_room_for_legend();
   draw_legend();
   cairo_surface_flush(surface_);
   std::string bytes;

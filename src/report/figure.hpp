@@ -7,6 +7,7 @@
 #include <cairo.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,15 @@ struct PixelMapping {
   }
 };
 
+/// A rectangle in image pixels (y down).
+struct PixelRect {
+  double x = 0, y = 0, w = 0, h = 0;
+  /// True when the two share interior area (touching edges do not count).
+  bool intersects(const PixelRect& o) const {
+    return x < o.x + o.w && o.x < x + w && y < o.y + o.h && o.y < y + h;
+  }
+};
+
 class Figure {
  public:
   Figure(int width_px, int height_px);
@@ -77,10 +87,12 @@ class Figure {
   void cells(const Grid<std::uint8_t>& grid, Vec2 origin, double resolution, Color one,
              bool zero_transparent = true);
 
-  /// Adds a legend entry (drawn in the top-right corner of the plot area when saved).
+  /// Adds a legend entry. With axes the legend is drawn right of them, never over the data: in
+  /// the column legend_outside reserved, else in the margin, the image growing to the right (and
+  /// down) when the margin is too narrow. Without axes: the image's top-right corner.
   void legend(const std::string& label, Color c, LegendKind kind = LegendKind::Line);
-  /// Draws the legend in a column `width_px` wide right of the axes instead of over the top-right
-  /// corner of the data (call before set_axes: the plot area shrinks to make room).
+  /// Reserves a column `width_px` wide right of the axes for the legend (call before set_axes:
+  /// the plot area shrinks to make room, and the image keeps its size).
   void legend_outside(double width_px);
   /// A note line under the title (smaller text), e.g. the metrics of a run.
   void subtitle(const std::string& s);
@@ -98,6 +110,12 @@ class Figure {
   double px_per_unit() const { return sx_; }
   /// The data-to-pixel mapping of the axes (valid after set_axes).
   PixelMapping mapping() const { return {to_px({0, 0}), sx_, sy_}; }
+  /// The axes as set (data range and labels).
+  const AxesSpec& axes() const { return axes_; }
+  /// The plot area, the axes' frame (px; valid after set_axes).
+  PixelRect plot_area() const { return {plot_x0_, plot_y0_, plot_w_, plot_h_}; }
+  /// Where the legend box was drawn (px), once write_png has run; empty without a legend.
+  const std::optional<PixelRect>& legend_box() const { return legend_box_; }
 
  private:
   /// Markers drawn as one path up to this many (and batches of it above), polylines stroked
@@ -107,6 +125,10 @@ class Figure {
   static constexpr std::size_t kPolylineFull = 4096;
   void stroke_polyline(const std::vector<Vec2>& pts, Color c, double width_px, bool dashed);
   void draw_frame();
+  /// The legend box's size (px) at the legend's font.
+  Vec2 legend_size();
+  /// Moves the legend right of the axes, growing the image when its margin is too narrow.
+  void make_room_for_legend();
   void draw_legend();
   void set_color(Color c);
 
@@ -127,6 +149,7 @@ class Figure {
     LegendKind kind;
   };
   std::vector<LegendEntry> legend_;
+  std::optional<PixelRect> legend_box_;
 };
 
 /// An ARGB32 image (cairo's premultiplied, native-endian words; `stride` bytes per row) as PNG

@@ -11,55 +11,46 @@ namespace swarmmap::report {
 
 namespace {
 
-std::vector<Vec2> shifted(const std::vector<Vec2>& pts, Vec2 corner) {
-  std::vector<Vec2> out;
-  out.reserve(pts.size());
-  for (const Vec2& p : pts) out.push_back(p - corner);
-  return out;
-}
-
-void draw_goal(Figure& fig, const GoalDiscView& g, Vec2 corner) {
+void draw_goal(Figure& fig, const GoalDiscView& g) {
   // Gold: apart from the robots' categorical hues and the red/green end markers.
   const Color gold{0.86, 0.68, 0.10};
-  fig.circle(g.center - corner, g.radius_m, gold.with_alpha(0.2), gold, 2.0);
+  fig.circle(g.center, g.radius_m, gold.with_alpha(0.2), gold, 2.0);
   fig.legend(fmt::format("goal (r = {:.2f} m)", g.radius_m), gold, LegendKind::Patch);
 }
 
-void draw_robot(Figure& fig, const RobotNavigationView& r, Vec2 corner, Color c, bool label) {
-  if (!r.first_route.empty()) fig.polyline(shifted(r.first_route, corner), c, 2.5, true);
+void draw_robot(Figure& fig, const RobotNavigationView& r, Color c, bool label) {
+  if (!r.first_route.empty()) fig.polyline(r.first_route, c, 2.5, true);
   if (!r.last_route.empty() && r.last_route != r.first_route)
-    fig.polyline(shifted(r.last_route, corner), c.with_alpha(0.6), 1.5, true);
+    fig.polyline(r.last_route, c.with_alpha(0.6), 1.5, true);
   if (!r.driven.empty()) {
-    fig.polyline(shifted(r.driven, corner), c, 1.8);
-    fig.circle(r.driven.front() - corner, 0.03, c, colors::black, 1.0);
-    fig.circle(r.driven.back() - corner, 0.03, r.reached ? colors::green : colors::red,
-               colors::black, 1.0);
+    fig.polyline(r.driven, c, 1.8);
+    fig.circle(r.driven.front(), 0.03, c, colors::black, 1.0);
+    fig.circle(r.driven.back(), 0.03, r.reached ? colors::green : colors::red, colors::black, 1.0);
   }
-  if (label && !r.driven.empty())
-    fig.text(r.driven.front() - corner + Vec2{0.0, -0.12}, r.name, c, 13.0);
+  if (label && !r.driven.empty()) fig.text(r.driven.front() + Vec2{0.0, -0.12}, r.name, c, 13.0);
 }
 
-// The faint world, the map's points and the goal disc, in arena coordinates.
-void draw_map(Figure& fig, const world::World& w, Vec2 corner, const std::vector<Vec2>& points,
+// The faint world, the map's points and the goal disc, in the world frame.
+void draw_map(Figure& fig, const world::World& w, const std::vector<Vec2>& points,
               const GoalDiscView& goal) {
-  fig.set_axes(arena_axes(w, corner));
-  draw_world_faint(fig, w, corner);
-  fig.markers(shifted(points, corner), colors::black, 1.0);
-  draw_goal(fig, goal, corner);
+  fig.set_axes(world_axes(w));
+  draw_world_faint(fig, w);
+  fig.markers(points, colors::black, 1.0);
+  draw_goal(fig, goal);
 }
 
 }  // namespace
 
-void plot_robot_navigation(const world::World& w, Vec2 corner, const std::vector<Vec2>& map_points,
+void plot_robot_navigation(const world::World& w, const std::vector<Vec2>& map_points,
                            const RobotNavigationView& r, const GoalDiscView& goal,
                            const std::string& path) {
   Figure fig(900, 900);
   fig.set_title(fmt::format("Route of {}: {}", r.name, r.reached ? "goal reached" : r.end_reason));
   fig.subtitle(fmt::format("map of {} points; dashed: planned route, solid: driven (truth)",
                            map_points.size()));
-  draw_map(fig, w, corner, map_points, goal);
+  draw_map(fig, w, map_points, goal);
   const Color c = colors::blue;
-  draw_robot(fig, r, corner, c, false);
+  draw_robot(fig, r, c, false);
   fig.legend("map point (estimate)", colors::black, LegendKind::Marker);
   fig.legend("planned route", c, LegendKind::Line);
   fig.legend("driven path (truth)", c, LegendKind::Line);
@@ -68,7 +59,7 @@ void plot_robot_navigation(const world::World& w, Vec2 corner, const std::vector
   fig.write_png(path);
 }
 
-void plot_team_navigation(const world::World& w, Vec2 corner, const std::vector<Vec2>& merged,
+void plot_team_navigation(const world::World& w, const std::vector<Vec2>& merged,
                           const std::vector<RobotNavigationView>& robots, const GoalDiscView& goal,
                           const std::string& path) {
   Figure fig(900, 900);
@@ -78,11 +69,11 @@ void plot_team_navigation(const world::World& w, Vec2 corner, const std::vector<
                             robots.size()));
   fig.subtitle(fmt::format("{} merged points; dashed: planned routes, solid: driven (truth)",
                            merged.size()));
-  draw_map(fig, w, corner, merged, goal);
+  draw_map(fig, w, merged, goal);
   fig.legend("merged map point", colors::black, LegendKind::Marker);
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const Color c = colors::categorical(static_cast<int>(i));
-    draw_robot(fig, robots[i], corner, c, true);
+    draw_robot(fig, robots[i], c, true);
     fig.legend(
         fmt::format("{}: {}", robots[i].name, robots[i].reached ? "reached" : robots[i].end_reason),
         c, LegendKind::Line);

@@ -1,5 +1,5 @@
-// The plots of a mission's plan-and-follow part, in arena coordinates (m from the arena's
-// lower-left corner) over the faint true world: one robot's map with its planned route and the
+// The plots of a mission's plan-and-follow part, in the world frame (m) over the faint true
+// world: one robot's map with its planned route and the
 // path it really drove; and a team's merged map with every robot's route, driven path and the
 // goal disc.
 #pragma once
@@ -29,13 +29,12 @@ struct RobotNavigationView {
 };
 
 /// One robot: its map points, its route(s), its driven path, the goal.
-void plot_robot_navigation(const world::World& world, Vec2 corner,
-                           const std::vector<Vec2>& map_points, const RobotNavigationView& robot,
-                           const GoalDiscView& goal, const std::string& path);
+void plot_robot_navigation(const world::World& world, const std::vector<Vec2>& map_points,
+                           const RobotNavigationView& robot, const GoalDiscView& goal,
+                           const std::string& path);
 
 /// A team: the merged map, every robot's first route and driven path, the goal.
-void plot_team_navigation(const world::World& world, Vec2 corner,
-                          const std::vector<Vec2>& merged_points,
+void plot_team_navigation(const world::World& world, const std::vector<Vec2>& merged_points,
                           const std::vector<RobotNavigationView>& robots, const GoalDiscView& goal,
                           const std::string& path);
 

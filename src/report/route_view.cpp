@@ -1,5 +1,7 @@
 #include "report/route_view.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,9 +11,8 @@
 namespace swarmmap::report {
 namespace {
 
-// The occupancy with row 0 at the south (what Figure::cells draws).
-Grid<std::uint8_t> south_up(const RouteView& v) {
-  const Grid<std::uint8_t>& g = *v.occupancy;
+// A grid in the frame's rows with row 0 at the south (what Figure::cells draws).
+Grid<std::uint8_t> south_up(const RouteView& v, const Grid<std::uint8_t>& g) {
   if (!v.frame.rows_top_down) return g;
   Grid<std::uint8_t> out(g.width(), g.height(), 0);
   for (int y = 0; y < g.height(); ++y)
@@ -22,6 +23,9 @@ Grid<std::uint8_t> south_up(const RouteView& v) {
 void check(const RouteView& v) {
   if (!v.occupancy || v.occupancy->empty()) throw Error("route view: no grid to draw");
   if (!(v.frame.resolution_m > 0)) throw Error("route view: resolution must be positive");
+  if (v.inflated && (v.inflated->width() != v.occupancy->width() ||
+                     v.inflated->height() != v.occupancy->height()))
+    throw Error("route view: the inflated zone's grid differs in size from the map");
 }
 
 Vec2 centre(const RouteView& v, planning::Cell c) {
@@ -30,9 +34,8 @@ Vec2 centre(const RouteView& v, planning::Cell c) {
 
 }  // namespace
 
-void render_route_png(const RouteView& v, const std::string& path) {
+void draw_route(Figure& fig, const RouteView& v) {
   check(v);
-  Figure fig(v.width_px, v.height_px);
   fig.set_title(v.title);
   if (!v.subtitle.empty()) fig.subtitle(v.subtitle);
   const double res = v.frame.resolution_m;
@@ -44,7 +47,12 @@ void render_route_png(const RouteView& v, const std::string& path) {
   axes.y_max = o.y + v.occupancy->height() * res;
   axes.grid_lines = false;
   fig.set_axes(axes);
-  fig.cells(south_up(v), o, res, colors::black);
+  if (v.inflated) {
+    fig.cells(south_up(v, *v.inflated), o, res, kInflatedColor);
+    fig.legend(fmt::format("inflated by {:g} m (blocked)", v.inflate_m), kInflatedColor,
+               LegendKind::Patch);
+  }
+  fig.cells(south_up(v, *v.occupancy), o, res, colors::black);
   const Color route = v.reached ? colors::green : colors::red;
   if (!v.path.empty()) {
     fig.polyline(planning::to_waypoints(v.path, v.frame), route, 2.5);
@@ -54,6 +62,12 @@ void render_route_png(const RouteView& v, const std::string& path) {
   fig.legend("start", colors::blue, LegendKind::Marker);
   fig.markers({centre(v, v.goal)}, colors::orange, 5);
   fig.legend("goal", colors::orange, LegendKind::Marker);
+}
+
+void render_route_png(const RouteView& v, const std::string& path) {
+  check(v);
+  Figure fig(v.width_px, v.height_px);
+  draw_route(fig, v);
   fig.write_png(path);
 }
 
@@ -62,7 +76,7 @@ void render_route_3d_png(const RouteView& v, const std::string& path) {
   Figure fig(v.width_px, v.height_px);
   fig.set_title(v.title + " (3D)");
   if (!v.subtitle.empty()) fig.subtitle(v.subtitle);
-  const Grid<std::uint8_t> g = south_up(v);
+  const Grid<std::uint8_t> g = south_up(v, *v.occupancy);
   const double res = v.frame.resolution_m;
   const double W = g.width() * res, H = g.height() * res, Z = res;
   // Isometric projection (x east, y north, z up): u = (x - y) cos 30, w = (x + y) sin 30 + z,

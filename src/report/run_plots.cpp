@@ -10,51 +10,41 @@
 
 namespace swarmmap::report {
 
-namespace {
-std::vector<Vec2> shifted(const std::array<Vec2, 4>& c, Vec2 corner) {
-  return {c[0] - corner, c[1] - corner, c[2] - corner, c[3] - corner};
-}
-}  // namespace
-
-AxesSpec arena_axes(const world::World& w, Vec2 corner) {
+AxesSpec world_axes(const world::World& w) {
   const world::Bounds b = w.bounds();
   AxesSpec a;
-  a.x_min = std::min(0.0, b.min.x - corner.x) - 0.05;
-  a.y_min = std::min(0.0, b.min.y - corner.y) - 0.05;
-  a.x_max = b.max.x - corner.x + 0.05;
-  a.y_max = b.max.y - corner.y + 0.05;
-  a.x_label = "x from the arena corner (m)";
-  a.y_label = "y from the arena corner (m)";
-  return a;
+  a.x_min = b.min.x - 0.05;
+  a.y_min = b.min.y - 0.05;
+  a.x_max = b.max.x + 0.05;
+  a.y_max = b.max.y + 0.05;
+  return a;  // "x (m)", "y (m)": the world frame, as `world` and `plan` draw it
 }
 
-void draw_world_faint(Figure& fig, const world::World& w, Vec2 corner) {
+void draw_world_faint(Figure& fig, const world::World& w) {
   const Color wall = colors::gray.with_alpha(0.55), box = colors::box.with_alpha(0.35);
+  auto corners = [](const auto& o) {
+    const auto c = o.corners();
+    return std::vector<Vec2>(c.begin(), c.end());
+  };
   if (w.arena)
-    for (const auto& a : world::arena_walls(*w.arena))
-      fig.polygon(shifted(a.corners(), corner), wall, wall, 0.5);
-  for (const auto& o : w.walls) fig.polygon(shifted(o.corners(), corner), wall, wall, 0.5);
-  for (const auto& o : w.boxes) fig.polygon(shifted(o.corners(), corner), box, box, 0.5);
-  for (const auto& p : w.polygons) {
-    std::vector<Vec2> v;
-    for (const auto& q : p.vertices) v.push_back(q - corner);
-    fig.polygon(v, box, box, 0.5);
-  }
-  for (const auto& d : w.discs) fig.circle(d.center - corner, d.radius, box, box, 0.5);
+    for (const auto& a : world::arena_walls(*w.arena)) fig.polygon(corners(a), wall, wall, 0.5);
+  for (const auto& o : w.walls) fig.polygon(corners(o), wall, wall, 0.5);
+  for (const auto& o : w.boxes) fig.polygon(corners(o), box, box, 0.5);
+  for (const auto& p : w.polygons) fig.polygon(p.vertices, box, box, 0.5);
+  for (const auto& d : w.discs) fig.circle(d.center, d.radius, box, box, 0.5);
 }
 
-void plot_trajectory(const world::World& w, Vec2 corner,
+void draw_trajectory(Figure& fig, const world::World& w,
                      const std::vector<eval::TrajectorySample>& samples, int robot,
-                     const std::string& robot_name, const std::string& path) {
-  Figure fig(900, 900);
+                     const std::string& robot_name) {
   fig.set_title(fmt::format("Trajectory of {}: dead-reckoning estimate and GPS", robot_name));
-  fig.set_axes(arena_axes(w, corner));
-  draw_world_faint(fig, w, corner);
+  fig.set_axes(world_axes(w));
+  draw_world_faint(fig, w);
   std::vector<Vec2> est, gps;
   for (const auto& s : samples) {
     if (s.robot != robot) continue;
-    est.push_back(s.estimate.position - corner);
-    if (s.gps) gps.push_back(*s.gps - corner);
+    est.push_back(s.estimate.position);
+    if (s.gps) gps.push_back(*s.gps);
   }
   fig.polyline(gps, colors::orange, 2.5);
   fig.polyline(est, colors::blue, 1.2);
@@ -66,6 +56,12 @@ void plot_trajectory(const world::World& w, Vec2 corner,
   fig.legend("estimate", colors::blue);
   fig.legend("start", colors::green, LegendKind::Marker);
   fig.legend("end (estimate)", colors::red, LegendKind::Marker);
+}
+
+void plot_trajectory(const world::World& w, const std::vector<eval::TrajectorySample>& samples,
+                     int robot, const std::string& robot_name, const std::string& path) {
+  Figure fig(900, 900);
+  draw_trajectory(fig, w, samples, robot, robot_name);
   fig.write_png(path);
 }
 
@@ -102,16 +98,13 @@ void plot_node_errors(const eval::RobotMetrics& r, const std::string& path) {
   fig.write_png(path);
 }
 
-void plot_obstacle_points(const world::World& w, Vec2 corner, const std::vector<Vec2>& points,
+void plot_obstacle_points(const world::World& w, const std::vector<Vec2>& points,
                           const std::string& robot_name, const std::string& path) {
   Figure fig(900, 900);
   fig.set_title(fmt::format("Obstacle points of {} ({} points)", robot_name, points.size()));
-  fig.set_axes(arena_axes(w, corner));
-  draw_world_faint(fig, w, corner);
-  std::vector<Vec2> p;
-  p.reserve(points.size());
-  for (const auto& q : points) p.push_back(q - corner);
-  fig.markers(p, colors::black, 1.2);
+  fig.set_axes(world_axes(w));
+  draw_world_faint(fig, w);
+  fig.markers(points, colors::black, 1.2);
   fig.legend("obstacle point (estimate)", colors::black, LegendKind::Marker);
   fig.legend("true walls", colors::gray, LegendKind::Patch);
   fig.write_png(path);

@@ -53,12 +53,11 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
                      m.score.false_occupied_cells)});
   if (s.outputs.plots) {
     fs::create_directories(fs::path(out_dir) / "plots");
-    const Vec2 corner = rec.arena_corner();
     if (team) {
       std::vector<report::RobotNavigationView> views;
       for (const auto& r : robots)
         if (r.navigation) views.push_back(*r.navigation);
-      report::plot_team_navigation(w, corner, team->merged_points, views, team->goal,
+      report::plot_team_navigation(w, team->merged_points, views, team->goal,
                                    (fs::path(out_dir) / "plots/team_routes.png").string());
       page.images.push_back({"plots/team_routes.png",
                              "team: the merged map, every robot's route (dashed) and driven path "
@@ -103,23 +102,23 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
         return fmt::format("plots/{}_{}.png", kind, r.name);
       };
       if (r.navigation) {
-        report::plot_robot_navigation(w, corner, r.navigation_map_world, *r.navigation, r.goal,
+        report::plot_robot_navigation(w, r.navigation_map_world, *r.navigation, r.goal,
                                       (fs::path(out_dir) / file("route")).string());
         page.images.push_back(
             {file("route"), fmt::format("{}: its map, planned route and driven path", r.name)});
       }
-      report::plot_trajectory(w, corner, rec.trajectory(), static_cast<int>(i), r.name,
+      report::plot_trajectory(w, rec.trajectory(), static_cast<int>(i), r.name,
                               (fs::path(out_dir) / file("trajectory")).string());
       page.images.push_back(
           {file("trajectory"),
-           fmt::format("{}: estimated and GPS trajectory (arena coordinates)", r.name)});
+           fmt::format("{}: estimated and GPS trajectory (world frame)", r.name)});
       if (i < metrics.robots.size()) {
         report::plot_node_errors(metrics.robots[i],
                                  (fs::path(out_dir) / file("node_errors")).string());
         page.images.push_back(
             {file("node_errors"), fmt::format("{}: accumulated error at each node", r.name)});
       }
-      report::plot_obstacle_points(w, corner, r.points_world, r.name,
+      report::plot_obstacle_points(w, r.points_world, r.name,
                                    (fs::path(out_dir) / file("obstacle_points")).string());
       page.images.push_back({file("obstacle_points"), fmt::format("{}: obstacle points", r.name)});
       if (!r.workspace.cells.empty()) {
