@@ -109,9 +109,10 @@ TEST(StudyControllers, EveryControllerReachesEveryGoalWithoutCollision) {
 }
 
 // Another robot (issue 14 item 12): the report names the profile driven, not thesis-webots, and
-// explains why thesis_pid (thesis gains, not scaled) reaches no goal; a trial that never arrived
-// has an empty time_to_goal_s, never 0.000.
-TEST(StudyControllers, ReportForAnotherRobotNamesItAndLeavesTimeEmptyWhenNotArrived) {
+// gives the factors by which thesis_pid's figures were rescaled to it; with them every
+// controller, thesis_pid too, reaches every goal (thesis_pid unscaled reached none). A trial that
+// never arrived has an empty time_to_goal_s (ControllerStudyReport.ATrialThatNeverArrived...).
+TEST(StudyControllers, ReportForAnotherRobotNamesItAndEveryControllerArrives) {
   const std::string out = make_temp_dir("ctl3pi");
   const auto r =
       run_cli({"study", "controllers", "--robot", "pololu-3pi-plus", "--out", out, "--quiet"});
@@ -119,21 +120,15 @@ TEST(StudyControllers, ReportForAnotherRobotNamesItAndLeavesTimeEmptyWhenNotArri
   const std::string md = slurp(out + "/study.md");
   EXPECT_NE(md.find("profile pololu-3pi-plus"), std::string::npos) << md.substr(0, 600);
   EXPECT_EQ(md.find("profile thesis-webots"), std::string::npos) << md.substr(0, 600);
-  EXPECT_NE(md.find("thesis_pid keeps the thesis's gains"), std::string::npos);
+  EXPECT_NE(md.find("thesis_pid's gains and speeds are the thesis's, rescaled"), std::string::npos);
   const auto csv = lines(slurp(out + "/study.csv"));
-  ASSERT_GE(csv.size(), 1u + 4 * 3);
-  int not_arrived = 0;
+  ASSERT_EQ(csv.size(), 1u + 4 * 3);
   for (std::size_t i = 1; i < csv.size(); ++i) {
     const auto f = csv_fields(csv[i]);
     ASSERT_EQ(f.size(), 11u) << csv[i];
-    if (f[4] == "false") {
-      ++not_arrived;
-      EXPECT_EQ(f[6], "") << csv[i];  // time_to_goal_s
-    } else {
-      EXPECT_GT(std::stod(f[6]), 0.0) << csv[i];
-    }
+    EXPECT_EQ(f[4], "true") << csv[i];
+    EXPECT_GT(std::stod(f[6]), 0.0) << csv[i];  // time_to_goal_s
   }
-  EXPECT_GE(not_arrived, 1);  // thesis_pid on this profile (the report says why)
   std::filesystem::remove_all(out);
 }
 

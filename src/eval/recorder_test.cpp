@@ -108,7 +108,9 @@ TEST(Recorder, NodeAndRunMetricsOnAKnownPath) {
 
 TEST(Recorder, RejectsBadConfig) {
   const world::World w = square_world();
-  EXPECT_THROW(Recorder(w, {"r0"}, {0, 1.0}), Error);
+  RecorderConfig bad;
+  bad.trajectory_every_steps = 0;
+  EXPECT_THROW(Recorder(w, {"r0"}, bad), Error);
 }
 
 }  // namespace

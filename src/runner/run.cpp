@@ -212,8 +212,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   // The trajectory's sampling, bounded (outputs.trajectory_max_samples): a long run of a big
   // team keeps a bounded number of samples in memory and in trajectory.csv.
   const int trajectory_every = trajectory_period_steps(s.outputs, steps, n);
-  eval::Recorder rec(run->world(), run->names,
-                     {trajectory_every, s.outputs.collision_episode_gap_s});
+  eval::RecorderConfig rec_config;
+  rec_config.trajectory_every_steps = trajectory_every;
+  rec_config.collision_episode_gap_s = s.outputs.collision_episode_gap_s;
+  eval::Recorder rec(run->world(), run->names, rec_config);
   std::vector<NavigationTracker> trackers;
   for (int i = 0; i < n; ++i) {
     rec.set_start_offset(i, run->offsets[i]);
