@@ -124,7 +124,8 @@ endif()
 if(TARGET mapping_tests)
   target_link_libraries(mapping_tests PRIVATE swarmmap_sim swarmmap_world)
 endif()
-swarmmap_module(team DEPS swarmmap_core swarmmap_mapping ZLIB::ZLIB)
+# team/frontier_allocation orders a robot's targets with the ACS tour planner (planning/).
+swarmmap_module(team DEPS swarmmap_core swarmmap_mapping swarmmap_planning ZLIB::ZLIB)
 # The unknown-start-pose team test builds robot grids of map 1 with the simulator's ray caster.
 if(TARGET team_tests)
   target_link_libraries(team_tests PRIVATE swarmmap_sim swarmmap_world)

@@ -14,6 +14,10 @@ constexpr std::size_t kCrcOffset = 10;       // header: version type sender seq 
 constexpr std::size_t kMemberBytes = 4;      // id u16, address u16
 constexpr std::size_t kListFixedBytes = 10;  // term u32, master u16, version u16, count u16
 constexpr std::size_t kFragmentFixedBytes = 16;
+constexpr std::size_t kReportFixedBytes = 9;  // x_mm i32, y_mm i32, count u8
+constexpr std::size_t kCandidateBytes = 12;   // x_mm i32, y_mm i32, gain_cm2 u16, cost_cm u16
+constexpr std::size_t kAssignFixedBytes = 5;  // term u32, count u8
+constexpr std::size_t kTargetBytes = 10;      // robot u16, x_mm i32, y_mm i32
 
 void write_members(WireWriter& w, const std::vector<Member>& members) {
   w.u16(static_cast<std::uint16_t>(members.size()));
@@ -67,12 +71,30 @@ void write_payload(WireWriter& w, const Payload& p) {
         } else if constexpr (std::is_same_v<T, Ack>) {
           w.u8(static_cast<std::uint8_t>(m.of));
           w.u32(m.value);
+        } else if constexpr (std::is_same_v<T, FrontierReport>) {
+          w.i32(m.x_mm);
+          w.i32(m.y_mm);
+          w.u8(static_cast<std::uint8_t>(m.candidates.size()));
+          for (const FrontierCandidateWire& c : m.candidates) {
+            w.i32(c.x_mm);
+            w.i32(c.y_mm);
+            w.u16(c.gain_cm2);
+            w.u16(c.cost_cm);
+          }
+        } else if constexpr (std::is_same_v<T, FrontierAssignment>) {
+          w.u32(m.term);
+          w.u8(static_cast<std::uint8_t>(m.targets.size()));
+          for (const AssignedTarget& t : m.targets) {
+            w.u16(t.robot);
+            w.i32(t.x_mm);
+            w.i32(t.y_mm);
+          }
         }
       },
       p);
 }
 
-// The payload of a packet of type `type` (1 .. 8), or nullopt when it does not parse exactly.
+// The payload of a packet of type `type` (1 .. 10), or nullopt when it does not parse exactly.
 std::optional<Payload> read_payload(std::uint8_t type, const std::uint8_t* data, std::size_t n) {
   WireCursor c(data, n);
   switch (static_cast<PacketType>(type)) {
@@ -139,6 +161,39 @@ std::optional<Payload> read_payload(std::uint8_t type, const std::uint8_t* data,
       m.of = static_cast<PacketType>(of);
       return m;
     }
+    case PacketType::FrontierReport: {
+      FrontierReport m;
+      m.x_mm = c.i32();
+      m.y_mm = c.i32();
+      const std::uint8_t k = c.u8();
+      // The count must account for every byte left, exactly.
+      if (c.failed() || c.remaining() != static_cast<std::size_t>(k) * kCandidateBytes)
+        return std::nullopt;
+      m.candidates.resize(k);
+      for (FrontierCandidateWire& f : m.candidates) {
+        f.x_mm = c.i32();
+        f.y_mm = c.i32();
+        f.gain_cm2 = c.u16();
+        f.cost_cm = c.u16();
+      }
+      if (c.done()) return m;
+      return std::nullopt;
+    }
+    case PacketType::FrontierAssignment: {
+      FrontierAssignment m;
+      m.term = c.u32();
+      const std::uint8_t k = c.u8();
+      if (c.failed() || c.remaining() != static_cast<std::size_t>(k) * kTargetBytes)
+        return std::nullopt;
+      m.targets.resize(k);
+      for (AssignedTarget& t : m.targets) {
+        t.robot = c.u16();
+        t.x_mm = c.i32();
+        t.y_mm = c.i32();
+      }
+      if (c.done()) return m;
+      return std::nullopt;
+    }
   }
   return std::nullopt;
 }
@@ -180,6 +235,18 @@ std::size_t max_members(std::size_t packet_bytes) {
   if (packet_bytes < kHeaderBytes + kListFixedBytes) return 0;
   return std::min<std::size_t>((packet_bytes - kHeaderBytes - kListFixedBytes) / kMemberBytes,
                                0xffff);
+}
+
+std::size_t max_report_candidates(std::size_t packet_bytes) {
+  if (packet_bytes < kHeaderBytes + kReportFixedBytes) return 0;
+  return std::min<std::size_t>((packet_bytes - kHeaderBytes - kReportFixedBytes) / kCandidateBytes,
+                               255);
+}
+
+std::size_t max_assigned_targets(std::size_t packet_bytes) {
+  if (packet_bytes < kHeaderBytes + kAssignFixedBytes) return 0;
+  return std::min<std::size_t>((packet_bytes - kHeaderBytes - kAssignFixedBytes) / kTargetBytes,
+                               255);
 }
 
 std::size_t max_fragment_data(std::size_t packet_bytes) {

@@ -30,6 +30,8 @@ enum class PacketType : std::uint8_t {
   MasterAnnounce = 6,
   MapFragment = 7,
   Ack = 8,
+  FrontierReport = 9,
+  FrontierAssignment = 10,
 };
 
 /// A member of the star: robot id and its transport address.
@@ -101,9 +103,37 @@ struct Ack {
   bool operator==(const Ack&) const = default;
 };
 
+/// A frontier a robot can drive to, as it reports it (common frame, millimetres).
+struct FrontierCandidateWire {
+  std::int32_t x_mm = 0, y_mm = 0;  ///< the frontier's goal cell (common frame, mm)
+  std::uint16_t gain_cm2 = 0;       ///< its information gain (cm^2 of unknown area; saturates)
+  std::uint16_t cost_cm = 0;        ///< the robot's path cost to it (cm; saturates)
+  bool operator==(const FrontierCandidateWire&) const = default;
+};
+/// A member tells its master where it is and which frontiers it sees (coordinated exploration,
+/// team/frontier_allocation.hpp): at most max_report_candidates(packet_bytes) of them.
+struct FrontierReport {
+  std::int32_t x_mm = 0, y_mm = 0;  ///< the robot's estimated position (common frame, mm)
+  std::vector<FrontierCandidateWire> candidates;
+  bool operator==(const FrontierReport&) const = default;
+};
+/// One target the master assigned: robot `robot` is to visit (x_mm, y_mm) (common frame).
+struct AssignedTarget {
+  std::uint16_t robot = 0;
+  std::int32_t x_mm = 0, y_mm = 0;
+  bool operator==(const AssignedTarget&) const = default;
+};
+/// The master's frontier allocation, broadcast: every robot's targets, each robot's in the
+/// order it is to visit them (the ACS tour); a robot steers clear of the others' targets.
+struct FrontierAssignment {
+  std::uint32_t term = 0;  ///< the master's term (an assignment of an older term is stale)
+  std::vector<AssignedTarget> targets;
+  bool operator==(const FrontierAssignment&) const = default;
+};
+
 /// The payloads, in PacketType order (index + 1 = type).
 using Payload = std::variant<JoinRequest, JoinAccept, Heartbeat, MemberList, Drop, MasterAnnounce,
-                             MapFragment, Ack>;
+                             MapFragment, Ack, FrontierReport, FrontierAssignment>;
 
 struct Packet {
   std::uint16_t sender = 0;    ///< robot id
@@ -119,6 +149,10 @@ std::vector<std::uint8_t> encode(const Packet& packet);
 
 /// How many members a JoinAccept or MemberList can carry in a packet of `packet_bytes`.
 std::size_t max_members(std::size_t packet_bytes);
+/// How many candidates a FrontierReport, and how many targets a FrontierAssignment, carries in
+/// a packet of `packet_bytes` (at most 255: the count is one byte).
+std::size_t max_report_candidates(std::size_t packet_bytes);
+std::size_t max_assigned_targets(std::size_t packet_bytes);
 /// The most map-delta bytes a MapFragment carries in a packet of `packet_bytes` (0 if none fit).
 std::size_t max_fragment_data(std::size_t packet_bytes);
 

@@ -19,6 +19,8 @@ std::vector<Packet> one_of_each() {
       {3, 5, MasterAnnounce{5, 3, 0}},
       {2, 6, f},
       {1, 7, Ack{PacketType::MapFragment, 42}},
+      {2, 8, FrontierReport{-1500, 2750, {{10, -20, 1234, 65535}, {-3, 4, 0, 7}}}},
+      {0, 9, FrontierAssignment{5, {{0, 100, -200}, {2, -7, 8}, {2, 9, 10}}}},
   };
 }
 
@@ -33,7 +35,7 @@ TEST(Packet, EveryTypeRoundTripsExactly) {
     ASSERT_TRUE(back) << "type " << static_cast<int>(p.type());
     EXPECT_EQ(*back, p);
   }
-  EXPECT_EQ(st.ok, 8);
+  EXPECT_EQ(st.ok, 10);
   EXPECT_EQ(st.bad(), 0);
 }
 
@@ -97,7 +99,7 @@ TEST(Packet, VersionTypeChecksumAndTrailingBytes) {
   EXPECT_FALSE(decode(h, 250, st));
   EXPECT_EQ(st.bad_checksum, 2);
   // An unknown type with a valid checksum: a future message type this version does not know.
-  for (std::uint8_t type : {std::uint8_t{0}, std::uint8_t{9}, std::uint8_t{255}}) {
+  for (std::uint8_t type : {std::uint8_t{0}, std::uint8_t{11}, std::uint8_t{255}}) {
     auto t = b;
     t[1] = type;
     std::uint32_t crc = crc32_of(t.data(), 10);
@@ -157,6 +159,43 @@ TEST(Packet, PayloadsThatDoNotParseAreMalformed) {
   ++n;
   EXPECT_EQ(st.malformed, n);
   EXPECT_EQ(st.bad(), n);
+}
+
+TEST(Packet, FrontierPayloadsThatDoNotParseAreMalformed) {
+  DecodeStats st;
+  // FrontierReport: x, y, a count of 2 but one candidate's bytes; a count of 0 with a stray
+  // byte; cut inside the position.
+  std::vector<std::uint8_t> one(9 + 12, 0);
+  one[8] = 2;
+  std::vector<std::uint8_t> stray(9 + 1, 0);
+  const std::vector<std::vector<std::uint8_t>> reports{one, stray, {1, 2, 3, 4, 5}};
+  for (const auto& p : reports)
+    EXPECT_FALSE(decode(with_payload(PacketType::FrontierReport, p), 250, st));
+  // FrontierAssignment: a count of 3 with two targets; no count; a target cut short.
+  std::vector<std::uint8_t> two(5 + 20, 0);
+  two[4] = 3;
+  std::vector<std::uint8_t> cut(5 + 9, 0);
+  cut[4] = 1;
+  const std::vector<std::vector<std::uint8_t>> assigns{two, {5, 0, 0, 0}, cut};
+  for (const auto& p : assigns)
+    EXPECT_FALSE(decode(with_payload(PacketType::FrontierAssignment, p), 250, st));
+  EXPECT_EQ(st.malformed, 6);
+  EXPECT_EQ(st.bad(), 6);
+  EXPECT_EQ(st.ok, 0);
+  // A full packet of each fits 250 bytes and decodes; one more entry does not fit.
+  EXPECT_EQ(max_report_candidates(250), 18u);  // (250 - 14 - 9) / 12
+  EXPECT_EQ(max_assigned_targets(250), 23u);   // (250 - 14 - 5) / 10
+  FrontierReport r;
+  r.candidates.assign(18, {1, 2, 3, 4});
+  FrontierAssignment a{1, std::vector<AssignedTarget>(23, {1, 2, 3})};
+  EXPECT_TRUE(decode(encode({1, 1, r}), 250, st));
+  EXPECT_TRUE(decode(encode({1, 2, a}), 250, st));
+  r.candidates.push_back({});
+  a.targets.push_back({});
+  EXPECT_FALSE(decode(encode({1, 3, r}), 250, st));
+  EXPECT_FALSE(decode(encode({1, 4, a}), 250, st));
+  EXPECT_EQ(st.oversized, 2);
+  EXPECT_EQ(max_report_candidates(22), 0u);
 }
 
 TEST(Packet, ThousandsOfRandomPacketsAreCountedBadAndNeverCrash) {

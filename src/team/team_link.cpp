@@ -25,7 +25,9 @@ void TeamLink::step(double now_s) {
     stats_.bytes_received += static_cast<std::int64_t>(d.bytes.size());
     std::optional<Packet> p = decode(d.bytes, transport_.packet_bytes(), decode_);
     if (!p) continue;
-    if (p->type() == PacketType::MapFragment || p->type() == PacketType::Ack) {
+    // Membership packets go to the protocol; maps, acks and frontiers to the layers above.
+    if (p->type() == PacketType::MapFragment || p->type() == PacketType::Ack ||
+        p->type() == PacketType::FrontierReport || p->type() == PacketType::FrontierAssignment) {
       other_.push_back({d.from, std::move(*p)});
     } else {
       node_.receive(*p, d.from, now_s);

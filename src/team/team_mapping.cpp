@@ -78,6 +78,8 @@ void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own) {
         fused_tx_.on_ack(sender, *a);
       else if (sender == node.master())
         own_tx_.on_ack(sender, *a);
+    } else {
+      other_.push_back(r);
     }
   }
 

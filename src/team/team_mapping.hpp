@@ -77,6 +77,12 @@ class TeamMapping {
   /// else its replica of its master's, else nothing yet.
   const mapping::OccupancyGrid* fused() const;
   const TeamLink& link() const { return link_; }
+  /// Sends a packet of another layer (frontier reports and assignments) over this robot's link.
+  bool send(int to_address, Payload payload) { return link_.send(to_address, std::move(payload)); }
+  /// The packets of other layers received since the last call (not map fragments or acks).
+  std::vector<Received> take_other_packets() { return std::exchange(other_, {}); }
+  /// The transport address of team member `id` (-1 when not in the member list).
+  int address_of(int id) const;
   const DsctNode& node() const { return link_.node(); }
   /// The protocol's events since the last call (BecameMaster, MemberDropped, ...).
   std::vector<DsctEvent> take_events() { return std::exchange(events_, {}); }
@@ -92,7 +98,6 @@ class TeamMapping {
   void align_members(const mapping::OccupancyGrid& own, double now_s);
   void align_inherited(const mapping::OccupancyGrid& own, int from, double now_s);
   void send_fragments(int to_address, std::vector<MapFragment> fragments);
-  int address_of(int id) const;
 
   TeamLink link_;
   int id_;
@@ -107,6 +112,7 @@ class TeamMapping {
   double next_fuse_s_ = 0.0;
   int last_master_ = -1;
   std::vector<DsctEvent> events_;
+  std::vector<Received> other_;  ///< packets of other layers, for take_other_packets
   TeamMappingStats stats_;
   // Unknown start poses: accepted placements, next attempt times, the aligner's buffers.
   std::map<int, Pose2> aligned_;

@@ -1,0 +1,123 @@
+#include "team/frontier_allocation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/error.hpp"
+
+namespace swarmmap::team {
+
+double visibility_probability(double d_m, double range_m) {
+  if (!(range_m > 0.0)) return 0.0;
+  return std::max(0.0, 1.0 - d_m / range_m);
+}
+
+namespace {
+
+struct Pooled {
+  Vec2 p;
+  double gain = 0.0;
+  std::map<int, double> path_cost;  ///< robot -> its own path cost (robots that reported it)
+  bool assigned = false;
+};
+
+}  // namespace
+
+std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers>& reports,
+                                                const FrontierAllocationConfig& c) {
+  if (!(c.sensor_range_m > 0.0) || !std::isfinite(c.sensor_range_m))
+    throw Error(
+        fmt::format("frontier allocation: sensor_range_m {} must be > 0", c.sensor_range_m));
+  if (!(c.beta >= 0.0) || !std::isfinite(c.beta))
+    throw Error(fmt::format("frontier allocation: beta {} must be >= 0", c.beta));
+  if (c.targets_per_robot < 1)
+    throw Error(
+        fmt::format("frontier allocation: targets_per_robot {} must be >= 1", c.targets_per_robot));
+  if (!(c.merge_radius_m >= 0.0))
+    throw Error(
+        fmt::format("frontier allocation: merge_radius_m {} must be >= 0", c.merge_radius_m));
+
+  // One pool of targets: the same frontier reported by two robots is one target.
+  std::vector<Pooled> pool;
+  for (const RobotFrontiers& r : reports)
+    for (const FrontierCandidate& f : r.candidates) {
+      if (!(f.gain_m2 > 0.0)) continue;
+      auto same = std::find_if(pool.begin(), pool.end(), [&](const Pooled& q) {
+        return (q.p - f.position_m).norm() <= c.merge_radius_m;
+      });
+      if (same == pool.end()) {
+        pool.push_back({f.position_m, f.gain_m2, {}, false});
+        same = pool.end() - 1;
+      }
+      same->gain = std::max(same->gain, f.gain_m2);
+      auto [it, fresh] = same->path_cost.emplace(r.robot, f.path_cost_m);
+      if (!fresh) it->second = std::min(it->second, f.path_cost_m);
+    }
+
+  const std::size_t n = reports.size();
+  std::vector<RobotAssignment> out(n);
+  std::vector<Vec2> from(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i].robot = reports[i].robot;
+    from[i] = reports[i].position_m;
+  }
+  // The discount sum_t P(|t' - t|) over the targets assigned so far, per pooled target.
+  std::vector<double> discount(pool.size(), 0.0);
+  const int k = c.targets_per_robot;
+  for (;;) {
+    int best_i = -1, best_t = -1;
+    double best = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (static_cast<int>(out[i].targets_m.size()) >= k) continue;
+      for (std::size_t t = 0; t < pool.size(); ++t) {
+        if (pool[t].assigned) continue;
+        const double u = pool[t].gain * std::max(0.0, 1.0 - discount[t]);
+        if (u <= 1e-12) continue;
+        // Its own path cost for a first target it reported; the straight line otherwise.
+        double v = (pool[t].p - from[i]).norm();
+        if (out[i].targets_m.empty())
+          if (auto it = pool[t].path_cost.find(reports[i].robot); it != pool[t].path_cost.end())
+            v = it->second;
+        const double score = u - c.beta * v;
+        if (best_i < 0 || score > best) {
+          best = score;
+          best_i = static_cast<int>(i);
+          best_t = static_cast<int>(t);
+        }
+      }
+    }
+    if (best_i < 0) break;
+    Pooled& won = pool[static_cast<std::size_t>(best_t)];
+    won.assigned = true;
+    out[static_cast<std::size_t>(best_i)].targets_m.push_back(won.p);
+    from[static_cast<std::size_t>(best_i)] = won.p;
+    for (std::size_t t = 0; t < pool.size(); ++t)
+      if (!pool[t].assigned)
+        discount[t] += visibility_probability((pool[t].p - won.p).norm(), c.sensor_range_m);
+  }
+
+  // Each robot's targets in visiting order: ACS over straight-line distances, robot first.
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<Vec2>& ts = out[i].targets_m;
+    if (ts.size() < 2) continue;
+    std::vector<Vec2> nodes{reports[i].position_m};
+    nodes.insert(nodes.end(), ts.begin(), ts.end());
+    planning::TourProblem tp;
+    tp.return_to_start = false;
+    tp.distance.assign(nodes.size(), std::vector<double>(nodes.size(), 0.0));
+    for (std::size_t a = 0; a < nodes.size(); ++a)
+      for (std::size_t b = 0; b < nodes.size(); ++b)
+        tp.distance[a][b] = (nodes[a] - nodes[b]).norm();
+    const planning::Tour tour = planning::ant_colony_system_tour(tp, c.tour);
+    std::vector<Vec2> ordered;
+    for (std::size_t j = 1; j < tour.order.size(); ++j)
+      ordered.push_back(nodes[static_cast<std::size_t>(tour.order[j])]);
+    ts = std::move(ordered);
+  }
+  return out;
+}
+
+}  // namespace swarmmap::team

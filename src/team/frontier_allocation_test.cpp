@@ -1,0 +1,96 @@
+// The master's frontier allocation (team/frontier_allocation.hpp): Burgard et al. 2005's
+// utility discount keeps robots off the same place; ACS orders a robot's targets.
+#include "team/frontier_allocation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace swarmmap::team {
+namespace {
+
+TEST(FrontierAllocation, VisibilityFallsLinearlyToZeroAtTheSensorRange) {
+  EXPECT_DOUBLE_EQ(visibility_probability(0.0, 1.2), 1.0);
+  EXPECT_DOUBLE_EQ(visibility_probability(0.3, 1.2), 0.75);
+  EXPECT_DOUBLE_EQ(visibility_probability(1.2, 1.2), 0.0);
+  EXPECT_DOUBLE_EQ(visibility_probability(5.0, 1.2), 0.0);
+}
+
+// Two robots side by side, both nearest to a cluster of frontiers at x = 2 and each seeing one
+// far frontier. Greedy nearest choice would send both into the cluster; the discount sends the
+// second robot elsewhere.
+TEST(FrontierAllocation, TheDiscountSendsTheSecondRobotAwayFromTheFirstsTarget) {
+  const std::vector<FrontierCandidate> cluster{
+      {{2.0, 0.0}, 1.0, 2.0}, {{2.2, 0.0}, 0.95, 2.2}, {{2.0, 0.2}, 0.9, 2.0}};
+  RobotFrontiers a{0, {0.0, 0.0}, cluster};
+  a.candidates.push_back({{0.0, 5.0}, 0.8, 5.0});
+  RobotFrontiers b{1, {0.0, -0.1}, cluster};
+  b.candidates.push_back({{0.0, -5.0}, 0.8, 4.9});
+  FrontierAllocationConfig c;
+  c.beta = 0.05;  // gain per metre of path: cost matters, but less than a discounted gain
+  c.targets_per_robot = 1;
+  const std::vector<RobotAssignment> out = allocate_frontiers({a, b}, c);
+  ASSERT_EQ(out.size(), 2u);
+  ASSERT_EQ(out[0].targets_m.size(), 1u);
+  ASSERT_EQ(out[1].targets_m.size(), 1u);
+  // Robot 0 wins the best of the cluster (1.0 - 0.05 * 2.0 = 0.9 is the largest score).
+  EXPECT_DOUBLE_EQ(out[0].targets_m[0].x, 2.0);
+  EXPECT_DOUBLE_EQ(out[0].targets_m[0].y, 0.0);
+  // The cluster's others are within 0.2 m: discounted by 1 - 0.2 / 1.2 = 0.833 to <= 0.16 gain.
+  // Robot 1's own far frontier scores 0.8 - 0.05 * 4.9 = 0.555 and wins (robot 0's, 5.1 m in a
+  // straight line, 0.545).
+  EXPECT_DOUBLE_EQ(out[1].targets_m[0].x, 0.0);
+  EXPECT_DOUBLE_EQ(out[1].targets_m[0].y, -5.0);
+
+  // Without a discount (zero range) both robots would go to the cluster.
+  c.sensor_range_m = 1e-9;
+  const std::vector<RobotAssignment> greedy = allocate_frontiers({a, b}, c);
+  EXPECT_LT(std::abs(greedy[1].targets_m[0].x - 2.0), 0.25);
+}
+
+TEST(FrontierAllocation, AFrontierReportedByTwoRobotsIsOneTarget) {
+  // The same frontier, seen 5 cm apart by two robots, is given to one robot only.
+  RobotFrontiers a{0, {0.0, 0.0}, {{{1.0, 0.0}, 1.0, 1.0}}};
+  RobotFrontiers b{1, {2.0, 0.0}, {{{1.05, 0.0}, 1.0, 0.95}}};
+  FrontierAllocationConfig c;
+  c.targets_per_robot = 1;
+  const auto out = allocate_frontiers({a, b}, c);
+  const std::size_t given = out[0].targets_m.size() + out[1].targets_m.size();
+  EXPECT_EQ(given, 1u);
+  // Robot 1 has the lower own path cost (0.95 < 1.0) and gets it.
+  EXPECT_TRUE(out[0].targets_m.empty());
+  ASSERT_EQ(out[1].targets_m.size(), 1u);
+}
+
+TEST(FrontierAllocation, ARobotsSeveralTargetsAreInTheShortestVisitingOrder) {
+  // One robot at the origin, four frontiers far apart (no discount between them) reported in
+  // a scrambled order; the shortest open route from the origin is 1, 2, 3, 4 m along x.
+  RobotFrontiers a{7, {0.0, 0.0}, {}};
+  for (double x : {3.0, 1.0, 4.0, 2.0}) a.candidates.push_back({{x * 10.0, 0.0}, 5.0, x * 10.0});
+  FrontierAllocationConfig c;
+  c.beta = 0.0;
+  c.targets_per_robot = 4;
+  const auto out = allocate_frontiers({a}, c);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].robot, 7);
+  ASSERT_EQ(out[0].targets_m.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(out[0].targets_m[i].x, 10.0 * (i + 1));
+}
+
+TEST(FrontierAllocation, NothingToAssignAndBadSettings) {
+  FrontierAllocationConfig c;
+  const auto out = allocate_frontiers({{0, {0, 0}, {}}, {1, {1, 0}, {{{2, 0}, 0.0, 1.0}}}}, c);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_TRUE(out[0].targets_m.empty());
+  EXPECT_TRUE(out[1].targets_m.empty());  // a frontier without gain is no target
+  c.targets_per_robot = 0;
+  EXPECT_THROW(allocate_frontiers({}, c), Error);
+  c = {};
+  c.sensor_range_m = 0.0;
+  EXPECT_THROW(allocate_frontiers({}, c), Error);
+}
+
+}  // namespace
+}  // namespace swarmmap::team

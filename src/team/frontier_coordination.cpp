@@ -1,0 +1,130 @@
+#include "team/frontier_coordination.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmmap::team {
+
+namespace {
+
+std::int32_t to_mm(double m) {
+  const double v = std::round(m * 1000.0);
+  return static_cast<std::int32_t>(std::clamp(v, -2.0e9, 2.0e9));
+}
+std::uint16_t saturate_u16(double v) {
+  if (!(v > 0.0)) return 0;
+  return static_cast<std::uint16_t>(std::min(std::round(v), 65535.0));
+}
+Vec2 from_mm(std::int32_t x, std::int32_t y) {
+  return {x / 1000.0, y / 1000.0};
+}
+
+}  // namespace
+
+FrontierReport to_wire(const RobotFrontiers& r, std::size_t max_candidates) {
+  FrontierReport w;
+  w.x_mm = to_mm(r.position_m.x);
+  w.y_mm = to_mm(r.position_m.y);
+  const std::size_t n = std::min(r.candidates.size(), max_candidates);
+  for (std::size_t i = 0; i < n; ++i) {
+    const FrontierCandidate& c = r.candidates[i];
+    w.candidates.push_back({to_mm(c.position_m.x), to_mm(c.position_m.y),
+                            saturate_u16(c.gain_m2 * 1e4), saturate_u16(c.path_cost_m * 100.0)});
+  }
+  return w;
+}
+
+RobotFrontiers from_wire(const FrontierReport& w, int robot) {
+  RobotFrontiers r;
+  r.robot = robot;
+  r.position_m = from_mm(w.x_mm, w.y_mm);
+  for (const FrontierCandidateWire& c : w.candidates)
+    r.candidates.push_back({from_mm(c.x_mm, c.y_mm), c.gain_cm2 * 1e-4, c.cost_cm * 0.01});
+  return r;
+}
+
+FrontierCoordinator::FrontierCoordinator(int id, FrontierCoordinationConfig config)
+    : id_(id), cfg_(std::move(config)) {}
+
+void FrontierCoordinator::set_coordinated(bool on, int master, double now_s) {
+  if (on == coordinated_) return;
+  coordinated_ = on;
+  if (!on) {
+    ++stats_.fallbacks;
+    own_.clear();
+    others_.clear();
+    ++version_;
+  }
+  events_.push_back(
+      {on ? CoordinationEvent::Kind::Coordinated : CoordinationEvent::Kind::Alone, now_s, master});
+}
+
+void FrontierCoordinator::apply(const FrontierAssignment& a, int from_master, double now_s) {
+  have_ = true;
+  from_master_ = from_master;
+  term_ = a.term;
+  received_s_ = now_s;
+  std::vector<Vec2> own, others;
+  for (const AssignedTarget& t : a.targets)
+    (t.robot == id_ ? own : others).push_back(from_mm(t.x_mm, t.y_mm));
+  if (own != own_ || others != others_ || !coordinated_) ++version_;
+  own_ = std::move(own);
+  others_ = std::move(others);
+  set_coordinated(true, from_master, now_s);
+}
+
+void FrontierCoordinator::step(double now_s, TeamMapping& team, const RobotFrontiers& mine) {
+  const DsctNode& node = team.node();
+  const bool master = node.role() == Role::Master;
+  for (const Received& r : team.take_other_packets()) {
+    if (const auto* rep = std::get_if<FrontierReport>(&r.packet.payload)) {
+      if (!master) continue;
+      reports_[r.packet.sender] = {from_wire(*rep, r.packet.sender), now_s};
+      ++stats_.reports_received;
+    } else if (const auto* as = std::get_if<FrontierAssignment>(&r.packet.payload)) {
+      // Only the master this robot follows, in its current term, assigns.
+      if (master || r.packet.sender != node.master() || as->term != node.term()) continue;
+      ++stats_.assignments_received;
+      apply(*as, r.packet.sender, now_s);
+    }
+  }
+  if (!master) reports_.clear();
+
+  if (now_s >= next_s_) {
+    next_s_ = now_s + cfg_.period_s;
+    if (master) {
+      std::vector<RobotFrontiers> all{mine};
+      all.front().robot = id_;
+      for (const Member& m : node.members()) {
+        if (m.id == id_) continue;
+        const auto it = reports_.find(m.id);
+        if (it != reports_.end() && now_s - it->second.t_s <= cfg_.stale_after_s)
+          all.push_back(it->second.report);
+      }
+      const std::vector<RobotAssignment> plan = allocate_frontiers(all, cfg_.allocation);
+      FrontierAssignment a;
+      a.term = node.term();
+      const std::size_t room = max_assigned_targets(cfg_.packet_bytes);
+      for (const RobotAssignment& ra : plan)
+        for (const Vec2& t : ra.targets_m)
+          if (a.targets.size() < room)
+            a.targets.push_back({static_cast<std::uint16_t>(ra.robot), to_mm(t.x), to_mm(t.y)});
+      ++stats_.allocations;
+      if (node.members().size() > 1) team.send(Transport::kBroadcast, a);
+      apply(a, id_, now_s);
+    } else if (node.accepted() && node.master() >= 0 && node.master() != id_) {
+      const int to = team.address_of(node.master());
+      if (to >= 0 &&
+          team.send(to, to_wire(mine, std::min(static_cast<std::size_t>(cfg_.max_candidates),
+                                               max_report_candidates(cfg_.packet_bytes)))))
+        ++stats_.reports_sent;
+    }
+  }
+
+  // Valid only from the current master, of its term, and fresh.
+  const bool valid = have_ && from_master_ == node.master() && node.master() >= 0 &&
+                     term_ == node.term() && now_s - received_s_ <= cfg_.stale_after_s;
+  if (!valid) set_coordinated(false, node.master(), now_s);
+}
+
+}  // namespace swarmmap::team
