@@ -28,11 +28,17 @@ behaviour:
     follow_route: 1
     retire_radius_m: 0.3
     min_gain: 0.05
+    # The mission's minimum frontier: twice robot_radius_m, the width the explorer's own routes
+    # need. A shorter frontier is an opening the robot cannot drive into, mostly a gap a ring
+    # of six 25-degree cones leaves between its beams; it must not keep the mission alive.
+    min_frontier_length_m: 0.17
   estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
   navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}
 team:
   protocol: dsct
   dsct: {heartbeat_period_s: 0.5, missed_heartbeats: 3, join_retry_s: 1}
+  # The master allocates frontiers (docs/team.md, "Coordinated exploration").
+  coordination: {enabled: true, period_s: 1, stale_after_s: 3, targets_per_robot: 3}
   failures:
     master_killed: {at_s: 60}

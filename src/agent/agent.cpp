@@ -4,6 +4,7 @@
 
 #include "agent/mission_phases.hpp"
 #include "estimation/compass_heading.hpp"
+#include "explore/frontier_explorer_agent.hpp"
 
 namespace swarmmap::agent {
 
@@ -22,6 +23,16 @@ bool Agent::attach_team(std::function<const mapping::OccupancyGrid*()> fused) {
   s_.fused_source = std::move(fused);
   s_.team_view.emplace(*s_.map_grid, s_.deployment.start_offset_m);
   return true;
+}
+
+explore::FrontierExplorer* Agent::frontier_explorer() {
+  auto* f = dynamic_cast<explore::FrontierExplorerAgent*>(s_.explorer.get());
+  return f ? &f->frontier_explorer() : nullptr;
+}
+
+const explore::FrontierExplorer* Agent::frontier_explorer() const {
+  const auto* f = dynamic_cast<const explore::FrontierExplorerAgent*>(s_.explorer.get());
+  return f ? &f->frontier_explorer() : nullptr;
 }
 
 WheelCommand Agent::step(const SensorFrame& frame, const Inbox& inbox, Outbox& outbox) {

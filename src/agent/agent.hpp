@@ -16,6 +16,7 @@
 #include "agent/mission.hpp"
 #include "core/rng.hpp"
 #include "core/sensor_frame.hpp"
+#include "explore/frontier_explorer.hpp"
 #include "mapping/workspace_matrix.hpp"
 
 namespace swarmmap::agent {
@@ -76,6 +77,10 @@ class Agent {
   /// The explorer (behaviour.explorer.kind), read-only: the viewer draws a frontier
   /// explorer's frontiers and goal.
   const explore::Explorer* explorer() const { return s_.explorer.get(); }
+  /// The frontier explorer (behaviour.explorer.kind frontier), or null: the team's coordination
+  /// reads its frontiers and sets the teammates' targets it steers clear of (set_team_targets).
+  explore::FrontierExplorer* frontier_explorer();
+  const explore::FrontierExplorer* frontier_explorer() const;
 
  private:
   double heading(const SensorFrame& frame) const;

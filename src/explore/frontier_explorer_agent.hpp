@@ -26,6 +26,8 @@ class FrontierExplorerAgent final : public Explorer {
   const char* kind() const override { return "frontier"; }
 
   const FrontierExplorer& frontier_explorer() const { return fe_; }
+  /// For team coordination (set_team_targets).
+  FrontierExplorer& frontier_explorer() { return fe_; }
 
  private:
   FrontierExplorer fe_;

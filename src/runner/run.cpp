@@ -121,6 +121,12 @@ class MissionDriver final : public StepDriver {
           rec_.record_event(i, t, fmt::format("team_{}", team::event_name(e.kind)),
                             fmt::format("other {} term {}", e.other, e.term),
                             sim.true_pose(i).position);
+      for (const team::CoordinationEvent& e : net_.take_coordination_events(i))
+        rec_.record_event(i, t,
+                          e.kind == team::CoordinationEvent::Kind::Coordinated
+                              ? "team_coordinated"
+                              : "team_exploring_alone",
+                          fmt::format("master {}", e.master), sim.true_pose(i).position);
       sim.set_command(i, cmd);
       const Pose2 truth = sim.true_pose(i);
       const auto gps = sim.gps(i);

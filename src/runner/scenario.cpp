@@ -189,6 +189,11 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
       s.team.radio = sim::radio_config_table().read_map(*r, s.team.radio);
     s.team.protocol = t->get_choice("protocol", s.team.protocol, {"thesis", "dsct"});
     if (auto d = t->find("dsct")) s.team.dsct = team::dsct_config_table().read_map(*d, s.team.dsct);
+    if (auto c = t->find("coordination")) {
+      s.team.coordination = team::coordination_config_table().read_map(*c, s.team.coordination);
+      if (s.team.protocol != "dsct")
+        throw c->error("team.coordination needs team.protocol: dsct (the robots' own protocol)");
+    }
     if (auto f = t->find("failures")) {
       s.team.failures = team_failures_config_table().read_map(*f, s.team.failures);
       if (s.team.failures.any() && s.team.protocol != "dsct")
@@ -287,6 +292,7 @@ YAML::Node resolved_yaml(const Scenario& s) {
     n["team"]["protocol"] = s.team.protocol;
     n["team"]["dsct"] = team::dsct_config_table().to_yaml(s.team.dsct);
     n["team"]["failures"] = team_failures_config_table().to_yaml(s.team.failures);
+    n["team"]["coordination"] = team::coordination_config_table().to_yaml(s.team.coordination);
   }
   n["team"]["fusion"]["merge_cell_m"] = s.team.merge_cell_m;
   n["team"]["fusion"]["deadline_s"] = s.team.deadline_s;

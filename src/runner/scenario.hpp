@@ -18,6 +18,7 @@
 #include "sim/radio_medium.hpp"
 #include "sim/robot_profile.hpp"
 #include "team/dsct.hpp"
+#include "team/frontier_coordination.hpp"
 #include "world/load_world.hpp"
 
 namespace swarmmap::runner {
@@ -73,6 +74,9 @@ struct ScenarioTeam {
   team::DsctConfig dsct;  ///< team.dsct (team::dsct_config_table), for protocol dsct
   /// team.failures (team_failures_config_table), for protocol dsct: failures injected.
   TeamFailuresConfig failures;
+  /// team.coordination (team::coordination_config_table), for protocol dsct: the master's
+  /// frontier allocation (docs/team.md).
+  team::FrontierCoordinationConfig coordination;
 };
 
 /// Placement noise: each robot's start is moved by N(0, position_m) in x and y and turned by

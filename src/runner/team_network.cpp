@@ -55,6 +55,23 @@ TeamNetwork::TeamNetwork(const Scenario& s, const RunAssembly& run)
     // The explorer plans on the robot's grid with the fused grid its team map layer holds.
     run.agents[i]->attach_team([tm = teams_.back().get()] { return tm->fused(); });
   }
+  // Coordinated exploration: one coordinator per robot with a frontier explorer (all or none).
+  offsets_ = run.offsets;
+  bool frontier = s.team.coordination.enabled;
+  for (int i = 0; i < n_ && frontier; ++i) frontier = run.agents[i]->frontier_explorer() != nullptr;
+  if (frontier) {
+    for (int i = 0; i < n_; ++i) {
+      team::FrontierCoordinationConfig cc = s.team.coordination;
+      cc.packet_bytes = r.packet_bytes;
+      // The discount's reach is the sensor's (Burgard et al. 2005: P(visible) within range).
+      const double range = run.agents[i]->frontier_explorer()->config().sensor_range_m;
+      cc.allocation.sensor_range_m = range;
+      cc.allocation.tour.iterations = 200;  // at most targets_per_robot + 1 nodes
+      coord_.push_back(std::make_unique<team::FrontierCoordinator>(i, cc));
+      discount_radius_.push_back(range);
+    }
+    coord_applied_.assign(static_cast<std::size_t>(n_), 0);
+  }
   failures_ = s.team.failures;
   timeout_s_ = s.team.dsct.timeout_s();
   dead_.assign(static_cast<std::size_t>(n_), false);
@@ -79,12 +96,53 @@ void TeamNetwork::deliver(double t, const sim::Simulator& sim) {
   }
 }
 
-std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t,
-                                                    const agent::Agent& agent) {
+std::vector<team::CoordinationEvent> TeamNetwork::take_coordination_events(int robot) {
+  if (coord_.empty()) return {};
+  return coord_[robot]->take_events();
+}
+
+namespace {
+// A robot's report: where it is and its explorer's reachable frontiers of the last choice
+// (common frame), the best first by the explorer's own score without the team discount.
+team::RobotFrontiers report_of(const agent::Agent& a, const explore::FrontierExplorer& fe,
+                               Vec2 offset, std::size_t max_candidates) {
+  team::RobotFrontiers r;
+  r.position_m = a.estimate().position + offset;
+  const explore::FrontierExplorerConfig& c = fe.config();
+  std::vector<std::pair<double, team::FrontierCandidate>> scored;
+  for (const explore::Frontier& f : fe.frontiers()) {
+    if (!f.has_goal || (f.status != explore::FrontierStatus::Candidate &&
+                        f.status != explore::FrontierStatus::Chosen))
+      continue;
+    scored.push_back({c.gain_scale * f.gain - c.potential_scale * f.path_cost_m,
+                      {f.goal_m + offset, f.gain, f.path_cost_m}});
+  }
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
+  for (std::size_t i = 0; i < scored.size() && i < max_candidates; ++i)
+    r.candidates.push_back(scored[i].second);
+  return r;
+}
+}  // namespace
+
+std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t, agent::Agent& agent) {
   if (teams_.empty()) return {};
   const auto& g = static_cast<const mapping::OccupancyGridMap&>(agent.map());
   team::TeamMapping& tm = *teams_[robot];
   tm.step(t, g.grid());
+  if (!coord_.empty()) {
+    team::FrontierCoordinator& fc = *coord_[robot];
+    explore::FrontierExplorer& fe = *agent.frontier_explorer();
+    const Vec2 off = offsets_[robot];
+    fc.step(t, tm, fc.due(t) ? report_of(agent, fe, off, 255) : team::RobotFrontiers{});
+    if (fc.version() != coord_applied_[robot]) {
+      // The explorer steers clear of the teammates' targets (robot frame); none: alone.
+      coord_applied_[robot] = fc.version();
+      std::vector<Vec2> others;
+      for (const Vec2& p : fc.others_targets()) others.push_back(p - off);
+      fe.set_team_targets(std::move(others), discount_radius_[robot]);
+    }
+  }
   std::vector<team::DsctEvent> events = tm.take_events();
   for (const team::DsctEvent& e : events)
     for (Death& d : deaths_) {

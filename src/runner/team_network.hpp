@@ -17,6 +17,7 @@
 #include "runner/run_assembly.hpp"
 #include "runner/scenario.hpp"
 #include "sim/radio_medium.hpp"
+#include "team/frontier_coordination.hpp"
 #include "team/fusion_centre.hpp"
 #include "team/team_mapping.hpp"
 
@@ -40,7 +41,16 @@ class TeamNetwork {
   /// With team.protocol dsct: robot i's team map layer steps after its brain, on its own grid
   /// (the brain's DSCT link and map sharing; its transport is this network's radio); returns
   /// the protocol's events of the step (the failure metrics are taken from them).
-  std::vector<team::DsctEvent> step_team(int robot, double t_s, const agent::Agent& agent);
+  /// With team.coordination enabled, the robot's frontier coordination steps right after (its
+  /// frontiers reported, the master's allocation applied to its explorer as teammates' targets).
+  std::vector<team::DsctEvent> step_team(int robot, double t_s, agent::Agent& agent);
+  /// The coordination's changes of the last step_team of robot i (team_coordinated,
+  /// team_exploring_alone), for events.jsonl.
+  std::vector<team::CoordinationEvent> take_coordination_events(int robot);
+  /// Robot i's frontier coordination (null without team.coordination).
+  const team::FrontierCoordinator* coordination(int robot) const {
+    return coord_.empty() ? nullptr : coord_[robot].get();
+  }
 
   /// A failure injected (team.failures) or undone at this step, for events.jsonl.
   struct FailureEvent {
@@ -71,6 +81,10 @@ class TeamNetwork {
   std::vector<Vec2> positions_;
   std::vector<std::unique_ptr<RadioTransport>> transports_;  ///< protocol dsct: one per robot
   std::vector<std::unique_ptr<team::TeamMapping>> teams_;
+  std::vector<std::unique_ptr<team::FrontierCoordinator>> coord_;  ///< team.coordination
+  std::vector<std::uint64_t> coord_applied_;  ///< the coordination version each explorer has
+  std::vector<Vec2> offsets_;                 ///< robot frame origins (common frame)
+  std::vector<double> discount_radius_;       ///< each robot's explorer sensor range (m)
 
   // Failure injection (team.failures).
   struct Death {

@@ -21,6 +21,33 @@ Vec2 from_mm(std::int32_t x, std::int32_t y) {
 
 }  // namespace
 
+const ConfigTable<FrontierCoordinationConfig>& coordination_config_table() {
+  static const ConfigTable<FrontierCoordinationConfig> table = [] {
+    ConfigTable<FrontierCoordinationConfig> t;
+    t.flag(
+         "enabled", [](auto& c) -> auto& { return c.enabled; },
+         "the master allocates frontiers (false: every robot explores alone on its team view)")
+        .number(
+            "period_s", [](auto& c) -> auto& { return c.period_s; }, 0.01, 3600.0,
+            "members report their frontiers, and the master allocates, this often (s)")
+        .number(
+            "stale_after_s", [](auto& c) -> auto& { return c.stale_after_s; }, 0.01, 3600.0,
+            "an assignment (or a member's report) older than this is not used: without a "
+            "fresh assignment from its master a robot explores alone (s)")
+        .integer(
+            "targets_per_robot", [](auto& c) -> auto& { return c.allocation.targets_per_robot; }, 1,
+            20, "targets the master assigns each robot, put in visiting order by ACS")
+        .number(
+            "beta", [](auto& c) -> auto& { return c.allocation.beta; }, 0.0, 1000.0,
+            "path cost weight against gain (m^2 per m; Burgard et al. 2005's beta)")
+        .integer(
+            "max_candidates", [](auto& c) -> auto& { return c.max_candidates; }, 1, 255,
+            "frontiers a member reports (the best first; a 250-byte packet carries 18)");
+    return t;
+  }();
+  return table;
+}
+
 FrontierReport to_wire(const RobotFrontiers& r, std::size_t max_candidates) {
   FrontierReport w;
   w.x_mm = to_mm(r.position_m.x);

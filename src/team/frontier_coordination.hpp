@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/config_table.hpp"
 #include "core/vec2.hpp"
 #include "team/frontier_allocation.hpp"
 #include "team/team_mapping.hpp"
@@ -24,12 +25,17 @@
 namespace swarmmap::team {
 
 struct FrontierCoordinationConfig {
+  bool enabled = true;         ///< off: every robot explores alone on its team view
   double period_s = 1.0;       ///< reports and allocations this often (s)
   double stale_after_s = 3.0;  ///< an assignment or report older than this is not used (s)
   int max_candidates = 12;     ///< frontiers reported per robot (best first; the packet may cap)
   std::size_t packet_bytes = kEspNowPacketBytes;  ///< the link's largest packet (bytes)
   FrontierAllocationConfig allocation;
 };
+
+/// The keys of `team.coordination` (scenarios; docs/team.md's table comes from it). The
+/// allocation's sensor range is the frontier explorer's sensor_range_m, not a key here.
+const ConfigTable<FrontierCoordinationConfig>& coordination_config_table();
 
 struct FrontierCoordinationStats {
   std::int64_t reports_sent = 0;
@@ -59,6 +65,9 @@ class FrontierCoordinator {
   /// assignments.
   void step(double now_s, TeamMapping& team, const RobotFrontiers& mine);
 
+  /// Whether step() at now_s will use `mine` (a report or an allocation is due); a caller whose
+  /// report is costly to build passes an empty one otherwise.
+  bool due(double now_s) const { return now_s >= next_s_; }
   /// Whether a valid assignment is held (see above): the robot explores coordinated.
   bool coordinated() const { return coordinated_; }
   /// This robot's targets (visiting order) and every other robot's, common frame (m); both
