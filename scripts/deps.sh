@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libbz2-dev libceres-dev zlib1g-dev
   libboost-dev
+  jq  # scripts/demo.sh (make run) reads the run's metrics.json and events.jsonl
   chromium
 )
 # The viewer page is built with Node.js and npm (web/, `npm ci`); a Node.js already installed

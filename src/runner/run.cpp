@@ -124,8 +124,8 @@ class MissionDriver final : public StepDriver {
       for (const team::CoordinationEvent& e : net_.take_coordination_events(i))
         rec_.record_event(i, t,
                           e.kind == team::CoordinationEvent::Kind::Coordinated
-                              ? "team_coordinated"
-                              : "team_exploring_alone",
+                              ? "exploration_coordinated"
+                              : "exploration_alone",
                           fmt::format("master {}", e.master), sim.true_pose(i).position);
       sim.set_command(i, cmd);
       const Pose2 truth = sim.true_pose(i);

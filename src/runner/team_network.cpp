@@ -71,6 +71,8 @@ TeamNetwork::TeamNetwork(const Scenario& s, const RunAssembly& run)
       discount_radius_.push_back(range);
     }
     coord_applied_.assign(static_cast<std::size_t>(n_), 0);
+    applied_targets_.assign(static_cast<std::size_t>(n_), {});
+    applied_on_.assign(static_cast<std::size_t>(n_), false);
   }
   failures_ = s.team.failures;
   timeout_s_ = s.team.dsct.timeout_s();
@@ -136,11 +138,21 @@ std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t, agent::
     const Vec2 off = offsets_[robot];
     fc.step(t, tm, fc.due(t) ? report_of(agent, fe, off, 255) : team::RobotFrontiers{});
     if (fc.version() != coord_applied_[robot]) {
-      // The explorer steers clear of the teammates' targets (robot frame); none: alone.
+      // The explorer steers clear of the teammates' targets (robot frame); none: alone. A new
+      // set forces a full frontier choice, so targets that moved less than the explorer's
+      // blacklist radius (the same frontier, re-detected) are not handed over again.
       coord_applied_[robot] = fc.version();
       std::vector<Vec2> others;
       for (const Vec2& p : fc.others_targets()) others.push_back(p - off);
-      fe.set_team_targets(std::move(others), discount_radius_[robot]);
+      std::vector<Vec2>& was = applied_targets_[robot];
+      bool same = others.size() == was.size() && fc.coordinated() == applied_on_[robot];
+      for (std::size_t k = 0; same && k < others.size(); ++k)
+        same = (others[k] - was[k]).norm() <= fe.config().blacklist_radius_m;
+      if (!same) {
+        was = others;
+        applied_on_[robot] = fc.coordinated();
+        fe.set_team_targets(std::move(others), discount_radius_[robot]);
+      }
     }
   }
   std::vector<team::DsctEvent> events = tm.take_events();

@@ -44,8 +44,8 @@ class TeamNetwork {
   /// With team.coordination enabled, the robot's frontier coordination steps right after (its
   /// frontiers reported, the master's allocation applied to its explorer as teammates' targets).
   std::vector<team::DsctEvent> step_team(int robot, double t_s, agent::Agent& agent);
-  /// The coordination's changes of the last step_team of robot i (team_coordinated,
-  /// team_exploring_alone), for events.jsonl.
+  /// The coordination's changes of the last step_team of robot i (exploration_coordinated,
+  /// exploration_alone), for events.jsonl.
   std::vector<team::CoordinationEvent> take_coordination_events(int robot);
   /// Robot i's frontier coordination (null without team.coordination).
   const team::FrontierCoordinator* coordination(int robot) const {
@@ -82,9 +82,11 @@ class TeamNetwork {
   std::vector<std::unique_ptr<RadioTransport>> transports_;  ///< protocol dsct: one per robot
   std::vector<std::unique_ptr<team::TeamMapping>> teams_;
   std::vector<std::unique_ptr<team::FrontierCoordinator>> coord_;  ///< team.coordination
-  std::vector<std::uint64_t> coord_applied_;  ///< the coordination version each explorer has
-  std::vector<Vec2> offsets_;                 ///< robot frame origins (common frame)
-  std::vector<double> discount_radius_;       ///< each robot's explorer sensor range (m)
+  std::vector<std::uint64_t> coord_applied_;        ///< the coordination version each explorer has
+  std::vector<std::vector<Vec2>> applied_targets_;  ///< the teammates' targets each explorer has
+  std::vector<bool> applied_on_;                    ///< coordinated when they were applied
+  std::vector<Vec2> offsets_;                       ///< robot frame origins (common frame)
+  std::vector<double> discount_radius_;             ///< each robot's explorer sensor range (m)
 
   // Failure injection (team.failures).
   struct Death {

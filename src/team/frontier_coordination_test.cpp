@@ -141,3 +141,43 @@ TEST(FrontierCoordination, ReportsRoundTripTheWireInMillimetres) {
 
 }  // namespace
 }  // namespace swarmmap::team
+
+#include <fstream>
+#include <sstream>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+
+namespace swarmmap::team {
+namespace {
+
+TEST(FrontierCoordination, EveryKeyIsInTheDocsAndIsReadStrictly) {
+  std::ifstream in(std::string(SWARMMAP_ROOT) + "/docs/team.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  std::istringstream rows(
+      coordination_config_table().markdown(FrontierCoordinationConfig{}, "team.coordination."));
+  std::string row;
+  int n = 0;
+  while (std::getline(rows, row))
+    if (++n > 2) {
+      EXPECT_NE(doc.find(row), std::string::npos) << row;
+    }
+  EXPECT_EQ(n, 8);
+  auto ok = ConfigNode::parse("c: {enabled: false, targets_per_robot: 2, beta: 0.5}\n", "t.yaml");
+  const FrontierCoordinationConfig c = coordination_config_table().read_map(ok.at("c"));
+  EXPECT_FALSE(c.enabled);
+  EXPECT_EQ(c.allocation.targets_per_robot, 2);
+  EXPECT_EQ(c.allocation.beta, 0.5);
+  EXPECT_EQ(c.period_s, 1.0);
+  for (const char* bad : {"c: {target_per_robot: 2}\n", "c: {targets_per_robot: 0}\n",
+                          "c: {period_s: -1}\n", "c: {enabled: 3}\n"}) {
+    auto b = ConfigNode::parse(bad, "t.yaml");
+    EXPECT_THROW(coordination_config_table().read_map(b.at("c")), Error) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace swarmmap::team
