@@ -21,7 +21,8 @@ TEST(TeamDsctRun, TheStarFormsOverTheRadioAndTheSameSeedGivesTheSameRun) {
   // r1 and r2 are accepted; nothing else happens on a lossless radio.
   int became = 0, joined = 0, member_joined = 0, other = 0;
   for (const std::string& line : lines_of(slurp(dir + "/a/events.jsonl"))) {
-    if (line.find("\"team_") == std::string::npos) continue;
+    // Protocol events only (an explorer goal's reason "team_targets" is not one).
+    if (line.find("\"kind\":\"team_") == std::string::npos) continue;
     if (line.find("team_became_master") != std::string::npos) {
       ++became;
       EXPECT_NE(line.find("\"robot\":\"r0\""), std::string::npos) << line;
