@@ -1,11 +1,35 @@
 #include "sim/distance_sensor.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "sim/lookup_table.hpp"
 
 namespace swarmmap::sim {
+
+// The sonar rule is acos(c) < kSonarMaxIncidenceRad for c = |cos(incidence)| in [0, 1]. acos is
+// decreasing, so the rule is c >= the least double in [0, 1] whose acos is below the limit;
+// that double is found once by bisection over the doubles' bit patterns (ordered like the
+// values for non-negative doubles), with std::acos itself, so the comparison gives the same
+// answer as calling acos on every ray (glibc's acos is correctly rounded, hence monotone) at a
+// fraction of the cost: acos was an eighth of a sonar run's time.
+double sonar_echo_min_cosine() {
+  static const double threshold = [] {
+    std::uint64_t lo = std::bit_cast<std::uint64_t>(0.0);  // acos(0) = pi/2: not below
+    std::uint64_t hi = std::bit_cast<std::uint64_t>(1.0);  // acos(1) = 0: below
+    while (hi - lo > 1) {
+      const std::uint64_t mid = lo + (hi - lo) / 2;
+      if (std::acos(std::bit_cast<double>(mid)) < kSonarMaxIncidenceRad)
+        hi = mid;
+      else
+        lo = mid;
+    }
+    return std::bit_cast<double>(hi);
+  }();
+  return threshold;
+}
 
 // Running sums over the rays, so measuring allocates nothing.
 struct DistanceSensor::Accumulator {
@@ -19,6 +43,10 @@ struct DistanceSensor::Accumulator {
   Vec2 echo_point;
 
   void add(const RaySample& r, double weight, double max_range) {
+    add(r, weight, max_range, r.incidence_rad < kSonarMaxIncidenceRad);
+  }
+  /// echo_ok: the ray meets the sonar rule (its incidence is below kSonarMaxIncidenceRad).
+  void add(const RaySample& r, double weight, double max_range, bool echo_ok) {
     weighted_distance += weight * (r.hit ? r.distance_m : max_range);
     weighted_reflectance += weight * (r.hit ? r.reflectance : 1.0);
     if (!r.hit) return;
@@ -27,7 +55,7 @@ struct DistanceSensor::Accumulator {
       nearest = r.distance_m;
       nearest_point = r.point;
     }
-    if (r.incidence_rad < kSonarMaxIncidenceRad && r.distance_m < echo_distance) {
+    if (echo_ok && r.distance_m < echo_distance) {
       echo = true;
       echo_distance = r.distance_m;
       echo_point = r.point;
@@ -72,18 +100,22 @@ DistanceReading DistanceSensor::measure(const Vec2& p, double c, double s, const
     return out;
   }
   Accumulator acc;
+  const double echo_min_cosine = sonar_echo_min_cosine();
   for (std::size_t i = 0; i < body_dirs_.size(); ++i) {
     const Vec2 dir = rotate(body_dirs_[i]);
     RaySample r;
+    bool echo_ok = true;  // as the incidence 0 the other types leave in a RaySample
     if (caster.cast(origin, dir, max_range_m_, spec_.height_m, self, hit)) {
       r.hit = true;
       r.distance_m = hit.distance_m;
-      if (spec_.type == DistanceSensorType::Sonar)  // only the sonar rule needs it
-        r.incidence_rad = std::acos(std::min(1.0, std::abs(dir.dot(hit.normal))));
+      // Only the sonar rule needs the incidence, and only as "below the limit": the cosine
+      // against its threshold (r.incidence_rad is not read on this path).
+      if (spec_.type == DistanceSensorType::Sonar)
+        echo_ok = std::min(1.0, std::abs(dir.dot(hit.normal))) >= echo_min_cosine;
       r.reflectance = hit.reflectance;
       r.point = hit.point;
     }
-    acc.add(r, pattern_.weight[i], max_range_m_);
+    acc.add(r, pattern_.weight[i], max_range_m_, echo_ok);
   }
   out = finish(acc, rng);
   return out;

@@ -32,6 +32,10 @@ namespace swarmmap::sim {
 /// Webots' sonar echo limit: rays hitting a surface more obliquely than this are lost.
 inline constexpr double kSonarMaxIncidenceRad = 0.39269908169872414;  // pi / 8
 
+/// The least |cos(incidence)| in [0, 1] whose std::acos is below kSonarMaxIncidenceRad: a ray
+/// meets the sonar rule exactly when its |cos| is at least this (found once, with std::acos).
+double sonar_echo_min_cosine();
+
 /// What a device measured, with the geometry behind it (for probe, tests and evaluation).
 struct DistanceReading {
   double value = 0.0;                ///< the Webots value (sensor units)

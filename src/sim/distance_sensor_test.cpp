@@ -250,3 +250,26 @@ TEST(DistanceSensor, SeesOtherRobotsButNotItself) {
 
 }  // namespace
 }  // namespace swarmmap::sim
+
+namespace swarmmap::sim {
+namespace {
+
+// The cosine threshold gives the acos rule's answer: exactly at the boundary double and its
+// neighbour below, and on a sweep of cosines around it and over all of [0, 1].
+TEST(DistanceSensor, SonarCosineThresholdAgreesWithTheAcosRule) {
+  const double t = sonar_echo_min_cosine();
+  EXPECT_NEAR(t, std::cos(kSonarMaxIncidenceRad), 1e-15);
+  EXPECT_LT(std::acos(t), kSonarMaxIncidenceRad);
+  EXPECT_GE(std::acos(std::nextafter(t, 0.0)), kSonarMaxIncidenceRad);
+  double c = t;
+  for (int i = 0; i < 2000; ++i) c = std::nextafter(c, 0.0);
+  for (int i = 0; i < 4000; ++i, c = std::nextafter(c, 1.0))
+    ASSERT_EQ(std::acos(c) < kSonarMaxIncidenceRad, c >= t) << c;
+  for (int i = 0; i <= 100000; ++i) {
+    const double x = i / 100000.0;
+    ASSERT_EQ(std::acos(x) < kSonarMaxIncidenceRad, x >= t) << x;
+  }
+}
+
+}  // namespace
+}  // namespace swarmmap::sim
