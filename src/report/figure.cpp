@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_set>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -167,30 +166,84 @@ void Figure::markers(const std::vector<Vec2>& pts, Color c, double radius_px) {
     }
     cairo_fill(cr_);
   } else {
-    // Many markers (an hour's obstacle points: half a million): one path of them all made cairo
-    // tessellate millions of edges at once (seconds, a gigabyte). Markers whose centres fall in
-    // the same 1/8-pixel cell are drawn once (an eighth of a pixel is invisible), and the rest
-    // are filled kMarkersOnePath at a time; an edge pixel two batches share is composited twice
-    // instead of once, a difference of a few levels of grey where discs overlap.
-    std::unordered_set<std::uint64_t> seen;
-    seen.reserve(pts.size());
-    std::size_t in_path = 0;
+    // Many markers (an hour's obstacle points: half a million): cairo tessellating and filling
+    // every disc cost more than the hour's simulation. Instead each marker's coverage is
+    // stamped into one alpha mask of the image, from a disc cairo drew once per 1/16-pixel
+    // phase, and the colour is painted through the mask once (under the plot's clip). A disc
+    // lands within 1/32 pixel of its centre; overlapping discs' coverages of a pixel combine as
+    // cairo's OVER does (1 - (1 - a)(1 - b)), so dense clusters read as dark as they did when
+    // the discs were filled in batches.
+    // Markers whose centres fall in the same 1/8-pixel cell are stamped once.
+    constexpr int kPhases = 16;
+    const int half = static_cast<int>(std::ceil(radius_px)) + 1;
+    const int side = 2 * half + 1;
+    std::vector<std::uint8_t> stamps(static_cast<std::size_t>(kPhases) * kPhases * side * side);
+    {
+      cairo_surface_t* st = cairo_image_surface_create(CAIRO_FORMAT_A8, side, side);
+      cairo_t* sc = cairo_create(st);
+      const int sstride = cairo_image_surface_get_stride(st);
+      for (int fy = 0; fy < kPhases; ++fy)
+        for (int fx = 0; fx < kPhases; ++fx) {
+          cairo_set_operator(sc, CAIRO_OPERATOR_CLEAR);
+          cairo_paint(sc);
+          cairo_set_operator(sc, CAIRO_OPERATOR_OVER);
+          cairo_new_path(sc);
+          cairo_arc(sc, half + static_cast<double>(fx) / kPhases,
+                    half + static_cast<double>(fy) / kPhases, radius_px, 0, 2 * M_PI);
+          cairo_fill(sc);
+          cairo_surface_flush(st);
+          const std::uint8_t* src = cairo_image_surface_get_data(st);
+          std::uint8_t* dst = &stamps[(static_cast<std::size_t>(fy) * kPhases + fx) * side * side];
+          for (int y = 0; y < side; ++y)
+            std::copy_n(src + static_cast<std::size_t>(y) * sstride, side, dst + y * side);
+        }
+      cairo_destroy(sc);
+      cairo_surface_destroy(st);
+    }
+    cairo_surface_t* mask = cairo_image_surface_create(CAIRO_FORMAT_A8, width_, height_);
+    cairo_surface_flush(mask);
+    std::uint8_t* m = cairo_image_surface_get_data(mask);
+    const int mstride = cairo_image_surface_get_stride(mask);
+    // One bit per 1/8-pixel cell of the image and a margin of `side` pixels around it.
+    const std::int64_t qw = (static_cast<std::int64_t>(width_) + 2 * side) * 8;
+    const std::int64_t qh = (static_cast<std::int64_t>(height_) + 2 * side) * 8;
+    std::vector<std::uint64_t> seen(static_cast<std::size_t>((qw * qh + 63) / 64), 0);
     for (const auto& d : pts) {
       const Vec2 p = to_px(d);
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-      const auto qx = static_cast<std::int64_t>(std::floor(p.x * 8.0));
-      const auto qy = static_cast<std::int64_t>(std::floor(p.y * 8.0));
-      const std::uint64_t key =
-          (static_cast<std::uint64_t>(qx) << 32) ^ (static_cast<std::uint64_t>(qy) & 0xffffffffu);
-      if (!seen.insert(key).second) continue;
-      cairo_new_sub_path(cr_);
-      cairo_arc(cr_, p.x, p.y, radius_px, 0, 2 * M_PI);
-      if (++in_path == kMarkersOnePath) {
-        cairo_fill(cr_);
-        in_path = 0;
+      // Far outside the image (or not finite): nothing to draw.
+      if (!(p.x > -side && p.x < width_ + side && p.y > -side && p.y < height_ + side)) continue;
+      const auto qx = std::clamp(static_cast<std::int64_t>(std::floor((p.x + side) * 8.0)),
+                                 std::int64_t{0}, qw - 1);
+      const auto qy = std::clamp(static_cast<std::int64_t>(std::floor((p.y + side) * 8.0)),
+                                 std::int64_t{0}, qh - 1);
+      const auto bit = static_cast<std::uint64_t>(qy * qw + qx);
+      std::uint64_t& word = seen[bit / 64];
+      const std::uint64_t mask_bit = std::uint64_t{1} << (bit % 64);
+      if (word & mask_bit) continue;
+      word |= mask_bit;
+      const auto sx = static_cast<std::int64_t>(std::lround(p.x * kPhases));
+      const auto sy = static_cast<std::int64_t>(std::lround(p.y * kPhases));
+      const auto ix = static_cast<int>(sx >= 0 ? sx / kPhases : -((-sx + kPhases - 1) / kPhases));
+      const auto iy = static_cast<int>(sy >= 0 ? sy / kPhases : -((-sy + kPhases - 1) / kPhases));
+      const int fx = static_cast<int>(sx - static_cast<std::int64_t>(ix) * kPhases);
+      const int fy = static_cast<int>(sy - static_cast<std::int64_t>(iy) * kPhases);
+      const std::uint8_t* stamp =
+          &stamps[(static_cast<std::size_t>(fy) * kPhases + fx) * side * side];
+      for (int y = 0; y < side; ++y) {
+        const int py = iy - half + y;
+        if (py < 0 || py >= height_) continue;
+        std::uint8_t* row = m + static_cast<std::size_t>(py) * mstride;
+        for (int x = 0; x < side; ++x) {
+          const int px = ix - half + x;
+          if (px < 0 || px >= width_) continue;
+          const int a = row[px], b = stamp[y * side + x];
+          row[px] = static_cast<std::uint8_t>(a + b - (a * b + 127) / 255);
+        }
       }
     }
-    if (in_path > 0) cairo_fill(cr_);
+    cairo_surface_mark_dirty(mask);
+    cairo_mask_surface(cr_, mask, 0, 0);
+    cairo_surface_destroy(mask);
   }
   cairo_restore(cr_);
 }

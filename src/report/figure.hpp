@@ -100,7 +100,7 @@ class Figure {
   PixelMapping mapping() const { return {to_px({0, 0}), sx_, sy_}; }
 
  private:
-  /// Markers drawn as one path up to this many (and batches of it above), polylines stroked
+  /// Markers drawn as one path up to this many (above it, stamped into a mask), polylines stroked
   /// with every vertex up to kPolylineFull (above it, quarter-pixel thinning): small plots are
   /// drawn exactly as before.
   static constexpr std::size_t kMarkersOnePath = 4096;

@@ -127,5 +127,44 @@ TEST(Figure, ManyMarkersCoverWhereFewDo) {
   EXPECT_EQ(dark, (20000 + 96) / 97);
 }
 
+TEST(Figure, StampedMarkersMatchCairosDiscsToAFewLevels) {
+  // 4,900 markers 0.7 data units (14 px) apart at arbitrary sub-pixel offsets: above the
+  // one-path limit they are stamped from a mask; the same markers drawn in two paths of at most
+  // 4,096 are cairo's own discs. Every pixel of the two images agrees to within 16 of 255
+  // (a disc lands within 1/32 px), and the discs' total ink agrees to 1 %.
+  std::vector<Vec2> pts;
+  for (int i = 0; i < 4900; ++i)
+    pts.push_back({0.5 + (i % 70) * 0.7 + 0.013 * (i % 7), 0.5 + (i / 70) * 0.7 + 0.029 * (i % 5)});
+  Figure stamped(1000, 1000), drawn(1000, 1000);
+  for (Figure* f : {&stamped, &drawn}) f->set_axes({0, 50, 0, 50, "x", "y", true, false});
+  stamped.markers(pts, colors::black, 1.2);
+  drawn.markers({pts.begin(), pts.begin() + 2450}, colors::black, 1.2);
+  drawn.markers({pts.begin() + 2450, pts.end()}, colors::black, 1.2);
+  auto surface = [](Figure& f) {
+    cairo_surface_t* s = cairo_get_target(f.cairo());
+    cairo_surface_flush(s);
+    return s;
+  };
+  cairo_surface_t* a = surface(stamped);
+  cairo_surface_t* b = surface(drawn);
+  const int stride = cairo_image_surface_get_stride(a);
+  int worst = 0;
+  double ink_a = 0, ink_b = 0;
+  for (int y = 0; y < 1000; ++y)
+    for (int x = 0; x < 1000; ++x) {
+      const auto va =
+          reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(a) + y * stride)[x];
+      const auto vb =
+          reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(b) + y * stride)[x];
+      const int ga = static_cast<int>((va >> 8) & 0xff), gb = static_cast<int>((vb >> 8) & 0xff);
+      worst = std::max(worst, std::abs(ga - gb));
+      ink_a += 255 - ga;
+      ink_b += 255 - gb;
+    }
+  EXPECT_LE(worst, 16);
+  EXPECT_GT(ink_b, 4900 * 255 * 3.0);  // each disc of radius 1.2 px inks about 4.5 px
+  EXPECT_NEAR(ink_a / ink_b, 1.0, 0.01);
+}
+
 }  // namespace
 }  // namespace swarmmap::report
