@@ -222,8 +222,12 @@ int run_command(const RunArgs& a) {
 
 void print_summary(const runner::Scenario& s, const runner::RunResult& r, const std::string& out) {
   const auto& m = r.metrics;
-  fmt::print("{}: {:.0f} s simulated in {:.2f} s ({:.0f}x real time)\n", s.name, m.sim_time_s,
-             m.wall_time_s, m.real_time_factor);
+  // The wall-clock split stays inside the one line check_identical.sh drops.
+  fmt::print(
+      "{}: {:.0f} s simulated in {:.2f} s (setup {:.2f} s, steps {:.2f} s, outputs {:.2f} s; "
+      "{:.0f}x real time)\n",
+      s.name, m.sim_time_s, m.wall_time_s, r.setup_wall_s, r.simulation_wall_s, r.outputs_wall_s,
+      m.real_time_factor);
   for (const auto& rb : m.robots) {
     std::vector<std::string> list;
     for (const auto& e : rb.sections_entered) list.push_back(e.section);

@@ -183,6 +183,21 @@ class MissionDriver final : public StepDriver {
 
 }  // namespace
 
+double estimated_run_cost(const Scenario& s) {
+  // A thesis step without sensors (physics, brain, recorder) costs about as much as 16 rays
+  // (profiled 2026-12-16: a 60-minute run with 6 one-ray sonars against 6 five-ray ones).
+  constexpr double kStepCostInRays = 16.0;
+  double rays = 0.0;
+  for (const ScenarioRobot& r : s.robots) {
+    rays += kStepCostInRays;
+    for (const DistanceSensorSpec& d : r.loaded.description.distance_sensors)
+      rays += d.type == DistanceSensorType::Laser ? 1 : std::max(1, d.number_of_rays);
+    for (const LidarSpec& l : r.loaded.description.lidars)
+      rays += l.points_per_scan * l.rate_hz * s.dt_s;
+  }
+  return s.dt_s > 0 ? s.duration_s / s.dt_s * rays : 0.0;
+}
+
 RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   RunWriter::check_out_dir(opt.out_dir, opt.replace_run);
@@ -242,7 +257,9 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
       opt.live);
   MissionDriver driver(s, *run, net, rec, trackers, writer, viewer, opt, steps, coverage,
                        estimates);
+  const auto loop_start = std::chrono::steady_clock::now();
   const std::int64_t steps_run = run_steps(run->sim, steps, driver);
+  const auto loop_end = std::chrono::steady_clock::now();
   writer.drain(rec, run->names);
   writer.close_lines();
   viewer.finish(run->sim.time_s(), run->agents, rec);
@@ -294,6 +311,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   }
   writer.finish(s, *run, rec, result.metrics, trackers, net, coverage, estimates);
   guard.done = true;
+  const auto seconds = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+  result.setup_wall_s = seconds(wall_start, loop_start);
+  result.simulation_wall_s = seconds(loop_start, loop_end);
+  result.outputs_wall_s = seconds(loop_end, std::chrono::steady_clock::now());
   return result;
 }
 

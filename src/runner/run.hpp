@@ -54,6 +54,9 @@ struct RunResult {
   std::uint64_t state_hash = 0;  ///< the simulator's final state hash (determinism checks)
   std::int64_t steps = 0;
   std::vector<RobotMapResult> maps;  ///< robots whose map is an occupancy grid
+  /// Wall-clock split (s): setup (world, brains, run directory), the step loop, and the outputs
+  /// after it (metrics, maps, plots, report). Not written to any file (wall-clock).
+  double setup_wall_s = 0.0, simulation_wall_s = 0.0, outputs_wall_s = 0.0;
 };
 
 /// Runs the scenario. Errors (bad world, robot overlapping geometry, unknown start, an out_dir
@@ -61,5 +64,10 @@ struct RunResult {
 /// run directory is touched; a failed write is IoError, and a run that fails after its
 /// directory was made removes what it wrote.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
+
+/// A run's relative cost for scheduling a study's runs longest first: simulated steps times
+/// (a fixed per-step cost plus the distance-sensor and lidar rays cast per step), in units of
+/// one ray. Only the order of runs depends on it, never a result.
+double estimated_run_cost(const Scenario& scenario);
 
 }  // namespace swarmmap::runner

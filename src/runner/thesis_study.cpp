@@ -281,14 +281,11 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
   StudyResult result;
   result.rows.resize(jobs_todo.size());
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
-  // Longest runs first (simulated steps), so two cores finish together; the rows keep the
-  // table's order whatever order they run in.
+  // Longest runs first (simulated steps times rays per step), so two cores finish together;
+  // the rows keep the table's order whatever order they run in.
   std::vector<int> order(jobs_todo.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  const auto cost = [&](int i) {
-    const Scenario& sc = jobs_todo[i].scenario;
-    return sc.duration_s / sc.dt_s;
-  };
+  const auto cost = [&](int i) { return estimated_run_cost(jobs_todo[i].scenario); };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) > cost(b); });
   const auto name_of = [&](int i) {
     const Job& j = jobs_todo[i];
