@@ -36,7 +36,8 @@ with open(f"{work}/team.yaml", "w") as f:
 PY
 echo "load: $(cat /proc/loadavg)"
 /usr/bin/time -f "%U s user, %S s sys, %e s wall, %M KB max RSS" \
-  "$BIN" run "$WORK/team.yaml" --out "$WORK/run" --quiet "$@" | head -1
+  "$BIN" run "$WORK/team.yaml" --out "$WORK/run" --quiet "$@" >"$WORK/stdout"
+head -1 "$WORK/stdout"
 du -sh "$WORK/run" | cut -f1 | sed 's/^/run directory: /'
 ls "$WORK/run" | wc -l | sed 's/^/files: /'
 rm -rf "$WORK"
