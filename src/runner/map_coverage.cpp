@@ -1,5 +1,8 @@
 #include "runner/map_coverage.hpp"
 
+#include <cmath>
+#include <cstdlib>
+
 #include "mapping/grid_merge.hpp"
 #include "mapping/occupancy_grid_map.hpp"
 
@@ -30,6 +33,16 @@ MapCoverage::MapCoverage(const RunAssembly& run, double period_s) : period_s_(pe
     team_.emplace();
     team_->truth =
         eval::make_map_truth(run.world(), grid_of(*run.agents[robots_[0].index])->cell_m(), starts);
+    // The owner lattice covers the world's bounds (robots' grids know nothing beyond the walls
+    // they see, a few cells outside at most: a margin of 8 cells).
+    const double c = grid_of(*run.agents[robots_[0].index])->cell_m();
+    const auto b = run.world().bounds();
+    team_->cell_m = c;
+    team_->owner_x0 = static_cast<int>(std::floor(b.min.x / c)) - 8;
+    team_->owner_y0 = static_cast<int>(std::floor(b.min.y / c)) - 8;
+    const int w = static_cast<int>(std::floor(b.max.x / c)) + 9 - team_->owner_x0;
+    const int h = static_cast<int>(std::floor(b.max.y / c)) + 9 - team_->owner_y0;
+    team_->owner = Grid<std::int8_t>(w, h, -1);
   }
 }
 
@@ -50,9 +63,49 @@ void MapCoverage::score(double t_s, const RunAssembly& run) {
           {&g->grid(), g->known_box(), Pose2(run.offsets[r.index].x, run.offsets[r.index].y, 0.0)});
     }
     team_->map = mapping::merge_grids(grids);
+    assign_owners(run);
     team_->last = eval::score_map(team_->truth, team_->map, Pose2());
     team_->coverage.record(t_s, team_->last);
   }
+}
+
+void MapCoverage::assign_owners(const RunAssembly& run) {
+  const mapping::CellStateGrid& m = team_->map;
+  const double c = team_->cell_m;
+  for (int y = 0; y < m.geometry.height; ++y)
+    for (int x = 0; x < m.geometry.width; ++x) {
+      if (m.cells(x, y) == mapping::CellState::Unknown) continue;
+      const Vec2 p = m.geometry.center(x, y);
+      const int ox = static_cast<int>(std::floor(p.x / c)) - team_->owner_x0;
+      const int oy = static_cast<int>(std::floor(p.y / c)) - team_->owner_y0;
+      if (!team_->owner.in_bounds(ox, oy) || team_->owner(ox, oy) >= 0) continue;
+      int best = -1, best_l = 0;
+      for (const Robot& r : robots_) {
+        const mapping::OccupancyGrid& g = grid_of(*run.agents[r.index])->grid();
+        const Vec2 q = p - run.offsets[r.index];
+        const int l = std::abs(static_cast<int>(g.log_odds(g.cell_index(q.x), g.cell_index(q.y))));
+        if (l > best_l) {
+          best_l = l;
+          best = r.index;
+        }
+      }
+      if (best >= 0) team_->owner(ox, oy) = static_cast<std::int8_t>(best);
+    }
+}
+
+Grid<std::int8_t> MapCoverage::owners_of_last_map() const {
+  if (!team_) return {};
+  const mapping::CellStateGrid& m = team_->map;
+  Grid<std::int8_t> out(m.geometry.width, m.geometry.height, -1);
+  const double c = team_->cell_m;
+  for (int y = 0; y < m.geometry.height; ++y)
+    for (int x = 0; x < m.geometry.width; ++x) {
+      const Vec2 p = m.geometry.center(x, y);
+      const int ox = static_cast<int>(std::floor(p.x / c)) - team_->owner_x0;
+      const int oy = static_cast<int>(std::floor(p.y / c)) - team_->owner_y0;
+      if (team_->owner.in_bounds(ox, oy)) out(x, y) = team_->owner(ox, oy);
+    }
+  return out;
 }
 
 void MapCoverage::sample(double t_s, const RunAssembly& run) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/grid.hpp"
 #include "eval/map_score.hpp"
 #include "runner/run_assembly.hpp"
 
@@ -41,7 +42,17 @@ class MapCoverage {
     eval::CoverageTracker coverage{"team"};
     eval::MapScore last;
     mapping::CellStateGrid map;  ///< the last merged map, world frame
+    /// Who explored each cell first (the figure of each robot's area): per cell of a lattice
+    /// anchored at the world origin (index (floor(x / cell) - owner_x0, ...)), the robot whose
+    /// own grid held the largest |log-odds| there at the first sample the merged map knew it
+    /// (ties: the smaller index); -1 before.
+    Grid<std::int8_t> owner;
+    int owner_x0 = 0, owner_y0 = 0;
+    double cell_m = 0.0;
   };
+  /// The merged map with its owners on the map's own cells (report::TeamAreaMap's data): the
+  /// owner of merged cell (x, y); -1 outside or before anyone knew it.
+  Grid<std::int8_t> owners_of_last_map() const;
   const std::vector<Robot>& robots() const { return robots_; }
   const std::optional<Team>& team() const { return team_; }
   bool empty() const { return robots_.empty(); }
@@ -50,6 +61,7 @@ class MapCoverage {
 
  private:
   void score(double t_s, const RunAssembly& run);
+  void assign_owners(const RunAssembly& run);
   double period_s_;
   double next_s_ = 0.0;
   double last_s_ = -1.0;

@@ -121,6 +121,21 @@ class MissionDriver final : public StepDriver {
           rec_.record_event(i, t, fmt::format("team_{}", team::event_name(e.kind)),
                             fmt::format("other {} term {}", e.other, e.term),
                             sim.true_pose(i).position);
+      // Alignment attempts (team.unknown_start_poses): the index and the transform.
+      if (net_.dsct() && !dead)
+        for (const team::MergeEvent& e : net_.take_merge_events(i, run_))
+          rec_.record_event(
+              i, t, e.accepted ? "team_merge_accepted" : "team_merge_rejected",
+              fmt::format("{} of {} omega {:.4f}{}", e.inherited ? "inherited fused grid" : "grid",
+                          run_.names[e.robot], e.omega, e.accepted ? "" : " (" + e.reason + ")"),
+              sim.true_pose(i).position,
+              EventData()
+                  .text("robot", run_.names[e.robot])
+                  .num("omega", e.omega)
+                  .integer("overlap_cells", e.overlap_cells)
+                  .num("x_m", e.transform.position.x)
+                  .num("y_m", e.transform.position.y)
+                  .num("yaw_rad", e.transform.yaw));
       sim.set_command(i, cmd);
       const Pose2 truth = sim.true_pose(i);
       const auto gps = sim.gps(i);

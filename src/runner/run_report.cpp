@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "report/coverage_plot.hpp"
 #include "report/estimate_plot.hpp"
@@ -15,6 +16,57 @@
 namespace swarmmap::runner {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The team figures of a dsct run (docs/team.md, "Report figures").
+void write_team_figures(const std::string& out_dir, const Scenario& s, const eval::Recorder& rec,
+                        const eval::RunMetrics& metrics, const MapRunArtifacts& maps,
+                        report::HtmlReport& page) {
+  const fs::path dir = fs::path(out_dir) / "plots";
+  if (maps.team_areas && maps.team_areas->map.geometry.width > 0) {
+    const report::TeamAreaMap& a = *maps.team_areas;
+    const report::TeamAreaCounts n = report::count_areas(a);
+    std::string csv = "robot,cells\n";
+    std::string says;
+    for (std::size_t r = 0; r < a.robots.size(); ++r) {
+      csv += fmt::format("{},{}\n", a.robots[r], n.cells[r]);
+      says += fmt::format("{}{} {}", r ? ", " : "", a.robots[r], n.cells[r]);
+    }
+    csv += fmt::format("explored,{}\n", n.explored);
+    write_file_atomic((dir / "team_areas.csv").string(), csv);
+    report::plot_team_areas(a, fmt::format("Each robot's area: {}", s.name),
+                            (dir / "team_areas.png").string());
+    page.images.push_back(
+        {"plots/team_areas.png",
+         fmt::format("team: the merged map, each known cell in the colour of the robot that "
+                     "explored it first ({} of {} cells; team_areas.csv)",
+                     says, n.explored)});
+  }
+  std::vector<std::string> names;
+  for (const ScenarioRobot& r : s.robots) names.push_back(r.name);
+  const report::TeamTopology topo = report::team_topology(names, rec.events(), metrics.sim_time_s);
+  write_file_atomic((dir / "team_topology.csv").string(), report::topology_csv(topo));
+  report::plot_team_topology(topo, fmt::format("Team topology over time: {}", s.name),
+                             (dir / "team_topology.png").string());
+  page.images.push_back({"plots/team_topology.png",
+                         "team: who is master, whom each member follows (its colour and link), "
+                         "searching and dead robots over time (team_topology.csv)"});
+  for (const report::CoverageCurve& c : maps.coverage)
+    if (c.name == "team") {
+      report::plot_coverage({c}, fmt::format("Merged map's explored fraction: {}", s.name),
+                            (dir / "team_coverage.png").string());
+      const auto when = [](const std::optional<double>& t) {
+        return t ? fmt::format("{:.1f} s", *t) : std::string("not reached");
+      };
+      page.images.push_back(
+          {"plots/team_coverage.png",
+           fmt::format("team: the merged map's explored fraction over time (T50 {}, T90 {})",
+                       when(c.t50_s), when(c.t90_s))});
+    }
+}
+
+}  // namespace
 
 void write_run_report(const std::string& out_dir, const Scenario& s, const world::World& w,
                       const eval::Recorder& rec, const eval::RunMetrics& metrics,
@@ -71,6 +123,7 @@ void write_run_report(const std::string& out_dir, const Scenario& s, const world
                              "explored fraction of the reachable free space over time, per map "
                              "(coverage.csv), with t50 and t90"});
     }
+    if (s.team.protocol == "dsct") write_team_figures(out_dir, s, rec, metrics, maps, page);
     const bool robot_plots = robots.size() <= static_cast<std::size_t>(s.outputs.robot_files_up_to);
     for (const auto& m : maps.maps) {
       if (!robot_plots && m.name != "team") continue;

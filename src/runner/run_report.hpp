@@ -17,6 +17,7 @@
 #include "report/coverage_plot.hpp"
 #include "report/estimate_plot.hpp"
 #include "report/navigation_plots.hpp"
+#include "report/team_figures.hpp"
 #include "runner/scenario.hpp"
 #include "world/world.hpp"
 
@@ -47,6 +48,8 @@ struct MapRunArtifacts {
     std::optional<double> t50_s, t90_s;
   };
   std::vector<Scored> maps;
+  /// A DSCT team's merged map with each cell's first explorer (plots/team_areas.png).
+  std::optional<report::TeamAreaMap> team_areas;
 };
 
 /// A team mission's merged map and goal (world frame).
@@ -55,7 +58,10 @@ struct TeamRunArtifacts {
   report::GoalDiscView goal;
 };
 
-/// Writes plots/*.png (when plots) and report.html (when report) into out_dir.
+/// Writes plots/*.png (when plots) and report.html (when report) into out_dir. A team run with
+/// team.protocol dsct adds the team figures (docs/team.md, "Report figures"): team_areas.png
+/// with team_areas.csv, team_topology.png with team_topology.csv (from the recorded events) and
+/// team_coverage.png (the merged map's curve with t50 and t90).
 void write_run_report(const std::string& out_dir, const Scenario& s, const world::World& w,
                       const eval::Recorder& rec, const eval::RunMetrics& metrics,
                       const std::vector<RobotRunArtifacts>& robots,

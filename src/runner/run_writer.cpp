@@ -15,6 +15,7 @@
 #include "mapping/occupancy_grid_map.hpp"
 #include "mapping/workspace_csv.hpp"
 #include "report/ros_map_export.hpp"
+#include "runner/fused_map_check.hpp"
 #include "runner/run_report.hpp"
 #include "world/ros_map_writer.hpp"
 
@@ -294,7 +295,38 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
   }
   if (const auto& team = coverage.team())
     mj["team"]["map"] = eval::to_json(team->last, team->coverage);
+  // A DSCT team: the last master's fused grid cell by cell against the truth (phantoms of
+  // teammates' bodies, docs/team.md), and each robot's area of the merged map.
+  if (net.dsct() && coverage.team()) {
+    int master = -1;
+    for (int i = 0; i < n && master < 0; ++i)
+      if (!net.dead(i) && net.team_of(i).node().role() == team::Role::Master &&
+          net.team_of(i).fused())
+        master = i;
+    if (master >= 0) {
+      std::vector<double> radius;
+      for (const ScenarioRobot& r : s.robots) radius.push_back(r.loaded.description.body_radius_m);
+      const FusedMapCheck c = check_fused_map(*net.team_of(master).fused(), run.offsets[master],
+                                              coverage.team()->truth, rec.trajectory(), radius);
+      mj["team"]["fused_map"] = {{"master", names[master]},
+                                 {"known_cells", c.known_cells},
+                                 {"occupied_cells", c.occupied_cells},
+                                 {"false_occupied_cells", c.false_occupied_cells},
+                                 {"phantom_cells", c.phantom_cells}};
+    }
+  }
+  // A DSCT team: each robot's area of the merged map (the cells it explored first).
+  std::optional<report::TeamAreaMap> areas;
+  if (s.team.protocol == "dsct" && coverage.team()) {
+    areas = report::TeamAreaMap{coverage.team()->map, coverage.owners_of_last_map(), names};
+    const report::TeamAreaCounts c = report::count_areas(*areas);
+    nlohmann::json& ja = mj["team"]["areas"];
+    for (int i = 0; i < n; ++i) ja["cells"][names[i]] = c.cells[i];
+    ja["explored_cells"] = c.explored;
+    ja["unowned_cells"] = c.unowned;
+  }
   if (auto f = net.failure_metrics(run)) mj["failures"] = std::move(*f);
+  if (auto m = net.merge_metrics(run)) mj["team"]["merging"] = std::move(*m);
   if (!coverage.empty()) write_file_atomic(path("coverage.csv"), coverage.csv());
   write_file_atomic(path("metrics.json"), mj.dump(2) + "\n");
   if (!s.outputs.plots && !s.outputs.report) return;
@@ -332,6 +364,7 @@ void RunWriter::finish(const Scenario& s, const RunAssembly& run, const eval::Re
     map_art.maps.push_back({"team", &team->truth, team->map, Pose2(), team->last,
                             team->coverage.t50_s(), team->coverage.t90_s()});
   }
+  map_art.team_areas = std::move(areas);
   std::optional<TeamRunArtifacts> team_art;
   if (merged)
     team_art = TeamRunArtifacts{fusion->merged().points,

@@ -197,6 +197,15 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
       for (const ScenarioRobot& r : s.robots) names.push_back(r.name);
       check_team_failures(s.team.failures, s.duration_s, names, f->file());
     }
+    // Map merging: keys of the `team` map itself, and team.mlif (one table each).
+    team::team_merge_config_table().read(*t, s.team.merge);
+    if (s.team.merge.unknown_start_poses && s.team.protocol != "dsct")
+      throw t->error("team.unknown_start_poses needs team.protocol: dsct (the robots' own maps)");
+    if (auto m = t->find("mlif")) {
+      s.team.mlif = team::mlif_config_table().read_map(*m, s.team.mlif);
+      if (s.team.mlif.enabled && s.team.protocol != "dsct")
+        throw m->error("team.mlif needs team.protocol: dsct (the master's fused grid)");
+    }
     if (auto f = t->find("fusion")) {
       f->require_map();
       s.team.merge_cell_m = f->get_in_range("merge_cell_m", s.team.merge_cell_m, 1e-4, 10.0);
@@ -287,6 +296,9 @@ YAML::Node resolved_yaml(const Scenario& s) {
     n["team"]["protocol"] = s.team.protocol;
     n["team"]["dsct"] = team::dsct_config_table().to_yaml(s.team.dsct);
     n["team"]["failures"] = team_failures_config_table().to_yaml(s.team.failures);
+    YAML::Node tn = n["team"];
+    team::team_merge_config_table().write(s.team.merge, tn);
+    n["team"]["mlif"] = team::mlif_config_table().to_yaml(s.team.mlif);
   }
   n["team"]["fusion"]["merge_cell_m"] = s.team.merge_cell_m;
   n["team"]["fusion"]["deadline_s"] = s.team.deadline_s;

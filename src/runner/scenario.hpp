@@ -18,6 +18,7 @@
 #include "sim/radio_medium.hpp"
 #include "sim/robot_profile.hpp"
 #include "team/dsct.hpp"
+#include "team/team_merge_settings.hpp"
 #include "world/load_world.hpp"
 
 namespace swarmmap::runner {
@@ -73,6 +74,10 @@ struct ScenarioTeam {
   team::DsctConfig dsct;  ///< team.dsct (team::dsct_config_table), for protocol dsct
   /// team.failures (team_failures_config_table), for protocol dsct: failures injected.
   TeamFailuresConfig failures;
+  /// team.unknown_start_poses and its alignment keys (team::team_merge_config_table), for dsct.
+  team::TeamMergeSettings merge;
+  /// team.mlif (team::mlif_config_table), for dsct: the master's fused grid filtered.
+  team::MlifSettings mlif;
 };
 
 /// Placement noise: each robot's start is moved by N(0, position_m) in x and y and turned by

@@ -3,6 +3,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "core/angle.hpp"
 #include "core/error.hpp"
 #include "mapping/occupancy_grid_map.hpp"
 #include "sim/static_geometry.hpp"
@@ -40,6 +44,16 @@ TeamNetwork::TeamNetwork(const Scenario& s, const RunAssembly& run)
   if (s.team.protocol != "dsct") return;
   team::TeamMappingConfig tc;
   tc.dsct = s.team.dsct;
+  // Map merging (team.unknown_start_poses, team.mlif).
+  unknown_start_poses_ = s.team.merge.unknown_start_poses;
+  tc.unknown_start_poses = unknown_start_poses_;
+  tc.align_retry_s = s.team.merge.align_retry_s;
+  tc.alignment.min_omega = s.team.merge.align_min_omega;
+  tc.alignment.min_overlap_cells = s.team.merge.align_min_overlap_cells;
+  tc.mlif = s.team.mlif.enabled;
+  tc.mlif_config.age_out_s = s.team.mlif.age_out_s;
+  tc.mlif_config.body_radius_m = s.team.mlif.body_radius_m;
+  tc.pose_period_s = s.team.dsct.heartbeat_period_s;
   for (int i = 0; i < n_; ++i) {
     const auto* g = dynamic_cast<const mapping::OccupancyGridMap*>(&run.agents[i]->map());
     if (!g)
@@ -48,12 +62,17 @@ TeamNetwork::TeamNetwork(const Scenario& s, const RunAssembly& run)
                               "(behaviour.mapping.kind: grid)",
                               run.names[i]));
     tc.grid = g->grid().config();
+    tc.mlif_config.min_speck_cells =
+        std::max(1, static_cast<int>(std::ceil(s.team.mlif.min_speck_m / tc.grid.cell_m - 1e-9)));
     transports_.push_back(std::make_unique<RadioTransport>(radio_, i, r.packet_bytes));
     // The known start poses: every robot's frame origin (its first GPS fix) in the world.
     teams_.push_back(
         std::make_unique<team::TeamMapping>(*transports_.back(), i, run.offsets, tc, 0.0));
     // The explorer plans on the robot's grid with the fused grid its team map layer holds.
-    run.agents[i]->attach_team([tm = teams_.back().get()] { return tm->fused(); });
+    // With unknown start poses the fused grid is in the master's frame, which a member does
+    // not know: each robot explores on its own grid (docs/team.md).
+    if (!unknown_start_poses_)
+      run.agents[i]->attach_team([tm = teams_.back().get()] { return tm->fused(); });
   }
   failures_ = s.team.failures;
   timeout_s_ = s.team.dsct.timeout_s();
@@ -84,7 +103,7 @@ std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t,
   if (teams_.empty()) return {};
   const auto& g = static_cast<const mapping::OccupancyGridMap&>(agent.map());
   team::TeamMapping& tm = *teams_[robot];
-  tm.step(t, g.grid());
+  tm.step(t, g.grid(), agent.estimate().position);
   std::vector<team::DsctEvent> events = tm.take_events();
   for (const team::DsctEvent& e : events)
     for (Death& d : deaths_) {
@@ -271,6 +290,102 @@ std::optional<nlohmann::json> TeamNetwork::failure_metrics(const RunAssembly& ru
     e["area_reexplored_fraction"] =
         d.area.empty() ? nlohmann::json() : nlohmann::json(double(again) / double(d.area.size()));
     j["deaths"].push_back(std::move(e));
+  }
+  return j;
+}
+
+std::vector<team::MergeEvent> TeamNetwork::take_merge_events(int robot, const RunAssembly& run) {
+  if (teams_.empty()) return {};
+  std::vector<team::MergeEvent> out = teams_[robot]->take_merge_events();
+  const auto grid_of = [&](int i) -> const mapping::OccupancyGrid& {
+    return static_cast<const mapping::OccupancyGridMap&>(run.agents[i]->map()).grid();
+  };
+  for (const team::MergeEvent& e : out) {
+    std::int64_t overlap = -1;
+    if (const mapping::OccupancyGrid* g =
+            e.inherited ? nullptr : teams_[robot]->receiver().replica(e.robot)) {
+      overlap = 0;
+      const double c = g->cell_m();
+      const mapping::CellBox& w = g->window();
+      for (int y = w.y0; y < w.y1; ++y)
+        for (int x = w.x0; x < w.x1; ++x) {
+          if (g->log_odds(x, y) == 0) continue;
+          const Vec2 p = Vec2{(x + 0.5) * c, (y + 0.5) * c} + run.offsets[e.robot];
+          for (int j = 0; j < n_; ++j) {
+            if (j == e.robot) continue;
+            const mapping::OccupancyGrid& o = grid_of(j);
+            const Vec2 q = p - run.offsets[j];
+            if (o.log_odds(o.cell_index(q.x), o.cell_index(q.y)) != 0) {
+              ++overlap;
+              break;
+            }
+          }
+        }
+    }
+    merges_.push_back({robot, e, overlap});
+  }
+  return out;
+}
+
+std::optional<nlohmann::json> TeamNetwork::merge_metrics(const RunAssembly& run) const {
+  if (teams_.empty()) return std::nullopt;
+  nlohmann::json j;
+  j["unknown_start_poses"] = unknown_start_poses_;
+  team::TeamMappingStats sum;
+  for (const auto& tm : teams_) {
+    const team::TeamMappingStats& x = tm->stats();
+    sum.alignments += x.alignments;
+    sum.alignments_accepted += x.alignments_accepted;
+    sum.mlif_aged_cells += x.mlif_aged_cells;
+    sum.mlif_body_cells += x.mlif_body_cells;
+    sum.mlif_speck_cells += x.mlif_speck_cells;
+    sum.pose_reports_sent += x.pose_reports_sent;
+  }
+  j["alignments"] = sum.alignments;
+  j["alignments_accepted"] = sum.alignments_accepted;
+  j["mlif"] = {{"aged_cells", sum.mlif_aged_cells},
+               {"body_cells", sum.mlif_body_cells},
+               {"speck_cells", sum.mlif_speck_cells},
+               {"pose_reports_sent", sum.pose_reports_sent}};
+  // Each accepted alignment against the truth: robot frames are their first fixes with world
+  // axes, so the true transform of robot b's frame in master a's is a pure translation.
+  nlohmann::json acc = nlohmann::json::array(), rej = nlohmann::json::array();
+  double worst_m = 0.0, worst_deg = 0.0;
+  for (const Merge& m : merges_) {
+    if (!m.e.accepted) {
+      rej.push_back({{"t_s", m.e.t_s},
+                     {"master", run.names[m.master]},
+                     {"robot", run.names[m.e.robot]},
+                     {"inherited", m.e.inherited},
+                     {"omega", m.e.omega},
+                     {"overlap_cells", m.e.overlap_cells},
+                     {"true_overlap_cells", m.true_overlap},
+                     {"reason", m.e.reason}});
+      continue;
+    }
+    const Vec2 truth = run.offsets[m.e.robot] - run.offsets[m.master];
+    const double err_m = (m.e.transform.position - truth).norm();
+    const double err_deg = std::abs(wrap_angle(m.e.transform.yaw)) * 180.0 / kPi;
+    worst_m = std::max(worst_m, err_m);
+    worst_deg = std::max(worst_deg, err_deg);
+    acc.push_back({{"t_s", m.e.t_s},
+                   {"master", run.names[m.master]},
+                   {"robot", run.names[m.e.robot]},
+                   {"inherited", m.e.inherited},
+                   {"omega", m.e.omega},
+                   {"overlap_cells", m.e.overlap_cells},
+                   {"true_overlap_cells", m.true_overlap},
+                   {"x_m", m.e.transform.position.x},
+                   {"y_m", m.e.transform.position.y},
+                   {"yaw_rad", m.e.transform.yaw},
+                   {"error_m", err_m},
+                   {"error_deg", err_deg}});
+  }
+  j["accepted"] = std::move(acc);
+  j["rejected"] = std::move(rej);
+  if (!j["accepted"].empty()) {
+    j["max_error_m"] = worst_m;
+    j["max_error_deg"] = worst_deg;
   }
   return j;
 }

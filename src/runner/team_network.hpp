@@ -56,8 +56,18 @@ class TeamNetwork {
   /// metrics.json `failures`, when failures were injected: time to detect, to elect, fused
   /// cells kept across the master change, the dead robot's area re-explored (docs/team.md).
   std::optional<nlohmann::json> failure_metrics(const RunAssembly& run) const;
+  /// The alignment attempts (team.unknown_start_poses) of robot i's step, for events.jsonl;
+  /// the accepted ones are kept for merge_metrics().
+  /// Each attempt's true overlap (the evaluator's: cells the aligned grid knows that another
+  /// robot's own grid knows too, both placed by their true start offsets) is kept with it.
+  std::vector<team::MergeEvent> take_merge_events(int robot, const RunAssembly& run);
+  /// metrics.json `team.merging` (dsct): the alignment attempts, and for each accepted one its
+  /// error against the true relative start (the evaluator's; docs/team.md); MLIF counters.
+  std::optional<nlohmann::json> merge_metrics(const RunAssembly& run) const;
   bool dsct() const { return !teams_.empty(); }
   team::TeamMapping& team_of(int robot) { return *teams_[robot]; }
+  const team::TeamMapping& team_of(int robot) const { return *teams_[robot]; }
+  int robots() const { return n_; }
   /// The radio's counters, for team missions.
   std::optional<eval::RadioMetrics> metrics() const;
 
@@ -71,6 +81,13 @@ class TeamNetwork {
   std::vector<Vec2> positions_;
   std::vector<std::unique_ptr<RadioTransport>> transports_;  ///< protocol dsct: one per robot
   std::vector<std::unique_ptr<team::TeamMapping>> teams_;
+  bool unknown_start_poses_ = false;
+  struct Merge {
+    int master = -1;  ///< the robot whose alignment it was (its frame is the common one)
+    team::MergeEvent e;
+    std::int64_t true_overlap = -1;  ///< -1: not counted (an inherited fused grid)
+  };
+  std::vector<Merge> merges_;
 
   // Failure injection (team.failures).
   struct Death {

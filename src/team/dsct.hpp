@@ -96,6 +96,7 @@ class DsctNode {
   void on(const MasterAnnounce& m, int s, int from, double now_s);
   void on(const MapFragment&, int, int, double) {}  // the map layer's (TeamLink routes them)
   void on(const Ack&, int, int, double) {}
+  void on(const PoseReport&, int, int, double) {}  // the map layer's (MLIF body layer)
   void on_master_heard(int master, std::uint32_t term, int address, double now_s);
   void follow(int master, double now_s, bool confirmed);
   void become_master(double now_s, int previous);

@@ -67,12 +67,15 @@ void write_payload(WireWriter& w, const Payload& p) {
         } else if constexpr (std::is_same_v<T, Ack>) {
           w.u8(static_cast<std::uint8_t>(m.of));
           w.u32(m.value);
+        } else if constexpr (std::is_same_v<T, PoseReport>) {
+          w.u32(static_cast<std::uint32_t>(m.x_mm));
+          w.u32(static_cast<std::uint32_t>(m.y_mm));
         }
       },
       p);
 }
 
-// The payload of a packet of type `type` (1 .. 8), or nullopt when it does not parse exactly.
+// The payload of a packet of type `type` (1 .. 9), or nullopt when it does not parse exactly.
 std::optional<Payload> read_payload(std::uint8_t type, const std::uint8_t* data, std::size_t n) {
   WireCursor c(data, n);
   switch (static_cast<PacketType>(type)) {
@@ -138,6 +141,13 @@ std::optional<Payload> read_payload(std::uint8_t type, const std::uint8_t* data,
       if (!c.done() || of < 1 || of > std::variant_size_v<Payload>) return std::nullopt;
       m.of = static_cast<PacketType>(of);
       return m;
+    }
+    case PacketType::PoseReport: {
+      PoseReport m;
+      m.x_mm = static_cast<std::int32_t>(c.u32());
+      m.y_mm = static_cast<std::int32_t>(c.u32());
+      if (c.done()) return m;
+      return std::nullopt;
     }
   }
   return std::nullopt;

@@ -30,6 +30,7 @@ enum class PacketType : std::uint8_t {
   MasterAnnounce = 6,
   MapFragment = 7,
   Ack = 8,
+  PoseReport = 9,
 };
 
 /// A member of the star: robot id and its transport address.
@@ -101,9 +102,17 @@ struct Ack {
   bool operator==(const Ack&) const = default;
 };
 
+/// A member tells its master where it stands (its own frame, mm), so that the master's MLIF
+/// body layer (team/mlif.hpp) knows where teammates' bodies were.
+struct PoseReport {
+  std::int32_t x_mm = 0;
+  std::int32_t y_mm = 0;
+  bool operator==(const PoseReport&) const = default;
+};
+
 /// The payloads, in PacketType order (index + 1 = type).
 using Payload = std::variant<JoinRequest, JoinAccept, Heartbeat, MemberList, Drop, MasterAnnounce,
-                             MapFragment, Ack>;
+                             MapFragment, Ack, PoseReport>;
 
 struct Packet {
   std::uint16_t sender = 0;    ///< robot id

@@ -19,6 +19,7 @@ std::vector<Packet> one_of_each() {
       {3, 5, MasterAnnounce{5, 3, 0}},
       {2, 6, f},
       {1, 7, Ack{PacketType::MapFragment, 42}},
+      {2, 8, PoseReport{-1234567, 89}},
   };
 }
 
@@ -33,7 +34,7 @@ TEST(Packet, EveryTypeRoundTripsExactly) {
     ASSERT_TRUE(back) << "type " << static_cast<int>(p.type());
     EXPECT_EQ(*back, p);
   }
-  EXPECT_EQ(st.ok, 8);
+  EXPECT_EQ(st.ok, 9);
   EXPECT_EQ(st.bad(), 0);
 }
 
@@ -97,7 +98,7 @@ TEST(Packet, VersionTypeChecksumAndTrailingBytes) {
   EXPECT_FALSE(decode(h, 250, st));
   EXPECT_EQ(st.bad_checksum, 2);
   // An unknown type with a valid checksum: a future message type this version does not know.
-  for (std::uint8_t type : {std::uint8_t{0}, std::uint8_t{9}, std::uint8_t{255}}) {
+  for (std::uint8_t type : {std::uint8_t{0}, std::uint8_t{10}, std::uint8_t{255}}) {
     auto t = b;
     t[1] = type;
     std::uint32_t crc = crc32_of(t.data(), 10);
@@ -152,6 +153,9 @@ TEST(Packet, PayloadsThatDoNotParseAreMalformed) {
     EXPECT_FALSE(decode(with_payload(PacketType::MapFragment, p), 250, st));
     ++n;
   }
+  // A pose report one byte short.
+  EXPECT_FALSE(decode(with_payload(PacketType::PoseReport, {1, 0, 0, 0, 2, 0, 0}), 250, st));
+  ++n;
   // An ack of an unknown type.
   EXPECT_FALSE(decode(with_payload(PacketType::Ack, {0, 1, 0, 0, 0}), 250, st));
   ++n;

@@ -25,7 +25,8 @@ void TeamLink::step(double now_s) {
     stats_.bytes_received += static_cast<std::int64_t>(d.bytes.size());
     std::optional<Packet> p = decode(d.bytes, transport_.packet_bytes(), decode_);
     if (!p) continue;
-    if (p->type() == PacketType::MapFragment || p->type() == PacketType::Ack) {
+    if (p->type() == PacketType::MapFragment || p->type() == PacketType::Ack ||
+        p->type() == PacketType::PoseReport) {
       other_.push_back({d.from, std::move(*p)});
     } else {
       node_.receive(*p, d.from, now_s);

@@ -1,6 +1,7 @@
 #include "team/team_mapping.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mapping/grid_merge.hpp"
 #include "team/fusion.hpp"
@@ -19,6 +20,24 @@ TeamMapping::TeamMapping(Transport& transport, int id, std::vector<Vec2> start_o
       fused_(config.grid),
       next_fuse_s_(start_s) {
   if (cfg_.unknown_start_poses) aligner_.emplace(cfg_.alignment);
+  if (cfg_.mlif) body_.emplace(cfg_.mlif_config);
+}
+
+std::optional<Pose2> TeamMapping::frame_of(int id) const {
+  if (cfg_.unknown_start_poses) {
+    if (id == id_) return Pose2();
+    const auto it = aligned_.find(id);
+    if (it == aligned_.end()) return std::nullopt;
+    return it->second;
+  }
+  const Vec2 o = id >= 0 && id < static_cast<int>(offsets_.size()) ? offsets_[id] : Vec2{};
+  return Pose2(o.x, o.y, 0.0);
+}
+
+void TeamMapping::remember_position(int id, double now_s, Vec2 p) {
+  auto& t = trail_[id];
+  t.emplace_back(now_s, p);
+  while (!t.empty() && t.front().first < now_s - cfg_.body_trail_s) t.pop_front();
 }
 
 int TeamMapping::address_of(int id) const {
@@ -39,6 +58,11 @@ const mapping::OccupancyGrid* TeamMapping::fused() const {
 }
 
 void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own) {
+  step(now_s, own, std::nullopt);
+}
+
+void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own,
+                       std::optional<Vec2> own_position) {
   link_.step(now_s);
   for (const DsctEvent& e : link_.node().take_events()) {
     if (e.kind == DsctEvent::Kind::BecameMaster) {
@@ -55,7 +79,12 @@ void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own) {
       next_align_s_.clear();
       next_fuse_s_ = now_s;
     }
-    if (e.kind == DsctEvent::Kind::MemberDropped) fused_tx_.forget(e.other);
+    if (e.kind == DsctEvent::Kind::MemberDropped) {
+      fused_tx_.forget(e.other);
+      if (cfg_.mlif && link_.node().role() == Role::Master) departed_[e.other] = now_s;
+    }
+    if (e.kind == DsctEvent::Kind::MemberJoined) departed_.erase(e.other);
+    if (e.kind == DsctEvent::Kind::BecameMaster) departed_.clear();
     events_.push_back(e);
   }
   const DsctNode& node = link_.node();
@@ -72,6 +101,8 @@ void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own) {
         continue;
       if (const std::optional<Ack> ack = rx_.on_fragment(sender, *f, now_s))
         link_.send(r.from, *ack);
+    } else if (const auto* pr = std::get_if<PoseReport>(&r.packet.payload)) {
+      if (master && cfg_.mlif) remember_position(sender, now_s, {pr->x_mm * 1e-3, pr->y_mm * 1e-3});
     } else if (const auto* a = std::get_if<Ack>(&r.packet.payload)) {
       if (a->of != PacketType::MapFragment) continue;
       if (master)
@@ -81,6 +112,18 @@ void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own) {
     }
   }
 
+  if (cfg_.mlif && own_position && now_s >= next_pose_s_) {
+    next_pose_s_ = now_s + cfg_.pose_period_s;
+    if (master) {
+      remember_position(id_, now_s, *own_position);
+    } else if (node.accepted() && node.master() >= 0 && node.master() != id_) {
+      const int to = address_of(node.master());
+      if (to >= 0 &&
+          link_.send(to, PoseReport{static_cast<std::int32_t>(std::lround(own_position->x * 1e3)),
+                                    static_cast<std::int32_t>(std::lround(own_position->y * 1e3))}))
+        ++stats_.pose_reports_sent;
+    }
+  }
   if (master) {
     if (now_s >= next_fuse_s_) {
       fuse(own, now_s);
@@ -132,21 +175,59 @@ void TeamMapping::align_members(const mapping::OccupancyGrid& own, double now_s)
   }
 }
 
+void TeamMapping::filter(mapping::OccupancyGrid& live,
+                         const std::vector<mapping::GridInFrame>& grids,
+                         const std::vector<int>& ids, double now_s) {
+  const MlifConfig& mc = cfg_.mlif_config;
+  // (a) Departed robots' own cells fade.
+  std::uint32_t departed = 0;
+  std::vector<double> since(ids.size(), 0.0);
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    if (const auto it = departed_.find(ids[i]); it != departed_.end()) {
+      departed |= 1u << i;
+      since[i] = now_s - it->second;
+    }
+  if (departed != 0) {
+    const mapping::CellBox box = live.window();
+    const Grid<std::uint32_t> mask = source_mask(grids, box, cfg_.grid.cell_m);
+    stats_.mlif_aged_cells += age_out_departed(live, mask, box, departed, since, mc);
+  }
+  // (b) Bodies: every robot's recent positions, in the fused frame.
+  std::vector<Vec2> bodies;
+  for (auto& [id, trail] : trail_) {
+    while (!trail.empty() && trail.front().first < now_s - cfg_.body_trail_s) trail.pop_front();
+    if (departed_.count(id)) continue;
+    const std::optional<Pose2> f = frame_of(id);
+    if (!f) continue;
+    for (const auto& [t, p] : trail) bodies.push_back(f->transform(p));
+  }
+  body_->observe(live, bodies);
+  stats_.mlif_body_cells += body_->apply(live);
+  // (c) Specks.
+  if (mc.min_speck_cells > 1) stats_.mlif_speck_cells += remove_specks(live, mc);
+}
+
 void TeamMapping::fuse(const mapping::OccupancyGrid& own, double now_s) {
   if (cfg_.unknown_start_poses) align_members(own, now_s);
-  const auto in_frame = [&](const mapping::OccupancyGrid& g, int id) {
-    if (cfg_.unknown_start_poses) {
-      const auto it = aligned_.find(id);
-      return mapping::GridInFrame{&g, g.window(), it != aligned_.end() ? it->second : Pose2()};
+  // A departed member stays in the fusion (MLIF ages its cells out) for age_out_s.
+  for (auto it = departed_.begin(); it != departed_.end();)
+    it = now_s - it->second > cfg_.mlif_config.age_out_s ? departed_.erase(it) : std::next(it);
+  std::vector<mapping::GridInFrame> grids;
+  std::vector<int> ids;
+  const auto add = [&](const mapping::OccupancyGrid& g, int id) {
+    if (const std::optional<Pose2> f = frame_of(id)) {
+      grids.push_back({&g, g.window(), *f});
+      ids.push_back(id);
     }
-    const Vec2 o = id >= 0 && id < static_cast<int>(offsets_.size()) ? offsets_[id] : Vec2{};
-    return mapping::GridInFrame{&g, g.window(), Pose2(o.x, o.y, 0.0)};
   };
-  std::vector<mapping::GridInFrame> grids{in_frame(own, id_)};
+  add(own, id_);
   for (const Member& m : link_.node().members())
-    if (m.id != id_ && (!cfg_.unknown_start_poses || aligned_.count(m.id)))
-      if (const mapping::OccupancyGrid* g = rx_.replica(m.id)) grids.push_back(in_frame(*g, m.id));
-  const mapping::OccupancyGrid live = fuse_log_odds(grids, cfg_.grid);
+    if (m.id != id_)
+      if (const mapping::OccupancyGrid* g = rx_.replica(m.id)) add(*g, m.id);
+  for (const auto& [id, t] : departed_)
+    if (const mapping::OccupancyGrid* g = rx_.replica(id); g && ids.size() < 32) add(*g, id);
+  mapping::OccupancyGrid live = fuse_log_odds(grids, cfg_.grid);
+  if (cfg_.mlif) filter(live, grids, ids, now_s);
   // The persistent fused grid takes the differences only, so its version moves on just where
   // cells changed and the members get small deltas.
   mapping::CellBox box = live.window().united(fused_.window());

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@
 #include "mapping/occupancy_grid.hpp"
 #include "team/dsct.hpp"
 #include "team/map_sync.hpp"
+#include "team/mlif.hpp"
 #include "team/team_link.hpp"
 #include "team/transport.hpp"
 
@@ -41,6 +43,18 @@ struct TeamMappingConfig {
   bool unknown_start_poses = false;
   mapping::MapAlignmentConfig alignment;
   double align_retry_s = 10.0;  ///< a rejected alignment is tried again after this (s)
+  /// MLIF (team/mlif.hpp) on every fusion by the master: (a) a dropped member's grid stays in
+  /// the fusion and the cells only departed robots know fade over age_out_s (then its grid
+  /// leaves the fusion); (b) members send their position (PoseReport) every pose_period_s, and
+  /// Occupied cells that appeared under any robot's body (its positions of the last
+  /// body_trail_s, the master's own included) and were not hit again once it moved on are
+  /// cleared; (c) Occupied components below min_speck_cells are removed (1: none).
+  bool mlif = false;
+  MlifConfig mlif_config;
+  double pose_period_s = 0.5;  ///< a member reports its position this often (s)
+  /// Positions this recent count as a body (s): a reading of a teammate reaches the fused grid
+  /// up to a fuse period plus a delta's round trip after it was taken.
+  double body_trail_s = 3.0;
 };
 
 /// One alignment attempt by the master (unknown start poses).
@@ -61,6 +75,11 @@ struct TeamMappingStats {
   std::int64_t inherited_known_cells = -1;  ///< known cells of the fused grid inherited (-1 none)
   std::int64_t alignments = 0;              ///< alignment attempts (unknown start poses)
   std::int64_t alignments_accepted = 0;
+  // MLIF (as master), summed over fusions: cells changed by each layer.
+  std::int64_t mlif_aged_cells = 0;
+  std::int64_t mlif_body_cells = 0;
+  std::int64_t mlif_speck_cells = 0;
+  std::int64_t pose_reports_sent = 0;
 };
 
 class TeamMapping {
@@ -72,6 +91,9 @@ class TeamMapping {
 
   /// One brain step at now_s; `own` is this robot's grid (robot frame).
   void step(double now_s, const mapping::OccupancyGrid& own);
+  /// The same, with this robot's position in its own frame (m; the brain's estimate), which the
+  /// MLIF body layer uses (sent to the master as a member, kept as master).
+  void step(double now_s, const mapping::OccupancyGrid& own, std::optional<Vec2> own_position);
 
   /// The team's fused grid as this robot knows it (common frame): its own fusion as master,
   /// else its replica of its master's, else nothing yet.
@@ -92,6 +114,12 @@ class TeamMapping {
   void align_members(const mapping::OccupancyGrid& own, double now_s);
   void align_inherited(const mapping::OccupancyGrid& own, int from, double now_s);
   void send_fragments(int to_address, std::vector<MapFragment> fragments);
+  /// Robot id's frame in the fused grid's frame, when known (known start offset, or accepted
+  /// alignment with unknown start poses; the master's own frame is the identity then).
+  std::optional<Pose2> frame_of(int id) const;
+  void remember_position(int id, double now_s, Vec2 p);
+  void filter(mapping::OccupancyGrid& live, const std::vector<mapping::GridInFrame>& grids,
+              const std::vector<int>& ids, double now_s);
   int address_of(int id) const;
 
   TeamLink link_;
@@ -113,6 +141,12 @@ class TeamMapping {
   std::map<int, double> next_align_s_;
   std::optional<mapping::MapAligner> aligner_;
   std::vector<MergeEvent> merge_events_;
+  // MLIF: dropped members and when (master), recent positions of every robot (own frames), the
+  // body layer's tags.
+  std::map<int, double> departed_;
+  std::map<int, std::deque<std::pair<double, Vec2>>> trail_;
+  std::optional<TeammateBodyFilter> body_;
+  double next_pose_s_ = 0.0;
 };
 
 }  // namespace swarmmap::team
