@@ -76,3 +76,4 @@ BENCHMARK(team_scale)
 
 }  // namespace
 }  // namespace swarmmap::bench
+BENCHMARK_MAIN();
