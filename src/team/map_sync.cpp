@@ -12,7 +12,16 @@ std::vector<MapFragment> MapSender::due(int peer, const mapping::OccupancyGrid& 
   if (p.sent_version > p.acked && now_s - p.sent_s < resend_s_) return {};
   p.sent_version = grid.version();
   p.sent_s = now_s;
-  return fragment_delta(make_delta(grid, p.acked), packet_bytes_);
+  if (cache_grid_ != &grid || cache_version_ != grid.version() || cache_s_ != now_s) {
+    cache_.clear();
+    cache_grid_ = &grid;
+    cache_version_ = grid.version();
+    cache_s_ = now_s;
+  }
+  auto it = cache_.find(p.acked);
+  if (it == cache_.end())
+    it = cache_.emplace(p.acked, fragment_delta(make_delta(grid, p.acked), packet_bytes_)).first;
+  return it->second;
 }
 
 void MapSender::on_ack(int peer, const Ack& ack) {

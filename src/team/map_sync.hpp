@@ -41,6 +41,14 @@ class MapSender {
   std::size_t packet_bytes_;
   double resend_s_;
   std::map<int, Peer> peers_;
+  // The fragments made in this step, by base version: a master sends one fused grid to many
+  // members that mostly acknowledged the same version, and the delta (its zlib compression is
+  // the team layer's main cost with 20 robots, docs/team.md "Scale") is made once per base.
+  // Valid for one grid and time only, so a changed grid is never sent from the cache.
+  const mapping::OccupancyGrid* cache_grid_ = nullptr;
+  std::uint64_t cache_version_ = 0;
+  double cache_s_ = -1e300;
+  std::map<std::uint64_t, std::vector<MapFragment>> cache_;
 };
 
 class MapReceiver {
