@@ -19,6 +19,7 @@
 #include "sim/robot_profile.hpp"
 #include "team/dsct.hpp"
 #include "team/frontier_coordination.hpp"
+#include "team/team_merge_settings.hpp"
 #include "world/load_world.hpp"
 
 namespace swarmmap::runner {
@@ -77,6 +78,10 @@ struct ScenarioTeam {
   /// team.coordination (team::coordination_config_table), for protocol dsct: the master's
   /// frontier allocation (docs/team.md).
   team::FrontierCoordinationConfig coordination;
+  /// team.unknown_start_poses and its alignment keys (team::team_merge_config_table), for dsct.
+  team::TeamMergeSettings merge;
+  /// team.mlif (team::mlif_config_table), for dsct: the master's fused grid filtered.
+  team::MlifSettings mlif;
 };
 
 /// Placement noise: each robot's start is moved by N(0, position_m) in x and y and turned by

@@ -89,12 +89,15 @@ void write_payload(WireWriter& w, const Payload& p) {
             w.i32(t.x_mm);
             w.i32(t.y_mm);
           }
+        } else if constexpr (std::is_same_v<T, PoseReport>) {
+          w.u32(static_cast<std::uint32_t>(m.x_mm));
+          w.u32(static_cast<std::uint32_t>(m.y_mm));
         }
       },
       p);
 }
 
-// The payload of a packet of type `type` (1 .. 10), or nullopt when it does not parse exactly.
+// The payload of a packet of type `type` (1 .. 11), or nullopt when it does not parse exactly.
 std::optional<Payload> read_payload(std::uint8_t type, const std::uint8_t* data, std::size_t n) {
   WireCursor c(data, n);
   switch (static_cast<PacketType>(type)) {
@@ -191,6 +194,13 @@ std::optional<Payload> read_payload(std::uint8_t type, const std::uint8_t* data,
         t.x_mm = c.i32();
         t.y_mm = c.i32();
       }
+      if (c.done()) return m;
+      return std::nullopt;
+    }
+    case PacketType::PoseReport: {
+      PoseReport m;
+      m.x_mm = static_cast<std::int32_t>(c.u32());
+      m.y_mm = static_cast<std::int32_t>(c.u32());
       if (c.done()) return m;
       return std::nullopt;
     }
