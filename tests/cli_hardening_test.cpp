@@ -195,7 +195,7 @@ TEST(CliHardening, UnknownNamesListTheValidOnes) {
       {"study thesis: no experiment named 'nosuch' (experiments: ", "p1-laser-s1"});
   expect_one_line_error(run_cli({"study", "foo"}),
                         {"swarmmap: error: study: unknown command 'foo' (commands: thesis, "
-                         "controllers, explore, slam) (run 'swarmmap study --help' for usage)"},
+                         "controllers, explore, slam, team) (run 'swarmmap study --help' for usage)"},
                         {"A subcommand is required"});
   expect_one_line_error(run_cli({"study", "thesys"}), {"(did you mean 'thesis'?)"});
   expect_one_line_error(run_cli({"pln", "x"}), {"unknown command 'pln'", "(did you mean 'plan'?)"});

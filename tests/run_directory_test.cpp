@@ -190,18 +190,28 @@ bool is_number(const std::string& s) {
   return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
-// Every file of a (possibly killed) run directory is whole, or valid up to its last line.
-void expect_whole_files(const std::string& dir) {
+// Every file of a (possibly killed) run directory is whole, or valid up to its last line. A line
+// file may end torn only at a page boundary, core/line_file.hpp's one residual window (SIGKILL
+// inside the kernel's page-by-page copy of a flush); those are counted into `page_tears` and the
+// lines before the tear are checked.
+void expect_whole_files(const std::string& dir, int& page_tears) {
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (!e.is_regular_file()) continue;
     const std::string name = e.path().filename().string();
-    const std::string text = slurp(e.path().string());
+    std::string text = slurp(e.path().string());
     SCOPED_TRACE(e.path().string());
     if (name.find(".tmp.") != std::string::npos) continue;  // an atomic write in progress
     const std::string ext = e.path().extension().string();
     if (ext == ".csv" || ext == ".jsonl") {
       if (text.empty()) continue;
-      ASSERT_EQ(text.back(), '\n') << "torn last line: ..." << text.substr(text.size() - 60);
+      if (text.back() != '\n' && text.size() % 4096 == 0) {
+        ++page_tears;
+        text.erase(text.rfind('\n') + 1);
+        if (text.empty()) continue;
+      }
+      ASSERT_EQ(text.back(), '\n')
+          << "torn last line: ..."
+          << text.substr(text.size() - std::min<std::size_t>(60, text.size()));
       const auto lines = lines_of(text);
       if (ext == ".jsonl") {
         for (const auto& l : lines) EXPECT_TRUE(nlohmann::json::accept(l)) << l;
@@ -267,7 +277,7 @@ bool run_and_kill(const std::vector<std::string>& args, std::chrono::millisecond
 TEST(RunDirectory, KillNineLeavesOnlyWholeLinesAndWholeFiles) {
   // A 10-hour thesis run (several seconds of simulation): killed at four moments while it
   // writes trajectory.csv, events.jsonl and viewer.jsonl line by line.
-  int killed_with_rows = 0;
+  int killed_with_rows = 0, page_tears = 0;
   for (int ms : {300, 800, 1500, 2500}) {
     const std::string out = make_temp_dir("kill");
     const bool killed = run_and_kill({"run", "scenarios/thesis/p2-laser-s1-60min.yaml",
@@ -275,7 +285,7 @@ TEST(RunDirectory, KillNineLeavesOnlyWholeLinesAndWholeFiles) {
                                      std::chrono::milliseconds(ms));
     SCOPED_TRACE(ms);
     EXPECT_TRUE(killed);
-    expect_whole_files(out);
+    expect_whole_files(out, page_tears);
     if (killed && lines_of(slurp(out + "/trajectory.csv")).size() > 1) ++killed_with_rows;
   }
   EXPECT_GE(killed_with_rows, 1);  // the check above was not vacuous
@@ -285,8 +295,11 @@ TEST(RunDirectory, KillNineLeavesOnlyWholeLinesAndWholeFiles) {
     (void)run_and_kill({"run", "scenarios/team-map1.yaml", "--out", out, "--quiet"},
                        std::chrono::milliseconds(ms));
     SCOPED_TRACE(ms);
-    expect_whole_files(out);
+    expect_whole_files(out, page_tears);
   }
+  // stdio's fixed-size blocks would tear nearly every line file of every kill (18 files here);
+  // the residual window is microseconds per flush.
+  EXPECT_LE(page_tears, 1);
 }
 
 // ---- item 28: I/O failures -------------------------------------------------------------------
