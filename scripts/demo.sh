@@ -3,7 +3,8 @@
 # Three 3pi+ robots (ToF ring, the profile's realistic motion model) explore thesis map 1
 # together over the radio with DSCT: the master allocates frontiers, the master is killed
 # mid-exploration, the robot with the next smallest id takes over with the fused map, the team
-# finishes the map and every robot drives back to its start. Prints the end reason, T90, the
+# explores on and every robot drives back to its start (how far it gets today: docs/team.md).
+# Prints the end reason, T90, the
 # election and the map accuracy, and where the report is. The thesis's checkpoint team run is
 # scenarios/team-map1.yaml (`swarmmap run scenarios/team-map1.yaml`).
 set -euo pipefail
