@@ -1,5 +1,7 @@
 #include "mapping/map_alignment.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -337,6 +339,7 @@ MapAlignment MapAligner::align(const OccupancyGrid& a, const OccupancyGrid& b) {
 
   MapAlignment chosen;
   bool chosen_passes = false;
+  std::vector<MapAlignment> passing;  // refined leaves that would be accepted on their own
   for (const Candidate& leaf : leaves_) {
     // Refinement below a cell and a rotation step: pattern search on the interpolated table.
     double th = first + leaf.rot * delta, tx = leaf.tx, ty = leaf.ty;
@@ -368,6 +371,7 @@ MapAlignment MapAligner::align(const OccupancyGrid& a, const OccupancyGrid& b) {
     m.score = s;
     const bool passes = m.overlap_cells >= cfg_.min_overlap_cells &&
                         m.occupied_agree >= cfg_.min_occupied_agreement;
+    if (passes && m.omega >= cfg_.min_omega) passing.push_back(m);
     // Among leaves with enough overlap the best omega; with none, the best score (the first).
     if (&leaf == &leaves_.front() || (passes && (!chosen_passes || m.omega > chosen.omega))) {
       chosen = m;
@@ -387,6 +391,19 @@ MapAlignment MapAligner::align(const OccupancyGrid& a, const OccupancyGrid& b) {
   else if (chosen.omega < cfg_.min_omega)
     chosen.reason =
         "omega " + std::to_string(chosen.omega) + " < " + std::to_string(cfg_.min_omega);
+  // Uniqueness: omega says a transform fits, not that it is the only one that does. A second
+  // distinct transform that passes as well (a shift along parallel walls, a symmetric room, or
+  // two grids of look-alike places) makes the match ambiguous; it is retried as the maps grow.
+  for (const MapAlignment& other : passing) {
+    const double d = (other.b_to_a.position - chosen.b_to_a.position).norm();
+    const double dyaw = std::abs(wrap_angle(other.b_to_a.yaw - chosen.b_to_a.yaw));
+    if (d <= cfg_.distinct_m && dyaw <= cfg_.distinct_rad) continue;  // the same transform
+    chosen.second_omega = std::max(chosen.second_omega, other.omega);
+    if (cfg_.reject_ambiguous && chosen.reason.empty())
+      chosen.reason = fmt::format(
+          "ambiguous: a second transform {:.2f} m and {:.1f} deg away passes too (omega {:.4f})", d,
+          rad2deg(dyaw), other.omega);
+  }
   chosen.accepted = chosen.reason.empty();
   return chosen;
 }

@@ -24,7 +24,9 @@
 // omega = agr / (agr + dis). A transform is accepted only when omega >= min_omega, the overlap
 // (agr + dis) holds at least min_overlap_cells, and at least min_occupied_agreement of the
 // agreeing cells are Occupied in both (an overlap of free space alone constrains nothing: two
-// open floors agree under any shift). Otherwise the result says why it was rejected.
+// open floors agree under any shift), and no other distinct candidate passes these tests as well
+// (the match must be unique: omega cannot tell a corridor's symmetric placements apart, nor two
+// look-alike rooms). Otherwise the result says why it was rejected.
 //
 // Cells are the grids' own (both must have the same cell size); A's frame is the common frame.
 // The inner scoring loop reads flat arrays prepared before the search and allocates nothing.
@@ -53,6 +55,9 @@ struct MapAlignmentConfig {
   double min_omega = 0.95;       ///< Birk & Carpin acceptance threshold, in (0, 1]
   std::int64_t min_overlap_cells = 2000;     ///< agr + dis at least this
   std::int64_t min_occupied_agreement = 80;  ///< cells Occupied in both at least this
+  /// Reject when a second distinct transform (farther than distinct_m or distinct_rad) passes
+  /// the same tests: the match is not unique.
+  bool reject_ambiguous = true;
 };
 
 struct MapAlignment {
@@ -72,6 +77,8 @@ struct MapAlignment {
   std::int64_t nodes = 0;             ///< branch-and-bound scores computed
   int candidates = 0;                 ///< distinct leaves refined and tested
   std::string reason;                 ///< why it was rejected ("" when accepted)
+  /// The best omega of another distinct transform that passes every test too (0: none).
+  double second_omega = 0.0;
 };
 
 /// The agreement of A and B with B placed at `b_to_a` (Birk & Carpin's agr and dis over the cells

@@ -153,7 +153,7 @@ TEST(MapAlignment, RejectsTwoDisjointPartsOfTheWorld) {
 // A corridor 0.5 m wide whose walls have a 0.3 m doorway every 1 m (door centres at integer x):
 // any shift by whole metres, and a half turn about a door or a wall's middle, maps it onto
 // itself. Two grids of it overlap by 2 m.
-TEST(MapAlignment, SelfSimilarCorridorsAreMergedUpToTheirSymmetry) {
+TEST(MapAlignment, SelfSimilarCorridorsAreRejectedAsAmbiguous) {
   std::vector<Box> w;
   for (int k = -4; k < 4; ++k)
     for (const double y : {-0.25, 0.25}) w.push_back({{k + 0.5, y}, 0.0, 0.7, 0.05});
@@ -179,8 +179,16 @@ TEST(MapAlignment, SelfSimilarCorridorsAreMergedUpToTheirSymmetry) {
   EXPECT_NEAR(d.position.y, 0.0, 0.05);
   EXPECT_NEAR(shift, std::round(shift), 0.05);
   // The acceptance index cannot tell the symmetries apart: a wrong shift agrees as well as the
-  // right one. This records which one omega accepted (docs/mapping.md).
-  EXPECT_TRUE(r.accepted) << r.reason;
+  // right one, so the match is rejected as ambiguous rather than merged one period off.
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.reason.find("ambiguous"), std::string::npos) << r.reason;
+  EXPECT_GE(r.second_omega, 0.95);
+  // Without the uniqueness test omega alone accepts one of the symmetric placements.
+  MapAlignmentConfig lax;
+  lax.reject_ambiguous = false;
+  const MapAlignment l = align_grids(a, b, lax);
+  EXPECT_TRUE(l.accepted) << l.reason;
+  EXPECT_GE(l.second_omega, 0.95);
 }
 
 TEST(MapAlignment, AReusedAlignerGivesTheSameResultAsAFreshOne) {
