@@ -41,8 +41,8 @@ TEST(TeamMergeRun, UnknownStartPosesAttemptsAreReportedAndAPairWithoutOverlapIsN
        "--set", "team.align_retry_s=4", "--set", "outputs.plots=false",
        // Without the master's frontier allocation (team.coordination): with it, r2's map of
        // room 9 grows otherwise and at 6.5 s matched r0's at omega 0.961 with no true overlap
-       // (2.66 m, 171 deg off), a wrong merge this test would catch; the acceptance test lacks
-       // a uniqueness check (docs/team.md, "Map merging in runs").
+       // (2.66 m, 171 deg off), the only placement to pass, so the uniqueness test does not
+       // catch it either: a wrong merge this test would catch (docs/mapping.md).
        "--set", "team.coordination.enabled=false"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto m = read_metrics(dir)["team"]["merging"];
