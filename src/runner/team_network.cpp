@@ -422,15 +422,16 @@ std::optional<nlohmann::json> TeamNetwork::merge_metrics(const RunAssembly& run)
   nlohmann::json acc = nlohmann::json::array(), rej = nlohmann::json::array();
   double worst_m = 0.0, worst_deg = 0.0;
   for (const Merge& m : merges_) {
+    nlohmann::json a = {{"t_s", m.e.t_s},
+                        {"master", run.names[m.master]},
+                        {"robot", run.names[m.e.robot]},
+                        {"inherited", m.e.inherited},
+                        {"omega", m.e.omega},
+                        {"overlap_cells", m.e.overlap_cells},
+                        {"true_overlap_cells", m.true_overlap}};
     if (!m.e.accepted) {
-      rej.push_back({{"t_s", m.e.t_s},
-                     {"master", run.names[m.master]},
-                     {"robot", run.names[m.e.robot]},
-                     {"inherited", m.e.inherited},
-                     {"omega", m.e.omega},
-                     {"overlap_cells", m.e.overlap_cells},
-                     {"true_overlap_cells", m.true_overlap},
-                     {"reason", m.e.reason}});
+      a["reason"] = m.e.reason;
+      rej.push_back(std::move(a));
       continue;
     }
     const Vec2 truth = run.offsets[m.e.robot] - run.offsets[m.master];
@@ -438,18 +439,12 @@ std::optional<nlohmann::json> TeamNetwork::merge_metrics(const RunAssembly& run)
     const double err_deg = std::abs(wrap_angle(m.e.transform.yaw)) * 180.0 / kPi;
     worst_m = std::max(worst_m, err_m);
     worst_deg = std::max(worst_deg, err_deg);
-    acc.push_back({{"t_s", m.e.t_s},
-                   {"master", run.names[m.master]},
-                   {"robot", run.names[m.e.robot]},
-                   {"inherited", m.e.inherited},
-                   {"omega", m.e.omega},
-                   {"overlap_cells", m.e.overlap_cells},
-                   {"true_overlap_cells", m.true_overlap},
-                   {"x_m", m.e.transform.position.x},
-                   {"y_m", m.e.transform.position.y},
-                   {"yaw_rad", m.e.transform.yaw},
-                   {"error_m", err_m},
-                   {"error_deg", err_deg}});
+    a["x_m"] = m.e.transform.position.x;
+    a["y_m"] = m.e.transform.position.y;
+    a["yaw_rad"] = m.e.transform.yaw;
+    a["error_m"] = err_m;
+    a["error_deg"] = err_deg;
+    acc.push_back(std::move(a));
   }
   j["accepted"] = std::move(acc);
   j["rejected"] = std::move(rej);
