@@ -74,5 +74,39 @@ TEST(MapAlignmentMap1, NeverMergesTwoRobotsThatMappedDisjointParts) {
   }
 }
 
+// Rooms 6 and 9 of map 1 are look-alike rectangles: a robot that mapped only room 6 and one that
+// mapped only room 9 share no cell, yet room 9 turned by about 180 degrees lies on room 6 with
+// an acceptance index above the threshold (what a DSCT run merged before the rotation window:
+// docs/team.md). Robots with a compass keep frames with the world's axes (up to the compass's
+// error), so the relative rotation searched is a window about zero, and that placement is
+// outside it; the test checks both searches on the same grids.
+TEST(MapAlignmentMap1, ACompassRotationWindowRejectsTheLookAlikeRoomsThatAFullSearchMerges) {
+  const Map1 m;
+  const Pose2 start_a(-1.4, -1.9, deg2rad(90));      // room 6
+  const Pose2 start_b(1.25592, 0.737, deg2rad(90));  // room 9, the same heading (compass)
+  auto room6 = [](Vec2 p) { return p.x > -2.0 && p.x < 0.15 && p.y > -2.4 && p.y < -0.65; };
+  auto room9 = [](Vec2 p) { return p.x > 0.8 && p.x < 2.4 && p.y > 0.55 && p.y < 2.4; };
+  int full_accepted = 0;
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    const OccupancyGrid a = robot_grid(m, start_a, room6, 1.0, 20, seed);
+    const OccupancyGrid b = robot_grid(m, start_b, room9, 1.0, 20, seed + 100);
+    const MapAlignment full = align_grids(a, b);
+    MapAlignmentConfig window;
+    window.max_rotation_rad = deg2rad(15);
+    const MapAlignment w = align_grids(a, b, window);
+    std::printf(
+        "rooms 6/9 seed %d: full search %s omega %.4f at (%.2f, %.2f, %.1f deg) %s; window %s "
+        "omega %.4f %s\n",
+        static_cast<int>(seed), full.accepted ? "accepted" : "rejected", full.omega,
+        full.b_to_a.position.x, full.b_to_a.position.y, rad2deg(full.b_to_a.yaw),
+        full.reason.c_str(), w.accepted ? "accepted" : "rejected", w.omega, w.reason.c_str());
+    full_accepted += full.accepted;
+    EXPECT_FALSE(w.accepted) << seed;
+  }
+  // The full search merges the disjoint rooms for 2 of the 3 seeds (seed 1 is rejected for
+  // its overlap): the window, not omega, is what keeps them apart.
+  EXPECT_EQ(full_accepted, 2);
+}
+
 }  // namespace
 }  // namespace swarmmap::mapping

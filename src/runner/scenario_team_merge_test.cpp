@@ -32,6 +32,8 @@ TEST(ScenarioTeamMerge, KeysAreReadStrictlyAndWrittenBack) {
   EXPECT_EQ(s.team.merge.align_retry_s, 4.0);
   EXPECT_EQ(s.team.merge.align_min_omega, 0.9);
   EXPECT_EQ(s.team.merge.align_min_overlap_cells, 2000);  // the default
+  EXPECT_EQ(s.team.merge.align_max_rotation_deg, 15.0);
+  EXPECT_EQ(s.team.merge.align_confirmations, 2);
   EXPECT_TRUE(s.team.mlif.enabled);
   EXPECT_EQ(s.team.mlif.age_out_s, 12.0);
   EXPECT_EQ(s.team.mlif.min_speck_m, 0.1);
@@ -93,7 +95,7 @@ TEST(ScenarioTeamMerge, EveryKeyIsInTheDocs) {
         EXPECT_NE(doc.find(row), std::string::npos) << row << "\n(the table:\n" << table << ")";
       }
   }
-  EXPECT_EQ(n, 4 + 4);
+  EXPECT_EQ(n, 6 + 4);
 }
 
 }  // namespace

@@ -50,6 +50,13 @@ TeamNetwork::TeamNetwork(const Scenario& s, const RunAssembly& run)
   tc.align_retry_s = s.team.merge.align_retry_s;
   tc.alignment.min_omega = s.team.merge.align_min_omega;
   tc.alignment.min_overlap_cells = s.team.merge.align_min_overlap_cells;
+  tc.align_confirmations = s.team.merge.align_confirmations;
+  // A compass keeps each robot's frame on the world's axes (its first fix, the compass
+  // heading): the relative rotation is the compass errors. Without one on every robot, any.
+  bool compass = true;
+  for (const ScenarioRobot& r : s.robots) compass = compass && r.loaded.description.compass.present;
+  if (compass && s.team.merge.align_max_rotation_deg < 180.0)
+    tc.alignment.max_rotation_rad = deg2rad(s.team.merge.align_max_rotation_deg);
   tc.mlif = s.team.mlif.enabled;
   tc.mlif_config.age_out_s = s.team.mlif.age_out_s;
   tc.mlif_config.body_radius_m = s.team.mlif.body_radius_m;

@@ -1,8 +1,12 @@
 #include "team/team_mapping.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
+#include "core/angle.hpp"
+#include "core/error.hpp"
 #include "mapping/grid_merge.hpp"
 #include "team/fusion.hpp"
 
@@ -19,6 +23,7 @@ TeamMapping::TeamMapping(Transport& transport, int id, std::vector<Vec2> start_o
       rx_(config.grid),
       fused_(config.grid),
       next_fuse_s_(start_s) {
+  if (cfg_.align_confirmations < 1) throw Error("team mapping: align_confirmations must be >= 1");
   if (cfg_.unknown_start_poses) aligner_.emplace(cfg_.alignment);
   if (cfg_.mlif) body_.emplace(cfg_.mlif_config);
 }
@@ -77,6 +82,7 @@ void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own,
       // The old master's placements were in its frame, not this robot's.
       aligned_.clear();
       next_align_s_.clear();
+      pending_.clear();
       next_fuse_s_ = now_s;
     }
     if (e.kind == DsctEvent::Kind::MemberDropped) {
@@ -164,11 +170,36 @@ void TeamMapping::align_members(const mapping::OccupancyGrid& own, double now_s)
     if (g == nullptr) continue;
     const auto next = next_align_s_.find(m.id);
     if (next != next_align_s_.end() && now_s < next->second) continue;
-    const mapping::MapAlignment r = aligner_->align(base, *g);
+    mapping::MapAlignment r = aligner_->align(base, *g);
     ++stats_.alignments;
+    if (r.accepted && cfg_.align_confirmations > 1) {
+      // Successive passing placements must agree: the previous one is compared with this one.
+      const auto p = pending_.find(m.id);
+      int agreeing = 1;
+      if (p != pending_.end()) {
+        const double d = (r.b_to_a.position - p->second.first.position).norm();
+        const double dyaw = std::abs(wrap_angle(r.b_to_a.yaw - p->second.first.yaw));
+        if (d <= cfg_.alignment.distinct_m && dyaw <= cfg_.alignment.distinct_rad)
+          agreeing = p->second.second + 1;
+        else
+          r.reason = fmt::format(
+              "unconfirmed: {:.2f} m and {:.1f} deg from the previous attempt's placement", d,
+              rad2deg(dyaw));
+      }
+      pending_[m.id] = {r.b_to_a, agreeing};
+      if (agreeing < cfg_.align_confirmations) {
+        if (r.reason.empty())
+          r.reason = fmt::format("unconfirmed: {} of {} successive attempts agree", agreeing,
+                                 cfg_.align_confirmations);
+        r.accepted = false;
+      }
+    } else if (!r.accepted) {
+      pending_.erase(m.id);  // successive: a failed attempt breaks the chain
+    }
     merge_events_.push_back(
         {now_s, m.id, false, r.accepted, r.omega, r.b_to_a, r.overlap_cells, r.reason});
     if (r.accepted) {
+      pending_.erase(m.id);
       ++stats_.alignments_accepted;
       aligned_[m.id] = r.b_to_a;
     } else {

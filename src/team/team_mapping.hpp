@@ -43,6 +43,11 @@ struct TeamMappingConfig {
   bool unknown_start_poses = false;
   mapping::MapAlignmentConfig alignment;
   double align_retry_s = 10.0;  ///< a rejected alignment is tried again after this (s)
+  /// A member is merged only when this many successive attempts (align_retry_s apart, as the
+  /// maps grow) each pass the aligner's tests and place it within alignment.distinct_m and
+  /// alignment.distinct_rad of the previous one: a placement that is right stays put as both
+  /// maps grow, a look-alike one drifts or fails (1: the first passing attempt merges).
+  int align_confirmations = 1;
   /// MLIF (team/mlif.hpp) on every fusion by the master: (a) a dropped member's grid stays in
   /// the fusion and the cells only departed robots know fade over age_out_s (then its grid
   /// leaves the fusion); (b) members send their position (PoseReport) every pose_period_s, and
@@ -145,6 +150,8 @@ class TeamMapping {
   // Unknown start poses: accepted placements, next attempt times, the aligner's buffers.
   std::map<int, Pose2> aligned_;
   std::map<int, double> next_align_s_;
+  /// Per member: the last attempt's passing placement and how many successive attempts agreed.
+  std::map<int, std::pair<Pose2, int>> pending_;
   std::optional<mapping::MapAligner> aligner_;
   std::vector<MergeEvent> merge_events_;
   // MLIF: dropped members and when (master), recent positions of every robot (own frames), the

@@ -146,5 +146,85 @@ TEST(TeamMappingUnknownStart, ANewMasterAlignsTheFusedGridItInheritsToItsOwnFram
   EXPECT_LT(kept, 1.03);
 }
 
+// Changes `g` cell by cell into `target` (the same config).
+void become(OccupancyGrid& g, const OccupancyGrid& target) {
+  const mapping::CellBox box = g.window().united(target.window());
+  Grid<std::int16_t> diff(box.x1 - box.x0, box.y1 - box.y0, 0);
+  bool changed = false;
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x) {
+      const int d = target.log_odds(x, y) - g.log_odds(x, y);
+      diff(x - box.x0, y - box.y0) = static_cast<std::int16_t>(d);
+      changed = changed || d != 0;
+    }
+  if (changed) g.add_log_odds(box.x0, box.y0, diff);
+}
+
+// align_confirmations: a member is merged only once successive attempts pass and agree. Robot 1
+// sends grids that each pass the aligner on their own but place it 0.5 m apart from one attempt
+// to the next (as a look-alike match does while the maps grow): with one confirmation the first
+// is merged, with two none is; a member whose grid places it the same way twice is merged at its
+// second passing attempt.
+TEST(TeamMappingUnknownStart, AMemberIsMergedOnlyWhenSuccessiveAttemptsAgree) {
+  const mapping::testing::Map1 m;
+  const Pose2 start_a(-2.31867, -2.11749, deg2rad(90));
+  const Pose2 start_b(1.8, 1.2, deg2rad(-120));
+  const Pose2 start_b2(1.8, 0.7, deg2rad(-120));  // 0.5 m south: a different placement
+  const OccupancyGrid a = mapping::testing::robot_grid(
+      m, start_a, [](Vec2 p) { return p.x < 0.3; }, 2.0, 150, 1);
+  const OccupancyGrid b = mapping::testing::robot_grid(
+      m, start_b, [](Vec2 p) { return p.x > -0.5; }, 2.0, 150, 101);
+  const OccupancyGrid b2 = mapping::testing::robot_grid(
+      m, start_b2, [](Vec2 p) { return p.x > -0.5; }, 2.0, 150, 101);
+  for (const bool alternate : {true, false})
+    for (const int confirmations : {1, 2}) {
+      if (!alternate && confirmations == 1) continue;  // the first test's case
+      LoopbackNetwork net(2, Rng(5));
+      TeamMappingConfig cfg;
+      cfg.unknown_start_poses = true;
+      cfg.align_retry_s = 3.0;
+      cfg.align_confirmations = confirmations;
+      const std::vector<Vec2> offsets{{0.0, 0.0}, {0.0, 0.0}};
+      TeamMapping r0(net.endpoint(0), 0, offsets, cfg, 0.0);
+      TeamMapping r1(net.endpoint(1), 1, offsets, cfg, 0.0);
+      std::vector<MergeEvent> events;
+      // After each attempt robot 1's grid turns into the other one (cell by cell, so that its
+      // deltas carry the change to the master before the next attempt).
+      OccupancyGrid own(b.config());
+      become(own, b);
+      bool second = false;
+      for (double t = 0.1; t < 14.0; t += 0.1) {
+        net.advance(t);
+        r0.step(t, a);
+        r1.step(t, own);
+        for (MergeEvent& e : r0.take_merge_events()) {
+          events.push_back(e);
+          if (alternate) become(own, (second = !second) ? b2 : b);
+        }
+      }
+      int accepted = 0, unconfirmed = 0;
+      for (const MergeEvent& e : events) {
+        accepted += e.accepted;
+        unconfirmed += e.reason.rfind("unconfirmed", 0) == 0;
+      }
+      std::printf("alternate %d confirmations %d: %zu attempts, %d accepted, %d unconfirmed\n",
+                  alternate ? 1 : 0, confirmations, events.size(), accepted, unconfirmed);
+      if (confirmations == 1) {
+        ASSERT_EQ(events.size(), 1u);  // the first passing attempt is merged, right or not
+        EXPECT_TRUE(events.front().accepted);
+      } else if (alternate) {
+        ASSERT_GE(events.size(), 3u);
+        EXPECT_EQ(accepted, 0);
+        EXPECT_EQ(unconfirmed, static_cast<int>(events.size()));
+        EXPECT_TRUE(r0.alignments().empty());
+      } else {
+        ASSERT_EQ(accepted, 1);
+        EXPECT_TRUE(events.back().accepted);
+        EXPECT_EQ(unconfirmed, static_cast<int>(events.size()) - 1);
+        EXPECT_EQ(r0.alignments().count(1), 1u);
+      }
+    }
+}
+
 }  // namespace
 }  // namespace swarmmap::team

@@ -18,7 +18,16 @@ const ConfigTable<TeamMergeSettings>& team_merge_config_table() {
             "acceptance index omega = agr / (agr + dis) needed to merge")
         .integer(
             "align_min_overlap_cells", [](auto& c) -> auto& { return c.align_min_overlap_cells; },
-            1, 100000000, "cells both grids know (agr + dis) needed to merge");
+            1, 100000000, "cells both grids know (agr + dis) needed to merge")
+        .number(
+            "align_max_rotation_deg", [](auto& c) -> auto& { return c.align_max_rotation_deg; },
+            0.0, 180.0,
+            "relative rotation searched about zero (deg): robots with a compass share the "
+            "world's axes up to its error; 180, or any robot without a compass: every rotation")
+        .integer(
+            "align_confirmations", [](auto& c) -> auto& { return c.align_confirmations; }, 1, 10,
+            "successive attempts (align_retry_s apart) that must pass and agree within 0.2 m and "
+            "5 deg before a member is merged (1: the first passing attempt)");
     return t;
   }();
   return table;

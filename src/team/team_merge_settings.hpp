@@ -17,6 +17,12 @@ struct TeamMergeSettings {
   double align_retry_s = 10.0;         ///< a rejected alignment is tried again after this (s)
   double align_min_omega = 0.95;       ///< Birk & Carpin's acceptance threshold
   int align_min_overlap_cells = 2000;  ///< cells both grids know, at least this
+  /// The relative rotation searched, +- this about zero (deg): robots with a compass keep
+  /// frames with the world's axes, so two frames differ by the compass errors only (the 3pi+'s
+  /// LIS3MDL: about 1 deg each). 180, or any robot without a compass: every rotation.
+  double align_max_rotation_deg = 15.0;
+  /// Successive attempts that must pass and agree on the placement before a member is merged.
+  int align_confirmations = 2;
 };
 const ConfigTable<TeamMergeSettings>& team_merge_config_table();
 
