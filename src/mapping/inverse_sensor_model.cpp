@@ -161,12 +161,15 @@ RobotInverseModel::RobotInverseModel(const RobotDescription& description, Invers
       !(config_.cone_free_fraction >= 0 && config_.cone_free_fraction <= 1) ||
       !(config_.mean_cone_hit_fraction >= 0 && config_.mean_cone_hit_fraction <= 1) ||
       !(config_.sonar_hit_fraction >= 0 && config_.sonar_hit_fraction <= 1) ||
-      !(config_.mean_cone_hit_shift_sigmas >= 0))
+      !(config_.mean_cone_hit_shift_sigmas >= 0) ||
+      !(config_.mean_cone_free_share > 0 && config_.mean_cone_free_share <= 1) ||
+      !(config_.mean_cone_block_log_odds >= 0) || !(config_.mean_cone_block_range_m >= 0))
     throw Error(
         "inverse sensor model: free_stop_sigmas, nothing_seen_sigmas and "
         "mean_cone_hit_shift_sigmas must be >= 0, "
         "cone_free_fraction, mean_cone_hit_fraction, sonar_hit_fraction and "
-        "lidar_open_fraction in [0, 1]");
+        "lidar_open_fraction in [0, 1], mean_cone_free_share in (0, 1], "
+        "mean_cone_block_log_odds and mean_cone_block_range_m >= 0");
   for (const DistanceSensorSpec& spec : description.distance_sensors) {
     Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1};
     s.cone = spec.type != DistanceSensorType::Laser && spec.number_of_rays > 1;
@@ -208,6 +211,49 @@ bool RobotInverseModel::mixed_reading(const Sensor& s, const Pose2& sensor, doub
     if (occupied) return true;
   }
   return false;
+}
+
+bool RobotInverseModel::clip_free_at_surfaces(ScanUpdate& scan, std::size_t from,
+                                              const OccupancyGrid& known) const {
+  const int block = config_.mean_cone_block_log_odds;
+  const double c = known.cell_m(), inv = 1.0 / c;
+  const double range2 = config_.mean_cone_block_range_m * config_.mean_cone_block_range_m;
+  bool cut = false;
+  for (std::size_t k = from; k < scan.free.size(); ++k) {
+    const Vec2 p = scan.free[k].from, q = scan.free[k].to;
+    const Vec2 d = q - p;
+    bool found = false;
+    int bx = 0, by = 0;
+    traverse_cells(p * inv, q * inv, [&](int x, int y) {
+      if (found || known.log_odds(x, y) < block) return;
+      const Vec2 centre{(x + 0.5) * c - p.x, (y + 0.5) * c - p.y};
+      if (centre.x * centre.x + centre.y * centre.y > range2) return;
+      found = true;
+      bx = x;
+      by = y;
+    });
+    if (!found) continue;
+    cut = true;
+    // Where the segment enters cell (bx, by): the larger of the two slabs' entry parameters.
+    double t_enter = 0.0;
+    for (int axis = 0; axis < 2; ++axis) {
+      const double o = axis == 0 ? p.x : p.y, v = axis == 0 ? d.x : d.y;
+      const double lo = (axis == 0 ? bx : by) * c, hi = lo + c;
+      if (std::abs(v) < 1e-12) continue;
+      t_enter = std::max(t_enter, std::min((lo - o) / v, (hi - o) / v));
+    }
+    const double len = d.norm();
+    const double keep = len > 0 ? t_enter - 1e-6 / len : 0.0;
+    // Blocked in the sensor's own cell: nothing of the segment is free (dropped below).
+    scan.free[k].to = keep > 0 ? p + d * keep : p;
+    if (keep <= 0) scan.free[k].from = Vec2{std::nan(""), 0.0};
+  }
+  if (cut)
+    scan.free.erase(
+        std::remove_if(scan.free.begin() + static_cast<std::ptrdiff_t>(from), scan.free.end(),
+                       [](const ScanUpdate::Segment& g) { return std::isnan(g.from.x); }),
+        scan.free.end());
+  return cut;
 }
 
 void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
@@ -253,14 +299,24 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
       // free space only (mean_cone_consistency).
       const bool mixed = !sonar && !nothing && known && config_.mean_cone_consistency &&
                          mixed_reading(s, sensor, d - stop - cell_m, *known);
+      // A slanted surface reads long: the free space ends at a share of the reading
+      // (mean_cone_free_share) as well as the free stop short of it.
+      const double cone_stop =
+          sonar || nothing ? stop : stop + (1.0 - config_.mean_cone_free_share) * d;
       const double beyond =
           sonar || nothing ? 0.0 : config_.mean_cone_hit_shift_sigmas * distance_sigma_m(s.spec, d);
+      const std::size_t free_from = scan.free.size(), hits_from = scan.hits.size();
       add_cone_reading(
-          scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, stop, cell_m,
+          scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, cone_stop, cell_m,
           sonar ? config_.cone_free_fraction
                 : std::min(config_.cone_free_fraction, config_.mean_cone_hit_fraction),
           sonar ? config_.sonar_hit_fraction : (mixed ? -1.0 : config_.mean_cone_hit_fraction),
           beyond);
+      // A confirmed surface close by, nearer than the reading's free space: the reading
+      // overshoots it (mean_cone_block_log_odds); free space up to the surface only, no hit.
+      if (!sonar && known && config_.mean_cone_block_log_odds > 0 &&
+          clip_free_at_surfaces(scan, free_from, *known))
+        scan.hits.resize(hits_from);
     } else
       add_ray_reading(scan, sensor.position, sensor.yaw, d, nothing, stop);
   }

@@ -86,6 +86,25 @@ struct InverseModelConfig {
   /// of the reading. Measured on thesis map 1 (docs/exploration.md, "Measured"): without it the
   /// ToF return to start reached the start in 1 of 5 seeds, with it 3 of 5. 0 = at the reading.
   double mean_cone_hit_shift_sigmas = 1.0;
+  /// A mean-reading cone's free space ends at this share of its reading, less the free stop
+  /// (1 = only the free stop). The reading is the weighted mean of the fan's rays; on a surface
+  /// seen at a slant the far half of the fan reads longer than the near half shortens (1/cos),
+  /// so the mean lies beyond the axis's surface: by 9 % at 60 deg of incidence and 27 % at 70
+  /// deg for the VL53L0X profile's 5 rays. On thesis map 1 (ToF seed 4, every recorded reading)
+  /// the axis free ray of 17 % of the readings with a hit passed the true surface, three in four
+  /// of those at 60-80 deg, and their misses cleared the 0.08 m walls through (docs/mapping.md,
+  /// "Cone").
+  double mean_cone_free_share = 1.0;
+  /// A mean-reading cone's free rays stop at a cell of the map (the grid add_frame is given)
+  /// that holds at least this log-odds (hundredths; 0 = off) and lies within
+  /// mean_cone_block_range_m of the sensor, and such a reading puts no hit: a wall end on the
+  /// axis with open space beside it reads the rays' mean, far beyond it, and its misses erase
+  /// the end the robot is about to pass. Limited to short range because at any range a false
+  /// hit the front cone lays down a corridor (a mixed reading before the side walls are known)
+  /// reaches the threshold within two readings and then shadowed the corridor for good
+  /// (measured unlimited at 170: every map-1 seed ended `explored` at 0.027).
+  int mean_cone_block_log_odds = 0;
+  double mean_cone_block_range_m = 0.3;
   /// Whether a sonar's "nothing seen" clears its cone. Off by default: a sonar whose echo is lost
   /// (incidence above 22.5 deg, docs/sensors.md) reads exactly what "nothing there" reads, so
   /// clearing on it erases every wall seen obliquely.
@@ -172,6 +191,10 @@ class RobotInverseModel {
   Pose2 pose_at(double t_s) const;
   bool mixed_reading(const Sensor& s, const Pose2& sensor, double reach_m,
                      const OccupancyGrid& known) const;
+  /// Cuts the free segments scan.free[from..] at the first cell of `known` within
+  /// mean_cone_block_range_m of their start holding >= mean_cone_block_log_odds; true when one
+  /// was cut.
+  bool clip_free_at_surfaces(ScanUpdate& scan, std::size_t from, const OccupancyGrid& known) const;
 };
 
 }  // namespace swarmmap::mapping

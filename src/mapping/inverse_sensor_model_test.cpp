@@ -557,5 +557,97 @@ TEST(InverseSensorModel, ALidarScanIsCastFromThePoseAtEachBeamsTime) {
   }
 }
 
+// mean_cone_free_share: a VL53L0X reading 1,000 mm (sigma 3 % = 0.03 m, free stop 0.06 m) from a
+// sensor at x = 0.045 m clears the axis to 0.94 m from the sensor (x = 0.985 m) with the share 1,
+// to 0.8 - 0.06 = 0.74 m (x = 0.785 m) with 0.8; the hit 1 sigma beyond the reading stays.
+TEST(InverseSensorModel, AMeanConesFreeSpaceEndsAtItsShareOfTheReading) {
+  RobotDescription d;
+  DistanceSensorSpec spec = vl53l0x();
+  spec.name = "ds_0";
+  spec.mount = Pose2(0.045, 0.0, 0.0);
+  d.distance_sensors.push_back(spec);
+  SensorFrame f;
+  f.distance_values = {1000.0};
+  InverseModelConfig share;
+  share.mean_cone_free_share = 0.8;
+  OccupancyGrid whole, part;
+  RobotInverseModel(d).insert_frame(whole, Pose2(0.0, 0.0, 0.0), f);
+  RobotInverseModel(d, share).insert_frame(part, Pose2(0.0, 0.0, 0.0), f);
+  EXPECT_EQ(state_at(whole, {0.9, 0.0}), CellState::Free);
+  EXPECT_EQ(state_at(whole, {0.98, 0.0}), CellState::Free);
+  EXPECT_EQ(state_at(part, {0.78, 0.0}), CellState::Free);
+  EXPECT_EQ(state_at(part, {0.81, 0.0}), CellState::Unknown);
+  EXPECT_EQ(state_at(part, {0.9, 0.0}), CellState::Unknown);
+  const Vec2 hit{0.045 + 1.0 + 0.03 + 0.001, 0.0};
+  EXPECT_EQ(state_at(whole, hit), CellState::Occupied);
+  EXPECT_EQ(state_at(part, hit), CellState::Occupied);
+  share.mean_cone_free_share = 0.0;
+  EXPECT_THROW(RobotInverseModel(d, share), Error);
+}
+
+namespace {
+// A post 0.1 m wide (y in [-0.05, 0.05)) and 3 cells deep (x in [0.6, 0.675)), its cells hit
+// `times` times (+85 each).
+void add_post(OccupancyGrid& g, int times) {
+  for (int k = 0; k < times; ++k) {
+    ScanUpdate s;
+    for (double x = 0.6125; x < 0.675; x += 0.025)
+      for (double y = -0.0375; y < 0.05; y += 0.025) s.hits.push_back({x, y});
+    g.insert(s);
+  }
+}
+}  // namespace
+
+// mean_cone_block_log_odds: a VL53L0X whose axis meets a wall end (the post) while its outer
+// rays pass beside it reads their weighted mean, 0.9 m here, beyond the post at 0.555 m from the
+// sensor. Its free rays (to 0.9 - 2 sigma = 0.846 m) cross the post: five such readings take a
+// post confirmed by two hits (+170) to 170 - 5 x 41 = -35 and lay a hit 1 sigma beyond the
+// reading behind it. With the rule (170, within 1 m) the free rays stop at the post's face, the
+// post keeps +170, nothing behind it is touched and no hit is put. The off-axis rays at +-6.25
+// and +-12.5 deg pass beside the post (y = +-0.06 and +-0.12 m at its face), so the mixed-reading
+// check does not see it. A post hit once (+85, a single false hit) does not block, nor one
+// beyond mean_cone_block_range_m (0.3 m).
+TEST(InverseSensorModel, AConfirmedSurfaceCloseByStopsAMeanConesFreeRaysAndItsHit) {
+  RobotDescription d;
+  DistanceSensorSpec spec = vl53l0x();
+  spec.name = "ds_0";
+  spec.mount = Pose2(0.045, 0.0, 0.0);
+  d.distance_sensors.push_back(spec);
+  SensorFrame f;
+  f.distance_values = {900.0};
+  const Vec2 post{0.6125, 0.0125}, behind{0.7625, 0.0125};
+  const Vec2 hit{0.045 + 0.9 + 0.027 + 0.001, 0.0};  // 1 sigma (3 %) beyond the reading
+  auto run = [&](int block, double range_m, int post_hits) {
+    InverseModelConfig cfg;
+    cfg.mean_cone_block_log_odds = block;
+    cfg.mean_cone_block_range_m = range_m;
+    OccupancyGrid g;
+    add_post(g, post_hits);
+    RobotInverseModel m(d, cfg);
+    for (int k = 0; k < 5; ++k) {
+      f.time_s = k;
+      m.insert_frame(g, Pose2(0.0, 0.0, 0.0), f);
+    }
+    return g;
+  };
+  const OccupancyGrid blocked = run(170, 1.0, 2);
+  EXPECT_EQ(blocked.log_odds(blocked.cell_index(post.x), blocked.cell_index(post.y)), 170);
+  EXPECT_EQ(state_at(blocked, behind), CellState::Unknown);
+  EXPECT_EQ(state_at(blocked, hit), CellState::Unknown);
+  EXPECT_EQ(state_at(blocked, {0.5, 0.0125}), CellState::Free);  // in front of it: free
+
+  const OccupancyGrid cleared = run(0, 1.0, 2);  // off
+  EXPECT_EQ(cleared.log_odds(cleared.cell_index(post.x), cleared.cell_index(post.y)), 170 - 5 * 41);
+  EXPECT_EQ(state_at(cleared, behind), CellState::Free);
+  EXPECT_EQ(state_at(cleared, hit), CellState::Occupied);
+
+  const OccupancyGrid once = run(170, 1.0, 1);  // a single hit does not block
+  EXPECT_EQ(state_at(once, post), CellState::Free);
+  EXPECT_EQ(state_at(once, behind), CellState::Free);
+
+  const OccupancyGrid far = run(170, 0.3, 2);  // the post lies 0.555 m out, beyond the range
+  EXPECT_EQ(state_at(far, behind), CellState::Free);
+}
+
 }  // namespace
 }  // namespace swarmmap::mapping
