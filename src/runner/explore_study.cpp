@@ -170,9 +170,13 @@ const Group* find_group(const std::vector<Group>& gs, const std::string& explore
 
 // Frontier's speed-up to 90 % against the thesis explorer's, for one world and profile.
 struct Ratio {
-  std::string text;  ///< "3.4", ">= 3.8" (thesis never reached 90 %: a lower bound), "-"
+  std::string text;  ///< "3.4", "> 3.8" (thesis never reached 90 %: a lower bound), "-"
   bool met = false;  ///< frontier at least 2x faster (also when only a lower bound shows it)
+  /// Only a lower bound below 2: the thesis explorer did not reach 90 % within its limit, so
+  /// the ratio may still be 2 or more; neither met nor shown to be missed.
+  bool unknown = false;
   bool known = false;
+  std::string verdict() const { return met ? "met" : unknown ? "not shown" : "not met"; }
 };
 
 Ratio ratio_of(const Group* thesis, const Group* frontier) {
@@ -193,6 +197,7 @@ Ratio ratio_of(const Group* thesis, const Group* frontier) {
     const double q = thesis->limit / frontier->t90;
     r.text = fmt::format("> {:.2f}", q);
     r.met = q >= 2.0;
+    r.unknown = !r.met;
   }
   return r;
 }
@@ -533,13 +538,14 @@ std::string explore_study_markdown(const ExploreStudyResult& r) {
   m += "\n## Frontier against the thesis explorer: time to 90 %\n\n"
        "The thesis explorer's median time to 90 % explored over frontier's, per world and "
        "profile (target: at least 2). `>` : the thesis explorer's median run did not reach 90 % "
-       "within its time limit, so the ratio is at least the limit over frontier's time.\n\n";
+       "within its time limit, so the ratio is at least the limit over frontier's time: met when "
+       "that bound is at least 2, else not shown (the ratio is unknown).\n\n";
   m += "| world |";
   for (const auto& p : explore_study_profiles()) m += " " + p + " |";
   m += "\n|---|";
   for (std::size_t i = 0; i < explore_study_profiles().size(); ++i) m += "---|";
   m += "\n";
-  int met = 0, known = 0;
+  int met = 0, known = 0, unknown = 0;
   std::vector<std::string> worlds_seen;
   for (const auto& g : groups)
     if (std::find(worlds_seen.begin(), worlds_seen.end(), g.world) == worlds_seen.end())
@@ -552,12 +558,18 @@ std::string explore_study_markdown(const ExploreStudyResult& r) {
       if (q.known) {
         ++known;
         met += q.met;
+        unknown += q.unknown;
       }
-      m += q.known ? fmt::format(" {} ({}) |", q.text, q.met ? "met" : "not met") : " - |";
+      m += q.known ? fmt::format(" {} ({}) |", q.text, q.verdict()) : " - |";
     }
     m += "\n";
   }
-  m += fmt::format("\nTarget met in {} of {} (world, profile) pairs.\n", met, known);
+  m += fmt::format("\nTarget met in {} of {} (world, profile) pairs", met, known);
+  m += unknown > 0 ? fmt::format(
+                         "; not shown in {} (the thesis explorer did not reach 90 % within its "
+                         "limit and the bound, the limit over frontier's T90, is below 2).\n",
+                         unknown)
+                   : std::string(".\n");
 
   m += "\n## Summary per explorer, profile and world (medians over seeds)\n\n"
        "| world | profile | explorer | runs | T50 s | T90 s (reached) | explored | map accuracy | "
