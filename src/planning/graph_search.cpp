@@ -44,6 +44,7 @@ PlanResult GraphSearch::solve(const PlanQuery& q, Heuristic h, Termination term)
 void GraphSearch::prepare() {
   buffers_.reserve(map_->padded_size());
   if (counts_.size() < map_->padded_size()) counts_.resize(map_->padded_size(), CountState{});
+  if (astar_pos_.size() < map_->padded_size()) astar_pos_.resize(map_->padded_size());
   size_fifo();
 }
 
@@ -257,8 +258,9 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
   counts_stamp_ += 2;
   const std::uint32_t seen = counts_stamp_, closed = counts_stamp_ + 1;
   CountState* st = counts_.data();
-  OpenList& open = buffers_.open;
-  open.clear();
+  if (astar_pos_.size() < m.padded_size()) astar_pos_.resize(m.padded_size());
+  IndexedOpenList& open = astar_open_;
+  open.begin(astar_pos_.data());
   auto value = [](std::uint32_t straight, std::uint32_t diagonal) {
     return double(straight) + std::numbers::sqrt2 * double(diagonal);
   };
@@ -285,7 +287,7 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
   {
     std::uint32_t hs, hd;
     h_counts(start.x + 1, start.y + 1, &hs, &hd);
-    open.push({value(hs, hd), 0.0f, s});
+    open.push({value(hs, hd), 0.0f, s}, -1.0);
   }
   PlanResult r;
   r.start_used = start;
@@ -293,7 +295,7 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
   while (!open.empty()) {
     const OpenEntry e = open.pop();
     const std::uint32_t c = e.cell;
-    if (st[c].stamp == closed) continue;
+    if (st[c].stamp == closed) continue;  // only a duplicate pushed onto the stack
     st[c].stamp = closed;
     if (c == t) {
       r.status = PlanStatus::Exact;
@@ -317,11 +319,18 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
       CountState& sn = st[n];
       if (sn.stamp == closed) return;
       const double ng = value(ns, nd);
-      if (sn.stamp == seen && !(ng < value(sn.straight, sn.diagonal))) return;
+      const bool was_open = sn.stamp == seen;
+      if (was_open && !(ng < value(sn.straight, sn.diagonal))) return;
       sn = {seen, c, ns, nd};
       std::uint32_t hs, hd;
       h_counts(nx, ny, &hs, &hd);
-      open.push({value(ns + hs, nd + hd), static_cast<float>(ng), n}, e.f);
+      const OpenEntry ne{value(ns + hs, nd + hd), static_cast<float>(ng), n};
+      // An open cell is in the heap, or on the stack with f = e.f, where consistency forbids a
+      // cheaper path (it would have f < e.f); such a path is pushed again all the same.
+      if (was_open && open.in_heap(n))
+        open.improve(ne, e.f);
+      else
+        open.push(ne, e.f);
     };
     const bool e_ = P[c + 1], w_ = P[c - 1], n_ = P[c + W], s_ = P[c - W];
     if (e_) relax(c + 1, cx + 1, cy, cs + 1, cd);

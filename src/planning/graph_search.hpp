@@ -7,6 +7,7 @@
 #pragma once
 
 #include "planning/grid_map.hpp"
+#include "planning/indexed_open_list.hpp"
 #include "planning/plan_types.hpp"
 #include "planning/search_buffers.hpp"
 #include "planning/termination.hpp"
@@ -58,6 +59,8 @@ class GraphSearch {
   };
   std::vector<CountState> counts_;
   std::uint32_t counts_stamp_ = 0;
+  IndexedOpenList astar_open_;
+  std::vector<std::uint32_t> astar_pos_;  ///< heap position per padded cell (astar_open_)
 };
 
 }  // namespace swarmmap::planning

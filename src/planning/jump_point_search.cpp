@@ -303,9 +303,11 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
     // called from up to 16 sites per expansion, the compiler left them as calls, and inlining
     // them cut the instructions of an arena query by a fifth (callgrind). The wall-clock time
     // did not measurably change on the development machine (docs/planning.md).
-    // Returns the node's index when this path is its best so far (it was pushed), else kNoNode.
-    auto add = [&](std::uint32_t j, int jx, int jy, std::uint32_t ns, std::uint32_t nd,
-                   std::uint32_t parent) __attribute__((always_inline)) {
+    // Returns the node's index when this path is its best so far (it was pushed, or with
+    // kPush false only recorded), else kNoNode.
+    auto record = [&]<bool kPush>(std::uint32_t j, int jx, int jy, std::uint32_t ns,
+                                  std::uint32_t nd, std::uint32_t parent)
+        __attribute__((always_inline)) {
       std::uint32_t k = node_of(j);
       if (k != kNoNode && nodes[k].closed) return kNoNode;
       const double ng = value(ns, nd);
@@ -324,10 +326,16 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
       } else {
         return kNoNode;
       }
-      std::uint32_t hs, hd;
-      counts(jx - gx, jy - gy, &hs, &hd);
-      open_.push({value(ns + hs, nd + hd), static_cast<float>(ng), k}, e.f);
+      if constexpr (kPush) {
+        std::uint32_t hs, hd;
+        counts(jx - gx, jy - gy, &hs, &hd);
+        open_.push({value(ns + hs, nd + hd), static_cast<float>(ng), k}, e.f);
+      }
       return k;
+    };
+    auto add = [&](std::uint32_t j, int jx, int jy, std::uint32_t ns, std::uint32_t nd,
+                   std::uint32_t parent) __attribute__((always_inline)) {
+      return record.template operator()<true>(j, jx, jy, ns, nd, parent);
     };
     // A diagonal jump that stopped at n = (jx, jy) because a straight jump from n reaches the
     // goal (on n's row or column) also generates the goal, with n as its parent. n's own f
@@ -342,64 +350,96 @@ PlanResult JumpPointSearch::solve(const PlanQuery& query, Termination term) {
           static_cast<std::uint32_t>(std::abs(gx - nodes[n].x) + std::abs(gy - nodes[n].y));
       add(goal_, gx, gy, nodes[n].straight + rest, nodes[n].diagonal, n);
     };
+    // Where a jump starts: the expanded node, or an intermediate diagonal jump point.
+    struct From {
+      std::uint32_t c;
+      int x, y;
+      std::uint32_t s, d, node;
+    };
     // From the table a jump comes as a step count k along its direction, so the jump point's
     // coordinates and move counts need no division or octile split; the online scans give an
     // index.
-    auto add_index = [&](std::uint32_t j) __attribute__((always_inline)) {
-      if (j == kNone) return kNoNode;
-      const int jy = static_cast<int>(j) / W, jx = static_cast<int>(j) - jy * W;
-      std::uint32_t ds, dd;
-      counts(jx - cx, jy - cy, &ds, &dd);
-      return add(j, jx, jy, c_s + ds, c_d + dd, ni);
-    };
-    auto straight = [&](Direction d) __attribute__((always_inline)) {
+    auto straight = [&](const From& o, Direction d) __attribute__((always_inline)) {
       if (table) {
-        const int k = table_straight(c, cx, cy, d);
+        const int k = table_straight(o.c, o.x, o.y, d);
         const int dx = JumpDistances::kSteps[d][0], dy = JumpDistances::kSteps[d][1];
         if (k > 0)
-          add(c + static_cast<std::uint32_t>(k * (dx + dy * W)), cx + k * dx, cy + k * dy,
-              c_s + static_cast<std::uint32_t>(k), c_d, ni);
+          add(o.c + static_cast<std::uint32_t>(k * (dx + dy * W)), o.x + k * dx, o.y + k * dy,
+              o.s + static_cast<std::uint32_t>(k), o.d, o.node);
       } else {
-        add_index(jump_straight(cx, cy, d));
+        const std::uint32_t j = jump_straight(o.x, o.y, d);
+        if (j == kNone) return;
+        const int jy = static_cast<int>(j) / W, jx = static_cast<int>(j) - jy * W;
+        add(j, jx, jy, o.s + static_cast<std::uint32_t>(std::abs(jx - o.x) + std::abs(jy - o.y)),
+            o.d, o.node);
       }
     };
-    auto diagonal = [&](int dx, int dy) __attribute__((always_inline)) {
-      bool to_goal = false;
-      if (table || diagonal_table) {
-        const int k = table ? table_diagonal(c, cx, cy, dx, dy, &to_goal)
-                            : diagonal_lookup(c, cx, cy, dx, dy, &to_goal);
-        if (k > 0) {
-          const std::uint32_t n =
-              add(c + static_cast<std::uint32_t>(k * (dx + dy * W)), cx + k * dx, cy + k * dy, c_s,
-                  c_d + static_cast<std::uint32_t>(k), ni);
-          if (to_goal) add_goal_after(n);
+    // Intermediate diagonal jump points are expanded where they are found, not pushed (Harabor
+    // & Grastien, "Improving Jump Point Search", ICAPS 2014, section "pruning intermediate jump
+    // points"; their jps2 / jps2+): a node reached diagonally has only its two straight jumps
+    // and the diagonal's continuation as successors (no forced neighbours without corner
+    // cutting), so they are generated at once, with the node recorded as their parent, and the
+    // diagonal goes on from it. The node is not closed: a cheaper path found later pushes it as
+    // usual and it is expanded again. Optimality is kept: every generated g is a real path's
+    // cost, and a node on an optimal path that is reached with its optimal g has its successors
+    // generated with theirs, whether it was pushed or expanded at once.
+    auto diagonal = [&](From o, int dx, int dy) __attribute__((always_inline)) {
+      const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
+      for (;;) {
+        bool to_goal = false;
+        std::uint32_t j;
+        int jx, jy, k;
+        if (table || diagonal_table) {
+          k = table ? table_diagonal(o.c, o.x, o.y, dx, dy, &to_goal)
+                    : diagonal_lookup(o.c, o.x, o.y, dx, dy, &to_goal);
+          if (k <= 0) return;
+          j = o.c + static_cast<std::uint32_t>(k * (dx + dy * W));
+          jx = o.x + k * dx, jy = o.y + k * dy;
+        } else {
+          j = jump_diagonal(o.x, o.y, dx, dy, &to_goal);
+          if (j == kNone) return;
+          jy = static_cast<int>(j) / W, jx = static_cast<int>(j) - jy * W;
+          k = std::abs(jx - o.x);
         }
-      } else {
-        const std::uint32_t j = jump_diagonal(cx, cy, dx, dy, &to_goal);
-        const std::uint32_t n = add_index(j);
-        if (to_goal) add_goal_after(n);
+        const std::uint32_t ns = o.s, nd = o.d + static_cast<std::uint32_t>(k);
+        if (to_goal || j == goal_) {
+          add_goal_after(add(j, jx, jy, ns, nd, o.node));
+          return;
+        }
+        std::uint32_t hs, hd;
+        counts(jx - gx, jy - gy, &hs, &hd);
+        if (value(ns + hs, nd + hd) != e.f) {  // not next in line: pushed as usual
+          add(j, jx, jy, ns, nd, o.node);
+          return;
+        }
+        const std::uint32_t n = record.template operator()<false>(j, jx, jy, ns, nd, o.node);
+        if (n == kNoNode) return;  // reached before as cheaply: its successors were generated
+        o = From{j, jx, jy, ns, nd, n};
+        straight(o, hx);
+        straight(o, vy);
       }
     };
+    const From here{c, cx, cy, c_s, c_d, ni};
     if (ni == 0) {
-      straight(kEast), straight(kWest), straight(kNorth), straight(kSouth);
-      diagonal(1, 1), diagonal(-1, 1), diagonal(1, -1), diagonal(-1, -1);
+      straight(here, kEast), straight(here, kWest), straight(here, kNorth), straight(here, kSouth);
+      diagonal(here, 1, 1), diagonal(here, -1, 1), diagonal(here, 1, -1), diagonal(here, -1, -1);
       continue;
     }
     const Node& par = nodes[nodes[ni].parent];
     const int dx = sign(cx - par.x), dy = sign(cy - par.y);
     const Direction hx = dx > 0 ? kEast : kWest, vy = dy > 0 ? kNorth : kSouth;
     if (dx != 0 && dy != 0) {
-      straight(hx);
-      straight(vy);
-      diagonal(dx, dy);
+      straight(here, hx);
+      straight(here, vy);
+      diagonal(here, dx, dy);
     } else if (dx != 0) {
-      straight(hx);
-      if (P[c + W] && !P[c - dx + W]) straight(kNorth), diagonal(dx, 1);
-      if (P[c - W] && !P[c - dx - W]) straight(kSouth), diagonal(dx, -1);
+      straight(here, hx);
+      if (P[c + W] && !P[c - dx + W]) straight(here, kNorth), diagonal(here, dx, 1);
+      if (P[c - W] && !P[c - dx - W]) straight(here, kSouth), diagonal(here, dx, -1);
     } else {
-      straight(vy);
-      if (P[c + 1] && !P[c + 1 - dy * W]) straight(kEast), diagonal(1, dy);
-      if (P[c - 1] && !P[c - 1 - dy * W]) straight(kWest), diagonal(-1, dy);
+      straight(here, vy);
+      if (P[c + 1] && !P[c + 1 - dy * W]) straight(here, kEast), diagonal(here, 1, dy);
+      if (P[c - 1] && !P[c - 1 - dy * W]) straight(here, kWest), diagonal(here, -1, dy);
     }
   }
 
