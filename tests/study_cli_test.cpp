@@ -74,6 +74,30 @@ TEST(StudyThesis, ReadingsRunsOnlyTheNamedAlternativesBesideTheLiteralOne) {
   std::filesystem::remove_all(out);
 }
 
+// A study writes viewer.jsonl only with --viewer; the run's other files are the same either way.
+TEST(StudyThesis, ViewerRecordingOnlyOnRequest) {
+  const std::string out = make_temp_dir("study-viewer");
+  const std::vector<std::string> args{"study",   "thesis",       "--only",     "p1-laser-s1-5min",
+                                      "--set",   "duration_s=5", "--readings", "friction",
+                                      "--quiet", "--out"};
+  auto without = args;
+  without.push_back(out + "/a");
+  auto with = args;
+  with.insert(with.end(), {out + "/b", "--viewer"});
+  ASSERT_EQ(run_cli(without).exit_code, 0);
+  ASSERT_EQ(run_cli(with).exit_code, 0);
+  for (const char* run : {"p1-laser-s1-5min", "p1-laser-s1-5min--friction"}) {
+    const std::string a = out + "/a/" + run, b = out + "/b/" + run;
+    EXPECT_FALSE(std::filesystem::exists(a + "/viewer.jsonl")) << a;
+    ASSERT_TRUE(std::filesystem::exists(b + "/viewer.jsonl")) << b;
+    // 5 s at 10 Hz: a rays record per period (51 with the one at t = 0), plus points.
+    EXPECT_GE(lines(slurp(b + "/viewer.jsonl")).size(), 51u);
+    for (const char* f : {"trajectory.csv", "events.jsonl", "points_r0.csv", "nodes_r0.csv"})
+      EXPECT_EQ(slurp(a + "/" + f), slurp(b + "/" + f)) << run << "/" << f;
+  }
+  std::filesystem::remove_all(out);
+}
+
 TEST(StudyThesis, UnknownExperimentAndBadOverrideAreBadInput) {
   auto r = run_cli({"study", "thesis", "--only", "p9-laser", "--quiet"});
   EXPECT_EQ(r.exit_code, 2);

@@ -20,6 +20,7 @@ struct StudyArgs {
   int jobs = 0;
   int starts = 24;
   bool quiet = false;
+  bool viewer = false;
   std::string profile = "thesis-webots";
   std::vector<std::string> sets, only, readings;
 };
@@ -33,6 +34,7 @@ int study_thesis(const StudyArgs& a) {
   opt.readings = a.readings;
   opt.starts = a.starts;
   opt.progress = !a.quiet;
+  opt.viewer = a.viewer;
   const runner::StudyResult r = runner::run_thesis_study(opt);
   double sim = 0;
   std::size_t runs = r.rows.size();
@@ -183,6 +185,8 @@ const CommandRegistration reg{
            ->check(integer_in(1, 10000));
        thesis->add_option("--readings", args->readings,
                           "run only these named readings beside the literal one (e.g. friction)");
+       thesis->add_flag("--viewer", args->viewer,
+                        "also write each run's viewer.jsonl (for swarmmap serve; off by default)");
        thesis->add_flag("--quiet", args->quiet, "no progress bar");
        CLI::App* ctl = app.add_subcommand(
            "controllers", "Every controller on the same planned routes of maps 1 and 3");

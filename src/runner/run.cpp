@@ -274,7 +274,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& opt) {
   writer.open_lines();
 
   ViewerRecording viewer(
-      opt.out_dir.empty() ? std::string() : (fs::path(opt.out_dir) / "viewer.jsonl").string(),
+      opt.out_dir.empty() || !opt.viewer_file ? std::string()
+                                              : (fs::path(opt.out_dir) / "viewer.jsonl").string(),
       run->names, run->offsets, s.dt_s,
       {s.team.radio.range_m, run->team, net.fusion_position(), n + (run->team ? 1 : 0) > 1},
       opt.live);

@@ -28,6 +28,10 @@ struct RunOptions {
   /// directories); false refuses it with an Error (`swarmmap run` without --force). A non-empty
   /// directory that holds no run is always refused (run_writer.hpp).
   bool replace_run = true;
+  /// Write viewer.jsonl (the replay record for `swarmmap serve`, docs/viewer.md) in out_dir.
+  /// Studies turn it off unless asked (`study thesis --viewer`): it is the largest file of a
+  /// run (about 13 MB per simulated hour of a thesis robot) and no study result reads it.
+  bool viewer_file = true;
   /// Called now and then with the fraction of the run done (0..1).
   std::function<void(double)> progress;
   /// End the run as soon as every robot's mission is done, whatever the mission (an exploring

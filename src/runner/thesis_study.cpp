@@ -369,6 +369,7 @@ StudyResult run_thesis_study(const StudyOptions& opt) {
         row.variant = job.variant.name;
         row.run_dir = (std::filesystem::path(opt.out_dir) / name_of(i)).string();
         ro.out_dir = row.run_dir;
+        ro.viewer_file = opt.viewer;
         const RunResult r = run_scenario(job.scenario, ro);
         if (r.metrics.robots.empty())
           throw Error(job.scenario.path, 0, "the scenario has no robot");

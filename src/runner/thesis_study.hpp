@@ -67,6 +67,9 @@ struct StudyOptions {
   bool variants = true;
   /// Only these named alternatives beside the literal reading (empty = all of them).
   std::vector<std::string> readings;
+  /// Write each run's viewer.jsonl (for `swarmmap serve`); off by default: a study's results
+  /// do not need it and it was half of the default set's output bytes (docs/study-thesis.md).
+  bool viewer = false;
 };
 
 /// A section-6 row run from every start of a sample of section6_start_box(), literal reading,
