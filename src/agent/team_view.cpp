@@ -27,17 +27,25 @@ void TeamView::sync(const mapping::OccupancyGridMap& own, const mapping::Occupan
   }
   overlaid_ = 0;
   if (box.empty()) return;
+  // Windows read once (not cell by cell: a member re-overlays at every fused version).
+  const Grid<std::int16_t> own_l = g.log_odds_window(box),
+                           view_l = view_.grid().log_odds_window(box);
+  const mapping::CellBox fw = fused ? fused->window() : mapping::CellBox{};
+  const Grid<std::int16_t> fused_l = fused ? fused->log_odds_window(fw) : Grid<std::int16_t>{};
+  const double inv_f = fused ? 1.0 / fused->cell_m() : 0.0;
   Grid<std::int16_t> diff(box.x1 - box.x0, box.y1 - box.y0, 0);
   for (int y = box.y0; y < box.y1; ++y)
     for (int x = box.x0; x < box.x1; ++x) {
-      int v = g.log_odds(x, y);
+      int v = own_l(x - box.x0, y - box.y0);
       if (v == 0 && fused) {
         // The fused cell holding this cell's centre (the rule of team::fuse_log_odds).
         const Vec2 p{(x + 0.5) * c + offset_.x, (y + 0.5) * c + offset_.y};
-        v = fused->log_odds(fused->cell_index(p.x), fused->cell_index(p.y));
+        const int fx = static_cast<int>(std::floor(p.x * inv_f)),
+                  fy = static_cast<int>(std::floor(p.y * inv_f));
+        v = fw.contains(fx, fy) ? fused_l(fx - fw.x0, fy - fw.y0) : 0;
         if (v != 0) ++overlaid_;
       }
-      diff(x - box.x0, y - box.y0) = static_cast<std::int16_t>(v - view_.grid().log_odds(x, y));
+      diff(x - box.x0, y - box.y0) = static_cast<std::int16_t>(v - view_l(x - box.x0, y - box.y0));
     }
   view_.add_log_odds(box.x0, box.y0, diff);
 }

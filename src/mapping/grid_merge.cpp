@@ -39,18 +39,12 @@ CellStateGrid merge_grids(const std::vector<GridInFrame>& grids, int pad) {
   out.geometry = {{x0 * c, y0 * c}, c, x1 - x0, y1 - y0};
   out.cells = Grid<CellState>(out.geometry.width, out.geometry.height, CellState::Unknown);
   const int lo = first.min_log_odds(), hi = first.max_log_odds();
-  for (int y = 0; y < out.geometry.height; ++y)
-    for (int x = 0; x < out.geometry.width; ++x) {
-      const Vec2 centre = out.geometry.center(x, y);
-      int sum = 0;
-      for (const GridInFrame& g : grids) {
-        if (g.cells.empty()) continue;
-        const Vec2 p = g.to_common.inverse_transform(centre);
-        const int gx = g.grid->cell_index(p.x), gy = g.grid->cell_index(p.y);
-        if (g.cells.contains(gx, gy)) sum += g.grid->log_odds(gx, gy);
-      }
-      out.cells(x, y) = first.state_of(static_cast<std::int16_t>(std::clamp(sum, lo, hi)));
-    }
+  const MapGeometry& geo = out.geometry;
+  const Grid<std::int32_t> sum = sum_log_odds(grids, geo.width, geo.height, c,
+                                              [&geo](int x, int y) { return geo.center(x, y); });
+  for (int y = 0; y < geo.height; ++y)
+    for (int x = 0; x < geo.width; ++x)
+      out.cells(x, y) = first.state_of(static_cast<std::int16_t>(std::clamp(sum(x, y), lo, hi)));
   return out;
 }
 

@@ -32,20 +32,14 @@ mapping::OccupancyGrid fuse_log_odds(const std::vector<mapping::GridInFrame>& gr
                     static_cast<int>(std::ceil(hi_x / c)), static_cast<int>(std::ceil(hi_y / c))});
   }
   if (box.empty()) return fused;
+  const Grid<std::int32_t> s =
+      mapping::sum_log_odds(grids, box.x1 - box.x0, box.y1 - box.y0, c, [&](int x, int y) {
+        return Vec2{(box.x0 + x + 0.5) * c, (box.y0 + y + 0.5) * c};
+      });
   Grid<std::int16_t> sum(box.x1 - box.x0, box.y1 - box.y0, 0);
   const int lo = fused.min_log_odds(), hi = fused.max_log_odds();
-  for (int y = box.y0; y < box.y1; ++y)
-    for (int x = box.x0; x < box.x1; ++x) {
-      const Vec2 centre{(x + 0.5) * c, (y + 0.5) * c};
-      int s = 0;
-      for (const mapping::GridInFrame& g : grids) {
-        if (g.cells.empty()) continue;
-        const Vec2 p = g.to_common.inverse_transform(centre);
-        const int gx = g.grid->cell_index(p.x), gy = g.grid->cell_index(p.y);
-        if (g.cells.contains(gx, gy)) s += g.grid->log_odds(gx, gy);
-      }
-      sum(x - box.x0, y - box.y0) = static_cast<std::int16_t>(std::clamp(s, lo, hi));
-    }
+  for (std::size_t i = 0; i < sum.cells().size(); ++i)
+    sum.cells()[i] = static_cast<std::int16_t>(std::clamp(s.cells()[i], lo, hi));
   fused.add_log_odds(box.x0, box.y0, sum);  // a fresh grid: adding is setting
   return fused;
 }

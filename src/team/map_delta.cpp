@@ -41,14 +41,14 @@ MapDelta make_delta(const mapping::OccupancyGrid& grid, std::uint64_t since_vers
 bool apply_delta(const MapDelta& delta, mapping::OccupancyGrid& replica) {
   if (delta.cell_um != cell_um_of(replica.cell_m())) return false;
   // The grid adds log-odds (clamped), so setting a cell is adding the difference to its value.
-  Grid<std::int16_t> diff;
+  // The replica's cells under a patch are read as one window (not cell by cell: a master
+  // applies every member's delta every fuse period).
   for (const CellPatch& p : delta.patches) {
-    diff.assign(p.width, p.height);
-    for (int y = 0; y < p.height; ++y)
-      for (int x = 0; x < p.width; ++x)
-        diff(x, y) =
-            static_cast<std::int16_t>(p.log_odds[static_cast<std::size_t>(y) * p.width + x] -
-                                      replica.log_odds(p.x0 + x, p.y0 + y));
+    Grid<std::int16_t> diff =
+        replica.log_odds_window({p.x0, p.y0, p.x0 + p.width, p.y0 + p.height});
+    std::vector<std::int16_t>& d = diff.cells();
+    for (std::size_t i = 0; i < d.size(); ++i)
+      d[i] = static_cast<std::int16_t>(p.log_odds[i] - d[i]);
     replica.add_log_odds(p.x0, p.y0, diff);
   }
   return true;

@@ -10,6 +10,7 @@ std::vector<MapFragment> MapSender::due(int peer, const mapping::OccupancyGrid& 
   if (grid.version() <= p.acked) return {};
   // Sent and not yet acknowledged: wait for the ack a resend period before sending again.
   if (p.sent_version > p.acked && now_s - p.sent_s < resend_s_) return {};
+  if (now_s - p.sent_s < period_s_ - 1e-9) return {};
   p.sent_version = grid.version();
   p.sent_s = now_s;
   if (cache_grid_ != &grid || cache_version_ != grid.version() || cache_s_ != now_s) {

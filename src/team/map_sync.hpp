@@ -18,12 +18,18 @@ namespace swarmmap::team {
 
 class MapSender {
  public:
-  explicit MapSender(std::size_t packet_bytes = kEspNowPacketBytes, double resend_s = 2.0)
-      : packet_bytes_(packet_bytes), resend_s_(resend_s) {}
+  /// `period_s`: a delta goes to a peer at most this often (s; 0: whenever the last one was
+  /// acknowledged). A member's grid changes every sensor step, but the master uses it only when
+  /// it fuses, so sending it more often than the fuse period sends the same chunks again and
+  /// again (docs/team.md "Scale").
+  explicit MapSender(std::size_t packet_bytes = kEspNowPacketBytes, double resend_s = 2.0,
+                     double period_s = 0.0)
+      : packet_bytes_(packet_bytes), resend_s_(resend_s), period_s_(period_s) {}
 
   /// The fragments to send `peer` at now_s: the delta of `grid` since its last acknowledged
-  /// version, when the grid has changed since then and nothing was sent to it in the last
-  /// resend period (awaiting an ack). Empty otherwise.
+  /// version, when the grid has changed since then, nothing was sent to it in the last
+  /// resend period (awaiting an ack) and the last send is at least the period old. Empty
+  /// otherwise.
   std::vector<MapFragment> due(int peer, const mapping::OccupancyGrid& grid, double now_s);
   /// An Ack from `peer`.
   void on_ack(int peer, const Ack& ack);
@@ -40,6 +46,7 @@ class MapSender {
   };
   std::size_t packet_bytes_;
   double resend_s_;
+  double period_s_;
   std::map<int, Peer> peers_;
   // The fragments made in this step, by base version: a master sends one fused grid to many
   // members that mostly acknowledged the same version, and the delta (its zlib compression is

@@ -118,5 +118,41 @@ TEST(MapSync, NothingIsSentWhileTheMapIsUnchangedOrAwaitingItsAck) {
   EXPECT_EQ(next[0].delta_version, 2u);
 }
 
+TEST(MapSync, AGridThatChangesEveryStepIsSentOncePerPeriod) {
+  // A member's grid changes at every sensor step (0.01 s here) and each delta is acknowledged
+  // at once; with a 1 s period it still goes out once a second, from the version last acked.
+  OccupancyGrid g;
+  MapSender s(kEspNowPacketBytes, 2.0, 1.0);
+  Rng rng(5);
+  int sends = 0;
+  std::uint32_t last_base = 0, last_version = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double t = k * 0.01;
+    g.insert(random_scan(rng));
+    const auto f = s.due(3, g, t);
+    if (f.empty()) continue;
+    ++sends;
+    EXPECT_EQ(f[0].base_version, last_version);  // since the last acknowledged version
+    last_base = f[0].base_version;
+    last_version = f[0].delta_version;
+    s.on_ack(3, Ack{PacketType::MapFragment, f[0].delta_version});
+  }
+  EXPECT_EQ(sends, 3);  // at 0, 1 and 2 s
+  EXPECT_EQ(last_base, 101u);
+  EXPECT_EQ(last_version, 201u);
+  // Without a period the same grid goes out at every step after its ack.
+  MapSender eager(kEspNowPacketBytes, 2.0);
+  OccupancyGrid h;
+  sends = 0;
+  for (int k = 0; k < 300; ++k) {
+    h.insert(random_scan(rng));
+    const auto f = eager.due(3, h, k * 0.01);
+    if (f.empty()) continue;
+    ++sends;
+    eager.on_ack(3, Ack{PacketType::MapFragment, f[0].delta_version});
+  }
+  EXPECT_EQ(sends, 300);
+}
+
 }  // namespace
 }  // namespace swarmmap::team

@@ -14,7 +14,7 @@ TeamMapping::TeamMapping(Transport& transport, int id, std::vector<Vec2> start_o
       id_(id),
       offsets_(std::move(start_offsets)),
       cfg_(config),
-      own_tx_(transport.packet_bytes(), config.resend_s),
+      own_tx_(transport.packet_bytes(), config.resend_s, config.share_period_s),
       fused_tx_(transport.packet_bytes(), config.resend_s),
       rx_(config.grid),
       fused_(config.grid),
