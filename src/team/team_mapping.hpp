@@ -33,9 +33,12 @@ struct TeamMappingConfig {
   DsctConfig dsct;
   double fuse_period_s = 1.0;  ///< the master fuses this often (s)
   double resend_s = 2.0;       ///< an unacknowledged delta is sent again after this (s)
-  /// A member sends its grid's delta to the master at most this often (s): the master reads
-  /// the members' grids only when it fuses (fuse_period_s), so more often only resends chunks.
-  double share_period_s = 1.0;
+  /// A member sends its grid's delta to the master at most this often (s; 0: whenever the last
+  /// one was acknowledged, about every second step). The master reads the members' grids only
+  /// when it fuses (fuse_period_s), so 1 s sends 38x fewer bytes and makes 20 robots 3x faster
+  /// (docs/team.md "Scale"), but the mission's fused map is then up to a period staler and in the
+  /// one run measured it explored worse: 0 until a multi-seed study shows it costs nothing.
+  double share_period_s = 0.0;
   mapping::OccupancyGridConfig grid;  ///< the team's cell size and limits (every robot's)
   /// Unknown start poses (issue 12 section 3): the start offsets are ignored; the master's own
   /// frame is the common frame, and each member's grid joins the fusion only once
