@@ -1,5 +1,6 @@
-# thesis-webots with the wheel-floor friction model (sim/friction_contact.hpp, issue 15 s. 4).
-extends: thesis-webots
+# thesis-webots with the wheel-floor friction model (sim/friction_contact.hpp, issue 15 s. 4), at the
+# .wbt's real step (thesis-webots-32ms): ODE resolves the contact once per 32 ms basicTimeStep.
+extends: thesis-webots-32ms
 name: thesis-webots-friction
 wheels:
   max_accel_rad_s2: 1e7         # Webots acceleration -1: the servo target jumps; the 10 N m torque
@@ -15,3 +16,4 @@ friction_contact:                # every value from the .wbt or Webots' defaults
   caster_radius_m: 0.01          # CasterBall_1/2: Sphere radius 0.01
   caster_offset_m: 0.06          # BallJoint anchors at y = +-0.06 (the forward axis)
   casters: 2
+  wheel_contact_points: 2        # Webots' cylinder-plane collider: one point per cap rim

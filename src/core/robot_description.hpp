@@ -140,6 +140,10 @@ struct FrictionContactSpec {
   double caster_radius_m = 0.01;
   double caster_offset_m = 0.06;  ///< casters at +-offset along the forward axis (m)
   int casters = 2;                ///< 0, 1 or 2 caster balls
+  /// Floor contact points ODE makes for one wheel: Webots' cylinder-plane collider gives one at
+  /// the lowest point of each cap's rim when the axis lies in the floor's plane (2); a caster
+  /// ball (sphere-plane) makes one. Each point carries the same load (same soft contact).
+  int wheel_contact_points = 2;
   bool operator==(const FrictionContactSpec&) const = default;
 };
 

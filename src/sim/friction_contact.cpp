@@ -20,11 +20,17 @@ FrictionParameters friction_parameters(const FrictionContactSpec& s, double r, d
   p.caster_mass_kg = s.density_kg_m3 * 4.0 / 3.0 * pi * rc * rc * rc;
   const double casters = s.casters;
   p.total_mass_kg = p.body_mass_kg + 2.0 * p.wheel_mass_kg + casters * p.caster_mass_kg;
-  // The body rests on its 2 + casters joints, each a contact of the same softness (Webots'
-  // softCFM for all of them): with the centre of mass at their centre, equal shares.
-  const double share = p.body_mass_kg * s.gravity_m_s2 / (2.0 + casters);
-  p.wheel_load_n = share + p.wheel_mass_kg * s.gravity_m_s2;
-  p.caster_load_n = casters > 0 ? share + p.caster_mass_kg * s.gravity_m_s2 : 0.0;
+  // ODE's soft contact acts as a spring of stiffness ERP / (h CFM) per contact point, the same
+  // for every point (one ContactProperties for all of them), and the hinges and ball joints are
+  // a hundred times stiffer (WorldInfo CFM 1e-5 against softCFM 1e-3): the robot rests on its
+  // contact points as one rigid body. With the centre of mass over their centroid (the .wbt is
+  // symmetric) they sink equally and each carries the same share of the whole weight: a wheel
+  // has wheel_contact_points of them (Webots' cylinder-plane collider: one per cap rim), a
+  // caster ball one.
+  const double points = 2.0 * s.wheel_contact_points + casters;
+  const double per_point = p.total_mass_kg * s.gravity_m_s2 / points;
+  p.wheel_load_n = per_point * s.wheel_contact_points;
+  p.caster_load_n = casters > 0 ? per_point : 0.0;
   // A ball rolling with the body adds I / rc^2 = 2/5 m to the mass it moves.
   p.translation_mass_kg = p.total_mass_kg + casters * 0.4 * p.caster_mass_kg;
   const double b = axle_m / 2.0;

@@ -1,9 +1,9 @@
 // FrictionContact: the wheel-floor contact as Webots' ODE world resolves it for the thesis's
 // robot (issue 15 s. 4), one implicit step at a time:
-// - each wheel touches the floor at one point under its share of the weight N (a quarter of the
-//   body's weight on each of the four supports, the two wheels and two casters, plus the part's
-//   own weight: four contacts with the same softness carry equal loads when the centre of mass
-//   is at their centre);
+// - each wheel touches the floor under its share of the weight N: Webots' cylinder-plane
+//   collider makes two contact points per wheel (one per cap rim), a caster ball one, and all of
+//   them have the same soft contact (softERP 0.2, softCFM 0.001), so with the centre of mass
+//   over their centroid each of the six carries a sixth of the whole robot: a wheel a third;
 // - Coulomb friction there, |F| <= mu N along the wheel's rolling direction (Webots'
 //   ContactProperties default coulombFriction 1): the wheel's rim speed r w and the contact's
 //   ground speed v -+ w_z b / 2 are equal while the force stays inside that bound (sticking) and
@@ -15,6 +15,10 @@
 // - the body: forward speed and yaw rate driven by the two wheels' friction forces, mass and
 //   yaw inertia from the parts' masses; it starts each step from the velocity Box2D left it
 //   (walls and robots included), so a pinned robot spins its wheels at the friction bound.
+// The step is the physics step, which for the thesis is ODE's: the .wbt's basicTimeStep, 32 ms
+// (the -friction profiles run at it). The impulse bound mu N h per step is what makes a slow
+// stop (v < a h) end within one step, as it does in Webots, and a fast one slide
+// h sum_k max(v0 - k a h, 0) rather than the continuous v0^2 / (2 a).
 // The step solves for the two friction impulses (a 2x2 box-constrained problem, projected
 // Gauss-Seidel to convergence) with each wheel held at the servo's target, then checks the
 // motor torque this needs; a wheel whose motor would exceed its torque is solved again at the
