@@ -33,15 +33,21 @@ TEST(FrictionContact, ParametersFollowFromTheWbtsGeometryAtDensity1000) {
   EXPECT_NEAR(p.wheel_mass_kg, 0.038485, 1e-6);
   EXPECT_NEAR(p.caster_mass_kg, 0.0041888, 1e-7);
   EXPECT_NEAR(p.total_mass_kg, 0.421104, 1e-6);
-  // The loads add up to the weight; each wheel a quarter of the body plus itself.
+  // The loads add up to the weight. Six contact points (two per wheel, one per caster ball)
+  // share it equally: a wheel carries a third of the whole robot, a caster a sixth.
   EXPECT_NEAR(2 * p.wheel_load_n + 2 * p.caster_load_n, p.total_mass_kg * 9.81, 1e-12);
-  EXPECT_NEAR(p.wheel_load_n, (0.33576 / 4 + 0.038485) * 9.81, 1e-4);  // 1.201 N
+  EXPECT_NEAR(p.wheel_load_n, 0.421104 * 9.81 / 3, 1e-5);   // 1.377 N
+  EXPECT_NEAR(p.caster_load_n, 0.421104 * 9.81 / 6, 1e-5);  // 0.689 N
   // mu N r: the most torque the floor takes from one wheel (issue 15: "about 0.07 N m" with
-  // the whole weight on the wheels; 0.042 N m with the casters' share).
-  EXPECT_NEAR(p.traction_limit_n * 0.035, 0.04204, 1e-4);
+  // the whole weight on the wheels; 0.048 N m with the casters' share).
+  EXPECT_NEAR(p.traction_limit_n * 0.035, 0.04819, 1e-4);
   EXPECT_NEAR(p.sliding_deceleration_m_s2(), 2 * p.wheel_load_n / (0.421104 + 2 * 0.4 * 0.0041888),
               1e-5);
-  EXPECT_NEAR(p.sliding_deceleration_m_s2(), 5.659, 1e-3);
+  EXPECT_NEAR(p.sliding_deceleration_m_s2(), 6.488, 1e-3);
+  // One contact point per wheel would be the four-support split: a quarter of the weight each.
+  FrictionContactSpec one = s;
+  one.wheel_contact_points = 1;
+  EXPECT_NEAR(friction_parameters(one, 0.035, 0.14).wheel_load_n, 0.421104 * 9.81 / 4, 1e-5);
 }
 
 // Drives straight at `speed` (rad/s) until steady, then commands 0.
@@ -85,6 +91,35 @@ TEST(FrictionContact, TheRobotSlidesOnLockedWheelsAtAStopByVSquaredOverTwoA) {
     // The start slips by as much: the wheels spin up at once and the body follows at a.
     EXPECT_NEAR(r.start_slip_m, v * v / (2 * a), v * kDt) << speed;
   }
+}
+
+TEST(FrictionContact, AtOdesThirtyTwoMillisecondStepASlowStopDoesNotSlide) {
+  // ODE resolves the contact once per basicTimeStep h: the friction impulse can take up to
+  // mu N h per wheel, so a body slower than a h (0.21 m/s at 32 ms) stops within the step it
+  // locks in, and a faster one slides h times the velocities it is left with, step by step:
+  // h sum_k max(v0 - k a h, 0), not v0^2 / (2 a).
+  constexpr double h = 0.032;
+  const RobotDescription d = friction_robot();
+  const double a = friction_parameters(d.friction, 0.035, 0.14).sliding_deceleration_m_s2();
+  for (double speed : {8.0, 5.0, 2.0}) {
+    Simulator sim(square_arena(2.5), {h, 1});
+    sim.add_robot(d, {-2.0, 0.0, 0.0});
+    sim.set_command(0, {speed, speed});
+    for (int i = 0; i < 60; ++i) sim.step();
+    const double x0 = sim.true_pose(0).x();
+    const double a0 = sim.wheel_angles(0)[0];
+    sim.set_command(0, {0.0, 0.0});
+    for (int i = 0; i < 30; ++i) sim.step();
+    const double v0 = 0.035 * speed;
+    double expected = 0.0;
+    for (double v = v0 - a * h; v > 0; v -= a * h) expected += v * h;
+    EXPECT_EQ(sim.wheel_angles(0)[0] - a0, 0.0) << speed;
+    EXPECT_NEAR(sim.true_pose(0).x() - x0, expected, 1e-6) << speed;  // Box2D keeps floats
+  }
+  // 8 rad/s (0.28 m/s): one step of 0.072 m/s, 2.3 mm, against 6.0 mm in continuous time.
+  const double v0 = 0.28;
+  EXPECT_NEAR((v0 - a * h) * h, 0.00232, 1e-5);
+  EXPECT_LT(0.035 * 5.0, a * h);  // from 5 rad/s it stops without sliding
 }
 
 TEST(FrictionContact, GentleAccelerationRollsWithoutSlip) {
@@ -193,7 +228,17 @@ TEST(FrictionContact, ProfileKeyIsReadStrictlyAndTheShippedProfileIsTheWbt) {
   EXPECT_EQ(d.friction.coulomb_friction, 1.0);
   EXPECT_EQ(d.friction.body_cylinder_radius_m, 0.075);
   EXPECT_EQ(d.max_wheel_accel_rad_s2, 1e7);
+  EXPECT_EQ(d.friction.wheel_contact_points, 2);
   EXPECT_FALSE(profile("thesis-webots").friction.enabled);
+  fails("friction_contact: {wheel_contact_points: 0}\n", "wheel_contact_points");
+  // The friction profiles run at the .wbt's real step, the one ODE resolves the contact at.
+  for (const char* name : {"thesis-webots-friction", "thesis-webots-p1-friction",
+                           "thesis-webots-sonar-friction", "thesis-webots-p1-sonar-friction"}) {
+    const RobotProfile f =
+        load_robot_profile(std::string(SWARMMAP_ROOT) + "/profiles/" + name + ".yaml");
+    EXPECT_DOUBLE_EQ(f.control_step_s, 0.032) << name;
+    EXPECT_TRUE(f.description.friction.enabled) << name;
+  }
 }
 
 }  // namespace
