@@ -39,8 +39,11 @@ class MapCoverage {
   };
   /// The team's merged map (two or more grid robots).
   struct Team {
+    // A user-declared constructor: clang cannot default-construct a nested class whose
+    // members have default initializers inside std::optional of the enclosing class.
+    Team() : coverage("team") {}
     eval::MapTruth truth;
-    eval::CoverageTracker coverage{"team"};
+    eval::CoverageTracker coverage;
     eval::MapScore last;
     mapping::CellStateGrid map;  ///< the last merged map, world frame
     /// At the run's end (finish): the cells of the team's truth explored by two or more of the
