@@ -206,6 +206,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
     team::team_merge_config_table().read(*t, s.team.merge);
     if (s.team.merge.unknown_start_poses && s.team.protocol != "dsct")
       throw t->error("team.unknown_start_poses needs team.protocol: dsct (the robots' own maps)");
+    if (auto k = t->find("map_share_period_s"); k && s.team.protocol != "dsct")
+      throw k->error("team.map_share_period_s needs team.protocol: dsct (the robots' own maps)");
     if (auto m = t->find("mlif")) {
       s.team.mlif = team::mlif_config_table().read_map(*m, s.team.mlif);
       if (s.team.mlif.enabled && s.team.protocol != "dsct")

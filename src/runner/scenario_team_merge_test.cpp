@@ -26,6 +26,7 @@ TEST(ScenarioTeamMerge, KeysAreReadStrictlyAndWrittenBack) {
                          "  unknown_start_poses: true\n"
                          "  align_retry_s: 4\n"
                          "  align_min_omega: 0.9\n"
+                         "  map_share_period_s: 1\n"
                          "  mlif: {enabled: true, age_out_s: 12, min_speck_m: 0.1}\n",
                      "s.yaml", SWARMMAP_ROOT);
   EXPECT_TRUE(s.team.merge.unknown_start_poses);
@@ -34,6 +35,7 @@ TEST(ScenarioTeamMerge, KeysAreReadStrictlyAndWrittenBack) {
   EXPECT_EQ(s.team.merge.align_min_overlap_cells, 2000);  // the default
   EXPECT_EQ(s.team.merge.align_max_rotation_deg, 15.0);
   EXPECT_EQ(s.team.merge.align_confirmations, 2);
+  EXPECT_EQ(s.team.merge.map_share_period_s, 1.0);
   EXPECT_TRUE(s.team.mlif.enabled);
   EXPECT_EQ(s.team.mlif.age_out_s, 12.0);
   EXPECT_EQ(s.team.mlif.min_speck_m, 0.1);
@@ -42,6 +44,7 @@ TEST(ScenarioTeamMerge, KeysAreReadStrictlyAndWrittenBack) {
   EXPECT_TRUE(t["unknown_start_poses"].as<bool>());
   EXPECT_EQ(t["align_retry_s"].as<double>(), 4.0);
   EXPECT_EQ(t["align_min_overlap_cells"].as<int>(), 2000);
+  EXPECT_EQ(t["map_share_period_s"].as<double>(), 1.0);
   EXPECT_EQ(t["mlif"]["age_out_s"].as<double>(), 12.0);
   EXPECT_TRUE(t["mlif"]["enabled"].as<bool>());
   // Read back from the resolved file: the same settings.
@@ -64,9 +67,13 @@ TEST(ScenarioTeamMerge, BadValuesAndTheThesisProtocolAreRefusedAtTheirLine) {
             std::string::npos);
   EXPECT_NE(error_of("  protocol: dsct\n  align_min_omega: 1.5\n").find("align_min_omega"),
             std::string::npos);
+  EXPECT_NE(error_of("  protocol: dsct\n  map_share_period_s: -1\n").find("s.yaml:7"),
+            std::string::npos);
   EXPECT_NE(error_of("  protocol: dsct\n  mlif: {enable: true}\n").find("enable"),
             std::string::npos);
   EXPECT_NE(error_of("  unknown_start_poses: true\n").find("needs team.protocol: dsct"),
+            std::string::npos);
+  EXPECT_NE(error_of("  map_share_period_s: 1\n").find("needs team.protocol: dsct"),
             std::string::npos);
   EXPECT_NE(error_of("  mlif: {enabled: true}\n").find("needs team.protocol: dsct"),
             std::string::npos);
@@ -95,7 +102,7 @@ TEST(ScenarioTeamMerge, EveryKeyIsInTheDocs) {
         EXPECT_NE(doc.find(row), std::string::npos) << row << "\n(the table:\n" << table << ")";
       }
   }
-  EXPECT_EQ(n, 6 + 4);
+  EXPECT_EQ(n, 7 + 4);
 }
 
 }  // namespace

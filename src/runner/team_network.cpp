@@ -51,6 +51,7 @@ TeamNetwork::TeamNetwork(const Scenario& s, const RunAssembly& run)
   tc.alignment.min_omega = s.team.merge.align_min_omega;
   tc.alignment.min_overlap_cells = s.team.merge.align_min_overlap_cells;
   tc.align_confirmations = s.team.merge.align_confirmations;
+  tc.share_period_s = s.team.merge.map_share_period_s;
   // A compass keeps each robot's frame on the world's axes (its first fix, the compass
   // heading): the relative rotation is the compass errors. Without one on every robot, any.
   bool compass = true;

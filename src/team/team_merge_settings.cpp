@@ -27,7 +27,13 @@ const ConfigTable<TeamMergeSettings>& team_merge_config_table() {
         .integer(
             "align_confirmations", [](auto& c) -> auto& { return c.align_confirmations; }, 1, 10,
             "successive attempts (align_retry_s apart) that must pass and agree within 0.2 m and "
-            "5 deg before a member is merged (1: the first passing attempt)");
+            "5 deg before a member is merged (1: the first passing attempt)")
+        .number(
+            "map_share_period_s", [](auto& c) -> auto& { return c.map_share_period_s; }, 0.0,
+            3600.0,
+            "a member sends its grid's delta to the master at most this often (s; 0: as soon as "
+            "the last one is acknowledged, about every second step; the master fuses once a "
+            "second)");
     return t;
   }();
   return table;

@@ -9,7 +9,8 @@
 
 namespace swarmmap::team {
 
-/// `team.unknown_start_poses` and its alignment keys (read from the `team` map itself).
+/// `team.unknown_start_poses` and its alignment keys, and how often members send their grids
+/// to the master (read from the `team` map itself).
 struct TeamMergeSettings {
   /// Each robot keeps its own frame (its first fix); the master places members' grids in its
   /// frame by map alignment, accepted only at omega >= align_min_omega.
@@ -23,6 +24,9 @@ struct TeamMergeSettings {
   double align_max_rotation_deg = 15.0;
   /// Successive attempts that must pass and agree on the placement before a member is merged.
   int align_confirmations = 2;
+  /// A member sends its grid's delta at most this often (s; 0: whenever the last one was
+  /// acknowledged). team::TeamMappingConfig::share_period_s; docs/team.md "Scale".
+  double map_share_period_s = 0.0;
 };
 const ConfigTable<TeamMergeSettings>& team_merge_config_table();
 
