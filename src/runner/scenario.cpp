@@ -203,11 +203,14 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
       check_team_failures(s.team.failures, s.duration_s, names, f->file());
     }
     // Map merging: keys of the `team` map itself, and team.mlif (one table each).
+    // Every key of the merge table acts on the robots' own grids only, so each is refused
+    // at its line without dsct (checked once, from the table's rows, for keys added later).
+    if (s.team.protocol != "dsct")
+      for (const auto& row : team::team_merge_config_table().rows())
+        if (auto k = t->find(row.key))
+          throw k->error(fmt::format(
+              "team.{} needs team.protocol: dsct (the robots' own maps)", row.key));
     team::team_merge_config_table().read(*t, s.team.merge);
-    if (s.team.merge.unknown_start_poses && s.team.protocol != "dsct")
-      throw t->error("team.unknown_start_poses needs team.protocol: dsct (the robots' own maps)");
-    if (auto k = t->find("map_share_period_s"); k && s.team.protocol != "dsct")
-      throw k->error("team.map_share_period_s needs team.protocol: dsct (the robots' own maps)");
     if (auto m = t->find("mlif")) {
       s.team.mlif = team::mlif_config_table().read_map(*m, s.team.mlif);
       if (s.team.mlif.enabled && s.team.protocol != "dsct")

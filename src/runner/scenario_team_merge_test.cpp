@@ -71,10 +71,15 @@ TEST(ScenarioTeamMerge, BadValuesAndTheThesisProtocolAreRefusedAtTheirLine) {
             std::string::npos);
   EXPECT_NE(error_of("  protocol: dsct\n  mlif: {enable: true}\n").find("enable"),
             std::string::npos);
-  EXPECT_NE(error_of("  unknown_start_poses: true\n").find("needs team.protocol: dsct"),
-            std::string::npos);
-  EXPECT_NE(error_of("  map_share_period_s: 1\n").find("needs team.protocol: dsct"),
-            std::string::npos);
+  // Every merge key, at its default value, is refused at its line without dsct.
+  const YAML::Node defaults = team::team_merge_config_table().to_yaml(team::TeamMergeSettings{});
+  for (const auto& row : team::team_merge_config_table().rows()) {
+    const std::string line = "  " + row.key + ": " + defaults[row.key].as<std::string>() + "\n";
+    const std::string e = error_of(line);
+    EXPECT_NE(e.find("s.yaml:6"), std::string::npos) << line << e;
+    EXPECT_NE(e.find("team." + row.key + " needs team.protocol: dsct"), std::string::npos)
+        << line << e;
+  }
   EXPECT_NE(error_of("  mlif: {enabled: true}\n").find("needs team.protocol: dsct"),
             std::string::npos);
   // The thesis's resolved file holds none of these keys (its outputs stay as they were).
