@@ -23,6 +23,22 @@ CellState state_at(const OccupancyGrid& g, Vec2 p) {
   return g.state(g.cell_index(p.x), g.cell_index(p.y));
 }
 
+// Every Occupied cell of g lies on the arc of radius r about o (its centre within a cell's
+// half-diagonal of r) and within max_angle of +x; returns how many there are.
+int occupied_on_arc(const OccupancyGrid& g, Vec2 o, double r, double max_angle) {
+  const CellStateGrid snap = g.snapshot();
+  int occupied = 0;
+  for (int y = 0; y < snap.geometry.height; ++y)
+    for (int x = 0; x < snap.geometry.width; ++x) {
+      if (snap.cells(x, y) != CellState::Occupied) continue;
+      ++occupied;
+      const Vec2 c = snap.geometry.center(x, y) - o;
+      EXPECT_NEAR(c.norm(), r, g.cell_m() * 0.7072) << x << "," << y;
+      EXPECT_LE(std::abs(c.angle()), max_angle) << x << "," << y;
+    }
+  return occupied;
+}
+
 // A laser from (0.0125, 0.0125) along +x reading 0.5 m: the hit is in cell 20 of row 0, cells
 // 0..19 are free, nothing beyond or beside is touched.
 TEST(InverseSensorModel, LaserMarksTheHitCellOccupiedAndTheCellsBeforeItFree) {
@@ -58,16 +74,7 @@ TEST(InverseSensorModel, ConeMarksItsArcOccupiedAndItsInsideFree) {
   const double half = deg2rad(15);
   add_cone_reading(s, o, 0.0, 2 * half, 1.0, false, 0.0, g.cell_m());
   g.insert(s);
-  const CellStateGrid snap = g.snapshot();
-  int occupied = 0;
-  for (int y = 0; y < snap.geometry.height; ++y)
-    for (int x = 0; x < snap.geometry.width; ++x) {
-      if (snap.cells(x, y) != CellState::Occupied) continue;
-      ++occupied;
-      const Vec2 c = snap.geometry.center(x, y) - o;
-      EXPECT_NEAR(c.norm(), 1.0, 0.025 * 0.7072) << x << "," << y;
-      EXPECT_LE(std::abs(c.angle()), half + 0.025);
-    }
+  const int occupied = occupied_on_arc(g, o, 1.0, half + 0.025);
   // Arc length 0.524 m over 0.025 m cells: at least 21 cells, and no more than the 2 x 21 a
   // digital arc one or two cells thick can hold.
   EXPECT_GE(occupied, 21);
@@ -139,6 +146,16 @@ DistanceSensorSpec vl53l0x() {
   return s;
 }
 
+// A robot with one VL53L0X, ds_0, mounted at `mount` (facing +x at the centre by default).
+RobotDescription one_vl53l0x(Pose2 mount = Pose2(0.0, 0.0, 0.0)) {
+  RobotDescription d;
+  DistanceSensorSpec spec = vl53l0x();
+  spec.name = "ds_0";
+  spec.mount = mount;
+  d.distance_sensors.push_back(spec);
+  return d;
+}
+
 // Issue 14 item 10: 3 sigma at the table's maximum, plus one value quantum in distance.
 TEST(InverseSensorModel, NothingSeenMarginComesFromTheTableNoise) {
   DistanceSensorSpec tof = vl53l0x();
@@ -159,11 +176,7 @@ TEST(InverseSensorModel, NothingSeenMarginComesFromTheTableNoise) {
 // clears the cone out to 2 - 0.301 m from the sensor and marks nothing occupied; a reading of
 // 500 mm marks an arc 0.5 m from the sensor.
 TEST(InverseSensorModel, RobotModelTreatsANoisyFarToFReadingAsNothingSeen) {
-  RobotDescription d;
-  DistanceSensorSpec s = vl53l0x();
-  s.name = "ds_0";
-  s.mount = Pose2(0.045, 0.0, 0.0);
-  d.distance_sensors.push_back(s);
+  const RobotDescription d = one_vl53l0x(Pose2(0.045, 0.0, 0.0));
   RobotInverseModel model(d);
   EXPECT_NEAR(model.nothing_seen_margin_m(0), 0.301, 1e-12);
   OccupancyGrid g;
@@ -223,16 +236,7 @@ TEST(InverseSensorModel, ConeMarksOnlyItsHitFractionOccupied) {
   const double half = deg2rad(15);
   add_cone_reading(s, o, 0.0, 2 * half, 1.0, false, 0.0, g.cell_m(), 0.5, 0.5);
   g.insert(s);
-  const CellStateGrid snap = g.snapshot();
-  int occupied = 0;
-  for (int y = 0; y < snap.geometry.height; ++y)
-    for (int x = 0; x < snap.geometry.width; ++x) {
-      if (snap.cells(x, y) != CellState::Occupied) continue;
-      ++occupied;
-      const Vec2 c = snap.geometry.center(x, y) - o;
-      EXPECT_NEAR(c.norm(), 1.0, 0.025 * 0.7072) << x << "," << y;
-      EXPECT_LE(std::abs(c.angle()), 0.5 * half + 0.025) << x << "," << y;
-    }
+  const int occupied = occupied_on_arc(g, o, 1.0, 0.5 * half + 0.025);
   EXPECT_GE(occupied, 11);
   EXPECT_LE(occupied, 22);
   EXPECT_EQ(state_at(g, o + Vec2{1.0, 0.0}), CellState::Occupied);
@@ -561,11 +565,7 @@ TEST(InverseSensorModel, ALidarScanIsCastFromThePoseAtEachBeamsTime) {
 // sensor at x = 0.045 m clears the axis to 0.94 m from the sensor (x = 0.985 m) with the share 1,
 // to 0.8 - 0.06 = 0.74 m (x = 0.785 m) with 0.8; the hit 1 sigma beyond the reading stays.
 TEST(InverseSensorModel, AMeanConesFreeSpaceEndsAtItsShareOfTheReading) {
-  RobotDescription d;
-  DistanceSensorSpec spec = vl53l0x();
-  spec.name = "ds_0";
-  spec.mount = Pose2(0.045, 0.0, 0.0);
-  d.distance_sensors.push_back(spec);
+  const RobotDescription d = one_vl53l0x(Pose2(0.045, 0.0, 0.0));
   SensorFrame f;
   f.distance_values = {1000.0};
   InverseModelConfig share;
@@ -608,11 +608,7 @@ void add_post(OccupancyGrid& g, int times) {
 // check does not see it. A post hit once (+85, a single false hit) does not block, nor one
 // beyond mean_cone_block_range_m (0.3 m).
 TEST(InverseSensorModel, AConfirmedSurfaceCloseByStopsAMeanConesFreeRaysAndItsHit) {
-  RobotDescription d;
-  DistanceSensorSpec spec = vl53l0x();
-  spec.name = "ds_0";
-  spec.mount = Pose2(0.045, 0.0, 0.0);
-  d.distance_sensors.push_back(spec);
+  const RobotDescription d = one_vl53l0x(Pose2(0.045, 0.0, 0.0));
   SensorFrame f;
   f.distance_values = {900.0};
   const Vec2 post{0.6125, 0.0125}, behind{0.7625, 0.0125};
