@@ -26,4 +26,8 @@ behaviour:
     min_gain: 0.05
   estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
-  navigation: {controller: lqr, robot_radius_m: 0.075, cruise_wheel_speed_rad_s: 20}
+  # Turn on the spot when the route lies more than 1.6 rad off the heading, instead of the LQR
+  # follower's reversing arc: in simple_rooms every seed backed into a mapped box that way
+  # (docs/study-explore.md, "Collisions: why, and the fix": 3 episodes -> 0 over the full study).
+  navigation: {controller: lqr, robot_radius_m: 0.075, cruise_wheel_speed_rad_s: 20,
+               rotate_in_place_rad: 1.6}
