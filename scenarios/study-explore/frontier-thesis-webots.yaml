@@ -23,6 +23,6 @@ behaviour:
   # Turn on the spot when the route lies behind (more than 1.6 rad off the heading): the LQR
   # follower met such a route (a new goal behind the robot that had just reached a frontier) with
   # a reversing arc, and the thesis robot's one rear laser does not see the wall its back swings
-  # into; 19 of the 23 contact episodes of the full study's thesis-robot frontier runs were such
+  # into; 22 of the 26 contact episodes of the full study's thesis-robot frontier runs were such
   # arcs (docs/study-explore.md, "Collisions: why, and the fix").
   navigation: {controller: lqr, robot_radius_m: 0.1, rotate_in_place_rad: 1.6}
