@@ -4,6 +4,7 @@
 // a 0.45 m lattice over the arena with 0.2 m of clearance, taken evenly; the run writes nothing
 // (no run directory), so this is the simulation, the brains and the team layer. Counter rtf =
 // simulated seconds per wall-clock second. Run pinned: taskset -c 0 build/bench/team_scale_bench.
+// The same scenario through the CLI (metrics.json real_time_factor): scripts/bench_team_scale.sh.
 #include <benchmark/benchmark.h>
 
 #include <fmt/format.h>
@@ -16,7 +17,7 @@
 namespace swarmmap::bench {
 namespace {
 
-std::string twenty_robot_scenario(int robots, double duration_s, bool mlif) {
+std::string twenty_robot_scenario(int robots, double duration_s, bool mlif, double share_period_s) {
   const std::string world = std::string(SWARMMAP_ROOT) + "/worlds/thesis-map1.yaml";
   const world::World w = world::load_world(world).world;
   const sim::StaticGeometry geo(w);
@@ -46,8 +47,9 @@ std::string twenty_robot_scenario(int robots, double duration_s, bool mlif) {
       "team:\n"
       "  protocol: dsct\n"
       "  dsct: {{heartbeat_period_s: 0.5, missed_heartbeats: 3, join_retry_s: 1}}\n"
-      "  mlif: {{enabled: {}}}\n",
-      duration_s, mlif ? "true" : "false");
+      "  mlif: {{enabled: {}}}\n"
+      "  map_share_period_s: {}\n",
+      duration_s, mlif ? "true" : "false", share_period_s);
   return yaml;
 }
 
@@ -55,8 +57,10 @@ void team_scale(benchmark::State& state) {
   const int robots = static_cast<int>(state.range(0));
   const double duration_s = static_cast<double>(state.range(1));
   const bool mlif = state.range(2) != 0;
-  const runner::Scenario s = runner::parse_scenario(twenty_robot_scenario(robots, duration_s, mlif),
-                                                    "team-scale.yaml", SWARMMAP_ROOT);
+  const double share_period_s = static_cast<double>(state.range(3)) * 1e-3;
+  const runner::Scenario s =
+      runner::parse_scenario(twenty_robot_scenario(robots, duration_s, mlif, share_period_s),
+                             "team-scale.yaml", SWARMMAP_ROOT);
   double sim_s = 0.0;
   for (auto _ : state) {
     const runner::RunResult r = runner::run_scenario(s, {});
@@ -67,9 +71,13 @@ void team_scale(benchmark::State& state) {
 }
 
 // 20 robots, 30 s simulated (the star forms at 1.5 s; every robot is exploring and sharing).
+// Args: robots, simulated s, MLIF on, team.map_share_period_s in ms (0: the default, a member
+// sends whenever its last delta was acknowledged; 500: at most every 0.5 s, docs/team.md
+// "Scale, third pass").
 BENCHMARK(team_scale)
-    ->Args({20, 30, 0})
-    ->Args({20, 30, 1})
+    ->Args({20, 30, 0, 0})
+    ->Args({20, 30, 1, 0})
+    ->Args({20, 30, 0, 500})
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
