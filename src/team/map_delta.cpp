@@ -56,6 +56,9 @@ bool apply_delta(const MapDelta& delta, mapping::OccupancyGrid& replica) {
 
 std::vector<std::uint8_t> serialize(const MapDelta& d) {
   WireWriter w;
+  std::size_t bytes = kDeltaFixedBytes;
+  for (const CellPatch& p : d.patches) bytes += kPatchFixedBytes + 2 * p.log_odds.size();
+  w.reserve(bytes);
   w.u32(d.version);
   w.u32(d.base_version);
   w.u32(d.cell_um);
@@ -65,7 +68,7 @@ std::vector<std::uint8_t> serialize(const MapDelta& d) {
     w.i32(p.y0);
     w.u16(p.width);
     w.u16(p.height);
-    for (std::int16_t v : p.log_odds) w.i16(v);
+    w.i16s(p.log_odds.data(), p.log_odds.size());
   }
   return w.take();
 }
@@ -87,7 +90,7 @@ std::optional<MapDelta> parse_delta(const std::uint8_t* data, std::size_t size) 
     const std::size_t cells = static_cast<std::size_t>(p.width) * p.height;
     if (c.failed() || cells * 2 > c.remaining()) return std::nullopt;
     p.log_odds.resize(cells);
-    for (std::int16_t& v : p.log_odds) v = c.i16();
+    if (!c.i16s(p.log_odds.data(), cells)) return std::nullopt;
   }
   if (!c.done()) return std::nullopt;
   return d;

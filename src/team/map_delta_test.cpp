@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "team/wire.hpp"
 
 namespace swarmmap::team {
 namespace {
@@ -115,6 +116,36 @@ TEST(MapDelta, SerializeParseRoundTripAndRejectsDamage) {
   auto longer = raw;
   longer.push_back(0);
   EXPECT_FALSE(parse_delta(longer.data(), longer.size()));
+}
+
+// The cells of a delta are written and read in bulk (WireWriter::i16s, WireCursor::i16s): the
+// bytes are those of one i16() per value, little-endian, and a short buffer reads nothing.
+TEST(MapDelta, BulkCellsAreTheBytesOfOneValueAtATime) {
+  const std::vector<std::int16_t> v{0, 1, -1, 255, 256, -32768, 32767, -200};
+  WireWriter one, bulk;
+  one.u8(7);
+  bulk.u8(7);
+  for (std::int16_t x : v) one.i16(x);
+  bulk.i16s(v.data(), v.size());
+  const std::vector<std::uint8_t> a = one.take(), b = bulk.take();
+  ASSERT_EQ(b.size(), 1u + 2u * v.size());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(b[3], 0x01);  // 1, low byte first
+  EXPECT_EQ(b[5], 0xff);  // -1
+  EXPECT_EQ(b[6], 0xff);
+  WireCursor c(b.data(), b.size());
+  EXPECT_EQ(c.u8(), 7);
+  std::vector<std::int16_t> back(v.size(), 99);
+  ASSERT_TRUE(c.i16s(back.data(), back.size()));
+  EXPECT_EQ(back, v);
+  EXPECT_TRUE(c.done());
+  WireCursor short_by_one(b.data(), b.size() - 1);
+  short_by_one.u8();
+  std::vector<std::int16_t> none(v.size(), 99);
+  EXPECT_FALSE(short_by_one.i16s(none.data(), none.size()));
+  EXPECT_TRUE(short_by_one.failed());
+  EXPECT_EQ(none, std::vector<std::int16_t>(v.size(), 99));
+  EXPECT_EQ(short_by_one.remaining(), 2u * v.size() - 1);
 }
 
 TEST(MapDelta, CompressionShrinksSparseDeltas) {

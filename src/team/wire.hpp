@@ -21,6 +21,19 @@ class WireWriter {
     bytes_.push_back(static_cast<std::uint8_t>(v >> 8));
   }
   void i16(std::int16_t v) { u16(static_cast<std::uint16_t>(v)); }
+  /// n values as i16() writes them, in one resize (a map delta's cells: thousands per patch).
+  void i16s(const std::int16_t* v, std::size_t n) {
+    const std::size_t at = bytes_.size();
+    bytes_.resize(at + 2 * n);
+    std::uint8_t* out = bytes_.data() + at;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto u = static_cast<std::uint16_t>(v[i]);
+      out[2 * i] = static_cast<std::uint8_t>(u);
+      out[2 * i + 1] = static_cast<std::uint8_t>(u >> 8);
+    }
+  }
+  /// Capacity for n more bytes (a record whose size is known before it is written).
+  void reserve(std::size_t n) { bytes_.reserve(bytes_.size() + n); }
   void u64(std::uint64_t v) {
     for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
   }
@@ -138,6 +151,20 @@ class WireCursor {
     return v;
   }
   std::int16_t i16() { return static_cast<std::int16_t>(u16()); }
+  /// n values as n calls of i16() read them, checked once: on a short buffer nothing is
+  /// written to `out`, nothing is consumed and failed() is set.
+  bool i16s(std::int16_t* out, std::size_t n) {
+    if (n > (n_ - pos_) / 2 || !need(2 * n)) {
+      failed_ = true;
+      return false;
+    }
+    const std::uint8_t* in = p_ + pos_;
+    for (std::size_t i = 0; i < n; ++i)
+      out[i] = static_cast<std::int16_t>(
+          static_cast<std::uint16_t>(in[2 * i] | (in[2 * i + 1] << 8)));
+    pos_ += 2 * n;
+    return true;
+  }
   std::uint32_t u32() {
     if (!need(4)) return 0;
     std::uint32_t v = 0;
