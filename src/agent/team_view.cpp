@@ -1,6 +1,7 @@
 #include "agent/team_view.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace swarmmap::agent {
 
@@ -33,15 +34,27 @@ void TeamView::sync(const mapping::OccupancyGridMap& own, const mapping::Occupan
   const mapping::CellBox fw = fused ? fused->window() : mapping::CellBox{};
   const Grid<std::int16_t> fused_l = fused ? fused->log_odds_window(fw) : Grid<std::int16_t>{};
   const double inv_f = fused ? 1.0 / fused->cell_m() : 0.0;
+  // The fused cell holding a cell's centre (the rule of team::fuse_log_odds): its column
+  // depends on x only and its row on y only, so each is computed once per column and row
+  // (the same expressions as per cell, so the same cells).
+  std::vector<int> fx_of, fy_of;
+  if (fused) {
+    fx_of.resize(static_cast<std::size_t>(box.x1 - box.x0));
+    fy_of.resize(static_cast<std::size_t>(box.y1 - box.y0));
+    for (int x = box.x0; x < box.x1; ++x)
+      fx_of[static_cast<std::size_t>(x - box.x0)] =
+          static_cast<int>(std::floor(((x + 0.5) * c + offset_.x) * inv_f));
+    for (int y = box.y0; y < box.y1; ++y)
+      fy_of[static_cast<std::size_t>(y - box.y0)] =
+          static_cast<int>(std::floor(((y + 0.5) * c + offset_.y) * inv_f));
+  }
   Grid<std::int16_t> diff(box.x1 - box.x0, box.y1 - box.y0, 0);
   for (int y = box.y0; y < box.y1; ++y)
     for (int x = box.x0; x < box.x1; ++x) {
       int v = own_l(x - box.x0, y - box.y0);
       if (v == 0 && fused) {
-        // The fused cell holding this cell's centre (the rule of team::fuse_log_odds).
-        const Vec2 p{(x + 0.5) * c + offset_.x, (y + 0.5) * c + offset_.y};
-        const int fx = static_cast<int>(std::floor(p.x * inv_f)),
-                  fy = static_cast<int>(std::floor(p.y * inv_f));
+        const int fx = fx_of[static_cast<std::size_t>(x - box.x0)],
+                  fy = fy_of[static_cast<std::size_t>(y - box.y0)];
         v = fw.contains(fx, fy) ? fused_l(fx - fw.x0, fy - fw.y0) : 0;
         if (v != 0) ++overlaid_;
       }
