@@ -32,6 +32,8 @@ const char* to_string(FrontierStatus s) {
       return "given_up";
     case FrontierStatus::TooSmall:
       return "too_small";
+    case FrontierStatus::Enclosed:
+      return "enclosed";
   }
   return "unknown";
 }
@@ -567,11 +569,12 @@ void FrontierExplorer::finish(EndReason reason, double t_s, const Vec2& where,
   end_.where_m = where;
   end_.why = why;
   end_.frontiers_left.clear();
-  end_.unreachable_frontiers = end_.given_up_frontiers = 0;
+  end_.unreachable_frontiers = end_.given_up_frontiers = end_.enclosed_frontiers = 0;
   for (const Frontier& f : frontiers_) {
     end_.frontiers_left.push_back({f.centroid_m, f.size_cells, f.status});
     end_.unreachable_frontiers += f.status == FrontierStatus::Unreachable;
     end_.given_up_frontiers += f.status == FrontierStatus::GivenUp;
+    end_.enclosed_frontiers += f.status == FrontierStatus::Enclosed;
   }
   has_goal_ = false;
 }
@@ -593,6 +596,7 @@ void FrontierExplorer::note_wait(const Pose2& pose, double t_s, const char* reas
     e.unreachable += o.status == FrontierStatus::Unreachable;
     e.beyond += o.status == FrontierStatus::Beyond;
     e.given_up += o.status == FrontierStatus::GivenUp;
+    e.enclosed += o.status == FrontierStatus::Enclosed;
   }
   events_.push_back(std::move(e));
   choice_reason_ = "wait_over";
@@ -747,6 +751,7 @@ void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s
       e.unreachable += o.status == FrontierStatus::Unreachable;
       e.beyond += o.status == FrontierStatus::Beyond;
       e.given_up += o.status == FrontierStatus::GivenUp;
+      e.enclosed += o.status == FrontierStatus::Enclosed;
     }
     events_.push_back(std::move(e));
     choice_why_.clear();
@@ -816,7 +821,74 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
     f.utility = std::max(0.0, f.utility);
     f.score = config_.gain_scale * f.gain * f.utility - config_.potential_scale * f.path_cost_m;
     f.status = f.gain < config_.min_gain ? FrontierStatus::TooSmall : FrontierStatus::Candidate;
+    if (config_.enclosed_test) {
+      // What min_gain needs, in cells (an area: only for the unknown_area gain), at least one.
+      const bool area = config_.gain == FrontierGain::UnknownArea && config_.min_gain > 0;
+      const int cap =
+          area ? std::max(1, static_cast<int>(std::ceil(config_.min_gain / (cell * cell) - 1e-9)))
+               : 1;
+      f.enterable_cells = enterable_unknown(f, cap);
+      if (f.enterable_cells == 0)
+        f.status = FrontierStatus::Enclosed;
+      else if (area && f.enterable_cells < cap)
+        f.status = FrontierStatus::TooSmall;
+    }
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Enclosed unknown. The visible-disc gain counts Unknown cells in sight of the goal, and sight
+// passes through any gap in a wall's face that the map holds Free (a noisy reading, a cone's
+// grazing ray): the Unknown inside a wall or a box, and beyond the arena's outer wall, then
+// makes a frontier look worth the drive, and standing at it never clears it (the sensors cannot
+// see inside an obstacle), so the run went on to its time limit. What tells such a frontier from
+// an open door is the robot: a door it can pass has cells at least robot_radius_m from every
+// Occupied cell, the same cells the path cost may use; a gap narrower than the robot, the band of
+// unresolved cells in front of a face, the inside of a wall has none. The test is optimistic
+// about what is unknown (an Unknown cell counts as passable), as the map would be if it were all
+// free, so it never closes a way the robot might still find open.
+
+bool FrontierExplorer::enterable(int x, int y) const {
+  return x >= 0 && y >= 0 && x < geometry_.width && y < geometry_.height &&
+         cells_(x, y) == CellState::Unknown && costmap_(x, y) < planning::kInscribedCost;
+}
+
+int FrontierExplorer::enterable_unknown(const Frontier& f, int cap) {
+  const int W = geometry_.width, H = geometry_.height;
+  if (reach_mark_.width() != W || reach_mark_.height() != H) reach_mark_.assign(W, H, 0);
+  auto index = [W](int x, int y) { return static_cast<std::uint32_t>(y * W + x); };
+  auto passable_free = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < W && y < H && !blocked_(x, y) &&
+           costmap_(x, y) < planning::kInscribedCost;
+  };
+  reach_stack_.clear();
+  reach_seen_.clear();
+  for (const Cell& c : f.cells) {
+    if (reach_mark_(c.x, c.y) || !enterable(c.x, c.y)) continue;
+    if (!passable_free(c.x - 1, c.y) && !passable_free(c.x + 1, c.y) &&
+        !passable_free(c.x, c.y - 1) && !passable_free(c.x, c.y + 1))
+      continue;
+    reach_mark_(c.x, c.y) = 1;
+    reach_seen_.push_back(index(c.x, c.y));
+    reach_stack_.push_back(index(c.x, c.y));
+  }
+  // Bounded flood over enterable Unknown cells (4-connected): stops once cap cells are counted.
+  int n = 0;
+  while (!reach_stack_.empty() && n < cap) {
+    const std::uint32_t i = reach_stack_.back();
+    reach_stack_.pop_back();
+    ++n;
+    const int x = static_cast<int>(i) % W, y = static_cast<int>(i) / W;
+    const int nb[4][2] = {{x + 1, y}, {x - 1, y}, {x, y + 1}, {x, y - 1}};
+    for (const auto& q : nb)
+      if (enterable(q[0], q[1]) && !reach_mark_(q[0], q[1])) {
+        reach_mark_(q[0], q[1]) = 1;
+        reach_seen_.push_back(index(q[0], q[1]));
+        reach_stack_.push_back(index(q[0], q[1]));
+      }
+  }
+  for (const std::uint32_t i : reach_seen_) reach_mark_.data()[i] = 0;
+  return n;
 }
 
 void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* out) {
@@ -901,7 +973,9 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     next_expiry = std::numeric_limits<double>::infinity();
     for (Frontier& f : frontiers_) {
       // A frontier too small to go to is never chosen, blacklisted or not (nor waited for).
-      if (!f.has_goal || f.status == FrontierStatus::TooSmall) continue;
+      if (!f.has_goal || f.status == FrontierStatus::TooSmall ||
+          f.status == FrontierStatus::Enclosed)
+        continue;
       if (const BlacklistEntry* e = blacklist_hit(f.goal_m)) {
         if (e->attempts >= config_.max_goal_attempts) {
           f.status = FrontierStatus::GivenUp;
@@ -1003,20 +1077,23 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
       return;
     }
   }
-  int unreachable = 0, given_up = 0, too_small = 0;
+  int unreachable = 0, given_up = 0, too_small = 0, enclosed = 0;
   for (const Frontier& f : frontiers_) {
     unreachable += f.status == FrontierStatus::Unreachable;
     given_up += f.status == FrontierStatus::GivenUp;
     too_small += f.status == FrontierStatus::TooSmall;
+    enclosed += f.status == FrontierStatus::Enclosed;
   }
-  finish(EndReason::Explored, t_s, pose.position,
-         too_small > 0
-             ? fmt::format("no reachable frontier left worth {} ({} unreachable, {} reached "
-                           "without clearing, {} gaining less)",
-                           config_.min_gain, unreachable, given_up, too_small)
-             : fmt::format("no reachable frontier left ({} unreachable, {} reached without "
-                           "clearing)",
-                           unreachable, given_up));
+  std::string why =
+      too_small > 0
+          ? fmt::format("no reachable frontier left worth {} ({} unreachable, {} reached "
+                        "without clearing, {} gaining less",
+                        config_.min_gain, unreachable, given_up, too_small)
+          : fmt::format("no reachable frontier left ({} unreachable, {} reached without "
+                        "clearing",
+                        unreachable, given_up);
+  if (enclosed > 0) why += fmt::format(", {} enclosed", enclosed);
+  finish(EndReason::Explored, t_s, pose.position, why + ")");
   *out = current_decision();
 }
 

@@ -44,6 +44,7 @@ enum class FrontierStatus {
   Blacklisted,  ///< its goal lies in an active blacklist entry (expires)
   GivenUp,      ///< its goal lies where max_goal_attempts failed
   TooSmall,     ///< reachable, but its gain is below min_gain: not worth the drive
+  Enclosed,     ///< reachable, but the robot cannot enter its unknown side (enclosed_test)
 };
 const char* to_string(FrontierStatus status);
 
@@ -56,6 +57,9 @@ struct Frontier {
   Vec2 goal_m;               ///< its centre (m)
   double path_cost_m = 0.0;  ///< Dijkstra cost to the goal (m, costmap-weighted)
   double gain = 0.0;         ///< m^2 (unknown_area) or m (frontier_length)
+  /// Unknown cells the robot could enter from this frontier (enclosed_test's bounded flood,
+  /// counted up to what min_gain needs, at least 1); 0: enclosed.
+  int enterable_cells = 0;
   double utility = 1.0;  ///< 1 less the team discount around teammates' targets (set_team_targets)
   double score = 0.0;    ///< gain_scale * gain * utility - potential_scale * path_cost_m
   FrontierStatus status = FrontierStatus::Unreachable;
@@ -79,6 +83,7 @@ struct FrontierEnd {
   std::vector<FrontierSummary> frontiers_left;  ///< every frontier left, unreachable included
   int unreachable_frontiers = 0;
   int given_up_frontiers = 0;
+  int enclosed_frontiers = 0;  ///< reachable, but no way for the robot into their unknown side
 };
 
 struct FrontierExplorerStats {
@@ -125,6 +130,7 @@ struct FrontierEvent {
   double score = 0.0;
   // Every frontier of this choice by status (the chosen one counted as candidate).
   int frontiers = 0, candidates = 0, blacklisted = 0, unreachable = 0, beyond = 0, given_up = 0;
+  int enclosed = 0;
 };
 
 /// What the robot should do now.
@@ -227,6 +233,12 @@ class FrontierExplorer {
   FrontierDecision current_decision() const;
   bool choice_due(const Pose2& pose, double t_s) const;
   void fail_goal(double t_s, bool stalled);
+  /// enclosed_test: Unknown cells of f the robot could enter, and the Unknown cells it could
+  /// reach from them, counted up to cap (>= 1). See frontier_explorer.cpp.
+  int enterable_unknown(const Frontier& f, int cap);
+  bool enterable(int x, int y) const;
+  Grid<std::uint8_t> reach_mark_;  ///< enterable_unknown's visited cells (reset after use)
+  std::vector<std::uint32_t> reach_stack_, reach_seen_;
   /// Unknown cells whose centres lie within rc cells of cell (cx, cy)'s centre.
   int unknown_in_disc(int cx, int cy, double rc) const;
   /// frontier_rule, as cached in frontier_ (kept up to date where the map or looks change).

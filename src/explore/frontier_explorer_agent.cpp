@@ -17,7 +17,8 @@ void put_counts(EventData& d, const FrontierEvent& e) {
       .integer("blacklisted", e.blacklisted)
       .integer("unreachable", e.unreachable)
       .integer("beyond", e.beyond)
-      .integer("given_up", e.given_up);
+      .integer("given_up", e.given_up)
+      .integer("enclosed", e.enclosed);
 }
 
 ExplorerEvent to_explorer_event(const FrontierEvent& e) {
@@ -174,6 +175,7 @@ ExplorerOutput FrontierExplorerAgent::explore(const ExplorerInput& in) {
         .integer("frontiers_left", static_cast<std::int64_t>(e.frontiers_left.size()))
         .integer("unreachable", e.unreachable_frontiers)
         .integer("given_up", e.given_up_frontiers)
+        .integer("enclosed", e.enclosed_frontiers)
         .integer("goals_chosen", st.goals_chosen)
         .integer("goals_reached", st.goals_reached)
         .integer("reached_not_cleared", st.reached_not_cleared)

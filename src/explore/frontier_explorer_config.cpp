@@ -84,6 +84,10 @@ const IntKey kInt[] = {
      "this many newly known cells is progress"},
     {"follow_route", &C::follow_route, 0, 1,
      "1: the navigator follows the explorer's route; sensed blockages plug the explorer's map"},
+    {"enclosed_test", &C::enclosed_test, 0, 1,
+     "1: a reachable frontier the robot cannot enter (no unknown cell robot_radius_m off walls "
+     "next to such a free cell) is `enclosed`, never chosen; with min_gain, enterable unknown "
+     "below it is too small"},
     {"retire_looks", &C::retire_looks, 1, 255,
      "a frontier cell looked at this often and still unknown is retired (no frontier cell again)"},
 };

@@ -38,6 +38,17 @@ struct FrontierExplorerConfig {
   /// to drive to: never chosen, and when only such frontiers are left the run ends `explored`.
   /// 0 = every frontier counts.
   double min_gain = 0.0;
+  /// The enclosed-unknown test: a frontier cell is enterable when it is Unknown, at least
+  /// robot_radius_m from every Occupied cell (below the costmap's inscribed cost) and next to
+  /// (4-neighbour) a Free cell that is too. A reachable frontier without an enterable cell is
+  /// `enclosed` (its unknown side lies inside a wall or a box, or in the band in front of a wall
+  /// face, behind a gap narrower than the robot): never chosen, and when only such frontiers
+  /// are left (with unreachable, given-up and too-small ones) the run ends `explored`. With
+  /// min_gain > 0 the Unknown cells reachable from the enterable ones (4-connected, each itself
+  /// enterable but for the Free neighbour) are counted too, by a flood bounded at min_gain's
+  /// cells: a frontier whose enterable unknown holds less than min_gain (a pocket the ring's
+  /// cones left amid free space) is `too_small`, whatever its disc's count. 0 = off.
+  int enclosed_test = 1;
   // Goals, blacklist, stall.
   double goal_tolerance_m = 0.05;    ///< the goal is reached within this distance (m)
   double blacklist_radius_m = 0.2;   ///< an entry covers goals within this distance (m)

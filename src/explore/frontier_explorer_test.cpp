@@ -544,6 +544,199 @@ TEST(FrontierRetire, AStandingRobotLooksOnceATurningOneLooksAgain) {
   EXPECT_EQ(ex.stats().retired_cells, 1);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Enclosed unknown (enclosed_test). 0.1 m cells and a robot of radius 0.15 m: cells within 1.5
+// cells of an Occupied cell are inscribed (blocked), so the robot passes a gap of 4 cells (its
+// middle two are 2 cells from the jambs) and not one of 2.
+
+FrontierExplorerConfig enclosed_config() {
+  FrontierExplorerConfig c = exact_config();
+  c.robot_radius_m = 0.15;
+  c.inflation_radius_m = 0.2;
+  c.goal_fallback_radius_m = 0.3;  // 3 cells: a frontier behind a gap still gets a goal
+  return c;
+}
+
+// A room, all known, with a box (x 4-9, y 1-4) whose north face has a 2-cell gap the map holds
+// Free (a reading that passed the face): the box's inside (x 5-8, y 2-3) is Unknown and its two
+// cells under the gap are the only frontier. No viewpoint ever clears it.
+const std::vector<std::string> kBoxWithGap = {
+    "##############",  // y = 10
+    "#............#",  // y = 9
+    "#............#",  // y = 8
+    "#............#",  // y = 7
+    "#............#",  // y = 6
+    "#............#",  // y = 5
+    "#...##..##...#",  // y = 4
+    "#...#????#...#",  // y = 3
+    "#...#????#...#",  // y = 2
+    "#...######...#",  // y = 1
+    "##############",  // y = 0
+};
+
+// The robot starts at (2, 7) and steps one cell per second along each route; the map never
+// changes unless `reveal` (called on every arrival at a goal) changes it.
+struct StaticRun {
+  EndReason reason = EndReason::None;
+  double t_end_s = 0.0;
+  int goals = 0;
+  FrontierExplorerStats stats;
+  FrontierEnd end;
+  std::vector<Action> first_actions;
+};
+
+template <class Reveal>
+StaticRun run_static(const FrontierExplorerConfig& c, mapping::CellStateGrid map, Cell start,
+                     Reveal reveal) {
+  FrontierExplorer ex(c);
+  Pose2 pose(centre(map, start.x, start.y), 0.0);
+  std::vector<Vec2> route;
+  std::size_t next = 0;
+  StaticRun r;
+  for (double t = 0.0; t < 2000.0 && !ex.done(); t += 1.0) {
+    const auto& d = ex.update(map, pose, t);
+    if (r.first_actions.size() < 3) r.first_actions.push_back(d.action);
+    if (d.action != Action::Goal) continue;
+    if (d.new_goal) {
+      ++r.goals;
+      route = d.path_m;
+      next = 0;
+    }
+    while (next < route.size() && (route[next] - pose.position).norm() < 1e-9) ++next;
+    if (next < route.size()) pose.position = route[next++];
+    if ((pose.position - d.goal_m).norm() < 1e-9) reveal(map);
+  }
+  r.reason = ex.end().reason;
+  r.t_end_s = ex.end().t_s;
+  r.stats = ex.stats();
+  r.end = ex.end();
+  return r;
+}
+
+TEST(FrontierEnclosed, UnknownInsideABoxSeenThroughAGapNarrowerThanTheRobotEndsExploredAtOnce) {
+  const auto map = draw_grid(kBoxWithGap);
+  const auto nothing = [](mapping::CellStateGrid&) {};
+  FrontierExplorerConfig c = enclosed_config();
+  const StaticRun on = run_static(c, map, {2, 7}, nothing);
+  EXPECT_EQ(on.reason, EndReason::Explored);
+  EXPECT_EQ(on.t_end_s, 0.0);  // the first choice: nothing worth going to
+  EXPECT_EQ(on.goals, 0);
+  ASSERT_EQ(on.end.frontiers_left.size(), 1u);
+  EXPECT_EQ(on.end.frontiers_left[0].status, FrontierStatus::Enclosed);
+  EXPECT_EQ(on.end.frontiers_left[0].size_cells, 2);
+  EXPECT_EQ(on.end.enclosed_frontiers, 1);
+  EXPECT_EQ(on.end.unreachable_frontiers, 0);
+  EXPECT_NE(on.end.why.find("1 enclosed"), std::string::npos) << on.end.why;
+  EXPECT_STREQ(to_string(FrontierStatus::Enclosed), "enclosed");
+
+  // Without the test the frontier has a goal (the fallback (7, 6), in sight of it through the
+  // gap): the robot drives there, stands, and the frontier stays; it is given up only after
+  // max_goal_attempts arrivals, one blacklist time apart.
+  c.enclosed_test = 0;
+  const StaticRun off = run_static(c, map, {2, 7}, nothing);
+  EXPECT_EQ(off.reason, EndReason::Explored);
+  EXPECT_EQ(off.stats.reached_not_cleared, 3);
+  EXPECT_EQ(off.end.given_up_frontiers, 1);
+  EXPECT_GE(off.t_end_s, 2 * c.blacklist_time_s);
+}
+
+// South room known; the north room (y 6-9) unknown behind a door in the wall y = 5. A door of
+// 4 cells (x 5-8) is wide enough for the robot: the explorer must drive through it, and the run
+// ends `explored` only once the north room is known (revealed on the arrival at the door's goal).
+// A door of 2 cells (x 6-7) is not: that frontier is enclosed and the run ends at once.
+const std::vector<std::string> kTwoRoomsTruth = {
+    "##############",  // y = 10
+    "#............#",  // y = 9
+    "#............#",  // y = 8
+    "#............#",  // y = 7
+    "#............#",  // y = 6
+    "#####....#####",  // y = 5
+    "#............#",  // y = 4
+    "#............#",  // y = 3
+    "#............#",  // y = 2
+    "#............#",  // y = 1
+    "##############",  // y = 0
+};
+
+mapping::CellStateGrid two_rooms_seen_from_south(const std::vector<std::string>& truth) {
+  std::vector<std::string> rows = truth;
+  for (std::size_t r = 0; r < 5; ++r) rows[r] = std::string(rows[r].size(), '?');  // y 6-10
+  return draw_grid(rows);
+}
+
+TEST(FrontierEnclosed, AnOpenDoorToAnUnexploredRoomKeepsTheExplorerGoing) {
+  const auto truth = draw_grid(kTwoRoomsTruth);
+  const auto reveal = [&](mapping::CellStateGrid& m) { m.cells = truth.cells; };
+  const StaticRun r =
+      run_static(enclosed_config(), two_rooms_seen_from_south(kTwoRoomsTruth), {2, 2}, reveal);
+  ASSERT_FALSE(r.first_actions.empty());
+  EXPECT_EQ(r.first_actions[0], Action::Goal);  // the door's frontier, not `explored`
+  EXPECT_EQ(r.reason, EndReason::Explored);
+  EXPECT_EQ(r.goals, 1);
+  EXPECT_EQ(r.stats.goals_reached, 1);
+  EXPECT_TRUE(r.end.frontiers_left.empty());  // the north room is known: nothing left
+  // From (2, 2) to the door's goal: 4 diagonal-or-straight steps of one second each, then the
+  // choice at the arrival finds nothing left.
+  EXPECT_GT(r.t_end_s, 2.0);
+  EXPECT_LT(r.t_end_s, 10.0);
+
+  // The same with the door narrowed to 2 cells, narrower than the robot.
+  std::vector<std::string> narrow = kTwoRoomsTruth;
+  narrow[5] = "######..######";
+  const StaticRun n =
+      run_static(enclosed_config(), two_rooms_seen_from_south(narrow), {2, 2}, reveal);
+  EXPECT_EQ(n.reason, EndReason::Explored);
+  EXPECT_EQ(n.t_end_s, 0.0);
+  EXPECT_EQ(n.goals, 0);
+  EXPECT_EQ(n.end.enclosed_frontiers, 1);
+}
+
+// With min_gain, the enterable unknown is counted by a flood bounded at min_gain's cells. A
+// pocket of 4 Unknown cells amid free floor (a gap a ring of cones left) can reveal 0.04 m^2,
+// although the disc around its goal also sees the band of unresolved cells along the north wall
+// (Unknown, but within the robot's radius of the wall: enclosed, never entered).
+TEST(FrontierEnclosed, MinGainCountsOnlyTheUnknownTheRobotCouldEnter) {
+  const auto map = draw_grid({
+      "##############",  // y = 9
+      "#????????????#",  // y = 8: the band in front of the wall
+      "#............#",  // y = 7
+      "#............#",  // y = 6
+      "#.....??.....#",  // y = 5
+      "#.....??.....#",  // y = 4
+      "#............#",  // y = 3
+      "#............#",  // y = 2
+      "#............#",  // y = 1
+      "##############",  // y = 0
+  });
+  const Pose2 pose(centre(map, 2, 2), 0.0);
+  auto pocket = [](const std::vector<Frontier>& fs) {
+    for (const Frontier& f : fs)
+      if (f.size_cells == 4) return f;
+    ADD_FAILURE() << "no pocket frontier";
+    return Frontier{};
+  };
+  FrontierExplorerConfig c = enclosed_config();
+  c.min_gain = 0.03;  // 3 cells: the pocket is worth it
+  FrontierExplorer worth(c);
+  ASSERT_EQ(worth.update(map, pose, 0.0).action, Action::Goal);
+  ASSERT_EQ(worth.frontiers().size(), 2u);
+  EXPECT_EQ(pocket(worth.frontiers()).enterable_cells, 3);  // counted up to the cap
+  EXPECT_EQ(pocket(worth.frontiers()).status, FrontierStatus::Chosen);
+  c.min_gain = 0.05;  // 5 cells: it is not, though its disc holds more Unknown than that
+  FrontierExplorer small(c);
+  ASSERT_EQ(small.update(map, pose, 0.0).action, Action::Done);
+  EXPECT_EQ(small.end().reason, EndReason::Explored);
+  const Frontier p = pocket(small.frontiers());
+  EXPECT_EQ(p.enterable_cells, 4);
+  EXPECT_GE(p.gain, 0.1);  // the pocket and the band in sight: the disc alone would choose it
+  EXPECT_EQ(p.status, FrontierStatus::TooSmall);
+  EXPECT_EQ(small.end().enclosed_frontiers, 1);  // the band
+  // Without the test the disc's count decides: the pocket is chosen.
+  c.enclosed_test = 0;
+  FrontierExplorer old(c);
+  EXPECT_EQ(old.update(map, pose, 0.0).action, Action::Goal);
+}
+
 TEST(FrontierBlacklist, AGoalThatAlwaysFailsEndsStuckNotInALoop) {
   FrontierExplorerConfig c = exact_config();
   c.max_goal_attempts = 2;

@@ -55,6 +55,8 @@ const char* status_name(explore::FrontierStatus s) {
       return "given_up";
     case explore::FrontierStatus::TooSmall:
       return "too_small";
+    case explore::FrontierStatus::Enclosed:
+      return "enclosed";
   }
   return "?";
 }
