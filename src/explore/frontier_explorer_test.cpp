@@ -553,7 +553,7 @@ FrontierExplorerConfig enclosed_config() {
   FrontierExplorerConfig c = exact_config();
   c.robot_radius_m = 0.15;
   c.inflation_radius_m = 0.2;
-  c.goal_fallback_radius_m = 0.3;  // 3 cells: a frontier behind a gap still gets a goal
+  c.goal_fallback_radius_m = 0.35;  // 3 cells: a frontier behind a gap still gets a goal
   return c;
 }
 
