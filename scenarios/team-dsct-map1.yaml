@@ -24,6 +24,9 @@ behaviour:
     sensor_range_m: 1.2
     follow_route: 1
     retire_radius_m: 0.3
+    # Off for the ToF ring, as in explore-frontier-tof-map1.yaml (docs/exploration.md, "Enclosed
+    # unknown"): on, the team mission's (team-dsct-mission-map1.yaml) merged-map T90 was 140 s against 54 s.
+    enclosed_test: 0
   estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
   navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}
