@@ -1082,10 +1082,11 @@ TEST(FrontierConfig, BadValuesNameFileLineAndKey) {
   EXPECT_NE(e.find("scen.yaml:2"), std::string::npos) << e;
   e = error_of("kind: frontier\nmin_frontier_length_m: abc\n");
   EXPECT_NE(e.find("scen.yaml:2"), std::string::npos) << e;
-  // The ToF ring's keys (follow_route, looking at the frontier on arrival).
+  // The ToF ring's keys (follow_route, looking at the frontier on arrival), the enclosed test.
   for (const char* bad :
        {"follow_route: 2", "follow_route: -1", "look_at_frontier_rad: -0.1",
-        "look_at_frontier_rad: 4", "look_wheel_speed_rad_s: 0", "look_timeout_s: -1"}) {
+        "look_at_frontier_rad: 4", "look_wheel_speed_rad_s: 0", "look_timeout_s: -1",
+        "enclosed_test: 2", "enclosed_test: -1", "enclosed_test: yes"}) {
     e = error_of(std::string("kind: frontier\n") + bad + "\n");
     EXPECT_NE(e.find("scen.yaml:2"), std::string::npos) << bad << ": " << e;
     const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
