@@ -7,7 +7,6 @@
 #include "core/angle.hpp"
 #include "core/rng.hpp"
 #include "sim/box2d_world.hpp"
-#include "sim/grid_axis.hpp"
 #include "sim/ray_caster.hpp"
 #include "world/load_world.hpp"
 
@@ -62,28 +61,6 @@ void BM_Box2dRayCast(benchmark::State& state) {
   state.counters["rays"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Box2dRayCast);
-
-// The cell index of a ray's origin, as the ray caster took it before (a division) and now
-// (GridAxis::index: a multiplication and guard tests, the division only near an edge). Each
-// index feeds the next coordinate, as the index feeds the rest of a cast (latency, not
-// throughput, is what a cast pays).
-template <bool kExact>
-void BM_GridAxisIndex(benchmark::State& state) {
-  const sim::GridAxis axis(-3.47, 0.25, 28);
-  std::vector<double> xs;
-  Rng rng(5);
-  for (int i = 0; i < 4096; ++i) xs.push_back(rng.uniform(-3.4, 3.4));
-  std::size_t i = 0;
-  int carry = 0;
-  for (auto _ : state) {
-    const double x = xs[i] + carry * 1e-300;  // depends on the previous index
-    carry = kExact ? axis.index_exact(x) : axis.index(x);
-    benchmark::DoNotOptimize(carry);
-    i = (i + 1) & 4095;
-  }
-}
-BENCHMARK(BM_GridAxisIndex<true>)->Name("BM_GridAxisIndexDivision");
-BENCHMARK(BM_GridAxisIndex<false>)->Name("BM_GridAxisIndexGuarded");
 
 }  // namespace
 }  // namespace swarmmap::bench

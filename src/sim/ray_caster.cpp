@@ -35,12 +35,11 @@ bool ray_circle(Vec2 o, Vec2 d, Vec2 c, double r, double& t) {
 
 // floor((x - origin) / cell) clamped to the grid; the clamp is done on the double, so the
 // truncating cast equals the floor (the quotient is >= 0 then) and never overflows.
-// (GridAxis::index gives that value, usually without the division.)
 int RayCaster::cell_x(double x) const {
-  return gx_.index(x);
+  return static_cast<int>(std::clamp((x - origin_.x) / cell_, 0.0, nx_ - 1.0));
 }
 int RayCaster::cell_y(double y) const {
-  return gy_.index(y);
+  return static_cast<int>(std::clamp((y - origin_.y) / cell_, 0.0, ny_ - 1.0));
 }
 
 RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cell_(cell_m) {
@@ -53,8 +52,6 @@ RayCaster::RayCaster(const StaticGeometry& g, double cell_m) : geometry_(g), cel
   nx_ = std::max(1, static_cast<int>(std::ceil(w / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil(h / cell_)));
   far_corner_ = origin_ + Vec2{nx_ * cell_, ny_ * cell_};
-  gx_ = GridAxis(origin_.x, cell_, nx_);
-  gy_ = GridAxis(origin_.y, cell_, ny_);
   if (g.segments().size() > kIndexMask)
     throw Error(fmt::format("{} obstacle edges are more than the ray caster's limit of {}",
                             g.segments().size(), kIndexMask));
@@ -226,9 +223,8 @@ bool RayCaster::cast(double ox, double oy, double dx, double dy, double max_rang
   int ix = cell_x(p.x), iy = cell_y(p.y);
   const int sx = d.x > 0 ? 1 : -1, sy = d.y > 0 ? 1 : -1;
   const std::ptrdiff_t step_y = sy > 0 ? nx_ : -nx_;
-  // gx_.edge(i) is origin_.x + i * cell_, read from a table (the same double).
-  double tmx = d.x != 0.0 ? (gx_.edge(ix + (sx > 0)) - o.x) / d.x : kInf;
-  double tmy = d.y != 0.0 ? (gy_.edge(iy + (sy > 0)) - o.y) / d.y : kInf;
+  double tmx = d.x != 0.0 ? (origin_.x + (ix + (sx > 0)) * cell_ - o.x) / d.x : kInf;
+  double tmy = d.y != 0.0 ? (origin_.y + (iy + (sy > 0)) * cell_ - o.y) / d.y : kInf;
   const double tdx = d.x != 0.0 ? cell_ / std::abs(d.x) : kInf;
   const double tdy = d.y != 0.0 ? cell_ / std::abs(d.y) : kInf;
 

@@ -12,7 +12,6 @@
 #include <span>
 #include <vector>
 
-#include "sim/grid_axis.hpp"
 #include "sim/static_geometry.hpp"
 
 namespace swarmmap::sim {
@@ -66,7 +65,6 @@ class RayCaster {
   Vec2 origin_;      ///< lower-left corner of the grid (m)
   Vec2 far_corner_;  ///< upper-right corner of the grid (m)
   int nx_ = 1, ny_ = 1;
-  GridAxis gx_, gy_;  ///< the same grid per axis: cell indices and edges without a division
   // Per cell, one 16-byte record: static items [begin, circles) are segment indices and
   // [circles, end) circle indices into static_items_; robot_head is the cell's first robot
   // entry or -1. A ray reads one record per cell visited.
