@@ -3,25 +3,16 @@
 // to reset (a cell whose stamp is older than the query's is unseen). Unweighted searches also
 // keep g exactly as (straight, diagonal) move counts, g = straight + sqrt2 * diagonal computed
 // afresh each time: equal path costs then give bit-equal doubles, so ties on f are real ties and
-// the tie-break below works. Open list: a binary min-heap of (f, g, cell) ordered by f, then
-// larger g (deeper nodes first on ties, which saves many expansions on octile grids), in front
-// of which sits a LIFO stack for entries whose f equals the f just popped: with a consistent
-// heuristic no open entry has a smaller f, so they may be expanded next in any order without
-// touching the heap (O(1) instead of O(log n); on octile grids most successors tie on f). The
-// stack is last-in first-out, so the deepest tied node comes first, as the tie-break wants.
+// the open list's tie-break (open_heap.hpp) works.
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
-namespace swarmmap::planning {
+#include "planning/open_heap.hpp"
 
-struct OpenEntry {
-  double f;
-  float g;             ///< only breaks ties
-  std::uint32_t cell;  ///< padded cell index (JPS: index into its node pool)
-};
+namespace swarmmap::planning {
 
 struct CellState {
   double g;
@@ -29,64 +20,6 @@ struct CellState {
   std::uint32_t stamp;
   std::uint32_t straight;  ///< axis moves on the best path so far (unweighted searches)
   std::uint32_t diagonal;  ///< diagonal moves on it
-};
-
-class OpenList {
- public:
-  void clear() { heap_.clear(), tied_.clear(); }
-  bool empty() const { return heap_.empty() && tied_.empty(); }
-  std::size_t size() const { return heap_.size() + tied_.size(); }
-  /// An entry whose f equals the f of the entry last popped (the current minimum).
-  void push_tied(OpenEntry e) { tied_.push_back(e); }
-  /// push_tied when e.f == current_f (exact: the callers' f values are exact sums), else push.
-  void push(OpenEntry e, double current_f) {
-    if (e.f == current_f)
-      tied_.push_back(e);
-    else
-      push(e);
-  }
-  void push(OpenEntry e) {
-    heap_.push_back(e);
-    std::size_t i = heap_.size() - 1;
-    while (i > 0) {
-      const std::size_t p = (i - 1) / 2;
-      if (!before(e, heap_[p])) break;
-      heap_[i] = heap_[p];
-      i = p;
-    }
-    heap_[i] = e;
-  }
-  OpenEntry pop() {
-    if (!tied_.empty()) {
-      const OpenEntry e = tied_.back();
-      tied_.pop_back();
-      return e;
-    }
-    const OpenEntry top = heap_.front();
-    const OpenEntry last = heap_.back();
-    heap_.pop_back();
-    const std::size_t n = heap_.size();
-    if (n > 0) {
-      std::size_t i = 0;
-      for (;;) {
-        std::size_t c = 2 * i + 1;
-        if (c >= n) break;
-        if (c + 1 < n && before(heap_[c + 1], heap_[c])) ++c;
-        if (!before(heap_[c], last)) break;
-        heap_[i] = heap_[c];
-        i = c;
-      }
-      heap_[i] = last;
-    }
-    return top;
-  }
-
- private:
-  static bool before(const OpenEntry& a, const OpenEntry& b) {
-    return a.f < b.f || (a.f == b.f && a.g > b.g);
-  }
-  std::vector<OpenEntry> heap_;
-  std::vector<OpenEntry> tied_;
 };
 
 class SearchBuffers {
