@@ -106,10 +106,11 @@ TEST(JumpDistances, SameSearchesAsOnlineJps) {
   }
 }
 
-TEST(JumpDistances, AutoModeBuildsTheWholeTableOnlyOnSmallMaps) {
-  // 254 x 254 pads to 256 x 256 = kAutoTableCells cells: the table; 255 x 255 one more row and
-  // column: bit-row scans for straight jumps, the diagonal table for diagonal ones. Both answer
-  // the same query with the same path.
+TEST(JumpDistances, AutoModeBuildsTheWholeTableExceptOnLargeMapsWithoutDiagonals) {
+  // 254 x 254 pads to 256 x 256 = kAutoTableCells cells: the table. 255 x 255 one more row and
+  // column: the table too, since every free cell has a diagonal move. A serpentine of one-cell
+  // corridors of the same size has none: bit-row scans for straight jumps, the diagonal table
+  // for diagonal ones. Each answers as the online scans do.
   const GridMap small(Grid<std::uint8_t>(254, 254, 0)), large(Grid<std::uint8_t>(255, 255, 0));
   ASSERT_EQ(small.padded_size(), kAutoTableCells);
   JumpPointSearch a(small), b(large);
@@ -118,10 +119,26 @@ TEST(JumpDistances, AutoModeBuildsTheWholeTableOnlyOnSmallMaps) {
   q.goal = {200, 17};
   const PlanResult ra = a.solve(q), rb = b.solve(q);
   EXPECT_EQ(a.mode(), JumpMode::Precomputed);
-  EXPECT_EQ(b.mode(), JumpMode::DiagonalTable);
+  EXPECT_EQ(b.mode(), JumpMode::Precomputed);
   ASSERT_EQ(ra.status, PlanStatus::Exact);
   EXPECT_EQ(ra.path, rb.path);
   EXPECT_NEAR(ra.stats.length_cells, 185 + 12 * std::numbers::sqrt2, 1e-9);  // octile
+
+  // Free rows at even y; each odd row blocked but for one opening, at alternating ends.
+  Grid<std::uint8_t> snake(255, 255, 0);
+  for (int y = 1; y < 255; y += 2)
+    for (int x = 0; x < 255; ++x) snake(x, y) = x == ((y / 2) % 2 == 0 ? 254 : 0) ? 0 : 1;
+  const GridMap maze(snake);
+  JumpPointSearch c(maze), online(maze, JumpMode::Online);
+  q.start = {0, 0};
+  q.goal = {10, 6};
+  const PlanResult rc = c.solve(q), ro = online.solve(q);
+  EXPECT_EQ(c.mode(), JumpMode::DiagonalTable);
+  ASSERT_EQ(rc.status, PlanStatus::Exact);
+  EXPECT_EQ(rc.path, ro.path);
+  EXPECT_EQ(rc.stats.expansions, ro.stats.expansions);
+  // Three full rows and a half, then the openings' steps: 3 x 254 + 244 along, 6 up.
+  EXPECT_NEAR(rc.stats.length_cells, 3 * 254 + 244 + 6, 1e-9);
 }
 
 // Moving AI .map body: '.', 'G' and 'S' passable, anything else blocked (planning must not

@@ -13,17 +13,40 @@ constexpr std::uint32_t kNone = 0;  // padded index 0 is a border cell, never a 
 int sign(int v) {
   return (v > 0) - (v < 0);
 }
+// Whether JumpMode::Auto takes the whole JPS+ table on a map larger than kAutoTableCells: when
+// at least kAutoDiagonalShare of the free cells have a diagonal move (its cell and both side
+// cells free). Maps of rooms and open areas (and random512-10-0: 0.97) have one from almost
+// every cell; a maze of one-cell corridors (maze512-1-0: 0.0) from none, and there the whole
+// table's straight entries miss the cache where the bit-row scans do not (docs/planning.md).
+constexpr double kAutoDiagonalShare = 0.5;
+bool mostly_diagonal(const GridMap& map) {
+  const std::uint8_t* P = map.free_cells();
+  const int W = map.stride(), rows = map.height() + 2;
+  std::size_t free = 0, diagonal = 0;
+  for (int y = 1; y + 1 < rows; ++y)
+    for (int x = 1; x + 1 < W; ++x) {
+      const std::size_t c = static_cast<std::size_t>(y) * W + x;
+      if (!P[c]) continue;
+      ++free;
+      const bool e = P[c + 1], w = P[c - 1], n = P[c + W], s = P[c - W];
+      diagonal += (e && n && P[c + 1 + W]) || (w && n && P[c - 1 + W]) ||
+                  (e && s && P[c + 1 - W]) || (w && s && P[c - 1 - W]);
+    }
+  return free > 0 && static_cast<double>(diagonal) >= kAutoDiagonalShare * static_cast<double>(free);
+}
 }  // namespace
 
 JumpPointSearch::JumpPointSearch(const GridMap& map, JumpMode mode)
     : map_(&map),
       fallback_(map),
       want_table_((mode == JumpMode::Precomputed ||
-                   (mode == JumpMode::Auto && map.padded_size() <= kAutoTableCells)) &&
+                   (mode == JumpMode::Auto &&
+                    (map.padded_size() <= kAutoTableCells || mostly_diagonal(map)))) &&
                   map.stride() <= JumpDistances::kMaxSide &&
                   map.height() + 2 <= JumpDistances::kMaxSide),
       want_diagonal_((mode == JumpMode::DiagonalTable ||
-                      (mode == JumpMode::Auto && map.padded_size() > kAutoTableCells)) &&
+                      (mode == JumpMode::Auto && map.padded_size() > kAutoTableCells &&
+                       !mostly_diagonal(map))) &&
                      map.stride() <= JumpDistances::kMaxSide &&
                      map.height() + 2 <= JumpDistances::kMaxSide),
       stride_(map.stride()),

@@ -10,9 +10,10 @@
 // four straight directions is an eastward scan on one of them. JumpMode::Precomputed replaces
 // both scans with JPS+ table lookups (jump_distances.hpp), built once per map on the first query
 // and reused by every later one; the jump points, hence paths and expansions, are the same as
-// the online scans'. JumpMode::Auto (the default) takes the table only on maps small enough for
-// it to stay in cache, where it is the faster; on larger maps it keeps only the table's diagonal
-// half (JumpMode::DiagonalTable) and scans straight jumps (docs/planning.md has the
+// the online scans'. JumpMode::Auto (the default) takes the table on maps small enough for it
+// to stay in cache and on larger maps where most free cells have a diagonal move (rooms, open
+// areas, scattered obstacles); on larger maps of narrow corridors it keeps only the table's
+// diagonal half (JumpMode::DiagonalTable) and scans straight jumps (docs/planning.md has the
 // measurements).
 // One addition to the published algorithm, in both modes: a diagonal jump that stops at a cell
 // because a straight jump from there reaches the goal generates the goal too (with that cell as
@@ -43,16 +44,20 @@ enum class JumpMode {
   /// Straight jumps by bit-row scans, diagonal jumps from the four diagonal JPS+ distances
   /// (8 bytes per cell; falls back to Online as Precomputed does)
   DiagonalTable,
-  Auto,  ///< Precomputed on maps of at most kAutoTableCells padded cells, else DiagonalTable
+  /// Precomputed on maps of at most kAutoTableCells padded cells and on larger ones where at
+  /// least half the free cells have a diagonal move, else DiagonalTable
+  Auto,
 };
 
-/// Largest padded map (cells) on which JumpMode::Auto builds the JPS+ table: 16 bytes per cell,
-/// so 1 MiB, the L2 cache of this kind of core. On the 49 x 49 arena the table makes JPS about
-/// 2.7x faster than the bit-row scans; on the 512 x 512 Moving AI maps (a 4 MiB table) the
-/// scans over bit rows (0.5 byte per cell in all) are as fast on random512-10-0 and about 1.5x
-/// faster on maze512-1-0, whose lookups miss the cache. Larger maps keep the scans for straight
-/// jumps but look diagonal jumps up (JumpMode::DiagonalTable): an online diagonal jump makes two
-/// straight scans per step, which dominates on maps of rooms and open areas.
+/// Largest padded map (cells) on which JumpMode::Auto always builds the JPS+ table: 16 bytes per
+/// cell, so 1 MiB, the L2 cache of this kind of core. On the 49 x 49 arena the table makes JPS
+/// about 2.7x faster than the bit-row scans. On larger maps Auto takes the whole table too when
+/// at least half the free cells have a diagonal move (rooms64 1.3x, open 1.6x, random512-10-0
+/// 1.1x faster than the diagonal half, 2026-12-17), but not on a maze of one-cell corridors
+/// (maze512-1-0, no diagonal move anywhere): there the table's lookups miss the cache and were
+/// 1.35x slower than the bit-row scans (0.5 byte per cell in all), so it keeps the scans for
+/// straight jumps and looks diagonal jumps up (JumpMode::DiagonalTable). The table is built
+/// whole in both cases (the diagonal half is derived from it), so the choice costs no build time.
 inline constexpr std::size_t kAutoTableCells = 65536;
 
 class JumpPointSearch {
