@@ -646,11 +646,19 @@ void FrontierExplorer::fail_goal(double t_s, bool stalled) {
   has_goal_ = false;
 }
 
-void FrontierExplorer::set_team_targets(std::vector<Vec2> targets_m, double radius_m) {
+void FrontierExplorer::set_team_targets(std::vector<Vec2> targets_m, double radius_m,
+                                        double release_utility) {
   if (targets_m == team_targets_m_ && radius_m == team_radius_m_) return;
   team_targets_m_ = std::move(targets_m);
   team_radius_m_ = radius_m > 0 ? radius_m : config_.sensor_range_m;
-  force_full_choice_ = true;
+  if (release_utility > 1.0 || !has_goal_ || team_utility(goal_m_) < release_utility)
+    force_full_choice_ = true;
+}
+
+double FrontierExplorer::team_utility(const Vec2& p) const {
+  double u = 1.0;
+  for (const Vec2& t : team_targets_m_) u -= std::max(0.0, 1.0 - (p - t).norm() / team_radius_m_);
+  return std::max(0.0, u);
 }
 
 void FrontierExplorer::report_goal_failed(double t_s, const std::string& why) {
@@ -810,10 +818,7 @@ void FrontierExplorer::evaluate(bool have_start, bool exhaustive, double bound_c
                                           config_.sensor_range_m / cell) *
                        cell * cell
                  : f.size_cells * cell;
-    f.utility = 1.0;
-    for (const Vec2& t : team_targets_m_)
-      f.utility -= std::max(0.0, 1.0 - (f.goal_m - t).norm() / team_radius_m_);
-    f.utility = std::max(0.0, f.utility);
+    f.utility = team_utility(f.goal_m);
     f.score = config_.gain_scale * f.gain * f.utility - config_.potential_scale * f.path_cost_m;
     f.status = f.gain < config_.min_gain ? FrontierStatus::TooSmall : FrontierStatus::Candidate;
   }

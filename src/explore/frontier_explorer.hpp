@@ -166,8 +166,19 @@ class FrontierExplorer {
   /// Targets teammates are heading to (m, map frame), for coordinated exploration (Burgard et
   /// al. 2005): a frontier's gain is scaled by its utility max(0, 1 - sum_t P(|goal - t|)),
   /// P(d) = max(0, 1 - d / radius_m) (radius_m: the sensor range, say), so robots spread out.
-  /// Changing them forces a full choice at the next update. An empty list turns it off.
-  void set_team_targets(std::vector<Vec2> targets_m, double radius_m);
+  /// Changing them forces a full choice at the next update when the current goal's utility
+  /// under the new targets is below release_utility (above 1, the default: always); otherwise
+  /// the goal is kept and the new discount counts from the next full choice (hysteresis: a
+  /// teammate's new plan does not pull a robot off a goal nobody else is heading to). An empty
+  /// list turns it off.
+  void set_team_targets(std::vector<Vec2> targets_m, double radius_m,
+                        double release_utility = 2.0);
+  /// The goal being driven to (m, map frame), if any.
+  std::optional<Vec2> current_goal() const {
+    return has_goal_ ? std::optional<Vec2>(goal_m_) : std::nullopt;
+  }
+  /// The team utility of a point under the current teammates' targets, in [0, 1].
+  double team_utility(const Vec2& p) const;
 
   /// The navigator could not follow the route to the current goal: blacklist it and choose
   /// anew at the next update.

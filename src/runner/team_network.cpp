@@ -132,7 +132,8 @@ std::vector<team::CoordinationEvent> TeamNetwork::take_coordination_events(int r
 
 namespace {
 // A robot's report: where it is and its explorer's reachable frontiers of the last choice
-// (common frame), the best first by the explorer's own score without the team discount.
+// (common frame): its current goal first (the allocation's hysteresis keeps it on it), then
+// the best first by the explorer's own score without the team discount.
 team::RobotFrontiers report_of(const agent::Agent& a, const explore::FrontierExplorer& fe,
                                Vec2 offset, std::size_t max_candidates) {
   team::RobotFrontiers r;
@@ -148,6 +149,14 @@ team::RobotFrontiers report_of(const agent::Agent& a, const explore::FrontierExp
   }
   std::stable_sort(scored.begin(), scored.end(),
                    [](const auto& x, const auto& y) { return x.first > y.first; });
+  if (const std::optional<Vec2> goal = fe.current_goal()) {
+    auto cur = scored.end();
+    double best = fe.config().blacklist_radius_m;
+    for (auto it = scored.begin(); it != scored.end(); ++it)
+      if (const double d = (it->second.position_m - offset - *goal).norm(); d <= best)
+        best = d, cur = it;
+    if (cur != scored.end()) std::rotate(scored.begin(), cur, cur + 1);
+  }
   for (std::size_t i = 0; i < scored.size() && i < max_candidates; ++i)
     r.candidates.push_back(scored[i].second);
   return r;
@@ -178,7 +187,15 @@ std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t, agent::
       if (!same) {
         was = others;
         applied_on_[robot] = fc.coordinated();
-        fe.set_team_targets(std::move(others), discount_radius_[robot]);
+        // The master gave this robot its current goal (the hysteresis keeps it, even close to
+        // a teammate's): no new choice. Otherwise it chooses again when a teammate's target
+        // discounts the goal below release_utility (the master gave that place away).
+        double release = fc.config().release_utility;
+        if (const std::optional<Vec2> goal = fe.current_goal();
+            goal && !fc.own_targets().empty() &&
+            (fc.own_targets().front() - off - *goal).norm() <= fe.config().blacklist_radius_m)
+          release = 0.0;
+        fe.set_team_targets(std::move(others), discount_radius_[robot], release);
       }
     }
   }

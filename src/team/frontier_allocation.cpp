@@ -36,14 +36,19 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
   if (c.targets_per_robot < 1)
     throw Error(
         fmt::format("frontier allocation: targets_per_robot {} must be >= 1", c.targets_per_robot));
+  if (!(c.keep_bonus_m2 >= 0.0) || !std::isfinite(c.keep_bonus_m2))
+    throw Error(
+        fmt::format("frontier allocation: keep_bonus_m2 {} must be >= 0", c.keep_bonus_m2));
   if (!(c.merge_radius_m >= 0.0))
     throw Error(
         fmt::format("frontier allocation: merge_radius_m {} must be >= 0", c.merge_radius_m));
 
   // One pool of targets: the same frontier reported by two robots is one target.
   std::vector<Pooled> pool;
-  for (const RobotFrontiers& r : reports)
-    for (const FrontierCandidate& f : r.candidates) {
+  std::vector<int> current(reports.size(), -1);  ///< pooled index of each robot's current goal
+  for (std::size_t ri = 0; ri < reports.size(); ++ri)
+    for (const FrontierCandidate& f : reports[ri].candidates) {
+      const RobotFrontiers& r = reports[ri];
       if (!(f.gain_m2 > 0.0)) continue;
       auto same = std::find_if(pool.begin(), pool.end(), [&](const Pooled& q) {
         return (q.p - f.position_m).norm() <= c.merge_radius_m;
@@ -55,6 +60,7 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
       same->gain = std::max(same->gain, f.gain_m2);
       auto [it, fresh] = same->path_cost.emplace(r.robot, f.path_cost_m);
       if (!fresh) it->second = std::min(it->second, f.path_cost_m);
+      if (&f == &r.candidates.front()) current[ri] = static_cast<int>(same - pool.begin());
     }
 
   const std::size_t n = reports.size();
@@ -81,7 +87,9 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
         if (out[i].targets_m.empty())
           if (auto it = pool[t].path_cost.find(reports[i].robot); it != pool[t].path_cost.end())
             v = it->second;
-        const double score = u - c.beta * v;
+        double score = u - c.beta * v;
+        if (out[i].targets_m.empty() && current[i] == static_cast<int>(t))
+          score += c.keep_bonus_m2;
         if (best_i < 0 || score > best) {
           best = score;
           best_i = static_cast<int>(i);

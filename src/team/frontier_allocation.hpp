@@ -10,6 +10,10 @@
 //   - after t is assigned, every candidate t' loses U_t' * P(|t - t'|), the probability that t'
 //     is seen from t, with Burgard et al.'s linear model P(d) = max(0, 1 - d / sensor_range);
 //   - until every robot has targets_per_robot targets or no candidate has utility left.
+// Hysteresis (so that assignments stick across allocations): a robot's first reported
+// candidate is its current goal (or, without one, its own best choice); for the robot's first
+// target that candidate scores keep_bonus_m2 more, so the robot keeps it unless another target
+// is better by more than that, or a teammate's claim discounted it first.
 // A robot's several targets are then put in visiting order by the Ant Colony System tour
 // planner (planning/ant_colony_tsp.hpp, Dorigo & Gambardella 1997), an open route from the
 // robot over straight-line distances. Everything is in the common frame (m); deterministic.
@@ -33,6 +37,7 @@ struct FrontierCandidate {
 struct RobotFrontiers {
   int robot = -1;
   Vec2 position_m;  ///< its estimated position (common frame, m)
+  /// The first is the robot's current goal (or its own best choice without one).
   std::vector<FrontierCandidate> candidates;
 };
 
@@ -40,6 +45,9 @@ struct FrontierAllocationConfig {
   double sensor_range_m = 1.2;  ///< P(d) falls to 0 at this distance (m)
   double beta = 1.0;            ///< cost weight against gain (m^2 per m), Burgard et al.'s beta
   int targets_per_robot = 3;    ///< targets assigned per robot (>= 1)
+  /// Added to the score of a robot's first reported candidate (its current goal) for its
+  /// first target (m^2; 0: no hysteresis, Burgard et al.'s plain rule).
+  double keep_bonus_m2 = 0.0;  // team.coordination sets 10 (docs/team.md)
   /// Candidates closer than this are one frontier seen by two robots (m); the first reported
   /// (smaller robot id) is kept, with the other's path cost remembered for that robot.
   double merge_radius_m = 0.1;

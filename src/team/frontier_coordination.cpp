@@ -40,6 +40,15 @@ const ConfigTable<FrontierCoordinationConfig>& coordination_config_table() {
         .number(
             "beta", [](auto& c) -> auto& { return c.allocation.beta; }, 0.0, 1000.0,
             "path cost weight against gain (m^2 per m; Burgard et al. 2005's beta)")
+        .number(
+            "keep_bonus_m2", [](auto& c) -> auto& { return c.allocation.keep_bonus_m2; }, 0.0,
+            1000.0,
+            "hysteresis: a robot's current goal scores this much more for its first target, so "
+            "it keeps it unless another is better by more (m^2; 0: Burgard et al.'s plain rule)")
+        .number(
+            "release_utility", [](auto& c) -> auto& { return c.release_utility; }, 0.0, 2.0,
+            "a new assignment makes a robot choose again only when its current goal's utility "
+            "under the teammates' targets falls below this (above 1: at every new assignment)")
         .integer(
             "max_candidates", [](auto& c) -> auto& { return c.max_candidates; }, 1, 255,
             "frontiers a member reports (the best first; a 250-byte packet carries 18)");
@@ -91,9 +100,20 @@ void FrontierCoordinator::apply(const FrontierAssignment& a, int from_master, do
   from_master_ = from_master;
   term_ = a.term;
   received_s_ = now_s;
+  // Own: every target, in visiting order. Others: each teammate's first target only, where it
+  // is heading now; its later ones are plans the next allocation may change, and discounting
+  // around all of them leaves a 5-robot team on a 5 m map with no utility anywhere (12 targets
+  // with a 1.2 m reach), so every robot went to its nearest frontier, the same for neighbours.
   std::vector<Vec2> own, others;
-  for (const AssignedTarget& t : a.targets)
-    (t.robot == id_ ? own : others).push_back(from_mm(t.x_mm, t.y_mm));
+  std::vector<int> seen;
+  for (const AssignedTarget& t : a.targets) {
+    if (t.robot == id_) {
+      own.push_back(from_mm(t.x_mm, t.y_mm));
+    } else if (std::find(seen.begin(), seen.end(), t.robot) == seen.end()) {
+      seen.push_back(t.robot);
+      others.push_back(from_mm(t.x_mm, t.y_mm));
+    }
+  }
   if (own != own_ || others != others_ || !coordinated_) ++version_;
   own_ = std::move(own);
   others_ = std::move(others);

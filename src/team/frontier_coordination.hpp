@@ -6,7 +6,9 @@
 //   (team/frontier_allocation.hpp: Burgard et al. 2005's utility discount, ACS visiting order)
 //   and broadcasts them as one FrontierAssignment;
 // - each robot then knows its own targets and the others': its explorer steers clear of the
-//   others' (the same discount, explore::FrontierExplorer::set_team_targets).
+//   others' (the same discount, explore::FrontierExplorer::set_team_targets) around each
+//   teammate's first target (where it is heading), and keeps its own goal while a teammate's
+//   target does not discount that goal's utility below release_utility.
 // If the master is lost: an assignment is valid only from the robot's current master, of its
 // term, and for stale_after_s; without one the robot explores on its own (its own frontier
 // choice on its view of the fused map) until a new master answers and allocates again.
@@ -29,8 +31,17 @@ struct FrontierCoordinationConfig {
   double period_s = 1.0;       ///< reports and allocations this often (s)
   double stale_after_s = 3.0;  ///< an assignment or report older than this is not used (s)
   int max_candidates = 12;     ///< frontiers reported per robot (best first; the packet may cap)
+  /// A new assignment forces a robot's explorer to choose again only when its current goal's
+  /// utility (1 - the teammates' discount) falls below this; above 1: always (as before).
+  double release_utility = 0.5;
   std::size_t packet_bytes = kEspNowPacketBytes;  ///< the link's largest packet (bytes)
-  FrontierAllocationConfig allocation;
+  FrontierAllocationConfig allocation = [] {
+    FrontierAllocationConfig a;
+    // More than any gain (the whole 1.2 m disc unknown is 4.5 m^2): a robot's current goal
+    // stays its first target unless a teammate with a better claim took it.
+    a.keep_bonus_m2 = 10.0;
+    return a;
+  }();
 };
 
 /// The keys of `team.coordination` (scenarios; docs/team.md's table comes from it). The
@@ -70,13 +81,14 @@ class FrontierCoordinator {
   bool due(double now_s) const { return now_s >= next_s_; }
   /// Whether a valid assignment is held (see above): the robot explores coordinated.
   bool coordinated() const { return coordinated_; }
-  /// This robot's targets (visiting order) and every other robot's, common frame (m); both
-  /// empty when not coordinated.
+  /// This robot's targets (visiting order), and each other robot's first target, common frame
+  /// (m); both empty when not coordinated.
   const std::vector<Vec2>& own_targets() const { return own_; }
   const std::vector<Vec2>& others_targets() const { return others_; }
   /// Bumped whenever own or others' targets change.
   std::uint64_t version() const { return version_; }
   const FrontierCoordinationStats& stats() const { return stats_; }
+  const FrontierCoordinationConfig& config() const { return cfg_; }
   std::vector<CoordinationEvent> take_events() { return std::exchange(events_, {}); }
 
  private:

@@ -70,11 +70,15 @@ TEST(FrontierCoordination, TheMasterAssignsEveryRobotItsOwnFrontierOverTheRadio)
     EXPECT_NEAR(first.x, team.offsets[i].x, 1e-3);
     EXPECT_NEAR(first.y, 1.0, 1e-3);
   }
-  // Every target once: 3 ahead + the shared one = 4 targets, and each robot knows the others'.
+  // Every target once: 3 ahead + the shared one = 4 targets. Each robot knows where each
+  // teammate is heading: its first target (robot 1: robots 0's and 2's, 1 m ahead of them).
   std::size_t total = 0;
   for (int i = 0; i < Team::kRobots; ++i) total += team.coord[i]->own_targets().size();
   EXPECT_EQ(total, 4u);
-  EXPECT_EQ(team.coord[1]->own_targets().size() + team.coord[1]->others_targets().size(), 4u);
+  const std::vector<Vec2>& others = team.coord[1]->others_targets();
+  ASSERT_EQ(others.size(), 2u);
+  for (const Vec2& p : others) EXPECT_NEAR(p.y, 1.0, 1e-3);
+  EXPECT_NEAR(others[0].x + others[1].x, 3.0, 1e-3);
   EXPECT_GT(team.coord[1]->stats().reports_sent, 0);
   EXPECT_GT(team.coord[0]->stats().reports_received, 0);
   EXPECT_GT(team.coord[2]->stats().assignments_received, 0);
@@ -109,10 +113,11 @@ TEST(FrontierCoordination, WithoutAMasterRobotsExploreAloneUntilTheNewMasterAllo
   EXPECT_TRUE(team.coord[2]->coordinated());
   EXPECT_EQ(team.coord[2]->stats().fallbacks, 1);
   // Robot 0 is gone and its report with it: its frontier (0, 1) is nobody's target now; 1 and 2
-  // share the other three.
+  // share the other three (robot 2 sees its own and robot 1's first).
+  EXPECT_EQ(team.coord[1]->own_targets().size() + team.coord[2]->own_targets().size(), 3u);
   std::vector<Vec2> all = team.coord[2]->own_targets();
   for (const Vec2& p : team.coord[2]->others_targets()) all.push_back(p);
-  EXPECT_EQ(all.size(), 3u);
+  EXPECT_EQ(all.size(), team.coord[2]->own_targets().size() + 1);
   for (const Vec2& p : all) EXPECT_GT((p - Vec2{0.0, 1.0}).norm(), 0.5);
   const std::vector<CoordinationEvent> ev = team.coord[2]->take_events();
   ASSERT_GE(ev.size(), 3u);
