@@ -838,6 +838,31 @@ TEST(FrontierChoice, TeamTargetsDiscountTheUtilityAroundThem) {
   EXPECT_NEAR(ex.frontiers()[0].utility, 1.0, 1e-12);
 }
 
+TEST(FrontierChoice, ANewTeamTargetReleasesTheGoalOnlyBelowTheReleaseUtility) {
+  // The map above: the robot heads west (0.25). A teammate's target at the east goal leaves
+  // the west goal a utility of 1 - (1 - 0.6 / 1.2) = 0.5 >= 0.4: the goal is kept, no choice
+  // is forced. A target at the west goal (utility 0 < 0.4) forces one: east wins.
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid({"###########", "#?.......?#", "###########"});
+  const Pose2 pose(centre(map, 5, 1), 0.0);
+  auto d = ex.update(map, pose, 0.0);
+  ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  ASSERT_TRUE(ex.current_goal().has_value());
+  ex.set_team_targets({centre(map, 8, 1)}, 1.2, 0.4);
+  EXPECT_NEAR(ex.team_utility(*ex.current_goal()), 0.5, 1e-12);
+  EXPECT_FALSE(ex.wants_map(pose, 0.1));
+  d = ex.update(map, pose, 0.1);
+  EXPECT_FALSE(d.new_goal);
+  EXPECT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  ex.set_team_targets({centre(map, 2, 1)}, 1.2, 0.4);
+  EXPECT_TRUE(ex.wants_map(pose, 0.2));
+  d = ex.update(map, pose, 0.2);
+  EXPECT_TRUE(d.new_goal);
+  EXPECT_NEAR(d.goal_m.x, 0.85, 1e-12);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Configuration.
 

@@ -79,6 +79,56 @@ TEST(FrontierAllocation, ARobotsSeveralTargetsAreInTheShortestVisitingOrder) {
   for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(out[0].targets_m[i].x, 10.0 * (i + 1));
 }
 
+// Hysteresis: a robot heading to X (its first reported candidate: gain 1.0 m^2, path 2.0 m,
+// score 1.0 - 2.0 = -1.0) is shown Y (gain 1.5 m^2, path 1.5 m, score 0.0). Burgard et al.'s
+// plain rule switches it to Y; with a bonus it keeps X unless Y is better by more than the bonus.
+TEST(FrontierAllocation, ARobotKeepsItsCurrentGoalUnlessAnotherIsBetterByMoreThanTheBonus) {
+  const RobotFrontiers a{0, {0.0, 0.0}, {{{2.0, 0.0}, 1.0, 2.0}, {{0.0, 3.0}, 1.5, 1.5}}};
+  FrontierAllocationConfig c;
+  c.beta = 1.0;
+  c.targets_per_robot = 1;
+  auto first_x = [&](double bonus) {
+    c.keep_bonus_m2 = bonus;
+    const auto out = allocate_frontiers({a}, c);
+    EXPECT_EQ(out.at(0).targets_m.size(), 1u);
+    return out.at(0).targets_m.at(0).x;
+  };
+  EXPECT_DOUBLE_EQ(first_x(0.0), 0.0);   // Y: 0.0 > -1.0
+  EXPECT_DOUBLE_EQ(first_x(0.9), 0.0);   // Y: 0.0 > -1.0 + 0.9 = -0.1
+  EXPECT_DOUBLE_EQ(first_x(1.1), 2.0);   // X: -1.0 + 1.1 = 0.1 > 0.0
+  EXPECT_DOUBLE_EQ(first_x(10.0), 2.0);  // the mission's 10 m^2: X whatever Y offers
+  // Only the first target gets the bonus: with two targets X comes first (bonus), then Y.
+  c.targets_per_robot = 2;
+  const auto two = allocate_frontiers({a}, c);
+  ASSERT_EQ(two.at(0).targets_m.size(), 2u);
+  c.keep_bonus_m2 = -1.0;
+  EXPECT_THROW(allocate_frontiers({a}, c), Error);
+}
+
+// Two robots heading to the same frontier X (2, 0), robot 0 1.0 m from it by its path, robot 1
+// 1.5 m: both have the bonus, robot 0's claim scores 1.0 - 1.0 + 10 = 10 against robot 1's 9.5,
+// so robot 0 keeps X; robot 1 gets its own other frontier W (4, 4) (1.0 - 3.0 = -2.0) rather
+// than robot 0's Z (0, -3) (1.0 - 4.12 m in a straight line from (1, 1)).
+TEST(FrontierAllocation, OfTwoRobotsHeadingToOneFrontierTheNearerKeepsIt) {
+  const RobotFrontiers a{0, {0.0, 0.0}, {{{2.0, 0.0}, 1.0, 1.0}, {{0.0, -3.0}, 1.0, 3.0}}};
+  const RobotFrontiers b{1, {1.0, 1.0}, {{{2.05, 0.0}, 1.0, 1.5}, {{4.0, 4.0}, 1.0, 3.0}}};
+  FrontierAllocationConfig c;
+  c.targets_per_robot = 1;
+  c.keep_bonus_m2 = 10.0;
+  for (const bool swapped : {false, true}) {
+    SCOPED_TRACE(swapped);
+    const auto out = swapped ? allocate_frontiers({b, a}, c) : allocate_frontiers({a, b}, c);
+    const RobotAssignment& ra = out[swapped ? 1 : 0];
+    const RobotAssignment& rb = out[swapped ? 0 : 1];
+    ASSERT_EQ(ra.targets_m.size(), 1u);
+    ASSERT_EQ(rb.targets_m.size(), 1u);
+    EXPECT_NEAR(ra.targets_m[0].x, 2.0, 0.051);  // X, as pooled from whichever reported first
+    EXPECT_DOUBLE_EQ(ra.targets_m[0].y, 0.0);
+    EXPECT_DOUBLE_EQ(rb.targets_m[0].x, 4.0);
+    EXPECT_DOUBLE_EQ(rb.targets_m[0].y, 4.0);
+  }
+}
+
 TEST(FrontierAllocation, NothingToAssignAndBadSettings) {
   FrontierAllocationConfig c;
   const auto out = allocate_frontiers({{0, {0, 0}, {}}, {1, {1, 0}, {{{2, 0}, 0.0, 1.0}}}}, c);
