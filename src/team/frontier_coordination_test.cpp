@@ -170,7 +170,7 @@ TEST(FrontierCoordination, EveryKeyIsInTheDocsAndIsReadStrictly) {
     if (++n > 2) {
       EXPECT_NE(doc.find(row), std::string::npos) << row;
     }
-  EXPECT_EQ(n, 8);
+  EXPECT_EQ(n, 10);  // header, rule, 8 keys
   auto ok = ConfigNode::parse("c: {enabled: false, targets_per_robot: 2, beta: 0.5}\n", "t.yaml");
   const FrontierCoordinationConfig c = coordination_config_table().read_map(ok.at("c"));
   EXPECT_FALSE(c.enabled);
