@@ -25,19 +25,14 @@ struct ThesisRun {
 
 ThesisRun thesis_run(const std::string& tag, const std::vector<std::string>& extra) {
   const std::string out = make_temp_dir(tag);
-  std::vector<std::string> args{"run",
-                                "scenarios/study-explore/frontier-thesis-webots.yaml",
-                                "--set",
-                                "world=../../worlds/thesis-map2.yaml",
-                                "--seed",
-                                "3",
-                                "--set",
-                                "behaviour.mission=[{phase: explore, duration_s: 100}]",
-                                "--duration",
-                                "100",
-                                "--out",
-                                out,
-                                "--quiet"};
+  std::vector<std::string> args{
+      "run",        "scenarios/study-explore/frontier-thesis-webots.yaml",
+      "--set",      "world=../../worlds/thesis-map2.yaml",
+      "--seed",     "3",
+      "--set",      "behaviour.mission=[{phase: explore, duration_s: 100}]",
+      "--duration", "100",
+      "--out",      out,
+      "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = run_cli(args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -75,10 +70,13 @@ TEST(FrontierThesisRun, TurningOnTheSpotTheThesisRobotNoLongerBacksIntoWalls) {
   EXPECT_EQ(shipped.from_behind, 0);
   EXPECT_GE(shipped.goals, 5);
   EXPECT_GT(shipped.explored, 0.5);
-  // Without the turn on the spot (as the scenario was): the reversing arc into the wall behind,
-  // and a second episode (a box grazed at 70 s).
-  const ThesisRun before =
-      thesis_run("thesis_frontier_reversing", {"--set", "behaviour.navigation.rotate_in_place_rad=0"});
+  // Without the turn on the spot, and with the explorer as it was (enclosed_test 0: the
+  // enclosed-unknown test changes the goals, and this seed's route then passes clear even
+  // without the turn): the reversing arc into the wall behind, and a second episode (a box
+  // grazed at 70 s).
+  const ThesisRun before = thesis_run(
+      "thesis_frontier_reversing", {"--set", "behaviour.navigation.rotate_in_place_rad=0", "--set",
+                                    "behaviour.explorer.enclosed_test=0"});
   EXPECT_GE(before.collisions, 1);
   EXPECT_GE(before.from_behind, 1);
 }

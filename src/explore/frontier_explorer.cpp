@@ -1089,14 +1089,15 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
     too_small += f.status == FrontierStatus::TooSmall;
     enclosed += f.status == FrontierStatus::Enclosed;
   }
-  std::string why =
-      too_small > 0
-          ? fmt::format("no reachable frontier left worth {} ({} unreachable, {} reached "
-                        "without clearing, {} gaining less",
-                        config_.min_gain, unreachable, given_up, too_small)
-          : fmt::format("no reachable frontier left ({} unreachable, {} reached without "
-                        "clearing",
-                        unreachable, given_up);
+  std::string why = too_small > 0
+                        ? fmt::format(
+                              "no reachable frontier left worth {} ({} unreachable, {} reached "
+                              "without clearing, {} gaining less",
+                              config_.min_gain, unreachable, given_up, too_small)
+                        : fmt::format(
+                              "no reachable frontier left ({} unreachable, {} reached without "
+                              "clearing",
+                              unreachable, given_up);
   if (enclosed > 0) why += fmt::format(", {} enclosed", enclosed);
   finish(EndReason::Explored, t_s, pose.position, why + ")");
   *out = current_decision();

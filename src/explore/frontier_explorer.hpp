@@ -177,8 +177,7 @@ class FrontierExplorer {
   /// the goal is kept and the new discount counts from the next full choice (hysteresis: a
   /// teammate's new plan does not pull a robot off a goal nobody else is heading to). An empty
   /// list turns it off.
-  void set_team_targets(std::vector<Vec2> targets_m, double radius_m,
-                        double release_utility = 2.0);
+  void set_team_targets(std::vector<Vec2> targets_m, double radius_m, double release_utility = 2.0);
   /// The goal being driven to (m, map frame), if any.
   std::optional<Vec2> current_goal() const {
     return has_goal_ ? std::optional<Vec2>(goal_m_) : std::nullopt;

@@ -32,7 +32,8 @@ bool mostly_diagonal(const GridMap& map) {
       diagonal += (e && n && P[c + 1 + W]) || (w && n && P[c - 1 + W]) ||
                   (e && s && P[c + 1 - W]) || (w && s && P[c - 1 - W]);
     }
-  return free > 0 && static_cast<double>(diagonal) >= kAutoDiagonalShare * static_cast<double>(free);
+  return free > 0 &&
+         static_cast<double>(diagonal) >= kAutoDiagonalShare * static_cast<double>(free);
 }
 }  // namespace
 

@@ -37,8 +37,7 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
     throw Error(
         fmt::format("frontier allocation: targets_per_robot {} must be >= 1", c.targets_per_robot));
   if (!(c.keep_bonus_m2 >= 0.0) || !std::isfinite(c.keep_bonus_m2))
-    throw Error(
-        fmt::format("frontier allocation: keep_bonus_m2 {} must be >= 0", c.keep_bonus_m2));
+    throw Error(fmt::format("frontier allocation: keep_bonus_m2 {} must be >= 0", c.keep_bonus_m2));
   if (!(c.merge_radius_m >= 0.0))
     throw Error(
         fmt::format("frontier allocation: merge_radius_m {} must be >= 0", c.merge_radius_m));
@@ -88,8 +87,7 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
           if (auto it = pool[t].path_cost.find(reports[i].robot); it != pool[t].path_cost.end())
             v = it->second;
         double score = u - c.beta * v;
-        if (out[i].targets_m.empty() && current[i] == static_cast<int>(t))
-          score += c.keep_bonus_m2;
+        if (out[i].targets_m.empty() && current[i] == static_cast<int>(t)) score += c.keep_bonus_m2;
         if (best_i < 0 || score > best) {
           best = score;
           best_i = static_cast<int>(i);

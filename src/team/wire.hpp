@@ -160,8 +160,8 @@ class WireCursor {
     }
     const std::uint8_t* in = p_ + pos_;
     for (std::size_t i = 0; i < n; ++i)
-      out[i] = static_cast<std::int16_t>(
-          static_cast<std::uint16_t>(in[2 * i] | (in[2 * i + 1] << 8)));
+      out[i] =
+          static_cast<std::int16_t>(static_cast<std::uint16_t>(in[2 * i] | (in[2 * i + 1] << 8)));
     pos_ += 2 * n;
     return true;
   }
