@@ -462,26 +462,28 @@ const std::vector<std::string> kThinWall = {
     "#########",  // y = 0
 };
 
-struct RetireRun {
+// The robot starts at `start` and steps one cell per second along each route; the map never
+// changes unless `reveal` (called on every arrival at a goal) changes it.
+struct StaticRun {
   EndReason reason = EndReason::None;
   double t_end_s = 0.0;
   int goals = 0;
   FrontierExplorerStats stats;
   FrontierEnd end;
+  std::vector<Action> first_actions;
 };
 
-// The robot starts at (1, 1) and steps one cell (0.1 m) per second along each route; the map
-// never changes.
-RetireRun run_thin_wall(const FrontierExplorerConfig& c) {
+template <class Reveal>
+StaticRun run_static(const FrontierExplorerConfig& c, mapping::CellStateGrid map, Cell start,
+                     Reveal reveal) {
   FrontierExplorer ex(c);
-  const auto map = draw_grid(kThinWall);
-  Pose2 pose(centre(map, 1, 1), 0.0);
+  Pose2 pose(centre(map, start.x, start.y), 0.0);
   std::vector<Vec2> route;
   std::size_t next = 0;
-  RetireRun r;
-  double t = 0.0;
-  for (; t < 1000.0 && !ex.done(); t += 1.0) {
+  StaticRun r;
+  for (double t = 0.0; t < 2000.0 && !ex.done(); t += 1.0) {
     const auto& d = ex.update(map, pose, t);
+    if (r.first_actions.size() < 3) r.first_actions.push_back(d.action);
     if (d.action != Action::Goal) continue;
     if (d.new_goal) {
       ++r.goals;
@@ -490,6 +492,7 @@ RetireRun run_thin_wall(const FrontierExplorerConfig& c) {
     }
     while (next < route.size() && (route[next] - pose.position).norm() < 1e-9) ++next;
     if (next < route.size()) pose.position = route[next++];
+    if ((pose.position - d.goal_m).norm() < 1e-9) reveal(map);
   }
   r.reason = ex.end().reason;
   r.t_end_s = ex.end().t_s;
@@ -498,13 +501,18 @@ RetireRun run_thin_wall(const FrontierExplorerConfig& c) {
   return r;
 }
 
+// The thin-wall room, the robot at (1, 1), the map never changing.
+StaticRun run_thin_wall(const FrontierExplorerConfig& c) {
+  return run_static(c, draw_grid(kThinWall), {1, 1}, [](mapping::CellStateGrid&) {});
+}
+
 TEST(FrontierRetire, AFrontierCellBehindAThinWallIsRetiredAndTheRunEndsExplored) {
   FrontierExplorerConfig c = exact_config();
   c.retire_radius_m = 0.3;  // 3 cells
   c.retire_looks = 3;
   c.retire_look_spacing_m = 0.1;
   c.blacklist_time_s = 60.0;
-  const RetireRun on = run_thin_wall(c);
+  const StaticRun on = run_thin_wall(c);
   // One goal, (4, 1), three cells east. Viewpoints (1, 1), (2, 1), (3, 1), (4, 1): (1, 1) is
   // sqrt(10) cells away; the line from (2, 1) crosses the wall cell (3, 2), one cell from the
   // looked-at cell (the wall it sits in: no hiding); from (3, 1) and (4, 1) it is in sight.
@@ -520,7 +528,7 @@ TEST(FrontierRetire, AFrontierCellBehindAThinWallIsRetiredAndTheRunEndsExplored)
   // Without retiring, the same run needs the blacklist: reached, not cleared, three times, one
   // blacklist time apart, before the place is given up.
   c.retire_radius_m = 0.0;
-  const RetireRun off = run_thin_wall(c);
+  const StaticRun off = run_thin_wall(c);
   EXPECT_EQ(off.reason, EndReason::Explored);
   EXPECT_EQ(off.stats.reached_not_cleared, 3);
   EXPECT_EQ(off.end.given_up_frontiers, 1);
@@ -573,45 +581,6 @@ const std::vector<std::string> kBoxWithGap = {
     "#...######...#",  // y = 1
     "##############",  // y = 0
 };
-
-// The robot starts at (2, 7) and steps one cell per second along each route; the map never
-// changes unless `reveal` (called on every arrival at a goal) changes it.
-struct StaticRun {
-  EndReason reason = EndReason::None;
-  double t_end_s = 0.0;
-  int goals = 0;
-  FrontierExplorerStats stats;
-  FrontierEnd end;
-  std::vector<Action> first_actions;
-};
-
-template <class Reveal>
-StaticRun run_static(const FrontierExplorerConfig& c, mapping::CellStateGrid map, Cell start,
-                     Reveal reveal) {
-  FrontierExplorer ex(c);
-  Pose2 pose(centre(map, start.x, start.y), 0.0);
-  std::vector<Vec2> route;
-  std::size_t next = 0;
-  StaticRun r;
-  for (double t = 0.0; t < 2000.0 && !ex.done(); t += 1.0) {
-    const auto& d = ex.update(map, pose, t);
-    if (r.first_actions.size() < 3) r.first_actions.push_back(d.action);
-    if (d.action != Action::Goal) continue;
-    if (d.new_goal) {
-      ++r.goals;
-      route = d.path_m;
-      next = 0;
-    }
-    while (next < route.size() && (route[next] - pose.position).norm() < 1e-9) ++next;
-    if (next < route.size()) pose.position = route[next++];
-    if ((pose.position - d.goal_m).norm() < 1e-9) reveal(map);
-  }
-  r.reason = ex.end().reason;
-  r.t_end_s = ex.end().t_s;
-  r.stats = ex.stats();
-  r.end = ex.end();
-  return r;
-}
 
 TEST(FrontierEnclosed, UnknownInsideABoxSeenThroughAGapNarrowerThanTheRobotEndsExploredAtOnce) {
   const auto map = draw_grid(kBoxWithGap);
