@@ -579,6 +579,19 @@ void FrontierExplorer::finish(EndReason reason, double t_s, const Vec2& where,
   has_goal_ = false;
 }
 
+void FrontierExplorer::count_statuses(FrontierEvent& e, bool chosen_is_candidate) const {
+  for (const Frontier& o : frontiers_) {
+    ++e.frontiers;
+    e.candidates += o.status == FrontierStatus::Candidate ||
+                    (chosen_is_candidate && o.status == FrontierStatus::Chosen);
+    e.blacklisted += o.status == FrontierStatus::Blacklisted;
+    e.unreachable += o.status == FrontierStatus::Unreachable;
+    e.beyond += o.status == FrontierStatus::Beyond;
+    e.given_up += o.status == FrontierStatus::GivenUp;
+    e.enclosed += o.status == FrontierStatus::Enclosed;
+  }
+}
+
 void FrontierExplorer::note_wait(const Pose2& pose, double t_s, const char* reason) {
   if (wait_why_ == last_wait_why_) return;
   last_wait_why_ = wait_why_;
@@ -589,15 +602,7 @@ void FrontierExplorer::note_wait(const Pose2& pose, double t_s, const char* reas
   e.reason = reason;
   e.why = wait_why_;
   e.previous_goal_id = goal_id_;
-  for (const Frontier& o : frontiers_) {
-    ++e.frontiers;
-    e.candidates += o.status == FrontierStatus::Candidate;
-    e.blacklisted += o.status == FrontierStatus::Blacklisted;
-    e.unreachable += o.status == FrontierStatus::Unreachable;
-    e.beyond += o.status == FrontierStatus::Beyond;
-    e.given_up += o.status == FrontierStatus::GivenUp;
-    e.enclosed += o.status == FrontierStatus::Enclosed;
-  }
+  count_statuses(e, false);
   events_.push_back(std::move(e));
   choice_reason_ = "wait_over";
   choice_why_.clear();
@@ -752,15 +757,7 @@ void FrontierExplorer::set_goal(const Frontier& f, const Pose2& pose, double t_s
     e.gain = f.gain;
     e.utility = f.utility;
     e.score = f.score;
-    for (const Frontier& o : frontiers_) {
-      ++e.frontiers;
-      e.candidates += o.status == FrontierStatus::Candidate || o.status == FrontierStatus::Chosen;
-      e.blacklisted += o.status == FrontierStatus::Blacklisted;
-      e.unreachable += o.status == FrontierStatus::Unreachable;
-      e.beyond += o.status == FrontierStatus::Beyond;
-      e.given_up += o.status == FrontierStatus::GivenUp;
-      e.enclosed += o.status == FrontierStatus::Enclosed;
-    }
+    count_statuses(e, true);
     events_.push_back(std::move(e));
     choice_why_.clear();
     last_wait_why_.clear();

@@ -328,6 +328,9 @@ class FrontierExplorer {
   std::string choice_why_;
   std::string last_wait_why_;  ///< the wait last reported ("" while not waiting)
   void note_wait(const Pose2& pose, double t_s, const char* reason);
+  // e.frontiers and the per-status counts of frontiers_ an event carries (a goal event counts
+  // its Chosen frontier among the candidates).
+  void count_statuses(FrontierEvent& e, bool chosen_is_candidate) const;
 
   // Working buffers of the internals (speed only: no state of the exploration).
   Grid<std::uint8_t> inflate_in_, inflate_out_;  ///< rebuild_costs' window and its costs
