@@ -35,6 +35,21 @@ nlohmann::json read_metrics(const std::string& run_dir) {
   return nlohmann::json::parse(slurp(run_dir + "/metrics.json"));
 }
 
+std::vector<nlohmann::json> read_events(const std::string& run_dir) {
+  std::vector<nlohmann::json> events;
+  for (const std::string& line : lines_of(slurp(run_dir + "/events.jsonl")))
+    if (!line.empty()) events.push_back(nlohmann::json::parse(line));
+  return events;
+}
+
+std::string run_into_temp(const std::string& tag, std::vector<std::string> args) {
+  const std::string out = make_temp_dir(tag);
+  args.insert(args.end(), {"--out", out, "--quiet"});
+  const CliResult r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return out;
+}
+
 void expect_identical_runs(const std::string& a, const std::string& b,
                            const std::vector<std::string>& files) {
   auto ma = read_metrics(a), mb = read_metrics(b);

@@ -29,6 +29,11 @@ bool shared_present();
 std::string slurp(const std::string& path);
 /// metrics.json of a run directory.
 nlohmann::json read_metrics(const std::string& run_dir);
+/// events.jsonl of a run directory: one JSON object per line, in order.
+std::vector<nlohmann::json> read_events(const std::string& run_dir);
+/// `swarmmap ARGS... --out DIR --quiet` with DIR a fresh directory named after `tag`: expects
+/// exit status 0 (a gtest expectation, with stderr) and returns DIR.
+std::string run_into_temp(const std::string& tag, std::vector<std::string> args);
 /// Two run directories hold the same results: metrics.json without its wall-clock keys, and
 /// each of `files` byte for byte (a gtest expectation).
 void expect_identical_runs(const std::string& a, const std::string& b,

@@ -41,9 +41,7 @@ TEST(FrontierRun, ExploresWritesItsGridAndEndsForAReason) {
   EXPECT_NE(slurp(a + "/events.jsonl").find("\"kind\":\"exploration_end\""), std::string::npos);
   // Every new goal is an event with its figures; the first is chosen once the start is known.
   int goals = 0, ends = 0;
-  std::istringstream ev(slurp(a + "/events.jsonl"));
-  for (std::string line; std::getline(ev, line);) {
-    const auto e = nlohmann::json::parse(line);
+  for (const auto& e : read_events(a)) {
     if (e["kind"] == "exploration_goal") {
       ++goals;
       const auto& d = e["data"];

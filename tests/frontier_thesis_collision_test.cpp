@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "cli_harness.hpp"
 
@@ -24,18 +23,14 @@ struct ThesisRun {
 };
 
 ThesisRun thesis_run(const std::string& tag, const std::vector<std::string>& extra) {
-  const std::string out = make_temp_dir(tag);
   std::vector<std::string> args{
       "run",        "scenarios/study-explore/frontier-thesis-webots.yaml",
       "--set",      "world=../../worlds/thesis-map2.yaml",
       "--seed",     "3",
       "--set",      "behaviour.mission=[{phase: explore, duration_s: 100}]",
-      "--duration", "100",
-      "--out",      out,
-      "--quiet"};
+      "--duration", "100"};
   args.insert(args.end(), extra.begin(), extra.end());
-  const auto r = run_cli(args);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string out = run_into_temp(tag, args);
   ThesisRun t;
   const auto m = read_metrics(out);
   t.collisions = m["robots"][0]["collisions"].get<int>();
@@ -45,9 +40,7 @@ ThesisRun thesis_run(const std::string& tag, const std::vector<std::string>& ext
   std::vector<std::vector<std::string>> traj;
   const auto lines = lines_of(slurp(out + "/trajectory.csv"));
   for (std::size_t i = 1; i < lines.size(); ++i) traj.push_back(csv_fields(lines[i]));
-  std::istringstream ev(slurp(out + "/events.jsonl"));
-  for (std::string line; std::getline(ev, line);) {
-    const auto e = nlohmann::json::parse(line);
+  for (const auto& e : read_events(out)) {
     t.goals += e["kind"] == "exploration_goal";
     if (e["kind"] != "collision") continue;
     const double ts = e["t_s"].get<double>();

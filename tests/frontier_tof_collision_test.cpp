@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "cli_harness.hpp"
 
@@ -20,22 +19,16 @@ struct TofRun {
 };
 
 TofRun tof_run(const std::string& tag, const std::vector<std::string>& extra) {
-  const std::string out = make_temp_dir(tag);
   std::vector<std::string> args{"run",        "scenarios/explore-frontier-tof-map1.yaml",
                                 "--set",      "behaviour.mission.0.duration_s=100",
-                                "--duration", "100",
-                                "--out",      out,
-                                "--quiet"};
+                                "--duration", "100"};
   args.insert(args.end(), extra.begin(), extra.end());
-  const auto r = run_cli(args);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string out = run_into_temp(tag, args);
   TofRun t;
   const auto m = read_metrics(out);
   t.collisions = m["robots"][0]["collisions"].get<int>();
   t.explored = m["robots"][0]["map"]["explored_fraction"].get<double>();
-  std::istringstream ev(slurp(out + "/events.jsonl"));
-  for (std::string line; std::getline(ev, line);) {
-    const auto e = nlohmann::json::parse(line);
+  for (const auto& e : read_events(out)) {
     t.collision_events += e["kind"] == "collision";
     t.goals += e["kind"] == "exploration_goal";
   }

@@ -38,9 +38,7 @@ TEST(Run, ThesisLaserRunWritesItsDirectoryAndHoldsItsInvariants) {
   // estimate stays within 2 cm of the truth (exact encoders and compass: only wheel slip and
   // the segment-heading mean remain).
   double first_collision = 1e9;
-  std::istringstream ev(slurp(out + "/events.jsonl"));
-  for (std::string line; std::getline(ev, line);) {
-    const auto j = nlohmann::json::parse(line);
+  for (const auto& j : read_events(out)) {
     if (j["kind"] == "collision")
       first_collision = std::min(first_collision, j["t_s"].get<double>());
   }
