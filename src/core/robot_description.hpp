@@ -144,6 +144,12 @@ struct FrictionContactSpec {
   /// the lowest point of each cap's rim when the axis lies in the floor's plane (2); a caster
   /// ball (sphere-plane) makes one. Each point carries the same load (same soft contact).
   int wheel_contact_points = 2;
+  /// ODE's friction pyramid (dContactApprox1, which Webots sets on every contact): each contact
+  /// bounds its friction by mu N separately along two tangent directions, and without a fdir1
+  /// those are dPlaneSpace's of the floor's normal, the world's x and y axes. A force along a
+  /// heading psi is then bounded by mu N / max(|cos psi|, |sin psi|): sqrt(2) mu N at 45 deg.
+  /// false: the isotropic bound mu N (the friction circle) at every heading.
+  bool world_axis_pyramid = true;
   bool operator==(const FrictionContactSpec&) const = default;
 };
 

@@ -58,10 +58,19 @@ BodyTwist FrictionContact::twist(DiffDrive& wheels, const BodyVelocity& body, do
   const double b = half_axle_;
   // sign of the yaw term in each wheel's ground speed v - s b w_z: left +1, right -1.
   constexpr double side[2] = {1.0, -1.0};
-  const double v0 =
-      body.linear_m_s.x * std::cos(body.yaw_rad) + body.linear_m_s.y * std::sin(body.yaw_rad);
+  const double cos_yaw = std::cos(body.yaw_rad);
+  const double sin_yaw = std::sin(body.yaw_rad);
+  const double v0 = body.linear_m_s.x * cos_yaw + body.linear_m_s.y * sin_yaw;
   const double w0 = body.yaw_rate_rad_s;
-  const double bound = p_.traction_limit_n * dt_s;  // friction impulse bound (N s)
+  // Friction impulse bound along the rolling direction (N s). ODE bounds each contact's friction
+  // by mu N along its two tangent directions separately (dContactApprox1's pyramid), and those
+  // are the world's x and y (dPlaneSpace of the floor's normal): a force along the heading is
+  // feasible up to mu N / max(|cos|, |sin|) of the heading, sqrt(2) mu N on a diagonal.
+  const double pyramid =
+      spec_.world_axis_pyramid
+          ? 1.0 / std::max(std::abs(cos_yaw), std::abs(sin_yaw))
+          : 1.0;
+  const double bound = p_.traction_limit_n * pyramid * dt_s;
   const double torque_bound = spec_.max_torque_nm * dt_s;
   const std::array<double, 2> target = wheels.speed_rad_s;
 

@@ -7,7 +7,11 @@
 // - Coulomb friction there, |F| <= mu N along the wheel's rolling direction (Webots'
 //   ContactProperties default coulombFriction 1): the wheel's rim speed r w and the contact's
 //   ground speed v -+ w_z b / 2 are equal while the force stays inside that bound (sticking) and
-//   the wheel slips at the bound otherwise;
+//   the wheel slips at the bound otherwise. The bound is ODE's friction pyramid, not a circle:
+//   Webots sets dContactApprox1 and no fdir1 on every contact, so ODE bounds the friction by
+//   mu N separately along dPlaneSpace's two tangents of the floor's normal, the world's x and
+//   y axes (ode/src/joints/contact.cpp, odemath.cpp), and a force along the heading psi can
+//   reach mu N / max(|cos psi|, |sin psi|): sqrt(2) mu N on a diagonal (world_axis_pyramid);
 // - the motor is a velocity servo limited to max torque (Webots' RotationalMotor with velocity
 //   control and acceleration -1: ODE's joint motor with target velocity and fmax = maxTorque);
 // - the casters are free balls (no traction; they only carry their load) and the wheels do not

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -122,6 +123,51 @@ TEST(FrictionContact, AtOdesThirtyTwoMillisecondStepASlowStopDoesNotSlide) {
   EXPECT_LT(0.035 * 5.0, a * h);  // from 5 rad/s it stops without sliding
 }
 
+// Slide (m, along the heading) after a stop from `speed` rad/s at ODE's 32 ms step, driving at
+// heading `yaw` from (-1.5, -1.5).
+double slide_at_heading(const RobotDescription& d, double speed, double yaw) {
+  constexpr double h = 0.032;
+  Simulator sim(square_arena(2.5), {h, 1});
+  sim.add_robot(d, {-1.5, -1.5, yaw});
+  sim.set_command(0, {speed, speed});
+  for (int i = 0; i < 60; ++i) sim.step();
+  const Pose2 p0 = sim.true_pose(0);
+  sim.set_command(0, {0.0, 0.0});
+  for (int i = 0; i < 30; ++i) sim.step();
+  const Pose2 p1 = sim.true_pose(0);
+  return (p1.x() - p0.x()) * std::cos(yaw) + (p1.y() - p0.y()) * std::sin(yaw);
+}
+
+TEST(FrictionContact, OdesFrictionPyramidOnTheWorldAxesStopsADiagonalSlideSooner) {
+  // Webots sets dContactApprox1 on every contact (WbSimulationCluster::fillSurfaceParameters)
+  // and no fdir1, so ODE bounds the friction by mu N along dPlaneSpace's tangents of the floor's
+  // normal, the world's x and y, separately (joints/contact.cpp): along a heading psi the
+  // wheels can take mu N / max(|cos psi|, |sin psi|). On a diagonal that is sqrt(2) times the
+  // axis-aligned bound: from 8 rad/s (0.28 m/s, 0.198 m/s on each axis) the body stops within
+  // the 32 ms step it locks in (0.209 m/s per step on each axis) instead of sliding 2.3 mm.
+  constexpr double h = 0.032;
+  const RobotDescription d = friction_robot();
+  const double a = friction_parameters(d.friction, 0.035, 0.14).sliding_deceleration_m_s2();
+  auto expected = [&](double v0, double yaw) {
+    const double ae = a / std::max(std::abs(std::cos(yaw)), std::abs(std::sin(yaw)));
+    double x = 0.0;
+    for (double v = v0 - ae * h; v > 0; v -= ae * h) x += v * h;
+    return x;
+  };
+  const double pi = std::numbers::pi;
+  for (double yaw : {0.0, pi / 2, pi / 6, pi / 4, 3 * pi / 4, -pi / 4}) {
+    EXPECT_NEAR(slide_at_heading(d, 8.0, yaw), expected(0.28, yaw), 2e-6) << yaw;
+  }
+  EXPECT_NEAR(slide_at_heading(d, 8.0, 0.0), 0.00232, 1e-5);  // along an axis: 2.3 mm
+  EXPECT_NEAR(slide_at_heading(d, 8.0, pi / 4), 0.0, 2e-6);   // on the diagonal: none
+  EXPECT_GT(slide_at_heading(d, 8.0, pi / 6), 0.0005);        // 30 deg: in between
+  EXPECT_LT(slide_at_heading(d, 8.0, pi / 6), 0.0020);
+  // The isotropic bound (the friction circle): the axis-aligned slide at every heading.
+  RobotDescription circle = d;
+  circle.friction.world_axis_pyramid = false;
+  EXPECT_NEAR(slide_at_heading(circle, 8.0, pi / 4), 0.00232, 1e-5);
+}
+
 TEST(FrictionContact, GentleAccelerationRollsWithoutSlip) {
   // Below the friction bound (r * 40 rad/s^2 = 1.4 m/s^2 < 5.6 m/s^2) the wheels stick: the
   // body moves r times the wheel angle, as with the rigid model.
@@ -231,6 +277,10 @@ TEST(FrictionContact, ProfileKeyIsReadStrictlyAndTheShippedProfileIsTheWbt) {
   EXPECT_EQ(d.friction.wheel_contact_points, 2);
   EXPECT_FALSE(profile("thesis-webots").friction.enabled);
   fails("friction_contact: {wheel_contact_points: 0}\n", "wheel_contact_points");
+  EXPECT_TRUE(d.friction.world_axis_pyramid);  // ODE's pyramid, as Webots sets it
+  EXPECT_FALSE(parse_robot_profile(head + "friction_contact: {world_axis_pyramid: false}\n", "x.yaml")
+                   .description.friction.world_axis_pyramid);
+  fails("friction_contact: {world_axis_pyramid: 2}\n", "world_axis_pyramid");
   // The friction profiles run at the .wbt's real step, the one ODE resolves the contact at.
   for (const char* name : {"thesis-webots-friction", "thesis-webots-p1-friction",
                            "thesis-webots-sonar-friction", "thesis-webots-p1-sonar-friction"}) {

@@ -132,6 +132,7 @@ void read_friction_contact(ConfigNode n, FrictionContactSpec& f) {
   f.caster_offset_m = n.get_in_range("caster_offset_m", f.caster_offset_m, 0.0, 10.0);
   f.casters = n.get_int_in_range("casters", f.casters, 0, 2);
   f.wheel_contact_points = n.get_int_in_range("wheel_contact_points", f.wheel_contact_points, 1, 8);
+  f.world_axis_pyramid = n.get<bool>("world_axis_pyramid", f.world_axis_pyramid);
   n.finish();
 }
 
