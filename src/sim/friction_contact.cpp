@@ -67,9 +67,7 @@ BodyTwist FrictionContact::twist(DiffDrive& wheels, const BodyVelocity& body, do
   // are the world's x and y (dPlaneSpace of the floor's normal): a force along the heading is
   // feasible up to mu N / max(|cos|, |sin|) of the heading, sqrt(2) mu N on a diagonal.
   const double pyramid =
-      spec_.world_axis_pyramid
-          ? 1.0 / std::max(std::abs(cos_yaw), std::abs(sin_yaw))
-          : 1.0;
+      spec_.world_axis_pyramid ? 1.0 / std::max(std::abs(cos_yaw), std::abs(sin_yaw)) : 1.0;
   const double bound = p_.traction_limit_n * pyramid * dt_s;
   const double torque_bound = spec_.max_torque_nm * dt_s;
   const std::array<double, 2> target = wheels.speed_rad_s;

@@ -278,8 +278,9 @@ TEST(FrictionContact, ProfileKeyIsReadStrictlyAndTheShippedProfileIsTheWbt) {
   EXPECT_FALSE(profile("thesis-webots").friction.enabled);
   fails("friction_contact: {wheel_contact_points: 0}\n", "wheel_contact_points");
   EXPECT_TRUE(d.friction.world_axis_pyramid);  // ODE's pyramid, as Webots sets it
-  EXPECT_FALSE(parse_robot_profile(head + "friction_contact: {world_axis_pyramid: false}\n", "x.yaml")
-                   .description.friction.world_axis_pyramid);
+  EXPECT_FALSE(
+      parse_robot_profile(head + "friction_contact: {world_axis_pyramid: false}\n", "x.yaml")
+          .description.friction.world_axis_pyramid);
   fails("friction_contact: {world_axis_pyramid: 2}\n", "world_axis_pyramid");
   // The friction profiles run at the .wbt's real step, the one ODE resolves the contact at.
   for (const char* name : {"thesis-webots-friction", "thesis-webots-p1-friction",
