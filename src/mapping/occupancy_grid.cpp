@@ -300,11 +300,24 @@ void OccupancyGrid::insert(const ScanUpdate& scan) {
 }
 
 void OccupancyGrid::add_log_odds(int x0, int y0, const Grid<std::int16_t>& cells) {
-  CellBox nz;
-  for (int y = 0; y < cells.height(); ++y)
-    for (int x = 0; x < cells.width(); ++x)
-      if (cells(x, y) != 0) nz = nz.united({x0 + x, y0 + y, x0 + x + 1, y0 + y + 1});
-  if (nz.empty()) return;
+  // The box of the nonzero cells: each row's first and last nonzero (a row read from both ends,
+  // not a box united cell by cell: members and the master add whole windows every fusion).
+  const int w = cells.width();
+  int lo_x = w, hi_x = -1, lo_y = -1, hi_y = -1;
+  for (int y = 0; y < cells.height(); ++y) {
+    const std::int16_t* row = &cells(0, y);
+    int a = 0;
+    while (a < w && row[a] == 0) ++a;
+    if (a == w) continue;
+    int b = w - 1;
+    while (row[b] == 0) --b;
+    lo_x = std::min(lo_x, a);
+    hi_x = std::max(hi_x, b);
+    if (lo_y < 0) lo_y = y;
+    hi_y = y;
+  }
+  if (lo_y < 0) return;
+  const CellBox nz{x0 + lo_x, y0 + lo_y, x0 + hi_x + 1, y0 + hi_y + 1};
   reserve(nz);
   for (int y = nz.y0; y < nz.y1; ++y)
     for (int x = nz.x0; x < nz.x1; ++x) {

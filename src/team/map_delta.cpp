@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.hpp"
@@ -96,12 +97,56 @@ std::optional<MapDelta> parse_delta(const std::uint8_t* data, std::size_t size) 
   return d;
 }
 
+namespace {
+// One deflate and one inflate stream per thread, reset between blobs instead of set up and torn
+// down for each: zlib's set-up allocates and clears its window and hash tables (about 270 KB
+// for deflate), and with a delta every few steps per robot that was more than the compressing.
+// A reset stream starts from the same state as a new one, so the bytes are the same.
+struct Deflater {
+  z_stream z{};
+  int level = 0;
+  bool ready = false;
+  ~Deflater() {
+    if (ready) deflateEnd(&z);
+  }
+  bool start(int lvl) {
+    if (ready && level == lvl) return deflateReset(&z) == Z_OK;
+    if (ready) deflateEnd(&z);
+    z = z_stream{};
+    ready = deflateInit(&z, lvl) == Z_OK;
+    level = lvl;
+    return ready;
+  }
+};
+
+struct Inflater {
+  z_stream z{};
+  bool ready = false;
+  ~Inflater() {
+    if (ready) inflateEnd(&z);
+  }
+  bool start() {
+    if (ready) return inflateReset(&z) == Z_OK;
+    z = z_stream{};
+    ready = inflateInit(&z) == Z_OK;
+    return ready;
+  }
+};
+}  // namespace
+
 std::vector<std::uint8_t> compress_bytes(const std::vector<std::uint8_t>& raw, int level) {
-  uLongf n = compressBound(static_cast<uLong>(raw.size()));
-  std::vector<std::uint8_t> out(n);
-  if (compress2(out.data(), &n, raw.data(), static_cast<uLong>(raw.size()), level) != Z_OK)
-    throw Error("map delta: zlib compress2 failed on " + std::to_string(raw.size()) + " bytes");
-  out.resize(n);
+  thread_local Deflater d;
+  const auto fail = [&] {
+    return Error("map delta: zlib deflate failed on " + std::to_string(raw.size()) + " bytes");
+  };
+  if (raw.size() > std::numeric_limits<uInt>::max() / 2 || !d.start(level)) throw fail();
+  std::vector<std::uint8_t> out(deflateBound(&d.z, static_cast<uLong>(raw.size())));
+  d.z.next_in = const_cast<Bytef*>(raw.data());
+  d.z.avail_in = static_cast<uInt>(raw.size());
+  d.z.next_out = out.data();
+  d.z.avail_out = static_cast<uInt>(out.size());
+  if (deflate(&d.z, Z_FINISH) != Z_STREAM_END) throw fail();
+  out.resize(d.z.total_out);
   return out;
 }
 
@@ -110,8 +155,9 @@ std::optional<std::vector<std::uint8_t>> decompress_bytes(const std::uint8_t* da
                                                           std::size_t max_bytes) noexcept {
   // Inflate in steps into a buffer that grows up to max_bytes, so a blob that claims nothing
   // about its size still cannot make the receiver allocate without bound.
-  z_stream z{};
-  if (inflateInit(&z) != Z_OK) return std::nullopt;
+  thread_local Inflater inflater;
+  if (!inflater.start()) return std::nullopt;
+  z_stream& z = inflater.z;
   std::vector<std::uint8_t> out(
       std::min<std::size_t>(max_bytes, std::max<std::size_t>(size * 4, 256)));
   z.next_in = const_cast<Bytef*>(data);
@@ -136,7 +182,6 @@ std::optional<std::vector<std::uint8_t>> decompress_bytes(const std::uint8_t* da
   }
   const std::size_t produced = z.total_out;
   const bool whole = rc == Z_STREAM_END && z.avail_in == 0;
-  inflateEnd(&z);
   if (!whole) return std::nullopt;
   out.resize(produced);
   return out;

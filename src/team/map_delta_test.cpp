@@ -1,6 +1,7 @@
 #include "team/map_delta.hpp"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <algorithm>
 
@@ -162,6 +163,33 @@ TEST(MapDelta, CompressionShrinksSparseDeltas) {
   EXPECT_FALSE(decompress_bytes(z.data(), z.size() - 1, raw.size()));
   const std::vector<std::uint8_t> junk{1, 2, 3, 4, 5, 6};
   EXPECT_FALSE(decompress_bytes(junk.data(), junk.size(), 1000));
+}
+
+// compress_bytes keeps one zlib stream per thread and resets it between blobs: each blob must be
+// the bytes zlib's one-shot compress2 gives, whatever was compressed (or failed to inflate)
+// before it and at whichever level.
+TEST(MapDelta, ReusedStreamsGiveTheBytesOfOneShotZlib) {
+  Rng rng(11);
+  const std::vector<std::uint8_t> junk{7, 7, 7, 1, 2, 3};
+  for (int round = 0; round < 12; ++round) {
+    std::vector<std::uint8_t> raw(static_cast<std::size_t>(50 + round * 997));
+    for (std::size_t i = 0; i < raw.size(); ++i)
+      raw[i] = round % 3 == 0 ? static_cast<std::uint8_t>(rng.uniform(0.0, 255.0))
+                              : static_cast<std::uint8_t>(i % 64 < 60 ? 0 : i & 0xff);
+    const int level = round % 4 == 3 ? 1 : 6;
+    uLongf n = compressBound(static_cast<uLong>(raw.size()));
+    std::vector<std::uint8_t> one_shot(n);
+    ASSERT_EQ(compress2(one_shot.data(), &n, raw.data(), static_cast<uLong>(raw.size()), level),
+              Z_OK);
+    one_shot.resize(n);
+    const std::vector<std::uint8_t> z = compress_bytes(raw, level);
+    EXPECT_EQ(z, one_shot) << "round " << round << ", level " << level;
+    EXPECT_FALSE(decompress_bytes(junk.data(), junk.size(), 1000));
+    EXPECT_FALSE(decompress_bytes(z.data(), z.size() / 2, raw.size()));
+    const auto back = decompress_bytes(z.data(), z.size(), raw.size());
+    ASSERT_TRUE(back) << "round " << round;
+    EXPECT_EQ(*back, raw);
+  }
 }
 
 TEST(MapDelta, FragmentsFitThePacketAndReassembleInAnyOrder) {

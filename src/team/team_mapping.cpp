@@ -76,6 +76,7 @@ void TeamMapping::step(double now_s, const mapping::OccupancyGrid& own,
       const int from = e.other >= 0 ? e.other : last_master_;
       if (const mapping::OccupancyGrid* g = from >= 0 ? rx_.replica(from) : nullptr) {
         inherited_ = *g;
+        sums_.reset();
         stats_.inherited_known_cells = g->known_cells();
         if (cfg_.unknown_start_poses) align_inherited(own, from, now_s);
       }
@@ -154,6 +155,7 @@ void TeamMapping::align_inherited(const mapping::OccupancyGrid& own, int from, d
       {now_s, from, true, r.accepted, r.omega, r.b_to_a, r.overlap_cells, r.reason});
   if (!r.accepted) {
     inherited_.reset();
+    sums_.reset();
     return;
   }
   ++stats_.alignments_accepted;
@@ -259,6 +261,33 @@ void TeamMapping::fuse(const mapping::OccupancyGrid& own, double now_s) {
       if (const mapping::OccupancyGrid* g = rx_.replica(m.id)) add(*g, m.id);
   for (const auto& [id, t] : departed_)
     if (const mapping::OccupancyGrid* g = rx_.replica(id); g && ids.size() < 32) add(*g, id);
+  if (!cfg_.mlif) {
+    // Without MLIF the fused grid is the clamped sums alone: kept between fusions and updated
+    // where a grid changed (FusionSums), the same cells as fuse_log_odds from scratch.
+    const mapping::CellBox touched = sums_.update(grids, ids, cfg_.grid);
+    const bool inherits = inherited_ && !inherited_->window().empty();
+    if (sums_.nonzero_cells() == 0 && fused_.window().empty() && !inherits) return;
+    mapping::CellBox box = touched;
+    if (sums_.full()) {
+      box = sums_.box().united(fused_.window());
+      if (inherited_) box = box.united(inherited_->window());
+    }
+    have_fused_ = true;
+    ++stats_.fusions;
+    if (box.empty()) return;
+    Grid<std::int16_t> diff(box.x1 - box.x0, box.y1 - box.y0, 0);
+    bool changed = false;
+    for (int y = box.y0; y < box.y1; ++y)
+      for (int x = box.x0; x < box.x1; ++x) {
+        int v = sums_.log_odds(x, y);
+        if (v == 0 && inherited_) v = inherited_->log_odds(x, y);
+        const int d = v - fused_.log_odds(x, y);
+        if (d != 0) changed = true;
+        diff(x - box.x0, y - box.y0) = static_cast<std::int16_t>(d);
+      }
+    if (changed) fused_.add_log_odds(box.x0, box.y0, diff);
+    return;
+  }
   mapping::OccupancyGrid live = fuse_log_odds(grids, cfg_.grid);
   if (cfg_.mlif) filter(live, grids, ids, now_s);
   // The persistent fused grid takes the differences only, so its version moves on just where

@@ -23,6 +23,7 @@
 #include "mapping/occupancy_grid.hpp"
 #include "team/dsct.hpp"
 #include "team/map_sync.hpp"
+#include "team/fusion_sums.hpp"
 #include "team/mlif.hpp"
 #include "team/team_link.hpp"
 #include "team/transport.hpp"
@@ -146,6 +147,9 @@ class TeamMapping {
   MapSender fused_tx_;  ///< fused grid to the members (as master)
   MapReceiver rx_;      ///< replicas: members' grids (as master), the master's fused grid
   mapping::OccupancyGrid fused_;
+  /// The fusion's sums kept from one fusion to the next (without MLIF): fused_ holds their
+  /// clamped values (or the inherited grid's where they are 0) after every fusion.
+  FusionSums sums_;
   bool have_fused_ = false;
   std::optional<mapping::OccupancyGrid> inherited_;
   double next_fuse_s_ = 0.0;
