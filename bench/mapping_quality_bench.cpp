@@ -28,16 +28,23 @@ int main() {
   const Vec2 start{-2.31867, -2.11749};  // the thesis start: the robot frame's origin
   std::printf("%-26s %6s %8s %9s %7s %8s %10s %10s\n", "profile", "frames", "accuracy", "precision",
               "recall", "explored", "false_free", "false_occ");
-  for (const std::string prof : {"thesis-webots", "thesis-webots-sonar", "pololu-3pi-plus",
-                                 "pololu-3pi-plus-lidar", "pololu-3pi-plus-lidar+tof"}) {
+  for (const std::string prof :
+       {"thesis-webots", "thesis-webots-sonar", "pololu-3pi-plus", "pololu-3pi-plus-nobound",
+        "pololu-3pi-plus-lidar", "pololu-3pi-plus-lidar+tof"}) {
     const bool with_tof = prof == "pololu-3pi-plus-lidar+tof";
+    // The ToF ring without the mean reading's forward bound (mean_cone_forward_bound off).
+    const bool no_bound = prof == "pololu-3pi-plus-nobound";
     const RobotDescription d =
-        sim::load_robot_profile_named(with_tof ? "pololu-3pi-plus-lidar" : prof).description;
+        sim::load_robot_profile_named(with_tof    ? "pololu-3pi-plus-lidar"
+                                      : no_bound ? "pololu-3pi-plus"
+                                                 : prof)
+            .description;
     std::vector<sim::DistanceSensor> ds;
     for (const auto& s : d.distance_sensors) ds.emplace_back(s);
     for (int frames : {200, 2000}) {
       mapping::InverseModelConfig mc;
       mc.distance_sensors_with_lidar = with_tof;
+      mc.mean_cone_forward_bound = !no_bound;
       // Independent random poses, each scan taken at one pose: nothing to compensate. With
       // deskew on, every scan (stamp 0) was cast from the first frame's pose.
       mc.lidar_deskew = false;

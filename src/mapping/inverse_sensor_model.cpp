@@ -171,9 +171,23 @@ RobotInverseModel::RobotInverseModel(const RobotDescription& description, Invers
         "lidar_open_fraction in [0, 1], mean_cone_free_share in (0, 1], "
         "mean_cone_block_log_odds and mean_cone_block_range_m >= 0");
   for (const DistanceSensorSpec& spec : description.distance_sensors) {
-    Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1};
+    Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1, {}, {}, 0};
     s.cone = spec.type != DistanceSensorType::Laser && spec.number_of_rays > 1;
     s.margin_m = mapping::nothing_seen_margin_m(spec, config_.nothing_seen_sigmas);
+    // The simulator's ray pattern (docs/sensors.md, Webots): n rays evenly over the aperture,
+    // edges included, weights exp(-(t / (aperture gaussian_width))^2) normalised to sum 1.
+    const int n = std::max(1, spec.number_of_rays);
+    const double width = spec.aperture_rad * spec.gaussian_width;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double t = n == 1 ? 0.0 : -0.5 * spec.aperture_rad + spec.aperture_rad * i / (n - 1);
+      const double w = n == 1 ? 1.0 : (width > 0 ? std::exp(-(t / width) * (t / width)) : 1.0);
+      s.ray_rad.push_back(t);
+      s.ray_weight.push_back(w);
+      sum += w;
+      if (std::abs(t) < std::abs(s.ray_rad[static_cast<std::size_t>(s.axis_ray)])) s.axis_ray = i;
+    }
+    for (double& w : s.ray_weight) w /= sum;
     sensors_.push_back(std::move(s));
   }
 }
@@ -211,6 +225,31 @@ bool RobotInverseModel::mixed_reading(const Sensor& s, const Pose2& sensor, doub
     if (occupied) return true;
   }
   return false;
+}
+
+double RobotInverseModel::axis_bound_m(const Sensor& s, const Pose2& sensor, double d,
+                                       const OccupancyGrid& known) const {
+  const double range = s.table.max_range_m();
+  const double c = known.cell_m(), inv = 1.0 / c;
+  const Vec2 o = sensor.position;
+  double others = 0.0;  // sum over the other rays of w_i f_i
+  for (std::size_t i = 0; i < s.ray_rad.size(); ++i) {
+    if (static_cast<int>(i) == s.axis_ray) continue;
+    const Vec2 dir = Vec2::from_angle(sensor.yaw + s.ray_rad[i]);
+    // f_i: where the ray enters the first cell the map does not hold Free (the entry is at least
+    // the centre's projection less the cell's half extent along the ray), or the range.
+    const double half_extent = 0.5 * c * (std::abs(dir.x) + std::abs(dir.y));
+    double f = range;
+    bool found = false;
+    traverse_cells(o * inv, (o + dir * range) * inv, [&](int x, int y) {
+      if (found || known.state(x, y) == CellState::Free) return;
+      found = true;
+      const Vec2 centre{(x + 0.5) * c - o.x, (y + 0.5) * c - o.y};
+      f = std::clamp(centre.dot(dir) - half_extent, 0.0, range);
+    });
+    others += s.ray_weight[i] * f;
+  }
+  return (d - others) / s.ray_weight[static_cast<std::size_t>(s.axis_ray)];
 }
 
 bool RobotInverseModel::clip_free_at_surfaces(ScanUpdate& scan, std::size_t from,
@@ -288,7 +327,7 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
     }
     const Pose2 sensor = robot_pose.compose(s.spec.mount);
     const bool nothing = s.table.nothing_seen(v, s.margin_m);
-    const double d =
+    double d =
         nothing ? std::max(0.0, s.table.max_range_m() - s.margin_m) : s.table.distance_m(v);
     const double stop = nothing ? 0.0 : config_.free_stop_sigmas * distance_sigma_m(s.spec, d);
     if (nothing && s.spec.type == DistanceSensorType::Sonar && !config_.sonar_clears_nothing_seen)
@@ -301,8 +340,23 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
                          mixed_reading(s, sensor, d - stop - cell_m, *known);
       // A slanted surface reads long: the free space ends at a share of the reading
       // (mean_cone_free_share) as well as the free stop short of it.
-      const double cone_stop =
-          sonar || nothing ? stop : stop + (1.0 - config_.mean_cone_free_share) * d;
+      double cone_stop = sonar || nothing ? stop : stop + (1.0 - config_.mean_cone_free_share) * d;
+      bool overshoot = false;
+      if (!sonar && known && config_.mean_cone_forward_bound && s.ray_rad.size() > 1) {
+        // The forward bound: the axis's surface lies at most u out; free space stops the free
+        // stop's sigmas of u's noise short of it, and a reading certainly beyond u puts no hit.
+        // A "nothing seen" reading too (its value, not the range it clears to): the axis may
+        // meet a wall end while the rays beside it see nothing.
+        const double read = nothing ? s.table.distance_m(v) : d;
+        const double u = axis_bound_m(s, sensor, read, *known);
+        const double margin = config_.free_stop_sigmas * distance_sigma_m(s.spec, read) /
+                              s.ray_weight[static_cast<std::size_t>(s.axis_ray)];
+        if (nothing)
+          d = std::clamp(u - margin, 0.0, d);
+        else
+          cone_stop = std::max(cone_stop, d - (u - margin));
+        overshoot = u + margin < read;
+      }
       const double beyond =
           sonar || nothing ? 0.0 : config_.mean_cone_hit_shift_sigmas * distance_sigma_m(s.spec, d);
       const std::size_t free_from = scan.free.size(), hits_from = scan.hits.size();
@@ -310,7 +364,8 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
           scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, cone_stop, cell_m,
           sonar ? config_.cone_free_fraction
                 : std::min(config_.cone_free_fraction, config_.mean_cone_hit_fraction),
-          sonar ? config_.sonar_hit_fraction : (mixed ? -1.0 : config_.mean_cone_hit_fraction),
+          sonar ? config_.sonar_hit_fraction
+                : (mixed || overshoot ? -1.0 : config_.mean_cone_hit_fraction),
           beyond);
       // A confirmed surface close by, nearer than the reading's free space: the reading
       // overshoots it (mean_cone_block_log_odds); free space up to the surface only, no hit.

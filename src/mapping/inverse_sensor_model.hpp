@@ -105,6 +105,18 @@ struct InverseModelConfig {
   /// (measured unlimited at 170: every map-1 seed ended `explored` at 0.027).
   int mean_cone_block_log_odds = 0;
   double mean_cone_block_range_m = 0.3;
+  /// A mean-reading cone's free space is bounded by what its reading allows the axis, given the
+  /// map add_frame is handed (the forward model of the mean reading). The reading is
+  /// d = sum_i w_i d_i over the sensor's own rays and weights (docs/sensors.md: Webots
+  /// `generic`, a ray that hits nothing counting as the table's range), and every ray reads at
+  /// least as far as the map already holds it Free (f_i), so the axis ray's surface lies at most
+  /// at u = (d - sum_{i != axis} w_i f_i) / w_axis. The free rays stop free_stop_sigmas sigma of
+  /// u's noise (sigma(d) / w_axis) short of u when that is nearer than the usual free stop; and
+  /// when u plus that margin is nearer than the reading, the axis's surface is certainly not at
+  /// the reading (a wall end or a slanted thin wall on the axis, far floor beside it) and the
+  /// reading puts no hit. Nothing is assumed about rays the map does not know (f_i = 0), so on a
+  /// fresh map the cone is as without the bound. docs/mapping.md, "Cone: the forward bound".
+  bool mean_cone_forward_bound = true;
   /// Whether a sonar's "nothing seen" clears its cone. Off by default: a sonar whose echo is lost
   /// (incidence above 22.5 deg, docs/sensors.md) reads exactly what "nothing there" reads, so
   /// clearing on it erases every wall seen obliquely.
@@ -180,6 +192,10 @@ class RobotInverseModel {
     bool cone = false;
     double margin_m = 0.0;
     long long last_sample = -1;  ///< sampling period index last used
+    /// The sensor's rays (offsets from its axis, rad) and their normalised weights, as the
+    /// simulator spreads them (docs/sensors.md), and the ray nearest the axis.
+    std::vector<double> ray_rad, ray_weight;
+    int axis_ray = 0;
   };
   InverseModelConfig config_;
   std::vector<Sensor> sensors_;
@@ -191,6 +207,10 @@ class RobotInverseModel {
   Pose2 pose_at(double t_s) const;
   bool mixed_reading(const Sensor& s, const Pose2& sensor, double reach_m,
                      const OccupancyGrid& known) const;
+  /// The forward bound of a mean reading d (mean_cone_forward_bound): the farthest the axis
+  /// ray's surface can lie (m from the sensor) given how far `known` holds each other ray Free.
+  double axis_bound_m(const Sensor& s, const Pose2& sensor, double d,
+                      const OccupancyGrid& known) const;
   /// Cuts the free segments scan.free[from..] at the first cell of `known` within
   /// mean_cone_block_range_m of their start holding >= mean_cone_block_log_odds; true when one
   /// was cut.

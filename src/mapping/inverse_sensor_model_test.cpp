@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "core/rng.hpp"
 #include "mapping/mapping_test_robot.hpp"
 
 namespace swarmmap::mapping {
@@ -643,6 +645,158 @@ TEST(InverseSensorModel, AConfirmedSurfaceCloseByStopsAMeanConesFreeRaysAndItsHi
 
   const OccupancyGrid far = run(170, 0.3, 2);  // the post lies 0.555 m out, beyond the range
   EXPECT_EQ(state_at(far, behind), CellState::Free);
+}
+
+// The VL53L0X's 5 rays (docs/sensors.md): offsets 0, +-6.25, +-12.5 deg, weights
+// exp(-(t / 25 deg)^2) normalised: 0.22541 on the axis, 0.21175 and 0.17554 beside it.
+constexpr double kAxisWeight = 1.0 / (1.0 + 2 * 0.939413 + 2 * 0.778801);
+constexpr double kNearWeight = 0.939413 * kAxisWeight, kEdgeWeight = 0.778801 * kAxisWeight;
+
+// Clears the fan within +-max_deg of +x from `o` out to r_m (free segments every 0.1 deg), except
+// that a segment stops at y_stop when it reaches it (the floor in front of a wall along y_stop).
+void clear_fan(OccupancyGrid& g, Vec2 o, double max_deg, double r_m, double y_stop = 1e9) {
+  ScanUpdate s;
+  for (double a = -max_deg; a <= max_deg + 1e-9; a += 0.1) {
+    const Vec2 dir = Vec2::from_angle(deg2rad(a));
+    double len = r_m;
+    if (dir.y > 1e-9) len = std::min(len, (y_stop - o.y) / dir.y - 1e-6);
+    s.free.push_back({o, o + dir * len});
+  }
+  g.insert(s);
+}
+
+// mean_cone_forward_bound, a wall end on the axis: a VL53L0X at (0, 0.0125) facing +x, a post in
+// cell (12, 0) (x 0.3-0.325 m) made Occupied by two hits, the floor around known Free out to
+// 2 m. The axis meets the post at 0.3 m, the four other rays pass beside it (0.033 and 0.066 m
+// off the axis there) and read nothing, 2 m: the mean is 0.2254 x 0.3 + 0.7746 x 2 = 1.617 m,
+// under the "nothing seen" 1.699 m, so a reading with a hit. Without the bound its free rays
+// reach 1.617 - 2 sigma (0.131 m) = 1.486 m: three readings take the post to 129 - 3 x 41 = 6
+// (Unknown) and lay hits 1 sigma beyond the reading, on floor known Free. With it: the other
+// rays are known Free to 2 m, so the axis's surface lies at most (1.617 - 0.7746 x 2) / 0.2254
+// = 0.30 m out; free space would stop 2 sigma / 0.2254 = 0.58 m short of that (nothing is
+// cleared), and the reading is certainly not from 1.617 m (0.30 + 0.58 < 1.617): no hit.
+TEST(InverseSensorModel, AMeanReadingDoesNotClearAWallEndOnItsAxis) {
+  const RobotDescription d = one_vl53l0x();
+  const Vec2 o{0.0, 0.0125}, post{0.3125, 0.0125}, phantom{1.617 + 0.065 + 0.001, 0.0125};
+  const double mean = kAxisWeight * 0.3 + (1.0 - kAxisWeight) * 2.0;
+  ASSERT_NEAR(mean, 1.6168, 1e-3);
+  auto run = [&](bool bound) {
+    OccupancyGrid g;
+    clear_fan(g, o, 20.0, 2.0);
+    for (int k = 0; k < 2; ++k) {
+      ScanUpdate h;
+      h.hits.push_back(post);
+      g.insert(h);
+    }
+    EXPECT_EQ(g.log_odds(g.cell_index(post.x), g.cell_index(post.y)), 129);
+    InverseModelConfig c;
+    c.mean_cone_forward_bound = bound;
+    RobotInverseModel m(d, c);
+    SensorFrame f;
+    f.distance_values = {std::round(mean * 1000.0)};
+    for (int k = 0; k < 3; ++k) {
+      f.time_s = k;
+      m.insert_frame(g, Pose2(o, 0.0), f);
+    }
+    return g;
+  };
+  const OccupancyGrid with = run(true), without = run(false);
+  EXPECT_EQ(with.log_odds(with.cell_index(post.x), with.cell_index(post.y)), 129);
+  EXPECT_EQ(state_at(with, post), CellState::Occupied);
+  EXPECT_EQ(state_at(with, phantom), CellState::Free);
+  EXPECT_EQ(without.log_odds(without.cell_index(post.x), without.cell_index(post.y)), 6);
+  EXPECT_EQ(state_at(without, post), CellState::Unknown);
+  EXPECT_EQ(state_at(without, phantom), CellState::Occupied);
+}
+
+// mean_cone_forward_bound, a thin wall seen obliquely (the grazing case of issue 10): a wall one
+// cell thick along y = 0.3-0.325 m, its cells Occupied (two hits), the floor in front of it
+// known Free; a VL53L0X at (0, 0.0125) looks 20 deg up from +x, 70 deg of incidence. Its rays
+// at 7.5, 13.75, 20, 26.25 and 32.5 deg meet the wall's face at 2.2 (beyond the 2 m range: 2),
+// 1.209, 0.841, 0.650 and 0.535 m: the mean reads 1.028 m, 0.19 m beyond the axis's surface.
+// Without the bound the axis's free rays reach 1.028 - 2 sigma = 0.966 m, through the wall (the
+// axis is inside it from 0.841 to 0.914 m): seven readings take its cells from +170 to -117,
+// Free. With it the axis's surface lies at most about 0.84 m out (the other rays known Free to
+// the face), free space stops 2 sigma / 0.2254 = 0.27 m short of that: the wall keeps its +170.
+TEST(InverseSensorModel, AThinWallSeenObliquelyStaysOccupied) {
+  const RobotDescription d = one_vl53l0x();
+  const Vec2 o{0.0, 0.0125};
+  const double yaw = deg2rad(20.0);
+  const double face = 0.3 - o.y;
+  double mean = 0.0;
+  const double offs[5] = {-12.5, -6.25, 0.0, 6.25, 12.5};
+  const double w[5] = {kEdgeWeight, kNearWeight, kAxisWeight, kNearWeight, kEdgeWeight};
+  for (int i = 0; i < 5; ++i)
+    mean += w[i] * std::min(2.0, face / std::sin(yaw + deg2rad(offs[i])));
+  ASSERT_NEAR(mean, 1.028, 1e-3);
+  // The wall cell the axis crosses first: the axis enters y = 0.3 at x = 0.2875 / tan(20 deg).
+  const Vec2 crossed{face / std::tan(yaw) + 0.005, 0.3125};
+  auto run = [&](bool bound) {
+    OccupancyGrid g;
+    clear_fan(g, o, 45.0, 2.0, 0.3);
+    for (int k = 0; k < 2; ++k) {
+      ScanUpdate h;
+      for (double x = 0.0125; x < 3.0; x += 0.025) h.hits.push_back({x, 0.3125});
+      g.insert(h);
+    }
+    EXPECT_EQ(state_at(g, crossed), CellState::Occupied);
+    InverseModelConfig c;
+    c.mean_cone_forward_bound = bound;
+    RobotInverseModel m(d, c);
+    SensorFrame f;
+    f.distance_values = {std::round(mean * 1000.0)};
+    for (int k = 0; k < 7; ++k) {
+      f.time_s = k;
+      m.insert_frame(g, Pose2(o, yaw), f);
+    }
+    return g;
+  };
+  const OccupancyGrid with = run(true), without = run(false);
+  int with_free = 0, without_free = 0;  // wall cells Free after the seven readings
+  for (double x = 0.0125; x < 3.0; x += 0.025) {
+    with_free += state_at(with, {x, 0.3125}) == CellState::Free;
+    without_free += state_at(without, {x, 0.3125}) == CellState::Free;
+  }
+  EXPECT_EQ(with.log_odds(with.cell_index(crossed.x), with.cell_index(crossed.y)), 170);
+  EXPECT_EQ(with_free, 0);
+  EXPECT_EQ(state_at(without, crossed), CellState::Free);
+  EXPECT_GE(without_free, 2);  // the axis's free rays cross it over 0.2 m (8 cells) at 20 deg
+}
+
+// A wall straight ahead, read many times with the VL53L0X's noise (3 % at 1 m, drawn as the
+// simulator does: value (1 + 0.03 N(0, 1))) from 9 poses beside each other, on a fresh map:
+// the wall's face cell (x 1.0-1.025 m) along the sensors' rows is the first Occupied cell of
+// each row or one cell from it, with the bound as without it (the bound cuts readings that are
+// consistent with the map only by its noise margin; the face stays where it is).
+TEST(InverseSensorModel, AWallReadStraightOnLandsWithinACellOfItsFace) {
+  const RobotDescription d = one_vl53l0x();
+  auto first_occupied = [&](bool bound, std::vector<int>& first) {
+    InverseModelConfig c;
+    c.mean_cone_forward_bound = bound;
+    RobotInverseModel m(d, c);
+    OccupancyGrid g;
+    Rng rng(7);
+    for (int k = 0; k < 400; ++k) {
+      const double y = 0.0125 + 0.025 * (k % 9 - 4);
+      SensorFrame f;
+      f.time_s = k;
+      f.distance_values = {std::round(1000.0 * (1.0 + 0.03 * rng.normal()))};
+      m.insert_frame(g, Pose2(0.0, y, 0.0), f);
+    }
+    first.clear();
+    for (int r = -4; r <= 4; ++r) {
+      int x = 0;
+      while (x < 60 && g.state(x, r) != CellState::Occupied) ++x;
+      first.push_back(x);
+    }
+  };
+  std::vector<int> with, without;
+  first_occupied(true, with);
+  first_occupied(false, without);
+  for (std::size_t r = 0; r < with.size(); ++r) {
+    EXPECT_NEAR(with[r], 40, 1) << r;
+    EXPECT_NEAR(without[r], 40, 1) << r;
+  }
 }
 
 }  // namespace
