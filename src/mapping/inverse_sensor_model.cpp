@@ -341,7 +341,6 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
       // A slanted surface reads long: the free space ends at a share of the reading
       // (mean_cone_free_share) as well as the free stop short of it.
       double cone_stop = sonar || nothing ? stop : stop + (1.0 - config_.mean_cone_free_share) * d;
-      bool overshoot = false;
       if (!sonar && known && config_.mean_cone_forward_bound && s.ray_rad.size() > 1) {
         // The forward bound: the axis's surface lies at most u out; free space stops the free
         // stop's sigmas of u's noise short of it, and a reading certainly beyond u puts no hit.
@@ -351,11 +350,16 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
         const double u = axis_bound_m(s, sensor, read, *known);
         const double margin = config_.free_stop_sigmas * distance_sigma_m(s.spec, read) /
                               s.ray_weight[static_cast<std::size_t>(s.axis_ray)];
+        // The bound limits free space only; the reading's hit stays. Dropping the hits of
+        // readings certainly beyond u (u + margin < reading) was measured and is not done: the
+        // map's Free cells that make the bound are the ToF map's own, some of them inside walls
+        // (false free), which lowers u, drops the walls' hits and lets the next readings clear
+        // more of them; on map 1 every ToF run got stuck in the section-1 corridor at 0.04
+        // explored, its side walls Free (docs/mapping.md, "Cone: the forward bound").
         if (nothing)
           d = std::clamp(u - margin, 0.0, d);
         else
           cone_stop = std::max(cone_stop, d - (u - margin));
-        overshoot = u + margin < read;
       }
       const double beyond =
           sonar || nothing ? 0.0 : config_.mean_cone_hit_shift_sigmas * distance_sigma_m(s.spec, d);
@@ -365,7 +369,7 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
           sonar ? config_.cone_free_fraction
                 : std::min(config_.cone_free_fraction, config_.mean_cone_hit_fraction),
           sonar ? config_.sonar_hit_fraction
-                : (mixed || overshoot ? -1.0 : config_.mean_cone_hit_fraction),
+                : (mixed ? -1.0 : config_.mean_cone_hit_fraction),
           beyond);
       // A confirmed surface close by, nearer than the reading's free space: the reading
       // overshoots it (mean_cone_block_log_odds); free space up to the surface only, no hit.

@@ -111,11 +111,12 @@ struct InverseModelConfig {
   /// `generic`, a ray that hits nothing counting as the table's range), and every ray reads at
   /// least as far as the map already holds it Free (f_i), so the axis ray's surface lies at most
   /// at u = (d - sum_{i != axis} w_i f_i) / w_axis. The free rays stop free_stop_sigmas sigma of
-  /// u's noise (sigma(d) / w_axis) short of u when that is nearer than the usual free stop; and
-  /// when u plus that margin is nearer than the reading, the axis's surface is certainly not at
-  /// the reading (a wall end or a slanted thin wall on the axis, far floor beside it) and the
-  /// reading puts no hit. Nothing is assumed about rays the map does not know (f_i = 0), so on a
-  /// fresh map the cone is as without the bound. docs/mapping.md, "Cone: the forward bound".
+  /// u's noise (sigma(d) / w_axis) short of u when that is nearer than the usual free stop (a
+  /// wall end or a thin wall seen at a slant on the axis, far floor beside it: the mean reads
+  /// beyond the axis's surface). A "nothing seen" reading is bounded the same way (from its
+  /// value). Only free space is limited; the hit stays. Nothing is assumed about rays the map
+  /// does not know (f_i = 0), so on a fresh map the cone is as without the bound.
+  /// docs/mapping.md, "Cone: the forward bound".
   bool mean_cone_forward_bound = true;
   /// Whether a sonar's "nothing seen" clears its cone. Off by default: a sonar whose echo is lost
   /// (incidence above 22.5 deg, docs/sensors.md) reads exactly what "nothing there" reads, so

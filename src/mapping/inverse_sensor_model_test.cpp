@@ -671,13 +671,13 @@ void clear_fan(OccupancyGrid& g, Vec2 o, double max_deg, double r_m, double y_st
 // off the axis there) and read nothing, 2 m: the mean is 0.2254 x 0.3 + 0.7746 x 2 = 1.617 m,
 // under the "nothing seen" 1.699 m, so a reading with a hit. Without the bound its free rays
 // reach 1.617 - 2 sigma (0.131 m) = 1.486 m: three readings take the post to 129 - 3 x 41 = 6
-// (Unknown) and lay hits 1 sigma beyond the reading, on floor known Free. With it: the other
-// rays are known Free to 2 m, so the axis's surface lies at most (1.617 - 0.7746 x 2) / 0.2254
-// = 0.30 m out; free space would stop 2 sigma / 0.2254 = 0.58 m short of that (nothing is
-// cleared), and the reading is certainly not from 1.617 m (0.30 + 0.58 < 1.617): no hit.
+// (Unknown). With it: the other rays are known Free to 2 m, so the axis's surface lies at most
+// (1.617 - 0.7746 x 2) / 0.2254 = 0.30 m out; free space would stop 2 sigma / 0.2254 = 0.58 m
+// short of that: nothing is cleared and the post keeps +129. (The hit 1 sigma beyond the
+// reading is put either way: the bound limits free space only.)
 TEST(InverseSensorModel, AMeanReadingDoesNotClearAWallEndOnItsAxis) {
   const RobotDescription d = one_vl53l0x();
-  const Vec2 o{0.0, 0.0125}, post{0.3125, 0.0125}, phantom{1.617 + 0.065 + 0.001, 0.0125};
+  const Vec2 o{0.0, 0.0125}, post{0.3125, 0.0125}, beyond{1.617 + 0.065 + 0.001, 0.0125};
   const double mean = kAxisWeight * 0.3 + (1.0 - kAxisWeight) * 2.0;
   ASSERT_NEAR(mean, 1.6168, 1e-3);
   auto run = [&](bool bound) {
@@ -703,10 +703,10 @@ TEST(InverseSensorModel, AMeanReadingDoesNotClearAWallEndOnItsAxis) {
   const OccupancyGrid with = run(true), without = run(false);
   EXPECT_EQ(with.log_odds(with.cell_index(post.x), with.cell_index(post.y)), 129);
   EXPECT_EQ(state_at(with, post), CellState::Occupied);
-  EXPECT_EQ(state_at(with, phantom), CellState::Free);
+  EXPECT_EQ(state_at(with, beyond), CellState::Occupied);
   EXPECT_EQ(without.log_odds(without.cell_index(post.x), without.cell_index(post.y)), 6);
   EXPECT_EQ(state_at(without, post), CellState::Unknown);
-  EXPECT_EQ(state_at(without, phantom), CellState::Occupied);
+  EXPECT_EQ(state_at(without, beyond), CellState::Occupied);
 }
 
 // mean_cone_forward_bound, a thin wall seen obliquely (the grazing case of issue 10): a wall one
