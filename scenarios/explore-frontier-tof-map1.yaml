@@ -30,10 +30,10 @@ behaviour:
     # "Measured": with it map 1 reached 0.9 in 4 of 5 seeds, was 3; maps 1-5 x 3 seeds mean 0.918,
     # was 0.856).
     min_gain: 0.05
-    # The enclosed-unknown test is off for the ring (docs/exploration.md, "Enclosed unknown"):
-    # on, map 1's T90 grew on seeds 1, 3, 4 (191 -> 286, 196 -> 238, 188 -> 393 s) and seed 2
-    # stayed at 0.30 explored (was 0.93); the lidar and the thesis lasers keep it on.
-    enclosed_test: 0
+    # The enclosed-unknown test (docs/exploration.md, "Enclosed unknown") is on (the default),
+    # as for the lidar and the thesis lasers, since the cones' forward bound (docs/mapping.md):
+    # maps 1-5 x seeds 1-3, motion model on, 10 of 15 runs end `explored` (2 with it off),
+    # contacts 7 -> 2, T90 median 212 -> 191 s (docs/exploration.md, "Measured", 2026-12-17).
   estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
   navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}
