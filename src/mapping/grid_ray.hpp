@@ -87,4 +87,24 @@ void traverse_cells(Vec2 a, Vec2 b, Visit&& visit) {
   }
 }
 
+/// As traverse_cells, in the same order, but stops at the first cell for which visit(i, j)
+/// returns true; returns whether one did.
+template <typename Visit>
+bool traverse_cells_until(Vec2 a, Vec2 b, Visit&& visit) {
+  RayWalk w = prepare_ray_walk(a, b);
+  int i = w.i0, j = w.j0;
+  if (visit(i, j)) return true;
+  for (int k = 0; k < w.steps; ++k) {
+    if (w.err > 0) {
+      i += w.step_x;
+      w.err -= w.err_x;
+    } else {
+      j += w.step_y;
+      w.err += w.err_y;
+    }
+    if (visit(i, j)) return true;
+  }
+  return false;
+}
+
 }  // namespace swarmmap::mapping

@@ -87,5 +87,26 @@ TEST(GridRay, RandomSegmentsVisitExactlyTheCellsTheyCross) {
   }
 }
 
+// traverse_cells_until visits the cells of traverse_cells in the same order and stops at the
+// first for which the visitor says so: 200 random segments, stopped at their k-th cell.
+TEST(GridRay, TraverseUntilStopsAtTheFirstCellAskedAndVisitsTheSameCellsBefore) {
+  Rng rng(3);
+  for (int n = 0; n < 200; ++n) {
+    const Vec2 a{rng.uniform(-20, 20), rng.uniform(-20, 20)};
+    const Vec2 b{rng.uniform(-20, 20), rng.uniform(-20, 20)};
+    std::vector<std::pair<int, int>> all, until;
+    traverse_cells(a, b, [&](int i, int j) { all.emplace_back(i, j); });
+    const std::size_t k = static_cast<std::size_t>(rng.below(all.size() + 1));  // k = size: none
+    const bool stopped = traverse_cells_until(a, b, [&](int i, int j) {
+      until.emplace_back(i, j);
+      return until.size() == k + 1;
+    });
+    EXPECT_EQ(stopped, k < all.size());
+    const std::vector<std::pair<int, int>> expect(all.begin(),
+                                                  all.begin() + std::min(k + 1, all.size()));
+    EXPECT_EQ(until, expect);
+  }
+}
+
 }  // namespace
 }  // namespace swarmmap::mapping

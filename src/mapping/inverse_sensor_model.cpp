@@ -240,12 +240,11 @@ double RobotInverseModel::axis_bound_m(const Sensor& s, const Pose2& sensor, dou
     // the centre's projection less the cell's half extent along the ray), or the range.
     const double half_extent = 0.5 * c * (std::abs(dir.x) + std::abs(dir.y));
     double f = range;
-    bool found = false;
-    traverse_cells(o * inv, (o + dir * range) * inv, [&](int x, int y) {
-      if (found || known.state(x, y) == CellState::Free) return;
-      found = true;
+    traverse_cells_until(o * inv, (o + dir * range) * inv, [&](int x, int y) {
+      if (known.state(x, y) == CellState::Free) return false;
       const Vec2 centre{(x + 0.5) * c - o.x, (y + 0.5) * c - o.y};
       f = std::clamp(centre.dot(dir) - half_extent, 0.0, range);
+      return true;
     });
     others += s.ray_weight[i] * f;
   }
