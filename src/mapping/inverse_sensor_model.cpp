@@ -174,8 +174,9 @@ RobotInverseModel::RobotInverseModel(const RobotDescription& description, Invers
     Sensor s{spec, DistanceSensorModel(spec), false, 0.0, -1, {}, {}, 0};
     s.cone = spec.type != DistanceSensorType::Laser && spec.number_of_rays > 1;
     s.margin_m = mapping::nothing_seen_margin_m(spec, config_.nothing_seen_sigmas);
-    // The simulator's ray pattern (docs/sensors.md, Webots): n rays evenly over the aperture,
-    // edges included, weights exp(-(t / (aperture gaussian_width))^2) normalised to sum 1.
+    // The simulator's ray pattern (docs/sensors.md, Webots; sim/ray_pattern.cpp, which mapping/
+    // cannot include): n rays evenly over the aperture, edges included, weights
+    // exp(-(t / (aperture gaussian_width))^2) normalised to sum 1.
     const int n = std::max(1, spec.number_of_rays);
     const double width = spec.aperture_rad * spec.gaussian_width;
     double sum = 0.0;
@@ -342,8 +343,8 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
       double cone_stop = sonar || nothing ? stop : stop + (1.0 - config_.mean_cone_free_share) * d;
       if (!sonar && known && config_.mean_cone_forward_bound && s.ray_rad.size() > 1) {
         // The forward bound: the axis's surface lies at most u out; free space stops the free
-        // stop's sigmas of u's noise short of it, and a reading certainly beyond u puts no hit.
-        // A "nothing seen" reading too (its value, not the range it clears to): the axis may
+        // stop's sigmas of u's noise short of it (mean_cone_forward_bound). A "nothing seen"
+        // reading too (its value, not the range it clears to): the axis may
         // meet a wall end while the rays beside it see nothing.
         const double read = nothing ? s.table.distance_m(v) : d;
         const double u = axis_bound_m(s, sensor, read, *known);
@@ -367,8 +368,7 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
           scan, sensor.position, sensor.yaw, s.spec.aperture_rad, d, nothing, cone_stop, cell_m,
           sonar ? config_.cone_free_fraction
                 : std::min(config_.cone_free_fraction, config_.mean_cone_hit_fraction),
-          sonar ? config_.sonar_hit_fraction
-                : (mixed ? -1.0 : config_.mean_cone_hit_fraction),
+          sonar ? config_.sonar_hit_fraction : (mixed ? -1.0 : config_.mean_cone_hit_fraction),
           beyond);
       // A confirmed surface close by, nearer than the reading's free space: the reading
       // overshoots it (mean_cone_block_log_odds); free space up to the surface only, no hit.
