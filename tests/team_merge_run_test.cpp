@@ -129,7 +129,10 @@ TEST(TeamMergeRun, MlifFiltersTheFusedMapOnlyWhenEnabled) {
     const auto& ml = t["merging"]["mlif"];
     if (on) {
       EXPECT_GT(ml["pose_reports_sent"].get<long long>(), 0);
-      EXPECT_GT(ml["body_cells"].get<long long>(), 0);
+      // No body_cells > 0 here any more: since the ToF cone's forward bound (docs/mapping.md)
+      // the rings no longer leave teammates' bodies Occupied in this 30 s run (the body layer
+      // cleared 11 cells before, 0 now, seeds 1-5; the evaluator's phantom_cells 80 -> 42 at
+      // seed 1). The body layer's mechanism is proven by team_tests TeamMappingMlif.*.
       EXPECT_GT(ml["speck_cells"].get<long long>(), 0);
     } else {
       EXPECT_EQ(ml["pose_reports_sent"].get<long long>(), 0);
