@@ -664,6 +664,13 @@ void FrontierExplorer::set_team_targets(std::vector<Vec2> targets_m, double radi
     force_full_choice_ = true;
 }
 
+void FrontierExplorer::set_assigned_target(std::optional<Vec2> target_m) {
+  if (target_m == assigned_m_) return;
+  assigned_m_ = target_m;
+  if (assigned_m_ && (!has_goal_ || (goal_m_ - *assigned_m_).norm() > config_.blacklist_radius_m))
+    force_full_choice_ = true;
+}
+
 double FrontierExplorer::team_utility(const Vec2& p) const {
   double u = 1.0;
   for (const Vec2& t : team_targets_m_) u -= std::max(0.0, 1.0 - (p - t).norm() / team_radius_m_);
@@ -1005,7 +1012,20 @@ void FrontierExplorer::choose(const Pose2& pose, double t_s, FrontierDecision* o
             (f.score == best->score && f.path_cost_m < best->path_cost_m))
           best = &f;
       }
-    if (exhaustive || same) break;
+    // The master's assignment, when a candidate is there, over the own best; until the search
+    // is exhaustive it may still lie beyond the bound.
+    bool assigned_found = false;
+    if (assigned_m_ && !same) {
+      double ad = config_.blacklist_radius_m;
+      for (const Frontier& f : frontiers_)
+        if (f.status == FrontierStatus::Candidate && (f.goal_m - *assigned_m_).norm() <= ad)
+          ad = (f.goal_m - *assigned_m_).norm(), best = &f, assigned_found = true;
+    }
+    if (exhaustive || same || assigned_found) break;
+    if (assigned_m_) {
+      bound_cells *= 2;
+      continue;
+    }
     // Branch and bound: a frontier beyond the bound cannot beat the best one found when
     // potential_scale * bound_m >= gain_scale * gain_max - best score.
     if (best) {

@@ -178,6 +178,12 @@ class FrontierExplorer {
   /// teammate's new plan does not pull a robot off a goal nobody else is heading to). An empty
   /// list turns it off.
   void set_team_targets(std::vector<Vec2> targets_m, double radius_m, double release_utility = 2.0);
+  /// The place the team's master assigned this robot (m, map frame; nullopt: none), for
+  /// coordinated exploration that follows the assignment: a full choice takes the candidate
+  /// frontier whose goal lies nearest it, within blacklist_radius_m, over its own best (its own
+  /// choice when no candidate is there). A new place away from the current goal forces a full
+  /// choice at the next update.
+  void set_assigned_target(std::optional<Vec2> target_m);
   /// The goal being driven to (m, map frame), if any.
   std::optional<Vec2> current_goal() const {
     return has_goal_ ? std::optional<Vec2>(goal_m_) : std::nullopt;
@@ -321,6 +327,7 @@ class FrontierExplorer {
   FrontierDecision decision_;  ///< what update() hands back
   std::vector<Vec2> team_targets_m_;
   double team_radius_m_ = 1.0;
+  std::optional<Vec2> assigned_m_;  ///< set_assigned_target
   bool force_full_choice_ = false;
   // Events.
   std::vector<FrontierEvent> events_;

@@ -1025,6 +1025,30 @@ TEST(FrontierChoice, ANewTeamTargetReleasesTheGoalOnlyBelowTheReleaseUtility) {
   EXPECT_NEAR(d.goal_m.x, 0.85, 1e-12);
 }
 
+TEST(FrontierChoice, AnAssignedTargetIsTakenOverTheOwnBestAndAwayFromTheGoalForcesAChoice) {
+  // The map above: the robot's own best is west (0.25). The master assigns the east frontier:
+  // a choice is forced and takes it; the same place again forces nothing; no assignment: the
+  // next full choice is the robot's own again.
+  FrontierExplorerConfig c = exact_config();
+  c.gain = FrontierGain::FrontierLength;
+  FrontierExplorer ex(c);
+  const auto map = draw_grid({"###########", "#?.......?#", "###########"});
+  const Pose2 pose(centre(map, 5, 1), 0.0);
+  auto d = ex.update(map, pose, 0.0);
+  ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
+  ex.set_assigned_target(centre(map, 8, 1));
+  EXPECT_TRUE(ex.wants_map(pose, 0.1));
+  d = ex.update(map, pose, 0.1);
+  EXPECT_TRUE(d.new_goal);
+  EXPECT_NEAR(d.goal_m.x, 0.85, 1e-12);
+  ex.set_assigned_target(centre(map, 8, 1));
+  EXPECT_FALSE(ex.wants_map(pose, 0.2));
+  // An assigned place with no candidate frontier near it: the own best.
+  ex.set_assigned_target(centre(map, 5, 1));
+  d = ex.update(map, pose, 0.3);
+  EXPECT_NEAR(d.goal_m.x, 0.25, 1e-12);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Configuration.
 

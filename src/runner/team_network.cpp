@@ -135,7 +135,7 @@ namespace {
 // (common frame): its current goal first (the allocation's hysteresis keeps it on it), then
 // the best first by the explorer's own score without the team discount.
 team::RobotFrontiers report_of(const agent::Agent& a, const explore::FrontierExplorer& fe,
-                               Vec2 offset, std::size_t max_candidates) {
+                               Vec2 offset, std::size_t max_candidates, bool by_gain) {
   team::RobotFrontiers r;
   r.position_m = a.estimate().position + offset;
   const explore::FrontierExplorerConfig& c = fe.config();
@@ -157,8 +157,34 @@ team::RobotFrontiers report_of(const agent::Agent& a, const explore::FrontierExp
         best = d, cur = it;
     if (cur != scored.end()) std::rotate(scored.begin(), cur, cur + 1);
   }
-  for (std::size_t i = 0; i < scored.size() && i < max_candidates; ++i)
-    r.candidates.push_back(scored[i].second);
+  if (!by_gain) {
+    for (std::size_t i = 0; i < scored.size() && i < max_candidates; ++i)
+      r.candidates.push_back(scored[i].second);
+    return r;
+  }
+  // value_first ranks by utility: after the current goal, the best by score and the largest by
+  // gain in turn, so a large place far off (last by score) is reported too.
+  std::vector<std::size_t> order(scored.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const std::size_t head = fe.current_goal() && !scored.empty() ? 1 : 0;
+  std::stable_sort(order.begin() + static_cast<std::ptrdiff_t>(head), order.end(),
+                   [&](std::size_t x, std::size_t y) {
+                     return scored[x].second.gain_m2 > scored[y].second.gain_m2;
+                   });
+  std::vector<bool> taken(scored.size(), false);
+  std::size_t next_score = 0, next_gain = 0;
+  for (std::size_t k = 0; r.candidates.size() < std::min(max_candidates, scored.size()); ++k) {
+    std::size_t pick = 0;
+    if (k % 2 == 0) {
+      while (taken[next_score]) ++next_score;
+      pick = next_score;
+    } else {
+      while (taken[order[next_gain]]) ++next_gain;
+      pick = order[next_gain];
+    }
+    taken[pick] = true;
+    r.candidates.push_back(scored[pick].second);
+  }
   return r;
 }
 }  // namespace
@@ -172,12 +198,17 @@ std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t, agent::
     team::FrontierCoordinator& fc = *coord_[robot];
     explore::FrontierExplorer& fe = *agent.frontier_explorer();
     const Vec2 off = offsets_[robot];
-    fc.step(t, tm, fc.due(t) ? report_of(agent, fe, off, 255) : team::RobotFrontiers{});
+    fc.step(t, tm, fc.due(t) ? report_of(agent, fe, off, 255,
+                                                 fc.config().allocation.rule ==
+                                                     team::AllocationRule::ValueFirst) : team::RobotFrontiers{});
     if (fc.version() != coord_applied_[robot]) {
       // The explorer steers clear of the teammates' targets (robot frame); none: alone. A new
       // set forces a full frontier choice, so targets that moved less than the explorer's
       // blacklist radius (the same frontier, re-detected) are not handed over again.
       coord_applied_[robot] = fc.version();
+      const bool follows =
+          fc.config().allocation.rule == team::AllocationRule::ValueFirst &&
+          tm.node().members().size() > 1;
       std::vector<Vec2> others;
       for (const Vec2& p : fc.others_targets()) others.push_back(p - off);
       std::vector<Vec2>& was = applied_targets_[robot];
@@ -192,11 +223,18 @@ std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t, agent::
         // discounts the goal below release_utility (the master gave that place away).
         double release = fc.config().release_utility;
         if (const std::optional<Vec2> goal = fe.current_goal();
-            goal && !fc.own_targets().empty() &&
-            (fc.own_targets().front() - off - *goal).norm() <= fe.config().blacklist_radius_m)
+            follows || (goal && !fc.own_targets().empty() &&
+                        (fc.own_targets().front() - off - *goal).norm() <=
+                            fe.config().blacklist_radius_m))
           release = 0.0;
         fe.set_team_targets(std::move(others), discount_radius_[robot], release);
       }
+      // value_first: the robot drives to its first assigned target (with teammates only: a
+      // robot alone keeps its own choice, as before).
+      if (follows && fc.coordinated() && !fc.own_targets().empty())
+        fe.set_assigned_target(fc.own_targets().front() - off);
+      else
+        fe.set_assigned_target(std::nullopt);
     }
   }
   std::vector<team::DsctEvent> events = tm.take_events();

@@ -38,6 +38,8 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
         fmt::format("frontier allocation: targets_per_robot {} must be >= 1", c.targets_per_robot));
   if (!(c.keep_bonus_m2 >= 0.0) || !std::isfinite(c.keep_bonus_m2))
     throw Error(fmt::format("frontier allocation: keep_bonus_m2 {} must be >= 0", c.keep_bonus_m2));
+  if (!(c.keep_factor >= 1.0) || !std::isfinite(c.keep_factor))
+    throw Error(fmt::format("frontier allocation: keep_factor {} must be >= 1", c.keep_factor));
   if (!(c.merge_radius_m >= 0.0))
     throw Error(
         fmt::format("frontier allocation: merge_radius_m {} must be >= 0", c.merge_radius_m));
@@ -75,7 +77,42 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
   for (;;) {
     int best_i = -1, best_t = -1;
     double best = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
+    if (c.rule == AllocationRule::ValueFirst) {
+      // The target of largest utility (a current goal's times keep_factor, for its robot while
+      // that robot has no target yet), then the robot with the best U - beta V for it.
+      double best_rank = 0.0;
+      int keeper = -1;
+      for (std::size_t t = 0; t < pool.size(); ++t) {
+        if (pool[t].assigned) continue;
+        const double u = pool[t].gain * std::max(0.0, 1.0 - discount[t]);
+        if (u <= 1e-12) continue;
+        double rank = u;
+        int kept = -1;
+        for (std::size_t i = 0; i < n && kept < 0; ++i)
+          if (current[i] == static_cast<int>(t) && out[i].targets_m.empty()) {
+            rank = u * c.keep_factor;
+            kept = static_cast<int>(i);
+          }
+        if (best_t < 0 || rank > best_rank) best_rank = rank, best_t = static_cast<int>(t), keeper = kept;
+      }
+      if (best_t < 0) break;
+      const Pooled& pt = pool[static_cast<std::size_t>(best_t)];
+      best_i = keeper;
+      if (best_i < 0) {
+        for (std::size_t j = 0; j < n; ++j) {
+          if (static_cast<int>(out[j].targets_m.size()) >= k) continue;
+          double v = (pt.p - from[j]).norm();
+          if (out[j].targets_m.empty())
+            if (auto it = pt.path_cost.find(reports[j].robot); it != pt.path_cost.end())
+              v = it->second;
+          // Robots without a target first (every robot gets one before any gets a second).
+          const double score = -c.beta * v - (out[j].targets_m.empty() ? 0.0 : 1e9);
+          if (best_i < 0 || score > best) best = score, best_i = static_cast<int>(j);
+        }
+      }
+      if (best_i < 0) break;
+    }
+    for (std::size_t i = 0; i < n && c.rule == AllocationRule::BestPair; ++i) {
       if (static_cast<int>(out[i].targets_m.size()) >= k) continue;
       for (std::size_t t = 0; t < pool.size(); ++t) {
         if (pool[t].assigned) continue;

@@ -41,7 +41,26 @@ struct RobotFrontiers {
   std::vector<FrontierCandidate> candidates;
 };
 
+/// How targets are handed out.
+enum class AllocationRule {
+  /// Burgard et al.'s rule as above: the pair (robot, target) with the largest U - beta V.
+  BestPair,
+  /// The target of largest utility first, to the robot that reaches it cheapest (U - beta V of
+  /// the robots still without a target at that rank). With the path cost in the pair's score,
+  /// a ToF map's many small re-opened frontiers near every robot (0.05-0.1 m^2 at 1-2 m) beat
+  /// the opening into an unexplored region (1-1.5 m^2 at 3-4 m) for every robot, so a team of
+  /// five swept the explored rooms while the last region waited 140 s for anyone (map 1,
+  /// docs/study-team.md). By utility first, the largest unexplored place gets a robot as soon
+  /// as it is seen, and the nearest robot at that.
+  ValueFirst,
+};
+
 struct FrontierAllocationConfig {
+  AllocationRule rule = AllocationRule::BestPair;  // team.coordination sets value_first
+  /// ValueFirst's hysteresis: a robot's first reported candidate (its current goal) ranks with
+  /// keep_factor x its utility, and goes to that robot, so it keeps its goal unless another
+  /// target is worth keep_factor times more (>= 1).
+  double keep_factor = 2.0;
   double sensor_range_m = 1.2;  ///< P(d) falls to 0 at this distance (m)
   double beta = 1.0;            ///< cost weight against gain (m^2 per m), Burgard et al.'s beta
   int targets_per_robot = 3;    ///< targets assigned per robot (>= 1)

@@ -140,6 +140,47 @@ TEST(FrontierAllocation, NothingToAssignAndBadSettings) {
   c = {};
   c.sensor_range_m = 0.0;
   EXPECT_THROW(allocate_frontiers({}, c), Error);
+  c = {};
+  c.keep_factor = 0.9;
+  EXPECT_THROW(allocate_frontiers({}, c), Error);
+}
+
+// What held map 1's 5-robot T90 up (docs/study-team.md): every robot has small re-opened
+// frontiers near it (0.06 m^2 at 1 m) and one opening into an unexplored region is far off
+// (1.5 m^2 at 3.5 m). By the pair's U - V every robot takes a small one; by utility first the
+// large place goes to the robot nearest it, and the other keeps its small goal.
+TEST(FrontierAllocation, ValueFirstSendsTheNearestRobotToTheLargestPlace) {
+  RobotFrontiers a{0, {0.0, 0.0}, {{{1.0, 0.0}, 0.06, 1.0}, {{0.0, 3.0}, 1.5, 3.5}}};
+  RobotFrontiers b{1, {0.0, -2.0}, {{{-1.0, -2.0}, 0.07, 1.0}, {{0.0, 3.0}, 1.5, 5.5}}};
+  FrontierAllocationConfig c;
+  c.targets_per_robot = 1;
+  const auto pair = allocate_frontiers({a, b}, c);
+  ASSERT_EQ(pair[0].targets_m.size(), 1u);
+  ASSERT_EQ(pair[1].targets_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(pair[0].targets_m[0].x, 1.0);  // 0.06 - 1.0 beats 1.5 - 3.5
+  EXPECT_DOUBLE_EQ(pair[1].targets_m[0].x, -1.0);
+  c.rule = AllocationRule::ValueFirst;
+  const auto vf = allocate_frontiers({a, b}, c);
+  ASSERT_EQ(vf[0].targets_m.size(), 1u);
+  ASSERT_EQ(vf[1].targets_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(vf[0].targets_m[0].y, 3.0);  // robot 0's own path, 3.5 m < 5.5 m
+  EXPECT_DOUBLE_EQ(vf[1].targets_m[0].x, -1.0);  // its current goal, kept
+}
+
+// value_first's hysteresis: a robot's current goal (its first candidate) ranks keep_factor
+// times higher and stays its target, unless another place is worth more than that.
+TEST(FrontierAllocation, ValueFirstKeepsACurrentGoalUnlessAnotherIsWorthKeepFactorTimesMore) {
+  FrontierAllocationConfig c;
+  c.rule = AllocationRule::ValueFirst;
+  c.targets_per_robot = 1;
+  c.keep_factor = 2.0;
+  RobotFrontiers a{0, {0.0, 0.0}, {{{1.0, 0.0}, 1.0, 1.0}, {{-3.0, 0.0}, 1.9, 3.0}}};
+  auto out = allocate_frontiers({a}, c);
+  ASSERT_EQ(out[0].targets_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(out[0].targets_m[0].x, 1.0);  // 1.9 < 2 x 1.0: kept
+  a.candidates[1].gain_m2 = 2.1;
+  out = allocate_frontiers({a}, c);
+  EXPECT_DOUBLE_EQ(out[0].targets_m[0].x, -3.0);  // 2.1 > 2 x 1.0: the larger place
 }
 
 }  // namespace

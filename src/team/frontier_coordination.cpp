@@ -37,6 +37,18 @@ const ConfigTable<FrontierCoordinationConfig>& coordination_config_table() {
         .integer(
             "targets_per_robot", [](auto& c) -> auto& { return c.allocation.targets_per_robot; }, 1,
             20, "targets the master assigns each robot, put in visiting order by ACS")
+        .choice(
+            "rule", [](auto& c) -> auto& { return c.allocation.rule; },
+            std::vector<std::pair<std::string, AllocationRule>>{
+                {"value_first", AllocationRule::ValueFirst}, {"best_pair", AllocationRule::BestPair}},
+            "value_first: the target of largest utility first, to the robot that reaches it "
+            "cheapest, and each robot drives to its first target; best_pair: Burgard et al.'s "
+            "largest U - beta V first, each robot choosing its own goal under the teammates' "
+            "discount")
+        .number(
+            "keep_factor", [](auto& c) -> auto& { return c.allocation.keep_factor; }, 1.0, 1000.0,
+            "value_first's hysteresis: a robot's current goal ranks with this times its utility "
+            "and stays its target unless another is worth more")
         .number(
             "beta", [](auto& c) -> auto& { return c.allocation.beta; }, 0.0, 1000.0,
             "path cost weight against gain (m^2 per m; Burgard et al. 2005's beta)")

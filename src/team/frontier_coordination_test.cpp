@@ -170,7 +170,7 @@ TEST(FrontierCoordination, EveryKeyIsInTheDocsAndIsReadStrictly) {
     if (++n > 2) {
       EXPECT_NE(doc.find(row), std::string::npos) << row;
     }
-  EXPECT_EQ(n, 10);  // header, rule, 8 keys
+  EXPECT_EQ(n, 12);  // header, rule, 10 keys
   auto ok = ConfigNode::parse("c: {enabled: false, targets_per_robot: 2, beta: 0.5}\n", "t.yaml");
   const FrontierCoordinationConfig c = coordination_config_table().read_map(ok.at("c"));
   EXPECT_FALSE(c.enabled);
@@ -178,7 +178,8 @@ TEST(FrontierCoordination, EveryKeyIsInTheDocsAndIsReadStrictly) {
   EXPECT_EQ(c.allocation.beta, 0.5);
   EXPECT_EQ(c.period_s, 1.0);
   for (const char* bad : {"c: {target_per_robot: 2}\n", "c: {targets_per_robot: 0}\n",
-                          "c: {period_s: -1}\n", "c: {enabled: 3}\n"}) {
+                          "c: {period_s: -1}\n", "c: {enabled: 3}\n", "c: {rule: nearest}\n",
+                          "c: {keep_factor: 0.5}\n"}) {
     auto b = ConfigNode::parse(bad, "t.yaml");
     EXPECT_THROW(coordination_config_table().read_map(b.at("c")), Error) << bad;
   }
