@@ -85,14 +85,19 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
       for (std::size_t t = 0; t < pool.size(); ++t) {
         if (pool[t].assigned) continue;
         const double u = pool[t].gain * std::max(0.0, 1.0 - discount[t]);
-        if (u <= 1e-12) continue;
         double rank = u;
         int kept = -1;
+        // A robot's current goal is its claim: not discounted by the targets handed out before
+        // it in this round (they discount only unclaimed places). Discounted, a claim near a
+        // teammate's new target lost to another place, the teammate's target moved in the next
+        // round, and the claim won again: map 1, 5 robots, a robot switched between two goals
+        // 2.5 m apart every second.
         for (std::size_t i = 0; i < n && kept < 0; ++i)
           if (current[i] == static_cast<int>(t) && out[i].targets_m.empty()) {
-            rank = u * c.keep_factor;
+            rank = pool[t].gain * c.keep_factor;
             kept = static_cast<int>(i);
           }
+        if (rank <= 1e-12) continue;
         if (best_t < 0 || rank > best_rank) best_rank = rank, best_t = static_cast<int>(t), keeper = kept;
       }
       if (best_t < 0) break;
