@@ -150,9 +150,12 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
   // Each robot's targets in visiting order: ACS over straight-line distances, robot first.
   for (std::size_t i = 0; i < n; ++i) {
     std::vector<Vec2>& ts = out[i].targets_m;
-    if (ts.size() < 2) continue;
-    std::vector<Vec2> nodes{reports[i].position_m};
-    nodes.insert(nodes.end(), ts.begin(), ts.end());
+    // value_first: the first target is the robot's claim (where it drives); the tour orders the
+    // others from there.
+    const bool claim = c.rule == AllocationRule::ValueFirst;
+    if (ts.size() < (claim ? 3u : 2u)) continue;
+    std::vector<Vec2> nodes{claim ? ts.front() : reports[i].position_m};
+    nodes.insert(nodes.end(), ts.begin() + (claim ? 1 : 0), ts.end());
     planning::TourProblem tp;
     tp.return_to_start = false;
     tp.distance.assign(nodes.size(), std::vector<double>(nodes.size(), 0.0));
@@ -161,6 +164,7 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
         tp.distance[a][b] = (nodes[a] - nodes[b]).norm();
     const planning::Tour tour = planning::ant_colony_system_tour(tp, c.tour);
     std::vector<Vec2> ordered;
+    if (claim) ordered.push_back(ts.front());
     for (std::size_t j = 1; j < tour.order.size(); ++j)
       ordered.push_back(nodes[static_cast<std::size_t>(tour.order[j])]);
     ts = std::move(ordered);

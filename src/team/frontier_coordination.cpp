@@ -160,7 +160,25 @@ void FrontierCoordinator::step(double now_s, TeamMapping& team, const RobotFront
         if (it != reports_.end() && now_s - it->second.t_s <= cfg_.stale_after_s)
           all.push_back(it->second.report);
       }
+      if (cfg_.allocation.rule == AllocationRule::ValueFirst)
+        for (RobotFrontiers& r : all) {
+          // The robot's claim is the master's last first target for it, while reported: a
+          // report was sent before the last assignment reached the robot and names the goal it
+          // had then, so taking that as its claim handed the robot its old goal back, one
+          // round out of two (map 1, 5 robots: goals switched every second).
+          const auto last = last_first_.find(r.robot);
+          if (last == last_first_.end()) continue;
+          auto near = r.candidates.end();
+          double best_d = kClaimRadiusM;
+          for (auto it = r.candidates.begin(); it != r.candidates.end(); ++it)
+            if (const double d = (it->position_m - last->second).norm(); d <= best_d)
+              best_d = d, near = it;
+          if (near != r.candidates.end()) std::rotate(r.candidates.begin(), near, near + 1);
+        }
       const std::vector<RobotAssignment> plan = allocate_frontiers(all, cfg_.allocation);
+      last_first_.clear();
+      for (const RobotAssignment& ra : plan)
+        if (!ra.targets_m.empty()) last_first_[ra.robot] = ra.targets_m.front();
       FrontierAssignment a;
       a.term = node.term();
       const std::size_t room = max_assigned_targets(cfg_.packet_bytes);

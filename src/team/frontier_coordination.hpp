@@ -106,6 +106,10 @@ class FrontierCoordinator {
     double t_s = 0.0;
   };
   std::map<int, Heard> reports_;  ///< as master: each member's last report
+  /// As master (value_first): each robot's first target of the last allocation, and how near
+  /// a reported frontier must lie to be that place (m; the explorer's blacklist radius).
+  std::map<int, Vec2> last_first_;
+  static constexpr double kClaimRadiusM = 0.2;
   // The assignment held.
   bool have_ = false;
   int from_master_ = -1;
