@@ -56,7 +56,7 @@ enum class AllocationRule {
 };
 
 struct FrontierAllocationConfig {
-  AllocationRule rule = AllocationRule::BestPair;  // team.coordination sets value_first
+  AllocationRule rule = AllocationRule::BestPair;
   /// ValueFirst's hysteresis: a robot's first reported candidate (its current goal) ranks with
   /// keep_factor x its utility, and goes to that robot, so it keeps its goal unless another
   /// target is worth keep_factor times more (>= 1).

@@ -40,9 +40,8 @@ struct FrontierCoordinationConfig {
     // More than any gain (the whole 1.2 m disc unknown is 4.5 m^2): a robot's current goal
     // stays its first target unless a teammate with a better claim took it.
     a.keep_bonus_m2 = 10.0;
-    // The largest unexplored place first, and each robot drives to its first target
-    // (docs/team.md, "Coordinated exploration").
-    a.rule = AllocationRule::ValueFirst;
+    // rule stays best_pair: value_first (the largest place first, each robot driving to its
+    // first target) switched goals every 2 s and was not faster on map 1 (docs/study-team.md).
     return a;
   }();
 };
