@@ -37,6 +37,18 @@ const ConfigTable<FrontierCoordinationConfig>& coordination_config_table() {
         .integer(
             "targets_per_robot", [](auto& c) -> auto& { return c.allocation.targets_per_robot; }, 1,
             20, "targets the master assigns each robot, put in visiting order by ACS")
+        .choice(
+            "rule", [](auto& c) -> auto& { return c.allocation.rule; },
+            std::vector<std::pair<std::string, AllocationRule>>{
+                {"value_first", AllocationRule::ValueFirst}, {"best_pair", AllocationRule::BestPair}},
+            "value_first: the target of largest utility first, to the robot that reaches it "
+            "cheapest, and each robot drives to its first target; best_pair: Burgard et al.'s "
+            "largest U - beta V first, each robot choosing its own goal under the teammates' "
+            "discount")
+        .number(
+            "keep_factor", [](auto& c) -> auto& { return c.allocation.keep_factor; }, 1.0, 1000.0,
+            "value_first's hysteresis: a robot's current goal ranks with this times its utility "
+            "and stays its target unless another is worth more")
         .number(
             "beta", [](auto& c) -> auto& { return c.allocation.beta; }, 0.0, 1000.0,
             "path cost weight against gain (m^2 per m; Burgard et al. 2005's beta)")
@@ -148,7 +160,25 @@ void FrontierCoordinator::step(double now_s, TeamMapping& team, const RobotFront
         if (it != reports_.end() && now_s - it->second.t_s <= cfg_.stale_after_s)
           all.push_back(it->second.report);
       }
+      if (cfg_.allocation.rule == AllocationRule::ValueFirst)
+        for (RobotFrontiers& r : all) {
+          // The robot's claim is the master's last first target for it, while reported: a
+          // report was sent before the last assignment reached the robot and names the goal it
+          // had then, so taking that as its claim handed the robot its old goal back, one
+          // round out of two (map 1, 5 robots: goals switched every second).
+          const auto last = last_first_.find(r.robot);
+          if (last == last_first_.end()) continue;
+          auto near = r.candidates.end();
+          double best_d = kClaimRadiusM;
+          for (auto it = r.candidates.begin(); it != r.candidates.end(); ++it)
+            if (const double d = (it->position_m - last->second).norm(); d <= best_d)
+              best_d = d, near = it;
+          if (near != r.candidates.end()) std::rotate(r.candidates.begin(), near, near + 1);
+        }
       const std::vector<RobotAssignment> plan = allocate_frontiers(all, cfg_.allocation);
+      last_first_.clear();
+      for (const RobotAssignment& ra : plan)
+        if (!ra.targets_m.empty()) last_first_[ra.robot] = ra.targets_m.front();
       FrontierAssignment a;
       a.term = node.term();
       const std::size_t room = max_assigned_targets(cfg_.packet_bytes);

@@ -40,6 +40,8 @@ struct FrontierCoordinationConfig {
     // More than any gain (the whole 1.2 m disc unknown is 4.5 m^2): a robot's current goal
     // stays its first target unless a teammate with a better claim took it.
     a.keep_bonus_m2 = 10.0;
+    // rule stays best_pair: value_first (the largest place first, each robot driving to its
+    // first target) switched goals every 2 s and was not faster on map 1 (docs/study-team.md).
     return a;
   }();
 };
@@ -103,6 +105,10 @@ class FrontierCoordinator {
     double t_s = 0.0;
   };
   std::map<int, Heard> reports_;  ///< as master: each member's last report
+  /// As master (value_first): each robot's first target of the last allocation, and how near
+  /// a reported frontier must lie to be that place (m; the explorer's blacklist radius).
+  std::map<int, Vec2> last_first_;
+  static constexpr double kClaimRadiusM = 0.2;
   // The assignment held.
   bool have_ = false;
   int from_master_ = -1;
