@@ -240,6 +240,74 @@ PlanResult GraphSearch::run(const PlanQuery& q, Cell start, Termination& term) {
   return r;
 }
 
+namespace {
+
+// The 8 moves of the unweighted A*, in the order it relaxes them (the order of the tied stack
+// and of heap ties, so it must not change): E, W, N, S, NE, NW, SE, SW. Bit k of a neighbourhood
+// byte is "the cell in direction k of c is free", bit k of a move mask "relax the move k".
+constexpr int kMoveDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+constexpr int kMoveDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+constexpr std::uint32_t kStartArrival = 8;  ///< CountState::arrival of the start
+
+constexpr int move_of(int dx, int dy) {
+  for (int k = 0; k < 8; ++k)
+    if (kMoveDx[k] == dx && kMoveDy[k] == dy) return k;
+  return -1;
+}
+
+// kSuccessors[cut][arrival][neighbourhood]: the moves of a cell c worth relaxing when c was
+// reached by the move `arrival` from its parent p (8: c is the start). A move to a neighbour n
+// of c that is also a neighbour of p, reachable from p by a legal move, is left out: p was
+// expanded before c and relaxed n then (or an ancestor of p gave n a cost at least as low,
+// by the same argument one level up), so g(n) <= g(p) + cost(p, n) < g(p) + cost(p, c) +
+// cost(c, n) (adjacent cells never lie on one line with p, so the inequality is strict by at
+// least 2 - sqrt2 in every case, far above rounding), and relaxing n from c would change
+// nothing. So the search does exactly what it did with all 8 relaxations (same order of pushes,
+// same expansions and paths), with about half as many. This is the "natural neighbour" rule of
+// jump point search used only where it is a no-op; A* still expands every cell it did.
+struct SuccessorTable {
+  std::uint8_t mask[2][9][256];
+};
+
+constexpr SuccessorTable make_successor_table() {
+  SuccessorTable t{};
+  for (int cut = 0; cut < 2; ++cut)
+    for (int a = 0; a <= 8; ++a)
+      for (int nb = 0; nb < 256; ++nb) {
+        auto free_at = [&](int dx, int dy) {  // relative to c; c itself is free
+          if (dx == 0 && dy == 0) return true;
+          return ((nb >> move_of(dx, dy)) & 1) != 0;
+        };
+        std::uint8_t m = 0;
+        for (int k = 0; k < 8; ++k) {
+          const int kx = kMoveDx[k], ky = kMoveDy[k];
+          if (!free_at(kx, ky)) continue;
+          if (k >= 4 && !cut && !(free_at(kx, 0) && free_at(0, ky))) continue;  // corner
+          if (a < 8) {
+            // n - p = (arrival) + (k); p = c - (arrival)
+            const int ax = kMoveDx[a], ay = kMoveDy[a];
+            const int vx = ax + kx, vy = ay + ky;
+            if (vx == 0 && vy == 0) continue;  // n is p (closed)
+            if (vx >= -1 && vx <= 1 && vy >= -1 && vy <= 1) {
+              // Is p -> n a legal move? n is free (above); a diagonal one also needs p's two
+              // side cells, p + (vx, 0) and p + (0, vy), i.e. c + (vx - ax, -ay) and
+              // c + (-ax, vy - ay), both within c's neighbourhood.
+              const bool legal = vx == 0 || vy == 0 || cut ||
+                                 (free_at(vx - ax, -ay) && free_at(-ax, vy - ay));
+              if (legal) continue;
+            }
+          }
+          m = static_cast<std::uint8_t>(m | (1u << k));
+        }
+        t.mask[cut][a][nb] = m;
+      }
+  return t;
+}
+
+constexpr SuccessorTable kSuccessors = make_successor_table();
+
+}  // namespace
+
 template <bool kEight>
 PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& term) {
   const GridMap& m = *map_;
@@ -261,6 +329,8 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
   if (astar_pos_.size() < m.padded_size()) astar_pos_.resize(m.padded_size());
   IndexedOpenList& open = astar_open_;
   open.begin(astar_pos_.data());
+  // Padded index offset of each move (kMoveDx/kMoveDy order); 4-connected uses the first four.
+  const int off[8] = {1, -1, W, -W, 1 + W, -1 + W, 1 - W, -1 - W};
   auto value = [](std::uint32_t straight, std::uint32_t diagonal) {
     return double(straight) + std::numbers::sqrt2 * double(diagonal);
   };
@@ -277,13 +347,13 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
     std::vector<Cell> path;
     path.resize(static_cast<std::size_t>(st[target].straight + st[target].diagonal) + 1);
     std::size_t k = path.size();
-    for (std::uint32_t i = target;; i = st[i].parent) {
+    for (std::uint32_t i = target;; i -= static_cast<std::uint32_t>(off[st[i].arrival])) {
       path[--k] = m.cell(i);
-      if (st[i].parent == i) break;
+      if (st[i].arrival == kStartArrival) break;
     }
     return path;
   };
-  st[s] = {seen, s, 0, 0};
+  st[s] = {seen, 0, 0, kStartArrival};
   {
     std::uint32_t hs, hd;
     h_counts(start.x + 1, start.y + 1, &hs, &hd);
@@ -314,16 +384,16 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
     const int cy = static_cast<int>(c) / W, cx = static_cast<int>(c) - cy * W;
     const std::uint32_t cs = st[c].straight, cd = st[c].diagonal;
     // Forced inline: left as a call, it cost a call per neighbour (8 per expansion).
-    auto relax = [&](std::uint32_t n, int nx, int ny, std::uint32_t ns, std::uint32_t nd)
-        __attribute__((always_inline)) {
+    auto relax = [&](int k, std::uint32_t ns, std::uint32_t nd) __attribute__((always_inline)) {
+      const std::uint32_t n = c + static_cast<std::uint32_t>(off[k]);
       CountState& sn = st[n];
       if (sn.stamp == closed) return;
       const double ng = value(ns, nd);
       const bool was_open = sn.stamp == seen;
       if (was_open && !(ng < value(sn.straight, sn.diagonal))) return;
-      sn = {seen, c, ns, nd};
+      sn = {seen, ns, nd, static_cast<std::uint32_t>(k)};
       std::uint32_t hs, hd;
-      h_counts(nx, ny, &hs, &hd);
+      h_counts(cx + kMoveDx[k], cy + kMoveDy[k], &hs, &hd);
       const OpenEntry ne{value(ns + hs, nd + hd), static_cast<float>(ng), n};
       // An open cell is in the heap, or on the stack with f = e.f, where consistency forbids a
       // cheaper path (it would have f < e.f); such a path is pushed again all the same.
@@ -332,16 +402,25 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
       else
         open.push(ne, e.f);
     };
-    const bool e_ = P[c + 1], w_ = P[c - 1], n_ = P[c + W], s_ = P[c - W];
-    if (e_) relax(c + 1, cx + 1, cy, cs + 1, cd);
-    if (w_) relax(c - 1, cx - 1, cy, cs + 1, cd);
-    if (n_) relax(c + W, cx, cy + 1, cs + 1, cd);
-    if (s_) relax(c - W, cx, cy - 1, cs + 1, cd);
     if constexpr (kEight) {
-      if (P[c + 1 + W] && (cut || (e_ && n_))) relax(c + 1 + W, cx + 1, cy + 1, cs, cd + 1);
-      if (P[c - 1 + W] && (cut || (w_ && n_))) relax(c - 1 + W, cx - 1, cy + 1, cs, cd + 1);
-      if (P[c + 1 - W] && (cut || (e_ && s_))) relax(c + 1 - W, cx + 1, cy - 1, cs, cd + 1);
-      if (P[c - 1 - W] && (cut || (w_ && s_))) relax(c - 1 - W, cx - 1, cy - 1, cs, cd + 1);
+      const unsigned nb = unsigned(P[c + 1]) | unsigned(P[c - 1]) << 1 | unsigned(P[c + W]) << 2 |
+                          unsigned(P[c - W]) << 3 | unsigned(P[c + 1 + W]) << 4 |
+                          unsigned(P[c - 1 + W]) << 5 | unsigned(P[c + 1 - W]) << 6 |
+                          unsigned(P[c - 1 - W]) << 7;
+      const unsigned moves = kSuccessors.mask[cut ? 1 : 0][st[c].arrival][nb];
+      if (moves & 1u) relax(0, cs + 1, cd);
+      if (moves & 2u) relax(1, cs + 1, cd);
+      if (moves & 4u) relax(2, cs + 1, cd);
+      if (moves & 8u) relax(3, cs + 1, cd);
+      if (moves & 16u) relax(4, cs, cd + 1);
+      if (moves & 32u) relax(5, cs, cd + 1);
+      if (moves & 64u) relax(6, cs, cd + 1);
+      if (moves & 128u) relax(7, cs, cd + 1);
+    } else {
+      if (P[c + 1]) relax(0, cs + 1, cd);
+      if (P[c - 1]) relax(1, cs + 1, cd);
+      if (P[c + W]) relax(2, cs + 1, cd);
+      if (P[c - W]) relax(3, cs + 1, cd);
     }
   }
   // Goal blocked or in another component: the closed cell closest to it (ties to the smaller g,

@@ -53,9 +53,9 @@ class GraphSearch {
   std::uint32_t fifo_generation_ = 0;
   struct CountState {
     std::uint32_t stamp;     ///< seen = stamp_ of the query, closed = stamp_ + 1
-    std::uint32_t parent;    ///< padded index; the start is its own parent
     std::uint32_t straight;  ///< axis moves on the best path so far
     std::uint32_t diagonal;  ///< diagonal moves on it
+    std::uint32_t arrival;   ///< the move from the parent (graph_search.cpp's order), 8: start
   };
   std::vector<CountState> counts_;
   std::uint32_t counts_stamp_ = 0;
