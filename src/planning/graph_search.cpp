@@ -343,13 +343,18 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
       *hs = static_cast<std::uint32_t>(dx + dy), *hd = 0;
     }
   };
+  // Back from the target by the arrival moves, coordinates and index together (no division).
   auto trace = [&](std::uint32_t target) {
     std::vector<Cell> path;
     path.resize(static_cast<std::size_t>(st[target].straight + st[target].diagonal) + 1);
     std::size_t k = path.size();
-    for (std::uint32_t i = target;; i -= static_cast<std::uint32_t>(off[st[i].arrival])) {
-      path[--k] = m.cell(i);
-      if (st[i].arrival == kStartArrival) break;
+    Cell cell = m.cell(target);
+    for (std::uint32_t i = target;;) {
+      path[--k] = cell;
+      const std::uint32_t a = st[i].arrival;
+      if (a == kStartArrival) break;
+      i -= static_cast<std::uint32_t>(off[a]);
+      cell = {cell.x - kMoveDx[a], cell.y - kMoveDy[a]};
     }
     return path;
   };
