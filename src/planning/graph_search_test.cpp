@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "planning/cost_field.hpp"
 #include "planning/planner.hpp"
 #include "planning/random_map.hpp"
 
@@ -96,6 +97,46 @@ TEST(GraphSearch, DijkstraAndAStarAgreeOnRandomMaps) {
       }
     }
   }
+}
+
+// The unweighted A* leaves out relaxations its parent has made pointless (graph_search.cpp),
+// which depends on which moves are legal from the parent: with and without corner cutting,
+// every exact length must equal the cost field's optimum and a path without corner cutting
+// must never pass a blocked corner, from many starts on cluttered maps (a wrongly pruned move
+// shows as a longer path or an unreached goal).
+TEST(GraphSearch, AStarLengthsEqualTheCostFieldWithAndWithoutCornerCutting) {
+  int exact = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const GridMap map(random_map(40, 30, 0.3, seed));
+    CostField field(map);
+    Planner planner(map);
+    for (bool cut : {false, true}) {
+      for (int i = 0; i < 12; ++i) {
+        const Cell s{(i * 7 + static_cast<int>(seed)) % 40, (i * 11) % 30};
+        if (!map.passable(s)) continue;
+        field.compute(s, {Connectivity::Eight, cut});
+        for (int j = 0; j < 15; ++j) {
+          const Cell t{(j * 13 + i) % 40, (j * 17 + 3 * i) % 30};
+          if (!map.passable(t) || t == s) continue;
+          PlanProblem pr;
+          pr.query = {s, t, Connectivity::Eight, cut, false};
+          pr.algorithm = Algorithm::AStar;
+          const PlanResult r = planner.solve(pr);
+          const double opt = field.cost(t);
+          if (opt < 0) {
+            EXPECT_EQ(r.status, PlanStatus::Approximate) << seed << " " << i << " " << j;
+            continue;
+          }
+          ASSERT_EQ(r.status, PlanStatus::Exact) << seed << " " << i << " " << j;
+          EXPECT_NEAR(r.stats.length_cells, opt, 1e-9) << seed << " " << i << " " << j;
+          EXPECT_NEAR(polyline_length(r.path), opt, 1e-9);
+          if (!cut) expect_valid_grid_path(map, r.path, true);
+          ++exact;
+        }
+      }
+    }
+  }
+  EXPECT_GT(exact, 1000);
 }
 
 TEST(GraphSearch, ThesisSemanticsStartShiftAndClosestReachableRoute) {
