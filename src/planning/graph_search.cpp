@@ -367,8 +367,14 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
   PlanResult r;
   r.start_used = start;
   std::uint64_t expansions = 0;
-  while (!open.empty()) {
-    const OpenEntry e = open.pop();
+  // The last tied successor of an expansion is the stack's top, expanded next: it is held here
+  // instead of being pushed and popped (the earlier tied ones go onto the stack, so the order is
+  // the stack's, exactly).
+  OpenEntry next{};
+  bool have_next = false;
+  while (have_next || !open.empty()) {
+    const OpenEntry e = have_next ? next : open.pop();
+    have_next = false;
     const std::uint32_t c = e.cell;
     if (st[c].stamp == closed) continue;  // only a duplicate pushed onto the stack
     st[c].stamp = closed;
@@ -402,10 +408,17 @@ PlanResult GraphSearch::run_astar(const PlanQuery& q, Cell start, Termination& t
       const OpenEntry ne{value(ns + hs, nd + hd), static_cast<float>(ng), n};
       // An open cell is in the heap, or on the stack with f = e.f, where consistency forbids a
       // cheaper path (it would have f < e.f); such a path is pushed again all the same.
-      if (was_open && open.in_heap(n))
+      const bool in_heap = was_open && open.in_heap(n);
+      if (ne.f == e.f) {
+        if (in_heap) open.take_out(n);
+        if (have_next) open.push_tied(next);
+        open.mark_outside(n);
+        next = ne, have_next = true;
+      } else if (in_heap) {
         open.improve(ne, e.f);
-      else
-        open.push(ne, e.f);
+      } else {
+        open.push(ne);
+      }
     };
     if constexpr (kEight) {
       const unsigned nb = unsigned(P[c + 1]) | unsigned(P[c - 1]) << 1 | unsigned(P[c + W]) << 2 |

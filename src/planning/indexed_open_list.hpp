@@ -28,6 +28,13 @@ class IndexedOpenList : public TiedOpenHeap<CellHeapPositions> {
   /// in_heap() is asked only of cells the caller knows are open.
   void begin(std::uint32_t* pos) { positions_.pos = pos, clear(); }
   bool in_heap(std::uint32_t cell) const { return positions_.pos[cell] != kNotInHeap; }
+  /// Records that `cell` is open but held outside the list (the caller's next entry).
+  void mark_outside(std::uint32_t cell) { positions_.set(cell, kNotInHeap); }
+  /// Takes a cell in the heap out of it (it is then outside, as mark_outside).
+  void take_out(std::uint32_t cell) {
+    remove_at(positions_.pos[cell]);
+    positions_.set(cell, kNotInHeap);
+  }
   /// A cell in the heap whose (f, g) improved to e (e.f >= current_f by consistency): onto the
   /// stack when e.f == current_f, else moved up in place.
   void improve(OpenEntry e, double current_f) {
