@@ -18,6 +18,10 @@ constexpr double rad2deg(double rad) {
 
 /// Wraps an angle (rad) into (-pi, pi].
 inline double wrap_angle(double a) {
+  // Inside (-pi, pi] std::remainder returns its argument exactly (the quotient rounds to 0;
+  // at pi it is exactly 0.5 and rounds to even, 0), so most calls skip the libm call (it was
+  // 2 % of a thesis study). NaN fails the test and goes through remainder as before.
+  if (a > -kPi && a <= kPi) return a;
   a = std::remainder(a, kTwoPi);  // in [-pi, pi]
   return a <= -kPi ? a + kTwoPi : a;
 }

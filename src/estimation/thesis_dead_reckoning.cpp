@@ -18,6 +18,7 @@ void ThesisDeadReckoning::reset(Vec2 position, const std::array<double, 2>& whee
   last_ = segment_start_ = wheel_angle_rad;
   heading_sum_ = {};
   since_node_m_ = distance_m_ = 0.0;
+  direction_valid_ = false;
 }
 
 void ThesisDeadReckoning::observe(const std::array<double, 2>& wheel_angle_rad, double heading_rad,
@@ -29,17 +30,27 @@ void ThesisDeadReckoning::observe(const std::array<double, 2>& wheel_angle_rad, 
     position_ += Vec2::from_angle(heading_rad) * d;
     since_node_m_ += std::abs(d);
     distance_m_ += std::abs(d);
-  } else if (driving) {
-    heading_sum_ += Vec2::from_angle(heading_rad);
+  } else {
+    if (driving) heading_sum_ += Vec2::from_angle(heading_rad);
+    // phi is the sum's angle, or this heading while the sum is zero.
+    if (driving || !(heading_sum_.squared_norm() > 0)) direction_valid_ = false;
   }
   last_ = wheel_angle_rad;
+}
+
+Vec2 ThesisDeadReckoning::segment_direction() const {
+  if (!direction_valid_) {
+    const double phi = heading_sum_.squared_norm() > 0 ? heading_sum_.angle() : heading_;
+    direction_ = Vec2::from_angle(phi);
+    direction_valid_ = true;
+  }
+  return direction_;
 }
 
 Pose2 ThesisDeadReckoning::pose() const {
   if (mode_ == DeadReckoningMode::Continuous) return {position_, heading_};
   const double d = r_ * 0.5 * ((last_[0] - segment_start_[0]) + (last_[1] - segment_start_[1]));
-  const double phi = heading_sum_.squared_norm() > 0 ? heading_sum_.angle() : heading_;
-  return {position_ + Vec2::from_angle(phi) * d, heading_};
+  return {position_ + segment_direction() * d, heading_};
 }
 
 double ThesisDeadReckoning::end_segment() {
@@ -56,6 +67,7 @@ double ThesisDeadReckoning::end_segment() {
   distance_m_ += std::abs(d);
   segment_start_ = last_;
   heading_sum_ = {};
+  direction_valid_ = false;
   return d;
 }
 

@@ -52,6 +52,12 @@ class ThesisDeadReckoning {
   Vec2 heading_sum_;                               // sum of compass unit vectors while driving
   double since_node_m_ = 0.0;
   double distance_m_ = 0.0;
+  // The segment's direction (cos phi, sin phi) as pose() last computed it: pose() is read
+  // several times a step, and while turning on the spot phi does not change for thousands of
+  // steps (an atan2 and a sincos each time otherwise). Dropped whenever phi's inputs change.
+  Vec2 segment_direction() const;
+  mutable Vec2 direction_;
+  mutable bool direction_valid_ = false;
 };
 
 }  // namespace swarmmap::estimation

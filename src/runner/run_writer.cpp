@@ -11,6 +11,7 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/fixed_decimal.hpp"
 #include "core/io_error.hpp"
 #include "mapping/occupancy_grid_map.hpp"
 #include "mapping/workspace_csv.hpp"
@@ -25,12 +26,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Fixed, 6 decimals (micrometres, microseconds): the CSV number format. std::to_chars is
-// several times cheaper than fmt here, and trajectory.csv is written all through a run.
+// Fixed, 6 decimals (micrometres, microseconds): the CSV number format, std::to_chars's text
+// (core/fixed_decimal.hpp writes it without Ryu's printf path); trajectory.csv is written all
+// through a run.
 void append_num(std::string& out, double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
-  out.append(buf, r.ptr);
+  char buf[400];  // room for to_chars_fixed6's fallback (1e308 has 309 digits and 6 decimals)
+  out.append(buf, to_chars_fixed6(buf, buf + sizeof buf, v));
 }
 
 std::string num(double v) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/fixed_decimal.hpp"
 #include "explore/frontier_explorer_agent.hpp"
 #include "mapping/occupancy_grid_map.hpp"
 #include "mapping/point_map.hpp"
@@ -14,11 +15,10 @@ namespace swarmmap::runner {
 
 namespace {
 
-// Fixed, 6 decimals, as trajectory.csv writes numbers.
+// Fixed, 6 decimals, as trajectory.csv writes numbers (std::to_chars's text).
 void num(std::string& out, double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 6);
-  out.append(buf, r.ptr);
+  char buf[400];  // room for to_chars_fixed6's fallback (1e308 has 309 digits and 6 decimals)
+  out.append(buf, to_chars_fixed6(buf, buf + sizeof buf, v));
 }
 
 void xy(std::string& out, double x, double y) {
