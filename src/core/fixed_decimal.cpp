@@ -7,6 +7,10 @@
 
 namespace swarmmap {
 
+namespace {
+__extension__ typedef unsigned __int128 U128;  // GCC and Clang's 128-bit integer
+}  // namespace
+
 // v = m * 2^e exactly (m < 2^53). For |v| < 1e9 < 2^30, e < 0, and v * 10^6 = m * 10^6 / 2^-e
 // with m * 10^6 < 2^73: in 128-bit integers the quotient and the remainder are exact, so the
 // rounding (to nearest, ties to even) is decided on the exact value, as std::to_chars does.
@@ -23,10 +27,10 @@ char* to_chars_fixed6(char* first, char* last, double v) {
   const int shift = biased == 0 ? 1074 : 1075 - biased;  // -e, at least 23 here
   std::uint64_t q = 0;  // v * 10^6 rounded, below 10^15 + 1
   if (shift <= 73) {
-    const unsigned __int128 n = static_cast<unsigned __int128>(m) * 1000000u;
-    const unsigned __int128 whole = n >> shift;
-    const unsigned __int128 rest = n - (whole << shift);
-    const unsigned __int128 half = static_cast<unsigned __int128>(1) << (shift - 1);
+    const U128 n = static_cast<U128>(m) * 1000000u;
+    const U128 whole = n >> shift;
+    const U128 rest = n - (whole << shift);
+    const U128 half = static_cast<U128>(1) << (shift - 1);
     q = static_cast<std::uint64_t>(whole);
     if (rest > half || (rest == half && (q & 1))) ++q;
   }  // else n < 2^73 <= 2^(shift - 1): below half a unit, 0

@@ -33,7 +33,8 @@ TEST(FixedDecimal, WritesKnownValues) {
   EXPECT_EQ(fast(3599.97), "3599.970000");
   EXPECT_EQ(fast(-1e-9), "-0.000000");
   EXPECT_EQ(fast(1e-300), "0.000000");
-  EXPECT_EQ(fast(5e-7), "0.000001");  // 5e-7 is a little above half a millionth
+  EXPECT_EQ(fast(5e-7), "0.000000");  // the double 5e-7 is a little below half a millionth
+  EXPECT_EQ(fast(1.5e-6), "0.000002");  // 1.5e-6 is a little above
 }
 
 TEST(FixedDecimal, TiesGoToEvenOnTheExactValue) {
