@@ -69,26 +69,8 @@ inline RayWalk prepare_ray_walk(Vec2 a, Vec2 b) {
   return w;
 }
 
-/// Calls visit(i, j) for every cell from a's to b's, in order (a, b in cell units).
-template <typename Visit>
-void traverse_cells(Vec2 a, Vec2 b, Visit&& visit) {
-  RayWalk w = prepare_ray_walk(a, b);
-  int i = w.i0, j = w.j0;
-  visit(i, j);
-  for (int k = 0; k < w.steps; ++k) {
-    if (w.err > 0) {
-      i += w.step_x;
-      w.err -= w.err_x;
-    } else {
-      j += w.step_y;
-      w.err += w.err_y;
-    }
-    visit(i, j);
-  }
-}
-
-/// As traverse_cells, in the same order, but stops at the first cell for which visit(i, j)
-/// returns true; returns whether one did.
+/// Calls visit(i, j) for every cell from a's to b's, in order, but stops at the first cell for
+/// which visit(i, j) returns true; returns whether one did (a, b in cell units).
 template <typename Visit>
 bool traverse_cells_until(Vec2 a, Vec2 b, Visit&& visit) {
   RayWalk w = prepare_ray_walk(a, b);
@@ -105,6 +87,15 @@ bool traverse_cells_until(Vec2 a, Vec2 b, Visit&& visit) {
     if (visit(i, j)) return true;
   }
   return false;
+}
+
+/// Calls visit(i, j) for every cell from a's to b's, in order (a, b in cell units).
+template <typename Visit>
+void traverse_cells(Vec2 a, Vec2 b, Visit&& visit) {
+  traverse_cells_until(a, b, [&visit](int i, int j) {
+    visit(i, j);
+    return false;
+  });
 }
 
 }  // namespace swarmmap::mapping
