@@ -32,9 +32,10 @@ behaviour:
     # need. A shorter frontier is an opening the robot cannot drive into, mostly a gap a ring
     # of six 25-degree cones leaves between its beams; it must not keep the mission alive.
     min_frontier_length_m: 0.17
-    # Off for the ToF ring, as in explore-frontier-tof-map1.yaml (docs/exploration.md, "Enclosed
-    # unknown"): on, this mission's merged-map T90 was 140 s against 54 s (seed 1).
-    enclosed_test: 0
+    # The enclosed-unknown test (docs/exploration.md) is on, as in explore-frontier-tof-map1.yaml,
+    # since the cone model's forward bound (docs/mapping.md): seeds 1-3, merged-map T90 45, 41,
+    # 42 s off against 42, 45, 45 s on; contact episodes 4, 3, 2 off against 1, 0, 0 on.
+    enclosed_test: 1
   estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
   navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}
