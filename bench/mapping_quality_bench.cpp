@@ -34,11 +34,10 @@ int main() {
     const bool with_tof = prof == "pololu-3pi-plus-lidar+tof";
     // The ToF ring without the mean reading's forward bound (mean_cone_forward_bound off).
     const bool no_bound = prof == "pololu-3pi-plus-nobound";
-    const RobotDescription d =
-        sim::load_robot_profile_named(with_tof    ? "pololu-3pi-plus-lidar"
-                                      : no_bound ? "pololu-3pi-plus"
-                                                 : prof)
-            .description;
+    const RobotDescription d = sim::load_robot_profile_named(with_tof   ? "pololu-3pi-plus-lidar"
+                                                             : no_bound ? "pololu-3pi-plus"
+                                                                        : prof)
+                                   .description;
     std::vector<sim::DistanceSensor> ds;
     for (const auto& s : d.distance_sensors) ds.emplace_back(s);
     for (int frames : {200, 2000}) {

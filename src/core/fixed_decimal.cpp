@@ -17,15 +17,14 @@ __extension__ typedef unsigned __int128 U128;  // GCC and Clang's 128-bit intege
 // libstdc++'s to_chars with a precision formats through Ryu's printf path and was 5 % of a
 // thesis study (120,000 trajectory rows of nine numbers per 60-minute run).
 char* to_chars_fixed6(char* first, char* last, double v) {
-  if (!(std::abs(v) < 1e9))
-    return std::to_chars(first, last, v, std::chars_format::fixed, 6).ptr;
+  if (!(std::abs(v) < 1e9)) return std::to_chars(first, last, v, std::chars_format::fixed, 6).ptr;
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(v);
   const bool negative = bits >> 63;
   const auto biased = static_cast<int>((bits >> 52) & 0x7ff);
   const std::uint64_t fraction = bits & ((std::uint64_t{1} << 52) - 1);
   const std::uint64_t m = biased == 0 ? fraction : fraction | (std::uint64_t{1} << 52);
   const int shift = biased == 0 ? 1074 : 1075 - biased;  // -e, at least 23 here
-  std::uint64_t q = 0;  // v * 10^6 rounded, below 10^15 + 1
+  std::uint64_t q = 0;                                   // v * 10^6 rounded, below 10^15 + 1
   if (shift <= 73) {
     const U128 n = static_cast<U128>(m) * 1000000u;
     const U128 whole = n >> shift;

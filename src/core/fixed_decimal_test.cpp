@@ -33,7 +33,7 @@ TEST(FixedDecimal, WritesKnownValues) {
   EXPECT_EQ(fast(3599.97), "3599.970000");
   EXPECT_EQ(fast(-1e-9), "-0.000000");
   EXPECT_EQ(fast(1e-300), "0.000000");
-  EXPECT_EQ(fast(5e-7), "0.000000");  // the double 5e-7 is a little below half a millionth
+  EXPECT_EQ(fast(5e-7), "0.000000");    // the double 5e-7 is a little below half a millionth
   EXPECT_EQ(fast(1.5e-6), "0.000002");  // 1.5e-6 is a little above
 }
 
@@ -52,10 +52,10 @@ TEST(FixedDecimal, TiesGoToEvenOnTheExactValue) {
 
 TEST(FixedDecimal, MatchesToCharsAtTheEdgesAndOutsideTheFastPath) {
   const double inf = std::numeric_limits<double>::infinity();
-  for (double v : {1e9, -1e9, std::nextafter(1e9, 0.0), std::nextafter(-1e9, 0.0), 999999999.9999995,
-                   4.9e-324, -4.9e-324, std::numeric_limits<double>::min(), 1e300, -1e300, inf,
-                   -inf, std::numeric_limits<double>::quiet_NaN(), 0.0000005, 0.0000015,
-                   0.0000025, 123456.0000005})
+  for (double v :
+       {1e9, -1e9, std::nextafter(1e9, 0.0), std::nextafter(-1e9, 0.0), 999999999.9999995, 4.9e-324,
+        -4.9e-324, std::numeric_limits<double>::min(), 1e300, -1e300, inf, -inf,
+        std::numeric_limits<double>::quiet_NaN(), 0.0000005, 0.0000015, 0.0000025, 123456.0000005})
     EXPECT_EQ(fast(v), reference(v)) << reference(v);
 }
 

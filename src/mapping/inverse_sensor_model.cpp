@@ -327,8 +327,7 @@ void RobotInverseModel::add_frame(ScanUpdate& scan, const Pose2& robot_pose,
     }
     const Pose2 sensor = robot_pose.compose(s.spec.mount);
     const bool nothing = s.table.nothing_seen(v, s.margin_m);
-    double d =
-        nothing ? std::max(0.0, s.table.max_range_m() - s.margin_m) : s.table.distance_m(v);
+    double d = nothing ? std::max(0.0, s.table.max_range_m() - s.margin_m) : s.table.distance_m(v);
     const double stop = nothing ? 0.0 : config_.free_stop_sigmas * distance_sigma_m(s.spec, d);
     if (nothing && s.spec.type == DistanceSensorType::Sonar && !config_.sonar_clears_nothing_seen)
       continue;

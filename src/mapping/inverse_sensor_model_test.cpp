@@ -726,8 +726,7 @@ TEST(InverseSensorModel, AThinWallSeenObliquelyStaysOccupied) {
   double mean = 0.0;
   const double offs[5] = {-12.5, -6.25, 0.0, 6.25, 12.5};
   const double w[5] = {kEdgeWeight, kNearWeight, kAxisWeight, kNearWeight, kEdgeWeight};
-  for (int i = 0; i < 5; ++i)
-    mean += w[i] * std::min(2.0, face / std::sin(yaw + deg2rad(offs[i])));
+  for (int i = 0; i < 5; ++i) mean += w[i] * std::min(2.0, face / std::sin(yaw + deg2rad(offs[i])));
   ASSERT_NEAR(mean, 1.028, 1e-3);
   // The wall cell the axis crosses first: the axis enters y = 0.3 at x = 0.2875 / tan(20 deg).
   const Vec2 crossed{face / std::tan(yaw) + 0.005, 0.3125};

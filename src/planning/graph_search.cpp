@@ -292,8 +292,8 @@ constexpr SuccessorTable make_successor_table() {
               // Is p -> n a legal move? n is free (above); a diagonal one also needs p's two
               // side cells, p + (vx, 0) and p + (0, vy), i.e. c + (vx - ax, -ay) and
               // c + (-ax, vy - ay), both within c's neighbourhood.
-              const bool legal = vx == 0 || vy == 0 || cut ||
-                                 (free_at(vx - ax, -ay) && free_at(-ax, vy - ay));
+              const bool legal =
+                  vx == 0 || vy == 0 || cut || (free_at(vx - ax, -ay) && free_at(-ax, vy - ay));
               if (legal) continue;
             }
           }

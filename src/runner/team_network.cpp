@@ -198,17 +198,17 @@ std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t, agent::
     team::FrontierCoordinator& fc = *coord_[robot];
     explore::FrontierExplorer& fe = *agent.frontier_explorer();
     const Vec2 off = offsets_[robot];
-    fc.step(t, tm, fc.due(t) ? report_of(agent, fe, off, 255,
-                                                 fc.config().allocation.rule ==
-                                                     team::AllocationRule::ValueFirst) : team::RobotFrontiers{});
+    fc.step(t, tm,
+            fc.due(t) ? report_of(agent, fe, off, 255,
+                                  fc.config().allocation.rule == team::AllocationRule::ValueFirst)
+                      : team::RobotFrontiers{});
     if (fc.version() != coord_applied_[robot]) {
       // The explorer steers clear of the teammates' targets (robot frame); none: alone. A new
       // set forces a full frontier choice, so targets that moved less than the explorer's
       // blacklist radius (the same frontier, re-detected) are not handed over again.
       coord_applied_[robot] = fc.version();
-      const bool follows =
-          fc.config().allocation.rule == team::AllocationRule::ValueFirst &&
-          tm.node().members().size() > 1;
+      const bool follows = fc.config().allocation.rule == team::AllocationRule::ValueFirst &&
+                           tm.node().members().size() > 1;
       std::vector<Vec2> others;
       for (const Vec2& p : fc.others_targets()) others.push_back(p - off);
       std::vector<Vec2>& was = applied_targets_[robot];
@@ -223,9 +223,9 @@ std::vector<team::DsctEvent> TeamNetwork::step_team(int robot, double t, agent::
         // discounts the goal below release_utility (the master gave that place away).
         double release = fc.config().release_utility;
         if (const std::optional<Vec2> goal = fe.current_goal();
-            follows || (goal && !fc.own_targets().empty() &&
-                        (fc.own_targets().front() - off - *goal).norm() <=
-                            fe.config().blacklist_radius_m))
+            follows ||
+            (goal && !fc.own_targets().empty() &&
+             (fc.own_targets().front() - off - *goal).norm() <= fe.config().blacklist_radius_m))
           release = 0.0;
         fe.set_team_targets(std::move(others), discount_radius_[robot], release);
       }

@@ -98,7 +98,8 @@ std::vector<RobotAssignment> allocate_frontiers(const std::vector<RobotFrontiers
             kept = static_cast<int>(i);
           }
         if (rank <= 1e-12) continue;
-        if (best_t < 0 || rank > best_rank) best_rank = rank, best_t = static_cast<int>(t), keeper = kept;
+        if (best_t < 0 || rank > best_rank)
+          best_rank = rank, best_t = static_cast<int>(t), keeper = kept;
       }
       if (best_t < 0) break;
       const Pooled& pt = pool[static_cast<std::size_t>(best_t)];

@@ -163,7 +163,7 @@ TEST(FrontierAllocation, ValueFirstSendsTheNearestRobotToTheLargestPlace) {
   const auto vf = allocate_frontiers({a, b}, c);
   ASSERT_EQ(vf[0].targets_m.size(), 1u);
   ASSERT_EQ(vf[1].targets_m.size(), 1u);
-  EXPECT_DOUBLE_EQ(vf[0].targets_m[0].y, 3.0);  // robot 0's own path, 3.5 m < 5.5 m
+  EXPECT_DOUBLE_EQ(vf[0].targets_m[0].y, 3.0);   // robot 0's own path, 3.5 m < 5.5 m
   EXPECT_DOUBLE_EQ(vf[1].targets_m[0].x, -1.0);  // its current goal, kept
 }
 

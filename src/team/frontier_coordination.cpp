@@ -40,7 +40,8 @@ const ConfigTable<FrontierCoordinationConfig>& coordination_config_table() {
         .choice(
             "rule", [](auto& c) -> auto& { return c.allocation.rule; },
             std::vector<std::pair<std::string, AllocationRule>>{
-                {"value_first", AllocationRule::ValueFirst}, {"best_pair", AllocationRule::BestPair}},
+                {"value_first", AllocationRule::ValueFirst},
+                {"best_pair", AllocationRule::BestPair}},
             "value_first: the target of largest utility first, to the robot that reaches it "
             "cheapest, and each robot drives to its first target; best_pair: Burgard et al.'s "
             "largest U - beta V first, each robot choosing its own goal under the teammates' "

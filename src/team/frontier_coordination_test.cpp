@@ -177,9 +177,9 @@ TEST(FrontierCoordination, EveryKeyIsInTheDocsAndIsReadStrictly) {
   EXPECT_EQ(c.allocation.targets_per_robot, 2);
   EXPECT_EQ(c.allocation.beta, 0.5);
   EXPECT_EQ(c.period_s, 1.0);
-  for (const char* bad : {"c: {target_per_robot: 2}\n", "c: {targets_per_robot: 0}\n",
-                          "c: {period_s: -1}\n", "c: {enabled: 3}\n", "c: {rule: nearest}\n",
-                          "c: {keep_factor: 0.5}\n"}) {
+  for (const char* bad :
+       {"c: {target_per_robot: 2}\n", "c: {targets_per_robot: 0}\n", "c: {period_s: -1}\n",
+        "c: {enabled: 3}\n", "c: {rule: nearest}\n", "c: {keep_factor: 0.5}\n"}) {
     auto b = ConfigNode::parse(bad, "t.yaml");
     EXPECT_THROW(coordination_config_table().read_map(b.at("c")), Error) << bad;
   }

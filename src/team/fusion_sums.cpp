@@ -73,12 +73,11 @@ Grid<std::int32_t> FusionSums::sample(const mapping::GridInFrame& g,
       hi_x = std::max(hi_x, p.x);
       hi_y = std::max(hi_y, p.y);
     }
-  const mapping::CellBox reachable =
-      mapping::CellBox{static_cast<int>(std::floor(lo_x / gc)) - 2,
-                       static_cast<int>(std::floor(lo_y / gc)) - 2,
-                       static_cast<int>(std::ceil(hi_x / gc)) + 2,
-                       static_cast<int>(std::ceil(hi_y / gc)) + 2}
-          .intersected(g.cells);
+  const mapping::CellBox reachable = mapping::CellBox{static_cast<int>(std::floor(lo_x / gc)) - 2,
+                                                      static_cast<int>(std::floor(lo_y / gc)) - 2,
+                                                      static_cast<int>(std::ceil(hi_x / gc)) + 2,
+                                                      static_cast<int>(std::ceil(hi_y / gc)) + 2}
+                                         .intersected(g.cells);
   if (g.to_common.yaw == 0.0) {
     // Known start poses: a translation only. sum_log_odds's rotation by -0 rad leaves each
     // coordinate as it is, so a centre's grid column depends on its x only and its row on its y
@@ -106,8 +105,7 @@ Grid<std::int32_t> FusionSums::sample(const mapping::GridInFrame& g,
   }
   // The lattice centres of fuse_log_odds: the same expression for the same common-frame cell.
   return mapping::sum_log_odds({{g.grid, reachable, g.to_common}}, region.x1 - region.x0,
-                               region.y1 - region.y0, c,
-                               [&](int x, int y) {
+                               region.y1 - region.y0, c, [&](int x, int y) {
                                  return Vec2{(region.x0 + x + 0.5) * c, (region.y0 + y + 0.5) * c};
                                });
 }
@@ -154,8 +152,9 @@ mapping::CellBox FusionSums::update(const std::vector<mapping::GridInFrame>& gri
                probe.max_log_odds() != hi_;
   for (std::size_t i = 0; !fresh && i < grids.size(); ++i) {
     const Input& in = inputs_[i];
-    fresh = in.id != ids[i] || in.grid != grids[i].grid || !same_pose(in.frame, grids[i].to_common) ||
-            grids[i].grid->version() < in.version || grids[i].cells != grids[i].grid->window();
+    fresh = in.id != ids[i] || in.grid != grids[i].grid ||
+            !same_pose(in.frame, grids[i].to_common) || grids[i].grid->version() < in.version ||
+            grids[i].cells != grids[i].grid->window();
   }
   full_ = fresh;
   if (fresh) {
@@ -204,8 +203,7 @@ void FusionSums::regrow(const mapping::CellBox& box) {
   const int dx = box_.x0 - box.x0, dy = box_.y0 - box.y0, ow = box_.x1 - box_.x0;
   const auto moved = [&](const auto& old) {
     std::decay_t<decltype(old)> g(w, h, 0);
-    for (int y = 0; y < old.height(); ++y)
-      std::copy(&old(0, y), &old(0, y) + ow, &g(dx, y + dy));
+    for (int y = 0; y < old.height(); ++y) std::copy(&old(0, y), &old(0, y) + ow, &g(dx, y + dy));
     return g;
   };
   sum_ = moved(sum_);
