@@ -32,10 +32,12 @@ behaviour:
     # need. A shorter frontier is an opening the robot cannot drive into, mostly a gap a ring
     # of six 25-degree cones leaves between its beams; it must not keep the mission alive.
     min_frontier_length_m: 0.17
-    # The enclosed-unknown test (docs/exploration.md) is on, as in explore-frontier-tof-map1.yaml,
-    # since the cone model's forward bound (docs/mapping.md): seeds 1-3, merged-map T90 45, 41,
-    # 42 s off against 42, 45, 45 s on; contact episodes 4, 3, 2 off against 1, 0, 0 on.
-    enclosed_test: 1
+    # Off for the team (docs/exploration.md, "Enclosed unknown"). On, with the cone model's
+    # forward bound, this mission had fewer contacts (seeds 1-3: 1 against 9 episodes) at the
+    # same T90, but `study team` (which starts from this file) on map 1 then ended `explored`
+    # with the merged map at 0.79 in 2 of 4 team runs: section 1-3's unknown was taken as
+    # enclosed. Off, all reach T90.
+    enclosed_test: 0
   estimation: {kind: ekf}
   mapping: {kind: occupancy_grid, grid_cell_m: 0.025}
   navigation: {controller: lqr, robot_radius_m: 0.07, cruise_wheel_speed_rad_s: 20}
