@@ -973,14 +973,26 @@ TEST(FrontierChoice, BoundedSearchWidensUntilTheFarBetterFrontierIsProvenBest) {
   EXPECT_NEAR(f[1].score, -0.2, 1e-9);
 }
 
+/// Two equal frontiers 0.4 m either side of a robot in a corridor, frontier-length gain: the
+/// explorer, the map and the pose after the first choice (west, x 0.25 m, the first found).
+struct TwoFrontierCorridor {
+  FrontierExplorer ex{[] {
+    FrontierExplorerConfig c = exact_config();
+    c.gain = FrontierGain::FrontierLength;
+    return c;
+  }()};
+  mapping::CellStateGrid map = draw_grid({"###########", "#?.......?#", "###########"});
+  Pose2 pose{centre(map, 5, 1), 0.0};
+  FrontierDecision first = ex.update(map, pose, 0.0);
+};
+
 TEST(FrontierChoice, TeamTargetsDiscountTheUtilityAroundThem) {
   // Two equal frontiers 0.4 m either side of the robot; the tie goes to the first found (west).
-  FrontierExplorerConfig c = exact_config();
-  c.gain = FrontierGain::FrontierLength;
-  FrontierExplorer ex(c);
-  const auto map = draw_grid({"###########", "#?.......?#", "###########"});
-  const Pose2 pose(centre(map, 5, 1), 0.0);
-  auto d = ex.update(map, pose, 0.0);
+  TwoFrontierCorridor t;
+  auto& ex = t.ex;
+  const auto& map = t.map;
+  const Pose2 pose = t.pose;
+  auto d = t.first;
   ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
   // A teammate heads for the west goal: west utility 1 - (1 - 0 / 1.2) = 0; east, 0.6 m from
   // it: 1 - (1 - 0.6 / 1.2) = 0.5. Scores: west 0 - 0.3, east 0.5 * 0.1 - 0.3 = -0.25.
@@ -1004,12 +1016,11 @@ TEST(FrontierChoice, ANewTeamTargetReleasesTheGoalOnlyBelowTheReleaseUtility) {
   // The map above: the robot heads west (0.25). A teammate's target at the east goal leaves
   // the west goal a utility of 1 - (1 - 0.6 / 1.2) = 0.5 >= 0.4: the goal is kept, no choice
   // is forced. A target at the west goal (utility 0 < 0.4) forces one: east wins.
-  FrontierExplorerConfig c = exact_config();
-  c.gain = FrontierGain::FrontierLength;
-  FrontierExplorer ex(c);
-  const auto map = draw_grid({"###########", "#?.......?#", "###########"});
-  const Pose2 pose(centre(map, 5, 1), 0.0);
-  auto d = ex.update(map, pose, 0.0);
+  TwoFrontierCorridor t;
+  auto& ex = t.ex;
+  const auto& map = t.map;
+  const Pose2 pose = t.pose;
+  auto d = t.first;
   ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
   ASSERT_TRUE(ex.current_goal().has_value());
   ex.set_team_targets({centre(map, 8, 1)}, 1.2, 0.4);
@@ -1029,12 +1040,11 @@ TEST(FrontierChoice, AnAssignedTargetIsTakenOverTheOwnBestAndAwayFromTheGoalForc
   // The map above: the robot's own best is west (0.25). The master assigns the east frontier:
   // a choice is forced and takes it; the same place again forces nothing; no assignment: the
   // next full choice is the robot's own again.
-  FrontierExplorerConfig c = exact_config();
-  c.gain = FrontierGain::FrontierLength;
-  FrontierExplorer ex(c);
-  const auto map = draw_grid({"###########", "#?.......?#", "###########"});
-  const Pose2 pose(centre(map, 5, 1), 0.0);
-  auto d = ex.update(map, pose, 0.0);
+  TwoFrontierCorridor t;
+  auto& ex = t.ex;
+  const auto& map = t.map;
+  const Pose2 pose = t.pose;
+  auto d = t.first;
   ASSERT_NEAR(d.goal_m.x, 0.25, 1e-12);
   ex.set_assigned_target(centre(map, 8, 1));
   EXPECT_TRUE(ex.wants_map(pose, 0.1));
